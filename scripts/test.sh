@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The test command of the README (and of CI): installs the dependencies, builds with warnings as errors,
+# runs the test suite, installs vsnav to a temporary prefix and builds and runs the examples against it.
+# VSNAV_PRESET picks another configure preset (default: ci; e.g. asan).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+preset=${VSNAV_PRESET:-ci}
+
+"$root/scripts/install-deps.sh"
+
+echo "== configure and build (preset $preset)"
+cmake --preset "$preset"
+cmake --build --preset "$preset"
+
+echo "== test suite"
+ctest --preset "$preset"
+
+echo "== examples against the installed package"
+prefix=$(mktemp -d)
+trap 'rm -rf "$prefix"' EXIT
+cmake --install "build/$preset" --prefix "$prefix"
+"$root/scripts/build-examples.sh" "$prefix" "build/$preset-examples"

@@ -1,0 +1,18 @@
+# The umbrella target: everything vsnav has, for users who do not pick modules one by one.
+add_library(vsnav INTERFACE)
+add_library(vsnav::vsnav ALIAS vsnav)
+install(TARGETS vsnav EXPORT vsnavTargets)
+
+# Modules, lowest first (DESIGN.md). DEPENDS may only name modules above the one being added.
+vsnav_add_module(geometry
+  SOURCES
+    geometry/angle.cpp
+    geometry/pose2.cpp
+    geometry/se3.cpp
+    geometry/pinhole_camera.cpp
+    geometry/spherical_camera.cpp
+    geometry/homography.cpp
+    geometry/cubic_bspline.cpp
+    geometry/path_error.cpp
+    geometry/polyline.cpp
+  PUBLIC_LIBS Eigen3::Eigen)

@@ -1,0 +1,5 @@
+vsnav_add_test_executable(vsnav_cli_tests
+  SOURCES cli_test.cpp
+  LIBS vsnav::geometry)
+target_compile_definitions(vsnav_cli_tests PRIVATE "VSNAV_EXECUTABLE=\"$<TARGET_FILE:vsnav_cli>\"")
+add_dependencies(vsnav_cli_tests vsnav_cli)
