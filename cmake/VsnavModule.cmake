@@ -24,6 +24,11 @@ function(vsnav_add_module name)
   list(TRANSFORM arg_DEPENDS PREPEND "vsnav::" OUTPUT_VARIABLE module_deps)
   target_link_libraries(${target} PUBLIC ${module_deps} ${arg_PUBLIC_LIBS} PRIVATE ${arg_PRIVATE_LIBS})
   vsnav_warnings(${target})
+  if(VSNAV_SANITIZE)
+    # A sanitized static library needs the sanitizer runtime wherever it is linked, also in a user's
+    # project that finds it installed.
+    target_link_options(${target} INTERFACE -fsanitize=address,undefined)
+  endif()
   install(TARGETS ${target} EXPORT vsnavTargets
     ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
     LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
