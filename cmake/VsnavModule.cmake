@@ -6,12 +6,23 @@ function(vsnav_warnings target)
     -Wimplicit-fallthrough)
 endfunction()
 
+include("${CMAKE_CURRENT_LIST_DIR}/VsnavLayers.cmake")
+
 # vsnav_add_module(NAME SOURCES ... [DEPENDS module ...] [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
 # One static library per module: target vsnav_NAME, alias and exported name vsnav::NAME. DEPENDS lists the
-# lower vsnav modules it may use, which is how DESIGN.md's "only downwards" rule is encoded in the build.
-# Every module is added to the umbrella target vsnav::vsnav.
+# lower vsnav modules it links, each checked against VsnavLayers.cmake, which is how DESIGN.md's "only
+# downwards" rule is encoded in the build. Every module is added to the umbrella target vsnav::vsnav.
 function(vsnav_add_module name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;DEPENDS;PUBLIC_LIBS;PRIVATE_LIBS")
+  if(NOT name IN_LIST vsnav_layers)
+    message(FATAL_ERROR "vsnav_add_module: '${name}' is not a module of DESIGN.md (${vsnav_layers})")
+  endif()
+  foreach(dependency IN LISTS arg_DEPENDS)
+    if(NOT dependency IN_LIST vsnav_layer_${name})
+      message(FATAL_ERROR "vsnav_add_module: module ${name} may not depend on ${dependency}; "
+                          "it may use: ${vsnav_layer_${name}} (DESIGN.md, cmake/VsnavLayers.cmake)")
+    endif()
+  endforeach()
   set(target vsnav_${name})
   add_library(${target} ${arg_SOURCES})
   add_library(vsnav::${name} ALIAS ${target})

@@ -12,6 +12,9 @@ function(vsnav_add_test_executable name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
 endfunction()
 
+add_test(NAME Layering.IncludesPointDownwards
+  COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" -P "${PROJECT_SOURCE_DIR}/cmake/CheckModuleIncludes.cmake")
+
 add_subdirectory(geometry)
 if(VSNAV_BUILD_APPS)
   add_subdirectory(cli)
