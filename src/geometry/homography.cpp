@@ -46,8 +46,8 @@ std::vector<HomographyDecomposition> decompose_normalized(const Eigen::Matrix3d&
   const Eigen::Vector3d v1 = V.col(0);
   const Eigen::Vector3d v2 = V.col(1);
   const Eigen::Vector3d v3 = V.col(2);
-  // u₁, u₂: the unit vectors orthogonal to v₂ whose length H preserves; with v₂ they span the two
-  // candidate planes (n = v₂ × u).
+  // u₊, u₋: the unit vectors orthogonal to v₂ whose length H preserves. H keeps every vector of the plane
+  // spanned by v₂ and u, so that plane is parallel to the scene plane: n = v₂ × u.
   const double a = std::sqrt(std::max(0.0, s2sq - s3sq));
   const double b = std::sqrt(std::max(0.0, s1sq - s2sq));
   const double c = std::sqrt(gap);
@@ -211,7 +211,7 @@ std::vector<PlanarHomographyMotion> decompose_planar_homography(const Eigen::Mat
   const double B = M(1, 0) - M(0, 1);
   const double C = M.determinant() + 1.0;
   const double rho = std::hypot(A, B);
-  if (!(rho > kSingularRatio)) {
+  if (!(rho > 1e-12)) {  // A = B = 0 leaves θ undetermined
     throw InputError("planar homography is degenerate (h11 + h33 = h31 − h13 = 0): " + matrix_text(H_N));
   }
   const double beta = std::atan2(B, A);

@@ -6,7 +6,7 @@ namespace vsnav::geometry {
 
 /// A rigid motion of the floor plane: position (x, y) [m] and heading θ [rad], the pose `a_T_b` of frame b
 /// in frame a. Compose right to left like the frame names: `world_T_robot * robot_T_laser` is
-/// `world_T_laser`. Headings are kept in [−π, π].
+/// `world_T_laser`. Every operation returns its heading in [−π, π].
 struct Pose2 {
   double x = 0.0;      //!< [m]
   double y = 0.0;      //!< [m]
