@@ -3,11 +3,20 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include "support/random.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
 
 namespace vsnav::geometry {
+
+// How GoogleTest names the parameter in its output (found by argument-dependent lookup, so not in the
+// anonymous namespace).
+void PrintTo(SphereFrame frame, std::ostream* out) {
+  *out << (frame == SphereFrame::conventional ? "conventional" : "modified");
+}
+
 namespace {
 
 using ::testing::HasSubstr;
