@@ -1,7 +1,7 @@
 // Hot paths of the geometry module, each beside a named baseline measured in the same run:
 //   decompose_homography  vs  cv::decomposeHomographyMat (OpenCV's Malis–Vargas decomposition)
 //   CubicBSpline::project vs  brute-force sampling at 1 mm (what a naive controller would do)
-// Run: build/<preset>/bench/vsnav_geometry_bench
+// Run: build/<preset>/bench/vsnav_geometry_bench; the ratios follow the table.
 
 #include <benchmark/benchmark.h>
 
@@ -11,6 +11,7 @@
 #include <opencv2/core/eigen.hpp>
 #include <vector>
 
+#include "ratio_reporter.hpp"
 #include "vsnav/geometry/cubic_bspline.hpp"
 #include "vsnav/geometry/homography.hpp"
 #include "vsnav/geometry/se3.hpp"
@@ -32,7 +33,7 @@ void BM_DecomposeHomography(benchmark::State& state) {
 }
 BENCHMARK(BM_DecomposeHomography);
 
-void BM_Baseline_OpenCvDecomposeHomographyMat(benchmark::State& state) {
+void BM_DecomposeHomography_Baseline_OpenCvDecomposeHomographyMat(benchmark::State& state) {
   cv::Mat H;
   cv::eigen2cv(example_homography(), H);
   const cv::Mat K = cv::Mat::eye(3, 3, CV_64F);
@@ -41,7 +42,7 @@ void BM_Baseline_OpenCvDecomposeHomographyMat(benchmark::State& state) {
     benchmark::DoNotOptimize(cv::decomposeHomographyMat(H, K, rotations, translations, normals));
   }
 }
-BENCHMARK(BM_Baseline_OpenCvDecomposeHomographyMat);
+BENCHMARK(BM_DecomposeHomography_Baseline_OpenCvDecomposeHomographyMat);
 
 // A boundary like one a laser scan of a box gives: 8 vertices over ~2.5 m.
 CubicBSpline example_boundary() {
@@ -59,7 +60,7 @@ void BM_SplineProject(benchmark::State& state) {
 }
 BENCHMARK(BM_SplineProject);
 
-void BM_Baseline_SplineProjectBySampling(benchmark::State& state) {
+void BM_SplineProject_Baseline_SamplingAt1mm(benchmark::State& state) {
   const CubicBSpline spline = example_boundary();
   const Eigen::Vector2d query(0.7, 0.8);
   const int samples = static_cast<int>(std::ceil(spline.length() / 1e-3));
@@ -71,8 +72,8 @@ void BM_Baseline_SplineProjectBySampling(benchmark::State& state) {
     benchmark::DoNotOptimize(best);
   }
 }
-BENCHMARK(BM_Baseline_SplineProjectBySampling);
+BENCHMARK(BM_SplineProject_Baseline_SamplingAt1mm);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) { return vsnav::bench::run_benchmarks_with_ratios(argc, argv); }
