@@ -5,12 +5,13 @@
 #include <iostream>
 #include <string>
 
+#include "commands.hpp"
 #include "vsnav/version.hpp"
 
 namespace {
 
-constexpr int kExitSuccess = 0;
-constexpr int kExitUsage = 2;
+using vsnav::cli::kExitSuccess;
+using vsnav::cli::kExitUsage;
 
 // CLI11 words an unknown subcommand as an unexpected argument; say what the user most likely meant.
 void report_parse_error(const CLI::ParseError& error) {
@@ -32,6 +33,10 @@ int main(int argc, char** argv) {
       "vsnav"};
   app.set_version_flag("--version", "vsnav " + std::string(vsnav::version));
   app.footer("Exit codes: 0 success, 1 mission failed, 2 bad input or usage, 3 internal error.");
+  app.require_subcommand(0, 1);
+
+  // Each subcommand (commands.hpp) registers itself here and leaves its action in `dispatch`.
+  vsnav::cli::Dispatch dispatch;
 
   try {
     app.parse(argc, argv);
@@ -44,6 +49,9 @@ int main(int argc, char** argv) {
     return kExitUsage;
   }
 
+  if (dispatch.action) {
+    return vsnav::cli::run_action(dispatch.action);
+  }
   // No subcommand given: show what there is.
   std::cout << app.help();
   return kExitSuccess;

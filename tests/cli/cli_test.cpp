@@ -2,13 +2,10 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
-#include <memory>
 #include <string>
 
+#include "support/run_vsnav.hpp"
 #include "vsnav/version.hpp"
 
 namespace {
@@ -16,26 +13,8 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-struct Outcome {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-Outcome run_vsnav(const std::string& arguments) {
-  const std::string command = std::string("'") + VSNAV_EXECUTABLE + "' " + arguments + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  if (!pipe) {
-    ADD_FAILURE() << "could not run " << command;
-    return {-1, {}};
-  }
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe.get()) != nullptr) {
-    output += buffer.data();
-  }
-  const int status = pclose(pipe.release());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using Outcome = vsnav::testutil::CliOutcome;
+using vsnav::testutil::run_vsnav;
 
 TEST(Cli, VersionPrintsTheProjectVersion) {
   const Outcome outcome = run_vsnav("--version");
