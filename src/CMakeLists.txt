@@ -16,3 +16,19 @@ vsnav_add_module(geometry
     geometry/path_error.cpp
     geometry/polyline.cpp
   PUBLIC_LIBS Eigen3::Eigen)
+
+find_package(yaml-cpp 0.6 REQUIRED)
+vsnav_add_module(laser
+  SOURCES
+    laser/laser_scan.cpp
+    laser/isolated_point_filter.cpp
+    laser/segmentation.cpp
+    laser/segment_merging.cpp
+    laser/polygonal_chain.cpp
+    laser/convex_chain.cpp
+    laser/obstacle_model.cpp
+    laser/obstacle_boundary.cpp
+    laser/collision_prediction.cpp
+    laser/scan_file.cpp
+  DEPENDS geometry
+  PRIVATE_LIBS yaml-cpp)

@@ -29,70 +29,62 @@ Eigen::Vector2d bezier_second_derivative(const Bezier& p, double s) {
   return 6.0 * ((1.0 - s) * (p[2] - 2.0 * p[1] + p[0]) + s * (p[3] - 2.0 * p[2] + p[1]));
 }
 
-// Thomas algorithm for the tridiagonal system lower[i] x[i−1] + diag[i] x[i] + upper[i] x[i+1] = rhs[i].
-// Stable without pivoting here: both spline systems are strictly diagonally dominant.
-std::vector<Eigen::Vector2d> solve_tridiagonal(const std::vector<double>& lower, const std::vector<double>& diag,
-                                               const std::vector<double>& upper, std::vector<Eigen::Vector2d> rhs) {
-  const std::size_t n = diag.size();
-  std::vector<double> upper_prime(n, 0.0);
-  upper_prime[0] = upper[0] / diag[0];
-  rhs[0] /= diag[0];
+// Thomas algorithm for the spline systems: 1 on both off-diagonals, 4 on the diagonal except its first and
+// last entries. `x` holds the right-hand side on entry and the solution on return; `factors` is work space.
+// Stable without pivoting: both spline systems are strictly diagonally dominant.
+void solve_tridiagonal(double first_diagonal, double last_diagonal, std::span<Eigen::Vector2d> x,
+                       std::vector<double>& factors) {
+  const std::size_t n = x.size();
+  factors.resize(n);
+  const auto diagonal = [&](std::size_t i) { return i == 0 ? first_diagonal : (i + 1 == n ? last_diagonal : 4.0); };
+  factors[0] = 1.0 / diagonal(0);
+  x[0] *= factors[0];
   for (std::size_t i = 1; i < n; ++i) {
-    const double pivot = diag[i] - lower[i] * upper_prime[i - 1];
-    upper_prime[i] = upper[i] / pivot;
-    rhs[i] = (rhs[i] - lower[i] * rhs[i - 1]) / pivot;
+    const double pivot = diagonal(i) - factors[i - 1];
+    factors[i] = 1.0 / pivot;
+    x[i] = (x[i] - x[i - 1]) / pivot;
   }
   for (std::size_t i = n - 1; i-- > 0;) {
-    rhs[i] -= upper_prime[i] * rhs[i + 1];
+    x[i] -= factors[i] * x[i + 1];
   }
-  return rhs;
 }
 
-std::vector<Bezier> segments_from_de_boor_points(const std::vector<Eigen::Vector2d>& S) {
+// The de Boor points B₀ … B_n in `B`, then the Bézier segments.
+void segments_from_de_boor_points(const std::vector<Eigen::Vector2d>& S, std::vector<Eigen::Vector2d>& B,
+                                  std::vector<double>& factors, std::vector<Bezier>& segments) {
   const std::size_t n = S.size() - 1;
-  std::vector<Eigen::Vector2d> B(S.size());
+  B.resize(n + 1);
   B.front() = S.front();
   B.back() = S.back();
   if (n >= 2) {
-    const std::size_t unknowns = n - 1;  // B₁ … B_{n−1}
-    std::vector<double> lower(unknowns, 1.0);
-    std::vector<double> diag(unknowns, 4.0);
-    std::vector<double> upper(unknowns, 1.0);
-    std::vector<Eigen::Vector2d> rhs(unknowns);
-    for (std::size_t i = 0; i < unknowns; ++i) {
-      rhs[i] = 6.0 * S[i + 1];
+    for (std::size_t i = 1; i < n; ++i) {
+      B[i] = 6.0 * S[i];
     }
-    rhs.front() -= B.front();
-    rhs.back() -= B.back();
-    const auto interior = solve_tridiagonal(lower, diag, upper, std::move(rhs));
-    std::copy(interior.begin(), interior.end(), B.begin() + 1);
+    B[1] -= S.front();
+    B[n - 1] -= S.back();
+    solve_tridiagonal(4.0, 4.0, std::span(B).subspan(1, n - 1), factors);  // the unknowns B₁ … B_{n−1}
   }
-  std::vector<Bezier> segments(n);
+  segments.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     segments[i] = {S[i], (2.0 * B[i] + B[i + 1]) / 3.0, (B[i] + 2.0 * B[i + 1]) / 3.0, S[i + 1]};
   }
-  return segments;
 }
 
-std::vector<Bezier> segments_from_tangents(const std::vector<Eigen::Vector2d>& S) {
+// The tangents D₀ … D_n in `D`, then the Bézier segments.
+void segments_from_tangents(const std::vector<Eigen::Vector2d>& S, std::vector<Eigen::Vector2d>& D,
+                            std::vector<double>& factors, std::vector<Bezier>& segments) {
   const std::size_t n = S.size() - 1;
-  std::vector<double> lower(n + 1, 1.0);
-  std::vector<double> diag(n + 1, 4.0);
-  std::vector<double> upper(n + 1, 1.0);
-  std::vector<Eigen::Vector2d> rhs(n + 1);
-  diag.front() = 2.0;
-  diag.back() = 2.0;
-  rhs.front() = 3.0 * (S[1] - S[0]);
-  rhs.back() = 3.0 * (S[n] - S[n - 1]);
+  D.resize(n + 1);
+  D.front() = 3.0 * (S[1] - S[0]);
+  D.back() = 3.0 * (S[n] - S[n - 1]);
   for (std::size_t i = 1; i < n; ++i) {
-    rhs[i] = 3.0 * (S[i + 1] - S[i - 1]);
+    D[i] = 3.0 * (S[i + 1] - S[i - 1]);
   }
-  const auto D = solve_tridiagonal(lower, diag, upper, std::move(rhs));
-  std::vector<Bezier> segments(n);
+  solve_tridiagonal(2.0, 2.0, D, factors);
+  segments.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     segments[i] = {S[i], S[i] + D[i] / 3.0, S[i + 1] - D[i + 1] / 3.0, S[i + 1]};
   }
-  return segments;
 }
 
 // Minimizes ‖B(s) − q‖² over [lo, hi] from s0: safeguarded Newton on g(s) = (B(s) − q)·B′(s), falling back
@@ -166,19 +158,35 @@ double speed_integral(const Bezier& bezier, double a, double b) {
 
 }  // namespace
 
-CubicBSpline::CubicBSpline(std::span<const Eigen::Vector2d> points, SplineMethod method) {
+CubicBSpline::CubicBSpline(std::span<const Eigen::Vector2d> points, SplineMethod method) { assign(points, method); }
+
+void CubicBSpline::assign(std::span<const Eigen::Vector2d> points, SplineMethod method) {
+  std::size_t distinct = 0;
+  const Eigen::Vector2d* last = nullptr;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    detail::require_finite(points[i], "spline point " + std::to_string(i));
-    if (points_.empty() || (points[i] - points_.back()).norm() > kCoincident) {
-      points_.push_back(points[i]);
+    if (!points[i].allFinite()) {
+      detail::require_finite(points[i], "spline point " + std::to_string(i));  // throws with the index
+    }
+    if (last == nullptr || (points[i] - *last).norm() > kCoincident) {
+      last = &points[i];
+      ++distinct;
     }
   }
-  if (points_.size() < 2) {
+  if (distinct < 2) {
     throw InputError("a cubic B-spline needs at least 2 distinct points (got " + std::to_string(points.size()) +
-                     " points, " + std::to_string(points_.size()) + " distinct)");
+                     " points, " + std::to_string(distinct) + " distinct)");
   }
-  segments_ = method == SplineMethod::de_boor_points ? segments_from_de_boor_points(points_)
-                                                     : segments_from_tangents(points_);
+  points_.clear();
+  for (const Eigen::Vector2d& point : points) {
+    if (points_.empty() || (point - points_.back()).norm() > kCoincident) {
+      points_.push_back(point);
+    }
+  }
+  if (method == SplineMethod::de_boor_points) {
+    segments_from_de_boor_points(points_, solution_, factors_, segments_);
+  } else {
+    segments_from_tangents(points_, solution_, factors_, segments_);
+  }
 }
 
 CubicBSpline::Local CubicBSpline::locate(double u) const {

@@ -214,5 +214,32 @@ TEST(CubicBSpline, NonFinitePointIsAnInputError) {
   EXPECT_THAT([&] { CubicBSpline{points}; }, ThrowsMessage<InputError>(HasSubstr("spline point 1")));
 }
 
+TEST(CubicBSpline, AssignGivesTheCurveTheConstructorGives) {
+  Rng rng(9);
+  CubicBSpline reused(random_chain(rng));
+  for (int i = 0; i < vsnav::testutil::property_cases(200); ++i) {
+    const auto points = random_chain(rng);
+    for (const SplineMethod method : {SplineMethod::de_boor_points, SplineMethod::tangents}) {
+      reused.assign(points, method);
+      const CubicBSpline fresh(points, method);
+      ASSERT_EQ(reused.segment_count(), fresh.segment_count());
+      for (std::size_t s = 0; s < fresh.segment_count(); ++s) {
+        for (std::size_t k = 0; k < 4; ++k) {
+          EXPECT_EQ(reused.segments()[s][k], fresh.segments()[s][k]);
+        }
+      }
+    }
+  }
+}
+
+TEST(CubicBSpline, FailedAssignLeavesTheCurveUnchanged) {
+  const std::vector<Eigen::Vector2d> points{{0.0, 0.0}, {1.0, 1.0}, {2.0, 0.0}};
+  CubicBSpline spline(points);
+  const std::vector<Eigen::Vector2d> bad{{0.0, 0.0}, {std::nan(""), 1.0}};
+  EXPECT_THROW(spline.assign(bad), InputError);
+  EXPECT_EQ(spline.points().size(), 3U);
+  EXPECT_LT((spline.point(1.0) - Eigen::Vector2d(1.0, 1.0)).norm(), 1e-12);
+}
+
 }  // namespace
 }  // namespace vsnav::geometry

@@ -31,6 +31,11 @@ class CubicBSpline {
   /// Throws InputError for fewer than two distinct points or a non-finite point.
   explicit CubicBSpline(std::span<const Eigen::Vector2d> points, SplineMethod method = SplineMethod::de_boor_points);
 
+  /// Rebuilds the curve through new points, as the constructor does, reusing this object's storage: once it
+  /// has held as many points, assign() allocates nothing (a laser pipeline rebuilds boundaries every scan).
+  /// Throws as the constructor does and then leaves the curve unchanged.
+  void assign(std::span<const Eigen::Vector2d> points, SplineMethod method = SplineMethod::de_boor_points);
+
   /// The interpolated points S₀ … S_n (after merging repeats).
   const std::vector<Eigen::Vector2d>& points() const { return points_; }
 
@@ -64,6 +69,9 @@ class CubicBSpline {
 
   std::vector<Eigen::Vector2d> points_;
   std::vector<std::array<Eigen::Vector2d, 4>> segments_;
+  // Work space of the tridiagonal solve, kept so that assign() does not allocate.
+  std::vector<Eigen::Vector2d> solution_;
+  std::vector<double> factors_;
 };
 
 }  // namespace vsnav::geometry

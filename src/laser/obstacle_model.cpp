@@ -1,0 +1,67 @@
+#include "vsnav/laser/obstacle_model.hpp"
+
+namespace vsnav::laser {
+
+namespace {
+
+// Calls `emit` with B₀ … B_n of `spline` (see de_boor_points).
+template <typename Emit>
+void for_each_de_boor_point(const geometry::CubicBSpline& spline, Emit&& emit) {
+  const auto& segments = spline.segments();
+  for (const auto& bezier : segments) {
+    emit(Eigen::Vector2d(2.0 * bezier[1] - bezier[2]));
+  }
+  const auto& last = segments.back();
+  emit(Eigen::Vector2d(2.0 * last[2] - last[1]));
+}
+
+}  // namespace
+
+void validate(const ObstacleModelParams& params) {
+  validate(params.filter);
+  validate(params.segmentation);
+  validate(params.merge);
+  validate(params.polygonal_chain);
+  validate(params.convex_chain);
+}
+
+ObstacleModel::ObstacleModel(const ObstacleModelParams& params, const geometry::Pose2& robot_T_laser)
+    : params_(params), robot_T_laser_(robot_T_laser) {
+  validate(params_);
+}
+
+std::size_t ObstacleModel::update(const LaserScan& scan) {
+  laser::valid_points(scan, robot_T_laser_, valid_points_);                           // step 1: invalid returns
+  remove_isolated_points(valid_points_, params_.filter, filtered_points_);            // step 1: salt and pepper
+  segment_scan(filtered_points_, params_.segmentation, segments_);                    // step 2
+  merge_segments(filtered_points_, segments_, params_.merge, clusters_);              // step 3
+  chains_.clear();
+  convex_chains_.clear();
+  control_points_.clear();
+  const Eigen::Vector2d from = viewpoint();
+  for (std::size_t c = 0; c < clusters_.size(); ++c) {
+    const auto cluster = clusters_[c];
+    polygonal_chain(cluster, params_.polygonal_chain, chain_scratch_);                // step 5
+    chains_.add_group(chain_scratch_.vertices);
+    laser::convex_chain(cluster, from, params_.convex_chain, convex_scratch_);        // step 6
+    for (const std::size_t index : convex_scratch_) {
+      convex_chains_.add_point(cluster[index]);
+    }
+    convex_chains_.close_group();
+    if (c < splines_.size()) {                                                        // step 7
+      splines_[c].assign(convex_chains_[c], params_.spline_method);
+    } else {
+      splines_.emplace_back(convex_chains_[c], params_.spline_method);
+    }
+    for_each_de_boor_point(splines_[c], [&](const Eigen::Vector2d& b) { control_points_.add_point(b); });
+    control_points_.close_group();
+  }
+  return clusters_.size();
+}
+
+void de_boor_points(const geometry::CubicBSpline& spline, std::vector<Eigen::Vector2d>& control_points) {
+  control_points.clear();
+  for_each_de_boor_point(spline, [&](const Eigen::Vector2d& b) { control_points.push_back(b); });
+}
+
+}  // namespace vsnav::laser

@@ -1,0 +1,343 @@
+#include "vsnav/laser/scan_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <optional>
+#include <ostream>
+#include <sstream>
+
+#include "vsnav/error.hpp"
+
+namespace vsnav::laser {
+
+namespace {
+
+std::string_view trim(std::string_view text) {
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.front())) != 0) {
+    text.remove_prefix(1);
+  }
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())) != 0) {
+    text.remove_suffix(1);
+  }
+  return text;
+}
+
+std::string lower(std::string_view text) {
+  std::string result(text);
+  std::transform(result.begin(), result.end(), result.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return result;
+}
+
+// A decimal number, or nan / inf with an optional sign and YAML's leading dot (.nan, -.inf).
+std::optional<double> parse_number(std::string_view text) {
+  text = trim(text);
+  if (text.empty()) {
+    return std::nullopt;
+  }
+  double sign = 1.0;
+  std::string_view body = text;
+  if (body.front() == '+' || body.front() == '-') {
+    sign = body.front() == '-' ? -1.0 : 1.0;
+    body.remove_prefix(1);
+  }
+  const std::string word = lower(body);
+  if (word == "nan" || word == ".nan") {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  if (word == "inf" || word == ".inf" || word == "infinity") {
+    return sign * std::numeric_limits<double>::infinity();
+  }
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(body.data(), body.data() + body.size(), value);
+  if (error != std::errc() || end != body.data() + body.size()) {
+    return std::nullopt;
+  }
+  return sign * value;
+}
+
+constexpr std::array<const char*, 5> kCsvHeader{"stamp", "angle_min", "angle_increment", "range_min", "range_max"};
+
+std::string csv_field_name(std::size_t field) {
+  return field < kCsvHeader.size() ? std::string(kCsvHeader[field]) : "range " + std::to_string(field - kCsvHeader.size());
+}
+
+// Runs validate() and names the place of the scan in the file when it fails.
+void validate_at(const LaserScan& scan, const std::string& where) {
+  try {
+    validate(scan);
+  } catch (const InputError& error) {
+    throw InputError(where + ": " + error.what());
+  }
+}
+
+// ---- YAML ----
+
+std::string where(std::string_view source, const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  std::string place(source);
+  if (!mark.is_null()) {
+    place.append(":").append(std::to_string(mark.line + 1));
+  }
+  return place;
+}
+
+double yaml_number(std::string_view source, const YAML::Node& node, const std::string& key) {
+  if (!node.IsScalar()) {
+    throw InputError(where(source, node) + ": field '" + key + "' must be a number");
+  }
+  const auto value = parse_number(node.Scalar());
+  if (!value) {
+    throw InputError(where(source, node) + ": field '" + key + "': '" + node.Scalar() + "' is not a number");
+  }
+  return *value;
+}
+
+double yaml_stamp(std::string_view source, const YAML::Node& stamp) {
+  if (stamp.IsScalar()) {
+    return yaml_number(source, stamp, "header.stamp");
+  }
+  if (!stamp.IsMap()) {
+    throw InputError(where(source, stamp) + ": header.stamp must be seconds or {secs, nsecs} / {sec, nanosec}");
+  }
+  double seconds = 0.0;
+  for (const auto& entry : stamp) {
+    const std::string key = entry.first.as<std::string>();
+    if (key == "secs" || key == "sec") {
+      seconds += yaml_number(source, entry.second, "header.stamp." + key);
+    } else if (key == "nsecs" || key == "nanosec") {
+      seconds += 1e-9 * yaml_number(source, entry.second, "header.stamp." + key);
+    } else {
+      throw InputError(where(source, entry.first) + ": unknown field 'header.stamp." + key +
+                       "' (expected secs and nsecs, or sec and nanosec)");
+    }
+  }
+  return seconds;
+}
+
+LaserScan yaml_scan(std::string_view source, const YAML::Node& node) {
+  if (!node.IsMap()) {
+    throw InputError(where(source, node) + ": a scan must be a mapping with the sensor_msgs/LaserScan fields");
+  }
+  LaserScan scan;
+  std::optional<double> angle_max;
+  bool has_ranges = false;
+  std::array<bool, 4> has{};  // angle_min, angle_increment, range_min, range_max
+  for (const auto& entry : node) {
+    const std::string key = entry.first.as<std::string>();
+    const YAML::Node& value = entry.second;
+    if (key == "angle_min") {
+      scan.angle_min = yaml_number(source, value, key);
+      has[0] = true;
+    } else if (key == "angle_increment") {
+      scan.angle_increment = yaml_number(source, value, key);
+      has[1] = true;
+    } else if (key == "range_min") {
+      scan.range_min = yaml_number(source, value, key);
+      has[2] = true;
+    } else if (key == "range_max") {
+      scan.range_max = yaml_number(source, value, key);
+      has[3] = true;
+    } else if (key == "angle_max") {
+      angle_max = yaml_number(source, value, key);
+    } else if (key == "stamp") {
+      scan.stamp = yaml_number(source, value, key);
+    } else if (key == "ranges") {
+      if (!value.IsSequence()) {
+        throw InputError(where(source, value) + ": field 'ranges' must be a list of numbers");
+      }
+      scan.ranges.reserve(value.size());
+      for (std::size_t i = 0; i < value.size(); ++i) {
+        scan.ranges.push_back(yaml_number(source, value[i], "ranges[" + std::to_string(i) + "]"));
+      }
+      has_ranges = true;
+    } else if (key == "header") {
+      if (!value.IsMap()) {
+        throw InputError(where(source, value) + ": field 'header' must be a mapping");
+      }
+      for (const auto& header_entry : value) {
+        const std::string header_key = header_entry.first.as<std::string>();
+        if (header_key == "stamp") {
+          scan.stamp = yaml_stamp(source, header_entry.second);
+        } else if (header_key != "seq" && header_key != "frame_id") {
+          throw InputError(where(source, header_entry.first) + ": unknown field 'header." + header_key +
+                           "' (expected stamp, seq, frame_id)");
+        }
+      }
+    } else if (key != "time_increment" && key != "scan_time" && key != "intensities") {
+      throw InputError(where(source, entry.first) + ": unknown field '" + key +
+                       "' (sensor_msgs/LaserScan fields: header, angle_min, angle_max, angle_increment, "
+                       "time_increment, scan_time, range_min, range_max, ranges, intensities; or stamp)");
+    }
+  }
+  constexpr std::array<const char*, 4> required{"angle_min", "angle_increment", "range_min", "range_max"};
+  for (std::size_t i = 0; i < required.size(); ++i) {
+    if (!has[i]) {
+      throw InputError(where(source, node) + ": the scan has no field '" + required[i] + "'");
+    }
+  }
+  if (!has_ranges) {
+    throw InputError(where(source, node) + ": the scan has no field 'ranges'");
+  }
+  validate_at(scan, where(source, node));
+  if (angle_max) {
+    const double last_beam = scan.angle_max();
+    if (std::abs(*angle_max - last_beam) > scan.angle_increment) {
+      std::ostringstream message;
+      message << where(source, node) << ": angle_max " << *angle_max << " rad disagrees with angle_min + (n − 1) · "
+              << "angle_increment = " << last_beam << " rad for n = " << scan.ranges.size()
+              << " ranges (truncated ranges, or a wrong increment?)";
+      throw InputError(message.str());
+    }
+  }
+  return scan;
+}
+
+}  // namespace
+
+std::vector<LaserScan> parse_scan_csv(std::string_view text, std::string_view source) {
+  std::vector<LaserScan> scans;
+  std::size_t line_number = 0;
+  std::size_t first_scan_line = 0;
+  while (!text.empty()) {
+    const std::size_t newline = text.find('\n');
+    std::string_view line = text.substr(0, newline);
+    text.remove_prefix(newline == std::string_view::npos ? text.size() : newline + 1);
+    ++line_number;
+    line = trim(line);
+    if (line.empty() || line.front() == '#') {
+      continue;
+    }
+    const std::string at = std::string(source) + ":" + std::to_string(line_number);
+    std::vector<double> values;
+    std::size_t field = 0;
+    while (true) {
+      const std::size_t comma = line.find(',');
+      const std::string_view cell = line.substr(0, comma);
+      const auto value = parse_number(cell);
+      if (!value) {
+        if (field == 0 && scans.empty() && lower(trim(cell)) == "stamp") {
+          values.clear();  // a header row
+          break;
+        }
+        throw InputError(at + ": field " + std::to_string(field + 1) + " (" + csv_field_name(field) + ") " +
+                         (trim(cell).empty() ? std::string("is empty") : "'" + std::string(trim(cell)) + "' is not a number"));
+      }
+      values.push_back(*value);
+      ++field;
+      if (comma == std::string_view::npos) {
+        break;
+      }
+      line.remove_prefix(comma + 1);
+    }
+    if (values.empty()) {
+      continue;
+    }
+    if (values.size() < kCsvHeader.size() + 1) {
+      throw InputError(at + ": " + std::to_string(values.size()) +
+                       " fields; a scan line needs stamp, angle_min, angle_increment, range_min, range_max and at "
+                       "least one range");
+    }
+    LaserScan scan{values[0], values[1], values[2], values[3], values[4],
+                   std::vector<double>(values.begin() + kCsvHeader.size(), values.end())};
+    validate_at(scan, at);
+    if (!scans.empty() && scan.ranges.size() != scans.front().ranges.size()) {
+      throw InputError(at + ": " + std::to_string(scan.ranges.size()) + " ranges, but the first scan (line " +
+                       std::to_string(first_scan_line) + ") has " + std::to_string(scans.front().ranges.size()) +
+                       " (a truncated line? one file holds the scans of one laser)");
+    }
+    if (scans.empty()) {
+      first_scan_line = line_number;
+    }
+    scans.push_back(std::move(scan));
+  }
+  return scans;
+}
+
+std::vector<LaserScan> parse_scan_yaml(std::string_view text, std::string_view source) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(std::string(text));
+  } catch (const YAML::Exception& error) {
+    throw InputError(std::string(source) + ":" + std::to_string(error.mark.line + 1) + ": not valid YAML (" +
+                     error.msg + ")");
+  }
+  std::vector<LaserScan> scans;
+  try {
+    for (const YAML::Node& document : documents) {
+      if (document.IsNull()) {
+        continue;  // an empty document, as after rostopic echo's final ---
+      }
+      if (document.IsSequence()) {
+        for (const YAML::Node& item : document) {
+          scans.push_back(yaml_scan(source, item));
+        }
+      } else {
+        scans.push_back(yaml_scan(source, document));
+      }
+    }
+  } catch (const YAML::Exception& error) {  // a key that is not a string, say
+    throw InputError(std::string(source) + ":" + std::to_string(error.mark.line + 1) + ": " + error.msg);
+  }
+  return scans;
+}
+
+std::vector<LaserScan> read_scan_file(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    throw InputError("cannot read scan file " + path.string() + " (does it exist?)");
+  }
+  std::ostringstream contents;
+  contents << file.rdbuf();
+  const std::string extension = lower(path.extension().string());
+  std::vector<LaserScan> scans;
+  if (extension == ".csv") {
+    scans = parse_scan_csv(contents.str(), path.string());
+  } else if (extension == ".yaml" || extension == ".yml") {
+    scans = parse_scan_yaml(contents.str(), path.string());
+  } else {
+    throw InputError("scan file " + path.string() + ": unknown extension '" + extension +
+                     "' (use .csv or .yaml / .yml)");
+  }
+  if (scans.empty()) {
+    throw InputError("scan file " + path.string() + " holds no scan");
+  }
+  return scans;
+}
+
+void write_scan_csv(std::ostream& out, std::span<const LaserScan> scans) {
+  const auto flags = out.flags();
+  const auto precision = out.precision();
+  out << "# stamp, angle_min, angle_increment, range_min, range_max, ranges...\n";
+  out << std::setprecision(17);
+  const auto write = [&](double value) {
+    if (std::isnan(value)) {
+      out << "nan";
+    } else if (std::isinf(value)) {
+      out << (value > 0.0 ? "inf" : "-inf");
+    } else {
+      out << value;
+    }
+  };
+  for (const LaserScan& scan : scans) {
+    for (const double value : {scan.stamp, scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max}) {
+      write(value);
+      out << ',';
+    }
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+      write(scan.ranges[i]);
+      out << (i + 1 < scan.ranges.size() ? ',' : '\n');
+    }
+  }
+  out.flags(flags);
+  out.precision(precision);
+}
+
+}  // namespace vsnav::laser
