@@ -14,7 +14,7 @@ packages=(
   libyaml-cpp-dev
   libcli11-dev
   nlohmann-json3-dev
-  libcairo2-dev
+  libcairo2-dev fonts-dejavu-core  # plots; text needs a font on a minimal machine
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )

@@ -16,3 +16,13 @@ vsnav_add_module(geometry
     geometry/path_error.cpp
     geometry/polyline.cpp
   PUBLIC_LIBS Eigen3::Eigen)
+
+# Cairo has no CMake package; pkg-config finds it (the installed package config does the same).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
+
+vsnav_add_module(report
+  SOURCES
+    report/plot.cpp
+  PUBLIC_LIBS Eigen3::Eigen
+  PRIVATE_LIBS PkgConfig::Cairo)
