@@ -40,5 +40,7 @@ pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
 vsnav_add_module(report
   SOURCES
     report/plot.cpp
+    report/laser_plot.cpp
+  DEPENDS laser
   PUBLIC_LIBS Eigen3::Eigen
   PRIVATE_LIBS PkgConfig::Cairo)

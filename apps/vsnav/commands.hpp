@@ -6,4 +6,7 @@
 
 namespace vsnav::cli {
 
+/// `vsnav laser SCAN_FILE`: the laser obstacle pipeline on recorded scans (laser_command.cpp).
+void add_laser_command(CLI::App& app, Dispatch& dispatch);
+
 }  // namespace vsnav::cli

@@ -20,9 +20,17 @@ PointGroups clusters_of(const testutil::Scene& scene, const MergeParams& params 
 }
 
 TEST(SegmentMerging, TwoBoxesCloserThanTheLargeGapThresholdAreOneObstacle) {
-  // 0.15 m of free space between the boxes at 2 m: a gap of ≈ 4° (large), end points 0.15 m apart.
+  // 0.15 m of free space between the boxes at 2 m: a gap of ≈ 4° (large), end points 0.15 m apart. With the
+  // thesis's 0.2 m SEF already bridges it; a finer SEF splits them and merging joins them again.
   testutil::Scene scene;
   scene.box({2.0, 0.325}, 0.4, 0.5, 0.0).box({2.0, -0.325}, 0.4, 0.5, 0.0);
+  const auto points = remove_isolated_points(valid_points(testutil::cast_scan(scene)));
+  const auto segments = segment_scan(points, {0.1, 3});
+  ASSERT_EQ(segments.size(), 2U);
+  EXPECT_EQ(merge_segments(points, segments).size(), 1U);
+  MergeParams strict;
+  strict.large_gap_distance = 0.1;
+  EXPECT_EQ(merge_segments(points, segments, strict).size(), 2U);
   EXPECT_EQ(clusters_of(scene).size(), 1U);
 }
 

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "vsnav/geometry/cubic_bspline.hpp"
@@ -33,6 +34,14 @@ struct ObstacleModelParams {
 
 /// Throws ConfigError naming the first parameter out of its range.
 void validate(const ObstacleModelParams& params);
+
+/// Sets one parameter from text, as `--set key=value` on the command line or a configuration file does.
+/// Keys (optionally prefixed `laser.`): filter.isolated_point_threshold, segmentation.break_distance,
+/// segmentation.min_points, merge.small_gap_max_angle, merge.small_gap_distance, merge.large_gap_distance,
+/// polygonal_chain.split_threshold, polygonal_chain.least_squares_refinement (true/false),
+/// convex_chain.split_threshold, spline_method (de_boor_points/tangents). Throws ConfigError for an unknown
+/// key (listing the known ones), a value that does not parse, or one out of range.
+void set_parameter(ObstacleModelParams& params, std::string_view key, std::string_view value);
 
 /// Runs the pipeline on each scan into buffers it owns and reuses: once they have grown to the largest scene
 /// seen, update() allocates nothing. Everything is expressed in the robot frame at the time of the scan
