@@ -4,3 +4,10 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
 add_executable(vsnav_geometry_bench geometry_bench.cpp)
 target_link_libraries(vsnav_geometry_bench PRIVATE vsnav::geometry opencv_core opencv_calib3d benchmark::benchmark)
 vsnav_warnings(vsnav_geometry_bench)
+
+find_package(OpenCV 4 REQUIRED COMPONENTS imgproc)
+# The room scene and the allocation counter are the laser tests' own (tests/laser, tests/support).
+add_executable(vsnav_laser_bench laser_bench.cpp "${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp")
+target_include_directories(vsnav_laser_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+target_link_libraries(vsnav_laser_bench PRIVATE vsnav::laser opencv_core opencv_imgproc benchmark::benchmark)
+vsnav_warnings(vsnav_laser_bench)

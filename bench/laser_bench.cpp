@@ -1,0 +1,119 @@
+// The laser pipeline of THESIS §4 (steps 1–3, 5–7) on a room with three obstacles, as the targets
+// state it: ≤ 20 µs per 682-beam URG-04LX scan and ≤ 30 µs per 1081-beam UTM-30LX scan on one core, no heap
+// allocation per scan after warm-up (the `allocs/scan` counter), and the split-and-merge step against
+// cv::approxPolyDP (OpenCV's Douglas–Peucker) on the same clusters.
+// Run: build/<preset>/bench/vsnav_laser_bench; the ratios follow the table.
+
+#include <benchmark/benchmark.h>
+
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "laser/scan_scenes.hpp"
+#include "ratio_reporter.hpp"
+#include "support/allocation_counter.hpp"
+#include "vsnav/geometry/angle.hpp"
+#include "vsnav/laser/obstacle_model.hpp"
+#include "vsnav/laser/polygonal_chain.hpp"
+
+namespace {
+
+using namespace vsnav;
+
+// A 6 × 5.5 m room seen from near one wall, with a box, a turned box and a cylinder in front of the laser.
+testutil::Scene room_with_three_obstacles() {
+  testutil::Scene scene;
+  scene.polyline({{-1.0, 3.0}, {4.5, 3.0}, {4.5, -2.5}, {-1.0, -2.5}});
+  scene.box({2.0, 0.9}, 0.6, 0.4, 0.3).box({2.8, -1.0}, 0.5, 0.5, -0.5).circle({1.4, -0.2}, 0.2);
+  return scene;
+}
+
+laser::LaserScan utm30lx_header() {
+  laser::LaserScan scan;
+  scan.angle_min = -geometry::deg_to_rad(135.0);
+  scan.angle_increment = geometry::deg_to_rad(0.25);
+  scan.range_min = 0.1;
+  scan.range_max = 30.0;
+  scan.ranges.assign(1081, 0.0);
+  return scan;
+}
+
+void run_pipeline(benchmark::State& state, const laser::LaserScan& scan) {
+  laser::ObstacleModel model;
+  model.update(scan);  // warm-up: the buffers grow to this scene
+  const long allocations_before = testutil::allocation_count();
+  std::size_t obstacles = 0;
+  for (auto _ : state) {
+    obstacles = model.update(scan);
+    benchmark::DoNotOptimize(obstacles);
+  }
+  const long allocations = testutil::allocation_count() - allocations_before;
+  state.counters["obstacles"] = static_cast<double>(obstacles);
+  state.counters["beams"] = static_cast<double>(scan.ranges.size());
+  state.counters["allocs/scan"] = static_cast<double>(allocations) / static_cast<double>(state.iterations());
+}
+
+void BM_ObstaclePipeline_Urg04lx682Beams(benchmark::State& state) {
+  run_pipeline(state, testutil::cast_scan(room_with_three_obstacles()));
+}
+BENCHMARK(BM_ObstaclePipeline_Urg04lx682Beams)->Unit(benchmark::kMicrosecond);
+
+void BM_ObstaclePipeline_Utm30lx1081Beams(benchmark::State& state) {
+  run_pipeline(state, testutil::cast_scan(room_with_three_obstacles(), utm30lx_header()));
+}
+BENCHMARK(BM_ObstaclePipeline_Utm30lx1081Beams)->Unit(benchmark::kMicrosecond);
+
+// The clusters of the 682-beam room, as Eigen points for split_and_merge and as cv::Point2f for OpenCV.
+struct Clusters {
+  std::vector<std::vector<Eigen::Vector2d>> eigen;
+  std::vector<std::vector<cv::Point2f>> opencv;
+  std::size_t points = 0;
+};
+
+Clusters room_clusters() {
+  laser::ObstacleModel model;
+  model.update(testutil::cast_scan(room_with_three_obstacles()));
+  Clusters clusters;
+  for (std::size_t o = 0; o < model.size(); ++o) {
+    const auto points = model.points(o);
+    clusters.eigen.emplace_back(points.begin(), points.end());
+    auto& cv_points = clusters.opencv.emplace_back();
+    for (const Eigen::Vector2d& p : points) {
+      cv_points.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()));
+    }
+    clusters.points += points.size();
+  }
+  return clusters;
+}
+
+void BM_SplitAndMerge(benchmark::State& state) {
+  const Clusters clusters = room_clusters();
+  const double threshold = laser::PolygonalChainParams{}.split_threshold;
+  std::vector<std::size_t> vertices;
+  for (auto _ : state) {
+    for (const auto& cluster : clusters.eigen) {
+      laser::split_and_merge(cluster, threshold, vertices);
+      benchmark::DoNotOptimize(vertices.data());
+    }
+  }
+  state.counters["points"] = static_cast<double>(clusters.points);
+}
+BENCHMARK(BM_SplitAndMerge)->Unit(benchmark::kMicrosecond);
+
+void BM_SplitAndMerge_Baseline_OpenCvApproxPolyDP(benchmark::State& state) {
+  const Clusters clusters = room_clusters();
+  const double threshold = laser::PolygonalChainParams{}.split_threshold;
+  std::vector<cv::Point2f> vertices;
+  for (auto _ : state) {
+    for (const auto& cluster : clusters.opencv) {
+      cv::approxPolyDP(cluster, vertices, threshold, false);
+      benchmark::DoNotOptimize(vertices.data());
+    }
+  }
+  state.counters["points"] = static_cast<double>(clusters.points);
+}
+BENCHMARK(BM_SplitAndMerge_Baseline_OpenCvApproxPolyDP)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+int main(int argc, char** argv) { return vsnav::bench::run_benchmarks_with_ratios(argc, argv); }
