@@ -15,6 +15,7 @@
 namespace vsnav::laser {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
@@ -185,6 +186,33 @@ TEST(ObstacleModel, RejectsParametersOutOfRange) {
   params.merge.large_gap_distance = 0.0;
   EXPECT_THAT([&] { ObstacleModel model(params); },
               ThrowsMessage<ConfigError>(HasSubstr("laser.merge.large_gap_distance")));
+}
+
+TEST(SetParameter, SetsEachKeyWithOrWithoutTheLaserPrefix) {
+  ObstacleModelParams params;
+  set_parameter(params, "laser.filter.isolated_point_threshold", "0.15");
+  set_parameter(params, "segmentation.min_points", "5");
+  set_parameter(params, "merge.small_gap_max_angle", "0.1");
+  set_parameter(params, "polygonal_chain.least_squares_refinement", "true");
+  set_parameter(params, "spline_method", "tangents");
+  EXPECT_DOUBLE_EQ(params.filter.isolated_point_threshold, 0.15);
+  EXPECT_EQ(params.segmentation.min_points, 5U);
+  EXPECT_DOUBLE_EQ(params.merge.small_gap_max_angle, 0.1);
+  EXPECT_TRUE(params.polygonal_chain.least_squares_refinement);
+  EXPECT_EQ(params.spline_method, geometry::SplineMethod::tangents);
+}
+
+TEST(SetParameter, RejectsUnknownKeysBadTextAndValuesOutOfRangeLeavingTheParamsAlone) {
+  ObstacleModelParams params;
+  EXPECT_THAT([&] { set_parameter(params, "merge.gap", "1"); },
+              ThrowsMessage<ConfigError>(AllOf(HasSubstr("laser.merge.gap"), HasSubstr("known: filter."))));
+  EXPECT_THAT([&] { set_parameter(params, "merge.small_gap_distance", "far"); },
+              ThrowsMessage<ConfigError>(HasSubstr("'far' is not a number")));
+  EXPECT_THAT([&] { set_parameter(params, "convex_chain.split_threshold", "-0.1"); },
+              ThrowsMessage<ConfigError>(HasSubstr("laser.convex_chain.split_threshold")));
+  EXPECT_THAT([&] { set_parameter(params, "segmentation.min_points", "2.5"); },
+              ThrowsMessage<ConfigError>(HasSubstr("whole number")));
+  EXPECT_DOUBLE_EQ(params.convex_chain.split_threshold, ConvexChainParams{}.split_threshold);
 }
 
 }  // namespace
