@@ -1,5 +1,6 @@
 #include "vsnav/laser/convex_chain.hpp"
 
+#include "chain_split.hpp"
 #include "parameter_checks.hpp"
 
 namespace vsnav::laser {
@@ -48,16 +49,9 @@ void validate(const ConvexChainParams& params) {
 
 void convex_chain(std::span<const Eigen::Vector2d> points, const Eigen::Vector2d& viewpoint,
                   const ConvexChainParams& params, std::vector<std::size_t>& vertex_indices) {
-  vertex_indices.clear();
-  if (points.empty()) {
-    return;
-  }
-  vertex_indices.push_back(0);
-  if (points.size() == 1) {
-    return;
-  }
-  split_convex(points, viewpoint, 0, points.size() - 1, params.split_threshold, vertex_indices);
-  vertex_indices.push_back(points.size() - 1);
+  detail::split_chain(points, vertex_indices, [&](std::size_t first, std::size_t last, std::vector<std::size_t>& out) {
+    split_convex(points, viewpoint, first, last, params.split_threshold, out);
+  });
 }
 
 std::vector<std::size_t> convex_chain(std::span<const Eigen::Vector2d> points, const Eigen::Vector2d& viewpoint,

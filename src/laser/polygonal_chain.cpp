@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "chain_split.hpp"
 #include "parameter_checks.hpp"
 
 namespace vsnav::laser {
@@ -99,16 +100,12 @@ void validate(const PolygonalChainParams& params) {
 
 void split_and_merge(std::span<const Eigen::Vector2d> points, double split_threshold,
                      std::vector<std::size_t>& vertex_indices) {
-  vertex_indices.clear();
-  if (points.empty()) {
+  detail::split_chain(points, vertex_indices, [&](std::size_t first, std::size_t last, std::vector<std::size_t>& out) {
+    split(points, first, last, split_threshold, out);
+  });
+  if (vertex_indices.size() < 3) {
     return;
   }
-  vertex_indices.push_back(0);
-  if (points.size() == 1) {
-    return;
-  }
-  split(points, 0, points.size() - 1, split_threshold, vertex_indices);
-  vertex_indices.push_back(points.size() - 1);
   // Merge: a vertex goes when the chord between its kept predecessor and its successor fits every point
   // between them (a split forced early by a far outlier can leave such a vertex).
   std::size_t kept = 0;

@@ -129,22 +129,22 @@ LaserScan yaml_scan(std::string_view source, const YAML::Node& node) {
   LaserScan scan;
   std::optional<double> angle_max;
   bool has_ranges = false;
-  std::array<bool, 4> has{};  // angle_min, angle_increment, range_min, range_max
+  struct RequiredNumber {
+    const char* key;
+    double LaserScan::*field;
+    bool present;
+  };
+  std::array<RequiredNumber, 4> required{{{"angle_min", &LaserScan::angle_min, false},
+                                          {"angle_increment", &LaserScan::angle_increment, false},
+                                          {"range_min", &LaserScan::range_min, false},
+                                          {"range_max", &LaserScan::range_max, false}}};
   for (const auto& entry : node) {
     const std::string key = entry.first.as<std::string>();
     const YAML::Node& value = entry.second;
-    if (key == "angle_min") {
-      scan.angle_min = yaml_number(source, value, key);
-      has[0] = true;
-    } else if (key == "angle_increment") {
-      scan.angle_increment = yaml_number(source, value, key);
-      has[1] = true;
-    } else if (key == "range_min") {
-      scan.range_min = yaml_number(source, value, key);
-      has[2] = true;
-    } else if (key == "range_max") {
-      scan.range_max = yaml_number(source, value, key);
-      has[3] = true;
+    const auto number = std::find_if(required.begin(), required.end(), [&](const auto& r) { return key == r.key; });
+    if (number != required.end()) {
+      scan.*(number->field) = yaml_number(source, value, key);
+      number->present = true;
     } else if (key == "angle_max") {
       angle_max = yaml_number(source, value, key);
     } else if (key == "stamp") {
@@ -177,10 +177,9 @@ LaserScan yaml_scan(std::string_view source, const YAML::Node& node) {
                        "time_increment, scan_time, range_min, range_max, ranges, intensities; or stamp)");
     }
   }
-  constexpr std::array<const char*, 4> required{"angle_min", "angle_increment", "range_min", "range_max"};
-  for (std::size_t i = 0; i < required.size(); ++i) {
-    if (!has[i]) {
-      throw InputError(where(source, node) + ": the scan has no field '" + required[i] + "'");
+  for (const RequiredNumber& number_field : required) {
+    if (!number_field.present) {
+      throw InputError(where(source, node) + ": the scan has no field '" + number_field.key + "'");
     }
   }
   if (!has_ranges) {
