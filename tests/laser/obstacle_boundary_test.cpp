@@ -75,6 +75,43 @@ TEST(ObstacleBoundary, DeltaChangesAtSpeedTimesSinAlpha) {
   }
 }
 
+TEST(ObstacleBoundary, HeadingErrorChangesAsThePathCurvatureSays) {
+  // The rest of the path-following kinematics: driving straight (ω = 0), α̇ = −χ υ cos α / (1 − χ δ). With
+  // δ̇ = υ sin α this pins χ's sign against δ's and α's, and the envelope curvature χ/(1 − sχd) against the
+  // offset's geometry, on the envelopes' round caps too.
+  ObstacleModel model;
+  ASSERT_EQ(model.update(testutil::cast_scan(testutil::Scene().circle({2.0, 0.0}, 0.5))), 1U);
+  const auto& boundary = model.boundary(0);
+  testutil::Rng rng(3);
+  const double step = 1e-6;  // [m] of forward motion
+  const auto predicted_rate = [](const geometry::PathError& e) {
+    return -e.curvature * std::cos(e.heading_error) / (1.0 - e.curvature * e.lateral_distance);
+  };
+  int on_caps = 0;
+  for (const auto direction : {Circumnavigation::clockwise, Circumnavigation::counter_clockwise}) {
+    for (int i = 0; i < 200; ++i) {
+      const geometry::Pose2 pose{testutil::uniform(rng, 0.5, 2.0), testutil::uniform(rng, -1.5, 1.5),
+                                 testutil::uniform(rng, -pi, pi)};
+      const geometry::Pose2 moved{pose.x + step * std::cos(pose.theta), pose.y + step * std::sin(pose.theta), pose.theta};
+      const auto now = obstacle_boundary_errors(boundary, pose, direction, kEnvelopes);
+      const auto next = obstacle_boundary_errors(boundary, moved, direction, kEnvelopes);
+      if (now.on_end_cap != next.on_end_cap || now.distance < 0.05) {
+        continue;  // across the joint, or so close that the foot jumps
+      }
+      const auto rate = [&](const geometry::PathError& a, const geometry::PathError& b) {
+        return geometry::angle_difference(b.heading_error, a.heading_error) / step;
+      };
+      if (!now.on_end_cap) {
+        EXPECT_NEAR(rate(now.boundary, next.boundary), predicted_rate(now.boundary), 1e-3);
+      }
+      EXPECT_NEAR(rate(now.inner_envelope, next.inner_envelope), predicted_rate(now.inner_envelope), 1e-3);
+      EXPECT_NEAR(rate(now.outer_envelope, next.outer_envelope), predicted_rate(now.outer_envelope), 1e-3);
+      on_caps += now.on_end_cap ? 1 : 0;
+    }
+  }
+  EXPECT_GT(on_caps, 20);  // the caps were exercised
+}
+
 TEST(ObstacleBoundary, GoingRoundACylinderCounterClockwiseTurnsLeftWithTheEnvelopeRadius) {
   const Eigen::Vector2d centre(2.0, 0.0);
   const double radius = 0.5;

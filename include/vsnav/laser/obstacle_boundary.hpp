@@ -39,7 +39,9 @@ void validate(const EnvelopeDistances& envelopes);
 /// Beyond an end of the boundary (on_end_cap) the closest point is that end point E: the envelopes there are
 /// circles of radius d around E, travelled in the sense of circumnavigation (χ = ∓1/d), and the boundary
 /// itself reduces to E, for which χ_obs is the curvature ∓1/‖robot − E‖ of the circle around E through the
-/// robot (0 on E).
+/// robot (0 on E); a point has no curvature in the path-following model, so steer by the envelopes there.
+///
+/// The errors obey the path-following kinematics δ̇ = υ sin α, α̇ = ω − χ υ cos α / (1 − χ δ) (tested).
 struct ObstacleBoundaryErrors {
   geometry::PathError boundary;        //!< (δ_obs, α_obs, χ_obs) on ξ_obs
   geometry::PathError inner_envelope;  //!< (δ, α, χ) on ξ₀
