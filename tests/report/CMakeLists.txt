@@ -6,3 +6,8 @@ vsnav_add_test_executable(vsnav_report_tests
   SOURCES
     plot_test.cpp
   LIBS vsnav::report PkgConfig::Cairo)
+
+vsnav_add_test_executable(vsnav_laser_plot_tests
+  SOURCES
+    laser_plot_test.cpp
+  LIBS vsnav::report vsnav::laser PkgConfig::Cairo)
