@@ -156,6 +156,9 @@ TEST_F(LaserCli, BadArgumentsAreUsageErrors) {
       run_vsnav("laser '" + scans.string() + "' --set filter.isolated_point_threshold=-1 --out '" + (dir_ / "o").string() + "'");
   EXPECT_EQ(out_of_range.exit_code, 2);
   EXPECT_THAT(out_of_range.output, HasSubstr("must be a finite value > 0 m"));
+  const auto unwritable = run_vsnav("laser '" + scans.string() + "' --out /dev/null/out");
+  EXPECT_EQ(unwritable.exit_code, 2);
+  EXPECT_THAT(unwritable.output, HasSubstr("cannot create the output directory /dev/null/out"));
   const auto no_file = run_vsnav("laser");
   EXPECT_EQ(no_file.exit_code, 2);
   EXPECT_THAT(no_file.output, HasSubstr("SCAN_FILE"));

@@ -141,6 +141,17 @@ TEST(CollisionPrediction, ARotatingPolygonSweepsItsCorners) {
   EXPECT_FALSE(predict_collision({}, constant(0.0, 0.5), Footprint::disk(0.1), post));
 }
 
+TEST(Footprint, ClearanceIsTheDistanceToTheOutlineAndZeroInside) {
+  const auto square = Footprint::polygon({{0.3, 0.3}, {-0.3, 0.3}, {-0.3, -0.3}, {0.3, -0.3}});
+  EXPECT_EQ(square.clearance({0.1, -0.2}), 0.0);
+  EXPECT_NEAR(square.clearance({1.0, 0.0}), 0.7, 1e-12);
+  EXPECT_NEAR(square.clearance({0.6, 0.7}), std::hypot(0.3, 0.4), 1e-12);  // nearest to the corner
+  EXPECT_NEAR(square.reach(), std::hypot(0.3, 0.3), 1e-12);
+  const auto clockwise = Footprint::polygon({{0.3, -0.3}, {-0.3, -0.3}, {-0.3, 0.3}, {0.3, 0.3}});
+  EXPECT_EQ(clockwise.clearance({0.0, 0.0}), 0.0);  // either orientation
+  EXPECT_NEAR(Footprint::disk(0.25).clearance({1.0, 0.0}), 0.75, 1e-12);
+}
+
 TEST(CollisionPrediction, AlreadyTouchingIsAContactAtTimeZero) {
   const auto contact = predict_collision({}, constant(0.2, 0.0), Footprint::disk(0.25), groups({{{0.1, 0.0}}}));
   ASSERT_TRUE(contact.has_value());
