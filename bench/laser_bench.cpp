@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <opencv2/imgproc.hpp>
+#include <random>
 #include <vector>
 
 #include "laser/scan_scenes.hpp"
@@ -57,6 +58,15 @@ void BM_ObstaclePipeline_Urg04lx682Beams(benchmark::State& state) {
   run_pipeline(state, testutil::cast_scan(room_with_three_obstacles()));
 }
 BENCHMARK(BM_ObstaclePipeline_Urg04lx682Beams)->Unit(benchmark::kMicrosecond);
+
+// The same room with 5 % salt-and-pepper and 5 % NaN returns (seeded): more, shorter segments to merge.
+void BM_ObstaclePipeline_Urg04lx682BeamsNoisy(benchmark::State& state) {
+  laser::LaserScan scan = testutil::cast_scan(room_with_three_obstacles());
+  std::mt19937_64 rng(1);
+  testutil::add_salt_pepper_and_nan(scan, 0.05, rng);
+  run_pipeline(state, scan);
+}
+BENCHMARK(BM_ObstaclePipeline_Urg04lx682BeamsNoisy)->Unit(benchmark::kMicrosecond);
 
 void BM_ObstaclePipeline_Utm30lx1081Beams(benchmark::State& state) {
   run_pipeline(state, testutil::cast_scan(room_with_three_obstacles(), utm30lx_header()));
