@@ -122,6 +122,16 @@ TEST(ObstacleModel, SaltPepperAndNanReturnsDoNotChangeTheObstacles) {
   }
 }
 
+TEST(ObstacleModel, ABoxBehindAFullTurnScannerIsOneConvexObstacle) {
+  LaserScan header = testutil::urg04lx_scan_header(1440);
+  header.angle_min = -geometry::pi;
+  header.angle_increment = 2.0 * geometry::pi / 1440.0;
+  ObstacleModel model;
+  ASSERT_EQ(model.update(testutil::cast_scan(testutil::Scene().box({-2.0, 0.1}, 0.4, 0.8, 0.3), header)), 1U);
+  EXPECT_LE(model.convex_chain(0).size(), 3U);  // one or two faces, across the seam
+  EXPECT_LT(std::abs(model.boundary(0).project({0.0, 0.0}).signed_distance - 1.75), 0.15);
+}
+
 TEST(ObstacleModel, AScanWithNoValidReturnHasNoObstacle) {
   LaserScan scan = testutil::urg04lx_scan_header();
   scan.ranges.assign(scan.ranges.size(), std::numeric_limits<double>::quiet_NaN());

@@ -5,6 +5,7 @@
 
 #include "laser/scan_scenes.hpp"
 #include "vsnav/error.hpp"
+#include "vsnav/geometry/angle.hpp"
 #include "vsnav/laser/isolated_point_filter.hpp"
 #include "vsnav/laser/segmentation.hpp"
 
@@ -82,6 +83,32 @@ TEST(SegmentMerging, KeepsEveryPointOfMergedSegmentsInBeamOrder) {
   for (std::size_t i = 1; i < clusters[0].size(); ++i) {
     EXPECT_GT(std::atan2(clusters[0][i].y(), clusters[0][i].x()), std::atan2(clusters[0][i - 1].y(), clusters[0][i - 1].x()));
   }
+}
+
+TEST(SegmentMerging, AnObjectAcrossTheSeamOfAFullTurnScanIsOneCluster) {
+  // A 360° scanner (0.25° steps from −π) and a box straight behind it, cut in two by the seam at ±π.
+  LaserScan header = testutil::urg04lx_scan_header(1440);
+  header.angle_min = -geometry::pi;
+  header.angle_increment = 2.0 * geometry::pi / 1440.0;
+  testutil::Scene scene;
+  scene.box({-2.0, 0.0}, 0.4, 0.8, 0.2).box({2.0, 0.0}, 0.4, 0.8, 0.0);
+  const auto points = remove_isolated_points(valid_points(testutil::cast_scan(scene, header)));
+  const auto segments = segment_scan(points);
+  ASSERT_EQ(segments.size(), 3U);  // the box ahead, and the one behind in two pieces
+  const auto clusters = merge_segments(points, segments);
+  ASSERT_EQ(clusters.size(), 2U);
+  const auto behind = clusters[0];  // the joined cluster takes the first place
+  EXPECT_EQ(behind.size(), segments[0].size() + segments[2].size());
+  for (std::size_t i = 1; i < behind.size(); ++i) {
+    EXPECT_LT((behind[i] - behind[i - 1]).norm(), 0.05);  // one run round the seam, no jump
+  }
+}
+
+TEST(SegmentMerging, TheSeamOfA240DegreeScanJoinsNothingBeyondTheLaser) {
+  // Walls at both ends of the sweep, 120° apart across the dead zone behind the laser.
+  testutil::Scene scene;
+  scene.polyline({{-1.0, 1.5}, {-0.2, 1.5}}).polyline({{-0.2, -1.5}, {-1.0, -1.5}});
+  EXPECT_EQ(clusters_of(scene).size(), 2U);
 }
 
 TEST(SegmentMerging, NoSegmentGivesNoCluster) { EXPECT_TRUE(merge_segments({}, {}).empty()); }

@@ -4,6 +4,7 @@
 // that a pipeline can refill them scan after scan without allocating once their capacity has grown.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -45,6 +46,21 @@ class PointGroups {
 
   /// Ends the group being built: the points added since the previous close_group() form group size() − 1.
   void close_group() { ends_.push_back(points_.size()); }
+
+  /// Makes the last group and the first one a single group, the last group's points first (a cluster that
+  /// runs across the seam of a full-turn scan). In place, without allocating; nothing with fewer than 2 groups.
+  void join_last_to_first() {
+    if (ends_.size() < 2) {
+      return;
+    }
+    const std::size_t last_begin = ends_[ends_.size() - 2];
+    const std::size_t moved = points_.size() - last_begin;
+    std::rotate(points_.begin(), points_.begin() + static_cast<std::ptrdiff_t>(last_begin), points_.end());
+    ends_.pop_back();
+    for (std::size_t& end : ends_) {
+      end += moved;
+    }
+  }
 
   /// Adds a whole group.
   void add_group(std::span<const Eigen::Vector2d> group) {

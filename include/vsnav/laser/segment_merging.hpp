@@ -27,8 +27,10 @@ void validate(const MergeParams& params);
 /// Walks the segments in beam order and appends each to the cluster being built when the distance from
 /// that cluster's last point to the segment's first point is within the threshold the angular gap selects;
 /// otherwise the segment starts a new cluster. Clusters hold the segments' points (positions) in beam
-/// order; the points of discarded segments between merged ones are not part of a cluster. Replaces the
-/// contents of `clusters`, reusing its capacity.
+/// order; the points of discarded segments between merged ones are not part of a cluster. The last and the
+/// first cluster are joined by the same rule across the seam of the sweep (the gap closing the turn), so that
+/// an object behind a full-turn scanner is one cluster, ordered from the last beams round to the first.
+/// Replaces the contents of `clusters`, reusing its capacity.
 void merge_segments(std::span<const ScanPoint> points, std::span<const IndexRange> segments,
                     const MergeParams& params, PointGroups& clusters);
 
