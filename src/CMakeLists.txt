@@ -16,3 +16,20 @@ vsnav_add_module(geometry
     geometry/path_error.cpp
     geometry/polyline.cpp
   PUBLIC_LIBS Eigen3::Eigen)
+
+vsnav_add_module(control
+  SOURCES
+    control/unicycle.cpp
+    control/robot_camera_jacobian.cpp
+    control/path_following.cpp
+    control/obstacle_envelope.cpp
+    control/avoidance_blending.cpp
+    control/potential_field.cpp
+    control/heading_controller.cpp
+    control/interaction_matrix.cpp
+    control/servo_law.cpp
+    control/image_based_servo.cpp
+    control/pose_based_servo.cpp
+    control/hybrid_servo.cpp
+    control/goal_reaching.cpp
+  DEPENDS geometry)

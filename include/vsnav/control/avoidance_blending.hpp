@@ -1,0 +1,75 @@
+#pragma once
+
+// The combination of the goal task with obstacle avoidance (THESIS §5, eqs. 2.12–2.15, after Folio &
+// Cadenat): q̇ = (1 − λ) q̇_go + λ q̇_co with λ from the distance to the obstacle and an escape condition.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "vsnav/control/obstacle_envelope.hpp"
+#include "vsnav/control/unicycle.hpp"
+
+namespace vsnav::control {
+
+enum class SwitchingMode {
+  direct,  //!< eq. 2.13: λ jumps between 0 and 1 at d₀
+  smooth,  //!< eq. 2.14: λ ramps between d₊ and d₀ (or d_e after escape)
+};
+
+/// "direct" or "smooth"; throws ConfigError naming both for anything else.
+SwitchingMode switching_mode_from_name(std::string_view name, const std::string& key_path = "switching");
+std::string_view name_of(SwitchingMode mode);
+
+/// q̇ = (1 − λ) q̇_go + λ q̇_co (eq. 2.12). Throws InputError unless λ ∈ [0, 1].
+UnicycleCommand blend(const UnicycleCommand& goal, const UnicycleCommand& avoidance, double lambda);
+
+/// Eq. 2.15: the goal task no longer pushes the robot into the obstacle. Going round counter-clockwise
+/// (obstacle on the left) the goal task must turn right of the avoidance (ω_go < ω_co); clockwise, left.
+bool escape_condition(Circumnavigation direction, double goal_omega, double avoidance_omega);
+
+/// λ of eqs. 2.13/2.14 over time. State is real here: whether avoidance is under way, which way round
+/// (chosen once, kept until the obstacle is left), whether the escape condition has been met and the
+/// distance d_e captured then.
+///
+/// d_e: the thesis defines it as |δ_obs| when escape becomes true, which keeps λ continuous when that
+/// happens inside ξ₀ (λ = 1). Escape may also happen between ξ₀ and ξ₊; there d_e is chosen so that λ is
+/// continuous all the same, d_e = d₊ − (d₊ − |δ_obs|)/λ (the thesis value whenever λ = 1), so λ never jumps
+/// at escape with smooth switching. Avoidance ends (and a new obstacle may start a new one) once the robot
+/// is outside ξ₊ again.
+class AvoidanceBlender {
+ public:
+  /// Throws ConfigError for invalid envelopes.
+  AvoidanceBlender(const AvoidanceEnvelopes& envelopes, SwitchingMode mode);
+
+  /// What one sampling instant decided.
+  struct Decision {
+    double lambda = 0.0;            //!< [1] weight of the avoidance command, ∈ [0, 1]
+    bool avoiding = false;          //!< an avoidance is under way (entered the danger zone, not yet left it)
+    bool escaped = false;           //!< the escape condition has been met during this avoidance
+    std::optional<Circumnavigation> direction;  //!< the way round of the avoidance under way
+  };
+
+  /// Starts avoidance if the robot has just entered the danger zone (|δ_obs| < d₊ for smooth switching,
+  /// < d₀ for direct), using `direction_if_starting` as the way round (kept until the end); then updates
+  /// the escape condition from the two tasks' angular velocities [rad/s] and returns λ.
+  /// `obstacle_distance` [m] is |δ_obs| (≥ 0).
+  Decision update(double obstacle_distance, Circumnavigation direction_if_starting, double goal_omega,
+                  double avoidance_omega);
+
+  /// The way round of the avoidance under way, if any.
+  std::optional<Circumnavigation> direction() const { return direction_; }
+  /// The distance captured at escape [m], if escape happened.
+  std::optional<double> escape_distance() const { return escape_distance_; }
+
+ private:
+  double lambda_before_escape(double distance) const;
+  double lambda_after_escape(double distance) const;
+
+  AvoidanceEnvelopes envelopes_;
+  SwitchingMode mode_;
+  std::optional<Circumnavigation> direction_;
+  std::optional<double> escape_distance_;
+};
+
+}  // namespace vsnav::control

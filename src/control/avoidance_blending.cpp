@@ -1,0 +1,90 @@
+#include "vsnav/control/avoidance_blending.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "parameter_checks.hpp"
+
+namespace vsnav::control {
+
+SwitchingMode switching_mode_from_name(std::string_view name, const std::string& key_path) {
+  if (name == "direct") {
+    return SwitchingMode::direct;
+  }
+  if (name == "smooth") {
+    return SwitchingMode::smooth;
+  }
+  throw ConfigError(key_path, "unknown switching mode '" + std::string(name) + "' (allowed: direct, smooth)");
+}
+
+std::string_view name_of(SwitchingMode mode) { return mode == SwitchingMode::direct ? "direct" : "smooth"; }
+
+UnicycleCommand blend(const UnicycleCommand& goal, const UnicycleCommand& avoidance, double lambda) {
+  if (!(lambda >= 0.0 && lambda <= 1.0)) {
+    throw InputError("blending weight lambda must be in [0, 1] (got " + detail::format_number(lambda) + ")");
+  }
+  return {(1.0 - lambda) * goal.linear + lambda * avoidance.linear,
+          (1.0 - lambda) * goal.angular + lambda * avoidance.angular};
+}
+
+bool escape_condition(Circumnavigation direction, double goal_omega, double avoidance_omega) {
+  // eq. 2.15
+  return direction == Circumnavigation::counter_clockwise ? goal_omega < avoidance_omega
+                                                          : goal_omega > avoidance_omega;
+}
+
+AvoidanceBlender::AvoidanceBlender(const AvoidanceEnvelopes& envelopes, SwitchingMode mode)
+    : envelopes_(envelopes), mode_(mode) {
+  validate(envelopes_);
+}
+
+double AvoidanceBlender::lambda_before_escape(double distance) const {
+  const double d0 = envelopes_.d0;
+  const double d_plus = envelopes_.d_plus;
+  if (mode_ == SwitchingMode::direct) {
+    return distance < d0 ? 1.0 : 0.0;  // eq. 2.13
+  }
+  return std::clamp((d_plus - distance) / (d_plus - d0), 0.0, 1.0);  // eq. 2.14, first two cases and "otherwise"
+}
+
+double AvoidanceBlender::lambda_after_escape(double distance) const {
+  if (mode_ == SwitchingMode::direct) {
+    return 0.0;  // eq. 2.13, third case
+  }
+  const double d_plus = envelopes_.d_plus;
+  return std::clamp((d_plus - distance) / (d_plus - *escape_distance_), 0.0, 1.0);  // eq. 2.14, escape = true
+}
+
+AvoidanceBlender::Decision AvoidanceBlender::update(double obstacle_distance, Circumnavigation direction_if_starting,
+                                                    double goal_omega, double avoidance_omega) {
+  detail::require_finite_argument(obstacle_distance, "obstacle distance");
+  detail::require_finite_argument(goal_omega, "goal angular velocity");
+  detail::require_finite_argument(avoidance_omega, "avoidance angular velocity");
+  if (obstacle_distance < 0.0) {
+    throw InputError("obstacle distance |delta_obs| must be >= 0 (got " + detail::format_number(obstacle_distance) +
+                     " m)");
+  }
+  const double entry = mode_ == SwitchingMode::direct ? envelopes_.d0 : envelopes_.d_plus;
+  if (direction_ && obstacle_distance >= envelopes_.d_plus) {
+    // Outside ξ₊: this obstacle is left behind.
+    direction_.reset();
+    escape_distance_.reset();
+  }
+  if (!direction_ && obstacle_distance < entry) {
+    direction_ = direction_if_starting;
+  }
+  if (!direction_) {
+    return {0.0, false, false, std::nullopt};
+  }
+  if (!escape_distance_ && escape_condition(*direction_, goal_omega, avoidance_omega)) {
+    const double lambda_now = lambda_before_escape(obstacle_distance);
+    // d_e keeps λ continuous at the escape instant (the thesis's |δ_obs| when λ = 1).
+    escape_distance_ = lambda_now > 0.0 ? envelopes_.d_plus - (envelopes_.d_plus - obstacle_distance) / lambda_now
+                                        : obstacle_distance;
+  }
+  const double lambda =
+      escape_distance_ ? lambda_after_escape(obstacle_distance) : lambda_before_escape(obstacle_distance);
+  return {lambda, true, escape_distance_.has_value(), direction_};
+}
+
+}  // namespace vsnav::control

@@ -1,0 +1,96 @@
+#include "vsnav/control/servo_law.hpp"
+
+#include <cmath>
+
+#include "parameter_checks.hpp"
+#include "vsnav/control/goal_reaching.hpp"
+#include "vsnav/control/hybrid_servo.hpp"
+#include "vsnav/control/image_based_servo.hpp"
+#include "vsnav/control/pose_based_servo.hpp"
+
+namespace vsnav::control {
+
+void validate(const ServoLawParams& params, const std::string& key_path) {
+  detail::require_positive(params.gain, key_path, "gain");
+  detail::require_positive(params.linear_velocity, key_path, "linear_velocity");
+  detail::require_positive(params.profile_error_scale, key_path, "profile_error_scale");
+  detail::require_positive(params.uniform_depth, key_path, "uniform_depth");
+  detail::require_positive(params.max_linear_velocity, key_path, "max_linear_velocity");
+  detail::require_positive(params.max_angular_velocity, key_path, "max_angular_velocity");
+  const std::string goal = detail::key(key_path, "goal");
+  detail::require_positive(params.goal.distance_gain, goal, "distance_gain");
+  detail::require_positive(params.goal.bearing_gain, goal, "bearing_gain");
+  detail::require_positive(params.goal.heading_weight, goal, "heading_weight");
+  detail::require_positive(params.goal.stop_distance, goal, "stop_distance");
+  detail::require_positive(params.goal.stop_heading, goal, "stop_heading");
+}
+
+const std::vector<std::string>& servo_law_names() {
+  static const std::vector<std::string> names{"ijp", "ijpu", "ijc", "ijcu", "pbvs", "2.5d", "goal-reaching"};
+  return names;
+}
+
+std::unique_ptr<ServoLaw> make_servo_law(std::string_view name, const ServoLawParams& params,
+                                         const Eigen::Isometry3d& robot_T_cam) {
+  if (name == "ijp") {
+    return std::make_unique<ImageBasedServo>(ImageFeatureKind::points, params, robot_T_cam);
+  }
+  if (name == "ijpu") {
+    return std::make_unique<ImageBasedServo>(ImageFeatureKind::points_uniform, params, robot_T_cam);
+  }
+  if (name == "ijc") {
+    return std::make_unique<ImageBasedServo>(ImageFeatureKind::centroid, params, robot_T_cam);
+  }
+  if (name == "ijcu") {
+    return std::make_unique<ImageBasedServo>(ImageFeatureKind::centroid_uniform, params, robot_T_cam);
+  }
+  if (name == "pbvs") {
+    return std::make_unique<PoseBasedServo>(params, robot_T_cam);
+  }
+  if (name == "2.5d") {
+    return std::make_unique<HybridServo>(params, robot_T_cam);
+  }
+  if (name == "goal-reaching") {
+    return std::make_unique<GoalReachingServo>(params, robot_T_cam);
+  }
+  std::string known;
+  for (const std::string& candidate : servo_law_names()) {
+    known += (known.empty() ? "" : ", ") + candidate;
+  }
+  throw ConfigError("servo.law", "unknown servo law '" + std::string(name) + "' (allowed: " + known + ")");
+}
+
+double image_point_error(const ServoInput& input) {
+  if (input.current_points.size() != input.desired_points.size()) {
+    throw InputError("image error: " + std::to_string(input.current_points.size()) + " current points but " +
+                     std::to_string(input.desired_points.size()) + " desired points");
+  }
+  double squared = 0.0;
+  for (std::size_t i = 0; i < input.current_points.size(); ++i) {
+    squared += (input.current_points[i] - input.desired_points[i]).squaredNorm();
+  }
+  return std::sqrt(squared);
+}
+
+ErrorGrowthStop::ErrorGrowthStop(int growth_ticks, double tolerance)
+    : growth_ticks_(growth_ticks), tolerance_(tolerance) {
+  if (growth_ticks < 1) {
+    throw ConfigError("servo.growth_ticks", "must be >= 1 (got " + std::to_string(growth_ticks) + ")");
+  }
+  detail::require_non_negative(tolerance, "servo", "error_tolerance");
+}
+
+bool ErrorGrowthStop::update(double error_norm) {
+  detail::require_finite_argument(error_norm, "servo error norm");
+  if (error_norm < tolerance_) {
+    return true;
+  }
+  if (previous_ >= 0.0 && error_norm < previous_) {
+    has_decreased_ = true;
+  }
+  growing_for_ = has_decreased_ && error_norm > previous_ ? growing_for_ + 1 : 0;
+  previous_ = error_norm;
+  return growing_for_ >= growth_ticks_;
+}
+
+}  // namespace vsnav::control

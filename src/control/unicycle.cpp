@@ -1,0 +1,63 @@
+#include "vsnav/control/unicycle.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "parameter_checks.hpp"
+#include "vsnav/geometry/angle.hpp"
+
+namespace vsnav::control {
+
+geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const UnicycleCommand& u, double dt) {
+  detail::require_finite_argument(world_T_robot.x, "robot x");
+  detail::require_finite_argument(world_T_robot.y, "robot y");
+  detail::require_finite_argument(world_T_robot.theta, "robot heading");
+  detail::require_finite_argument(u.linear, "linear velocity");
+  detail::require_finite_argument(u.angular, "angular velocity");
+  detail::require_finite_argument(dt, "time step");
+  if (dt < 0.0) {
+    throw InputError("time step must be >= 0 (got " + detail::format_number(dt) + " s)");
+  }
+  const double turn = u.angular * dt;
+  const double distance = u.linear * dt;
+  const double theta = world_T_robot.theta;
+  // Chord of the arc: length distance·sinc(turn/2), in the direction θ + turn/2. sinc is evaluated by its
+  // series near 0 so that straight motion is exact and there is no 0/0.
+  const double half = 0.5 * turn;
+  const double sinc_half = std::abs(half) < 1e-6 ? 1.0 - half * half / 6.0 : std::sin(half) / half;
+  const double chord = distance * sinc_half;
+  return {world_T_robot.x + chord * std::cos(theta + half), world_T_robot.y + chord * std::sin(theta + half),
+          geometry::wrap_angle(theta + turn)};
+}
+
+void validate(const VelocityLimits& limits, const std::string& key_path) {
+  detail::require_positive(limits.max_linear_speed, key_path, "max_linear_speed");
+  detail::require_positive(limits.max_angular_speed, key_path, "max_angular_speed");
+  detail::require_positive(limits.max_linear_acceleration, key_path, "max_linear_acceleration");
+  detail::require_positive(limits.max_angular_acceleration, key_path, "max_angular_acceleration");
+}
+
+namespace {
+
+double limit_component(double desired, double previous, double max_speed, double max_step) {
+  const double bounded = std::clamp(desired, -max_speed, max_speed);
+  return std::clamp(bounded, previous - max_step, previous + max_step);
+}
+
+}  // namespace
+
+UnicycleCommand limit_command(const UnicycleCommand& desired, const UnicycleCommand& previous,
+                              const VelocityLimits& limits, double dt) {
+  validate(limits);
+  detail::require_finite_argument(desired.linear, "desired linear velocity");
+  detail::require_finite_argument(desired.angular, "desired angular velocity");
+  detail::require_finite_argument(dt, "time step");
+  if (dt <= 0.0) {
+    throw InputError("time step must be > 0 (got " + detail::format_number(dt) + " s)");
+  }
+  return {limit_component(desired.linear, previous.linear, limits.max_linear_speed, limits.max_linear_acceleration * dt),
+          limit_component(desired.angular, previous.angular, limits.max_angular_speed,
+                          limits.max_angular_acceleration * dt)};
+}
+
+}  // namespace vsnav::control

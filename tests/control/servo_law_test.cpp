@@ -1,0 +1,188 @@
+#include "vsnav/control/servo_law.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+
+#include "support/random.hpp"
+#include "vsnav/control/goal_reaching.hpp"
+#include "vsnav/error.hpp"
+#include "vsnav/geometry/angle.hpp"
+#include "vsnav/geometry/se3.hpp"
+
+namespace vsnav::control {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+using geometry::Pose2;
+
+// A poster (0.558 m × 0.735 m, THESIS §1) on a wall 1 m in front of the goal camera, its centre at the
+// camera's height; the goal is the robot at the origin heading +x.
+struct Scene {
+  Eigen::Isometry3d robot_T_cam = geometry::robot_T_cam(0.2, 0.0, 1.0);
+  std::array<Eigen::Vector3d, 4> world_corners{Eigen::Vector3d{1.2, 0.279, 1.3675}, {1.2, -0.279, 1.3675},
+                                               {1.2, -0.279, 0.6325}, {1.2, 0.279, 0.6325}};
+
+  ServoInput observe(const Pose2& world_T_robot) const {
+    const Eigen::Isometry3d world_T_current = geometry::to_isometry3(world_T_robot) * robot_T_cam;
+    const Eigen::Isometry3d world_T_desired = robot_T_cam;
+    ServoInput input;
+    for (const Eigen::Vector3d& corner : world_corners) {
+      const Eigen::Vector3d current = world_T_current.inverse() * corner;
+      const Eigen::Vector3d desired = world_T_desired.inverse() * corner;
+      input.current_points.emplace_back(current.x() / current.z(), current.y() / current.z());
+      input.current_depths.push_back(current.z());
+      input.desired_points.emplace_back(desired.x() / desired.z(), desired.y() / desired.z());
+      input.desired_depths.push_back(desired.z());
+    }
+    input.desired_T_current = world_T_desired.inverse() * world_T_current;
+    return input;
+  }
+};
+
+struct RunResult {
+  Pose2 final_pose;
+  double first_error = 0.0;
+  double last_error = 0.0;
+  bool reached = false;
+};
+
+// Runs `law` until its own stop criterion or ErrorGrowthStop on `stop_error` (the image error for the
+// image-based laws, the law's error otherwise); first/last error are those of the law.
+RunResult run(const ServoLaw& law, Pose2 pose, bool stop_on_image_error, int max_steps = 1500) {
+  const Scene scene;
+  ErrorGrowthStop stop;
+  RunResult result;
+  for (int step = 0; step < max_steps; ++step) {
+    const ServoInput input = scene.observe(pose);
+    const ServoOutput output = law.compute(input);
+    if (step == 0) {
+      result.first_error = output.error_norm;
+    }
+    result.last_error = output.error_norm;
+    if (output.at_goal || stop.update(stop_on_image_error ? image_point_error(input) : output.error_norm)) {
+      result.reached = output.at_goal;
+      break;
+    }
+    pose = integrate_unicycle(pose, output.command, 0.1);
+  }
+  result.final_pose = pose;
+  return result;
+}
+
+Pose2 random_start(testutil::Rng& rng) {
+  return {-testutil::uniform(rng, 1.5, 5.0), testutil::uniform(rng, -1.5, 1.5),
+          geometry::deg_to_rad(testutil::uniform(rng, -30.0, 30.0))};
+}
+
+TEST(ServoLaw, EveryNameMakesTheLawOfThatName) {
+  for (const std::string& name : servo_law_names()) {
+    EXPECT_EQ(make_servo_law(name, {}, Scene{}.robot_T_cam)->name(), name);
+  }
+}
+
+TEST(ServoLaw, UnknownNameListsTheKnownOnes) {
+  EXPECT_THAT([] { make_servo_law("ibvs", {}, Eigen::Isometry3d::Identity()); },
+              ThrowsMessage<ConfigError>(HasSubstr("unknown servo law 'ibvs' (allowed: ijp, ijpu, ijc, ijcu, pbvs, 2.5d, goal-reaching)")));
+}
+
+TEST(ServoLaw, BadParametersNameTheField) {
+  ServoLawParams params;
+  params.gain = 0.0;
+  EXPECT_THAT([&] { make_servo_law("ijp", params, Eigen::Isometry3d::Identity()); },
+              ThrowsMessage<ConfigError>(HasSubstr("servo.gain: must be > 0")));
+  params = {};
+  params.goal.stop_distance = -0.01;
+  EXPECT_THAT([&] { make_servo_law("goal-reaching", params, Eigen::Isometry3d::Identity()); },
+              ThrowsMessage<ConfigError>(HasSubstr("servo.goal.stop_distance: must be > 0")));
+}
+
+TEST(ServoLaw, MismatchedInputsAreRejected) {
+  const auto law = make_servo_law("ijp", {}, Scene{}.robot_T_cam);
+  ServoInput input = Scene{}.observe({-2.0, 0.0, 0.0});
+  input.current_depths.pop_back();
+  EXPECT_THAT([&] { law->compute(input); }, ThrowsMessage<InputError>(HasSubstr("4 points but 3 current depths")));
+}
+
+TEST(ServoLaw, ImageBasedLawsShrinkTheImageErrorFromRandomStarts) {
+  testutil::Rng rng(41);
+  for (const char* name : {"ijp", "ijpu", "ijc", "ijcu"}) {
+    for (const auto mode : {LinearVelocityMode::constant, LinearVelocityMode::profile}) {
+      ServoLawParams params;
+      params.linear_velocity_mode = mode;
+      const auto law = make_servo_law(name, params, Scene{}.robot_T_cam);
+      for (int i = 0; i < testutil::property_cases(10); ++i) {
+        SCOPED_TRACE(std::string(name) + " start " + std::to_string(i));
+        const Pose2 start = random_start(rng);
+        const RunResult result = run(*law, start, true);
+        // Driven forward by υ these laws cannot null the error (nonholonomy; IJPU and IJCU also assume the
+        // wrong depth): they end closer, past their closest approach, with a lateral residual.
+        EXPECT_LT(result.last_error, result.first_error);
+        EXPECT_LT(std::hypot(result.final_pose.x, result.final_pose.y), std::hypot(start.x, start.y));
+      }
+    }
+  }
+}
+
+TEST(ServoLaw, PoseBasedLawsShrinkThePoseError) {
+  testutil::Rng rng(42);
+  for (const char* name : {"pbvs", "2.5d"}) {
+    const auto law = make_servo_law(name, {}, Scene{}.robot_T_cam);
+    for (int i = 0; i < testutil::property_cases(10); ++i) {
+      SCOPED_TRACE(std::string(name) + " start " + std::to_string(i));
+      const RunResult result = run(*law, random_start(rng), false);
+      EXPECT_LT(result.last_error, 0.5 * result.first_error);  // the law's (t, θu) or 2½-D error
+    }
+  }
+}
+
+TEST(GoalReaching, EndsAtTheDesiredPoseFromRandomStarts) {
+  testutil::Rng rng(43);
+  const auto law = make_servo_law("goal-reaching", {}, Scene{}.robot_T_cam);
+  for (int i = 0; i < testutil::property_cases(30); ++i) {
+    SCOPED_TRACE(i);
+    const RunResult result = run(*law, random_start(rng), false, 3000);
+    EXPECT_TRUE(result.reached);
+    EXPECT_LT(std::hypot(result.final_pose.x, result.final_pose.y), 0.012);  // stop at 1 cm + one step's motion
+    EXPECT_LT(std::abs(result.final_pose.theta), geometry::deg_to_rad(0.5));
+  }
+}
+
+TEST(GoalReaching, RobotPoseFromTheCameraPoseUndoesTheMounting) {
+  const Eigen::Isometry3d robot_T_cam = geometry::robot_T_cam(0.2, 0.05, 1.0);
+  const Pose2 goal_T_robot{-1.5, 0.4, 0.3};
+  const Eigen::Isometry3d desired_T_current =
+      robot_T_cam.inverse() * geometry::to_isometry3(goal_T_robot) * robot_T_cam;
+  const Pose2 recovered = goal_T_robot_from_camera(desired_T_current, robot_T_cam);
+  EXPECT_NEAR(recovered.x, -1.5, 1e-12);
+  EXPECT_NEAR(recovered.y, 0.4, 1e-12);
+  EXPECT_NEAR(recovered.theta, 0.3, 1e-12);
+}
+
+TEST(GoalReaching, DrivesTowardsAGoalAheadAndStopsThere) {
+  const ServoOutput ahead = goal_reaching_command({-2.0, 0.0, 0.0}, {});
+  EXPECT_NEAR(ahead.command.linear, 0.3, 1e-12);  // γ e = 0.6 m/s, bounded to 0.3
+  EXPECT_NEAR(ahead.command.angular, 0.0, 1e-12);
+  const ServoOutput there = goal_reaching_command({0.005, 0.002, 0.001}, {});
+  EXPECT_TRUE(there.at_goal);
+  EXPECT_EQ(there.command.linear, 0.0);
+}
+
+TEST(ErrorGrowthStop, StopsAfterTheErrorGrowsForSomeTicks) {
+  ErrorGrowthStop stop(2);
+  EXPECT_FALSE(stop.update(1.0));
+  EXPECT_FALSE(stop.update(1.1));  // growing before any decrease: the robot is still turning
+  EXPECT_FALSE(stop.update(1.2));
+  EXPECT_FALSE(stop.update(0.8));
+  EXPECT_FALSE(stop.update(0.9));
+  EXPECT_FALSE(stop.update(0.7));  // a single rise is noise
+  EXPECT_FALSE(stop.update(0.75));
+  EXPECT_TRUE(stop.update(0.8));
+  EXPECT_THAT([] { ErrorGrowthStop(0); }, ThrowsMessage<ConfigError>(HasSubstr("servo.growth_ticks: must be >= 1")));
+}
+
+}  // namespace
+}  // namespace vsnav::control
