@@ -33,9 +33,13 @@ bool escape_condition(Circumnavigation direction, double goal_omega, double avoi
                                                           : goal_omega > avoidance_omega;
 }
 
-AvoidanceBlender::AvoidanceBlender(const AvoidanceEnvelopes& envelopes, SwitchingMode mode)
-    : envelopes_(envelopes), mode_(mode) {
+AvoidanceBlender::AvoidanceBlender(const AvoidanceEnvelopes& envelopes, SwitchingMode mode, double release_step)
+    : envelopes_(envelopes), mode_(mode), release_step_(release_step) {
   validate(envelopes_);
+  if (!(release_step > 0.0 && release_step <= 1.0)) {
+    throw ConfigError("avoidance.release_step",
+                      "must be in (0, 1] (got " + detail::format_number(release_step) + ")");
+  }
 }
 
 double AvoidanceBlender::lambda_before_escape(double distance) const {
@@ -74,6 +78,7 @@ AvoidanceBlender::Decision AvoidanceBlender::update(double obstacle_distance, Ci
     direction_ = direction_if_starting;
   }
   if (!direction_) {
+    last_lambda_ = 0.0;
     return {0.0, false, false, std::nullopt};
   }
   if (!escape_distance_ && escape_condition(*direction_, goal_omega, avoidance_omega)) {
@@ -82,8 +87,14 @@ AvoidanceBlender::Decision AvoidanceBlender::update(double obstacle_distance, Ci
     escape_distance_ = lambda_now > 0.0 ? envelopes_.d_plus - (envelopes_.d_plus - obstacle_distance) / lambda_now
                                         : obstacle_distance;
   }
-  const double lambda =
-      escape_distance_ ? lambda_after_escape(obstacle_distance) : lambda_before_escape(obstacle_distance);
+  double lambda = lambda_before_escape(obstacle_distance);
+  if (escape_distance_) {
+    lambda = lambda_after_escape(obstacle_distance);
+    if (mode_ == SwitchingMode::smooth) {
+      lambda = std::min(lambda, std::max(0.0, last_lambda_ - release_step_));
+    }
+  }
+  last_lambda_ = lambda;
   return {lambda, true, escape_distance_.has_value(), direction_};
 }
 

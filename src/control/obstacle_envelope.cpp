@@ -51,15 +51,16 @@ geometry::PathError envelope_error(const geometry::PathError& boundary_along, Ci
 }
 
 Circumnavigation choose_circumnavigation(double boundary_tangent_angle, double boundary_lateral_distance,
-                                         const Eigen::Vector2d& goal_direction, double robot_heading) {
+                                         const Eigen::Vector2d& goal_direction, double robot_heading,
+                                         Circumnavigation on_tie, double head_on_tolerance) {
   const Eigen::Vector2d tangent(std::cos(boundary_tangent_angle), std::sin(boundary_tangent_angle));
   const double goal_norm = goal_direction.norm();
   double along = goal_norm > 0.0 ? tangent.dot(goal_direction) / goal_norm : 0.0;
-  if (std::abs(along) < 1e-3) {
+  if (std::abs(along) < head_on_tolerance) {
     along = tangent.dot(Eigen::Vector2d(std::cos(robot_heading), std::sin(robot_heading)));
   }
-  if (std::abs(along) < 1e-3) {
-    return Circumnavigation::counter_clockwise;
+  if (std::abs(along) < head_on_tolerance) {
+    return on_tie;
   }
   // Travelling with the parameter direction keeps the obstacle on the right (clockwise) when the robot is
   // left of that direction.

@@ -56,18 +56,37 @@ TEST(AvoidanceBlender, SmoothSwitchingRampsBetweenDPlusAndD0) {
 }
 
 TEST(AvoidanceBlender, CapturesTheEscapeDistanceSoThatLambdaIsContinuous) {
-  AvoidanceBlender blender(kEnvelopes, SwitchingMode::smooth);
+  AvoidanceBlender blender(kEnvelopes, SwitchingMode::smooth, 0.02);
   blender.update(0.55, kCcw, 0.0, -0.5);
   const auto at_escape = blender.update(0.58, kCcw, -0.6, -0.5);
   ASSERT_TRUE(blender.escape_distance().has_value());
   EXPECT_NEAR(*blender.escape_distance(), 0.58, 1e-12);  // inside ξ₀: the thesis's d_e = |δ_obs|
-  EXPECT_NEAR(at_escape.lambda, 1.0, 1e-12);
-  EXPECT_NEAR(blender.update(0.84, kCcw, -0.6, -0.5).lambda, (1.1 - 0.84) / (1.1 - 0.58), 1e-12);
+  EXPECT_NEAR(at_escape.lambda, 1.0 - 0.02, 1e-12);      // continuous up to one release step
+  // Far enough out, eq. 2.14 with d_e is below the release ramp and decides.
+  EXPECT_NEAR(blender.update(0.95, kCcw, -0.6, -0.5).lambda, (1.1 - 0.95) / (1.1 - 0.58), 1e-12);
 
-  AvoidanceBlender ramp(kEnvelopes, SwitchingMode::smooth);
+  AvoidanceBlender ramp(kEnvelopes, SwitchingMode::smooth, 0.02);
   const double before = ramp.update(0.8, kCcw, 0.0, -0.5).lambda;  // 0.6
-  const double after = ramp.update(0.8, kCcw, -0.9, -0.5).lambda;  // escape in the ramp
-  EXPECT_NEAR(after, before, 1e-12);
+  const double after = ramp.update(0.8, kCcw, -0.9, -0.5).lambda;  // escape in the ramp: d_e = d0
+  EXPECT_NEAR(*ramp.escape_distance(), kEnvelopes.d0, 1e-12);
+  EXPECT_NEAR(after, before - 0.02, 1e-12);
+}
+
+TEST(AvoidanceBlender, HandsOverToTheGoalTaskAfterEscapeEvenOnTheEnvelope) {
+  // A robot that stays on ξ₀ after escape: eq. 2.14 alone would keep λ = 1 there.
+  AvoidanceBlender blender(kEnvelopes, SwitchingMode::smooth, 0.02);
+  blender.update(0.6, kCw, 0.0, 0.0);
+  double previous = blender.update(0.6, kCw, 0.0, 0.0).lambda;
+  EXPECT_EQ(previous, 1.0);
+  int updates = 0;
+  for (; updates < 100 && previous > 0.0; ++updates) {
+    const double lambda = blender.update(0.6, kCw, 0.5, 0.0).lambda;  // escaped: goal turns away (left)
+    EXPECT_LE(previous - lambda, 0.02 + 1e-12);
+    EXPECT_LE(lambda, previous);
+    previous = lambda;
+  }
+  EXPECT_EQ(previous, 0.0);
+  EXPECT_EQ(updates, 50);
 }
 
 TEST(AvoidanceBlender, KeepsTheWayRoundUntilTheObstacleIsLeft) {
@@ -94,10 +113,10 @@ TEST(AvoidanceBlender, SmoothLambdaStaysInRangeAndChangesNoFasterThanTheDistance
       const auto decision = blender.update(distance, kCcw, goal_omega, avoidance_omega);
       ASSERT_GE(decision.lambda, 0.0);
       ASSERT_LE(decision.lambda, 1.0);
-      // Slope of λ in |δ_obs| is at most 1/(d+ − d0) before escape and 1/(d+ − d_e) ≤ 1/(d+ − d0) after it;
-      // a new avoidance starts from λ = 0 at d+.
+      // Slope of λ in |δ_obs| is at most 1/(d+ − d0) before escape and 1/(d+ − d_e) ≤ 1/(d+ − d0) after it,
+      // where the release ramp may lower it by one step more; a new avoidance starts from λ = 0 at d+.
       EXPECT_LE(std::abs(decision.lambda - previous_lambda),
-                std::abs(distance - previous_distance) / (kEnvelopes.d_plus - kEnvelopes.d0) + 1e-12);
+                std::abs(distance - previous_distance) / (kEnvelopes.d_plus - kEnvelopes.d0) + 0.02 + 1e-12);
       previous_lambda = decision.lambda;
       previous_distance = distance;
     }
@@ -111,9 +130,11 @@ TEST(AvoidanceBlender, SwitchingModeByNameRejectsUnknownNames) {
               ThrowsMessage<ConfigError>(HasSubstr("unknown switching mode 'soft' (allowed: direct, smooth)")));
 }
 
-TEST(AvoidanceBlender, BadEnvelopesAreRejectedAtConstruction) {
+TEST(AvoidanceBlender, BadParametersAreRejectedAtConstruction) {
   EXPECT_THAT([] { AvoidanceBlender(AvoidanceEnvelopes{0.8, 0.5}, SwitchingMode::smooth); },
               ThrowsMessage<ConfigError>(HasSubstr("d_plus: must be > d0")));
+  EXPECT_THAT([] { AvoidanceBlender(kEnvelopes, SwitchingMode::smooth, 0.0); },
+              ThrowsMessage<ConfigError>(HasSubstr("avoidance.release_step: must be in (0, 1]")));
 }
 
 }  // namespace

@@ -87,9 +87,12 @@ TEST(ObstacleEnvelope, ChoosesTheWayRoundThatMakesProgressTowardsTheGoal) {
   // obstacle on the left → counter-clockwise.
   EXPECT_EQ(choose_circumnavigation(0.0, -0.8, {1.0, 0.2}, geometry::pi / 2.0), Circumnavigation::counter_clockwise);
   EXPECT_EQ(choose_circumnavigation(0.0, -0.8, {-1.0, 0.2}, geometry::pi / 2.0), Circumnavigation::clockwise);
-  // Goal straight across the boundary: the robot's own heading decides.
-  EXPECT_EQ(choose_circumnavigation(0.0, -0.8, {0.0, 1.0}, 1.2), Circumnavigation::counter_clockwise);
-  EXPECT_EQ(choose_circumnavigation(0.0, -0.8, {0.0, 1.0}, 2.0), Circumnavigation::clockwise);
+  // Goal straight across the boundary (within 10°): the robot's own heading decides, then the tie rule.
+  EXPECT_EQ(choose_circumnavigation(0.05, -0.8, {0.0, 1.0}, 1.0), Circumnavigation::counter_clockwise);
+  EXPECT_EQ(choose_circumnavigation(0.05, -0.8, {0.0, 1.0}, 2.2), Circumnavigation::clockwise);
+  EXPECT_EQ(choose_circumnavigation(0.05, -0.8, {0.0, 1.0}, 1.6, Circumnavigation::clockwise),
+            Circumnavigation::clockwise);
+  EXPECT_EQ(choose_circumnavigation(0.05, -0.8, {0.0, 1.0}, 1.6), Circumnavigation::counter_clockwise);
 }
 
 TEST(ObstacleEnvelope, EnvelopesMustBeOrderedAndPositive) {

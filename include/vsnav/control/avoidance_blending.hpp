@@ -37,10 +37,16 @@ bool escape_condition(Circumnavigation direction, double goal_omega, double avoi
 /// continuous all the same, d_e = d₊ − (d₊ − |δ_obs|)/λ (the thesis value whenever λ = 1), so λ never jumps
 /// at escape with smooth switching. Avoidance ends (and a new obstacle may start a new one) once the robot
 /// is outside ξ₊ again.
+///
+/// Release after escape (smooth switching; a project choice, docs/control.md): eq. 2.14 alone lowers λ only
+/// as the robot moves away from the obstacle, but with λ near 1 the envelope controller keeps it on ξ₀, so
+/// the robot can go on circling an obstacle it has escaped (the avoidance-path-following experiment shows
+/// it). After escape λ is therefore also bounded by a ramp, λ_k ≤ λ_{k−1} − `release_step`, which hands the
+/// robot back to the goal task within 1/release_step updates and never faster than that.
 class AvoidanceBlender {
  public:
-  /// Throws ConfigError for invalid envelopes.
-  AvoidanceBlender(const AvoidanceEnvelopes& envelopes, SwitchingMode mode);
+  /// Throws ConfigError for invalid envelopes or a release_step outside (0, 1].
+  AvoidanceBlender(const AvoidanceEnvelopes& envelopes, SwitchingMode mode, double release_step = 0.02);
 
   /// What one sampling instant decided.
   struct Decision {
@@ -69,7 +75,9 @@ class AvoidanceBlender {
   AvoidanceEnvelopes envelopes_;
   SwitchingMode mode_;
   std::optional<Circumnavigation> direction_;
+  double release_step_;
   std::optional<double> escape_distance_;
+  double last_lambda_ = 0.0;
 };
 
 }  // namespace vsnav::control

@@ -47,9 +47,12 @@ geometry::PathError envelope_error(const geometry::PathError& boundary_along, Ci
 /// boundary at the robot's projection makes progress towards the goal, `goal_direction` (world frame, any
 /// length; for line following, the line's direction). `boundary_tangent_angle` [rad] is the boundary's
 /// direction at the projection and `boundary_lateral_distance` [m] the robot's signed distance from it
-/// (> 0 left of that direction). When the tangent is perpendicular to the goal direction (to 1e-3) the
-/// robot keeps its own sense of travel (`robot_heading` [rad]); if that ties too, counter-clockwise.
+/// (> 0 left of that direction). An obstacle met head-on (the boundary within `head_on_tolerance` of
+/// perpendicular to the goal direction: |cos| below it) gives no side; the robot's own sense of travel
+/// (`robot_heading` [rad]) decides then, and if that is head-on too, `on_tie`.
 Circumnavigation choose_circumnavigation(double boundary_tangent_angle, double boundary_lateral_distance,
-                                         const Eigen::Vector2d& goal_direction, double robot_heading);
+                                         const Eigen::Vector2d& goal_direction, double robot_heading,
+                                         Circumnavigation on_tie = Circumnavigation::counter_clockwise,
+                                         double head_on_tolerance = 0.17);
 
 }  // namespace vsnav::control

@@ -12,13 +12,14 @@
 
 namespace vsnav::control {
 
-/// Gains of eqs. 2.16–2.19. The defaults make the repulsion drive the robot at about υ = 0.2 m/s along ξ₀
-/// (d₀ = 0.6 m, d₊ = 1.1 m) and turn it at about 1 rad/s per radian of direction error there.
+/// Gains of eqs. 2.16–2.19 (the thesis leaves them open). With d₀ = 0.6 m, d₊ = 1.1 m the defaults drive
+/// the robot at about υ = 0.2 m/s along ξ₀ and turn it at about 2 rad/s per radian of direction error
+/// there; docs/control.md shows the sweep that chose them (clearance ≥ d₀ − 2 cm with smooth switching).
 struct PotentialFieldGains {
   double k1 = 0.05;                    //!< [m³] gain of the (1/δ − 1/d₊)² term of U, > 0
   double k2 = 0.2;                     //!< [1/m] gain of the (δ − d₊)² term of U, > 0
   double k_linear = 1.0;               //!< k_υ [m/s per unit force], > 0
-  double k_angular = 0.2;              //!< k_ω [m/s per unit force], > 0 (ω = k_ω/D_x F sin β)
+  double k_angular = 2.0;              //!< k_ω [m/s per unit force], > 0 (ω = k_ω/D_x F sin β)
   double control_point_offset = 0.2;   //!< D_x [m] distance of the controlled point ahead of the wheel axis, > 0
 };
 
