@@ -44,7 +44,12 @@ vsnav_add_module(report
   PUBLIC_LIBS Eigen3::Eigen
   PRIVATE_LIBS PkgConfig::Cairo)
 
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+
 vsnav_add_module(experiments
   SOURCES
+    experiments/experiment.cpp
     experiments/avoidance_simulation.cpp
-  DEPENDS geometry control report)
+    experiments/avoidance_experiment.cpp
+  DEPENDS geometry control report
+  PRIVATE_LIBS nlohmann_json::nlohmann_json)

@@ -18,6 +18,7 @@ add_test(NAME Layering.IncludesPointDownwards
 add_subdirectory(geometry)
 add_subdirectory(control)
 add_subdirectory(report)
+add_subdirectory(experiments)
 if(VSNAV_BUILD_APPS)
   add_subdirectory(cli)
 endif()

@@ -1,6 +1,7 @@
 find_package(CLI11 2.1 REQUIRED CONFIG)
 
-add_executable(vsnav_cli main.cpp command.cpp)
+add_executable(vsnav_cli main.cpp command.cpp
+  experiment_command.cpp)
 set_target_properties(vsnav_cli PROPERTIES OUTPUT_NAME vsnav)
 target_link_libraries(vsnav_cli PRIVATE vsnav::vsnav CLI11::CLI11)
 vsnav_warnings(vsnav_cli)

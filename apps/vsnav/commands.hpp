@@ -6,4 +6,7 @@
 
 namespace vsnav::cli {
 
+/// `vsnav experiment NAME [--out DIR]`, `vsnav experiment --list` (experiment_command.cpp).
+void add_experiment_command(CLI::App& app, Dispatch& dispatch);
+
 }  // namespace vsnav::cli

@@ -3,3 +3,10 @@ vsnav_add_test_executable(vsnav_cli_tests
   LIBS vsnav::geometry)
 target_compile_definitions(vsnav_cli_tests PRIVATE "VSNAV_EXECUTABLE=\"$<TARGET_FILE:vsnav_cli>\"")
 add_dependencies(vsnav_cli_tests vsnav_cli)
+
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+vsnav_add_test_executable(vsnav_experiment_cli_tests
+  SOURCES experiment_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(vsnav_experiment_cli_tests PRIVATE "VSNAV_EXECUTABLE=\"$<TARGET_FILE:vsnav_cli>\"")
+add_dependencies(vsnav_experiment_cli_tests vsnav_cli)

@@ -1,0 +1,4 @@
+vsnav_add_test_executable(vsnav_experiments_tests
+  SOURCES
+    avoidance_experiment_test.cpp
+  LIBS vsnav::experiments)

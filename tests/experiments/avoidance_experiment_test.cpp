@@ -1,0 +1,82 @@
+// Scenario tests: the avoidance reproductions against the targets.
+#include "vsnav/experiments/avoidance_experiment.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "vsnav/error.hpp"
+
+namespace vsnav::experiments {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+using control::SwitchingMode;
+
+struct Case {
+  AvoidanceMethod method;
+  const char* name;
+};
+
+class AvoidanceScenarioTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(AvoidanceScenarioTest, SmoothSwitchingMeetsEveryTarget) {
+  const AvoidanceScenario scenario = thesis_avoidance_scenario(GetParam().method, SwitchingMode::smooth);
+  const AvoidanceSummary summary = simulate_avoidance(scenario).summary;
+  EXPECT_FALSE(summary.collided);
+  EXPECT_GE(summary.min_clearance_m, scenario.envelopes.d0 - 0.02);
+  EXPECT_TRUE(summary.went_round);
+  EXPECT_LT(summary.final_lateral_error_m, 0.02);
+  EXPECT_LE(summary.max_lambda_step, 0.05);
+  EXPECT_TRUE(check_targets(scenario, summary).all_required());
+}
+
+TEST_P(AvoidanceScenarioTest, DirectSwitchingGoesRoundWithoutContactAndReturnsToTheLine) {
+  // Direct switching turns only once the robot, heading straight at the obstacle, is on ξ₀: with
+  // |ω| ≤ 2 rad/s and |ω̇| ≤ 4 rad/s² it needs 0.1–0.2 m to turn, so it dips inside ξ₀ by that much
+  // (docs/control.md); it must still never touch.
+  const AvoidanceScenario scenario = thesis_avoidance_scenario(GetParam().method, SwitchingMode::direct);
+  const AvoidanceSummary summary = simulate_avoidance(scenario).summary;
+  EXPECT_FALSE(summary.collided);
+  EXPECT_GE(summary.min_clearance_m, scenario.robot_radius + 0.05);
+  EXPECT_TRUE(summary.went_round);
+  EXPECT_LT(summary.final_lateral_error_m, 0.02);
+  EXPECT_EQ(summary.max_lambda_step, 1.0);  // the switch itself
+}
+
+TEST_P(AvoidanceScenarioTest, GoesRoundTheClosedSideOfTheThesisObstacle) {
+  const AvoidanceSummary summary =
+      simulate_avoidance(thesis_avoidance_scenario(GetParam().method, SwitchingMode::smooth)).summary;
+  EXPECT_EQ(summary.direction, "counter-clockwise");
+}
+
+INSTANTIATE_TEST_SUITE_P(ThesisFigures, AvoidanceScenarioTest,
+                         ::testing::Values(Case{AvoidanceMethod::path_following, "EnvelopeFollowing"},
+                                           Case{AvoidanceMethod::potential_field, "PotentialField"}),
+                         [](const ::testing::TestParamInfo<Case>& param_info) { return std::string(param_info.param.name); });
+
+TEST(AvoidanceSimulation, TheSameScenarioGivesTheSameTrajectory) {
+  const AvoidanceScenario scenario = thesis_avoidance_scenario(AvoidanceMethod::path_following, SwitchingMode::smooth);
+  const AvoidanceRun a = simulate_avoidance(scenario);
+  const AvoidanceRun b = simulate_avoidance(scenario);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  EXPECT_EQ(a.samples.back().pose.x, b.samples.back().pose.x);
+  EXPECT_EQ(a.samples.back().pose.y, b.samples.back().pose.y);
+}
+
+TEST(AvoidanceSimulation, BadScenariosNameTheParameter) {
+  AvoidanceScenario scenario;
+  scenario.robot_radius = 0.7;
+  EXPECT_THAT([&] { simulate_avoidance(scenario); },
+              ThrowsMessage<ConfigError>(HasSubstr("avoidance.robot_radius: must be < d0")));
+  scenario = {};
+  scenario.envelopes.d_plus = 0.5;
+  EXPECT_THAT([&] { simulate_avoidance(scenario); }, ThrowsMessage<ConfigError>(HasSubstr("avoidance.d_plus")));
+  scenario = {};
+  scenario.envelope_gains.k = -1.0;
+  EXPECT_THAT([&] { simulate_avoidance(scenario); },
+              ThrowsMessage<ConfigError>(HasSubstr("avoidance.envelope_gains.k: must be > 0")));
+}
+
+}  // namespace
+}  // namespace vsnav::experiments
