@@ -51,5 +51,8 @@ vsnav_add_module(experiments
     experiments/experiment.cpp
     experiments/avoidance_simulation.cpp
     experiments/avoidance_experiment.cpp
+    experiments/point_homography.cpp
+    experiments/servo_simulation.cpp
+    experiments/servo_experiment.cpp
   DEPENDS geometry control report
   PRIVATE_LIBS nlohmann_json::nlohmann_json)

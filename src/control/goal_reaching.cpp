@@ -25,8 +25,9 @@ ServoOutput goal_reaching_command(const geometry::Pose2& goal_T_robot, const Ser
     return {{0.0, 0.0}, error_norm, true};
   }
   UnicycleCommand command;
-  if (e < 1e-9) {
-    // At the goal position the direction to it is undefined: turn on the spot to the goal heading.
+  if (e < g.stop_distance) {
+    // At the goal position the direction to it is undefined (and, from a noisy pose, random): turn on the
+    // spot to the goal heading, the last step of the thesis's switching scheme (§8).
     command = {0.0, -g.bearing_gain * heading};
   } else {
     const double theta = std::atan2(-goal_T_robot.y, -goal_T_robot.x);  // direction robot → goal

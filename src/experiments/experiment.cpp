@@ -2,6 +2,7 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/experiments/avoidance_experiment.hpp"
+#include "vsnav/experiments/servo_experiment.hpp"
 
 namespace vsnav::experiments {
 
@@ -11,6 +12,9 @@ const std::vector<ExperimentInfo>& experiment_list() {
        "THESIS Fig. 2.16: line following round a B-spline obstacle boundary by its envelope, direct and smooth switching"},
       {"avoidance-potential-field",
        "THESIS Fig. 2.18: line following round a circular obstacle by the potential field, direct and smooth switching"},
+      {"servo-laws",
+       "THESIS §6: IJP, IJPU, IJC, IJCU, PBVS, 2.5-D and the goal-reaching law towards a 4-point planar target from 27 "
+       "starts, exact and 0.5 px noisy features"},
   };
   return list;
 }
@@ -21,6 +25,9 @@ ExperimentOutcome run_experiment(std::string_view name, const std::filesystem::p
   }
   if (name == "avoidance-potential-field") {
     return run_avoidance_experiment(AvoidanceMethod::potential_field, out_dir);
+  }
+  if (name == "servo-laws") {
+    return run_servo_experiment(out_dir);
   }
   std::string known;
   for (const ExperimentInfo& info : experiment_list()) {

@@ -24,6 +24,7 @@ TEST(ExperimentCli, ListNamesEveryExperiment) {
   EXPECT_EQ(outcome.exit_code, 0);
   EXPECT_THAT(outcome.output, HasSubstr("avoidance-path-following"));
   EXPECT_THAT(outcome.output, HasSubstr("avoidance-potential-field"));
+  EXPECT_THAT(outcome.output, HasSubstr("servo-laws"));
 }
 
 TEST(ExperimentCli, UnknownNameIsABadInputWithTheKnownNames) {
@@ -59,6 +60,24 @@ TEST(ExperimentCli, AvoidanceWritesPlotsCsvAndASummaryPerSwitchingMode) {
     EXPECT_FALSE(summary[mode]["collided"].get<bool>());
   }
   EXPECT_TRUE(summary["smooth"]["targets_met"].get<bool>());
+}
+
+TEST(ExperimentCli, ServoLawsWritesOneRecordPerLawAndStart) {
+  const auto dir = fresh_directory("servo");
+  const auto outcome = run_vsnav("experiment servo-laws --out '" + dir.string() + "'");
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  EXPECT_THAT(outcome.output, HasSubstr("goal-reaching targets"));
+  for (const char* file : {"servo_trajectories.csv", "servo_final_errors.csv", "servo_trajectories.png",
+                           "servo_final_errors.png", "summary.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / file)) << file;
+  }
+  std::ifstream json_file(dir / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(json_file);
+  ASSERT_EQ(summary["records"].size(), 7u * 27u * 2u);  // laws × starts × (exact, noisy)
+  for (const char* key : {"law", "start", "final_position_error_m", "final_heading_error_deg"}) {
+    EXPECT_TRUE(summary["records"][0].contains(key)) << key;
+  }
+  EXPECT_TRUE(summary["goal_reaching"]["targets_met"].get<bool>());
 }
 
 TEST(ExperimentCli, UnwritableOutputDirectoryIsABadInput) {

@@ -10,8 +10,9 @@
 // φ. Then ė = −υ cos α, α̇ = −ω + υ sin α / e, θ̇ = υ sin α / e, and
 //     υ = γ e cos α,   ω = k α + γ (cos α sin α / α) (α + h θ)
 // makes V = ½(e² + α² + h θ²) decrease to 0: e, α, θ → 0, so φ → 0 as well. Both commands are scaled
-// by one factor when a bound is hit (the path's curvature is kept). Stops within
-// (stop_distance, stop_heading).
+// by one factor when a bound is hit (the path's curvature is kept). Within stop_distance of the goal the
+// direction to it is meaningless (noise decides it), so the law turns on the spot to the goal heading
+// instead, as the last step of THESIS §8's switching scheme does; it stops within stop_heading.
 
 #include <Eigen/Geometry>
 
