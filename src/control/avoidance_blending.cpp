@@ -73,6 +73,7 @@ AvoidanceBlender::Decision AvoidanceBlender::update(double obstacle_distance, Ci
     // Outside ξ₊: this obstacle is left behind.
     direction_.reset();
     escape_distance_.reset();
+    had_full_control_ = false;
   }
   if (!direction_ && obstacle_distance < entry) {
     direction_ = direction_if_starting;
@@ -81,7 +82,11 @@ AvoidanceBlender::Decision AvoidanceBlender::update(double obstacle_distance, Ci
     last_lambda_ = 0.0;
     return {0.0, false, false, std::nullopt};
   }
-  if (!escape_distance_ && escape_condition(*direction_, goal_omega, avoidance_omega)) {
+  constexpr double arming_lambda = 0.9;  // the avoidance has taken control (see the class comment)
+  if (!escape_distance_ && lambda_before_escape(obstacle_distance) >= arming_lambda) {
+    had_full_control_ = true;
+  }
+  if (!escape_distance_ && had_full_control_ && escape_condition(*direction_, goal_omega, avoidance_omega)) {
     const double lambda_now = lambda_before_escape(obstacle_distance);
     // d_e keeps λ continuous at the escape instant (the thesis's |δ_obs| when λ = 1).
     escape_distance_ = lambda_now > 0.0 ? envelopes_.d_plus - (envelopes_.d_plus - obstacle_distance) / lambda_now

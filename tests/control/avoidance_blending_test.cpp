@@ -66,10 +66,21 @@ TEST(AvoidanceBlender, CapturesTheEscapeDistanceSoThatLambdaIsContinuous) {
   EXPECT_NEAR(blender.update(0.95, kCcw, -0.6, -0.5).lambda, (1.1 - 0.95) / (1.1 - 0.58), 1e-12);
 
   AvoidanceBlender ramp(kEnvelopes, SwitchingMode::smooth, 0.02);
+  ramp.update(0.5, kCcw, 0.0, -0.5);                               // on ξ₀: full control
   const double before = ramp.update(0.8, kCcw, 0.0, -0.5).lambda;  // 0.6
   const double after = ramp.update(0.8, kCcw, -0.9, -0.5).lambda;  // escape in the ramp: d_e = d0
   EXPECT_NEAR(*ramp.escape_distance(), kEnvelopes.d0, 1e-12);
   EXPECT_NEAR(after, before - 0.02, 1e-12);
+}
+
+TEST(AvoidanceBlender, LooksForEscapeOnlyAfterTheAvoidanceHadFullControl) {
+  AvoidanceBlender blender(kEnvelopes, SwitchingMode::smooth);
+  const auto entering = blender.update(1.05, kCcw, 0.0, 0.001);  // eq. 2.15 holds, but λ = 0.1 only (< 0.9)
+  EXPECT_FALSE(entering.escaped);
+  EXPECT_NEAR(blender.update(0.85, kCcw, -0.5, 0.0).lambda, 0.5, 1e-12);
+  EXPECT_FALSE(blender.escape_distance().has_value());
+  EXPECT_EQ(blender.update(0.59, kCcw, 0.5, 0.0).lambda, 1.0);  // the goal task pushes in: no escape
+  EXPECT_TRUE(blender.update(0.59, kCcw, -0.5, 0.0).escaped);
 }
 
 TEST(AvoidanceBlender, HandsOverToTheGoalTaskAfterEscapeEvenOnTheEnvelope) {

@@ -44,6 +44,20 @@ TEST_P(AvoidanceScenarioTest, DirectSwitchingGoesRoundWithoutContactAndReturnsTo
   EXPECT_EQ(summary.max_lambda_step, 1.0);  // the switch itself
 }
 
+TEST_P(AvoidanceScenarioTest, SmoothSwitchingStaysClearForWiderDangerZones) {
+  // A wider ξ₊ starts the avoidance earlier, when both tasks barely turn: escape must not be declared then
+  // (it once was, with d+ = 1.3 m, and the robot drove into the obstacle).
+  for (const double d_plus : {1.2, 1.3, 1.5}) {
+    SCOPED_TRACE(d_plus);
+    AvoidanceScenario scenario = thesis_avoidance_scenario(GetParam().method, SwitchingMode::smooth);
+    scenario.envelopes.d_plus = d_plus;
+    const AvoidanceSummary summary = simulate_avoidance(scenario).summary;
+    EXPECT_FALSE(summary.collided);
+    EXPECT_GE(summary.min_clearance_m, scenario.envelopes.d0 - 0.02);
+    EXPECT_LT(summary.final_lateral_error_m, 0.02);
+  }
+}
+
 TEST_P(AvoidanceScenarioTest, GoesRoundTheClosedSideOfTheThesisObstacle) {
   const AvoidanceSummary summary =
       simulate_avoidance(thesis_avoidance_scenario(GetParam().method, SwitchingMode::smooth)).summary;

@@ -32,6 +32,12 @@ bool escape_condition(Circumnavigation direction, double goal_omega, double avoi
 /// (chosen once, kept until the obstacle is left), whether the escape condition has been met and the
 /// distance d_e captured then.
 ///
+/// Escape is only looked for once the avoidance has taken control (λ ≥ 0.9 once: the robot is at ξ₀, which it
+/// follows at λ ≈ 0.999 with smooth switching): at the edge of ξ₊ both angular velocities are near zero and
+/// eq. 2.15 would otherwise "escape" on noise before the avoidance has done anything (the potential-field
+/// experiment with d₊ = 1.3 m drove into the obstacle that way). A robot that only grazes the ramp zone is
+/// released by the distance alone.
+///
 /// d_e: the thesis defines it as |δ_obs| when escape becomes true, which keeps λ continuous when that
 /// happens inside ξ₀ (λ = 1). Escape may also happen between ξ₀ and ξ₊; there d_e is chosen so that λ is
 /// continuous all the same, d_e = d₊ − (d₊ − |δ_obs|)/λ (the thesis value whenever λ = 1), so λ never jumps
@@ -76,6 +82,7 @@ class AvoidanceBlender {
   SwitchingMode mode_;
   std::optional<Circumnavigation> direction_;
   double release_step_;
+  bool had_full_control_ = false;
   std::optional<double> escape_distance_;
   double last_lambda_ = 0.0;
 };
