@@ -92,6 +92,11 @@ AvoidanceBlender::Decision AvoidanceBlender::update(double obstacle_distance, Ci
     escape_distance_ = lambda_now > 0.0 ? envelopes_.d_plus - (envelopes_.d_plus - obstacle_distance) / lambda_now
                                         : obstacle_distance;
   }
+  if (escape_distance_ && obstacle_distance < *escape_distance_ &&
+      !escape_condition(*direction_, goal_omega, avoidance_omega)) {
+    // Closer than at escape and the goal task pushes in again: the escape was premature, avoid again.
+    escape_distance_.reset();
+  }
   double lambda = lambda_before_escape(obstacle_distance);
   if (escape_distance_) {
     lambda = lambda_after_escape(obstacle_distance);

@@ -45,7 +45,19 @@ TEST(AvoidanceBlender, DirectSwitchingIsOneInsideD0UntilEscapeThenZero) {
   const auto escaped = blender.update(0.58, kCcw, -0.6, -0.5);
   EXPECT_TRUE(escaped.escaped);
   EXPECT_EQ(escaped.lambda, 0.0);
-  EXPECT_EQ(blender.update(0.5, kCcw, 0.5, -0.5).lambda, 0.0);  // escape is kept while near this obstacle
+  EXPECT_EQ(blender.update(0.59, kCcw, -0.6, -0.5).lambda, 0.0);  // escape is kept while it holds
+}
+
+TEST(AvoidanceBlender, EscapeIsCancelledWhenTheGoalTaskPushesInCloserThanAtEscape) {
+  for (const SwitchingMode mode : {SwitchingMode::direct, SwitchingMode::smooth}) {
+    AvoidanceBlender blender(kEnvelopes, mode);
+    blender.update(0.55, kCcw, 0.0, -0.5);
+    EXPECT_TRUE(blender.update(0.58, kCcw, -0.6, -0.5).escaped);
+    EXPECT_TRUE(blender.update(0.62, kCcw, 0.5, -0.5).escaped);  // pushes in, but farther than at escape
+    const auto again = blender.update(0.5, kCcw, 0.5, -0.5);     // closer than d_e = 0.58, pushing in
+    EXPECT_FALSE(again.escaped);
+    EXPECT_EQ(again.lambda, 1.0);
+  }
 }
 
 TEST(AvoidanceBlender, SmoothSwitchingRampsBetweenDPlusAndD0) {
@@ -117,6 +129,7 @@ TEST(AvoidanceBlender, SmoothLambdaStaysInRangeAndChangesNoFasterThanTheDistance
     double distance = testutil::uniform(rng, 0.3, 1.5);
     double previous_lambda = blender.update(distance, kCcw, 0.0, 0.0).lambda;
     double previous_distance = distance;
+    bool previous_escaped = false;
     for (int step = 0; step < 400; ++step) {
       distance = std::clamp(distance + testutil::uniform(rng, -0.02, 0.02), 0.05, 1.6);
       const double goal_omega = testutil::uniform(rng, -1.0, 1.0);
@@ -124,12 +137,19 @@ TEST(AvoidanceBlender, SmoothLambdaStaysInRangeAndChangesNoFasterThanTheDistance
       const auto decision = blender.update(distance, kCcw, goal_omega, avoidance_omega);
       ASSERT_GE(decision.lambda, 0.0);
       ASSERT_LE(decision.lambda, 1.0);
-      // Slope of λ in |δ_obs| is at most 1/(d+ − d0) before escape and 1/(d+ − d_e) ≤ 1/(d+ − d0) after it,
-      // where the release ramp may lower it by one step more; a new avoidance starts from λ = 0 at d+.
-      EXPECT_LE(std::abs(decision.lambda - previous_lambda),
-                std::abs(distance - previous_distance) / (kEnvelopes.d_plus - kEnvelopes.d0) + 0.02 + 1e-12);
+      if (previous_escaped && decision.avoiding && !decision.escaped) {
+        // Re-armed (closer than at escape, pushed in again): back to eq. 2.14 before escape, a jump by design.
+        EXPECT_NEAR(decision.lambda,
+                    std::clamp((kEnvelopes.d_plus - distance) / (kEnvelopes.d_plus - kEnvelopes.d0), 0.0, 1.0), 1e-12);
+      } else {
+        // Slope of λ in |δ_obs| is at most 1/(d+ − d0) before escape and 1/(d+ − d_e) ≤ 1/(d+ − d0) after it,
+        // where the release ramp may lower it by one step more; a new avoidance starts from λ = 0 at d+.
+        EXPECT_LE(std::abs(decision.lambda - previous_lambda),
+                  std::abs(distance - previous_distance) / (kEnvelopes.d_plus - kEnvelopes.d0) + 0.02 + 1e-12);
+      }
       previous_lambda = decision.lambda;
       previous_distance = distance;
+      previous_escaped = decision.escaped;
     }
   }
 }

@@ -58,6 +58,20 @@ TEST_P(AvoidanceScenarioTest, SmoothSwitchingStaysClearForWiderDangerZones) {
   }
 }
 
+TEST(AvoidanceSimulation, DirectSwitchingWithStrongRepulsionNeverEntersTheObstacle) {
+  // With λ = 0 after escape the goal task points the robot back at the obstacle; re-arming must catch it.
+  for (const double k2 : {0.2, 0.5}) {
+    SCOPED_TRACE(k2);
+    AvoidanceScenario scenario = thesis_avoidance_scenario(AvoidanceMethod::potential_field, SwitchingMode::direct);
+    scenario.potential_field.k1 = 0.1;
+    scenario.potential_field.k2 = k2;
+    scenario.potential_field.k_angular = 3.0;
+    const AvoidanceSummary summary = simulate_avoidance(scenario).summary;
+    EXPECT_FALSE(summary.collided);
+    EXPECT_TRUE(summary.went_round);
+  }
+}
+
 TEST_P(AvoidanceScenarioTest, GoesRoundTheClosedSideOfTheThesisObstacle) {
   const AvoidanceSummary summary =
       simulate_avoidance(thesis_avoidance_scenario(GetParam().method, SwitchingMode::smooth)).summary;

@@ -38,6 +38,12 @@ bool escape_condition(Circumnavigation direction, double goal_omega, double avoi
 /// experiment with d₊ = 1.3 m drove into the obstacle that way). A robot that only grazes the ramp zone is
 /// released by the distance alone.
 ///
+/// Re-arming (a project choice): after escape, if the robot is closer to the obstacle than it was at escape
+/// (|δ_obs| < d_e) and the goal task pushes into it again (eq. 2.15 no longer holds), the escape is cancelled
+/// and λ follows eq. 2.13/2.14 as before escape — a jump back to λ = 1 inside ξ₀, safety before smoothness.
+/// Without it, direct switching leaves the robot to a goal task that drives it into the obstacle (the
+/// potential-field experiment with stronger gains did).
+///
 /// d_e: the thesis defines it as |δ_obs| when escape becomes true, which keeps λ continuous when that
 /// happens inside ξ₀ (λ = 1). Escape may also happen between ξ₀ and ξ₊; there d_e is chosen so that λ is
 /// continuous all the same, d_e = d₊ − (d₊ − |δ_obs|)/λ (the thesis value whenever λ = 1), so λ never jumps
