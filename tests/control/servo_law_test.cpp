@@ -139,6 +139,22 @@ TEST(ServoLaw, PoseBasedLawsShrinkThePoseError) {
   }
 }
 
+TEST(ServoLaw, PoseBasedLawsRespectTheirVelocityBounds) {
+  testutil::Rng rng(44);
+  ServoLawParams params;
+  params.gain = 2.0;  // strong enough that the raw commands exceed the bounds
+  params.goal.distance_gain = 2.0;
+  for (const char* name : {"pbvs", "2.5d", "goal-reaching"}) {
+    const auto law = make_servo_law(name, params, Scene{}.robot_T_cam);
+    for (int i = 0; i < testutil::property_cases(100); ++i) {
+      SCOPED_TRACE(std::string(name) + " " + std::to_string(i));
+      const ServoOutput output = law->compute(Scene{}.observe(random_start(rng)));
+      EXPECT_LE(std::abs(output.command.linear), params.max_linear_velocity + 1e-12);
+      EXPECT_LE(std::abs(output.command.angular), params.max_angular_velocity + 1e-12);
+    }
+  }
+}
+
 TEST(GoalReaching, EndsAtTheDesiredPoseFromRandomStarts) {
   testutil::Rng rng(43);
   const auto law = make_servo_law("goal-reaching", {}, Scene{}.robot_T_cam);
