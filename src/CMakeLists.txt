@@ -32,6 +32,22 @@ vsnav_add_module(laser
     laser/scan_file.cpp
   DEPENDS geometry
   PRIVATE_LIBS yaml-cpp)
+vsnav_add_module(control
+  SOURCES
+    control/unicycle.cpp
+    control/robot_camera_jacobian.cpp
+    control/path_following.cpp
+    control/obstacle_envelope.cpp
+    control/avoidance_blending.cpp
+    control/potential_field.cpp
+    control/heading_controller.cpp
+    control/interaction_matrix.cpp
+    control/servo_law.cpp
+    control/image_based_servo.cpp
+    control/pose_based_servo.cpp
+    control/hybrid_servo.cpp
+    control/goal_reaching.cpp
+  DEPENDS geometry)
 
 # Cairo has no CMake package; pkg-config finds it (the installed package config does the same).
 find_package(PkgConfig REQUIRED)
@@ -44,3 +60,16 @@ vsnav_add_module(report
   DEPENDS laser
   PUBLIC_LIBS Eigen3::Eigen
   PRIVATE_LIBS PkgConfig::Cairo)
+
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+
+vsnav_add_module(experiments
+  SOURCES
+    experiments/experiment.cpp
+    experiments/avoidance_simulation.cpp
+    experiments/avoidance_experiment.cpp
+    experiments/point_homography.cpp
+    experiments/servo_simulation.cpp
+    experiments/servo_experiment.cpp
+  DEPENDS geometry control report
+  PRIVATE_LIBS nlohmann_json::nlohmann_json)

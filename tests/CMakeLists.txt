@@ -17,7 +17,9 @@ add_test(NAME Layering.IncludesPointDownwards
 
 add_subdirectory(geometry)
 add_subdirectory(laser)
+add_subdirectory(control)
 add_subdirectory(report)
+add_subdirectory(experiments)
 if(VSNAV_BUILD_APPS)
   add_subdirectory(cli)
 endif()

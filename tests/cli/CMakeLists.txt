@@ -10,3 +10,8 @@ vsnav_add_test_executable(vsnav_laser_cli_tests
   LIBS vsnav::laser nlohmann_json::nlohmann_json)
 target_compile_definitions(vsnav_laser_cli_tests PRIVATE "VSNAV_EXECUTABLE=\"$<TARGET_FILE:vsnav_cli>\"")
 add_dependencies(vsnav_laser_cli_tests vsnav_cli)
+vsnav_add_test_executable(vsnav_experiment_cli_tests
+  SOURCES experiment_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(vsnav_experiment_cli_tests PRIVATE "VSNAV_EXECUTABLE=\"$<TARGET_FILE:vsnav_cli>\"")
+add_dependencies(vsnav_experiment_cli_tests vsnav_cli)
