@@ -16,3 +16,21 @@ vsnav_add_module(geometry
     geometry/path_error.cpp
     geometry/polyline.cpp
   PUBLIC_LIBS Eigen3::Eigen)
+
+# The simulator knows only geometry (DESIGN.md): OpenCV for its images, yaml-cpp for scenario files.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+vsnav_add_module(sim
+  SOURCES
+    sim/world.cpp
+    sim/ray_intersection.cpp
+    sim/laser_simulator.cpp
+    sim/unicycle_motion.cpp
+    sim/odometry_model.cpp
+    sim/procedural_texture.cpp
+    sim/camera_renderer.cpp
+    sim/yaml_fields.cpp
+    sim/scenario.cpp
+  DEPENDS geometry
+  PUBLIC_LIBS opencv_core
+  PRIVATE_LIBS opencv_imgproc opencv_imgcodecs yaml-cpp)

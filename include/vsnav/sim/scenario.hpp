@@ -1,0 +1,75 @@
+#pragma once
+
+// A scenario: the world, the robot, its sensors and the mission, as read from a YAML file (docs/sim.md
+// documents the format). Angles are degrees in files (keys ending in `_deg`) and radians here.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "vsnav/geometry/pose2.hpp"
+#include "vsnav/sim/camera_renderer.hpp"
+#include "vsnav/sim/laser_simulator.hpp"
+#include "vsnav/sim/odometry_model.hpp"
+#include "vsnav/sim/unicycle_motion.hpp"
+#include "vsnav/sim/world.hpp"
+
+namespace vsnav::sim {
+
+/// The robot's body and motors. Defaults: the thesis robot (Lina) as vsnav models it.
+struct RobotConfig {
+  geometry::Pose2 start;  //!< [m, m, rad] pose at t = 0
+  double radius = 0.25;   //!< [m] radius of the circular footprint, > 0
+  MotionLimits limits;    //!< speed and turn-rate limits
+};
+
+/// A stereo pair: the right camera sits `baseline` to the right of the left one, which is the camera.
+struct StereoConfig {
+  double baseline = 0.12;  //!< [m] distance between the optical centres, > 0
+};
+
+struct SensorsConfig {
+  CameraConfig camera;                //!< the (left) camera used for servoing
+  LaserConfig laser;                  //!< the 2-D laser range finder
+  OdometryConfig odometry;            //!< wheel odometry
+  std::optional<StereoConfig> stereo;  //!< present: render a stereo pair
+};
+
+struct MissionConfig {
+  std::string landmark = "goal";  //!< id of the poster whose reference image defines the goal
+  geometry::Pose2 goal;           //!< [m, m, rad] robot pose where the reference image is taken
+  double timeout_s = 180.0;       //!< [s] the mission fails when it takes longer, > 0
+};
+
+struct Scenario {
+  std::string name;        //!< used for output folders
+  World world;
+  RobotConfig robot;
+  SensorsConfig sensors;
+  MissionConfig mission;
+};
+
+/// Reads and validates a scenario file; relative image paths are relative to the file's folder.
+/// Throws ConfigError naming the key path (`world.obstacles[1].box.size: ...`) for an unknown key, a value
+/// of the wrong type or out of range, and every failure of validate_scenario; InputError when the file
+/// cannot be read.
+Scenario load_scenario(const std::filesystem::path& file);
+
+/// The same from YAML text; `base_directory` resolves relative image paths, `default_name` is the name when
+/// the text has none.
+Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::path& base_directory,
+                        const std::string& default_name = "scenario");
+
+/// The checks that need the whole scenario, with ConfigError naming the offending key path: every poster
+/// hangs flat on a wall (centre on it, facing perpendicular to it, inside its length and height); the robot at
+/// its start and at the goal overlaps no obstacle and no wall; the mission's landmark exists; poster ids are
+/// unique; the sensors sit below the ceiling.
+void validate_scenario(const Scenario& scenario);
+
+/// The texture of `image` for a poster of `width` × `height` [m]: `procedural:SEED` generates one (about 1 px
+/// per mm, at most 1024 px on a side); anything else is an image file, relative to `base_directory`, read
+/// as grey. Throws ConfigError at `key_path` when the spec is malformed or the file cannot be read.
+cv::Mat load_poster_texture(const std::string& image, double width, double height,
+                            const std::filesystem::path& base_directory, const std::string& key_path);
+
+}  // namespace vsnav::sim

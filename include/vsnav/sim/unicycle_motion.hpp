@@ -1,0 +1,32 @@
+#pragma once
+
+// The robot's true motion: a unicycle (THESIS §5: ẋ = υ cos θ, ẏ = υ sin θ, θ̇ = ω) whose commands are
+// clamped to what its motors can do.
+
+#include "vsnav/geometry/pose2.hpp"
+
+namespace vsnav::sim {
+
+/// What the robot's motors can do.
+struct MotionLimits {
+  double max_speed = 0.4;                     //!< [m/s] |υ| limit, > 0
+  double max_turn_rate = 1.0471975511965976;  //!< [rad/s] |ω| limit (60°/s), > 0
+
+  /// Throws InputError naming the field when a value is out of its range.
+  void validate() const;
+};
+
+/// A velocity command or a measured velocity of the unicycle.
+struct UnicycleVelocity {
+  double v = 0.0;      //!< [m/s] forward speed υ
+  double omega = 0.0;  //!< [rad/s] turn rate ω, > 0 counter-clockwise
+};
+
+/// The command the motors execute: each component clamped to its limit. Non-finite commands throw InputError.
+UnicycleVelocity clamp_velocity(const UnicycleVelocity& command, const MotionLimits& limits);
+
+/// The pose after moving at constant (υ, ω) for `dt` [s] ≥ 0, integrated exactly (an arc of a circle, a
+/// straight line when ω = 0).
+geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const UnicycleVelocity& velocity, double dt);
+
+}  // namespace vsnav::sim

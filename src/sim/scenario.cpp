@@ -1,0 +1,412 @@
+#include "vsnav/sim/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <opencv2/imgcodecs.hpp>
+#include <set>
+#include <sstream>
+
+#include "vsnav/error.hpp"
+#include "vsnav/geometry/angle.hpp"
+#include "vsnav/geometry/polyline.hpp"
+#include "vsnav/sim/procedural_texture.hpp"
+#include "yaml_fields.hpp"
+
+namespace vsnav::sim {
+
+namespace {
+
+using detail::degrees_or;
+using detail::Field;
+using detail::number_or;
+using detail::Range;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// How far a poster may sit from its wall, and how far its facing may be from the wall's normal.
+constexpr double kPosterWallTolerance = 0.02;  // [m]
+const double kPosterFacingTolerance = geometry::deg_to_rad(2.0);
+
+const Range kPositive{0.0, kInf, true, true, "m"};
+const Range kCoordinate{-1e4, 1e4, false, false, "m"};
+const Range kAnyAngle{-360.0, 360.0, false, false, "deg"};
+
+std::string format(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+std::string point_text(const Eigen::Vector2d& p) {
+  std::ostringstream out;
+  out << "(" << p.x() << ", " << p.y() << ")";
+  return out.str();
+}
+
+geometry::Pose2 read_pose(const Field& field) {
+  field.expect_map({"x", "y", "heading_deg"});
+  return {field.get("x").number(kCoordinate), field.get("y").number(kCoordinate),
+          geometry::wrap_angle(degrees_or(field, "heading_deg", 0.0, kAnyAngle))};
+}
+
+SensorMount read_mount(const Field& field, const SensorMount& fallback) {
+  field.expect_map({"x", "y", "z"});
+  return {number_or(field, "x", fallback.x, {-5.0, 5.0, false, false, "m"}),
+          number_or(field, "y", fallback.y, {-5.0, 5.0, false, false, "m"}),
+          number_or(field, "z", fallback.z, {0.0, 10.0, true, false, "m"})};
+}
+
+Poster read_poster(const Field& field, const std::filesystem::path& base_directory) {
+  field.expect_map({"id", "image", "size", "center", "facing_deg"});
+  Poster poster;
+  poster.id = field.get("id").text();
+  if (const auto size = field.find("size")) {
+    const Eigen::Vector2d extent = size->vector2();
+    if (!(extent.x() > 0.0 && extent.y() > 0.0)) {
+      throw ConfigError(size->path(), "width and height must be > 0 m, got [" + format(extent.x()) + ", " +
+                                          format(extent.y()) + "]");
+    }
+    poster.width = extent.x();
+    poster.height = extent.y();
+  }
+  poster.center = field.get("center").vector3();
+  poster.facing = geometry::wrap_angle(geometry::deg_to_rad(field.get("facing_deg").number(kAnyAngle)));
+  const auto image = field.find("image");
+  poster.image = image ? image->text() : "procedural:0";
+  poster.texture = load_poster_texture(poster.image, poster.width, poster.height, base_directory,
+                                       image ? image->path() : field.path() + ".image");
+  return poster;
+}
+
+Obstacle read_obstacle(const Field& field) {
+  field.expect_map({"box", "cylinder"});
+  if (field.node().size() != 1) {
+    throw ConfigError(field.path(), "expected exactly one of box or cylinder");
+  }
+  if (const auto box_field = field.find("box")) {
+    box_field->expect_map({"center", "size", "yaw_deg", "height"});
+    BoxObstacle box;
+    box.center = box_field->get("center").vector2();
+    const Field size = box_field->get("size");
+    const Eigen::Vector2d extent = size.vector2();
+    if (!(extent.x() > 0.0 && extent.y() > 0.0)) {
+      throw ConfigError(size.path(), "both sides must be > 0 m, got [" + format(extent.x()) + ", " +
+                                         format(extent.y()) + "]");
+    }
+    box.size = extent;
+    box.yaw = geometry::wrap_angle(degrees_or(*box_field, "yaw_deg", 0.0, kAnyAngle));
+    box.height = box_field->get("height").number(kPositive);
+    return box;
+  }
+  const Field cylinder_field = field.get("cylinder");
+  cylinder_field.expect_map({"center", "radius", "height"});
+  CylinderObstacle cylinder;
+  cylinder.center = cylinder_field.get("center").vector2();
+  cylinder.radius = cylinder_field.get("radius").number(kPositive);
+  cylinder.height = cylinder_field.get("height").number(kPositive);
+  return cylinder;
+}
+
+World read_world(const Field& field, const std::filesystem::path& base_directory) {
+  field.expect_map({"wall_height", "walls", "posters", "obstacles", "texture_seed"});
+  World world;
+  world.wall_height = number_or(field, "wall_height", world.wall_height, {0.0, 20.0, true, false, "m"});
+  world.texture_seed = static_cast<std::uint64_t>(
+      field.find("texture_seed") ? field.get("texture_seed").integer(0, std::numeric_limits<int>::max()) : 1);
+  for (const Field& polyline : field.get("walls").items(1)) {
+    std::vector<Eigen::Vector2d> points;
+    for (const Field& point : polyline.items(2)) {
+      points.push_back(point.vector2());
+    }
+    world.walls.push_back(std::move(points));
+  }
+  if (const auto posters = field.find("posters")) {
+    for (const Field& poster : posters->items()) {
+      world.posters.push_back(read_poster(poster, base_directory));
+    }
+  }
+  if (const auto obstacles = field.find("obstacles")) {
+    for (const Field& obstacle : obstacles->items()) {
+      world.obstacles.push_back(read_obstacle(obstacle));
+    }
+  }
+  return world;
+}
+
+RobotConfig read_robot(const std::optional<Field>& field) {
+  RobotConfig robot;
+  if (!field) {
+    return robot;
+  }
+  field->expect_map({"start", "radius", "max_speed", "max_turn_rate_deg"});
+  if (const auto start = field->find("start")) {
+    robot.start = read_pose(*start);
+  }
+  robot.radius = number_or(*field, "radius", robot.radius, {0.0, 5.0, true, false, "m"});
+  robot.limits.max_speed = number_or(*field, "max_speed", robot.limits.max_speed, {0.0, 10.0, true, false, "m/s"});
+  robot.limits.max_turn_rate =
+      degrees_or(*field, "max_turn_rate_deg", robot.limits.max_turn_rate, {0.0, 720.0, true, false, "deg/s"});
+  return robot;
+}
+
+CameraConfig read_camera(const Field& field) {
+  field.expect_map({"width", "height", "hfov_deg", "rate_hz", "mount", "noise_sigma", "shutter_time", "exposure"});
+  CameraConfig camera;
+  if (const auto width = field.find("width")) {
+    camera.width = width->integer(16, 8192);
+  }
+  if (const auto height = field.find("height")) {
+    camera.height = height->integer(16, 8192);
+  }
+  camera.hfov = degrees_or(field, "hfov_deg", camera.hfov, {0.0, 170.0, true, true, "deg"});
+  camera.rate_hz = number_or(field, "rate_hz", camera.rate_hz, {0.0, 1000.0, true, false, "Hz"});
+  if (const auto mount = field.find("mount")) {
+    camera.mount = read_mount(*mount, camera.mount);
+  }
+  camera.noise_sigma = number_or(field, "noise_sigma", camera.noise_sigma, {0.0, 100.0, false, false, "grey levels"});
+  camera.shutter_time = number_or(field, "shutter_time", camera.shutter_time, {0.0, 1.0, false, false, "s"});
+  camera.exposure = number_or(field, "exposure", camera.exposure, {0.0, 4.0, true, false, ""});
+  return camera;
+}
+
+LaserConfig read_laser(const Field& field) {
+  field.expect_map({"fov_deg", "beams", "range_min", "range_max", "rate_hz", "mount", "range_sigma", "outlier_rate"});
+  LaserConfig laser;
+  laser.fov = degrees_or(field, "fov_deg", laser.fov, {0.0, 360.0, true, false, "deg"});
+  if (const auto beams = field.find("beams")) {
+    laser.beams = beams->integer(2, 100000);
+  }
+  laser.range_min = number_or(field, "range_min", laser.range_min, {0.0, 100.0, false, false, "m"});
+  laser.range_max = number_or(field, "range_max", laser.range_max, {0.0, 1000.0, true, false, "m"});
+  if (laser.range_max <= laser.range_min) {
+    throw ConfigError(field.path() + ".range_max", "must be > range_min (" + format(laser.range_min) + " m)");
+  }
+  laser.rate_hz = number_or(field, "rate_hz", laser.rate_hz, {0.0, 1000.0, true, false, "Hz"});
+  if (const auto mount = field.find("mount")) {
+    laser.mount = read_mount(*mount, laser.mount);
+  }
+  laser.range_sigma = number_or(field, "range_sigma", laser.range_sigma, {0.0, 1.0, false, false, "m"});
+  laser.outlier_rate = number_or(field, "outlier_rate", laser.outlier_rate, {0.0, 1.0, false, false, ""});
+  return laser;
+}
+
+OdometryConfig read_odometry(const Field& field) {
+  field.expect_map({"rate_hz", "v_sigma", "w_sigma", "wheel_radius_error", "track_width_error"});
+  OdometryConfig odometry;
+  odometry.rate_hz = number_or(field, "rate_hz", odometry.rate_hz, {0.0, 10000.0, true, false, "Hz"});
+  odometry.v_sigma = number_or(field, "v_sigma", odometry.v_sigma, {0.0, 10.0, false, false, "m/s"});
+  odometry.w_sigma = number_or(field, "w_sigma", odometry.w_sigma, {0.0, 10.0, false, false, "rad/s"});
+  odometry.wheel_radius_error =
+      number_or(field, "wheel_radius_error", odometry.wheel_radius_error, {-0.5, 0.5, true, true, ""});
+  odometry.track_width_error =
+      number_or(field, "track_width_error", odometry.track_width_error, {-0.5, 0.5, true, true, ""});
+  return odometry;
+}
+
+SensorsConfig read_sensors(const std::optional<Field>& field) {
+  SensorsConfig sensors;
+  if (!field) {
+    return sensors;
+  }
+  field->expect_map({"camera", "laser", "odometry", "stereo"});
+  if (const auto camera = field->find("camera")) {
+    sensors.camera = read_camera(*camera);
+  }
+  if (const auto laser = field->find("laser")) {
+    sensors.laser = read_laser(*laser);
+  }
+  if (const auto odometry = field->find("odometry")) {
+    sensors.odometry = read_odometry(*odometry);
+  }
+  if (const YAML::Node stereo = field->node()["stereo"]; stereo.IsDefined()) {
+    const Field stereo_field(stereo, field->path() + ".stereo");
+    StereoConfig config;
+    if (!stereo.IsNull()) {
+      stereo_field.expect_map({"baseline"});
+      config.baseline = number_or(stereo_field, "baseline", config.baseline, {0.0, 2.0, true, false, "m"});
+    }
+    sensors.stereo = config;
+  }
+  return sensors;
+}
+
+MissionConfig read_mission(const Field& field) {
+  field.expect_map({"landmark", "goal", "timeout_s"});
+  MissionConfig mission;
+  mission.landmark = field.get("landmark").text();
+  mission.goal = read_pose(field.get("goal"));
+  mission.timeout_s = number_or(field, "timeout_s", mission.timeout_s, {0.0, 1e6, true, false, "s"});
+  return mission;
+}
+
+// Where a footprint disc of `radius` at `position` touches the world: an empty text when it is free.
+std::string overlap(const World& world, const Eigen::Vector2d& position, double radius) {
+  for (std::size_t i = 0; i < world.obstacles.size(); ++i) {
+    const double distance = signed_distance_to_obstacle(position, world.obstacles[i]);
+    if (distance < radius) {
+      const char* kind = std::holds_alternative<BoxObstacle>(world.obstacles[i]) ? "box" : "cylinder";
+      return "overlaps world.obstacles[" + std::to_string(i) + "] (a " + kind + ", " +
+             (distance < 0.0 ? std::string("its centre is inside it")
+                             : "clearance " + format(distance) + " m < radius " + format(radius) + " m") +
+             ")";
+    }
+  }
+  for (const WallSegment& wall : world.wall_segments()) {
+    const double distance = geometry::point_segment_distance(position, wall.a, wall.b);
+    if (distance < radius) {
+      return "overlaps the wall from " + point_text(wall.a) + " to " + point_text(wall.b) + " (clearance " +
+             format(distance) + " m < radius " + format(radius) + " m)";
+    }
+  }
+  return {};
+}
+
+void check_poster_on_wall(const World& world, const Poster& poster, const std::string& key) {
+  const Eigen::Vector2d middle = poster.center.head<2>();
+  const auto corners = poster.corners();
+  double nearest = kInf;
+  for (const WallSegment& wall : world.wall_segments()) {
+    nearest = std::min(nearest, geometry::point_segment_distance(middle, wall.a, wall.b));
+  }
+  for (const WallSegment& wall : world.wall_segments()) {
+    if (geometry::point_segment_distance(middle, wall.a, wall.b) > kPosterWallTolerance) {
+      continue;
+    }
+    const Eigen::Vector2d along = (wall.b - wall.a).normalized();
+    if (std::abs(poster.normal().dot(along)) > std::sin(kPosterFacingTolerance)) {
+      throw ConfigError(key + ".facing_deg",
+                        "poster '" + poster.id + "' faces " + format(geometry::rad_to_deg(poster.facing)) +
+                            " deg, which is not perpendicular to the wall it hangs on (from " + point_text(wall.a) +
+                            " to " + point_text(wall.b) + "); use the wall's normal direction");
+    }
+    for (const int corner : {0, 1}) {
+      if (geometry::point_segment_distance(corners[corner].head<2>(), wall.a, wall.b) > kPosterWallTolerance) {
+        throw ConfigError(key + ".center", "poster '" + poster.id + "' sticks out past the end of its wall (from " +
+                                               point_text(wall.a) + " to " + point_text(wall.b) + ")");
+      }
+    }
+    if (corners[3].z() < 0.0 || corners[0].z() > world.wall_height) {
+      throw ConfigError(key + ".center", "poster '" + poster.id + "' spans heights " + format(corners[3].z()) +
+                                             " to " + format(corners[0].z()) + " m, outside the wall (0 to " +
+                                             format(world.wall_height) + " m)");
+    }
+    return;
+  }
+  throw ConfigError(key + ".center", "poster '" + poster.id + "' is not on a wall: its centre " + point_text(middle) +
+                                         " is " + format(nearest) + " m from the nearest wall (at most " +
+                                         format(kPosterWallTolerance) + " m allowed)");
+}
+
+}  // namespace
+
+cv::Mat load_poster_texture(const std::string& image, double width, double height,
+                            const std::filesystem::path& base_directory, const std::string& key_path) {
+  constexpr std::string_view kProcedural = "procedural:";
+  if (image.rfind(kProcedural, 0) == 0) {
+    const std::string seed_text = image.substr(kProcedural.size());
+    std::uint64_t seed = 0;
+    std::size_t used = 0;
+    try {
+      seed = std::stoull(seed_text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (seed_text.empty() || used != seed_text.size()) {
+      throw ConfigError(key_path, "expected procedural:SEED with a whole number SEED ≥ 0, got '" + image + "'");
+    }
+    const double pixels_per_metre = std::min(1000.0, 1024.0 / std::max(width, height));
+    return make_procedural_poster(seed, std::max(16, static_cast<int>(std::lround(width * pixels_per_metre))),
+                                  std::max(16, static_cast<int>(std::lround(height * pixels_per_metre))));
+  }
+  const std::filesystem::path file = std::filesystem::path(image).is_absolute() ? std::filesystem::path(image)
+                                                                                : base_directory / image;
+  cv::Mat texture = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
+  if (texture.empty()) {
+    throw ConfigError(key_path, "cannot read the image file '" + file.string() +
+                                    "' (give a PNG/JPEG path relative to the scenario file, or procedural:SEED)");
+  }
+  return texture;
+}
+
+Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::path& base_directory,
+                        const std::string& default_name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("(file)", "not valid YAML: " + e.msg + " at line " + std::to_string(e.mark.line + 1));
+  }
+  const Field top(root, "");
+  if (!root.IsMap()) {
+    throw ConfigError("(file)", "expected a map with the keys name, world, robot, sensors, mission");
+  }
+  top.expect_map({"name", "world", "robot", "sensors", "mission"});
+  Scenario scenario;
+  scenario.name = top.find("name") ? top.get("name").text() : default_name;
+  scenario.world = read_world(top.get("world"), base_directory);
+  scenario.robot = read_robot(top.find("robot"));
+  scenario.sensors = read_sensors(top.find("sensors"));
+  scenario.mission = read_mission(top.get("mission"));
+  validate_scenario(scenario);
+  return scenario;
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) {
+    throw InputError("cannot open the scenario file '" + file.string() + "'");
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::filesystem::path directory = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  try {
+    return parse_scenario(text.str(), directory, file.stem().string());
+  } catch (const ConfigError& e) {
+    // The message names the file as well as the key path; key_path() stays the bare path.
+    throw ConfigError(e.key_path(), std::string(e.what()).substr(e.key_path().size() + 2) + " (in " +
+                                        file.string() + ")");
+  }
+}
+
+void validate_scenario(const Scenario& scenario) {
+  const World& world = scenario.world;
+  if (world.wall_segments().empty()) {
+    throw ConfigError("world.walls", "the world needs at least one wall segment of non-zero length");
+  }
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < world.posters.size(); ++i) {
+    const std::string key = "world.posters[" + std::to_string(i) + "]";
+    if (!ids.insert(world.posters[i].id).second) {
+      throw ConfigError(key + ".id", "poster id '" + world.posters[i].id + "' is used twice");
+    }
+    check_poster_on_wall(world, world.posters[i], key);
+  }
+  if (world.find_poster(scenario.mission.landmark) == nullptr) {
+    std::string known;
+    for (const Poster& poster : world.posters) {
+      known += (known.empty() ? "" : ", ") + poster.id;
+    }
+    throw ConfigError("mission.landmark", "no poster has the id '" + scenario.mission.landmark + "' (posters: " +
+                                              (known.empty() ? std::string("none") : known) + ")");
+  }
+  const double radius = scenario.robot.radius;
+  if (const std::string problem = overlap(world, scenario.robot.start.translation(), radius); !problem.empty()) {
+    throw ConfigError("robot.start", "the robot at " + point_text(scenario.robot.start.translation()) + " " + problem);
+  }
+  if (const std::string problem = overlap(world, scenario.mission.goal.translation(), radius); !problem.empty()) {
+    throw ConfigError("mission.goal", "the robot at the goal " + point_text(scenario.mission.goal.translation()) +
+                                          " " + problem);
+  }
+  if (scenario.sensors.camera.mount.z >= world.wall_height) {
+    throw ConfigError("sensors.camera.mount.z", "the camera must be below the wall height (" +
+                                                    format(world.wall_height) + " m)");
+  }
+  if (scenario.sensors.laser.mount.z >= world.wall_height) {
+    throw ConfigError("sensors.laser.mount.z", "the laser must be below the wall height (" +
+                                                   format(world.wall_height) + " m)");
+  }
+}
+
+}  // namespace vsnav::sim

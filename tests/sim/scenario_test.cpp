@@ -1,0 +1,181 @@
+#include "vsnav/sim/scenario.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+
+#include "vsnav/error.hpp"
+#include "vsnav/geometry/angle.hpp"
+
+namespace {
+
+using ::testing::HasSubstr;
+using vsnav::geometry::deg_to_rad;
+using vsnav::sim::parse_scenario;
+
+// The example of issue #6, key for key.
+const std::string kExample = R"(
+name: thesis_experiment
+world:
+  wall_height: 2.5
+  walls:
+    - [[-1, -3], [9, -3], [9, 3], [-1, 3], [-1, -3]]
+  posters:
+    - id: goal
+      image: procedural:7
+      size: [0.558, 0.735]
+      center: [9.0, 0.0, 1.25]
+      facing_deg: 180
+  obstacles:
+    - box: {center: [4.5, 0.1], size: [0.6, 1.0], yaw_deg: 0, height: 0.9}
+    - cylinder: {center: [2.0, -1.5], radius: 0.25, height: 1.0}
+robot:
+  start: {x: 0.0, y: 0.0, heading_deg: 5}
+  radius: 0.25
+  max_speed: 0.4
+  max_turn_rate_deg: 60
+sensors:
+  camera: {width: 640, height: 480, hfov_deg: 60, rate_hz: 15, mount: {x: 0.1, y: 0.0, z: 0.9}, noise_sigma: 2.0}
+  laser: {fov_deg: 240, beams: 682, range_max: 5.0, rate_hz: 10, mount: {x: 0.15, y: 0.0, z: 0.3}, range_sigma: 0.01, outlier_rate: 0.002}
+  odometry: {rate_hz: 50, v_sigma: 0.02, w_sigma: 0.02, wheel_radius_error: 0.01}
+  stereo: {baseline: 0.12}
+mission:
+  landmark: goal
+  goal: {x: 7.8, y: 0.0, heading_deg: 0}
+  timeout_s: 180
+)";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+// Parses `text` expecting a ConfigError at `key_path` whose message contains `words`.
+void expect_config_error(const std::string& text, const std::string& key_path, const std::string& words) {
+  try {
+    parse_scenario(text, ".");
+    ADD_FAILURE() << "no ConfigError; expected one at " << key_path;
+  } catch (const vsnav::ConfigError& e) {
+    EXPECT_EQ(e.key_path(), key_path) << e.what();
+    EXPECT_THAT(e.what(), HasSubstr(words));
+  }
+}
+
+TEST(Scenario, ReadsEveryKeyOfTheIssueExampleInSiUnits) {
+  const auto scenario = parse_scenario(kExample, ".");
+  EXPECT_EQ(scenario.name, "thesis_experiment");
+  EXPECT_EQ(scenario.world.wall_height, 2.5);
+  ASSERT_EQ(scenario.world.walls.size(), 1u);
+  EXPECT_EQ(scenario.world.wall_segments().size(), 4u);
+  ASSERT_EQ(scenario.world.posters.size(), 1u);
+  const auto& poster = scenario.world.posters[0];
+  EXPECT_EQ(poster.id, "goal");
+  EXPECT_EQ(poster.width, 0.558);
+  EXPECT_EQ(poster.height, 0.735);
+  EXPECT_NEAR(std::abs(poster.facing), vsnav::geometry::pi, 1e-12);
+  EXPECT_EQ(poster.texture.type(), CV_8UC1);
+  EXPECT_EQ(poster.texture.cols, 558);
+  EXPECT_EQ(poster.texture.rows, 735);
+  ASSERT_EQ(scenario.world.obstacles.size(), 2u);
+  const auto& box = std::get<vsnav::sim::BoxObstacle>(scenario.world.obstacles[0]);
+  EXPECT_EQ(box.size, Eigen::Vector2d(0.6, 1.0));
+  EXPECT_EQ(box.height, 0.9);
+  EXPECT_EQ(std::get<vsnav::sim::CylinderObstacle>(scenario.world.obstacles[1]).radius, 0.25);
+  EXPECT_NEAR(scenario.robot.start.theta, deg_to_rad(5.0), 1e-15);
+  EXPECT_NEAR(scenario.robot.limits.max_turn_rate, deg_to_rad(60.0), 1e-15);
+  EXPECT_NEAR(scenario.sensors.camera.hfov, deg_to_rad(60.0), 1e-15);
+  EXPECT_EQ(scenario.sensors.camera.mount.z, 0.9);
+  EXPECT_NEAR(scenario.sensors.laser.fov, deg_to_rad(240.0), 1e-15);
+  EXPECT_EQ(scenario.sensors.laser.beams, 682);
+  EXPECT_EQ(scenario.sensors.odometry.rate_hz, 50.0);
+  ASSERT_TRUE(scenario.sensors.stereo.has_value());
+  EXPECT_EQ(scenario.sensors.stereo->baseline, 0.12);
+  EXPECT_EQ(scenario.mission.landmark, "goal");
+  EXPECT_EQ(scenario.mission.goal.x, 7.8);
+  EXPECT_EQ(scenario.mission.timeout_s, 180.0);
+}
+
+TEST(Scenario, OptionalSectionsTakeTheThesisRobotDefaults) {
+  const auto scenario = parse_scenario(R"(
+world:
+  walls: [[[-1, -2], [6, -2], [6, 2], [-1, 2], [-1, -2]]]
+  posters: [{id: goal, center: [6, 0, 1.2], facing_deg: 180}]
+mission: {landmark: goal, goal: {x: 5, y: 0}}
+)",
+                                       ".", "fallback");
+  EXPECT_EQ(scenario.name, "fallback");
+  EXPECT_EQ(scenario.sensors.camera.width, 640);
+  EXPECT_EQ(scenario.sensors.laser.beams, 682);
+  EXPECT_EQ(scenario.sensors.laser.range_max, 5.0);
+  EXPECT_FALSE(scenario.sensors.stereo.has_value());
+  EXPECT_EQ(scenario.world.posters[0].width, 0.558);
+  EXPECT_EQ(scenario.robot.radius, 0.25);
+}
+
+TEST(Scenario, UnknownKeysAreErrorsNamingTheirPath) {
+  expect_config_error(replaced(kExample, "radius: 0.25\n", "radius: 0.25\n  wheels: 2\n"), "robot.wheels",
+                      "unknown key");
+  expect_config_error(replaced(kExample, "yaw_deg: 0,", "yaw: 0,"), "world.obstacles[0].box.yaw", "yaw_deg");
+  expect_config_error(replaced(kExample, "stereo: {baseline: 0.12}", "stereo: {base: 0.12}"),
+                      "sensors.stereo.base", "unknown key");
+}
+
+TEST(Scenario, WrongTypesAndRangesNameTheKey) {
+  expect_config_error(replaced(kExample, "max_speed: 0.4", "max_speed: fast"), "robot.max_speed", "number");
+  expect_config_error(replaced(kExample, "max_speed: 0.4", "max_speed: -1"), "robot.max_speed", "(0, 10] m/s");
+  expect_config_error(replaced(kExample, "beams: 682", "beams: 68.5"), "sensors.laser.beams", "whole number");
+  expect_config_error(replaced(kExample, "size: [0.6, 1.0]", "size: [0.6]"), "world.obstacles[0].box.size",
+                      "2 numbers");
+  expect_config_error(replaced(kExample, "center: [9.0, 0.0, 1.25]", "center: [9.0, 0.0]"),
+                      "world.posters[0].center", "3 numbers");
+  expect_config_error(replaced(kExample, "landmark: goal", "landmark: [goal]"), "mission.landmark", "text");
+}
+
+TEST(Scenario, APosterOffEveryWallIsAnError) {
+  expect_config_error(replaced(kExample, "center: [9.0, 0.0, 1.25]", "center: [8.5, 0.0, 1.25]"),
+                      "world.posters[0].center", "not on a wall");
+  expect_config_error(replaced(kExample, "facing_deg: 180", "facing_deg: 135"), "world.posters[0].facing_deg",
+                      "not perpendicular");
+  expect_config_error(replaced(kExample, "center: [9.0, 0.0, 1.25]", "center: [9.0, 2.9, 1.25]"),
+                      "world.posters[0].center", "past the end");
+  expect_config_error(replaced(kExample, "center: [9.0, 0.0, 1.25]", "center: [9.0, 0.0, 2.3]"),
+                      "world.posters[0].center", "outside the wall");
+}
+
+TEST(Scenario, ARobotOrGoalInsideAnObstacleIsAnError) {
+  expect_config_error(replaced(kExample, "start: {x: 0.0, y: 0.0", "start: {x: 4.4, y: 0.0"), "robot.start",
+                      "world.obstacles[0]");
+  expect_config_error(replaced(kExample, "goal: {x: 7.8, y: 0.0,", "goal: {x: 2.2, y: -1.4,"),
+                      "mission.goal", "world.obstacles[1]");
+  expect_config_error(replaced(kExample, "start: {x: 0.0, y: 0.0", "start: {x: -0.9, y: 0.0"), "robot.start",
+                      "wall");
+}
+
+TEST(Scenario, TheLandmarkMustNameAPoster) {
+  expect_config_error(replaced(kExample, "landmark: goal", "landmark: door"), "mission.landmark", "'door'");
+}
+
+TEST(Scenario, PosterImagesComeFromFilesBesideTheScenario) {
+  const auto directory = std::filesystem::temp_directory_path() / "vsnav_scenario_test";
+  std::filesystem::create_directories(directory);
+  cv::imwrite((directory / "poster.png").string(), cv::Mat(40, 30, CV_8UC1, cv::Scalar(77)));
+  const auto scenario = parse_scenario(replaced(kExample, "procedural:7", "poster.png"), directory);
+  EXPECT_EQ(scenario.world.posters[0].texture.cols, 30);
+  EXPECT_EQ(scenario.world.posters[0].texture.at<std::uint8_t>(5, 5), 77);
+  expect_config_error(replaced(kExample, "procedural:7", "missing.png"), "world.posters[0].image", "cannot read");
+  expect_config_error(replaced(kExample, "procedural:7", "procedural:x"), "world.posters[0].image", "SEED");
+}
+
+TEST(Scenario, LoadingAMissingFileIsAnInputError) {
+  EXPECT_THROW(vsnav::sim::load_scenario("/nonexistent/scenario.yaml"), vsnav::InputError);
+}
+
+TEST(Scenario, InvalidYamlIsAConfigError) {
+  EXPECT_THROW(parse_scenario("world: [unclosed", "."), vsnav::ConfigError);
+}
+
+}  // namespace
