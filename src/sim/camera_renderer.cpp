@@ -103,6 +103,15 @@ LevelCameraPose camera_pose_on_robot(const geometry::Pose2& world_T_robot, const
   return {world_T_robot * geometry::Pose2{mount.x, mount.y - right, 0.0}, mount.z};
 }
 
+// Per-row values of a frame: the floor's depth [m] and shading (grey = offset + gain · texture), and the
+// ceiling's grey.
+struct CameraRenderer::RowTables {
+  std::vector<float> floor_depth;
+  std::vector<float> floor_gain;
+  std::vector<float> floor_offset;
+  std::vector<std::uint8_t> ceiling_grey;
+};
+
 // One image column: its ray on the floor plan, origin at the optical centre, scaled so that the ray
 // parameter is the depth Z along the optical axis.
 struct CameraRenderer::ColumnRay {
@@ -127,20 +136,13 @@ CameraRenderer::CameraRenderer(const World& world, const geometry::PinholeCamera
     throw InputError("camera renderer: wall_height must be > 0 m");
   }
 
-  // Walls, then box faces and cylinder sides, share one strip of wall texture, each on its own stretch of it
-  // so that no two surfaces look alike.
-  double strip_length = 0.0;
+  // The walls share one strip of wall texture, box faces and cylinder sides another, each surface on its own
+  // stretch of its strip so that no two look alike. Two strips: adding an obstacle leaves the walls unchanged.
+  double wall_length = 0.0;
   for (const WallSegment& segment : world.wall_segments()) {
-    strip_length += (segment.b - segment.a).norm();
+    wall_length += (segment.b - segment.a).norm();
   }
-  for (const Obstacle& obstacle : world.obstacles) {
-    if (const auto* box = std::get_if<BoxObstacle>(&obstacle)) {
-      strip_length += 2.0 * (box->size.x() + box->size.y());
-    } else {
-      strip_length += 2.0 * geometry::pi * std::get<CylinderObstacle>(obstacle).radius;
-    }
-  }
-  texel_ = std::max(kWallTexel, strip_length / kMaxStripTexels);
+  texel_ = std::max(kWallTexel, wall_length / kMaxStripTexels);
 
   double offset = 0.0;
   for (const WallSegment& segment : world.wall_segments()) {
@@ -149,24 +151,28 @@ CameraRenderer::CameraRenderer(const World& world, const geometry::PinholeCamera
     walls_.push_back({segment.a, segment.b, offset / texel_, length, side_shade({-along.y(), along.x()}, 0.7)});
     offset += length;
   }
+  double obstacle_offset = 0.0;
   std::mt19937_64 albedo_rng(world.texture_seed ^ 0x0b5fac1e5ULL);
   for (const Obstacle& obstacle : world.obstacles) {
     const float albedo = static_cast<float>(std::uniform_real_distribution<double>(0.55, 0.85)(albedo_rng));
-    obstacles_.push_back({obstacle, obstacle_height(obstacle), albedo, offset / texel_});
+    obstacles_.push_back({obstacle, obstacle_height(obstacle), albedo, obstacle_offset / texel_});
     if (const auto* box = std::get_if<BoxObstacle>(&obstacle)) {
-      offset += 2.0 * (box->size.x() + box->size.y());
+      obstacle_offset += 2.0 * (box->size.x() + box->size.y());
     } else {
-      offset += 2.0 * geometry::pi * std::get<CylinderObstacle>(obstacle).radius;
+      obstacle_offset += 2.0 * geometry::pi * std::get<CylinderObstacle>(obstacle).radius;
     }
   }
 
   const double contrast = appearance.texture_contrast;
-  const int strip_texels = std::max(2, static_cast<int>(std::ceil(offset / texel_)) + 2);
   const int height_texels = std::max(2, static_cast<int>(std::ceil(world.wall_height / texel_)) + 2);
   // Finest features 4 cm: finer ones would alias on distant walls, which have no mip-map.
-  wall_strip_ = make_value_noise(world.texture_seed, strip_texels, height_texels,
-                                 std::max(1, static_cast<int>(std::lround(0.04 / texel_))), kWallMean,
-                                 kWallAmplitude * contrast);
+  const int finest_cell = std::max(1, static_cast<int>(std::lround(0.04 / texel_)));
+  const auto strip = [&](double length, std::uint64_t seed) {
+    return make_value_noise(seed, std::max(2, static_cast<int>(std::ceil(length / texel_)) + 2), height_texels,
+                            finest_cell, kWallMean, kWallAmplitude * contrast);
+  };
+  wall_strip_ = strip(offset, world.texture_seed);
+  obstacle_strip_ = strip(obstacle_offset, world.texture_seed + 2);
   floor_tile_ = make_value_noise(world.texture_seed + 1, kFloorTile, kFloorTile, 4, kFloorMean,
                                  kFloorAmplitude * contrast);
 
@@ -208,6 +214,28 @@ void CameraRenderer::render(const LevelCameraPose& pose, cv::Mat& image) const {
   const int height = camera_.height();
   const auto& k = camera_.intrinsics();
 
+  // Floor and ceiling depend on the row only (a level camera): their depth and shading, once per frame.
+  RowTables tables;
+  tables.floor_depth.resize(height);
+  tables.floor_gain.resize(height);
+  tables.floor_offset.resize(height);
+  tables.ceiling_grey.resize(height);
+  for (int v = 0; v < height; ++v) {
+    const double below = v - k.vc;
+    const double ceiling_depth = below < 0.0 ? k.fv * (wall_height_ - pose.height) / -below : kInfinity;
+    tables.ceiling_grey[v] = to_grey(kCeilingGrey * (0.8 + 0.2 * std::exp(-ceiling_depth / 4.0)));
+    const double depth = below > 0.0 ? k.fv * pose.height / below : 0.0;
+    // Far floor fades to its mean: there one pixel covers many texels and the texture would alias.
+    const double detail = std::clamp(1.0 - depth / 12.0, 0.0, 1.0);
+    const double shade = 0.6 + 0.4 * std::exp(-depth / 6.0);
+    tables.floor_depth[v] = static_cast<float>(depth);
+    tables.floor_gain[v] = static_cast<float>(shade * detail);
+    tables.floor_offset[v] = static_cast<float>(shade * kFloorMean * (1.0 - detail));
+  }
+  if (k.vc >= 0.0 && k.vc < height) {
+    tables.ceiling_grey[static_cast<int>(k.vc)] = to_grey(kFloorMean * 0.6);
+  }
+
   // Rendered column by column into a transposed buffer (each column contiguous), transposed at the end.
   cv::Mat columns(width, height, CV_8U);
   std::vector<std::uint8_t> painted(height);
@@ -218,13 +246,13 @@ void CameraRenderer::render(const LevelCameraPose& pose, cv::Mat& image) const {
   for (int u = 0; u < width; ++u) {
     const double xn = (u - k.uc) / k.fu;
     const ColumnRay ray{origin, forward + xn * right, forward, right, static_cast<double>(u)};
-    render_column(pose, ray, columns.ptr<std::uint8_t>(u), painted.data());
+    render_column(pose, ray, tables, columns.ptr<std::uint8_t>(u), painted.data());
   }
   cv::transpose(columns, image);
 }
 
-void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay& ray, std::uint8_t* out,
-                                   std::uint8_t* painted) const {
+void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay& ray, const RowTables& tables,
+                                   std::uint8_t* out, std::uint8_t* painted) const {
   const int rows = camera_.height();
   const auto& k = camera_.intrinsics();
   const double camera_height = pose.height;
@@ -275,14 +303,14 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
         along = cylinder.radius * (std::atan2(radial.y(), radial.x()) + geometry::pi);
       }
       const float shade = surface.albedo * side_shade(nearest[i].interval.enter_normal, 0.55);
-      const std::uint8_t* strip = wall_strip_.ptr<std::uint8_t>(
-          std::clamp(static_cast<int>(surface.texture_offset + along / texel_), 0, wall_strip_.rows - 1));
+      const std::uint8_t* strip = obstacle_strip_.ptr<std::uint8_t>(
+          std::clamp(static_cast<int>(surface.texture_offset + along / texel_), 0, obstacle_strip_.rows - 1));
       const int v_first = first_row(row_at(enter, top));
       const int v_last = last_row(row_at(enter, 0.0));
       for (int v = v_first; v <= v_last; ++v) {
         if (painted[v] == 0) {
           const double z = camera_height - (v - k.vc) * enter / k.fv;
-          const int texel = std::clamp(static_cast<int>((wall_height_ - z) / texel_), 0, wall_strip_.cols - 1);
+          const int texel = std::clamp(static_cast<int>((wall_height_ - z) / texel_), 0, obstacle_strip_.cols - 1);
           out[v] = to_grey(shade * strip[texel]);
           painted[v] = 1;
         }
@@ -318,38 +346,37 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
   const int ceiling_last = std::min(rows - 1, static_cast<int>(std::ceil(wall_top)) - 1);
   for (int v = 0; v <= ceiling_last; ++v) {
     if (painted[v] == 0) {
-      const double depth = v < k.vc ? k.fv * (wall_height_ - camera_height) / (k.vc - v) : kInfinity;
-      out[v] = to_grey(kCeilingGrey * (0.8 + 0.2 * std::exp(-depth / 4.0)));
+      out[v] = tables.ceiling_grey[v];
     }
   }
-  const Eigen::Vector2d floor_step = ray.direction / kFloorTexel;
-  const Eigen::Vector2d floor_origin = ray.origin / kFloorTexel;
+  const double step_x = ray.direction.x() / kFloorTexel;
+  const double step_y = ray.direction.y() / kFloorTexel;
+  const double origin_x = ray.origin.x() / kFloorTexel;
+  const double origin_y = ray.origin.y() / kFloorTexel;
   for (int v = std::max(0, static_cast<int>(std::floor(wall_bottom)) + 1); v < rows; ++v) {
     if (painted[v] != 0) {
       continue;
     }
-    if (v <= k.vc) {
-      out[v] = to_grey(kFloorMean * 0.6);
+    const float depth = tables.floor_depth[v];
+    if (!(depth > 0.0f)) {
+      out[v] = tables.ceiling_grey[v];  // at or above the horizon: nothing but the far floor
       continue;
     }
-    const double depth = k.fv * camera_height / (v - k.vc);
-    // Far floor fades to its mean: there one pixel covers many texels and the texture would alias.
-    const double detail = std::clamp(1.0 - depth / 12.0, 0.0, 1.0);
-    const double shade = 0.6 + 0.4 * std::exp(-depth / 6.0);
-    const Eigen::Vector2d texel = floor_origin + depth * floor_step;
-    const double fx = std::floor(texel.x());
-    const double fy = std::floor(texel.y());
+    const double texel_x = origin_x + depth * step_x;
+    const double texel_y = origin_y + depth * step_y;
+    const double fx = std::floor(texel_x);
+    const double fy = std::floor(texel_y);
     const int x0 = static_cast<int>(static_cast<long long>(fx) & (kFloorTile - 1));
     const int y0 = static_cast<int>(static_cast<long long>(fy) & (kFloorTile - 1));
     const int x1 = (x0 + 1) & (kFloorTile - 1);
     const int y1 = (y0 + 1) & (kFloorTile - 1);
-    const double ax = texel.x() - fx;
-    const double ay = texel.y() - fy;
+    const float ax = static_cast<float>(texel_x - fx);
+    const float ay = static_cast<float>(texel_y - fy);
     const std::uint8_t* r0 = floor_tile_.ptr<std::uint8_t>(y0);
     const std::uint8_t* r1 = floor_tile_.ptr<std::uint8_t>(y1);
-    const double sample =
-        (1.0 - ay) * (r0[x0] + ax * (r0[x1] - r0[x0])) + ay * (r1[x0] + ax * (r1[x1] - r1[x0]));
-    out[v] = to_grey(shade * (kFloorMean + detail * (sample - kFloorMean)));
+    const float top = r0[x0] + ax * (r0[x1] - r0[x0]);
+    const float sample = top + ay * (r1[x0] + ax * (r1[x1] - r1[x0]) - top);
+    out[v] = to_grey(tables.floor_offset[v] + tables.floor_gain[v] * sample);
   }
 
   if (wall == nullptr) {

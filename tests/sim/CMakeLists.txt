@@ -3,6 +3,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs features2d)
 vsnav_add_test_executable(vsnav_sim_tests
   SOURCES
     ray_intersection_test.cpp
+    camera_renderer_test.cpp
     laser_simulator_test.cpp
     unicycle_motion_test.cpp
     odometry_model_test.cpp

@@ -97,8 +97,9 @@ class CameraRenderer {
     double texture_offset;  // [texel] where its faces start on the wall strip
   };
   struct ColumnRay;
+  struct RowTables;
 
-  void render_column(const LevelCameraPose& pose, const ColumnRay& ray, std::uint8_t* out,
+  void render_column(const LevelCameraPose& pose, const ColumnRay& ray, const RowTables& tables, std::uint8_t* out,
                      std::uint8_t* painted) const;
 
   geometry::PinholeCamera camera_;
@@ -107,7 +108,8 @@ class CameraRenderer {
   std::vector<Wall> walls_;
   std::vector<PosterSurface> posters_;
   std::vector<ObstacleSurface> obstacles_;
-  cv::Mat wall_strip_;   // CV_8U, transposed: one row per texel along the walls, one column per texel of height
+  cv::Mat wall_strip_;      // CV_8U, transposed: one row per texel along the walls, one column per texel of height
+  cv::Mat obstacle_strip_;  // the same for the sides of the obstacles
   cv::Mat floor_tile_;   // CV_8U, periodic, kFloorTile × kFloorTile
   double texel_;         // [m] of wall and floor texels
 };
