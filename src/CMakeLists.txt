@@ -31,6 +31,8 @@ vsnav_add_module(sim
     sim/camera_renderer.cpp
     sim/yaml_fields.cpp
     sim/scenario.cpp
+    sim/ground_truth.cpp
+    sim/scenario_generator.cpp
   DEPENDS geometry
   PUBLIC_LIBS opencv_core
   PRIVATE_LIBS opencv_imgproc opencv_imgcodecs yaml-cpp)

@@ -8,4 +8,5 @@ vsnav_add_test_executable(vsnav_sim_tests
     unicycle_motion_test.cpp
     odometry_model_test.cpp
     scenario_test.cpp
+    scenario_generator_test.cpp
   LIBS vsnav::sim opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d)
