@@ -36,3 +36,13 @@ vsnav_add_module(sim
   DEPENDS geometry
   PUBLIC_LIBS opencv_core
   PRIVATE_LIBS opencv_imgproc opencv_imgcodecs yaml-cpp)
+
+# Cairo has no CMake package; pkg-config finds it (the installed package config does the same).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
+
+vsnav_add_module(report
+  SOURCES
+    report/plot.cpp
+  PUBLIC_LIBS Eigen3::Eigen
+  PRIVATE_LIBS PkgConfig::Cairo)

@@ -17,6 +17,7 @@ add_test(NAME Layering.IncludesPointDownwards
 
 add_subdirectory(geometry)
 add_subdirectory(sim)
+add_subdirectory(report)
 if(VSNAV_BUILD_APPS)
   add_subdirectory(cli)
 endif()
