@@ -33,6 +33,7 @@ vsnav_add_module(sim
     sim/scenario.cpp
     sim/ground_truth.cpp
     sim/scenario_generator.cpp
+    sim/simulation.cpp
   DEPENDS geometry
   PUBLIC_LIBS opencv_core
   PRIVATE_LIBS opencv_imgproc opencv_imgcodecs yaml-cpp)

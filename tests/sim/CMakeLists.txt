@@ -9,4 +9,5 @@ vsnav_add_test_executable(vsnav_sim_tests
     odometry_model_test.cpp
     scenario_test.cpp
     scenario_generator_test.cpp
+    simulation_test.cpp
   LIBS vsnav::sim opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d)

@@ -1,0 +1,76 @@
+#pragma once
+
+// The simulation loop: the robot moves in the world under velocity commands and its sensors sample the
+// world at their own rates, each with its own random stream. What the robot's software may read (images,
+// scans, odometry) is kept apart from the ground truth (true pose, true landmark corners, clearance).
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <random>
+
+#include "vsnav/sim/camera_renderer.hpp"
+#include "vsnav/sim/laser_simulator.hpp"
+#include "vsnav/sim/odometry_model.hpp"
+#include "vsnav/sim/scenario.hpp"
+
+namespace vsnav::sim {
+
+/// The sensor data that fell due during one step: the latest reading of each sensor, stamped with the
+/// time it was taken, or nothing for a sensor that did not fire.
+struct SimulatedReadings {
+  std::optional<double> image_stamp;     //!< [s] when the image (and the right image) was taken
+  std::optional<cv::Mat> image;          //!< 8-bit grey, the (left) camera
+  std::optional<cv::Mat> right_image;    //!< the right camera of a stereo pair, when configured
+  std::optional<SimulatedScan> scan;     //!< the laser
+  std::optional<OdometryReading> odometry;
+};
+
+/// What is true, for tests and metrics only.
+struct GroundTruth {
+  double stamp = 0.0;                 //!< [s]
+  geometry::Pose2 world_T_robot;      //!< true pose
+  UnicycleVelocity velocity;          //!< the velocity the motors executed
+  std::array<std::optional<Eigen::Vector2d>, 4> landmark_corners;  //!< [px] true corners in the camera image
+  bool landmark_fully_visible = false;  //!< all corners in the image and in sight
+  double clearance = 0.0;             //!< [m] from the robot's footprint to the nearest surface
+  bool collided = false;              //!< the robot touched something at some point (it then stopped there)
+};
+
+class Simulation {
+ public:
+  /// Throws InputError when the scenario's sensors are invalid or its landmark has no texture.
+  Simulation(Scenario scenario, std::uint64_t seed);
+
+  /// Executes `command` (clamped to the robot's limits) for `dt` [s] ≥ 0 and returns what the sensors
+  /// produced in [now, now + dt] (a sensor due exactly now fires first). A motion that would overlap a wall
+  /// or obstacle is refused: the robot stays where it touched and `collided` becomes true.
+  SimulatedReadings step(const UnicycleVelocity& command, double dt);
+
+  double time() const { return time_; }
+  GroundTruth ground_truth() const;
+  const Scenario& scenario() const { return scenario_; }
+
+  /// The noise-free image the camera would take with the robot at `world_T_robot`, e.g. the reference image
+  /// at the mission's goal.
+  cv::Mat render_view(const geometry::Pose2& world_T_robot) const;
+
+ private:
+  Scenario scenario_;
+  geometry::PinholeCamera camera_;
+  CameraRenderer renderer_;
+  LaserRayCaster laser_;
+  OdometryModel odometry_;
+  std::mt19937_64 camera_rng_;
+  std::mt19937_64 laser_rng_;
+  double time_ = 0.0;
+  geometry::Pose2 world_T_robot_;
+  UnicycleVelocity velocity_;
+  bool collided_ = false;
+  double next_image_ = 0.0;
+  double next_scan_ = 0.0;
+  double next_odometry_ = 0.0;
+  double last_odometry_ = 0.0;
+};
+
+}  // namespace vsnav::sim

@@ -1,0 +1,114 @@
+#include "vsnav/sim/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "vsnav/error.hpp"
+#include "vsnav/sim/ground_truth.hpp"
+
+namespace vsnav::sim {
+
+namespace {
+
+// Independent streams for each sensor from one seed (SplitMix64 finalizer), so that changing one sensor's
+// rate leaves the noise of the others unchanged.
+std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// Events closer than this are simultaneous: rates given in Hz rarely make exact binary periods.
+constexpr double kTimeEpsilon = 1e-9;
+
+}  // namespace
+
+Simulation::Simulation(Scenario scenario, std::uint64_t seed)
+    : scenario_(std::move(scenario)),
+      camera_((scenario_.sensors.camera.validate(), scenario_.sensors.camera.pinhole())),
+      renderer_(scenario_.world, camera_),
+      laser_(scenario_.world, scenario_.sensors.laser),
+      odometry_(scenario_.sensors.odometry, stream_seed(seed, 0)),
+      camera_rng_(stream_seed(seed, 1)),
+      laser_rng_(stream_seed(seed, 2)),
+      world_T_robot_(scenario_.robot.start) {
+  scenario_.robot.limits.validate();
+  collided_ = robot_clearance(scenario_.world, world_T_robot_.translation(), scenario_.robot.radius) <= 0.0;
+}
+
+SimulatedReadings Simulation::step(const UnicycleVelocity& command, double dt) {
+  if (!(dt >= 0.0 && std::isfinite(dt))) {
+    throw InputError("Simulation::step: dt must be finite and ≥ 0 s (got " + std::to_string(dt) + ")");
+  }
+  velocity_ = clamp_velocity(command, scenario_.robot.limits);
+  const SensorsConfig& sensors = scenario_.sensors;
+  SimulatedReadings readings;
+  const double end = time_ + dt;
+  while (true) {
+    const double next_event = std::min({next_image_, next_scan_, next_odometry_});
+    const double until = std::min(next_event, end);
+    if (until > time_) {
+      const geometry::Pose2 moved = integrate_unicycle(world_T_robot_, velocity_, until - time_);
+      if (robot_clearance(scenario_.world, moved.translation(), scenario_.robot.radius) > 0.0) {
+        world_T_robot_ = moved;
+      } else {
+        collided_ = true;
+      }
+      time_ = until;
+    }
+    if (next_event > end + kTimeEpsilon) {
+      break;
+    }
+    time_ = std::max(time_, next_event);
+    if (next_odometry_ <= time_ + kTimeEpsilon) {
+      // Wheels measure what the motors did; while pressed against an obstacle they slip on the spot.
+      const UnicycleVelocity executed = collided_ ? UnicycleVelocity{} : velocity_;
+      readings.odometry = odometry_.measure(executed, time_ - last_odometry_, time_);
+      last_odometry_ = time_;
+      next_odometry_ += 1.0 / sensors.odometry.rate_hz;
+    }
+    if (next_scan_ <= time_ + kTimeEpsilon) {
+      const geometry::Pose2 world_T_laser = world_T_robot_ * sensors.laser.mount.robot_T_sensor();
+      readings.scan = make_scan(laser_.cast(world_T_laser), sensors.laser, time_, laser_rng_);
+      next_scan_ += 1.0 / sensors.laser.rate_hz;
+    }
+    if (next_image_ <= time_ + kTimeEpsilon) {
+      cv::Mat image = renderer_.render(camera_pose_on_robot(world_T_robot_, sensors.camera.mount));
+      apply_camera_effects(image, sensors.camera, velocity_.omega, camera_rng_);
+      readings.image = image;
+      if (sensors.stereo) {
+        cv::Mat right =
+            renderer_.render(camera_pose_on_robot(world_T_robot_, sensors.camera.mount, sensors.stereo->baseline));
+        apply_camera_effects(right, sensors.camera, velocity_.omega, camera_rng_);
+        readings.right_image = right;
+      }
+      readings.image_stamp = time_;
+      next_image_ += 1.0 / sensors.camera.rate_hz;
+    }
+  }
+  time_ = end;
+  return readings;
+}
+
+GroundTruth Simulation::ground_truth() const {
+  GroundTruth truth;
+  truth.stamp = time_;
+  truth.world_T_robot = world_T_robot_;
+  truth.velocity = velocity_;
+  truth.clearance = robot_clearance(scenario_.world, world_T_robot_.translation(), scenario_.robot.radius);
+  truth.collided = collided_;
+  if (const Poster* landmark = scenario_.world.find_poster(scenario_.mission.landmark)) {
+    const LevelCameraPose pose = camera_pose_on_robot(world_T_robot_, scenario_.sensors.camera.mount);
+    truth.landmark_corners = poster_corners_in_image(*landmark, pose, camera_);
+    truth.landmark_fully_visible = poster_fully_visible(scenario_.world, *landmark, pose, camera_);
+  }
+  return truth;
+}
+
+cv::Mat Simulation::render_view(const geometry::Pose2& world_T_robot) const {
+  return renderer_.render(camera_pose_on_robot(world_T_robot, scenario_.sensors.camera.mount));
+}
+
+}  // namespace vsnav::sim
