@@ -45,5 +45,7 @@ pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
 vsnav_add_module(report
   SOURCES
     report/plot.cpp
+    report/world_plot.cpp
+  DEPENDS sim
   PUBLIC_LIBS Eigen3::Eigen
   PRIVATE_LIBS PkgConfig::Cairo)

@@ -1,7 +1,9 @@
 find_package(CLI11 2.1 REQUIRED CONFIG)
 
-add_executable(vsnav_cli main.cpp command.cpp)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
+
+add_executable(vsnav_cli main.cpp command.cpp world_command.cpp)
 set_target_properties(vsnav_cli PROPERTIES OUTPUT_NAME vsnav)
-target_link_libraries(vsnav_cli PRIVATE vsnav::vsnav CLI11::CLI11)
+target_link_libraries(vsnav_cli PRIVATE vsnav::vsnav CLI11::CLI11 opencv_imgcodecs)
 vsnav_warnings(vsnav_cli)
 install(TARGETS vsnav_cli RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

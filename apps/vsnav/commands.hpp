@@ -6,4 +6,7 @@
 
 namespace vsnav::cli {
 
+// vsnav world: a scenario's map, camera view or laser scan (world_command.cpp).
+void add_world_command(CLI::App& app, Dispatch& dispatch);
+
 }  // namespace vsnav::cli
