@@ -88,6 +88,7 @@ void CameraConfig::validate() const {
   require(noise_sigma >= 0.0 && std::isfinite(noise_sigma), "noise_sigma must be ≥ 0");
   require(shutter_time >= 0.0 && shutter_time <= 1.0, "shutter_time must be in [0, 1] s");
   require(exposure > 0.0 && exposure <= 4.0, "exposure must be in (0, 4]");
+  require(exposure_jitter >= 0.0 && exposure_jitter <= 0.5, "exposure_jitter must be in [0, 0.5]");
 }
 
 geometry::PinholeCamera CameraConfig::pinhole() const {
@@ -481,8 +482,11 @@ void apply_camera_effects(cv::Mat& image, const CameraConfig& config, double tur
     kernel /= cv::sum(kernel)[0];
     cv::filter2D(image, image, -1, kernel, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
   }
-  if (config.exposure != 1.0) {
-    image.convertTo(image, CV_8U, config.exposure);
+  // Drawn for every frame, jitter or not, so that the pixel noise below does not depend on the jitter.
+  const double gain = config.exposure * std::max(0.0, 1.0 + config.exposure_jitter *
+                                                               std::normal_distribution<double>(0.0, 1.0)(rng));
+  if (gain != 1.0) {
+    image.convertTo(image, CV_8U, gain);
   }
   if (config.noise_sigma > 0.0) {
     cv::Mat noisy;

@@ -152,7 +152,8 @@ RobotConfig read_robot(const std::optional<Field>& field) {
 }
 
 CameraConfig read_camera(const Field& field) {
-  field.expect_map({"width", "height", "hfov_deg", "rate_hz", "mount", "noise_sigma", "shutter_time", "exposure"});
+  field.expect_map({"width", "height", "hfov_deg", "rate_hz", "mount", "noise_sigma", "shutter_time", "exposure",
+                    "exposure_jitter"});
   CameraConfig camera;
   if (const auto width = field.find("width")) {
     camera.width = width->integer(16, 8192);
@@ -168,6 +169,7 @@ CameraConfig read_camera(const Field& field) {
   camera.noise_sigma = number_or(field, "noise_sigma", camera.noise_sigma, {0.0, 100.0, false, false, "grey levels"});
   camera.shutter_time = number_or(field, "shutter_time", camera.shutter_time, {0.0, 1.0, false, false, "s"});
   camera.exposure = number_or(field, "exposure", camera.exposure, {0.0, 4.0, true, false, ""});
+  camera.exposure_jitter = number_or(field, "exposure_jitter", camera.exposure_jitter, {0.0, 0.5, false, false, ""});
   return camera;
 }
 

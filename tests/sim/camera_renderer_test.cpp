@@ -242,6 +242,26 @@ TEST(CameraEffects, NoiseHasTheConfiguredSigmaAndTheSeedFixesIt) {
   EXPECT_EQ(cv::norm(image, again, cv::NORM_INF), 0.0);
 }
 
+TEST(CameraEffects, ExposureJitterChangesTheBrightnessFromFrameToFrame) {
+  vsnav::sim::CameraConfig config;
+  config.noise_sigma = 0.0;
+  config.exposure_jitter = 0.1;
+  std::mt19937_64 rng(8);
+  double sum = 0.0, sum_squares = 0.0;
+  const int frames = 400;
+  for (int k = 0; k < frames; ++k) {
+    cv::Mat image(48, 64, CV_8UC1, cv::Scalar(100));
+    vsnav::sim::apply_camera_effects(image, config, 0.0, rng);
+    const double gain = cv::mean(image)[0] / 100.0;
+    sum += gain;
+    sum_squares += gain * gain;
+  }
+  const double mean = sum / frames;
+  // 400 frames: the mean is good to 0.1/20 = 0.005; the spread to about 4 %, plus rounding to grey levels.
+  EXPECT_NEAR(mean, 1.0, 0.02);
+  EXPECT_NEAR(std::sqrt(sum_squares / frames - mean * mean), 0.1, 0.015);
+}
+
 TEST(CameraEffects, TurningSmearsAVerticalEdgeOverTheTurnDuringTheShutter) {
   vsnav::sim::CameraConfig config;
   config.noise_sigma = 0.0;

@@ -36,6 +36,7 @@ struct CameraConfig {
   double noise_sigma = 2.0;            //!< [grey levels] standard deviation of the Gaussian pixel noise, ≥ 0
   double shutter_time = 0.01;          //!< [s] exposure time: turning at ω smears the image by ω·t·f px, ≥ 0
   double exposure = 1.0;               //!< [1] brightness gain (1 = as rendered), in (0, 4]
+  double exposure_jitter = 0.0;        //!< [1] standard deviation of a per-frame relative change of the gain (auto-exposure), [0, 0.5]
 
   /// Throws InputError naming the field when a value is out of its range.
   void validate() const;
@@ -116,7 +117,8 @@ class CameraRenderer {
 
 /// The imperfections of a real camera, applied to a rendered image in place: horizontal motion blur of
 /// |turn_rate|·shutter_time·f_u pixels (a level camera turning about the vertical smears along rows), the
-/// exposure gain, then Gaussian pixel noise. Deterministic given the state of `rng`.
+/// exposure gain exposure·(1 + exposure_jitter·N(0, 1)) drawn for this frame, then Gaussian pixel noise.
+/// Deterministic given the state of `rng`.
 void apply_camera_effects(cv::Mat& image, const CameraConfig& config, double turn_rate, std::mt19937_64& rng);
 
 }  // namespace vsnav::sim
