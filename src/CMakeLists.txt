@@ -31,6 +31,7 @@ vsnav_add_module(sim
     sim/camera_renderer.cpp
     sim/yaml_fields.cpp
     sim/scenario.cpp
+    sim/scenario_writer.cpp
     sim/ground_truth.cpp
     sim/scenario_generator.cpp
     sim/simulation.cpp

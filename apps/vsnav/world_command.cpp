@@ -1,4 +1,5 @@
-// vsnav world SCENARIO.yaml [--out FILE] [--camera-at POSE] [--scan-at POSE] [--seed N]
+// vsnav world (SCENARIO.yaml | --random SEED) [--out FILE] [--camera-at POSE | --scan-at POSE]
+//             [--sensor-noise [--seed N]] [--save-scenario FILE]
 // Checks a scenario by eye: its map, the camera's view or a laser scan from a robot pose.
 
 #include <opencv2/imgcodecs.hpp>
@@ -15,6 +16,7 @@
 #include "vsnav/sim/camera_renderer.hpp"
 #include "vsnav/sim/laser_simulator.hpp"
 #include "vsnav/sim/scenario.hpp"
+#include "vsnav/sim/scenario_generator.hpp"
 
 namespace vsnav::cli {
 
@@ -27,6 +29,8 @@ struct WorldOptions {
   std::string scan_at;
   std::uint64_t seed = 0;
   bool sensor_noise = false;
+  std::optional<std::uint64_t> random;
+  std::string save_scenario;
 };
 
 // "X,Y,HEADING_DEG" in metres and degrees, or the words start / goal.
@@ -51,7 +55,15 @@ int run_world(const WorldOptions& options) {
   if (!options.camera_at.empty() && !options.scan_at.empty()) {
     throw InputError("--camera-at and --scan-at: give one of them per call (each writes its own --out file)");
   }
-  const sim::Scenario scenario = sim::load_scenario(options.scenario);
+  if (options.scenario.empty() == !options.random.has_value()) {
+    throw InputError("give either a SCENARIO file or --random SEED (run 'vsnav world --help')");
+  }
+  const sim::Scenario scenario =
+      options.random ? sim::generate_scenario(*options.random) : sim::load_scenario(options.scenario);
+  if (!options.save_scenario.empty()) {
+    sim::save_scenario(scenario, options.save_scenario);
+    std::cout << "wrote " << options.save_scenario << " (scenario " << scenario.name << ")\n";
+  }
   if (!options.camera_at.empty()) {
     const geometry::Pose2 pose = parse_pose(options.camera_at, "--camera-at", scenario);
     const std::string out = options.out.empty() ? "view.png" : options.out;
@@ -94,7 +106,11 @@ void add_world_command(CLI::App& app, Dispatch& dispatch) {
   auto options = std::make_shared<WorldOptions>();
   CLI::App* world = app.add_subcommand(
       "world", "Check a scenario by eye: draw its map, render the camera's view or plot a laser scan");
-  world->add_option("scenario", options->scenario, "Scenario file (YAML, see docs/sim.md)")->required();
+  world->add_option("scenario", options->scenario, "Scenario file (YAML, see docs/sim.md)");
+  world->add_option("--random", options->random,
+                    "Instead of a file: the random scenario of this seed (generate_scenario, docs/sim.md)");
+  world->add_option("--save-scenario", options->save_scenario,
+                    "Also write the scenario as a YAML file (e.g. to keep a --random one)");
   world->add_option("--out", options->out,
                     "Output file: the map (.png/.svg/.pdf, default map.png), the camera view (.png, default "
                     "view.png) or the scan plot (default scan.png)");

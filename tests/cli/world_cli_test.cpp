@@ -97,6 +97,16 @@ TEST_F(WorldCommand, AMissingFileOrABadPoseIsExit2) {
   EXPECT_EQ(both.exit_code, 2);
 }
 
+TEST_F(WorldCommand, SavesARandomScenarioThatLoadsAgain) {
+  const auto outcome = run_vsnav("world --random 7 --save-scenario '" + path("random.yaml") + "' --out '" +
+                                 path("map.png") + "'");
+  EXPECT_EQ(outcome.exit_code, 0) << outcome.output;
+  EXPECT_TRUE(std::filesystem::exists(path("map.png")));
+  const auto again = run_vsnav("world '" + path("random.yaml") + "' --camera-at goal --out '" + path("view.png") + "'");
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(run_vsnav("world").exit_code, 2);  // neither a file nor --random
+}
+
 TEST_F(WorldCommand, HelpExplainsTheModes) {
   const auto outcome = run_vsnav("world --help");
   EXPECT_EQ(outcome.exit_code, 0);

@@ -179,3 +179,32 @@ TEST(Scenario, InvalidYamlIsAConfigError) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ScenarioToYaml, ReadsBackIntoTheSameScenario) {
+  auto original = parse_scenario(kExample, ".");
+  original.sensors.camera.exposure_jitter = 0.05;
+  const auto copy = parse_scenario(vsnav::sim::scenario_to_yaml(original), ".");
+  EXPECT_EQ(copy.name, original.name);
+  ASSERT_EQ(copy.world.walls.size(), original.world.walls.size());
+  for (std::size_t i = 0; i < copy.world.walls[0].size(); ++i) {
+    EXPECT_NEAR((copy.world.walls[0][i] - original.world.walls[0][i]).norm(), 0.0, 1e-12);
+  }
+  EXPECT_EQ(copy.world.posters[0].image, "procedural:7");
+  EXPECT_EQ(cv::norm(copy.world.posters[0].texture, original.world.posters[0].texture, cv::NORM_INF), 0.0);
+  EXPECT_NEAR(copy.world.posters[0].facing, original.world.posters[0].facing, 1e-12);
+  const auto& box = std::get<vsnav::sim::BoxObstacle>(copy.world.obstacles[0]);
+  EXPECT_NEAR((box.center - std::get<vsnav::sim::BoxObstacle>(original.world.obstacles[0]).center).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(copy.robot.start.theta, original.robot.start.theta, 1e-12);
+  EXPECT_NEAR(copy.robot.limits.max_turn_rate, original.robot.limits.max_turn_rate, 1e-12);
+  EXPECT_NEAR(copy.sensors.laser.fov, original.sensors.laser.fov, 1e-12);
+  EXPECT_EQ(copy.sensors.laser.beams, original.sensors.laser.beams);
+  EXPECT_NEAR(copy.sensors.odometry.track_width_error, original.sensors.odometry.track_width_error, 1e-15);
+  EXPECT_NEAR(copy.sensors.camera.exposure_jitter, 0.05, 1e-15);
+  ASSERT_TRUE(copy.sensors.stereo.has_value());
+  EXPECT_NEAR(copy.mission.goal.x, original.mission.goal.x, 1e-12);
+  EXPECT_EQ(copy.mission.timeout_s, original.mission.timeout_s);
+}
+
+}  // namespace

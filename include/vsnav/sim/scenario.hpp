@@ -66,6 +66,14 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
 /// unique; the sensors sit below the ceiling.
 void validate_scenario(const Scenario& scenario);
 
+/// The scenario as a YAML file that load_scenario reads back into the same scenario (angles in degrees, every
+/// key written, 15 significant digits). Poster images are written as given (`procedural:SEED` or the path the
+/// scenario was read with, relative to its own file).
+std::string scenario_to_yaml(const Scenario& scenario);
+
+/// Writes scenario_to_yaml to `file`; throws InputError when it cannot be written.
+void save_scenario(const Scenario& scenario, const std::filesystem::path& file);
+
 /// The texture of `image` for a poster of `width` × `height` [m]: `procedural:SEED` generates one (about 1 px
 /// per mm, at most 1024 px on a side); anything else is an image file, relative to `base_directory`, read
 /// as grey. Throws ConfigError at `key_path` when the spec is malformed or the file cannot be read.
