@@ -6,8 +6,13 @@ target_link_libraries(vsnav_geometry_bench PRIVATE vsnav::geometry opencv_core o
 vsnav_warnings(vsnav_geometry_bench)
 
 find_package(OpenCV 4 REQUIRED COMPONENTS imgproc)
+
 # The room scene and the allocation counter are the laser tests' own (tests/laser, tests/support).
 add_executable(vsnav_laser_bench laser_bench.cpp "${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp")
 target_include_directories(vsnav_laser_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 target_link_libraries(vsnav_laser_bench PRIVATE vsnav::laser opencv_core opencv_imgproc benchmark::benchmark)
 vsnav_warnings(vsnav_laser_bench)
+
+add_executable(vsnav_sim_bench sim_bench.cpp)
+target_link_libraries(vsnav_sim_bench PRIVATE vsnav::sim opencv_core opencv_imgproc benchmark::benchmark)
+vsnav_warnings(vsnav_sim_bench)

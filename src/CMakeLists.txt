@@ -32,6 +32,7 @@ vsnav_add_module(laser
     laser/scan_file.cpp
   DEPENDS geometry
   PRIVATE_LIBS yaml-cpp)
+
 vsnav_add_module(control
   SOURCES
     control/unicycle.cpp
@@ -49,6 +50,27 @@ vsnav_add_module(control
     control/goal_reaching.cpp
   DEPENDS geometry)
 
+# The simulator knows only geometry (DESIGN.md): OpenCV for its images, yaml-cpp for scenario files.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+vsnav_add_module(sim
+  SOURCES
+    sim/world.cpp
+    sim/ray_intersection.cpp
+    sim/laser_simulator.cpp
+    sim/unicycle_motion.cpp
+    sim/odometry_model.cpp
+    sim/procedural_texture.cpp
+    sim/camera_renderer.cpp
+    sim/yaml_fields.cpp
+    sim/scenario.cpp
+    sim/scenario_writer.cpp
+    sim/ground_truth.cpp
+    sim/scenario_generator.cpp
+    sim/simulation.cpp
+  DEPENDS geometry
+  PUBLIC_LIBS opencv_core
+  PRIVATE_LIBS opencv_imgproc opencv_imgcodecs yaml-cpp)
+
 # Cairo has no CMake package; pkg-config finds it (the installed package config does the same).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
@@ -57,7 +79,8 @@ vsnav_add_module(report
   SOURCES
     report/plot.cpp
     report/laser_plot.cpp
-  DEPENDS laser
+    report/world_plot.cpp
+  DEPENDS laser sim
   PUBLIC_LIBS Eigen3::Eigen
   PRIVATE_LIBS PkgConfig::Cairo)
 

@@ -10,5 +10,7 @@ namespace vsnav::cli {
 void add_laser_command(CLI::App& app, Dispatch& dispatch);
 /// `vsnav experiment NAME [--out DIR]`, `vsnav experiment --list` (experiment_command.cpp).
 void add_experiment_command(CLI::App& app, Dispatch& dispatch);
+// vsnav world: a scenario's map, camera view or laser scan (world_command.cpp).
+void add_world_command(CLI::App& app, Dispatch& dispatch);
 
 }  // namespace vsnav::cli

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   vsnav::cli::Dispatch dispatch;
   vsnav::cli::add_laser_command(app, dispatch);
   vsnav::cli::add_experiment_command(app, dispatch);
+  vsnav::cli::add_world_command(app, dispatch);
 
   try {
     app.parse(argc, argv);
