@@ -16,3 +16,13 @@ vsnav_add_module(geometry
     geometry/path_error.cpp
     geometry/polyline.cpp
   PUBLIC_LIBS Eigen3::Eigen)
+
+# OpenCV: images (cv::Mat, 8-bit grey at the module's boundaries), features, matching, pyramids.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d flann calib3d imgcodecs videoio)
+vsnav_add_module(vision
+  SOURCES
+    vision/homography_fit.cpp
+    vision/robust_homography.cpp
+  DEPENDS geometry
+  PUBLIC_LIBS opencv_core opencv_imgproc opencv_features2d opencv_flann opencv_calib3d opencv_imgcodecs
+              opencv_videoio)

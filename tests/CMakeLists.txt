@@ -16,6 +16,7 @@ add_test(NAME Layering.IncludesPointDownwards
   COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" -P "${PROJECT_SOURCE_DIR}/cmake/CheckModuleIncludes.cmake")
 
 add_subdirectory(geometry)
+add_subdirectory(vision)
 if(VSNAV_BUILD_APPS)
   add_subdirectory(cli)
 endif()
