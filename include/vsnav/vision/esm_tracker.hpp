@@ -1,0 +1,104 @@
+#pragma once
+
+// ESM template tracking of a planar poster (Benhimane & Malis; THESIS §3).
+//
+// The template is the poster region of the reference image, sampled on a grid. The warp is the homography
+// cur_H_ref; its increment lives on sl(3) in normalized template coordinates, H ← H exp(Σ xᵢAᵢ). The cost is
+// the SSD between the warped current image and the template under an affine illumination model,
+// Σ (Ĩ(p) − (a T(p) + b))², minimized over (x, a, b) with the ESM Jacobian ½(∇Ĩ + a∇T)·∂w/∂x, which
+// converges like Newton's method with first derivatives only. A Gaussian pyramid takes large inter-frame
+// motions; samples that leave the current image are masked out; a health check (zero-mean normalized
+// cross-correlation, visible fraction) reports a lost track instead of returning a wrong homography.
+
+#include <Eigen/Core>
+#include <array>
+#include <opencv2/core/mat.hpp>
+#include <vector>
+
+namespace vsnav::vision {
+
+struct EsmParams {
+  int pyramid_levels = 3;          //!< [1] Gaussian pyramid levels, 1 (full resolution only) … 6
+  int sampling_step = 2;           //!< [px] template grid step at full resolution, 1 … 16
+  int max_iterations = 30;         //!< [1] ESM iterations per pyramid level, ≥ 1
+  double convergence_px = 0.005;   //!< [px] stop a level when no template corner moves more than this, > 0
+  bool estimate_gain_bias = true;  //!< estimate the affine illumination change a T + b jointly
+  double min_zncc = 0.7;           //!< [1] ZNCC of warped image and template below this → lost, in [−1, 1]
+  double min_visible_fraction = 0.25;  //!< [1] fraction of the template inside the image below this → lost, (0, 1]
+
+  /// Throws ConfigError naming the field (`esm.<field>`) and its allowed range.
+  void validate() const;
+};
+
+enum class TrackStatus {
+  tracked,  //!< the homography is valid
+  lost,     //!< the poster left the image, is occluded or changed beyond recognition
+};
+
+struct EsmResult {
+  TrackStatus status = TrackStatus::lost;
+  Eigen::Matrix3d cur_H_ref = Eigen::Matrix3d::Identity();  //!< pixel homography reference → current
+  double zncc = 0.0;              //!< [1] ZNCC over the visible template samples at full resolution
+  double visible_fraction = 0.0;  //!< [1] fraction of the template samples inside the current image
+  double gain = 1.0;              //!< [1] a of the illumination model Ĩ ≈ a T + b
+  double bias = 0.0;              //!< [grey level] b of the illumination model
+  int iterations = 0;             //!< [1] ESM iterations over all levels
+};
+
+/// State: the template's pyramid and every quantity that depends only on it (sample grid, grey levels, their
+/// gradients), computed once; and the working buffers, sized once, so that tracking allocates nothing per
+/// iteration (only the current image's pyramid, per frame, when its size changes).
+class EsmTracker {
+ public:
+  /// `reference`: 8-bit grey reference image; `ref_corners`: the poster's corners in it [px], in order
+  /// around the quadrilateral. Throws InputError for an empty or non-8-bit-grey image, corners outside it
+  /// or a region too small to track (fewer than 64 grid samples) and ConfigError for invalid params.
+  EsmTracker(const cv::Mat& reference, const std::array<Eigen::Vector2d, 4>& ref_corners, const EsmParams& params = {});
+
+  /// Refines `cur_H_ref_guess` (e.g. the previous frame's homography, or a detection) on `current`
+  /// (8-bit grey, InputError otherwise). Never throws for a bad track: a lost one is a status.
+  EsmResult track(const cv::Mat& current, const Eigen::Matrix3d& cur_H_ref_guess);
+
+  const std::array<Eigen::Vector2d, 4>& reference_corners() const { return ref_corners_; }
+  const EsmParams& params() const { return params_; }
+
+ private:
+  // One pyramid level of the template: a grid of cols × rows samples, stored row-major.
+  struct Level {
+    int cols = 0;
+    int rows = 0;
+    double scale = 1.0;               // level pixels per full-resolution pixel, 2^−l
+    std::vector<float> u;             // normalized template coordinate of each grid column
+    std::vector<float> v;             // … of each grid row
+    std::vector<float> value;         // T at every grid sample
+    std::vector<int> active;          // samples inside the poster whose four neighbours are too
+    std::vector<float> grad_u;        // ∂T/∂u at active samples (normalized coordinates)
+    std::vector<float> grad_v;        // ∂T/∂v
+    double value_mean = 0.0;          // over active samples
+    double value_std = 0.0;
+  };
+
+  struct LevelOutcome {
+    int iterations = 0;
+    bool finite = true;
+  };
+
+  LevelOutcome refine_on_level(int level, const cv::Mat& image, Eigen::Matrix3d& cur_H_norm, double& gain,
+                               double& bias);
+  void warp_grid(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& level_H_norm);
+
+  EsmParams params_;
+  std::array<Eigen::Vector2d, 4> ref_corners_;
+  Eigen::Matrix3d norm_from_ref_ = Eigen::Matrix3d::Identity();  // reference pixels → normalized coordinates
+  Eigen::Matrix3d ref_from_norm_ = Eigen::Matrix3d::Identity();
+  double norm_unit_px_ = 1.0;  // full-resolution pixels per normalized unit
+  std::vector<Level> levels_;
+
+  // Working buffers, sized for the finest level.
+  std::vector<float> warped_;                                         // Ĩ at every grid sample (NaN: outside)
+  Eigen::Matrix<float, Eigen::Dynamic, 10, Eigen::ColMajor> jacobian_;  // ESM Jacobian rows, 0 when masked
+  Eigen::VectorXf residual_;
+  std::vector<cv::Mat> pyramid_;
+};
+
+}  // namespace vsnav::vision

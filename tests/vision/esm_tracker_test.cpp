@@ -1,0 +1,210 @@
+#include "vsnav/vision/esm_tracker.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "support/random.hpp"
+#include "support/synthetic_views.hpp"
+#include "vsnav/error.hpp"
+#include "vsnav/geometry/homography.hpp"
+#include "vsnav/vision/homography_fit.hpp"
+
+namespace vsnav::vision {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+using testutil::Rng;
+using testutil::uniform;
+
+constexpr int kWidth = 640;
+constexpr int kHeight = 480;
+
+Eigen::Matrix3d translation(double x, double y) {
+  Eigen::Matrix3d T = Eigen::Matrix3d::Identity();
+  T(0, 2) = x;
+  T(1, 2) = y;
+  return T;
+}
+
+// A perspective change about the image centre: scale s, rotation φ [rad], projective terms (p, q) [1/px],
+// then a shift.
+Eigen::Matrix3d view_change(double s, double phi, double p, double q, double dx, double dy) {
+  Eigen::Matrix3d M;
+  M << s * std::cos(phi), -s * std::sin(phi), 0.0, s * std::sin(phi), s * std::cos(phi), 0.0, p, q, 1.0;
+  const Eigen::Vector2d c(kWidth / 2.0, kHeight / 2.0);
+  return translation(c.x() + dx, c.y() + dy) * M * translation(-c.x(), -c.y());
+}
+
+class EsmTrackerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    poster_ = testutil::procedural_poster(300, 380, 7);
+    ref_H_poster_ = translation(170.0, 50.0);
+    reference_ = testutil::render_view(poster_, ref_H_poster_, kWidth, kHeight, 0.0, 1);
+    ref_corners_ = testutil::poster_corners_in_view(poster_, ref_H_poster_);
+  }
+
+  cv::Mat view(const Eigen::Matrix3d& cur_H_ref, double noise = 0.0, std::uint64_t seed = 2) const {
+    return testutil::render_view(poster_, cur_H_ref * ref_H_poster_, kWidth, kHeight, noise, seed);
+  }
+
+  double corner_error(const Eigen::Matrix3d& estimated, const Eigen::Matrix3d& truth) const {
+    double worst = 0.0;
+    for (const Eigen::Vector2d& c : ref_corners_) {
+      worst = std::max(worst, ((estimated * c.homogeneous()).hnormalized() - (truth * c.homogeneous()).hnormalized()).norm());
+    }
+    return worst;
+  }
+
+  // The homography that moves each reference corner of `truth` by a random offset of up to `radius` px.
+  Eigen::Matrix3d perturbed(const Eigen::Matrix3d& truth, double radius, Rng& rng) const {
+    std::vector<PointMatch> matches;
+    for (const Eigen::Vector2d& c : ref_corners_) {
+      const Eigen::Vector2d mapped = (truth * c.homogeneous()).hnormalized();
+      matches.push_back({c, mapped + testutil::random_point(rng, radius)});
+    }
+    const auto H = fit_full_homography(matches);
+    EXPECT_TRUE(H.has_value());
+    return *H / (*H)(2, 2);
+  }
+
+  cv::Mat poster_;
+  Eigen::Matrix3d ref_H_poster_;
+  cv::Mat reference_;
+  std::array<Eigen::Vector2d, 4> ref_corners_;
+};
+
+TEST_F(EsmTrackerTest, ConvergesToATenthOfAPixelFromAPerturbedGuess) {
+  EsmTracker tracker(reference_, ref_corners_);
+  Rng rng(1);
+  for (int trial = 0; trial < 10; ++trial) {
+    SCOPED_TRACE(trial);
+    const Eigen::Matrix3d truth = view_change(uniform(rng, 0.7, 1.1), uniform(rng, -0.15, 0.15), uniform(rng, -3e-4, 3e-4),
+                                              uniform(rng, -3e-4, 3e-4), uniform(rng, -20, 20), uniform(rng, -20, 20));
+    const cv::Mat current = view(truth);
+    const EsmResult result = tracker.track(current, perturbed(truth, 8.0, rng));
+    EXPECT_EQ(result.status, TrackStatus::tracked);
+    // Noise-free but resampled twice (render, pyramid): interpolation leaves a few hundredths of a pixel.
+    EXPECT_LT(corner_error(result.cur_H_ref, truth), 0.1);
+    EXPECT_GT(result.zncc, 0.95);
+  }
+}
+
+TEST_F(EsmTrackerTest, ThePyramidWidensTheConvergenceBasinToTwentyFivePixels) {
+  EsmTracker tracker(reference_, ref_corners_);
+  Rng rng(2);
+  int converged = 0;
+  const int trials = 20;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Eigen::Matrix3d truth = view_change(uniform(rng, 0.8, 1.0), uniform(rng, -0.1, 0.1), 0.0, 0.0, 0.0, 0.0);
+    const EsmResult result = tracker.track(view(truth), perturbed(truth, 25.0, rng));
+    converged += (result.status == TrackStatus::tracked && corner_error(result.cur_H_ref, truth) < 0.2) ? 1 : 0;
+  }
+  EXPECT_GE(converged, 19);
+}
+
+TEST_F(EsmTrackerTest, TracksANoisyApproachToATenthOfAPixelAtP95) {
+  EsmTracker tracker(reference_, ref_corners_);
+  std::vector<double> errors;
+  Eigen::Matrix3d estimate = view_change(0.5, 0.05, 1e-4, 0.0, -30.0, 10.0);
+  for (int frame = 0; frame <= 10; ++frame) {
+    const double progress = frame / 10.0;
+    const Eigen::Matrix3d truth =
+        view_change(0.5 + 0.45 * progress, 0.05 * (1 - progress), 1e-4 * (1 - progress), 0.0, -30.0 * (1 - progress), 10.0);
+    const EsmResult result = tracker.track(view(truth, 2.0, static_cast<std::uint64_t>(frame) + 10), estimate);
+    ASSERT_EQ(result.status, TrackStatus::tracked) << "frame " << frame;
+    estimate = result.cur_H_ref;
+    for (const Eigen::Vector2d& c : ref_corners_) {
+      errors.push_back(((estimate * c.homogeneous()).hnormalized() - (truth * c.homogeneous()).hnormalized()).norm());
+    }
+  }
+  std::sort(errors.begin(), errors.end());
+  const double p95 = errors[static_cast<std::size_t>(0.95 * static_cast<double>(errors.size() - 1))];
+  EXPECT_LE(p95, 0.1);  // the target for σ = 2 grey levels
+}
+
+TEST_F(EsmTrackerTest, EstimatesGainAndBiasOfAnIlluminationChange) {
+  EsmTracker tracker(reference_, ref_corners_);
+  Rng rng(3);
+  const Eigen::Matrix3d truth = view_change(0.9, 0.05, 1e-4, 0.0, 10.0, -5.0);
+  cv::Mat current;
+  view(truth).convertTo(current, CV_8U, 0.6, 30.0);  // darker, lower contrast
+  const EsmResult result = tracker.track(current, perturbed(truth, 5.0, rng));
+  EXPECT_EQ(result.status, TrackStatus::tracked);
+  EXPECT_LT(corner_error(result.cur_H_ref, truth), 0.15);
+  EXPECT_NEAR(result.gain, 0.6, 0.03);
+  EXPECT_NEAR(result.bias, 30.0, 5.0);
+}
+
+TEST_F(EsmTrackerTest, KeepsTrackingWhenPartOfThePosterLeavesTheImage) {
+  EsmTracker tracker(reference_, ref_corners_);
+  Rng rng(4);
+  const Eigen::Matrix3d truth = view_change(1.0, 0.0, 0.0, 0.0, 300.0, 0.0);  // 43 % of the poster beyond the right edge
+  const EsmResult result = tracker.track(view(truth), perturbed(truth, 4.0, rng));
+  EXPECT_EQ(result.status, TrackStatus::tracked);
+  EXPECT_LT(corner_error(result.cur_H_ref, truth), 0.2);
+  EXPECT_GT(result.visible_fraction, 0.4);
+  EXPECT_LT(result.visible_fraction, 0.7);
+}
+
+TEST_F(EsmTrackerTest, ReportsALostTrackWhenThePosterLeavesTheImage) {
+  EsmTracker tracker(reference_, ref_corners_);
+  const Eigen::Matrix3d truth = view_change(1.0, 0.0, 0.0, 0.0, 420.0, 0.0);  // under 10 % still visible
+  const EsmResult result = tracker.track(view(truth), truth);
+  EXPECT_EQ(result.status, TrackStatus::lost);
+}
+
+TEST_F(EsmTrackerTest, ReportsALostTrackWhenThePosterIsOccluded) {
+  EsmTracker tracker(reference_, ref_corners_);
+  const Eigen::Matrix3d truth = view_change(0.9, 0.0, 0.0, 0.0, 0.0, 0.0);
+  cv::Mat current = view(truth);
+  // Another textured object (a box in front of the poster) hides 70 % of it.
+  const cv::Mat box = testutil::procedural_poster(640, 480, 1234);
+  const cv::Rect hidden(0, 0, 370, 480);
+  box(hidden).copyTo(current(hidden));
+  const EsmResult result = tracker.track(current, truth);
+  EXPECT_EQ(result.status, TrackStatus::lost);
+  EXPECT_LT(result.zncc, 0.7);
+}
+
+TEST_F(EsmTrackerTest, ReportsALostTrackWhereThereIsNoPoster) {
+  EsmTracker tracker(reference_, ref_corners_);
+  const cv::Mat elsewhere = testutil::procedural_poster(640, 480, 555);
+  const EsmResult result = tracker.track(elsewhere, Eigen::Matrix3d::Identity());
+  EXPECT_EQ(result.status, TrackStatus::lost);
+}
+
+TEST_F(EsmTrackerTest, RejectsImagesThatAreNotGrey) {
+  EXPECT_THAT([&] { EsmTracker(cv::Mat(), ref_corners_); }, ThrowsMessage<InputError>(HasSubstr("empty")));
+  const cv::Mat colour(480, 640, CV_8UC3, cv::Scalar::all(0));
+  EXPECT_THAT([&] { EsmTracker(colour, ref_corners_); }, ThrowsMessage<InputError>(HasSubstr("8-bit single-channel")));
+  EsmTracker tracker(reference_, ref_corners_);
+  EXPECT_THAT([&] { tracker.track(colour, Eigen::Matrix3d::Identity()); },
+              ThrowsMessage<InputError>(HasSubstr("current image must be an 8-bit")));
+}
+
+TEST_F(EsmTrackerTest, RejectsCornersOutsideTheImageOrTooCloseTogether) {
+  std::array<Eigen::Vector2d, 4> outside = ref_corners_;
+  outside[1].x() = 700.0;
+  EXPECT_THAT([&] { EsmTracker(reference_, outside); }, ThrowsMessage<InputError>(HasSubstr("inside the 640×480")));
+  const std::array<Eigen::Vector2d, 4> tiny{Eigen::Vector2d(100, 100), Eigen::Vector2d(108, 100), Eigen::Vector2d(108, 108),
+                                            Eigen::Vector2d(100, 108)};
+  EXPECT_THAT([&] { EsmTracker(reference_, tiny); }, ThrowsMessage<InputError>(HasSubstr("too small to track")));
+}
+
+TEST(EsmParams, RejectsOutOfRangeValuesNamingTheKey) {
+  EsmParams params;
+  params.pyramid_levels = 0;
+  EXPECT_THAT([&] { params.validate(); }, ThrowsMessage<ConfigError>(HasSubstr("esm.pyramid_levels: must lie in 1 … 6")));
+  params = EsmParams{};
+  params.min_visible_fraction = 0.0;
+  EXPECT_THAT([&] { params.validate(); }, ThrowsMessage<ConfigError>(HasSubstr("esm.min_visible_fraction")));
+}
+
+}  // namespace
+}  // namespace vsnav::vision
