@@ -23,7 +23,12 @@ vsnav_add_module(vision
   SOURCES
     vision/homography_fit.cpp
     vision/robust_homography.cpp
+    vision/poster_quad.cpp
     vision/esm_tracker.cpp
+    vision/feature_extractor.cpp
+    vision/feature_matcher.cpp
+    vision/landmark_detector.cpp
+    vision/landmark_tracker.cpp
   DEPENDS geometry
   PUBLIC_LIBS opencv_core opencv_imgproc opencv_features2d opencv_flann opencv_calib3d opencv_imgcodecs
               opencv_videoio)

@@ -1,5 +1,6 @@
 #include "vsnav/vision/esm_tracker.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "vsnav/error.hpp"
+#include "vsnav/vision/poster_quad.hpp"
 
 namespace vsnav::vision {
 namespace {
@@ -57,46 +59,6 @@ void require_grey(const cv::Mat& image, const char* what) {
   }
 }
 
-double signed_area(const std::array<Eigen::Vector2d, 4>& q) {
-  double area = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector2d& a = q[static_cast<std::size_t>(i)];
-    const Eigen::Vector2d& b = q[static_cast<std::size_t>((i + 1) % 4)];
-    area += a.x() * b.y() - a.y() * b.x();
-  }
-  return 0.5 * area;
-}
-
-// True when H maps the quadrilateral onto a convex one of the same orientation with every corner on the
-// same side of the line at infinity: what the image of a poster in front of the camera looks like.
-bool maps_to_plausible_quad(const Eigen::Matrix3d& H, const std::array<Eigen::Vector2d, 4>& corners) {
-  std::array<Eigen::Vector2d, 4> mapped;
-  double w_sign = 0.0;
-  for (std::size_t i = 0; i < 4; ++i) {
-    const Eigen::Vector3d p = H * corners[i].homogeneous();
-    if (!p.allFinite() || std::abs(p.z()) < 1e-12) {
-      return false;
-    }
-    if (w_sign == 0.0) {
-      w_sign = p.z() > 0 ? 1.0 : -1.0;
-    } else if (p.z() * w_sign <= 0.0) {
-      return false;
-    }
-    mapped[i] = p.hnormalized();
-  }
-  const double ref_orientation = signed_area(corners) > 0 ? 1.0 : -1.0;
-  for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector2d& a = mapped[static_cast<std::size_t>(i)];
-    const Eigen::Vector2d& b = mapped[static_cast<std::size_t>((i + 1) % 4)];
-    const Eigen::Vector2d& c = mapped[static_cast<std::size_t>((i + 2) % 4)];
-    const double turn = (b - a).x() * (c - b).y() - (b - a).y() * (c - b).x();
-    if (turn * ref_orientation <= 0.0) {
-      return false;
-    }
-  }
-  return true;
-}
-
 }  // namespace
 
 void EsmParams::validate() const {
@@ -121,7 +83,7 @@ void EsmParams::validate() const {
   }
 }
 
-EsmTracker::EsmTracker(const cv::Mat& reference, const std::array<Eigen::Vector2d, 4>& ref_corners,
+EsmTracker::EsmTracker(const cv::Mat& reference, const Quad& ref_corners,
                        const EsmParams& params)
     : params_(params), ref_corners_(ref_corners) {
   params_.validate();
@@ -140,7 +102,7 @@ EsmTracker::EsmTracker(const cv::Mat& reference, const std::array<Eigen::Vector2
     y_min = std::min(y_min, c.y());
     y_max = std::max(y_max, c.y());
   }
-  if (std::abs(signed_area(ref_corners_)) < 1.0 || !maps_to_plausible_quad(Eigen::Matrix3d::Identity(), ref_corners_)) {
+  if (std::abs(signed_area(ref_corners_)) < 1.0 || !is_plausible_poster_image(Eigen::Matrix3d::Identity(), ref_corners_)) {
     throw InputError("the poster's reference corners must form a convex quadrilateral, in order around it");
   }
   // Normalized template coordinates: centred on the region, ±1 over its larger side, so that the sl(3)
@@ -405,7 +367,7 @@ EsmResult EsmTracker::track(const cv::Mat& current, const Eigen::Matrix3d& cur_H
   result.zncc = health.zncc;
   result.visible_fraction = static_cast<double>(health.visible) / static_cast<double>(levels_.front().active.size());
   const bool healthy = health.zncc >= params_.min_zncc && result.visible_fraction >= params_.min_visible_fraction &&
-                       cur_H_ref.allFinite() && maps_to_plausible_quad(cur_H_ref, ref_corners_);
+                       cur_H_ref.allFinite() && is_plausible_poster_image(cur_H_ref, ref_corners_);
   result.status = healthy ? TrackStatus::tracked : TrackStatus::lost;
   return result;
 }

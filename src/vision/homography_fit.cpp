@@ -1,5 +1,6 @@
 #include "vsnav/vision/homography_fit.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>

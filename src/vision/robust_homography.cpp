@@ -1,5 +1,6 @@
 #include "vsnav/vision/robust_homography.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <string>

@@ -5,6 +5,7 @@
 // optional Gaussian noise. Every random choice takes a seed.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -3,4 +3,8 @@ vsnav_add_test_executable(vsnav_vision_tests
     homography_fit_test.cpp
     robust_homography_test.cpp
     esm_tracker_test.cpp
+    feature_extractor_test.cpp
+    feature_matcher_test.cpp
+    landmark_detector_test.cpp
+    landmark_tracker_test.cpp
   LIBS vsnav::vision)

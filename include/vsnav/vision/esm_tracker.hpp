@@ -15,6 +15,8 @@
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
+#include "vsnav/vision/poster_quad.hpp"
+
 namespace vsnav::vision {
 
 struct EsmParams {
@@ -53,13 +55,13 @@ class EsmTracker {
   /// `reference`: 8-bit grey reference image; `ref_corners`: the poster's corners in it [px], in order
   /// around the quadrilateral. Throws InputError for an empty or non-8-bit-grey image, corners outside it
   /// or a region too small to track (fewer than 64 grid samples) and ConfigError for invalid params.
-  EsmTracker(const cv::Mat& reference, const std::array<Eigen::Vector2d, 4>& ref_corners, const EsmParams& params = {});
+  EsmTracker(const cv::Mat& reference, const Quad& ref_corners, const EsmParams& params = {});
 
   /// Refines `cur_H_ref_guess` (e.g. the previous frame's homography, or a detection) on `current`
   /// (8-bit grey, InputError otherwise). Never throws for a bad track: a lost one is a status.
   EsmResult track(const cv::Mat& current, const Eigen::Matrix3d& cur_H_ref_guess);
 
-  const std::array<Eigen::Vector2d, 4>& reference_corners() const { return ref_corners_; }
+  const Quad& reference_corners() const { return ref_corners_; }
   const EsmParams& params() const { return params_; }
 
  private:
@@ -88,7 +90,7 @@ class EsmTracker {
   void warp_grid(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& level_H_norm);
 
   EsmParams params_;
-  std::array<Eigen::Vector2d, 4> ref_corners_;
+  Quad ref_corners_;
   Eigen::Matrix3d norm_from_ref_ = Eigen::Matrix3d::Identity();  // reference pixels → normalized coordinates
   Eigen::Matrix3d ref_from_norm_ = Eigen::Matrix3d::Identity();
   double norm_unit_px_ = 1.0;  // full-resolution pixels per normalized unit

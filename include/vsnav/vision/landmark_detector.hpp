@@ -1,0 +1,72 @@
+#pragma once
+
+// Finding the poster in a frame from scratch (THESIS §3): features of the frame matched against the
+// reference's, a robust homography, the poster's corners. The reference is known in advance, so its
+// features are computed once, at several scales: a poster seen far away (small) then still meets
+// reference features of its own size, which is what makes a fast detector (ORB) as robust to scale as
+// SIFT at a fraction of its time.
+
+#include <Eigen/Core>
+#include <memory>
+#include <opencv2/core/mat.hpp>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "vsnav/vision/feature_extractor.hpp"
+#include "vsnav/vision/feature_matcher.hpp"
+#include "vsnav/vision/poster_quad.hpp"
+#include "vsnav/vision/robust_homography.hpp"
+
+namespace vsnav::vision {
+
+struct DetectorParams {
+  std::string features = "orb";  //!< extractor name (feature_names())
+  FeatureParams feature_params{.max_features = 1500};  //!< per image (per reference scale)
+  std::vector<double> reference_scales{1.0, 0.7, 0.5, 0.35, 0.25};  //!< [1] scales of the reference model, each in (0, 1]
+  MatchParams matching;   //!< nearest neighbours, ratio test, cross-check
+  RansacParams ransac;    //!< model and thresholds of the robust homography
+  int min_inliers = 15;   //!< [1] fewer RANSAC inliers → not detected, ≥ 4
+  std::uint64_t seed = 1; //!< RANSAC's random seed (the detector is deterministic for a frame sequence)
+
+  /// Throws ConfigError naming the field (`detector.<field>`, or the nested struct's keys).
+  void validate() const;
+};
+
+struct LandmarkDetection {
+  Eigen::Matrix3d cur_H_ref = Eigen::Matrix3d::Identity();  //!< pixel homography reference → frame
+  Quad corners;            //!< [px] the poster's corners in the frame
+  int keypoints = 0;       //!< [1] features found in the frame
+  int matches = 0;         //!< [1] putative matches after the ratio test
+  int inliers = 0;         //!< [1] RANSAC inliers
+  int iterations = 0;      //!< [1] RANSAC samples
+  double rms_px = 0.0;     //!< [px] RMS transfer error of the inliers
+};
+
+/// State: the reference model (multi-scale features, matcher index) and RANSAC's random engine.
+class LandmarkDetector {
+ public:
+  /// `reference`: 8-bit grey image of the poster at the goal; `ref_corners`: the poster in it [px].
+  /// `camera` is needed by the planar RANSAC models (the camera's K and tilt). Throws InputError for a bad
+  /// image or corners or a reference without features, ConfigError for invalid params.
+  LandmarkDetector(const cv::Mat& reference, const Quad& ref_corners, const DetectorParams& params = {},
+                   const std::optional<PlanarCamera>& camera = std::nullopt);
+
+  /// The poster in `frame` (8-bit grey, InputError otherwise), or nothing when it is not found (too few
+  /// matches or inliers, an implausible quadrilateral): a normal outcome.
+  std::optional<LandmarkDetection> detect(const cv::Mat& frame);
+
+  const Quad& reference_corners() const { return ref_corners_; }
+  int reference_feature_count() const { return static_cast<int>(matcher_->reference().keypoints.size()); }
+
+ private:
+  DetectorParams params_;
+  Quad ref_corners_;
+  std::optional<PlanarCamera> camera_;
+  std::unique_ptr<FeatureExtractor> extractor_;
+  std::unique_ptr<FeatureMatcher> matcher_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace vsnav::vision

@@ -1,0 +1,62 @@
+#pragma once
+
+// Detection, then tracking (THESIS §3): the detector finds the poster, ESM follows it frame to frame from
+// the previous homography, and when ESM reports the track lost the detector runs again on that same frame.
+// The detector is fast enough (a multi-scale ORB model of the reference) to run within one frame period,
+// so the robot never has to stop to find its target again (the thesis stops to run SIFT).
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "vsnav/vision/esm_tracker.hpp"
+#include "vsnav/vision/landmark_detector.hpp"
+#include "vsnav/vision/poster_quad.hpp"
+
+namespace vsnav::vision {
+
+struct LandmarkTrackerParams {
+  DetectorParams detector;  //!< how the poster is found from scratch
+  EsmParams esm;            //!< how it is followed
+
+  /// Throws ConfigError naming the field.
+  void validate() const;
+};
+
+enum class LandmarkStatus {
+  tracked,     //!< followed by ESM from the previous frame
+  redetected,  //!< found by the detector (first frame, or after a loss) and refined by ESM
+  lost,        //!< not in this frame (or not recognizable)
+};
+
+/// "tracked", "redetected", "lost".
+const char* to_string(LandmarkStatus status);
+
+struct LandmarkObservation {
+  LandmarkStatus status = LandmarkStatus::lost;
+  Eigen::Matrix3d cur_H_ref = Eigen::Matrix3d::Identity();  //!< valid unless lost
+  Quad corners{};         //!< [px] the poster's corners in the frame, valid unless lost
+  double zncc = 0.0;      //!< [1] ESM's health measure for this frame
+  bool detector_ran = false;  //!< whether this frame needed the detector
+};
+
+/// State: the detector's reference model, the ESM template, and whether the poster is being tracked.
+class LandmarkTracker {
+ public:
+  /// Throws as LandmarkDetector's and EsmTracker's constructors do.
+  LandmarkTracker(const cv::Mat& reference, const Quad& ref_corners, const LandmarkTrackerParams& params = {},
+                  const std::optional<PlanarCamera>& camera = std::nullopt);
+
+  /// The poster in the next frame (8-bit grey).
+  LandmarkObservation update(const cv::Mat& frame);
+
+  /// Forgets the track: the next update runs the detector.
+  void reset() { last_cur_H_ref_.reset(); }
+  bool is_tracking() const { return last_cur_H_ref_.has_value(); }
+
+ private:
+  LandmarkDetector detector_;
+  EsmTracker esm_;
+  std::optional<Eigen::Matrix3d> last_cur_H_ref_;
+};
+
+}  // namespace vsnav::vision

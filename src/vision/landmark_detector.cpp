@@ -1,0 +1,122 @@
+#include "vsnav/vision/landmark_detector.hpp"
+
+#include <Eigen/Geometry>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "vsnav/error.hpp"
+
+namespace vsnav::vision {
+namespace {
+
+cv::Mat poster_mask(cv::Size size, const Quad& corners, double scale) {
+  cv::Mat mask = cv::Mat::zeros(size, CV_8UC1);
+  std::vector<cv::Point> polygon;
+  for (const Eigen::Vector2d& c : corners) {
+    // Pixel centres scale as x_s = (x + ½) s − ½.
+    polygon.emplace_back(static_cast<int>(std::lround((c.x() + 0.5) * scale - 0.5)),
+                         static_cast<int>(std::lround((c.y() + 0.5) * scale - 0.5)));
+  }
+  cv::fillConvexPoly(mask, polygon, cv::Scalar(255));
+  return mask;
+}
+
+}  // namespace
+
+void DetectorParams::validate() const {
+  feature_params.validate();
+  matching.validate();
+  ransac.validate();
+  if (reference_scales.empty()) {
+    throw ConfigError("detector.reference_scales", "must list at least one scale in (0, 1]");
+  }
+  for (const double s : reference_scales) {
+    if (!(s > 0.0 && s <= 1.0)) {
+      throw ConfigError("detector.reference_scales", "every scale must lie in (0, 1] (got " + std::to_string(s) + ")");
+    }
+  }
+  if (min_inliers < 4) {
+    throw ConfigError("detector.min_inliers", "must be ≥ 4 (got " + std::to_string(min_inliers) + ")");
+  }
+}
+
+LandmarkDetector::LandmarkDetector(const cv::Mat& reference, const Quad& ref_corners, const DetectorParams& params,
+                                   const std::optional<PlanarCamera>& camera)
+    : params_(params), ref_corners_(ref_corners), camera_(camera), rng_(params.seed) {
+  params_.validate();
+  if (reference.empty() || reference.type() != CV_8UC1) {
+    throw InputError("the reference image must be a non-empty 8-bit grey image");
+  }
+  for (const Eigen::Vector2d& c : ref_corners_) {
+    if (!c.allFinite() || c.x() < 0.0 || c.y() < 0.0 || c.x() > reference.cols - 1 || c.y() > reference.rows - 1) {
+      throw InputError("the poster's reference corners must lie inside the reference image");
+    }
+  }
+  if (params_.ransac.model != HomographyModel::full && !camera_) {
+    throw InputError("the '" + std::string(to_string(params_.ransac.model)) +
+                     "' RANSAC model needs the camera intrinsics and tilt");
+  }
+  extractor_ = make_feature_extractor(params_.features, params_.feature_params);
+  Features model;
+  model.type = extractor_->descriptor_type();
+  std::vector<cv::Mat> rows;
+  for (const double scale : params_.reference_scales) {
+    cv::Mat image = reference;
+    if (scale < 1.0) {
+      cv::resize(reference, image, cv::Size(), scale, scale, cv::INTER_AREA);
+    }
+    if (image.cols < 16 || image.rows < 16) {
+      continue;
+    }
+    Features at_scale = extractor_->extract(image, poster_mask(image.size(), ref_corners_, scale));
+    for (cv::KeyPoint k : at_scale.keypoints) {
+      k.pt = cv::Point2f(static_cast<float>((k.pt.x + 0.5) / scale - 0.5), static_cast<float>((k.pt.y + 0.5) / scale - 0.5));
+      k.size = static_cast<float>(k.size / scale);
+      model.keypoints.push_back(k);
+    }
+    if (!at_scale.descriptors.empty()) {
+      rows.push_back(at_scale.descriptors);
+    }
+  }
+  if (rows.empty()) {
+    throw InputError("the poster region of the reference image has no " + params_.features +
+                     " features (is it textured, and large enough?)");
+  }
+  cv::vconcat(rows, model.descriptors);
+  matcher_ = std::make_unique<FeatureMatcher>(model, params_.matching);
+}
+
+std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame) {
+  if (frame.empty() || frame.type() != CV_8UC1) {
+    throw InputError("the frame must be a non-empty 8-bit grey image");
+  }
+  const Features features = extractor_->extract(frame);
+  LandmarkDetection detection;
+  detection.keypoints = static_cast<int>(features.keypoints.size());
+  const std::vector<cv::DMatch> matches = matcher_->match(features);
+  detection.matches = static_cast<int>(matches.size());
+  if (detection.matches < params_.min_inliers) {
+    return std::nullopt;
+  }
+  std::vector<PointMatch> points;
+  points.reserve(matches.size());
+  const auto& ref_keypoints = matcher_->reference().keypoints;
+  for (const cv::DMatch& m : matches) {
+    const cv::Point2f& r = ref_keypoints[static_cast<std::size_t>(m.trainIdx)].pt;
+    const cv::Point2f& c = features.keypoints[static_cast<std::size_t>(m.queryIdx)].pt;
+    points.push_back({Eigen::Vector2d(r.x, r.y), Eigen::Vector2d(c.x, c.y)});
+  }
+  const auto estimate = estimate_homography(points, params_.ransac, camera_, rng_);
+  if (!estimate || static_cast<int>(estimate->inliers.size()) < params_.min_inliers ||
+      !is_plausible_poster_image(estimate->cur_H_ref, ref_corners_)) {
+    return std::nullopt;
+  }
+  detection.cur_H_ref = estimate->cur_H_ref;
+  detection.corners = *map_quad(estimate->cur_H_ref, ref_corners_);
+  detection.inliers = static_cast<int>(estimate->inliers.size());
+  detection.iterations = estimate->iterations;
+  detection.rms_px = estimate->rms_px;
+  return detection;
+}
+
+}  // namespace vsnav::vision

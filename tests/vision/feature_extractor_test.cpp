@@ -1,0 +1,121 @@
+#include "vsnav/vision/feature_extractor.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "support/synthetic_views.hpp"
+#include "vsnav/error.hpp"
+#include "vsnav/vision/feature_matcher.hpp"
+
+namespace vsnav::vision {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+// A similarity about the image centre: scale s, rotation φ [rad].
+Eigen::Matrix3d similarity_about_centre(double s, double phi) {
+  Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
+  M.topLeftCorner<2, 2>() << s * std::cos(phi), -s * std::sin(phi), s * std::sin(phi), s * std::cos(phi);
+  Eigen::Matrix3d to_centre = Eigen::Matrix3d::Identity();
+  to_centre.topRightCorner<2, 1>() << -319.5, -239.5;
+  return to_centre.inverse() * M * to_centre;
+}
+
+// The fraction of ratio-test matches that the true homography maps within 3 px: the thesis's "percent of
+// true matches" measured against the putative matches.
+double correct_match_fraction(FeatureExtractor& extractor, const cv::Mat& ref, const cv::Mat& cur,
+                              const Eigen::Matrix3d& cur_H_ref, int* correct_count) {
+  const Features a = extractor.extract(ref);
+  const Features b = extractor.extract(cur);
+  FeatureMatcher matcher(a);
+  const auto matches = matcher.match(b);
+  int correct = 0;
+  for (const cv::DMatch& m : matches) {
+    const cv::Point2f& r = a.keypoints[static_cast<std::size_t>(m.trainIdx)].pt;
+    const cv::Point2f& c = b.keypoints[static_cast<std::size_t>(m.queryIdx)].pt;
+    const Eigen::Vector2d mapped = (cur_H_ref * Eigen::Vector3d(r.x, r.y, 1.0)).hnormalized();
+    correct += (mapped - Eigen::Vector2d(c.x, c.y)).norm() < 3.0 ? 1 : 0;
+  }
+  *correct_count = correct;
+  return matches.empty() ? 0.0 : static_cast<double>(correct) / static_cast<double>(matches.size());
+}
+
+class EveryFeature : public ::testing::TestWithParam<std::string> {
+ protected:
+  static const cv::Mat& poster() {
+    static const cv::Mat texture = testutil::procedural_poster(640, 480, 3);
+    return texture;
+  }
+};
+
+TEST_P(EveryFeature, DescribesEveryKeypointWithTheAdvertisedDescriptorType) {
+  auto extractor = make_feature_extractor(GetParam());
+  EXPECT_EQ(extractor->name(), GetParam());
+  const Features f = extractor->extract(poster());
+  EXPECT_GT(f.keypoints.size(), 50U);
+  EXPECT_EQ(f.descriptors.rows, static_cast<int>(f.keypoints.size()));
+  EXPECT_EQ(f.type, extractor->descriptor_type());
+  EXPECT_EQ(f.descriptors.type(), f.type == DescriptorType::float_l2 ? CV_32F : CV_8U);
+}
+
+TEST_P(EveryFeature, FindsKeypointsOnlyInsideTheMask) {
+  auto extractor = make_feature_extractor(GetParam());
+  cv::Mat mask = cv::Mat::zeros(poster().size(), CV_8UC1);
+  mask(cv::Rect(100, 100, 300, 200)).setTo(255);
+  const Features f = extractor->extract(poster(), mask);
+  EXPECT_GT(f.keypoints.size(), 10U);
+  for (const cv::KeyPoint& k : f.keypoints) {
+    EXPECT_TRUE(cv::Rect2f(99.5f, 99.5f, 301.0f, 201.0f).contains(k.pt)) << k.pt;
+  }
+}
+
+TEST_P(EveryFeature, MatchesMostlyCorrectlyUnderAModerateSimilarity) {
+  auto extractor = make_feature_extractor(GetParam());
+  // MSER + SIFT is upright (MSER gives no orientation): a small rotation only.
+  const double rotation = GetParam() == "mser" ? 0.03 : 0.5;
+  const Eigen::Matrix3d cur_H_ref = similarity_about_centre(0.8, rotation);
+  const cv::Mat cur = testutil::render_view(poster(), cur_H_ref, 640, 480, 1.0, 4);
+  int correct = 0;
+  const double fraction = correct_match_fraction(*extractor, poster(), cur, cur_H_ref, &correct);
+  EXPECT_GT(correct, 30);
+  EXPECT_GT(fraction, 0.6);  // the ratio test leaves mostly true matches on a textured poster
+}
+
+INSTANTIATE_TEST_SUITE_P(Names, EveryFeature, ::testing::Values("sift", "orb", "brisk", "akaze", "mser"),
+                         [](const ::testing::TestParamInfo<std::string>& param_info) { return param_info.param; });
+
+TEST(MakeFeatureExtractor, NamesTheAvailableMethodsForAnUnknownName) {
+  EXPECT_THAT([] { make_feature_extractor("harris"); },
+              ThrowsMessage<InputError>(HasSubstr("available: sift, orb, brisk, akaze, mser")));
+}
+
+TEST(MakeFeatureExtractor, SaysWhenAMethodIsNotInThisBuild) {
+  EXPECT_THAT([] { make_feature_extractor("surf"); }, ThrowsMessage<InputError>(HasSubstr("not available in this build")));
+}
+
+TEST(MakeFeatureExtractor, RejectsANegativeFeatureCount) {
+  EXPECT_THAT([] { make_feature_extractor("orb", FeatureParams{.max_features = -1}); },
+              ThrowsMessage<ConfigError>(HasSubstr("features.max_features")));
+}
+
+TEST(FeatureExtractor, KeepsAtMostTheRequestedNumberOfKeypoints) {
+  const cv::Mat poster = testutil::procedural_poster(640, 480, 3);
+  for (const char* name : {"orb", "brisk", "akaze"}) {
+    auto extractor = make_feature_extractor(name, FeatureParams{.max_features = 40});
+    EXPECT_LE(extractor->extract(poster).keypoints.size(), 40U) << name;
+  }
+}
+
+TEST(FeatureExtractor, RejectsAColourImage) {
+  auto extractor = make_feature_extractor("orb");
+  const cv::Mat colour(100, 100, CV_8UC3, cv::Scalar::all(0));
+  EXPECT_THAT([&] { extractor->extract(colour); }, ThrowsMessage<InputError>(HasSubstr("8-bit single-channel")));
+}
+
+}  // namespace
+}  // namespace vsnav::vision

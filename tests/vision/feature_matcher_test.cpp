@@ -1,0 +1,115 @@
+#include "vsnav/vision/feature_matcher.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+#include <utility>
+
+#include "support/synthetic_views.hpp"
+#include "vsnav/error.hpp"
+
+namespace vsnav::vision {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
+
+struct Pair {
+  Features ref;
+  Features cur;
+};
+
+Pair features_of_a_view_pair(const std::string& name) {
+  const cv::Mat poster = testutil::procedural_poster(640, 480, 5);
+  Eigen::Matrix3d H = Eigen::Matrix3d::Identity();
+  H << 0.9, -0.1, 40.0, 0.1, 0.9, 10.0, 0.0, 0.0, 1.0;
+  const cv::Mat view = testutil::render_view(poster, H, 640, 480, 1.0, 6);
+  auto extractor = make_feature_extractor(name);
+  return {extractor->extract(poster), extractor->extract(view)};
+}
+
+std::set<std::pair<int, int>> as_pairs(const std::vector<cv::DMatch>& matches) {
+  std::set<std::pair<int, int>> pairs;
+  for (const cv::DMatch& m : matches) {
+    pairs.emplace(m.queryIdx, m.trainIdx);
+  }
+  return pairs;
+}
+
+double overlap(const std::vector<cv::DMatch>& a, const std::vector<cv::DMatch>& b) {
+  const auto pa = as_pairs(a);
+  const auto pb = as_pairs(b);
+  int common = 0;
+  for (const auto& p : pa) {
+    common += pb.count(p) > 0 ? 1 : 0;
+  }
+  return static_cast<double>(common) / static_cast<double>(std::max<std::size_t>(pa.size(), 1));
+}
+
+TEST(FeatureMatcher, FlannKdTreesAgreeWithBruteForceOnFloatDescriptors) {
+  const Pair p = features_of_a_view_pair("sift");
+  FeatureMatcher exact(p.ref, MatchParams{.matcher = MatcherKind::brute_force});
+  FeatureMatcher approximate(p.ref, MatchParams{.matcher = MatcherKind::flann});
+  const auto a = exact.match(p.cur);
+  const auto b = approximate.match(p.cur);
+  EXPECT_GT(a.size(), 50U);
+  EXPECT_GT(overlap(a, b), 0.9);  // 64 leaves checked: approximate search misses a few neighbours
+}
+
+TEST(FeatureMatcher, FlannLshAgreesMostlyWithBruteForceOnBinaryDescriptors) {
+  const Pair p = features_of_a_view_pair("orb");
+  FeatureMatcher exact(p.ref, MatchParams{.matcher = MatcherKind::brute_force});
+  FeatureMatcher approximate(p.ref, MatchParams{.matcher = MatcherKind::flann});
+  const auto a = exact.match(p.cur);
+  const auto b = approximate.match(p.cur);
+  EXPECT_GT(a.size(), 50U);
+  EXPECT_GT(overlap(a, b), 0.7);  // LSH is coarser than k-d trees; the ratio test keeps the clear cases
+}
+
+TEST(FeatureMatcher, TheRatioTestKeepsFewerMatches) {
+  const Pair p = features_of_a_view_pair("orb");
+  FeatureMatcher strict(p.ref, MatchParams{.ratio = 0.6});
+  FeatureMatcher none(p.ref, MatchParams{.ratio = 1.0});
+  EXPECT_LT(strict.match(p.cur).size(), none.match(p.cur).size());
+  EXPECT_EQ(none.match(p.cur).size(), p.cur.keypoints.size());  // no test: every query keeps its neighbour
+}
+
+TEST(FeatureMatcher, CrossCheckKeepsOnlyMutualNearestNeighbours) {
+  const Pair p = features_of_a_view_pair("orb");
+  FeatureMatcher checked(p.ref, MatchParams{.ratio = 1.0, .cross_check = true});
+  const auto matches = checked.match(p.cur);
+  EXPECT_GT(matches.size(), 50U);
+  EXPECT_LT(matches.size(), p.cur.keypoints.size());
+  cv::BFMatcher reverse(cv::NORM_HAMMING);
+  std::vector<cv::DMatch> back;
+  reverse.match(p.ref.descriptors, p.cur.descriptors, back);
+  for (const cv::DMatch& m : matches) {
+    EXPECT_EQ(back[static_cast<std::size_t>(m.trainIdx)].trainIdx, m.queryIdx);
+  }
+}
+
+TEST(FeatureMatcher, RejectsDescriptorsOfAnotherKind) {
+  const Pair orb = features_of_a_view_pair("orb");
+  const Pair sift = features_of_a_view_pair("sift");
+  FeatureMatcher matcher(orb.ref);
+  EXPECT_THAT([&] { matcher.match(sift.cur); }, ThrowsMessage<InputError>(HasSubstr("differ in type or length")));
+}
+
+TEST(FeatureMatcher, NeedsReferenceFeatures) {
+  EXPECT_THAT([] { FeatureMatcher matcher{Features{}}; }, ThrowsMessage<InputError>(HasSubstr("reference has no features")));
+}
+
+TEST(MatchParams, RejectsARatioOutsideTheUnitInterval) {
+  EXPECT_THAT([] { MatchParams{.ratio = 1.5}.validate(); }, ThrowsMessage<ConfigError>(HasSubstr("matching.ratio")));
+}
+
+TEST(MatcherKind, RoundTripsThroughItsName) {
+  EXPECT_EQ(matcher_kind_from_string(to_string(MatcherKind::flann)), MatcherKind::flann);
+  EXPECT_EQ(matcher_kind_from_string(to_string(MatcherKind::brute_force)), MatcherKind::brute_force);
+  EXPECT_THAT([] { matcher_kind_from_string("kd"); }, ThrowsMessage<InputError>(HasSubstr("brute-force or flann")));
+}
+
+}  // namespace
+}  // namespace vsnav::vision
