@@ -29,6 +29,8 @@ vsnav_add_module(vision
     vision/feature_matcher.cpp
     vision/landmark_detector.cpp
     vision/landmark_tracker.cpp
+    vision/image_io.cpp
+    vision/image_pair_homography.cpp
   DEPENDS geometry
   PUBLIC_LIBS opencv_core opencv_imgproc opencv_features2d opencv_flann opencv_calib3d opencv_imgcodecs
               opencv_videoio)

@@ -6,4 +6,10 @@
 
 namespace vsnav::cli {
 
+// vsnav homography REF CUR [--model planar|planar-refit|full] [--features NAME] [--json]
+void add_homography_command(CLI::App& app, Dispatch& dispatch);
+
+// vsnav track REF --corners x1,y1,...,x4,y4 (--video FILE | --frames GLOB) [--out FILE.csv]
+void add_track_command(CLI::App& app, Dispatch& dispatch);
+
 }  // namespace vsnav::cli
