@@ -4,3 +4,10 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
 add_executable(vsnav_geometry_bench geometry_bench.cpp)
 target_link_libraries(vsnav_geometry_bench PRIVATE vsnav::geometry opencv_core opencv_calib3d benchmark::benchmark)
 vsnav_warnings(vsnav_geometry_bench)
+
+# The vision benchmarks reuse the tests' synthetic posters and planted matches (tests/support, tests/vision).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d calib3d video)
+add_executable(vsnav_vision_bench vision_bench.cpp)
+target_include_directories(vsnav_vision_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+target_link_libraries(vsnav_vision_bench PRIVATE vsnav::vision opencv_video benchmark::benchmark)
+vsnav_warnings(vsnav_vision_bench)

@@ -1,0 +1,331 @@
+// Hot paths of the vision module, each beside a named baseline measured in the same run:
+//   ESM tracking of a poster under approach  vs  cv::findTransformECC (homography), same frames and guesses
+//   2-point RANSAC at 85 % outliers          vs  cv::findHomography (RANSAC), same matches
+//   4-point RANSAC (ours) at 85 % outliers   (reference: what the 2-point model saves)
+//   poster detection (multi-scale ORB model) vs  SIFT features + matching + RANSAC on the same frames
+// Counters give the accuracy each method reached (corner error p95, rate of correct models, detection
+// success), so that a speed-up is never bought with a wrong answer unseen.
+// Run: build/<preset>/bench/vsnav_vision_bench; the ratios follow the table.
+
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+#include <random>
+#include <vector>
+
+#include "ratio_reporter.hpp"
+#include "support/random.hpp"
+#include "support/synthetic_views.hpp"
+#include "vision/planted_matches.hpp"
+#include "vsnav/vision/esm_tracker.hpp"
+#include "vsnav/vision/feature_matcher.hpp"
+#include "vsnav/vision/landmark_detector.hpp"
+#include "vsnav/vision/robust_homography.hpp"
+
+namespace {
+
+using namespace vsnav::vision;
+
+// ---- ESM vs ECC: a 300 × 382 px poster approached until it is 541 × 665 px (the sequence), noise
+// σ = 2 grey levels, 960 × 720 images. Each method starts every frame from the previous frame's truth.
+struct ApproachSequence {
+  cv::Mat poster = vsnav::testutil::procedural_poster(300, 382, 11);
+  Eigen::Matrix3d ref_H_poster;
+  cv::Mat reference;
+  Quad ref_corners;
+  std::vector<cv::Mat> frames;
+  std::vector<Eigen::Matrix3d> truths;  // cur_H_ref
+
+  ApproachSequence() {
+    ref_H_poster << 1, 0, 330, 0, 1, 169, 0, 0, 1;
+    reference = vsnav::testutil::render_view(poster, ref_H_poster, 960, 720, 0.0, 1);
+    ref_corners = vsnav::testutil::poster_corners_in_view(poster, ref_H_poster);
+    const int count = 30;
+    for (int k = 0; k < count; ++k) {
+      const double t = k / (count - 1.0);
+      const double s = 1.0 + 0.8 * t;  // 300 → 541 px wide
+      Eigen::Matrix3d H;
+      H << s, 0.02 * t, 480 - 480 * s + 15 * t, -0.01 * t, s * 0.97, 360 - 360 * s, 2e-5 * t, 0, 1;
+      truths.push_back(H);
+      frames.push_back(vsnav::testutil::render_view(poster, H * ref_H_poster, 960, 720, 2.0, 100 + k));
+    }
+  }
+
+  double p95_corner_error(const std::vector<Eigen::Matrix3d>& estimates) const {
+    std::vector<double> errors;
+    for (std::size_t k = 0; k < estimates.size(); ++k) {
+      for (const Eigen::Vector2d& c : ref_corners) {
+        errors.push_back(((estimates[k] * c.homogeneous()).hnormalized() - (truths[k] * c.homogeneous()).hnormalized()).norm());
+      }
+    }
+    std::sort(errors.begin(), errors.end());
+    return errors.empty() ? 0.0 : errors[static_cast<std::size_t>(0.95 * static_cast<double>(errors.size() - 1))];
+  }
+};
+
+const ApproachSequence& approach() {
+  static const ApproachSequence sequence;
+  return sequence;
+}
+
+void BM_EsmTrackFrame(benchmark::State& state) {
+  const ApproachSequence& seq = approach();
+  EsmTracker tracker(seq.reference, seq.ref_corners);
+  std::vector<Eigen::Matrix3d> estimates(seq.frames.size());
+  std::size_t k = 1;
+  for (auto _ : state) {
+    estimates[k] = tracker.track(seq.frames[k], seq.truths[k - 1]).cur_H_ref;
+    k = k + 1 < seq.frames.size() ? k + 1 : 1;
+  }
+  estimates[0] = seq.truths[0];
+  for (std::size_t i = 1; i < seq.frames.size(); ++i) {
+    estimates[i] = tracker.track(seq.frames[i], seq.truths[i - 1]).cur_H_ref;
+  }
+  state.counters["corner_p95_px"] = seq.p95_corner_error(estimates);
+}
+BENCHMARK(BM_EsmTrackFrame)->Unit(benchmark::kMillisecond);
+
+void BM_EsmTrackFrame_Baseline_OpenCvFindTransformECC(benchmark::State& state) {
+  const ApproachSequence& seq = approach();
+  // ECC aligns the poster region of the reference (the template) with the frame; its warp maps template
+  // coordinates to frame coordinates: cur_H_ref · (template offset).
+  const cv::Rect roi(330, 169, 300, 382);
+  const cv::Mat templ = seq.reference(roi).clone();
+  Eigen::Matrix3d offset = Eigen::Matrix3d::Identity();
+  offset(0, 2) = roi.x;
+  offset(1, 2) = roi.y;
+  const auto run = [&](std::size_t i) {
+    cv::Mat warp;
+    cv::eigen2cv(Eigen::Matrix3d(seq.truths[i - 1] * offset), warp);
+    warp.convertTo(warp, CV_32F);
+    try {
+      cv::findTransformECC(templ, seq.frames[i], warp, cv::MOTION_HOMOGRAPHY,
+                           cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 50, 1e-6), cv::noArray(), 1);
+    } catch (const cv::Exception&) {
+      // ECC throws when it diverges; the error counter then shows it.
+    }
+    Eigen::Matrix3f H;
+    cv::cv2eigen(warp, H);
+    return Eigen::Matrix3d(H.cast<double>() * offset.inverse());
+  };
+  std::size_t k = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(run(k));
+    k = k + 1 < seq.frames.size() ? k + 1 : 1;
+  }
+  std::vector<Eigen::Matrix3d> estimates(seq.frames.size());
+  estimates[0] = seq.truths[0];
+  for (std::size_t i = 1; i < seq.frames.size(); ++i) {
+    estimates[i] = run(i);
+  }
+  state.counters["corner_p95_px"] = seq.p95_corner_error(estimates);
+}
+BENCHMARK(BM_EsmTrackFrame_Baseline_OpenCvFindTransformECC)->Unit(benchmark::kMillisecond);
+
+// ---- RANSAC at 85 % outliers: 200 matches of a planar scene (THESIS §2.1), σ = 0.5 px.
+struct RansacScenes {
+  std::vector<vsnav::testutil::PlantedMatches> scenes;
+  std::vector<Eigen::Matrix3d> truths;
+
+  explicit RansacScenes(double outlier_ratio) {
+    vsnav::testutil::Rng rng(7);
+    for (int s = 0; s < 100; ++s) {
+      const Eigen::Matrix3d truth =
+          vsnav::testutil::tilted_pixel_homography(vsnav::testutil::random_planar_level_homography(rng), 0.0);
+      truths.push_back(truth);
+      scenes.push_back(vsnav::testutil::planted_matches(truth, 200, outlier_ratio, 0.5, rng));
+    }
+  }
+};
+
+const RansacScenes& scenes_85() {
+  static const RansacScenes scenes(0.85);
+  return scenes;
+}
+
+template <typename Estimate>
+void run_ransac_benchmark(benchmark::State& state, Estimate estimate) {
+  const RansacScenes& s = scenes_85();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(estimate(s.scenes[k].matches));
+    k = (k + 1) % s.scenes.size();
+  }
+  int correct = 0;
+  for (std::size_t i = 0; i < s.scenes.size(); ++i) {
+    const auto H = estimate(s.scenes[i].matches);
+    correct += (H && vsnav::testutil::mean_corner_error_px(*H, s.truths[i]) < 2.0) ? 1 : 0;
+  }
+  state.counters["correct_rate"] = static_cast<double>(correct) / static_cast<double>(s.scenes.size());
+}
+
+void BM_Ransac85PercentOutliers(benchmark::State& state) {
+  RansacParams params;
+  params.model = HomographyModel::planar;
+  std::mt19937_64 rng(1);
+  const PlanarCamera camera{vsnav::testutil::test_camera_K(), 0.0};
+  run_ransac_benchmark(state, [&](const std::vector<PointMatch>& m) -> std::optional<Eigen::Matrix3d> {
+    const auto e = estimate_homography(m, params, camera, rng);
+    return e ? std::optional<Eigen::Matrix3d>(e->cur_H_ref) : std::nullopt;
+  });
+}
+BENCHMARK(BM_Ransac85PercentOutliers)->Unit(benchmark::kMillisecond);
+
+void BM_Ransac85PercentOutliers_Baseline_OpenCvFindHomography(benchmark::State& state) {
+  run_ransac_benchmark(state, [](const std::vector<PointMatch>& m) -> std::optional<Eigen::Matrix3d> {
+    std::vector<cv::Point2f> ref;
+    std::vector<cv::Point2f> cur;
+    for (const PointMatch& p : m) {
+      ref.emplace_back(static_cast<float>(p.ref.x()), static_cast<float>(p.ref.y()));
+      cur.emplace_back(static_cast<float>(p.cur.x()), static_cast<float>(p.cur.y()));
+    }
+    const cv::Mat H = cv::findHomography(ref, cur, cv::RANSAC, 3.0, cv::noArray(), 2000, 0.995);
+    if (H.empty()) {
+      return std::nullopt;
+    }
+    Eigen::Matrix3d E;
+    cv::cv2eigen(H, E);
+    return E;
+  });
+}
+BENCHMARK(BM_Ransac85PercentOutliers_Baseline_OpenCvFindHomography)->Unit(benchmark::kMillisecond);
+
+void BM_Ransac85PercentOutliersFourPoint(benchmark::State& state) {
+  RansacParams params;
+  std::mt19937_64 rng(1);
+  run_ransac_benchmark(state, [&](const std::vector<PointMatch>& m) -> std::optional<Eigen::Matrix3d> {
+    const auto e = estimate_homography(m, params, std::nullopt, rng);
+    return e ? std::optional<Eigen::Matrix3d>(e->cur_H_ref) : std::nullopt;
+  });
+}
+BENCHMARK(BM_Ransac85PercentOutliersFourPoint)->Unit(benchmark::kMillisecond);
+
+// ---- Detection: 640 × 480 frames of the poster at scales 1 … 0.3, viewpoint changes and blur.
+struct DetectionFrames {
+  cv::Mat poster = vsnav::testutil::procedural_poster(300, 380, 7);
+  Eigen::Matrix3d ref_H_poster;
+  cv::Mat reference;
+  Quad ref_corners;
+  std::vector<cv::Mat> frames;
+  std::vector<Eigen::Matrix3d> truths;
+
+  DetectionFrames() {
+    ref_H_poster << 1, 0, 170, 0, 1, 50, 0, 0, 1;
+    reference = vsnav::testutil::render_view(poster, ref_H_poster, 640, 480, 0.0, 1);
+    ref_corners = vsnav::testutil::poster_corners_in_view(poster, ref_H_poster);
+    const auto about_centre = [](double s, double phi, double p) {
+      Eigen::Matrix3d M;
+      M << s * std::cos(phi), -s * std::sin(phi), 0, s * std::sin(phi), s * std::cos(phi), 0, p, 0, 1;
+      Eigen::Matrix3d T = Eigen::Matrix3d::Identity();
+      T.topRightCorner<2, 1>() << -320, -240;
+      return Eigen::Matrix3d(T.inverse() * M * T);
+    };
+    int seed = 0;
+    for (const double s : {0.9, 0.7, 0.5, 0.4, 0.3}) {  // scale
+      truths.push_back(about_centre(s, 0.1, 0.0));
+    }
+    for (const double p : {4e-4, 8e-4, 1.2e-3}) {  // viewpoint (projective foreshortening)
+      truths.push_back(about_centre(0.8, 0.0, p));
+    }
+    for (const Eigen::Matrix3d& H : truths) {
+      frames.push_back(vsnav::testutil::render_view(poster, H * ref_H_poster, 640, 480, 1.0, static_cast<std::uint64_t>(++seed)));
+    }
+    for (const double sigma : {1.5, 3.0}) {  // blur
+      const Eigen::Matrix3d H = about_centre(0.8, 0.05, 0.0);
+      cv::Mat blurred;
+      cv::GaussianBlur(vsnav::testutil::render_view(poster, H * ref_H_poster, 640, 480, 1.0, 50), blurred, cv::Size(), sigma);
+      truths.push_back(H);
+      frames.push_back(blurred);
+    }
+  }
+
+  bool correct(const std::optional<Eigen::Matrix3d>& H, std::size_t k) const {
+    if (!H) {
+      return false;
+    }
+    double worst = 0.0;
+    for (const Eigen::Vector2d& c : ref_corners) {
+      worst = std::max(worst, ((*H * c.homogeneous()).hnormalized() - (truths[k] * c.homogeneous()).hnormalized()).norm());
+    }
+    return worst < 5.0;
+  }
+};
+
+const DetectionFrames& detection_frames() {
+  static const DetectionFrames frames;
+  return frames;
+}
+
+template <typename Detect>
+void run_detection_benchmark(benchmark::State& state, Detect detect) {
+  const DetectionFrames& d = detection_frames();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(detect(d.frames[k]));
+    k = (k + 1) % d.frames.size();
+  }
+  int found = 0;
+  for (std::size_t i = 0; i < d.frames.size(); ++i) {
+    found += d.correct(detect(d.frames[i]), i) ? 1 : 0;
+  }
+  state.counters["success_rate"] = static_cast<double>(found) / static_cast<double>(d.frames.size());
+}
+
+void BM_DetectPoster(benchmark::State& state) {
+  const DetectionFrames& d = detection_frames();
+  LandmarkDetector detector(d.reference, d.ref_corners);
+  run_detection_benchmark(state, [&](const cv::Mat& frame) -> std::optional<Eigen::Matrix3d> {
+    const auto found = detector.detect(frame);
+    return found ? std::optional<Eigen::Matrix3d>(found->cur_H_ref) : std::nullopt;
+  });
+}
+BENCHMARK(BM_DetectPoster)->Unit(benchmark::kMillisecond);
+
+void BM_DetectPoster_Baseline_Sift(benchmark::State& state) {
+  const DetectionFrames& d = detection_frames();
+  // The thesis's detector: SIFT on the reference poster (once) and on each frame, ratio-test matches,
+  // OpenCV's RANSAC.
+  const cv::Ptr<cv::SIFT> sift = cv::SIFT::create();
+  std::vector<cv::KeyPoint> ref_keypoints;
+  cv::Mat ref_descriptors;
+  cv::Mat mask = cv::Mat::zeros(d.reference.size(), CV_8UC1);
+  mask(cv::Rect(170, 50, 300, 380)).setTo(255);
+  sift->detectAndCompute(d.reference, mask, ref_keypoints, ref_descriptors);
+  cv::BFMatcher matcher(cv::NORM_L2);
+  run_detection_benchmark(state, [&](const cv::Mat& frame) -> std::optional<Eigen::Matrix3d> {
+    std::vector<cv::KeyPoint> keypoints;
+    cv::Mat descriptors;
+    sift->detectAndCompute(frame, cv::noArray(), keypoints, descriptors);
+    std::vector<std::vector<cv::DMatch>> knn;
+    matcher.knnMatch(descriptors, ref_descriptors, knn, 2);
+    std::vector<cv::Point2f> ref;
+    std::vector<cv::Point2f> cur;
+    for (const auto& m : knn) {
+      if (m.size() == 2 && m[0].distance < 0.8f * m[1].distance) {
+        ref.push_back(ref_keypoints[static_cast<std::size_t>(m[0].trainIdx)].pt);
+        cur.push_back(keypoints[static_cast<std::size_t>(m[0].queryIdx)].pt);
+      }
+    }
+    if (ref.size() < 15) {
+      return std::nullopt;
+    }
+    const cv::Mat H = cv::findHomography(ref, cur, cv::RANSAC, 3.0);
+    if (H.empty()) {
+      return std::nullopt;
+    }
+    Eigen::Matrix3d E;
+    cv::cv2eigen(H, E);
+    return E;
+  });
+}
+BENCHMARK(BM_DetectPoster_Baseline_Sift)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+int main(int argc, char** argv) { return vsnav::bench::run_benchmarks_with_ratios(argc, argv); }
