@@ -35,6 +35,10 @@ void DetectorParams::validate() const {
       throw ConfigError("detector.reference_scales", "every scale must lie in (0, 1] (got " + std::to_string(s) + ")");
     }
   }
+  if (reference_features_per_scale < 10) {
+    throw ConfigError("detector.reference_features_per_scale",
+                      "must be ≥ 10 (got " + std::to_string(reference_features_per_scale) + ")");
+  }
   if (min_inliers < 4) {
     throw ConfigError("detector.min_inliers", "must be ≥ 4 (got " + std::to_string(min_inliers) + ")");
   }
@@ -57,6 +61,10 @@ LandmarkDetector::LandmarkDetector(const cv::Mat& reference, const Quad& ref_cor
                      "' RANSAC model needs the camera intrinsics and tilt");
   }
   extractor_ = make_feature_extractor(params_.features, params_.feature_params);
+  // The reference model keeps fewer features per scale than a frame has: there are several scales, and
+  // matching time grows with the model's size.
+  const auto reference_extractor =
+      make_feature_extractor(params_.features, FeatureParams{.max_features = params_.reference_features_per_scale});
   Features model;
   model.type = extractor_->descriptor_type();
   std::vector<cv::Mat> rows;
@@ -68,7 +76,7 @@ LandmarkDetector::LandmarkDetector(const cv::Mat& reference, const Quad& ref_cor
     if (image.cols < 16 || image.rows < 16) {
       continue;
     }
-    Features at_scale = extractor_->extract(image, poster_mask(image.size(), ref_corners_, scale));
+    Features at_scale = reference_extractor->extract(image, poster_mask(image.size(), ref_corners_, scale));
     for (cv::KeyPoint k : at_scale.keypoints) {
       k.pt = cv::Point2f(static_cast<float>((k.pt.x + 0.5) / scale - 0.5), static_cast<float>((k.pt.y + 0.5) / scale - 0.5));
       k.size = static_cast<float>(k.size / scale);

@@ -23,8 +23,9 @@ namespace vsnav::vision {
 
 struct DetectorParams {
   std::string features = "orb";  //!< extractor name (feature_names())
-  FeatureParams feature_params{.max_features = 1000};  //!< per image (per reference scale)
-  std::vector<double> reference_scales{1.0, 0.6, 0.36, 0.22};  //!< [1] scales of the reference model, each in (0, 1]
+  FeatureParams feature_params{.max_features = 1500};  //!< per frame
+  int reference_features_per_scale = 600;  //!< [1] strongest features kept per reference scale, ≥ 10
+  std::vector<double> reference_scales{1.0, 0.7, 0.5, 0.35, 0.25};  //!< [1] scales of the reference model, each in (0, 1]
   MatchParams matching;   //!< nearest neighbours, ratio test, cross-check
   RansacParams ransac;    //!< model and thresholds of the robust homography
   int min_inliers = 15;   //!< [1] fewer RANSAC inliers → not detected, ≥ 4
