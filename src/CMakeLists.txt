@@ -26,6 +26,7 @@ vsnav_add_module(vision
     vision/poster_quad.cpp
     vision/esm_tracker.cpp
     vision/feature_extractor.cpp
+    vision/brief.cpp
     vision/feature_matcher.cpp
     vision/landmark_detector.cpp
     vision/landmark_tracker.cpp

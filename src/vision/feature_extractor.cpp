@@ -4,6 +4,7 @@
 #include <string>
 
 #include "vsnav/error.hpp"
+#include "vsnav/vision/brief.hpp"
 
 namespace vsnav::vision {
 namespace {
@@ -91,7 +92,7 @@ void FeatureParams::validate() const {
   }
 }
 
-std::vector<std::string> feature_names() { return {"sift", "orb", "brisk", "akaze", "mser"}; }
+std::vector<std::string> feature_names() { return {"sift", "orb", "brisk", "akaze", "mser", "brief"}; }
 
 std::unique_ptr<FeatureExtractor> make_feature_extractor(std::string_view name, const FeatureParams& params) {
   params.validate();
@@ -111,11 +112,14 @@ std::unique_ptr<FeatureExtractor> make_feature_extractor(std::string_view name, 
   if (name == "mser") {
     return std::make_unique<MserSiftFeatures>(n);
   }
+  if (name == "brief") {
+    return make_brief_features(n > 0 ? n : 1000);
+  }
   std::string available;
   for (const std::string& known : feature_names()) {
     available += (available.empty() ? "" : ", ") + known;
   }
-  if (name == "surf" || name == "brief" || name == "freak") {
+  if (name == "surf" || name == "freak") {
     throw InputError("features '" + std::string(name) +
                      "' are not available in this build (Debian's OpenCV has no xfeatures2d); available: " + available);
   }

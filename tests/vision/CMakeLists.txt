@@ -4,6 +4,7 @@ vsnav_add_test_executable(vsnav_vision_tests
     robust_homography_test.cpp
     esm_tracker_test.cpp
     feature_extractor_test.cpp
+    brief_test.cpp
     feature_matcher_test.cpp
     landmark_detector_test.cpp
     landmark_tracker_test.cpp

@@ -8,42 +8,18 @@
 #include <opencv2/imgproc.hpp>
 
 #include "support/synthetic_views.hpp"
+#include "vision/feature_pairs.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/vision/feature_matcher.hpp"
 
 namespace vsnav::vision {
 namespace {
 
+using testutil::correct_match_fraction;
+using testutil::similarity_about_centre;
+
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
-
-// A similarity about the image centre: scale s, rotation φ [rad].
-Eigen::Matrix3d similarity_about_centre(double s, double phi) {
-  Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
-  M.topLeftCorner<2, 2>() << s * std::cos(phi), -s * std::sin(phi), s * std::sin(phi), s * std::cos(phi);
-  Eigen::Matrix3d to_centre = Eigen::Matrix3d::Identity();
-  to_centre.topRightCorner<2, 1>() << -319.5, -239.5;
-  return to_centre.inverse() * M * to_centre;
-}
-
-// The fraction of ratio-test matches that the true homography maps within 3 px: the thesis's "percent of
-// true matches" measured against the putative matches.
-double correct_match_fraction(FeatureExtractor& extractor, const cv::Mat& ref, const cv::Mat& cur,
-                              const Eigen::Matrix3d& cur_H_ref, int* correct_count) {
-  const Features a = extractor.extract(ref);
-  const Features b = extractor.extract(cur);
-  FeatureMatcher matcher(a);
-  const auto matches = matcher.match(b);
-  int correct = 0;
-  for (const cv::DMatch& m : matches) {
-    const cv::Point2f& r = a.keypoints[static_cast<std::size_t>(m.trainIdx)].pt;
-    const cv::Point2f& c = b.keypoints[static_cast<std::size_t>(m.queryIdx)].pt;
-    const Eigen::Vector2d mapped = (cur_H_ref * Eigen::Vector3d(r.x, r.y, 1.0)).hnormalized();
-    correct += (mapped - Eigen::Vector2d(c.x, c.y)).norm() < 3.0 ? 1 : 0;
-  }
-  *correct_count = correct;
-  return matches.empty() ? 0.0 : static_cast<double>(correct) / static_cast<double>(matches.size());
-}
 
 class EveryFeature : public ::testing::TestWithParam<std::string> {
  protected:
@@ -76,8 +52,8 @@ TEST_P(EveryFeature, FindsKeypointsOnlyInsideTheMask) {
 
 TEST_P(EveryFeature, MatchesMostlyCorrectlyUnderAModerateSimilarity) {
   auto extractor = make_feature_extractor(GetParam());
-  // MSER + SIFT is upright (MSER gives no orientation): a small rotation only.
-  const double rotation = GetParam() == "mser" ? 0.03 : 0.5;
+  // MSER + SIFT and BRIEF are upright (no orientation is assigned): a small rotation only.
+  const double rotation = (GetParam() == "mser" || GetParam() == "brief") ? 0.03 : 0.5;
   const Eigen::Matrix3d cur_H_ref = similarity_about_centre(0.8, rotation);
   const cv::Mat cur = testutil::render_view(poster(), cur_H_ref, 640, 480, 1.0, 4);
   int correct = 0;
@@ -86,12 +62,12 @@ TEST_P(EveryFeature, MatchesMostlyCorrectlyUnderAModerateSimilarity) {
   EXPECT_GT(fraction, 0.6);  // the ratio test leaves mostly true matches on a textured poster
 }
 
-INSTANTIATE_TEST_SUITE_P(Names, EveryFeature, ::testing::Values("sift", "orb", "brisk", "akaze", "mser"),
+INSTANTIATE_TEST_SUITE_P(Names, EveryFeature, ::testing::Values("sift", "orb", "brisk", "akaze", "mser", "brief"),
                          [](const ::testing::TestParamInfo<std::string>& param_info) { return param_info.param; });
 
 TEST(MakeFeatureExtractor, NamesTheAvailableMethodsForAnUnknownName) {
   EXPECT_THAT([] { make_feature_extractor("harris"); },
-              ThrowsMessage<InputError>(HasSubstr("available: sift, orb, brisk, akaze, mser")));
+              ThrowsMessage<InputError>(HasSubstr("available: sift, orb, brisk, akaze, mser, brief")));
 }
 
 TEST(MakeFeatureExtractor, SaysWhenAMethodIsNotInThisBuild) {
@@ -105,7 +81,7 @@ TEST(MakeFeatureExtractor, RejectsANegativeFeatureCount) {
 
 TEST(FeatureExtractor, KeepsAtMostTheRequestedNumberOfKeypoints) {
   const cv::Mat poster = testutil::procedural_poster(640, 480, 3);
-  for (const char* name : {"orb", "brisk", "akaze"}) {
+  for (const char* name : {"orb", "brisk", "akaze", "brief"}) {
     auto extractor = make_feature_extractor(name, FeatureParams{.max_features = 40});
     EXPECT_LE(extractor->extract(poster).keypoints.size(), 40U) << name;
   }
