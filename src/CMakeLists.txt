@@ -35,3 +35,13 @@ vsnav_add_module(vision
   DEPENDS geometry
   PUBLIC_LIBS opencv_core opencv_imgproc opencv_features2d opencv_flann opencv_calib3d opencv_imgcodecs
               opencv_videoio)
+
+# Cairo has no CMake package; pkg-config finds it (the installed package config does the same).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
+
+vsnav_add_module(report
+  SOURCES
+    report/plot.cpp
+  PUBLIC_LIBS Eigen3::Eigen
+  PRIVATE_LIBS PkgConfig::Cairo)
