@@ -21,7 +21,7 @@
 
 #include "ratio_reporter.hpp"
 #include "support/random.hpp"
-#include "support/synthetic_views.hpp"
+#include "vsnav/vision/synthetic_views.hpp"
 #include "vision/planted_matches.hpp"
 #include "vsnav/vision/esm_tracker.hpp"
 #include "vsnav/vision/feature_matcher.hpp"
@@ -35,7 +35,7 @@ using namespace vsnav::vision;
 // ---- ESM vs ECC: a 300 × 382 px poster approached until it is 541 × 665 px (the sequence), noise
 // σ = 2 grey levels, 960 × 720 images. Each method starts every frame from the previous frame's truth.
 struct ApproachSequence {
-  cv::Mat poster = vsnav::testutil::procedural_poster(300, 382, 11);
+  cv::Mat poster = vsnav::vision::procedural_poster(300, 382, 11);
   Eigen::Matrix3d ref_H_poster;
   cv::Mat reference;
   Quad ref_corners;
@@ -44,8 +44,8 @@ struct ApproachSequence {
 
   ApproachSequence() {
     ref_H_poster << 1, 0, 330, 0, 1, 169, 0, 0, 1;
-    reference = vsnav::testutil::render_view(poster, ref_H_poster, 960, 720, 0.0, 1);
-    ref_corners = vsnav::testutil::poster_corners_in_view(poster, ref_H_poster);
+    reference = vsnav::vision::render_view(poster, ref_H_poster, 960, 720, 0.0, 1);
+    ref_corners = vsnav::vision::poster_corners_in_view(poster, ref_H_poster);
     const int count = 30;
     for (int k = 0; k < count; ++k) {
       const double t = k / (count - 1.0);
@@ -53,7 +53,7 @@ struct ApproachSequence {
       Eigen::Matrix3d H;
       H << s, 0.02 * t, 480 - 480 * s + 15 * t, -0.01 * t, s * 0.97, 360 - 360 * s, 2e-5 * t, 0, 1;
       truths.push_back(H);
-      frames.push_back(vsnav::testutil::render_view(poster, H * ref_H_poster, 960, 720, 2.0, 100 + k));
+      frames.push_back(vsnav::vision::render_view(poster, H * ref_H_poster, 960, 720, 2.0, 100 + k));
     }
   }
 
@@ -208,7 +208,7 @@ BENCHMARK(BM_Ransac85PercentOutliersFourPoint)->Unit(benchmark::kMillisecond);
 
 // ---- Detection: 640 × 480 frames of the poster at scales 1 … 0.3, viewpoint changes and blur.
 struct DetectionFrames {
-  cv::Mat poster = vsnav::testutil::procedural_poster(300, 380, 7);
+  cv::Mat poster = vsnav::vision::procedural_poster(300, 380, 7);
   Eigen::Matrix3d ref_H_poster;
   cv::Mat reference;
   Quad ref_corners;
@@ -217,8 +217,8 @@ struct DetectionFrames {
 
   DetectionFrames() {
     ref_H_poster << 1, 0, 170, 0, 1, 50, 0, 0, 1;
-    reference = vsnav::testutil::render_view(poster, ref_H_poster, 640, 480, 0.0, 1);
-    ref_corners = vsnav::testutil::poster_corners_in_view(poster, ref_H_poster);
+    reference = vsnav::vision::render_view(poster, ref_H_poster, 640, 480, 0.0, 1);
+    ref_corners = vsnav::vision::poster_corners_in_view(poster, ref_H_poster);
     const auto about_centre = [](double s, double phi, double p) {
       Eigen::Matrix3d M;
       M << s * std::cos(phi), -s * std::sin(phi), 0, s * std::sin(phi), s * std::cos(phi), 0, p, 0, 1;
@@ -234,12 +234,12 @@ struct DetectionFrames {
       truths.push_back(about_centre(0.8, 0.0, p));
     }
     for (const Eigen::Matrix3d& H : truths) {
-      frames.push_back(vsnav::testutil::render_view(poster, H * ref_H_poster, 640, 480, 1.0, static_cast<std::uint64_t>(++seed)));
+      frames.push_back(vsnav::vision::render_view(poster, H * ref_H_poster, 640, 480, 1.0, static_cast<std::uint64_t>(++seed)));
     }
     for (const double sigma : {1.5, 3.0}) {  // blur
       const Eigen::Matrix3d H = about_centre(0.8, 0.05, 0.0);
       cv::Mat blurred;
-      cv::GaussianBlur(vsnav::testutil::render_view(poster, H * ref_H_poster, 640, 480, 1.0, 50), blurred, cv::Size(), sigma);
+      cv::GaussianBlur(vsnav::vision::render_view(poster, H * ref_H_poster, 640, 480, 1.0, 50), blurred, cv::Size(), sigma);
       truths.push_back(H);
       frames.push_back(blurred);
     }

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "support/run_vsnav.hpp"
-#include "support/synthetic_views.hpp"
+#include "vsnav/vision/synthetic_views.hpp"
 
 namespace {
 
@@ -30,7 +30,7 @@ class VisionCli : public ::testing::Test {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     dir_ = fs::temp_directory_path() / ("vsnav_vision_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
-    poster_ = vsnav::testutil::procedural_poster(300, 380, 7);
+    poster_ = vsnav::vision::procedural_poster(300, 380, 7);
     ref_H_poster_ << 1, 0, 170, 0, 1, 50, 0, 0, 1;
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -39,7 +39,7 @@ class VisionCli : public ::testing::Test {
 
   // Writes the view of the poster through cur_H_ref (relative to the reference view) and returns its path.
   std::string write_view(const std::string& name, const Eigen::Matrix3d& cur_H_ref, double noise = 1.0) const {
-    const cv::Mat view = vsnav::testutil::render_view(poster_, cur_H_ref * ref_H_poster_, 640, 480, noise, 3);
+    const cv::Mat view = vsnav::vision::render_view(poster_, cur_H_ref * ref_H_poster_, 640, 480, noise, 3);
     cv::imwrite(path(name), view);
     return path(name);
   }
@@ -97,7 +97,7 @@ TEST_F(VisionCli, HomographyExplainsItsResultInText) {
 TEST_F(VisionCli, HomographyFailsWithExitOneWhenTheImagesShowDifferentThings) {
   const std::string ref = write_view("ref.png", Eigen::Matrix3d::Identity(), 0.0);
   const std::string other = path("other.png");
-  cv::imwrite(other, vsnav::testutil::procedural_poster(640, 480, 4242));
+  cv::imwrite(other, vsnav::vision::procedural_poster(640, 480, 4242));
   const auto outcome = run_vsnav("homography '" + ref + "' '" + other + "' --features orb");
   EXPECT_EQ(outcome.exit_code, 1) << outcome.output;
   EXPECT_THAT(outcome.output, HasSubstr("no homography found"));
@@ -226,7 +226,7 @@ TEST_F(VisionCli, TrackReadsAVideo) {
   }
   const auto truths = sequence_truths();
   for (std::size_t k = 0; k < 4; ++k) {
-    writer.write(vsnav::testutil::render_view(poster_, truths[k] * ref_H_poster_, 640, 480, 1.0, 3));
+    writer.write(vsnav::vision::render_view(poster_, truths[k] * ref_H_poster_, 640, 480, 1.0, 3));
   }
   writer.release();
   const auto outcome = run_vsnav("track '" + ref + "' " + kCorners + " --video '" + video + "'");

@@ -5,14 +5,14 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "support/synthetic_views.hpp"
+#include "vsnav/vision/synthetic_views.hpp"
 #include "vision/feature_pairs.hpp"
 
 namespace vsnav::vision {
 namespace {
 
 const cv::Mat& poster() {
-  static const cv::Mat texture = testutil::procedural_poster(640, 480, 3);
+  static const cv::Mat texture = procedural_poster(640, 480, 3);
   return texture;
 }
 
@@ -60,7 +60,7 @@ TEST(Brief, MatchesUnderSmallRotationsAndNotUnderLargeOnes) {
   auto brief = make_brief_features();
   const auto fraction_at = [&](double degrees) {
     const Eigen::Matrix3d H = testutil::similarity_about_centre(0.95, degrees * 3.14159265358979 / 180.0);
-    const cv::Mat view = testutil::render_view(poster(), H, 640, 480, 1.0, 9);
+    const cv::Mat view = render_view(poster(), H, 640, 480, 1.0, 9);
     int correct = 0;
     return testutil::correct_match_fraction(*brief, poster(), view, H, &correct);
   };

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "support/random.hpp"
-#include "support/synthetic_views.hpp"
+#include "vsnav/vision/synthetic_views.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/homography.hpp"
 #include "vsnav/vision/homography_fit.hpp"
@@ -43,14 +43,14 @@ Eigen::Matrix3d view_change(double s, double phi, double p, double q, double dx,
 class EsmTrackerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    poster_ = testutil::procedural_poster(300, 380, 7);
+    poster_ = procedural_poster(300, 380, 7);
     ref_H_poster_ = translation(170.0, 50.0);
-    reference_ = testutil::render_view(poster_, ref_H_poster_, kWidth, kHeight, 0.0, 1);
-    ref_corners_ = testutil::poster_corners_in_view(poster_, ref_H_poster_);
+    reference_ = render_view(poster_, ref_H_poster_, kWidth, kHeight, 0.0, 1);
+    ref_corners_ = poster_corners_in_view(poster_, ref_H_poster_);
   }
 
   cv::Mat view(const Eigen::Matrix3d& cur_H_ref, double noise = 0.0, std::uint64_t seed = 2) const {
-    return testutil::render_view(poster_, cur_H_ref * ref_H_poster_, kWidth, kHeight, noise, seed);
+    return render_view(poster_, cur_H_ref * ref_H_poster_, kWidth, kHeight, noise, seed);
   }
 
   double corner_error(const Eigen::Matrix3d& estimated, const Eigen::Matrix3d& truth) const {
@@ -164,7 +164,7 @@ TEST_F(EsmTrackerTest, ReportsALostTrackWhenThePosterIsOccluded) {
   const Eigen::Matrix3d truth = view_change(0.9, 0.0, 0.0, 0.0, 0.0, 0.0);
   cv::Mat current = view(truth);
   // Another textured object (a box in front of the poster) hides 70 % of it.
-  const cv::Mat box = testutil::procedural_poster(640, 480, 1234);
+  const cv::Mat box = procedural_poster(640, 480, 1234);
   const cv::Rect hidden(0, 0, 370, 480);
   box(hidden).copyTo(current(hidden));
   const EsmResult result = tracker.track(current, truth);
@@ -174,7 +174,7 @@ TEST_F(EsmTrackerTest, ReportsALostTrackWhenThePosterIsOccluded) {
 
 TEST_F(EsmTrackerTest, ReportsALostTrackWhereThereIsNoPoster) {
   EsmTracker tracker(reference_, ref_corners_);
-  const cv::Mat elsewhere = testutil::procedural_poster(640, 480, 555);
+  const cv::Mat elsewhere = procedural_poster(640, 480, 555);
   const EsmResult result = tracker.track(elsewhere, Eigen::Matrix3d::Identity());
   EXPECT_EQ(result.status, TrackStatus::lost);
 }

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "support/synthetic_views.hpp"
+#include "vsnav/vision/synthetic_views.hpp"
 #include "vision/feature_pairs.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/vision/feature_matcher.hpp"
@@ -24,7 +24,7 @@ using ::testing::ThrowsMessage;
 class EveryFeature : public ::testing::TestWithParam<std::string> {
  protected:
   static const cv::Mat& poster() {
-    static const cv::Mat texture = testutil::procedural_poster(640, 480, 3);
+    static const cv::Mat texture = procedural_poster(640, 480, 3);
     return texture;
   }
 };
@@ -55,7 +55,7 @@ TEST_P(EveryFeature, MatchesMostlyCorrectlyUnderAModerateSimilarity) {
   // MSER + SIFT and BRIEF are upright (no orientation is assigned): a small rotation only.
   const double rotation = (GetParam() == "mser" || GetParam() == "brief") ? 0.03 : 0.5;
   const Eigen::Matrix3d cur_H_ref = similarity_about_centre(0.8, rotation);
-  const cv::Mat cur = testutil::render_view(poster(), cur_H_ref, 640, 480, 1.0, 4);
+  const cv::Mat cur = render_view(poster(), cur_H_ref, 640, 480, 1.0, 4);
   int correct = 0;
   const double fraction = correct_match_fraction(*extractor, poster(), cur, cur_H_ref, &correct);
   EXPECT_GT(correct, 30);
@@ -80,7 +80,7 @@ TEST(MakeFeatureExtractor, RejectsANegativeFeatureCount) {
 }
 
 TEST(FeatureExtractor, KeepsAtMostTheRequestedNumberOfKeypoints) {
-  const cv::Mat poster = testutil::procedural_poster(640, 480, 3);
+  const cv::Mat poster = procedural_poster(640, 480, 3);
   for (const char* name : {"orb", "brisk", "akaze", "brief"}) {
     auto extractor = make_feature_extractor(name, FeatureParams{.max_features = 40});
     EXPECT_LE(extractor->extract(poster).keypoints.size(), 40U) << name;

@@ -7,7 +7,7 @@
 #include <set>
 #include <utility>
 
-#include "support/synthetic_views.hpp"
+#include "vsnav/vision/synthetic_views.hpp"
 #include "vsnav/error.hpp"
 
 namespace vsnav::vision {
@@ -22,10 +22,10 @@ struct Pair {
 };
 
 Pair features_of_a_view_pair(const std::string& name) {
-  const cv::Mat poster = testutil::procedural_poster(640, 480, 5);
+  const cv::Mat poster = procedural_poster(640, 480, 5);
   Eigen::Matrix3d H = Eigen::Matrix3d::Identity();
   H << 0.9, -0.1, 40.0, 0.1, 0.9, 10.0, 0.0, 0.0, 1.0;
-  const cv::Mat view = testutil::render_view(poster, H, 640, 480, 1.0, 6);
+  const cv::Mat view = render_view(poster, H, 640, 480, 1.0, 6);
   auto extractor = make_feature_extractor(name);
   return {extractor->extract(poster), extractor->extract(view)};
 }

@@ -43,7 +43,7 @@ TEST(LandmarkDetector, TheMultiScaleModelFindsAPosterSeenFarAway) {
 TEST(LandmarkDetector, FindsNothingWhereThereIsNoPoster) {
   const LandmarkScene scene;
   LandmarkDetector detector(scene.reference, scene.ref_corners);
-  EXPECT_FALSE(detector.detect(testutil::procedural_poster(640, 480, 777)).has_value());
+  EXPECT_FALSE(detector.detect(procedural_poster(640, 480, 777)).has_value());
 }
 
 TEST(LandmarkDetector, UsesTheConstrainedModelWhenGivenTheCamera) {

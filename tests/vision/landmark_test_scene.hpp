@@ -8,16 +8,16 @@
 #include <cmath>
 #include <opencv2/core/mat.hpp>
 
-#include "support/synthetic_views.hpp"
+#include "vsnav/vision/synthetic_views.hpp"
 #include "vsnav/vision/poster_quad.hpp"
 
 namespace vsnav::testutil {
 
 struct LandmarkScene {
-  cv::Mat poster = procedural_poster(300, 380, 7);
+  cv::Mat poster = vision::procedural_poster(300, 380, 7);
   Eigen::Matrix3d ref_H_poster = (Eigen::Matrix3d() << 1, 0, 170, 0, 1, 50, 0, 0, 1).finished();
-  cv::Mat reference = render_view(poster, ref_H_poster, 640, 480, 0.0, 1);
-  vision::Quad ref_corners = poster_corners_in_view(poster, ref_H_poster);
+  cv::Mat reference = vision::render_view(poster, ref_H_poster, 640, 480, 0.0, 1);
+  vision::Quad ref_corners = vision::poster_corners_in_view(poster, ref_H_poster);
 
   // Scale s, rotation φ [rad], projective terms (p, q) [1/px] about the image centre, then a shift [px].
   static Eigen::Matrix3d view_change(double s, double phi, double p, double q, double dx, double dy) {
@@ -31,7 +31,7 @@ struct LandmarkScene {
   }
 
   cv::Mat view(const Eigen::Matrix3d& cur_H_ref, double noise = 1.0, std::uint64_t seed = 2) const {
-    return render_view(poster, cur_H_ref * ref_H_poster, 640, 480, noise, seed);
+    return vision::render_view(poster, cur_H_ref * ref_H_poster, 640, 480, noise, seed);
   }
 
   // Largest distance [px] between the reference corners mapped by two homographies.

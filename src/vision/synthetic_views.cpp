@@ -1,10 +1,5 @@
-#pragma once
+#include "vsnav/vision/synthetic_views.hpp"
 
-// Images for the vision tests: a procedural poster texture and views of it through a homography, rendered
-// with 2× supersampling (so that a shrinking poster is not aliased) over a textured background, with
-// optional Gaussian noise. Every random choice takes a seed.
-
-#include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
@@ -14,11 +9,16 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-namespace vsnav::testutil {
+#include "vsnav/error.hpp"
+
+namespace vsnav::vision {
 
 // A poster-like texture: a soft gradient, blobs, boxes and strokes of random grey levels at several sizes,
 // lightly smoothed. Corners (boxes) and blobs (disks) so that every detector finds something.
-inline cv::Mat procedural_poster(int width, int height, std::uint64_t seed) {
+cv::Mat procedural_poster(int width, int height, std::uint64_t seed) {
+  if (width < 16 || height < 16) {
+    throw InputError("procedural_poster: the poster must be at least 16 × 16 px");
+  }
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   cv::Mat poster(height, width, CV_8UC1);
@@ -63,7 +63,7 @@ inline cv::Mat procedural_poster(int width, int height, std::uint64_t seed) {
 
 // The view of `poster` through cur_H_poster (poster pixels → image pixels) on a width × height image over a
 // textured background, supersampled 2×, plus Gaussian noise of σ `noise` grey levels.
-inline cv::Mat render_view(const cv::Mat& poster, const Eigen::Matrix3d& cur_H_poster, int width, int height,
+cv::Mat render_view(const cv::Mat& poster, const Eigen::Matrix3d& cur_H_poster, int width, int height,
                            double noise, std::uint64_t seed) {
   // Supersampled pixel centres: x_big = 2 x + ½ … so that resizing by area averages 2×2 blocks back onto x.
   Eigen::Matrix3d up;
@@ -91,15 +91,15 @@ inline cv::Mat render_view(const cv::Mat& poster, const Eigen::Matrix3d& cur_H_p
 }
 
 // The poster's corners (pixel centres of its corner pixels) mapped by cur_H_poster.
-inline std::array<Eigen::Vector2d, 4> poster_corners_in_view(const cv::Mat& poster, const Eigen::Matrix3d& cur_H_poster) {
+Quad poster_corners_in_view(const cv::Mat& poster, const Eigen::Matrix3d& cur_H_poster) {
   const std::array<Eigen::Vector2d, 4> corners{Eigen::Vector2d(0, 0), Eigen::Vector2d(poster.cols - 1, 0),
                                                Eigen::Vector2d(poster.cols - 1, poster.rows - 1),
                                                Eigen::Vector2d(0, poster.rows - 1)};
-  std::array<Eigen::Vector2d, 4> mapped;
+  Quad mapped;
   for (std::size_t i = 0; i < 4; ++i) {
     mapped[i] = (cur_H_poster * corners[i].homogeneous()).hnormalized();
   }
   return mapped;
 }
 
-}  // namespace vsnav::testutil
+}  // namespace vsnav::vision
