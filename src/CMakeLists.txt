@@ -46,3 +46,8 @@ vsnav_add_module(report
     report/plot.cpp
   PUBLIC_LIBS Eigen3::Eigen
   PRIVATE_LIBS PkgConfig::Cairo)
+
+vsnav_add_module(experiments
+  SOURCES
+    experiments/features_eval.cpp
+  DEPENDS geometry vision report)

@@ -12,4 +12,7 @@ void add_homography_command(CLI::App& app, Dispatch& dispatch);
 // vsnav track REF --corners x1,y1,...,x4,y4 (--video FILE | --frames GLOB) [--out FILE.csv]
 void add_track_command(CLI::App& app, Dispatch& dispatch);
 
+// vsnav features-eval [--images DIR] [--out DIR]
+void add_features_eval_command(CLI::App& app, Dispatch& dispatch);
+
 }  // namespace vsnav::cli

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   vsnav::cli::Dispatch dispatch;
   vsnav::cli::add_homography_command(app, dispatch);
   vsnav::cli::add_track_command(app, dispatch);
+  vsnav::cli::add_features_eval_command(app, dispatch);
 
   try {
     app.parse(argc, argv);

@@ -271,4 +271,48 @@ TEST_F(VisionCli, TrackRejectsAGlobThatMatchesNothingAndACorruptFrame) {
   EXPECT_THAT(missing_video.output, HasSubstr("cannot be opened"));
 }
 
+TEST_F(VisionCli, FeaturesEvalWritesTablesAndPlots) {
+  const std::string out = path("eval");
+  const auto outcome = run_vsnav("features-eval --methods orb,brief --frames 3 --trials 2 --out '" + out + "'");
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  for (const char* file : {"features.csv", "features.md", "ransac.csv", "ransac.md", "time_per_frame.png",
+                           "time_per_keypoint.png", "true_matches.png", "percent_true.png", "ransac_correct.png",
+                           "ransac_time.png"}) {
+    EXPECT_GT(fs::file_size(dir_ / "eval" / file), 100U) << file;
+  }
+  const auto features = read_csv(path("eval/features.csv"));
+  // 2 methods × 3 sequences × 2 frames after the reference, and the header.
+  EXPECT_EQ(features.size(), 13U);
+  const auto ransac = read_csv(path("eval/ransac.csv"));
+  EXPECT_EQ(ransac.size(), 19U);  // 6 outlier ratios × 3 models, and the header
+  EXPECT_THAT(outcome.output, HasSubstr("features-eval: 24/24 RANSAC full at 90 % outliers"));  // plain lines off a terminal: 6 feature units, 18 RANSAC
+}
+
+TEST_F(VisionCli, FeaturesEvalBuildsItsSequencesFromTheImagesGiven) {
+  fs::create_directories(dir_ / "posters");
+  cv::imwrite(path("posters/wall.png"), vsnav::vision::procedural_poster(500, 400, 21));
+  const auto outcome = run_vsnav("features-eval --images '" + path("posters") +
+                                 "' --methods orb --frames 2 --trials 1 --out '" + path("eval") + "'");
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  const auto features = read_csv(path("eval/features.csv"));
+  ASSERT_EQ(features.size(), 4U);
+  EXPECT_EQ(features[1][1], "wall/scale");
+}
+
+TEST_F(VisionCli, FeaturesEvalRejectsBadInput) {
+  const auto missing = run_vsnav("features-eval --images '" + path("none") + "' --out '" + path("eval") + "'");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.output, HasSubstr("is not a directory"));
+  fs::create_directories(dir_ / "empty");
+  const auto empty = run_vsnav("features-eval --images '" + path("empty") + "' --out '" + path("eval") + "'");
+  EXPECT_EQ(empty.exit_code, 2);
+  EXPECT_THAT(empty.output, HasSubstr("holds no image file"));
+  const auto method = run_vsnav("features-eval --methods surf --out '" + path("eval") + "'");
+  EXPECT_EQ(method.exit_code, 2);
+  EXPECT_THAT(method.output, HasSubstr("not available in this build"));
+  const auto frames = run_vsnav("features-eval --frames 1 --out '" + path("eval") + "'");
+  EXPECT_EQ(frames.exit_code, 2);
+  EXPECT_THAT(frames.output, HasSubstr("features_eval.frames_per_sequence"));
+}
+
 }  // namespace
