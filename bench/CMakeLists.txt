@@ -1,11 +1,9 @@
 find_package(benchmark 1.5 REQUIRED CONFIG)
-find_package(OpenCV 4 REQUIRED COMPONENTS core calib3d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d calib3d video)
 
 add_executable(vsnav_geometry_bench geometry_bench.cpp)
 target_link_libraries(vsnav_geometry_bench PRIVATE vsnav::geometry opencv_core opencv_calib3d benchmark::benchmark)
 vsnav_warnings(vsnav_geometry_bench)
-
-find_package(OpenCV 4 REQUIRED COMPONENTS imgproc)
 
 # The room scene and the allocation counter are the laser tests' own (tests/laser, tests/support).
 add_executable(vsnav_laser_bench laser_bench.cpp "${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp")
@@ -16,3 +14,9 @@ vsnav_warnings(vsnav_laser_bench)
 add_executable(vsnav_sim_bench sim_bench.cpp)
 target_link_libraries(vsnav_sim_bench PRIVATE vsnav::sim opencv_core opencv_imgproc benchmark::benchmark)
 vsnav_warnings(vsnav_sim_bench)
+
+# The vision benchmarks reuse the tests' synthetic posters and planted matches (tests/support, tests/vision).
+add_executable(vsnav_vision_bench vision_bench.cpp)
+target_include_directories(vsnav_vision_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+target_link_libraries(vsnav_vision_bench PRIVATE vsnav::vision opencv_video benchmark::benchmark)
+vsnav_warnings(vsnav_vision_bench)

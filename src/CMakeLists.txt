@@ -17,6 +17,26 @@ vsnav_add_module(geometry
     geometry/polyline.cpp
   PUBLIC_LIBS Eigen3::Eigen)
 
+# OpenCV: images (cv::Mat, 8-bit grey at the module's boundaries), features, matching, pyramids.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d flann calib3d imgcodecs videoio)
+vsnav_add_module(vision
+  SOURCES
+    vision/homography_fit.cpp
+    vision/robust_homography.cpp
+    vision/poster_quad.cpp
+    vision/esm_tracker.cpp
+    vision/feature_extractor.cpp
+    vision/brief.cpp
+    vision/feature_matcher.cpp
+    vision/landmark_detector.cpp
+    vision/landmark_tracker.cpp
+    vision/image_io.cpp
+    vision/image_pair_homography.cpp
+    vision/synthetic_views.cpp
+  DEPENDS geometry
+  PUBLIC_LIBS opencv_core opencv_imgproc opencv_features2d opencv_flann opencv_calib3d opencv_imgcodecs
+              opencv_videoio)
+
 find_package(yaml-cpp 0.6 REQUIRED)
 vsnav_add_module(laser
   SOURCES
@@ -51,7 +71,6 @@ vsnav_add_module(control
   DEPENDS geometry)
 
 # The simulator knows only geometry (DESIGN.md): OpenCV for its images, yaml-cpp for scenario files.
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 vsnav_add_module(sim
   SOURCES
     sim/world.cpp
@@ -88,11 +107,12 @@ find_package(nlohmann_json 3 REQUIRED CONFIG)
 
 vsnav_add_module(experiments
   SOURCES
+    experiments/features_eval.cpp
     experiments/experiment.cpp
     experiments/avoidance_simulation.cpp
     experiments/avoidance_experiment.cpp
     experiments/point_homography.cpp
     experiments/servo_simulation.cpp
     experiments/servo_experiment.cpp
-  DEPENDS geometry control report
+  DEPENDS geometry vision control report
   PRIVATE_LIBS nlohmann_json::nlohmann_json)

@@ -16,6 +16,7 @@ add_test(NAME Layering.IncludesPointDownwards
   COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" -P "${PROJECT_SOURCE_DIR}/cmake/CheckModuleIncludes.cmake")
 
 add_subdirectory(geometry)
+add_subdirectory(vision)
 add_subdirectory(laser)
 add_subdirectory(control)
 add_subdirectory(sim)

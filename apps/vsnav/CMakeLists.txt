@@ -1,12 +1,14 @@
 find_package(CLI11 2.1 REQUIRED CONFIG)
-find_package(nlohmann_json 3 REQUIRED CONFIG)
-
+find_package(nlohmann_json 3.2 REQUIRED CONFIG)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
 
 add_executable(vsnav_cli
   main.cpp
   command.cpp
+  homography_command.cpp
+  track_command.cpp
   laser_command.cpp
+  features_eval_command.cpp
   experiment_command.cpp
   world_command.cpp)
 set_target_properties(vsnav_cli PROPERTIES OUTPUT_NAME vsnav)

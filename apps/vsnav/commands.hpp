@@ -6,11 +6,17 @@
 
 namespace vsnav::cli {
 
+/// `vsnav homography REF CUR [--model planar|planar-refit|full] [--features NAME] [--json]` (homography_command.cpp).
+void add_homography_command(CLI::App& app, Dispatch& dispatch);
+/// `vsnav track REF --corners x1,y1,...,x4,y4 (--video FILE | --frames GLOB) [--out FILE.csv]` (track_command.cpp).
+void add_track_command(CLI::App& app, Dispatch& dispatch);
 /// `vsnav laser SCAN_FILE`: the laser obstacle pipeline on recorded scans (laser_command.cpp).
 void add_laser_command(CLI::App& app, Dispatch& dispatch);
+/// `vsnav features-eval [--images DIR] [--out DIR]`: the Chapter 1 comparison (features_eval_command.cpp).
+void add_features_eval_command(CLI::App& app, Dispatch& dispatch);
 /// `vsnav experiment NAME [--out DIR]`, `vsnav experiment --list` (experiment_command.cpp).
 void add_experiment_command(CLI::App& app, Dispatch& dispatch);
-// vsnav world: a scenario's map, camera view or laser scan (world_command.cpp).
+/// `vsnav world SCENARIO`: a scenario's map, camera view or laser scan (world_command.cpp).
 void add_world_command(CLI::App& app, Dispatch& dispatch);
 
 }  // namespace vsnav::cli
