@@ -1,31 +1,28 @@
-vsnav_add_test_executable(vsnav_cli_tests
+find_package(nlohmann_json 3.2 REQUIRED CONFIG)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
+
+# vsnav_add_cli_test_executable(NAME SOURCES ... LIBS ...): tests that run the built `vsnav` binary as a
+# user would (tests/support/run_vsnav.hpp). One executable per command group, so that each builds apart.
+function(vsnav_add_cli_test_executable name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBS")
+  vsnav_add_test_executable(${name} SOURCES ${arg_SOURCES} LIBS ${arg_LIBS})
+  target_compile_definitions(${name} PRIVATE "VSNAV_EXECUTABLE=\"$<TARGET_FILE:vsnav_cli>\"")
+  add_dependencies(${name} vsnav_cli)
+endfunction()
+
+vsnav_add_cli_test_executable(vsnav_cli_tests
   SOURCES cli_test.cpp
   LIBS vsnav::geometry)
-target_compile_definitions(vsnav_cli_tests PRIVATE "VSNAV_EXECUTABLE=\"$<TARGET_FILE:vsnav_cli>\"")
-add_dependencies(vsnav_cli_tests vsnav_cli)
-
-find_package(nlohmann_json 3 REQUIRED CONFIG)
-vsnav_add_test_executable(vsnav_laser_cli_tests
-  SOURCES laser_cli_test.cpp
-  LIBS vsnav::laser nlohmann_json::nlohmann_json)
-target_compile_definitions(vsnav_laser_cli_tests PRIVATE "VSNAV_EXECUTABLE=\"$<TARGET_FILE:vsnav_cli>\"")
-add_dependencies(vsnav_laser_cli_tests vsnav_cli)
-vsnav_add_test_executable(vsnav_experiment_cli_tests
-  SOURCES experiment_cli_test.cpp
-  LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(vsnav_experiment_cli_tests PRIVATE "VSNAV_EXECUTABLE=\"$<TARGET_FILE:vsnav_cli>\"")
-add_dependencies(vsnav_experiment_cli_tests vsnav_cli)
-# vsnav world: its own executable, so that each module's CLI tests build apart.
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
-vsnav_add_test_executable(vsnav_world_cli_tests
-  SOURCES world_cli_test.cpp
-  LIBS opencv_core opencv_imgcodecs)
-target_compile_definitions(vsnav_world_cli_tests PRIVATE "VSNAV_EXECUTABLE=\"$<TARGET_FILE:vsnav_cli>\"")
-add_dependencies(vsnav_world_cli_tests vsnav_cli)
-# The vision commands (homography, track): their own executable; it writes its test images with OpenCV.
-find_package(nlohmann_json 3.2 REQUIRED CONFIG)
-vsnav_add_test_executable(vsnav_vision_cli_tests
+# homography, track, features-eval: the tests write their images with OpenCV.
+vsnav_add_cli_test_executable(vsnav_vision_cli_tests
   SOURCES vision_cli_test.cpp
   LIBS vsnav::vision nlohmann_json::nlohmann_json)
-target_compile_definitions(vsnav_vision_cli_tests PRIVATE "VSNAV_EXECUTABLE=\"$<TARGET_FILE:vsnav_cli>\"")
-add_dependencies(vsnav_vision_cli_tests vsnav_cli)
+vsnav_add_cli_test_executable(vsnav_laser_cli_tests
+  SOURCES laser_cli_test.cpp
+  LIBS vsnav::laser nlohmann_json::nlohmann_json)
+vsnav_add_cli_test_executable(vsnav_experiment_cli_tests
+  SOURCES experiment_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+vsnav_add_cli_test_executable(vsnav_world_cli_tests
+  SOURCES world_cli_test.cpp
+  LIBS opencv_core opencv_imgcodecs)
