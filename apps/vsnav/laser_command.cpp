@@ -1,6 +1,7 @@
 // `vsnav laser SCAN_FILE [--out DIR] [--json]`: runs the obstacle pipeline of THESIS §4 on every scan of a
 // CSV or YAML file and writes, per scan, the obstacles as JSON and a drawing like the thesis's Figs 2.4–2.11.
 
+#include <array>
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -8,7 +9,9 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "commands.hpp"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "parameter_checks.hpp"
 #include "vsnav/error.hpp"

@@ -1,6 +1,7 @@
 #include "vsnav/laser/polygonal_chain.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "chain_split.hpp"
 #include "parameter_checks.hpp"

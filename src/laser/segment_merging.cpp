@@ -44,7 +44,7 @@ void merge_segments(std::span<const ScanPoint> points, std::span<const IndexRang
   clusters.close_group();
   // Across the seam, from the last beam round to the first: the same rule with the gap that closes the turn.
   // It matters for a full-turn scanner; a 240° one leaves a 120° gap, which joins only points within the
-  // large-gap distance of each other, a few centimetres from the laser.
+  // large-gap distance of each other, within about 0.1 m of the laser.
   const ScanPoint& last = points[previous->end - 1];
   const ScanPoint& first = points[first_segment->begin];
   if (clusters.size() >= 2 && joins(last, first, first.angle + 2.0 * geometry::pi - last.angle)) {
