@@ -28,8 +28,9 @@ struct LaserOptions {
   std::string scan_file;
   std::string out_dir = "out/laser";
   bool json = false;
-  bool plot = true;
+  bool no_plot = false;
   std::vector<double> laser_pose{0.0, 0.0, 0.0};
+  std::vector<double> envelopes{laser::EnvelopeDistances{}.inner, laser::EnvelopeDistances{}.outer};
   std::vector<std::string> settings;
 };
 
@@ -82,6 +83,9 @@ std::string scan_name(std::size_t index) {
 int run_laser(const LaserOptions& options) {
   const geometry::Pose2 robot_T_laser{options.laser_pose[0], options.laser_pose[1], options.laser_pose[2]};
   laser::ObstacleModel model(params_from(options.settings), robot_T_laser);
+  report::LaserPlotOptions plot_options;
+  plot_options.envelopes = {options.envelopes[0], options.envelopes[1]};
+  laser::validate(plot_options.envelopes);
   const std::vector<laser::LaserScan> scans = laser::read_scan_file(options.scan_file);
   const std::filesystem::path out_dir(options.out_dir);
   std::error_code error;
@@ -100,11 +104,12 @@ int run_laser(const LaserOptions& options) {
       throw InputError("cannot write " + json_path.string());
     }
     std::string written = json_path.string();
-    if (options.plot) {
+    if (!options.no_plot) {
       const std::filesystem::path png_path = out_dir / (scan_name(i) + ".png");
       report::save_laser_figure(model, png_path,
                                 options.scan_file + " — scan " + std::to_string(i) + ", " +
-                                    std::to_string(model.size()) + " obstacle(s)");
+                                    std::to_string(model.size()) + " obstacle(s)",
+                                plot_options);
       written += ", " + png_path.string();
     }
     if (options.json) {
@@ -138,11 +143,16 @@ void add_laser_command(CLI::App& app, Dispatch& dispatch) {
       ->check(CLI::ExistingFile);
   command->add_option("--out", options->out_dir, "directory for the per-scan files")->capture_default_str();
   command->add_flag("--json", options->json, "print every scan's result as one JSON document on stdout");
-  command->add_flag("!--no-plot", options->plot, "write only the JSON files (faster for long logs)");
+  command->add_flag("--no-plot", options->no_plot, "write only the JSON files (faster for long logs)");
   command
       ->add_option("--laser-pose", options->laser_pose,
                    "mounting pose of the laser on the robot, X,Y,THETA [m, m, rad] (default 0,0,0)")
       ->expected(3)
+      ->delimiter(',');
+  command
+      ->add_option("--envelopes", options->envelopes,
+                   "distances d0,d+ [m] of the envelopes drawn round each boundary (THESIS §5; default 0.45,0.7)")
+      ->expected(2)
       ->delimiter(',');
   command
       ->add_option("--set", options->settings,

@@ -159,6 +159,9 @@ TEST_F(LaserCli, BadArgumentsAreUsageErrors) {
   const auto unwritable = run_vsnav("laser '" + scans.string() + "' --out /dev/null/out");
   EXPECT_EQ(unwritable.exit_code, 2);
   EXPECT_THAT(unwritable.output, HasSubstr("cannot create the output directory /dev/null/out"));
+  const auto envelopes = run_vsnav("laser '" + scans.string() + "' --envelopes 0.7,0.45 --out '" + (dir_ / "o").string() + "'");
+  EXPECT_EQ(envelopes.exit_code, 2);
+  EXPECT_THAT(envelopes.output, HasSubstr("laser.envelopes.outer"));
   const auto no_file = run_vsnav("laser");
   EXPECT_EQ(no_file.exit_code, 2);
   EXPECT_THAT(no_file.output, HasSubstr("SCAN_FILE"));
