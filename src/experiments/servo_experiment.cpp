@@ -118,12 +118,13 @@ bool GoalReachingTargets::met() const {
 std::vector<ServoRecord> run_servo_laws(const std::vector<std::string>& laws, double noise_px, std::uint64_t seed) {
   std::vector<ServoRecord> records;
   const std::vector<ServoStart> starts = servo_law_starts();
-  for (const std::string& law : laws) {
+  for (std::size_t l = 0; l < laws.size(); ++l) {
+    const std::string& law = laws[l];
     for (const double noise : {0.0, noise_px}) {
       for (std::size_t i = 0; i < starts.size(); ++i) {
         ServoScenario scenario;
         scenario.pixel_noise = noise;
-        scenario.seed = seed + 1000 * i + std::hash<std::string>{}(law) % 1000;
+        scenario.seed = seed + 1000 * i + l;  // one noise sequence per (start, law), the same on every platform
         records.push_back({law, starts[i].label, noise, simulate_servo(law, starts[i], scenario)});
       }
     }

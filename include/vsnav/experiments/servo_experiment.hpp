@@ -32,8 +32,8 @@ struct GoalReachingTargets {
   bool met() const;
 };
 
-/// Runs `laws` from every servo_law_starts() start with 0 and `noise_px` pixel noise (seed per run derived
-/// from `seed`, the start and the law, so runs are reproducible one by one).
+/// Runs `laws` from every servo_law_starts() start with 0 and `noise_px` pixel noise; the noise seed of a run
+/// is seed + 1000·(start index) + (law index in `laws`), so every run is reproducible on its own.
 std::vector<ServoRecord> run_servo_laws(const std::vector<std::string>& laws, double noise_px, std::uint64_t seed);
 
 GoalReachingTargets goal_reaching_targets(const std::vector<ServoRecord>& records);
