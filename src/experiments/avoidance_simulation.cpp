@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <sstream>
 
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/cubic_bspline.hpp"
@@ -13,9 +14,15 @@ namespace vsnav::experiments {
 
 namespace {
 
+std::string number(double value) {
+  std::ostringstream stream;
+  stream << value;
+  return stream.str();
+}
+
 void require_positive(double value, const char* name) {
   if (!std::isfinite(value) || value <= 0.0) {
-    throw ConfigError(std::string("avoidance.") + name, "must be > 0 (got " + std::to_string(value) + ")");
+    throw ConfigError(std::string("avoidance.") + name, "must be > 0 (got " + number(value) + ")");
   }
 }
 
@@ -75,8 +82,9 @@ void validate(const AvoidanceScenario& scenario) {
   control::validate(scenario.potential_field, "avoidance.potential_field");
   control::validate(scenario.limits, "avoidance.limits");
   if (scenario.robot_radius >= scenario.envelopes.d0) {
-    throw ConfigError("avoidance.robot_radius", "must be < d0 = " + std::to_string(scenario.envelopes.d0) +
-                                                    " m, or following ξ₀ would touch the obstacle");
+    throw ConfigError("avoidance.robot_radius", "must be < d0 = " + number(scenario.envelopes.d0) +
+                                                    " m (got " + number(scenario.robot_radius) +
+                                                    "), or following the envelope would touch the obstacle");
   }
 }
 

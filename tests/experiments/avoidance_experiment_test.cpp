@@ -96,10 +96,14 @@ TEST(AvoidanceSimulation, BadScenariosNameTheParameter) {
   AvoidanceScenario scenario;
   scenario.robot_radius = 0.7;
   EXPECT_THAT([&] { simulate_avoidance(scenario); },
-              ThrowsMessage<ConfigError>(HasSubstr("avoidance.robot_radius: must be < d0")));
+              ThrowsMessage<ConfigError>(HasSubstr("avoidance.robot_radius: must be < d0 = 0.6 m (got 0.7)")));
   scenario = {};
   scenario.envelopes.d_plus = 0.5;
   EXPECT_THAT([&] { simulate_avoidance(scenario); }, ThrowsMessage<ConfigError>(HasSubstr("avoidance.d_plus")));
+  scenario = {};
+  scenario.sample_time = 0.0;
+  EXPECT_THAT([&] { simulate_avoidance(scenario); },
+              ThrowsMessage<ConfigError>(HasSubstr("avoidance.sample_time: must be > 0 (got 0)")));
   scenario = {};
   scenario.envelope_gains.k = -1.0;
   EXPECT_THAT([&] { simulate_avoidance(scenario); },
