@@ -31,6 +31,7 @@ vsnav_add_module(control
     control/image_based_servo.cpp
     control/pose_based_servo.cpp
     control/hybrid_servo.cpp
+    control/spherical_servo.cpp
     control/goal_reaching.cpp
   DEPENDS geometry)
 

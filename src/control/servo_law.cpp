@@ -7,6 +7,7 @@
 #include "vsnav/control/hybrid_servo.hpp"
 #include "vsnav/control/image_based_servo.hpp"
 #include "vsnav/control/pose_based_servo.hpp"
+#include "vsnav/control/spherical_servo.hpp"
 
 namespace vsnav::control {
 
@@ -23,10 +24,17 @@ void validate(const ServoLawParams& params, const std::string& key_path) {
   detail::require_positive(params.goal.heading_weight, goal, "heading_weight");
   detail::require_positive(params.goal.stop_distance, goal, "stop_distance");
   detail::require_positive(params.goal.stop_heading, goal, "stop_heading");
+  const std::string spherical = detail::key(key_path, "spherical");
+  detail::require_positive(params.spherical.lambda_theta, spherical, "lambda_theta");
+  detail::require_positive(params.spherical.lambda_phi, spherical, "lambda_phi");
+  detail::require_positive(params.spherical.lambda_linear, spherical, "lambda_linear");
+  detail::require_positive(params.spherical.lambda_angular, spherical, "lambda_angular");
 }
 
 const std::vector<std::string>& servo_law_names() {
-  static const std::vector<std::string> names{"ijp", "ijpu", "ijc", "ijcu", "pbvs", "2.5d", "goal-reaching"};
+  static const std::vector<std::string> names{"ijp",  "ijpu",          "ijc",   "ijcu",
+                                              "pbvs", "2.5d",          "sibvs", "sibvs-scaled-error",
+                                              "sibvs-scaled-velocity", "goal-reaching"};
   return names;
 }
 
@@ -49,6 +57,15 @@ std::unique_ptr<ServoLaw> make_servo_law(std::string_view name, const ServoLawPa
   }
   if (name == "2.5d") {
     return std::make_unique<HybridServo>(params, robot_T_cam);
+  }
+  if (name == "sibvs") {
+    return std::make_unique<SphericalServo>(SphericalServoMode::constant_velocity, params, robot_T_cam);
+  }
+  if (name == "sibvs-scaled-error") {
+    return std::make_unique<SphericalServo>(SphericalServoMode::scaled_error, params, robot_T_cam);
+  }
+  if (name == "sibvs-scaled-velocity") {
+    return std::make_unique<SphericalServo>(SphericalServoMode::scaled_velocity, params, robot_T_cam);
   }
   if (name == "goal-reaching") {
     return std::make_unique<GoalReachingServo>(params, robot_T_cam);

@@ -13,8 +13,8 @@ const std::vector<ExperimentInfo>& experiment_list() {
       {"avoidance-potential-field",
        "THESIS Fig. 2.18: line following round a circular obstacle by the potential field, direct and smooth switching"},
       {"servo-laws",
-       "THESIS §6: IJP, IJPU, IJC, IJCU, PBVS, 2.5-D and the goal-reaching law towards a 4-point planar target from 27 "
-       "starts, exact and 0.5 px noisy features"},
+       "THESIS §6, §8: IJP, IJPU, IJC, IJCU, PBVS, 2.5-D, the three spherical IBVS laws and the goal-reaching law "
+       "towards a 4-point planar target from 27 starts, exact and 0.5 px noisy features"},
   };
   return list;
 }

@@ -41,10 +41,12 @@ void write_final_errors_csv(const std::filesystem::path& path, const std::vector
 
 void write_trajectory_plot(const std::filesystem::path& path, const std::vector<ServoRecord>& records,
                            const std::vector<std::string>& laws) {
-  report::Figure figure(2, 4, 1800, 900);
-  figure.title("Servo laws from the 27 starts, exact features (goal at the origin, heading +x; poster at x = 1.2 m)");
+  const int cols = static_cast<int>((laws.size() + 1) / 2);
+  report::Figure figure(2, cols, 380 * cols, 900);
+  figure.title("Servo laws from the 27 starts, exact features: green ends within 2 cm of the goal (x), red farther "
+               "(a single law cannot reach the desired pose: nonholonomy); black bar: the poster");
   for (std::size_t i = 0; i < laws.size(); ++i) {
-    report::Axes& axes = figure.axes(static_cast<int>(i / 4), static_cast<int>(i % 4));
+    report::Axes& axes = figure.axes(static_cast<int>(i) / cols, static_cast<int>(i) % cols);
     axes.title(laws[i]).xlabel("x [m]").ylabel("y [m]").equal_aspect().x_limits(-5.5, 1.5).y_limits(-2.5, 2.5);
     const std::vector<Eigen::Vector2d> poster{{1.2, -0.279}, {1.2, 0.279}};
     axes.line(poster, {report::colors::black, 3.0, report::Dash::solid, ""});
@@ -63,13 +65,6 @@ void write_trajectory_plot(const std::filesystem::path& path, const std::vector<
     }
     axes.scatter(std::vector<Eigen::Vector2d>{{0.0, 0.0}}, {report::colors::black, 4.0, report::Marker::cross, "goal"});
   }
-  report::Axes& notes = figure.axes(1, 3);
-  notes.title("legend").x_limits(0.0, 1.0).y_limits(0.0, 1.0).grid(false);
-  notes.text({0.05, 0.8}, "green: ends within 2 cm of the goal");
-  notes.text({0.05, 0.65}, "red: ends farther (nonholonomy:");
-  notes.text({0.05, 0.55}, "a single law with constant v");
-  notes.text({0.05, 0.45}, "cannot reach the desired pose)");
-  notes.text({0.05, 0.3}, "black bar: the poster, x: the goal");
   figure.save(path);
 }
 
@@ -97,12 +92,12 @@ void write_error_plot(const std::filesystem::path& path, const std::vector<Servo
     heading_exact.push_back(median(he));
     heading_noisy.push_back(median(hn));
   }
-  report::Figure figure(1, 2, 1400, 550);
+  report::Figure figure(2, 1, 1600, 900);
   figure.title("Final pose error per law (median over the 27 starts)");
   figure.axes(0, 0).title("position error [m]").ylabel("m").legend()
       .bars(laws, {{"exact features", median_exact, report::palette(0)},
                    {"0.5 px noise", median_noisy, report::palette(1)}});
-  figure.axes(0, 1).title("heading error [deg]").ylabel("deg").legend()
+  figure.axes(1, 0).title("heading error [deg]").ylabel("deg").legend()
       .bars(laws, {{"exact features", heading_exact, report::palette(0)},
                    {"0.5 px noise", heading_noisy, report::palette(1)}});
   figure.save(path);

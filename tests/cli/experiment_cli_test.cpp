@@ -73,7 +73,7 @@ TEST(ExperimentCli, ServoLawsWritesOneRecordPerLawAndStart) {
   }
   std::ifstream json_file(dir / "summary.json");
   const nlohmann::json summary = nlohmann::json::parse(json_file);
-  ASSERT_EQ(summary["records"].size(), 7u * 27u * 2u);  // laws × starts × (exact, noisy)
+  ASSERT_EQ(summary["records"].size(), 10u * 27u * 2u);  // laws × starts × (exact, noisy)
   for (const char* key : {"law", "start", "final_position_error_m", "final_heading_error_deg"}) {
     EXPECT_TRUE(summary["records"][0].contains(key)) << key;
   }

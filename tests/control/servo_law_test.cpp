@@ -86,7 +86,8 @@ TEST(ServoLaw, EveryNameMakesTheLawOfThatName) {
 
 TEST(ServoLaw, UnknownNameListsTheKnownOnes) {
   EXPECT_THAT([] { make_servo_law("ibvs", {}, Eigen::Isometry3d::Identity()); },
-              ThrowsMessage<ConfigError>(HasSubstr("unknown servo law 'ibvs' (allowed: ijp, ijpu, ijc, ijcu, pbvs, 2.5d, goal-reaching)")));
+              ThrowsMessage<ConfigError>(HasSubstr("unknown servo law 'ibvs' (allowed: ijp, ijpu, ijc, ijcu, pbvs, 2.5d, "
+                                                   "sibvs, sibvs-scaled-error, sibvs-scaled-velocity, goal-reaching)")));
 }
 
 TEST(ServoLaw, BadParametersNameTheField) {
@@ -94,6 +95,10 @@ TEST(ServoLaw, BadParametersNameTheField) {
   params.gain = 0.0;
   EXPECT_THAT([&] { make_servo_law("ijp", params, Eigen::Isometry3d::Identity()); },
               ThrowsMessage<ConfigError>(HasSubstr("servo.gain: must be > 0")));
+  params = {};
+  params.spherical.lambda_phi = 0.0;
+  EXPECT_THAT([&] { make_servo_law("sibvs-scaled-error", params, Eigen::Isometry3d::Identity()); },
+              ThrowsMessage<ConfigError>(HasSubstr("servo.spherical.lambda_phi: must be > 0")));
   params = {};
   params.goal.stop_distance = -0.01;
   EXPECT_THAT([&] { make_servo_law("goal-reaching", params, Eigen::Isometry3d::Identity()); },
@@ -125,6 +130,33 @@ TEST(ServoLaw, ImageBasedLawsShrinkTheImageErrorFromRandomStarts) {
       }
     }
   }
+}
+
+TEST(ServoLaw, SphericalLawsShrinkTheImageErrorFromRandomStarts) {
+  testutil::Rng rng(45);
+  for (const char* name : {"sibvs", "sibvs-scaled-error", "sibvs-scaled-velocity"}) {
+    const auto law = make_servo_law(name, {}, Scene{}.robot_T_cam);
+    for (int i = 0; i < testutil::property_cases(10); ++i) {
+      SCOPED_TRACE(std::string(name) + " start " + std::to_string(i));
+      const Pose2 start = random_start(rng);
+      const RunResult result = run(*law, start, true, 3000);
+      EXPECT_LT(result.last_error, result.first_error);
+      EXPECT_LT(std::hypot(result.final_pose.x, result.final_pose.y), std::hypot(start.x, start.y));
+    }
+  }
+}
+
+TEST(ServoLaw, SphericalLawOnTheAxisDrivesStraightToTheGoal) {
+  // Started on the goal's axis and facing the poster, the features only move along the sphere's meridians
+  // and equator symmetrically: the law must not turn and must stop at the goal, past which the error grows.
+  const auto law = make_servo_law("sibvs", {}, Scene{}.robot_T_cam);
+  const RunResult result = run(*law, {-2.0, 0.0, 0.0}, true);
+  EXPECT_NEAR(result.final_pose.y, 0.0, 1e-9);
+  EXPECT_NEAR(result.final_pose.theta, 0.0, 1e-9);
+  // ErrorGrowthStop ends it once the error has grown for 3 ticks past its minimum at the goal: 3–4 steps of
+  // υ·T_s = 3 cm beyond it.
+  EXPECT_GE(result.final_pose.x, 0.0);
+  EXPECT_LE(result.final_pose.x, 4 * 0.03 + 1e-9);
 }
 
 TEST(ServoLaw, PoseBasedLawsShrinkThePoseError) {

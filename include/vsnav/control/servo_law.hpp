@@ -41,6 +41,14 @@ struct GoalReachingGains {
   double stop_heading = 0.005;      //!< [rad] ... and the heading error below this (≈ 0.3°), > 0
 };
 
+/// Gains of the spherical laws (b) and (c) of THESIS §8 (spherical_servo.hpp), the thesis's values.
+struct SphericalServoGains {
+  double lambda_theta = 0.01;   //!< λ_θ [1/s] of the scaled-error law, > 0
+  double lambda_phi = 0.1;      //!< λ_φ [1/s] of the scaled-error law, > 0
+  double lambda_linear = 0.03;  //!< λ_υ [1/s] of the scaled-velocity law, > 0
+  double lambda_angular = 0.1;  //!< λ_ω [1/s] of the scaled-velocity law, > 0
+};
+
 /// Parameters shared by the laws (defaults: THESIS §9's υ = 0.3 m/s and λ = 0.1 of its servo simulations).
 struct ServoLawParams {
   double gain = 0.1;                 //!< λ [1/s] of e decaying as ė = −λ e, > 0
@@ -51,6 +59,7 @@ struct ServoLawParams {
   double max_linear_velocity = 0.3;  //!< [m/s] bound on |υ| for the pose-based laws, > 0
   double max_angular_velocity = 1.0; //!< [rad/s] bound on |ω| for the pose-based laws, > 0
   GoalReachingGains goal;            //!< the goal-reaching law
+  SphericalServoGains spherical;     //!< the spherical laws
 };
 
 /// Throws ConfigError naming the first field out of its range; `key_path` prefixes the names.
@@ -73,7 +82,8 @@ class ServoLaw {
 };
 
 /// The laws by name: "ijp", "ijpu", "ijc", "ijcu" (image-based, image_based_servo.hpp), "pbvs"
-/// (pose_based_servo.hpp), "2.5d" (hybrid_servo.hpp), "goal-reaching" (goal_reaching.hpp). `robot_T_cam`:
+/// (pose_based_servo.hpp), "2.5d" (hybrid_servo.hpp), "sibvs", "sibvs-scaled-error", "sibvs-scaled-velocity"
+/// (spherical_servo.hpp), "goal-reaching" (goal_reaching.hpp). `robot_T_cam`:
 /// the camera's mounting on the robot (robot_camera_jacobian). Throws ConfigError for an unknown name (the
 /// message lists the known ones) or invalid parameters.
 std::unique_ptr<ServoLaw> make_servo_law(std::string_view name, const ServoLawParams& params,
