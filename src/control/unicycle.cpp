@@ -18,16 +18,7 @@ geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const U
   if (dt < 0.0) {
     throw InputError("time step must be >= 0 (got " + detail::format_number(dt) + " s)");
   }
-  const double turn = u.angular * dt;
-  const double distance = u.linear * dt;
-  const double theta = world_T_robot.theta;
-  // Chord of the arc: length distance·sinc(turn/2), in the direction θ + turn/2. sinc is evaluated by its
-  // series near 0 so that straight motion is exact and there is no 0/0.
-  const double half = 0.5 * turn;
-  const double sinc_half = std::abs(half) < 1e-6 ? 1.0 - half * half / 6.0 : std::sin(half) / half;
-  const double chord = distance * sinc_half;
-  return {world_T_robot.x + chord * std::cos(theta + half), world_T_robot.y + chord * std::sin(theta + half),
-          geometry::wrap_angle(theta + turn)};
+  return geometry::unicycle_motion(world_T_robot, u.linear, u.angular, dt);
 }
 
 void validate(const VelocityLimits& limits, const std::string& key_path) {

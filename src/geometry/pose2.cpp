@@ -31,4 +31,15 @@ Pose2 Pose2::operator*(const Pose2& b_T_c) const {
 
 Pose2 between(const Pose2& world_T_a, const Pose2& world_T_b) { return world_T_a.inverse() * world_T_b; }
 
+Pose2 unicycle_motion(const Pose2& world_T_robot, double linear, double angular, double dt) {
+  // The chord of the arc has length υt·sinc(ωt/2) and points along the mean heading θ + ωt/2. sinc is
+  // evaluated by its series near 0, where sin(x)/x would lose digits and straight motion must stay exact.
+  const double half_turn = 0.5 * angular * dt;
+  const double sinc = std::abs(half_turn) < 1e-4 ? 1.0 - half_turn * half_turn / 6.0 : std::sin(half_turn) / half_turn;
+  const double chord = linear * dt * sinc;
+  const double mean_heading = world_T_robot.theta + half_turn;
+  return {world_T_robot.x + chord * std::cos(mean_heading), world_T_robot.y + chord * std::sin(mean_heading),
+          wrap_angle(world_T_robot.theta + angular * dt)};
+}
+
 }  // namespace vsnav::geometry

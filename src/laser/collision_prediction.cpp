@@ -15,14 +15,6 @@ namespace vsnav::laser {
 
 namespace {
 
-// sin(x)/x, by its series where the quotient would lose digits.
-double sinc(double x) {
-  if (std::abs(x) < 1e-4) {
-    return 1.0 - x * x / 6.0;
-  }
-  return std::sin(x) / x;
-}
-
 bool inside_polygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
   bool inside = false;
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
@@ -65,15 +57,6 @@ void require_finite_pose(const geometry::Pose2& pose, const char* what) {
 }
 
 }  // namespace
-
-geometry::Pose2 integrate_unicycle(const geometry::Pose2& start, const UnicycleInput& input, double duration) {
-  // Exact for constant (υ, ω): the chord of the arc has length υt·sinc(ωt/2) and points along the mean heading.
-  const double half_turn = 0.5 * input.angular * duration;
-  const double chord = input.linear * duration * sinc(half_turn);
-  const double mean_heading = start.theta + half_turn;
-  return {start.x + chord * std::cos(mean_heading), start.y + chord * std::sin(mean_heading),
-          geometry::wrap_angle(start.theta + input.angular * duration)};
-}
 
 Footprint Footprint::disk(double radius) {
   detail::require_positive(radius, "laser.collision.footprint.radius", "m");
@@ -154,7 +137,7 @@ std::optional<PredictedContact> predict_collision(const geometry::Pose2& frame_T
       // Conservative advancement: within clearance / speed_bound no footprint point can reach an obstacle.
       const double step = speed_bound > 0.0 ? std::min(nearest.clearance / speed_bound, tick_end - time)
                                             : tick_end - time;
-      pose = integrate_unicycle(pose, input, step);
+      pose = geometry::unicycle_motion(pose, input.linear, input.angular, step);
       time = std::min(time + step, tick_end);
     }
   }

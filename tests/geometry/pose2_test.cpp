@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "support/random.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/se3.hpp"
@@ -61,6 +63,47 @@ TEST(Pose2, TransformTurnsThenTranslates) {
 TEST(Pose2, HeadingStaysWrapped) {
   const Pose2 turned = Pose2{0.0, 0.0, 3.0} * Pose2{0.0, 0.0, 3.0};
   EXPECT_NEAR(turned.theta, 6.0 - 2.0 * pi, 1e-12);
+}
+
+TEST(UnicycleMotion, DrivesStraightWithoutTurning) {
+  const auto pose = unicycle_motion({1.0, 2.0, pi / 3.0}, 0.5, 0.0, 2.0);
+  EXPECT_NEAR(pose.x, 1.0 + std::cos(pi / 3.0), 1e-12);
+  EXPECT_NEAR(pose.y, 2.0 + std::sin(pi / 3.0), 1e-12);
+  EXPECT_NEAR(pose.theta, pi / 3.0, 1e-12);
+}
+
+TEST(UnicycleMotion, FollowsTheCircleOfRadiusVOverOmega) {
+  // υ = 0.2, ω = 0.4: radius 0.5 about (0, 0.5) from the origin facing +x.
+  for (const double t : {0.5, 1.0, 3.0, 2.0 * pi / 0.4}) {
+    const auto pose = unicycle_motion({}, 0.2, 0.4, t);
+    EXPECT_NEAR((Eigen::Vector2d(pose.x, pose.y) - Eigen::Vector2d(0.0, 0.5)).norm(), 0.5, 1e-12);
+    EXPECT_NEAR(angle_difference(pose.theta, 0.4 * t), 0.0, 1e-12);
+  }
+}
+
+TEST(UnicycleMotion, MatchesFineEulerStepsForTinyTurnRates) {
+  const auto exact = unicycle_motion({}, 0.3, 1e-7, 10.0);
+  Pose2 euler;
+  for (int k = 0; k < 100000; ++k) {
+    euler = {euler.x + 0.3 * 1e-4 * std::cos(euler.theta), euler.y + 0.3 * 1e-4 * std::sin(euler.theta),
+             euler.theta + 1e-7 * 1e-4};
+  }
+  EXPECT_NEAR(exact.x, euler.x, 1e-9);
+  EXPECT_NEAR(exact.y, euler.y, 1e-9);
+}
+
+TEST(UnicycleMotion, GoingBackInTimeUndoesTheStep) {
+  Rng rng(5);
+  for (int i = 0; i < testutil::property_cases(200); ++i) {
+    const Pose2 start{uniform(rng, -5.0, 5.0), uniform(rng, -5.0, 5.0), uniform(rng, -pi, pi)};
+    const double v = uniform(rng, -1.0, 1.0);
+    const double omega = uniform(rng, -3.0, 3.0);
+    const double dt = uniform(rng, 0.0, 2.0);
+    const Pose2 back = unicycle_motion(unicycle_motion(start, v, omega, dt), v, omega, -dt);
+    EXPECT_NEAR(back.x, start.x, 1e-12);
+    EXPECT_NEAR(back.y, start.y, 1e-12);
+    EXPECT_NEAR(angle_difference(back.theta, start.theta), 0.0, 1e-12);
+  }
 }
 
 }  // namespace

@@ -37,34 +37,6 @@ std::vector<Eigen::Vector2d> wall_at(double x0) {
   return points;
 }
 
-TEST(IntegrateUnicycle, DrivesStraightWithoutTurning) {
-  const auto pose = integrate_unicycle({1.0, 2.0, pi / 3.0}, {0.5, 0.0}, 2.0);
-  EXPECT_NEAR(pose.x, 1.0 + std::cos(pi / 3.0), 1e-12);
-  EXPECT_NEAR(pose.y, 2.0 + std::sin(pi / 3.0), 1e-12);
-  EXPECT_NEAR(pose.theta, pi / 3.0, 1e-12);
-}
-
-TEST(IntegrateUnicycle, FollowsTheCircleOfRadiusVOverOmega) {
-  // υ = 0.2, ω = 0.4: radius 0.5 about (0, 0.5) from the origin facing +x.
-  for (const double t : {0.5, 1.0, 3.0, 2.0 * pi / 0.4}) {
-    const auto pose = integrate_unicycle({}, {0.2, 0.4}, t);
-    EXPECT_NEAR((Eigen::Vector2d(pose.x, pose.y) - Eigen::Vector2d(0.0, 0.5)).norm(), 0.5, 1e-12);
-    EXPECT_NEAR(geometry::angle_difference(pose.theta, 0.4 * t), 0.0, 1e-12);
-  }
-}
-
-TEST(IntegrateUnicycle, MatchesFineEulerStepsForTinyTurnRates) {
-  const UnicycleInput input{0.3, 1e-7};
-  const auto exact = integrate_unicycle({}, input, 10.0);
-  geometry::Pose2 euler;
-  for (int k = 0; k < 100000; ++k) {
-    euler = {euler.x + 0.3 * 1e-4 * std::cos(euler.theta), euler.y + 0.3 * 1e-4 * std::sin(euler.theta),
-             euler.theta + 1e-7 * 1e-4};
-  }
-  EXPECT_NEAR(exact.x, euler.x, 1e-9);
-  EXPECT_NEAR(exact.y, euler.y, 1e-9);
-}
-
 TEST(CollisionPrediction, DiskDrivingAtAWallTouchesItAfterTheClearanceOverTheSpeed) {
   const auto contact = predict_collision({}, constant(0.2, 0.0), Footprint::disk(0.25), groups({wall_at(1.0)}));
   ASSERT_TRUE(contact.has_value());

@@ -29,4 +29,11 @@ struct Pose2 {
 /// The pose of frame b seen from frame a, `a_T_b = world_T_a⁻¹ · world_T_b`.
 Pose2 between(const Pose2& world_T_a, const Pose2& world_T_b);
 
+/// The pose reached from `world_T_robot` after `dt` [s] at constant forward speed `linear` [m/s] and turn
+/// rate `angular` [rad/s, > 0 counter-clockwise]: the exact solution of the unicycle ẋ = υ cos θ,
+/// ẏ = υ sin θ, θ̇ = ω (THESIS §5), an arc of radius υ/ω or a straight segment, not an Euler step.
+/// Every module that moves a robot (control laws' simulations, collision prediction, the simulator)
+/// moves it with this. A negative `dt` moves backwards in time.
+Pose2 unicycle_motion(const Pose2& world_T_robot, double linear, double angular, double dt);
+
 }  // namespace vsnav::geometry

@@ -23,10 +23,6 @@ struct UnicycleInput {
   double angular = 0.0;  //!< ω [rad/s], > 0 counter-clockwise
 };
 
-/// The pose after driving `input` for `duration` [s] from `start`: the exact solution (an arc, or a straight
-/// line when ω = 0), accurate also for tiny ω.
-geometry::Pose2 integrate_unicycle(const geometry::Pose2& start, const UnicycleInput& input, double duration);
-
 /// The region the robot covers, in the robot frame (x forward, y left; origin between the wheels).
 class Footprint {
  public:
