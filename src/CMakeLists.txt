@@ -112,7 +112,6 @@ vsnav_add_module(experiments
     experiments/experiment.cpp
     experiments/avoidance_simulation.cpp
     experiments/avoidance_experiment.cpp
-    experiments/point_homography.cpp
     experiments/servo_simulation.cpp
     experiments/servo_experiment.cpp
   DEPENDS geometry vision control report

@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <random>
 
-#include "point_homography.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/homography.hpp"
 #include "vsnav/geometry/se3.hpp"
+#include "vsnav/vision/homography_fit.hpp"
 
 namespace vsnav::experiments {
 
@@ -50,10 +50,21 @@ std::vector<ServoStart> servo_law_starts() {
 std::optional<Eigen::Isometry3d> desired_T_current_from_corners(const std::vector<Eigen::Vector2d>& desired,
                                                                 const std::vector<Eigen::Vector2d>& current,
                                                                 double reference_plane_distance) {
-  const Eigen::Matrix3d current_H_desired = detail::homography_from_points(desired, current);
+  if (desired.size() != current.size()) {
+    throw InputError("servo simulation: " + std::to_string(desired.size()) + " desired corners but " +
+                     std::to_string(current.size()) + " current ones");
+  }
+  std::vector<vision::PointMatch> matches(desired.size());
+  for (std::size_t i = 0; i < desired.size(); ++i) {
+    matches[i] = {desired[i], current[i]};
+  }
+  const std::optional<Eigen::Matrix3d> current_H_desired = vision::fit_full_homography(matches);
+  if (!current_H_desired) {
+    return std::nullopt;  // degenerate corners: no pose this tick
+  }
   std::vector<geometry::HomographyDecomposition> solutions;
   try {
-    solutions = geometry::decompose_homography(current_H_desired, desired);
+    solutions = geometry::decompose_homography(*current_H_desired, desired);
   } catch (const InputError&) {
     return std::nullopt;  // a degenerate estimate (singular H): no pose this tick
   }
