@@ -43,8 +43,8 @@ World render_world() {
   box.center = {4.5, 0.1};
   box.size = {0.6, 1.0};
   box.height = 0.6;
-  world.obstacles.push_back(box);
-  world.obstacles.push_back(CylinderObstacle{{3.0, -1.0}, 0.3, 1.0});
+  world.obstacles.emplace_back(box);
+  world.obstacles.emplace_back(CylinderObstacle{{3.0, -1.0}, 0.3, 1.0});
   return world;
 }
 
@@ -163,8 +163,8 @@ World laser_world() {
   world.walls.push_back({{2.0, 2.0}, {2.5, 2.0}, {2.5, 2.5}, {2.0, 2.5}, {2.0, 2.0}});
   BoxObstacle box;
   box.center = {2.0, -1.0};
-  world.obstacles.push_back(box);
-  world.obstacles.push_back(CylinderObstacle{{-1.5, 1.0}, 0.3, 1.0});
+  world.obstacles.emplace_back(box);
+  world.obstacles.emplace_back(CylinderObstacle{{-1.5, 1.0}, 0.3, 1.0});
   return world;
 }
 

@@ -39,20 +39,18 @@ std::uint8_t to_grey(double value) {
   return static_cast<std::uint8_t>(std::clamp(value + 0.5, 0.0, 255.0));
 }
 
-// Bilinear sample of a CV_32F image at (x, y) in pixel-centre coordinates, clamped to the border.
+// Bilinear sample of a CV_32F image (at least 2 × 2) at (x, y) in pixel-centre coordinates, clamped to the border.
 float sample_bilinear(const cv::Mat& image, double x, double y) {
   x = std::clamp(x, 0.0, image.cols - 1.0);
   y = std::clamp(y, 0.0, image.rows - 1.0);
-  const int x0 = std::min(static_cast<int>(x), image.cols - 2 >= 0 ? image.cols - 2 : 0);
-  const int y0 = std::min(static_cast<int>(y), image.rows - 2 >= 0 ? image.rows - 2 : 0);
-  const int x1 = std::min(x0 + 1, image.cols - 1);
-  const int y1 = std::min(y0 + 1, image.rows - 1);
+  const int x0 = std::min(static_cast<int>(x), image.cols - 2);
+  const int y0 = std::min(static_cast<int>(y), image.rows - 2);
   const float fx = static_cast<float>(x - x0);
   const float fy = static_cast<float>(y - y0);
   const float* row0 = image.ptr<float>(y0);
-  const float* row1 = image.ptr<float>(y1);
-  const float top = row0[x0] + fx * (row0[x1] - row0[x0]);
-  const float bottom = row1[x0] + fx * (row1[x1] - row1[x0]);
+  const float* row1 = image.ptr<float>(y0 + 1);
+  const float top = row0[x0] + fx * (row0[x0 + 1] - row0[x0]);
+  const float bottom = row1[x0] + fx * (row1[x0 + 1] - row1[x0]);
   return top + fy * (bottom - top);
 }
 
@@ -111,6 +109,17 @@ struct CameraRenderer::RowTables {
   std::vector<float> floor_gain;
   std::vector<float> floor_offset;
   std::vector<std::uint8_t> ceiling_grey;
+};
+
+// What a column needs besides its ray, allocated once per frame: the rows already painted and the obstacles
+// along the ray.
+struct CameraRenderer::Candidate {
+  const ObstacleSurface* surface;
+  RayInterval interval;
+};
+struct CameraRenderer::ColumnScratch {
+  std::vector<std::uint8_t> painted;
+  std::vector<Candidate> candidates;
 };
 
 // One image column: its ray on the floor plan, origin at the optical centre, scaled so that the ray
@@ -178,8 +187,8 @@ CameraRenderer::CameraRenderer(const World& world, const geometry::PinholeCamera
                                  kFloorAmplitude * contrast);
 
   for (const Poster& poster : world.posters) {
-    if (poster.texture.empty() || poster.texture.type() != CV_8UC1) {
-      throw InputError("camera renderer: poster '" + poster.id + "' has no 8-bit grey texture");
+    if (poster.texture.type() != CV_8UC1 || poster.texture.cols < 2 || poster.texture.rows < 2) {
+      throw InputError("camera renderer: poster '" + poster.id + "' needs an 8-bit grey texture of at least 2 x 2 px");
     }
     const auto corners = poster.corners();
     PosterSurface surface;
@@ -191,7 +200,7 @@ CameraRenderer::CameraRenderer(const World& world, const geometry::PinholeCamera
     cv::Mat level;
     poster.texture.convertTo(level, CV_32F);
     surface.mip.push_back(level);
-    while (surface.mip.back().cols > 4 && surface.mip.back().rows > 4) {
+    while (surface.mip.back().cols >= 4 && surface.mip.back().rows >= 4) {  // pyrDown halves: levels stay ≥ 2 × 2
       cv::Mat smaller;
       cv::pyrDown(surface.mip.back(), smaller);
       surface.mip.push_back(smaller);
@@ -239,7 +248,9 @@ void CameraRenderer::render(const LevelCameraPose& pose, cv::Mat& image) const {
 
   // Rendered column by column into a transposed buffer (each column contiguous), transposed at the end.
   cv::Mat columns(width, height, CV_8U);
-  std::vector<std::uint8_t> painted(height);
+  ColumnScratch scratch;
+  scratch.painted.resize(height);
+  scratch.candidates.reserve(obstacles_.size());
   const double heading = pose.world_T_camera.theta;
   const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
   const Eigen::Vector2d right(std::sin(heading), -std::cos(heading));
@@ -247,13 +258,14 @@ void CameraRenderer::render(const LevelCameraPose& pose, cv::Mat& image) const {
   for (int u = 0; u < width; ++u) {
     const double xn = (u - k.uc) / k.fu;
     const ColumnRay ray{origin, forward + xn * right, forward, right, static_cast<double>(u)};
-    render_column(pose, ray, tables, columns.ptr<std::uint8_t>(u), painted.data());
+    render_column(pose, ray, tables, scratch, columns.ptr<std::uint8_t>(u));
   }
   cv::transpose(columns, image);
 }
 
 void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay& ray, const RowTables& tables,
-                                   std::uint8_t* out, std::uint8_t* painted) const {
+                                   ColumnScratch& scratch, std::uint8_t* out) const {
+  std::uint8_t* painted = scratch.painted.data();
   const int rows = camera_.height();
   const auto& k = camera_.intrinsics();
   const double camera_height = pose.height;
@@ -278,68 +290,56 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
   }
 
   // Obstacles nearer than the wall, drawn front to back: each paints only rows nothing nearer has painted.
-  struct Candidate {
-    const ObstacleSurface* surface;
-    RayInterval interval;
-  };
-  std::array<Candidate, 8> nearest{};
-  std::size_t count = 0;
-  const auto draw_candidates = [&]() {
-    std::sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(count),
-              [](const Candidate& a, const Candidate& b) { return a.interval.t_enter < b.interval.t_enter; });
-    for (std::size_t i = 0; i < count; ++i) {
-      const ObstacleSurface& surface = *nearest[i].surface;
-      const double enter = std::max(nearest[i].interval.t_enter, near);
-      const double exit = nearest[i].interval.t_exit;
-      const double top = surface.height;
-      // The side facing the camera: texture from the strip, shaded by its orientation.
-      const Eigen::Vector2d hit = ray.origin + enter * ray.direction;
-      double along = 0.0;
-      if (const auto* box = std::get_if<BoxObstacle>(&surface.shape)) {
-        const Eigen::Vector2d local = geometry::Pose2{box->center.x(), box->center.y(), box->yaw}.inverse() * hit;
-        along = local.x() + local.y() + 0.5 * (box->size.x() + box->size.y());
-      } else {
-        const auto& cylinder = std::get<CylinderObstacle>(surface.shape);
-        const Eigen::Vector2d radial = hit - cylinder.center;
-        along = cylinder.radius * (std::atan2(radial.y(), radial.x()) + geometry::pi);
+  std::vector<Candidate>& nearest = scratch.candidates;
+  nearest.clear();
+  for (const ObstacleSurface& surface : obstacles_) {
+    const auto interval = intersect_ray_obstacle(ray.origin, ray.direction, surface.shape);
+    if (interval && interval->t_exit > near && interval->t_enter < wall_depth) {
+      nearest.push_back({&surface, *interval});
+    }
+  }
+  std::sort(nearest.begin(), nearest.end(),
+            [](const Candidate& a, const Candidate& b) { return a.interval.t_enter < b.interval.t_enter; });
+  for (const Candidate& candidate : nearest) {
+    const ObstacleSurface& surface = *candidate.surface;
+    const double enter = std::max(candidate.interval.t_enter, near);
+    const double exit = candidate.interval.t_exit;
+    const double top = surface.height;
+    // The side facing the camera: texture from the strip, shaded by its orientation.
+    const Eigen::Vector2d hit = ray.origin + enter * ray.direction;
+    double along = 0.0;
+    if (const auto* box = std::get_if<BoxObstacle>(&surface.shape)) {
+      const Eigen::Vector2d local = geometry::Pose2{box->center.x(), box->center.y(), box->yaw}.inverse() * hit;
+      along = local.x() + local.y() + 0.5 * (box->size.x() + box->size.y());
+    } else {
+      const auto& cylinder = std::get<CylinderObstacle>(surface.shape);
+      const Eigen::Vector2d radial = hit - cylinder.center;
+      along = cylinder.radius * (std::atan2(radial.y(), radial.x()) + geometry::pi);
+    }
+    const float shade = surface.albedo * side_shade(candidate.interval.enter_normal, 0.55);
+    const std::uint8_t* strip = obstacle_strip_.ptr<std::uint8_t>(
+        std::clamp(static_cast<int>(surface.texture_offset + along / texel_), 0, obstacle_strip_.rows - 1));
+    const int v_first = first_row(row_at(enter, top));
+    const int v_last = last_row(row_at(enter, 0.0));
+    for (int v = v_first; v <= v_last; ++v) {
+      if (painted[v] == 0) {
+        const double z = camera_height - (v - k.vc) * enter / k.fv;
+        const int texel = std::clamp(static_cast<int>((wall_height_ - z) / texel_), 0, obstacle_strip_.cols - 1);
+        out[v] = to_grey(shade * strip[texel]);
+        painted[v] = 1;
       }
-      const float shade = surface.albedo * side_shade(nearest[i].interval.enter_normal, 0.55);
-      const std::uint8_t* strip = obstacle_strip_.ptr<std::uint8_t>(
-          std::clamp(static_cast<int>(surface.texture_offset + along / texel_), 0, obstacle_strip_.rows - 1));
-      const int v_first = first_row(row_at(enter, top));
-      const int v_last = last_row(row_at(enter, 0.0));
-      for (int v = v_first; v <= v_last; ++v) {
+    }
+    // The top, seen from above: lit from the ceiling, brighter than the sides.
+    if (camera_height > top) {
+      const std::uint8_t top_grey = to_grey(surface.albedo * 0.95 * kWallMean);
+      for (int v = first_row(row_at(exit, top)); v < v_first && v < rows; ++v) {
         if (painted[v] == 0) {
-          const double z = camera_height - (v - k.vc) * enter / k.fv;
-          const int texel = std::clamp(static_cast<int>((wall_height_ - z) / texel_), 0, obstacle_strip_.cols - 1);
-          out[v] = to_grey(shade * strip[texel]);
+          out[v] = top_grey;
           painted[v] = 1;
         }
       }
-      // The top, seen from above: lit from the ceiling, brighter than the sides.
-      if (camera_height > top) {
-        const std::uint8_t top_grey = to_grey(surface.albedo * 0.95 * kWallMean);
-        for (int v = first_row(row_at(exit, top)); v < v_first && v < rows; ++v) {
-          if (painted[v] == 0) {
-            out[v] = top_grey;
-            painted[v] = 1;
-          }
-        }
-      }
-    }
-  };
-  for (const ObstacleSurface& surface : obstacles_) {
-    const auto interval = intersect_ray_obstacle(ray.origin, ray.direction, surface.shape);
-    if (!interval || interval->t_exit <= near || interval->t_enter >= wall_depth) {
-      continue;
-    }
-    nearest[count++] = {&surface, *interval};
-    if (count == nearest.size()) {
-      draw_candidates();
-      count = 0;
     }
   }
-  draw_candidates();
 
   // Ceiling above the wall, floor below it; both shaded by their depth, which depends on the row only.
   const double wall_top = std::isfinite(wall_depth) ? row_at(wall_depth, wall_height_) : k.vc;

@@ -129,7 +129,7 @@ World read_world(const Field& field, const std::filesystem::path& base_directory
   }
   if (const auto obstacles = field.find("obstacles")) {
     for (const Field& obstacle : obstacles->items()) {
-      world.obstacles.push_back(read_obstacle(obstacle));
+      world.obstacles.emplace_back(read_obstacle(obstacle));
     }
   }
   return world;

@@ -151,7 +151,7 @@ Scenario draft(Rng& rng, const GeneratorOptions& options, std::uint64_t seed) {
   const Eigen::Vector2d way_left = Eigen::Vector2d(-way.y(), way.x()).normalized();
   const double way_angle = std::atan2(way.y(), way.x());
   std::vector<Obstacle> obstacles;
-  obstacles.push_back(random_obstacle(
+  obstacles.emplace_back(random_obstacle(
       rng, start + uniform(rng, 0.35, 0.65) * way + uniform(rng, -0.15, 0.15) * way_left, way_angle));
   const int count = std::uniform_int_distribution<int>(options.obstacles_min, options.obstacles_max)(rng);
   for (int tries = 0; static_cast<int>(obstacles.size()) < count && tries < 50; ++tries) {
@@ -166,7 +166,7 @@ Scenario draft(Rng& rng, const GeneratorOptions& options, std::uint64_t seed) {
                            reach + footprint_radius(placed) + 2.0 * (options.robot.radius + options.detour_clearance);
     }
     if (apart) {
-      obstacles.push_back(candidate);
+      obstacles.emplace_back(candidate);
     }
   }
 
@@ -182,7 +182,7 @@ Scenario draft(Rng& rng, const GeneratorOptions& options, std::uint64_t seed) {
   poster.facing = geometry::wrap_angle(poster.facing + turn_angle);
   world.posters.push_back(poster);
   for (const Obstacle& obstacle : obstacles) {
-    world.obstacles.push_back(turned(obstacle, turns));
+    world.obstacles.emplace_back(turned(obstacle, turns));
   }
   const Eigen::Vector2d start_turned = quarter_turns(start, turns);
   const Eigen::Vector2d goal_turned = quarter_turns(goal, turns);

@@ -147,7 +147,7 @@ bool pixel_sees_box(const LevelCameraPose& pose, const BoxObstacle& box, double 
 void expect_box_hides_exactly_its_pixels(World world, const BoxObstacle& box, const LevelCameraPose& pose,
                                          int min_hidden_poster_pixels) {
   const cv::Mat without = CameraRenderer(world, kCamera, flat()).render(pose);
-  world.obstacles.push_back(box);
+  world.obstacles.emplace_back(box);
   const cv::Mat with = CameraRenderer(world, kCamera, flat()).render(pose);
   int inside = 0, hidden_poster = 0, wrong_inside = 0, wrong_outside = 0;
   int box_grey = -1;
@@ -194,14 +194,33 @@ TEST(CameraRenderer, AnObstacleBehindTheCameraChangesNothing) {
   World world = vsnav::sim::testworlds::room_with_poster(vsnav::sim::testworlds::flat_texture(255));
   const LevelCameraPose pose{Pose2{4.0, 0.0, 0.0}, 0.9};
   const cv::Mat without = CameraRenderer(world, kCamera).render(pose);
-  world.obstacles.push_back(vsnav::sim::CylinderObstacle{{2.0, 0.0}, 0.5, 1.5});
+  world.obstacles.emplace_back(vsnav::sim::CylinderObstacle{{2.0, 0.0}, 0.5, 1.5});
   const cv::Mat with = CameraRenderer(world, kCamera).render(pose);
   EXPECT_EQ(cv::norm(with, without, cv::NORM_INF), 0.0);
 }
 
+TEST(CameraRenderer, TheNearestOfManyObstaclesInARowHidesTheOthers) {
+  // Ten tall cylinders straight ahead, listed farthest first: the nearest must cover the others entirely, so
+  // (flat shading) the centre column over its silhouette shows one grey.
+  World world = vsnav::sim::testworlds::room();
+  for (int k = 9; k >= 0; --k) {
+    world.obstacles.emplace_back(vsnav::sim::CylinderObstacle{{2.0 + 0.6 * k, 0.0}, 0.2, 1.5});
+  }
+  const LevelCameraPose pose{Pose2{0.0, 0.0, 0.0}, 0.9};
+  const cv::Mat image = CameraRenderer(world, kCamera, flat()).render(pose);
+  const int u = 320;
+  const auto& k = kCamera.intrinsics();
+  const double depth = 2.0 - 0.2;  // the front of the nearest cylinder
+  const int top = static_cast<int>(std::ceil(k.vc + k.fv * (0.9 - 1.5) / depth));
+  const int bottom = std::min(image.rows - 1, static_cast<int>(std::floor(k.vc + k.fv * 0.9 / depth)));
+  for (int v = top; v <= bottom; ++v) {
+    EXPECT_EQ(image.at<std::uint8_t>(v, u), image.at<std::uint8_t>(top, u)) << "row " << v;
+  }
+}
+
 TEST(CameraRenderer, SamePoseGivesBitIdenticalImages) {
   World world = vsnav::sim::testworlds::room_with_poster(vsnav::sim::make_procedural_poster(7, 300, 400));
-  world.obstacles.push_back(vsnav::sim::CylinderObstacle{{5.0, -1.0}, 0.3, 1.0});
+  world.obstacles.emplace_back(vsnav::sim::CylinderObstacle{{5.0, -1.0}, 0.3, 1.0});
   const CameraRenderer renderer(world, kCamera);
   const LevelCameraPose pose{Pose2{1.0, 0.3, 0.05}, 0.9};
   EXPECT_EQ(cv::norm(renderer.render(pose), CameraRenderer(world, kCamera).render(pose), cv::NORM_INF), 0.0);

@@ -77,7 +77,7 @@ TEST(LaserRayCaster, RangesInAnEmptyRoomAreTheAnalyticWallDistances) {
 
 TEST(LaserRayCaster, SeesACylinderAtItsAnalyticDistance) {
   auto world = vsnav::sim::testworlds::room();
-  world.obstacles.push_back(CylinderObstacle{{4.0, 0.0}, 0.5, 1.0});
+  world.obstacles.emplace_back(CylinderObstacle{{4.0, 0.0}, 0.5, 1.0});
   LaserConfig config = long_range_laser();
   config.beams = 721;  // 240° in steps of 1/3°: beam 360 points straight ahead
   const LaserRayCaster caster(world, config);
@@ -90,7 +90,7 @@ TEST(LaserRayCaster, SeesACylinderAtItsAnalyticDistance) {
 
 TEST(LaserRayCaster, IgnoresObstaclesLowerThanTheLaser) {
   auto world = vsnav::sim::testworlds::room();
-  world.obstacles.push_back(CylinderObstacle{{4.0, 0.0}, 0.5, 0.2});  // the laser is at 0.3 m
+  world.obstacles.emplace_back(CylinderObstacle{{4.0, 0.0}, 0.5, 0.2});  // the laser is at 0.3 m
   const LaserConfig config = long_range_laser();
   const auto with_low = LaserRayCaster(world, config).cast(Pose2{});
   const auto without = LaserRayCaster(vsnav::sim::testworlds::room(), config).cast(Pose2{});
@@ -116,8 +116,8 @@ TEST(LaserRayCaster, AgreesWithBruteForceInRandomWorlds) {
     vsnav::sim::BoxObstacle box;
     box.center = vsnav::testutil::random_point(rng, 3.0) + Eigen::Vector2d(4.0, 0.0);
     box.yaw = uniform(rng, -3.0, 3.0);
-    world.obstacles.push_back(box);
-    world.obstacles.push_back(CylinderObstacle{vsnav::testutil::random_point(rng, 3.0) + Eigen::Vector2d(4.0, 0.0),
+    world.obstacles.emplace_back(box);
+    world.obstacles.emplace_back(CylinderObstacle{vsnav::testutil::random_point(rng, 3.0) + Eigen::Vector2d(4.0, 0.0),
                                                uniform(rng, 0.1, 0.6), 1.0});
     Pose2 pose{uniform(rng, -0.5, 8.5), uniform(rng, -2.5, 2.5), uniform(rng, -3.1, 3.1)};
     const LaserConfig config = long_range_laser();

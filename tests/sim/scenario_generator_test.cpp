@@ -84,7 +84,7 @@ Scenario hand_made(const vsnav::sim::Obstacle& obstacle) {
   poster.center = {9.0, 0.0, 1.25};
   poster.facing = vsnav::geometry::pi;
   scenario.world.posters.push_back(poster);
-  scenario.world.obstacles.push_back(obstacle);
+  scenario.world.obstacles.emplace_back(obstacle);
   scenario.mission.goal = {6.8, 0.0, 0.0};
   return scenario;
 }
@@ -137,7 +137,7 @@ TEST(HasFreePath, FindsTheWayRoundAndNotThroughAGapTooNarrow) {
   vsnav::sim::BoxObstacle box;
   box.center = {3.0, -0.3};
   box.size = {0.4, 3.2};  // from y = −1.9 to 1.3: a 0.7 m gap at the top, 0.1 m at the bottom
-  world.obstacles.push_back(box);
+  world.obstacles.emplace_back(box);
   EXPECT_TRUE(vsnav::sim::has_free_path(world, {1.0, 0.0}, {5.0, 0.0}, 0.25));
   EXPECT_FALSE(vsnav::sim::has_free_path(world, {1.0, 0.0}, {5.0, 0.0}, 0.36));
 }

@@ -99,9 +99,11 @@ class CameraRenderer {
   };
   struct ColumnRay;
   struct RowTables;
+  struct Candidate;
+  struct ColumnScratch;
 
-  void render_column(const LevelCameraPose& pose, const ColumnRay& ray, const RowTables& tables, std::uint8_t* out,
-                     std::uint8_t* painted) const;
+  void render_column(const LevelCameraPose& pose, const ColumnRay& ray, const RowTables& tables,
+                     ColumnScratch& scratch, std::uint8_t* out) const;
 
   geometry::PinholeCamera camera_;
   SceneAppearance appearance_;
