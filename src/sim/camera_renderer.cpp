@@ -197,13 +197,15 @@ CameraRenderer::CameraRenderer(const World& world, const geometry::PinholeCamera
     surface.normal = poster.normal();
     surface.bottom = corners[3].z();
     surface.top = corners[0].z();
-    cv::Mat level;
-    poster.texture.convertTo(level, CV_32F);
-    surface.mip.push_back(level);
-    while (surface.mip.back().cols >= 4 && surface.mip.back().rows >= 4) {  // pyrDown halves: levels stay ≥ 2 × 2
-      cv::Mat smaller;
-      cv::pyrDown(surface.mip.back(), smaller);
-      surface.mip.push_back(smaller);
+    cv::Mat base;
+    poster.texture.convertTo(base, CV_32F);
+    surface.mip.push_back(base);
+    // Each level by area averaging from the base: its texels tile the poster exactly (also for odd sizes, where
+    // a pyramid of halvings would shift), so texture coordinates mean the same point on every level.
+    for (int factor = 2; base.cols / factor >= 2 && base.rows / factor >= 2; factor *= 2) {
+      cv::Mat level;
+      cv::resize(base, level, cv::Size(base.cols / factor, base.rows / factor), 0, 0, cv::INTER_AREA);
+      surface.mip.push_back(level);
     }
     posters_.push_back(std::move(surface));
   }
