@@ -119,7 +119,7 @@ TEST(CameraRenderer, MapsThePosterTextureByTheExactHomography) {
     white += image.at<std::uint8_t>(v, u) / 255.0;
   }
   const double measured_midline = static_cast<int>(right_edge->x()) - 2 + 0.5 - white;
-  EXPECT_NEAR(measured_midline, middle->x(), 0.5);
+  EXPECT_NEAR(measured_midline, middle->x(), 0.1);  // measured 0.035 px; a mip level off by half a texel gave 0.31
 }
 
 // Whether the ray of pixel (u, v) meets a box, by a 3-D slab test independent of the renderer's
