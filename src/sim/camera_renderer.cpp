@@ -244,9 +244,6 @@ void CameraRenderer::render(const LevelCameraPose& pose, cv::Mat& image) const {
     tables.floor_gain[v] = static_cast<float>(shade * detail);
     tables.floor_offset[v] = static_cast<float>(shade * kFloorMean * (1.0 - detail));
   }
-  if (k.vc >= 0.0 && k.vc < height) {
-    tables.ceiling_grey[static_cast<int>(k.vc)] = to_grey(kFloorMean * 0.6);
-  }
 
   // Rendered column by column into a transposed buffer (each column contiguous), transposed at the end.
   cv::Mat columns(width, height, CV_8U);
@@ -362,7 +359,7 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     }
     const float depth = tables.floor_depth[v];
     if (!(depth > 0.0f)) {
-      out[v] = tables.ceiling_grey[v];  // at or above the horizon: nothing but the far floor
+      out[v] = to_grey(0.6 * kFloorMean);  // the horizon of an open world: the floor infinitely far
       continue;
     }
     const double texel_x = origin_x + depth * step_x;
