@@ -353,14 +353,10 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
   const double step_y = ray.direction.y() / kFloorTexel;
   const double origin_x = ray.origin.x() / kFloorTexel;
   const double origin_y = ray.origin.y() / kFloorTexel;
-  for (int v = std::max(0, static_cast<int>(std::floor(wall_bottom)) + 1); v < rows; ++v) {
-    if (painted[v] != 0) {
-      continue;
-    }
+  const auto floor_grey = [&](int v) {
     const float depth = tables.floor_depth[v];
     if (!(depth > 0.0f)) {
-      out[v] = to_grey(0.6 * kFloorMean);  // the horizon of an open world: the floor infinitely far
-      continue;
+      return 0.6f * static_cast<float>(kFloorMean);  // the horizon of an open world: the floor infinitely far
     }
     const double texel_x = origin_x + depth * step_x;
     const double texel_y = origin_y + depth * step_y;
@@ -376,7 +372,12 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     const std::uint8_t* r1 = floor_tile_.ptr<std::uint8_t>(y1);
     const float top = r0[x0] + ax * (r0[x1] - r0[x0]);
     const float sample = top + ay * (r1[x0] + ax * (r1[x1] - r1[x0]) - top);
-    out[v] = to_grey(tables.floor_offset[v] + tables.floor_gain[v] * sample);
+    return tables.floor_offset[v] + tables.floor_gain[v] * sample;
+  };
+  for (int v = std::max(0, static_cast<int>(std::floor(wall_bottom)) + 1); v < rows; ++v) {
+    if (painted[v] == 0) {
+      out[v] = to_grey(floor_grey(v));
+    }
   }
 
   if (wall == nullptr) {
@@ -395,16 +396,30 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
   const double texel_at_row0 = (wall_height_ - camera_height - k.vc * wall_depth / k.fv) / texel_;
   const double texel_per_row = wall_depth / (k.fv * texel_);
   const int texel_last = wall_strip_.cols - 2;
-  for (int v = wall_first; v <= wall_last; ++v) {
-    if (painted[v] != 0) {
-      continue;
-    }
+  const auto wall_grey = [&](int v) {
     const double texel = std::clamp(texel_at_row0 + v * texel_per_row, 0.0, static_cast<double>(texel_last));
     const int i = static_cast<int>(texel);
     const float f = static_cast<float>(texel - i);
     const float a = strip0[i] + f * (strip0[i + 1] - strip0[i]);
     const float b = strip1[i] + f * (strip1[i + 1] - strip1[i]);
-    out[v] = to_grey(wall->shade * (a + strip_weight * (b - a)));
+    return wall->shade * (a + strip_weight * (b - a));
+  };
+  for (int v = wall_first; v <= wall_last; ++v) {
+    if (painted[v] == 0) {
+      out[v] = to_grey(wall_grey(v));
+    }
+  }
+  // The rows that hold the wall's top and bottom edges: blended by the fraction of the pixel the wall covers,
+  // so that the lines where walls meet floor and ceiling are not staircases.
+  const int bottom_row = static_cast<int>(std::lround(wall_bottom));
+  if (bottom_row >= 0 && bottom_row < rows && painted[bottom_row] == 0) {
+    const double coverage = std::clamp(wall_bottom - (bottom_row - 0.5), 0.0, 1.0);
+    out[bottom_row] = to_grey(coverage * wall_grey(bottom_row) + (1.0 - coverage) * floor_grey(bottom_row));
+  }
+  const int top_row = static_cast<int>(std::lround(wall_top));
+  if (top_row >= 0 && top_row < rows && painted[top_row] == 0) {
+    const double coverage = std::clamp((top_row + 0.5) - wall_top, 0.0, 1.0);
+    out[top_row] = to_grey(coverage * wall_grey(top_row) + (1.0 - coverage) * tables.ceiling_grey[top_row]);
   }
 
   // Posters on the visible wall, blended over it by the fraction of each pixel they cover.
