@@ -32,15 +32,7 @@ geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const U
   if (!(dt >= 0.0 && std::isfinite(dt))) {
     throw InputError("integrate_unicycle: dt must be finite and ≥ 0 s (got " + std::to_string(dt) + ")");
   }
-  const double turn = velocity.omega * dt;
-  const double distance = velocity.v * dt;
-  // Displacement in the robot frame along the arc: chord length 2 (υ/ω) sin(ωdt/2) at half the turn; the
-  // sinc form stays exact as ω → 0.
-  const double half = 0.5 * turn;
-  const double sinc_half = std::abs(half) < 1e-9 ? 1.0 - half * half / 6.0 : std::sin(half) / half;
-  const double chord = distance * sinc_half;
-  const geometry::Pose2 robot_T_next{chord * std::cos(half), chord * std::sin(half), turn};
-  return world_T_robot * robot_T_next;
+  return geometry::unicycle_motion(world_T_robot, velocity.v, velocity.omega, dt);
 }
 
 }  // namespace vsnav::sim
