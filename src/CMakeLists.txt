@@ -27,6 +27,7 @@ vsnav_add_module(vision
     vision/esm_tracker.cpp
     vision/feature_extractor.cpp
     vision/brief.cpp
+    vision/surf.cpp
     vision/feature_matcher.cpp
     vision/landmark_detector.cpp
     vision/landmark_tracker.cpp

@@ -5,6 +5,7 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/vision/brief.hpp"
+#include "vsnav/vision/surf.hpp"
 
 namespace vsnav::vision {
 namespace {
@@ -92,7 +93,7 @@ void FeatureParams::validate() const {
   }
 }
 
-std::vector<std::string> feature_names() { return {"sift", "orb", "brisk", "akaze", "mser", "brief"}; }
+std::vector<std::string> feature_names() { return {"sift", "orb", "brisk", "akaze", "mser", "brief", "surf"}; }
 
 std::unique_ptr<FeatureExtractor> make_feature_extractor(std::string_view name, const FeatureParams& params) {
   params.validate();
@@ -115,11 +116,14 @@ std::unique_ptr<FeatureExtractor> make_feature_extractor(std::string_view name, 
   if (name == "brief") {
     return make_brief_features(n > 0 ? n : 1000);
   }
+  if (name == "surf") {
+    return make_surf_features(SurfParams{.max_features = n});
+  }
   std::string available;
   for (const std::string& known : feature_names()) {
     available += (available.empty() ? "" : ", ") + known;
   }
-  if (name == "surf" || name == "freak") {
+  if (name == "freak") {
     throw InputError("features '" + std::string(name) +
                      "' are not available in this build (Debian's OpenCV has no xfeatures2d); available: " + available);
   }

@@ -307,7 +307,7 @@ TEST_F(VisionCli, FeaturesEvalRejectsBadInput) {
   const auto empty = run_vsnav("features-eval --images '" + path("empty") + "' --out '" + path("eval") + "'");
   EXPECT_EQ(empty.exit_code, 2);
   EXPECT_THAT(empty.output, HasSubstr("holds no image file"));
-  const auto method = run_vsnav("features-eval --methods surf --out '" + path("eval") + "'");
+  const auto method = run_vsnav("features-eval --methods freak --out '" + path("eval") + "'");
   EXPECT_EQ(method.exit_code, 2);
   EXPECT_THAT(method.output, HasSubstr("not available in this build"));
   const auto frames = run_vsnav("features-eval --frames 1 --out '" + path("eval") + "'");

@@ -5,6 +5,7 @@ vsnav_add_test_executable(vsnav_vision_tests
     esm_tracker_test.cpp
     feature_extractor_test.cpp
     brief_test.cpp
+    surf_test.cpp
     synthetic_views_test.cpp
     feature_matcher_test.cpp
     landmark_detector_test.cpp
