@@ -28,6 +28,7 @@ vsnav_add_module(vision
     vision/feature_extractor.cpp
     vision/brief.cpp
     vision/surf.cpp
+    vision/freak.cpp
     vision/feature_matcher.cpp
     vision/landmark_detector.cpp
     vision/landmark_tracker.cpp

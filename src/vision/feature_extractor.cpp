@@ -5,6 +5,7 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/vision/brief.hpp"
+#include "vsnav/vision/freak.hpp"
 #include "vsnav/vision/surf.hpp"
 
 namespace vsnav::vision {
@@ -93,7 +94,7 @@ void FeatureParams::validate() const {
   }
 }
 
-std::vector<std::string> feature_names() { return {"sift", "orb", "brisk", "akaze", "mser", "brief", "surf"}; }
+std::vector<std::string> feature_names() { return {"sift", "orb", "brisk", "akaze", "mser", "brief", "surf", "freak"}; }
 
 std::unique_ptr<FeatureExtractor> make_feature_extractor(std::string_view name, const FeatureParams& params) {
   params.validate();
@@ -119,13 +120,12 @@ std::unique_ptr<FeatureExtractor> make_feature_extractor(std::string_view name, 
   if (name == "surf") {
     return make_surf_features(SurfParams{.max_features = n});
   }
+  if (name == "freak") {
+    return make_freak_features(n);
+  }
   std::string available;
   for (const std::string& known : feature_names()) {
     available += (available.empty() ? "" : ", ") + known;
-  }
-  if (name == "freak") {
-    throw InputError("features '" + std::string(name) +
-                     "' are not available in this build (Debian's OpenCV has no xfeatures2d); available: " + available);
   }
   throw InputError("unknown features '" + std::string(name) + "' (available: " + available + ")");
 }

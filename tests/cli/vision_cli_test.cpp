@@ -307,9 +307,9 @@ TEST_F(VisionCli, FeaturesEvalRejectsBadInput) {
   const auto empty = run_vsnav("features-eval --images '" + path("empty") + "' --out '" + path("eval") + "'");
   EXPECT_EQ(empty.exit_code, 2);
   EXPECT_THAT(empty.output, HasSubstr("holds no image file"));
-  const auto method = run_vsnav("features-eval --methods freak --out '" + path("eval") + "'");
+  const auto method = run_vsnav("features-eval --methods harris --out '" + path("eval") + "'");
   EXPECT_EQ(method.exit_code, 2);
-  EXPECT_THAT(method.output, HasSubstr("not available in this build"));
+  EXPECT_THAT(method.output, HasSubstr("unknown features 'harris'"));
   const auto frames = run_vsnav("features-eval --frames 1 --out '" + path("eval") + "'");
   EXPECT_EQ(frames.exit_code, 2);
   EXPECT_THAT(frames.output, HasSubstr("features_eval.frames_per_sequence"));

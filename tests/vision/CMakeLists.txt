@@ -6,6 +6,7 @@ vsnav_add_test_executable(vsnav_vision_tests
     feature_extractor_test.cpp
     brief_test.cpp
     surf_test.cpp
+    freak_test.cpp
     synthetic_views_test.cpp
     feature_matcher_test.cpp
     landmark_detector_test.cpp

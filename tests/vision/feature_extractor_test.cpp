@@ -62,16 +62,12 @@ TEST_P(EveryFeature, MatchesMostlyCorrectlyUnderAModerateSimilarity) {
   EXPECT_GT(fraction, 0.6);  // the ratio test leaves mostly true matches on a textured poster
 }
 
-INSTANTIATE_TEST_SUITE_P(Names, EveryFeature, ::testing::Values("sift", "orb", "brisk", "akaze", "mser", "brief", "surf"),
+INSTANTIATE_TEST_SUITE_P(Names, EveryFeature, ::testing::Values("sift", "orb", "brisk", "akaze", "mser", "brief", "surf", "freak"),
                          [](const ::testing::TestParamInfo<std::string>& param_info) { return param_info.param; });
 
 TEST(MakeFeatureExtractor, NamesTheAvailableMethodsForAnUnknownName) {
   EXPECT_THAT([] { make_feature_extractor("harris"); },
-              ThrowsMessage<InputError>(HasSubstr("available: sift, orb, brisk, akaze, mser, brief, surf")));
-}
-
-TEST(MakeFeatureExtractor, SaysWhenAMethodIsNotInThisBuild) {
-  EXPECT_THAT([] { make_feature_extractor("freak"); }, ThrowsMessage<InputError>(HasSubstr("not available in this build")));
+              ThrowsMessage<InputError>(HasSubstr("available: sift, orb, brisk, akaze, mser, brief, surf, freak")));
 }
 
 TEST(MakeFeatureExtractor, RejectsANegativeFeatureCount) {
@@ -81,7 +77,7 @@ TEST(MakeFeatureExtractor, RejectsANegativeFeatureCount) {
 
 TEST(FeatureExtractor, KeepsAtMostTheRequestedNumberOfKeypoints) {
   const cv::Mat poster = procedural_poster(640, 480, 3);
-  for (const char* name : {"orb", "brisk", "akaze", "brief", "surf"}) {
+  for (const char* name : {"orb", "brisk", "akaze", "brief", "surf", "freak"}) {
     auto extractor = make_feature_extractor(name, FeatureParams{.max_features = 40});
     EXPECT_LE(extractor->extract(poster).keypoints.size(), 40U) << name;
   }

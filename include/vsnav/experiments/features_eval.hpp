@@ -17,7 +17,7 @@
 namespace vsnav::experiments {
 
 struct FeaturesEvalParams {
-  std::vector<std::string> methods{"sift", "surf", "mser", "brief", "orb", "brisk", "akaze"};  //!< feature names
+  std::vector<std::string> methods{"sift", "surf", "mser", "brief", "orb", "brisk", "freak", "akaze"};  //!< feature names
   std::optional<std::filesystem::path> images_dir;  //!< posters to use (every image file in it); none: built-in
   int frames_per_sequence = 6;     //!< [1] images per sequence, the reference included, 2 … 12
   double match_tolerance_px = 3.0;  //!< [px] a match is true when the truth maps it within this, > 0

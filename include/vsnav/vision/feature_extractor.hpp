@@ -44,12 +44,11 @@ class FeatureExtractor {
 };
 
 /// The names make_feature_extractor accepts: "sift", "orb", "brisk", "akaze" (OpenCV's), "mser" (MSER regions
-/// described with SIFT descriptors), "brief" (FAST + BRIEF, vsnav's own: brief.hpp), "surf" (vsnav's own: surf.hpp).
+/// described with SIFT descriptors), "brief" (FAST + BRIEF, vsnav's own: brief.hpp), "surf" and "freak" (vsnav's own: surf.hpp, freak.hpp).
 std::vector<std::string> feature_names();
 
 /// The extractor called `name` (case-sensitive, see feature_names()). Throws InputError naming the
-/// available ones for an unknown name, and saying so for a method this build does not provide yet (FREAK:
-/// not in Debian's OpenCV 4.6, which lacks xfeatures2d, and not yet written here).
+/// available ones for an unknown name.
 std::unique_ptr<FeatureExtractor> make_feature_extractor(std::string_view name, const FeatureParams& params = {});
 
 }  // namespace vsnav::vision
