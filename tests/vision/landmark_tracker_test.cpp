@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "vision/landmark_test_scene.hpp"
@@ -34,6 +36,47 @@ TEST(LandmarkTracker, DetectsThenTracksThenRedetectsAfterTheLossInTheSameFrame) 
                                              LandmarkStatus::redetected, LandmarkStatus::tracked};
   EXPECT_EQ(statuses, expected);
   EXPECT_EQ(detector_ran, (std::vector<bool>{true, false, false, false, true, true, true, false}));
+}
+
+// A 10 s approach filmed at 30 fps (frames 0 … 300): the poster grows from 0.45 to 1.0 of its reference size
+// while the view's rotation, perspective and offset vanish; `weave` [px] adds the sideways sway of a robot that
+// corrects its heading (one period over the 10 s). The tracker is given only every 30th frame, one per second.
+Eigen::Matrix3d approach_view(int frame, double weave) {
+  const double t = frame / 300.0;
+  return LandmarkScene::view_change(0.45 + 0.55 * t, 0.12 * (1 - t), 2e-4 * (1 - t), 0.0,
+                                    weave * std::sin(2.0 * 3.14159265358979 * t) - 60.0 * (1 - t), 20.0 * (1 - t));
+}
+
+// Every 30th frame, noise σ = 2 grey levels. Returns how many frames after the first needed the detector.
+int track_every_thirtieth_frame(const LandmarkScene& scene, double weave) {
+  LandmarkTracker tracker(scene.reference, scene.ref_corners);
+  int detector_reruns = 0;
+  for (int frame = 0; frame <= 300; frame += 30) {
+    SCOPED_TRACE(frame);
+    const Eigen::Matrix3d truth = approach_view(frame, weave);
+    const LandmarkObservation seen = tracker.update(scene.view(truth, 2.0, 200 + static_cast<std::uint64_t>(frame)));
+    EXPECT_NE(seen.status, LandmarkStatus::lost);
+    // Measured: at most 0.05 px (worst corner of all frames). The bound is the ESM accuracy target
+    // (p95 ≤ 0.1 px at σ = 2), held here by every corner of every frame, since each frame ends with ESM.
+    EXPECT_LT(scene.corner_error(seen.cur_H_ref, truth), 0.1);
+    detector_reruns += (frame > 0 && seen.detector_ran) ? 1 : 0;
+  }
+  return detector_reruns;
+}
+
+// The "no lost frame when tracking only every 30th frame", on two sequences. On the straight approach
+// the corners move up to 19 px between the frames the tracker sees: ESM's pyramid alone keeps the track (the
+// detector never runs again). With an 80 px sway they move up to 64 px, beyond ESM's basin (about 25 px, see
+// esm_tracker_test): ESM then reports the track lost on several frames (6 of 10, measured), and what keeps
+// the tracker from reporting a lost frame is its re-detection in that same frame.
+TEST(LandmarkTracker, LosesNoFrameOfAnApproachSeenOnlyEveryThirtiethFrame) {
+  const LandmarkScene scene;
+  EXPECT_EQ(track_every_thirtieth_frame(scene, 0.0), 0);  // ESM alone
+}
+
+TEST(LandmarkTracker, LosesNoFrameOfASwayingApproachSeenOnlyEveryThirtiethFrameByRedetecting) {
+  const LandmarkScene scene;
+  EXPECT_GT(track_every_thirtieth_frame(scene, 80.0), 0);  // ESM lost some frames; the detector found them again
 }
 
 TEST(LandmarkTracker, ResetMakesTheNextFrameRunTheDetector) {
