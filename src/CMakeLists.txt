@@ -62,6 +62,7 @@ vsnav_add_module(control
     control/path_following.cpp
     control/obstacle_envelope.cpp
     control/avoidance_blending.cpp
+    control/motion_prediction.cpp
     control/potential_field.cpp
     control/heading_controller.cpp
     control/interaction_matrix.cpp

@@ -46,7 +46,8 @@ double AvoidanceBlender::lambda_before_escape(double distance) const {
   const double d0 = envelopes_.d0;
   const double d_plus = envelopes_.d_plus;
   if (mode_ == SwitchingMode::direct) {
-    return distance < d0 ? 1.0 : 0.0;  // eq. 2.13
+    // eq. 2.13, latched: 1 from the switch (at d₀, or earlier on a predicted entry) until escape
+    return direction_ || distance < d0 ? 1.0 : 0.0;
   }
   return std::clamp((d_plus - distance) / (d_plus - d0), 0.0, 1.0);  // eq. 2.14, first two cases and "otherwise"
 }
@@ -60,7 +61,8 @@ double AvoidanceBlender::lambda_after_escape(double distance) const {
 }
 
 AvoidanceBlender::Decision AvoidanceBlender::update(double obstacle_distance, Circumnavigation direction_if_starting,
-                                                    double goal_omega, double avoidance_omega) {
+                                                    double goal_omega, double avoidance_omega,
+                                                    bool entry_predicted) {
   detail::require_finite_argument(obstacle_distance, "obstacle distance");
   detail::require_finite_argument(goal_omega, "goal angular velocity");
   detail::require_finite_argument(avoidance_omega, "avoidance angular velocity");
@@ -75,7 +77,9 @@ AvoidanceBlender::Decision AvoidanceBlender::update(double obstacle_distance, Ci
     escape_distance_.reset();
     had_full_control_ = false;
   }
-  if (!direction_ && obstacle_distance < entry) {
+  const bool predicted_switch =
+      mode_ == SwitchingMode::direct && entry_predicted && obstacle_distance < envelopes_.d_plus;
+  if (!direction_ && (obstacle_distance < entry || predicted_switch)) {
     direction_ = direction_if_starting;
   }
   if (!direction_) {

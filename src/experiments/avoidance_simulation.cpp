@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "vsnav/error.hpp"
+#include "vsnav/control/motion_prediction.hpp"
 #include "vsnav/geometry/cubic_bspline.hpp"
 #include "vsnav/geometry/path_error.hpp"
 #include "vsnav/geometry/polyline.hpp"
@@ -68,6 +69,10 @@ void validate(const AvoidanceScenario& scenario) {
   require_positive(scenario.linear_velocity, "linear_velocity");
   require_positive(scenario.sample_time, "sample_time");
   require_positive(scenario.duration, "duration");
+  if (!std::isfinite(scenario.prediction_horizon) || scenario.prediction_horizon < 0.0) {
+    throw ConfigError("avoidance.prediction_horizon",
+                      "must be >= 0 s (got " + number(scenario.prediction_horizon) + ")");
+  }
   require_positive(scenario.robot_radius, "robot_radius");
   if (scenario.line_direction.norm() == 0.0 || !scenario.line_direction.allFinite()) {
     throw ConfigError("avoidance.line_direction", "must be a finite non-zero vector");
@@ -98,6 +103,29 @@ AvoidanceRun simulate_avoidance(const AvoidanceScenario& scenario) {
     obstacle_far_end = std::max(obstacle_far_end, goal_direction.dot(p - scenario.line_point));
   }
 
+  // The errors on ξ₀ and the avoidance command at a pose, for a way round.
+  const auto envelope_error_at = [&](const geometry::CurveProjection& projection, double heading,
+                                     control::Circumnavigation direction) {
+    const geometry::PathError along =
+        control::boundary_error_along(geometry::path_error(projection, heading), direction);
+    return control::envelope_error(along, direction, scenario.envelopes.d0);
+  };
+  const auto avoidance_command = [&](const geometry::CurveProjection& projection, double heading,
+                                     control::Circumnavigation direction) -> control::UnicycleCommand {
+    const double v = scenario.linear_velocity;
+    if (scenario.method == AvoidanceMethod::path_following) {
+      return {v, control::path_following_omega(v, envelope_error_at(projection, heading, direction),
+                                               scenario.envelope_gains)};
+    }
+    if (projection.signed_distance == 0.0) {
+      return {};
+    }
+    const geometry::PathError along =
+        control::boundary_error_along(geometry::path_error(projection, heading), direction);
+    const std::array<control::ObstacleError, 1> obstacles{control::ObstacleError{along, direction}};
+    return control::potential_field_command(obstacles, scenario.envelopes, scenario.potential_field);
+  };
+
   control::AvoidanceBlender blender(scenario.envelopes, scenario.switching, scenario.release_step);
   AvoidanceRun run;
   AvoidanceSummary& summary = run.summary;
@@ -120,24 +148,36 @@ AvoidanceRun simulate_avoidance(const AvoidanceScenario& scenario) {
 
     // Obstacle: errors on the boundary, then on ξ₀ for the way round (kept while an avoidance is under way).
     const geometry::CurveProjection projection = boundary.project(position);
-    const geometry::PathError boundary_error = geometry::path_error(projection, pose.theta);
     sample.obstacle_distance = std::abs(projection.signed_distance);
     const control::Circumnavigation candidate = control::choose_circumnavigation(
         projection.tangent_angle, projection.signed_distance, goal_direction, pose.theta, scenario.tie_direction);
     const control::Circumnavigation direction = blender.direction().value_or(candidate);
-    const geometry::PathError along = control::boundary_error_along(boundary_error, direction);
-    sample.envelope = control::envelope_error(along, direction, scenario.envelopes.d0);
-    if (scenario.method == AvoidanceMethod::path_following) {
-      sample.avoidance = {v, control::path_following_omega(v, sample.envelope, scenario.envelope_gains)};
-    } else {
-      const std::array<control::ObstacleError, 1> obstacles{control::ObstacleError{along, direction}};
-      sample.avoidance = sample.obstacle_distance > 0.0
-                             ? control::potential_field_command(obstacles, scenario.envelopes, scenario.potential_field)
-                             : control::UnicycleCommand{};
+    sample.envelope = envelope_error_at(projection, pose.theta, direction);
+    sample.avoidance = avoidance_command(projection, pose.theta, direction);
+
+    // Predictive direct switching (docs/control.md): switch now if waiting one more step would let the
+    // avoidance, turning within the limits from there, enter ξ₀.
+    bool entry_predicted = false;
+    if (scenario.switching == control::SwitchingMode::direct && !blender.direction() &&
+        sample.obstacle_distance < scenario.envelopes.d_plus && scenario.prediction_horizon > 0.0) {
+      const control::UnicycleCommand waiting =
+          control::limit_command(sample.goal, previous, scenario.limits, scenario.sample_time);
+      const geometry::Pose2 next = control::integrate_unicycle(pose, waiting, scenario.sample_time);
+      const auto distance = [&](const geometry::Pose2& p) {
+        return std::abs(boundary.project(p.translation()).signed_distance);
+      };
+      const auto avoid = [&](const geometry::Pose2& p) {
+        return avoidance_command(boundary.project(p.translation()), p.theta, candidate);
+      };
+      const int horizon_steps = static_cast<int>(std::ceil(scenario.prediction_horizon / scenario.sample_time));
+      const double predicted = std::min(
+          distance(next), control::predict_min_distance(next, waiting, avoid, distance, scenario.limits,
+                                                        scenario.sample_time, horizon_steps));
+      entry_predicted = predicted < scenario.envelopes.d0;
     }
 
-    const control::AvoidanceBlender::Decision decision =
-        blender.update(sample.obstacle_distance, candidate, sample.goal.angular, sample.avoidance.angular);
+    const control::AvoidanceBlender::Decision decision = blender.update(
+        sample.obstacle_distance, candidate, sample.goal.angular, sample.avoidance.angular, entry_predicted);
     if (decision.direction && summary.direction == "none") {
       summary.direction = direction_name(*decision.direction);
     }

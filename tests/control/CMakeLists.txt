@@ -5,6 +5,7 @@ vsnav_add_test_executable(vsnav_control_tests
     path_following_test.cpp
     obstacle_envelope_test.cpp
     avoidance_blending_test.cpp
+    motion_prediction_test.cpp
     potential_field_test.cpp
     heading_controller_test.cpp
     interaction_matrix_test.cpp

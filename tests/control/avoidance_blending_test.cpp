@@ -48,6 +48,22 @@ TEST(AvoidanceBlender, DirectSwitchingIsOneInsideD0UntilEscapeThenZero) {
   EXPECT_EQ(blender.update(0.59, kCcw, -0.6, -0.5).lambda, 0.0);  // escape is kept while it holds
 }
 
+TEST(AvoidanceBlender, DirectSwitchingStartsEarlyOnAPredictedEntryAndStaysAtOneUntilEscape) {
+  AvoidanceBlender blender(kEnvelopes, SwitchingMode::direct);
+  EXPECT_EQ(blender.update(1.2, kCcw, 0.0, -0.5, true).lambda, 0.0);  // outside ξ₊: no prediction counts
+  EXPECT_EQ(blender.update(0.9, kCcw, 0.0, -0.5, false).lambda, 0.0);
+  const auto early = blender.update(0.85, kCcw, 0.0, -0.5, true);    // entry predicted: switch now
+  EXPECT_EQ(early.lambda, 1.0);
+  EXPECT_TRUE(early.avoiding);
+  EXPECT_EQ(blender.update(0.7, kCcw, 0.0, -0.5).lambda, 1.0);  // latched between d0 and d+
+  EXPECT_EQ(blender.update(0.62, kCcw, -0.6, -0.5).lambda, 0.0);  // escape
+}
+
+TEST(AvoidanceBlender, SmoothSwitchingIgnoresThePrediction) {
+  AvoidanceBlender blender(kEnvelopes, SwitchingMode::smooth);
+  EXPECT_NEAR(blender.update(0.85, kCcw, 0.0, -0.5, true).lambda, 0.5, 1e-12);
+}
+
 TEST(AvoidanceBlender, EscapeIsCancelledWhenTheGoalTaskPushesInCloserThanAtEscape) {
   for (const SwitchingMode mode : {SwitchingMode::direct, SwitchingMode::smooth}) {
     AvoidanceBlender blender(kEnvelopes, mode);

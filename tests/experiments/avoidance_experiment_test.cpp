@@ -31,17 +31,33 @@ TEST_P(AvoidanceScenarioTest, SmoothSwitchingMeetsEveryTarget) {
   EXPECT_TRUE(check_targets(scenario, summary).all_required());
 }
 
-TEST_P(AvoidanceScenarioTest, DirectSwitchingGoesRoundWithoutContactAndReturnsToTheLine) {
-  // Direct switching turns only once the robot, heading straight at the obstacle, is on ξ₀: with
-  // |ω| ≤ 2 rad/s and |ω̇| ≤ 4 rad/s² it needs 0.1–0.2 m to turn, so it dips inside ξ₀ by that much
-  // (docs/control.md); it must still never touch.
+TEST_P(AvoidanceScenarioTest, DirectSwitchingMeetsTheClearanceTargetWhenTimedByPrediction) {
+  // The switch (λ 0 → 1 in one step) comes when the motion prediction finds the robot inside ξ₀ if it
+  // waited one more step (docs/control.md), so the turn the limits allow ends on ξ₀.
   const AvoidanceScenario scenario = thesis_avoidance_scenario(GetParam().method, SwitchingMode::direct);
-  const AvoidanceSummary summary = simulate_avoidance(scenario).summary;
+  const AvoidanceRun run = simulate_avoidance(scenario);
+  const AvoidanceSummary& summary = run.summary;
   EXPECT_FALSE(summary.collided);
-  EXPECT_GE(summary.min_clearance_m, scenario.robot_radius + 0.05);
+  EXPECT_GE(summary.min_clearance_m, scenario.envelopes.d0 - 0.02);
   EXPECT_TRUE(summary.went_round);
   EXPECT_LT(summary.final_lateral_error_m, 0.02);
   EXPECT_EQ(summary.max_lambda_step, 1.0);  // the switch itself
+  for (const AvoidanceSample& sample : run.samples) {
+    EXPECT_TRUE(sample.lambda == 0.0 || sample.lambda == 1.0) << "t = " << sample.t;
+  }
+  EXPECT_TRUE(check_targets(scenario, summary).all_required());
+}
+
+TEST_P(AvoidanceScenarioTest, DirectSwitchingAtD0AloneDipsInsideTheEnvelope) {
+  // Without the prediction (eq. 2.13 alone) the robot, heading straight at the obstacle, turns only on ξ₀
+  // and needs 0.1–0.2 m for the turn under |ω| ≤ 2 rad/s, |ω̇| ≤ 4 rad/s²: it misses the clearance target
+  // (but never touches). This is what the prediction fixes.
+  AvoidanceScenario scenario = thesis_avoidance_scenario(GetParam().method, SwitchingMode::direct);
+  scenario.prediction_horizon = 0.0;
+  const AvoidanceSummary summary = simulate_avoidance(scenario).summary;
+  EXPECT_FALSE(summary.collided);
+  EXPECT_LT(summary.min_clearance_m, scenario.envelopes.d0 - 0.02);
+  EXPECT_LT(summary.final_lateral_error_m, 0.02);
 }
 
 TEST_P(AvoidanceScenarioTest, SmoothSwitchingStaysClearForWiderDangerZones) {

@@ -13,7 +13,7 @@
 namespace vsnav::control {
 
 enum class SwitchingMode {
-  direct,  //!< eq. 2.13: λ jumps between 0 and 1 at d₀
+  direct,  //!< eq. 2.13: λ jumps between 0 and 1 at d₀, or earlier on a predicted entry into ξ₀
   smooth,  //!< eq. 2.14: λ ramps between d₊ and d₀ (or d_e after escape)
 };
 
@@ -72,8 +72,14 @@ class AvoidanceBlender {
   /// < d₀ for direct), using `direction_if_starting` as the way round (kept until the end); then updates
   /// the escape condition from the two tasks' angular velocities [rad/s] and returns λ.
   /// `obstacle_distance` [m] is |δ_obs| (≥ 0).
+  ///
+  /// Predictive direct switching (an extension, docs/control.md): `entry_predicted` says that the motion
+  /// prediction (THESIS §4 step 4) finds the robot inside ξ₀ if the switch waited one more step. With direct
+  /// switching it starts the avoidance already within ξ₊ (|δ_obs| < d₊), and λ is then 1 from the switch
+  /// until escape, wherever the robot is — still a direct switch, λ ∈ {0, 1}, only timed so that the turn
+  /// the limits allow ends on ξ₀ instead of inside it. Smooth switching ignores it.
   Decision update(double obstacle_distance, Circumnavigation direction_if_starting, double goal_omega,
-                  double avoidance_omega);
+                  double avoidance_omega, bool entry_predicted = false);
 
   /// The way round of the avoidance under way, if any.
   std::optional<Circumnavigation> direction() const { return direction_; }

@@ -43,6 +43,9 @@ struct AvoidanceScenario {
   double robot_radius = 0.3;     //!< [m] contact when the boundary is closer than this to the robot's centre
   AvoidanceMethod method = AvoidanceMethod::path_following;
   control::SwitchingMode switching = control::SwitchingMode::smooth;
+  /// [s] horizon of the motion prediction that times a direct switch (docs/control.md); 0 switches at d₀
+  /// only, as eq. 2.13 alone does.
+  double prediction_horizon = 3.0;
   double release_step = 0.02;  //!< [1] λ decrease per step after escape (smooth switching, AvoidanceBlender)
   control::AvoidanceEnvelopes envelopes;          //!< d₀, d₊
   control::PathFollowingGains line_gains{1.0};     //!< k of the goal task (line following)
