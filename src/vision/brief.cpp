@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
+#include "feature_input.hpp"
 #include "vsnav/error.hpp"
 
 namespace vsnav::vision {
@@ -43,12 +44,7 @@ class BriefFeatures final : public FeatureExtractor {
   DescriptorType descriptor_type() const override { return DescriptorType::binary_hamming; }
 
   Features extract(const cv::Mat& grey, const cv::Mat& mask) override {
-    if (grey.empty() || grey.type() != CV_8UC1) {
-      throw InputError("feature extraction: the image must be a non-empty 8-bit single-channel (grey) image");
-    }
-    if (!mask.empty() && (mask.size() != grey.size() || mask.type() != CV_8UC1)) {
-      throw InputError("feature extraction: the mask must be 8-bit and the size of the image");
-    }
+    detail::require_grey_image_and_mask(grey, mask);
     Features features;
     features.type = DescriptorType::binary_hamming;
     cv::FAST(grey, features.keypoints, fast_threshold_, true);

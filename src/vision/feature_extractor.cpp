@@ -3,15 +3,17 @@
 #include <opencv2/features2d.hpp>
 #include <string>
 
+#include "feature_input.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/vision/brief.hpp"
 #include "vsnav/vision/freak.hpp"
 #include "vsnav/vision/surf.hpp"
 
 namespace vsnav::vision {
-namespace {
 
-void require_grey(const cv::Mat& image, const cv::Mat& mask) {
+namespace detail {
+
+void require_grey_image_and_mask(const cv::Mat& image, const cv::Mat& mask) {
   if (image.empty()) {
     throw InputError("feature extraction: the image is empty");
   }
@@ -22,6 +24,10 @@ void require_grey(const cv::Mat& image, const cv::Mat& mask) {
     throw InputError("feature extraction: the mask must be 8-bit and the size of the image");
   }
 }
+
+}  // namespace detail
+
+namespace {
 
 // OpenCV's own detector-descriptors (SIFT, ORB, BRISK, AKAZE): one object does both. `retain` > 0 keeps only
 // that many of the strongest keypoints, for the methods that have no such option of their own.
@@ -34,7 +40,7 @@ class OpenCvFeatures final : public FeatureExtractor {
   DescriptorType descriptor_type() const override { return type_; }
 
   Features extract(const cv::Mat& grey, const cv::Mat& mask) override {
-    require_grey(grey, mask);
+    detail::require_grey_image_and_mask(grey, mask);
     Features features;
     features.type = type_;
     if (retain_ > 0) {
@@ -64,7 +70,7 @@ class MserSiftFeatures final : public FeatureExtractor {
   DescriptorType descriptor_type() const override { return DescriptorType::float_l2; }
 
   Features extract(const cv::Mat& grey, const cv::Mat& mask) override {
-    require_grey(grey, mask);
+    detail::require_grey_image_and_mask(grey, mask);
     Features features;
     features.type = DescriptorType::float_l2;
     mser_->detect(grey, features.keypoints, mask);

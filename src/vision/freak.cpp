@@ -9,7 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "vsnav/error.hpp"
+#include "feature_input.hpp"
 #include "vsnav/vision/synthetic_views.hpp"
 
 namespace vsnav::vision {
@@ -208,12 +208,7 @@ class FreakFeatures final : public FeatureExtractor {
   DescriptorType descriptor_type() const override { return DescriptorType::binary_hamming; }
 
   Features extract(const cv::Mat& grey, const cv::Mat& mask) override {
-    if (grey.empty() || grey.type() != CV_8UC1) {
-      throw InputError("feature extraction: the image must be a non-empty 8-bit single-channel (grey) image");
-    }
-    if (!mask.empty() && (mask.size() != grey.size() || mask.type() != CV_8UC1)) {
-      throw InputError("feature extraction: the mask must be 8-bit and the size of the image");
-    }
+    detail::require_grey_image_and_mask(grey, mask);
     std::vector<cv::KeyPoint> detected;
     detector_->detect(grey, detected, mask);
     if (max_features_ > 0) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "feature_input.hpp"
 #include "vsnav/error.hpp"
 
 namespace vsnav::vision {
@@ -111,12 +112,7 @@ class SurfFeatures final : public FeatureExtractor {
   DescriptorType descriptor_type() const override { return DescriptorType::float_l2; }
 
   Features extract(const cv::Mat& grey, const cv::Mat& mask) override {
-    if (grey.empty() || grey.type() != CV_8UC1) {
-      throw InputError("feature extraction: the image must be a non-empty 8-bit single-channel (grey) image");
-    }
-    if (!mask.empty() && (mask.size() != grey.size() || mask.type() != CV_8UC1)) {
-      throw InputError("feature extraction: the mask must be 8-bit and the size of the image");
-    }
+    detail::require_grey_image_and_mask(grey, mask);
     const IntegralImage ii(grey);
     Features features;
     features.type = DescriptorType::float_l2;
