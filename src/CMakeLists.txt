@@ -89,10 +89,13 @@ vsnav_add_module(sim
     sim/scenario_writer.cpp
     sim/ground_truth.cpp
     sim/scenario_generator.cpp
+    sim/shortest_path.cpp
     sim/simulation.cpp
   DEPENDS geometry
   PUBLIC_LIBS opencv_core
   PRIVATE_LIBS opencv_imgproc opencv_imgcodecs yaml-cpp)
+
+find_package(nlohmann_json 3 REQUIRED CONFIG)
 
 # Cairo has no CMake package; pkg-config finds it (the installed package config does the same).
 find_package(PkgConfig REQUIRED)
@@ -103,11 +106,15 @@ vsnav_add_module(report
     report/plot.cpp
     report/laser_plot.cpp
     report/world_plot.cpp
+    report/mission_record.cpp
+    report/mission_metrics.cpp
+    report/trajectory_csv.cpp
+    report/mission_plot.cpp
+    report/mission_video.cpp
+    report/mission_report.cpp
   DEPENDS laser sim
-  PUBLIC_LIBS Eigen3::Eigen
-  PRIVATE_LIBS PkgConfig::Cairo)
-
-find_package(nlohmann_json 3 REQUIRED CONFIG)
+  PUBLIC_LIBS Eigen3::Eigen opencv_core opencv_videoio
+  PRIVATE_LIBS PkgConfig::Cairo opencv_imgproc nlohmann_json::nlohmann_json)
 
 vsnav_add_module(experiments
   SOURCES

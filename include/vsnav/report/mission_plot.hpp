@@ -1,0 +1,32 @@
+#pragma once
+
+// The plots of a mission (`vsnav run`): map.png / map.svg, the top view of the world with the true path
+// coloured by behaviour, the navigator's own estimate of it, and at each change of behaviour the obstacle
+// boundary it followed and where it believed the target was; timeseries.png, the command (υ, ω), the blending
+// weight λ, the visual error and the behaviour against time.
+
+#include <filesystem>
+#include <span>
+
+#include "vsnav/report/mission_record.hpp"
+#include "vsnav/report/plot.hpp"
+#include "vsnav/sim/scenario.hpp"
+
+namespace vsnav::report {
+
+/// The colour of the path while behaviour `name` runs: one per name, in the order the names first appear in
+/// `ticks` (orange is kept for the estimates: B-splines and the virtual target).
+Color behavior_color(std::span<const MissionTick> ticks, const std::string& name);
+
+/// Draws the world, the paths and the snapshots on `axes`.
+void draw_mission(Axes& axes, const sim::Scenario& scenario, std::span<const MissionTick> ticks,
+                  std::span<const MissionSnapshot> snapshots);
+
+/// The map (format by extension: .png, .svg, .pdf); throws InputError when it cannot be written.
+void save_mission_map(const sim::Scenario& scenario, std::span<const MissionTick> ticks,
+                      std::span<const MissionSnapshot> snapshots, const std::filesystem::path& path);
+
+/// υ, ω, λ, visual error and behaviour against time, one panel each.
+void save_mission_timeseries(std::span<const MissionTick> ticks, const std::filesystem::path& path);
+
+}  // namespace vsnav::report

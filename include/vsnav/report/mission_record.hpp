@@ -1,0 +1,57 @@
+#pragma once
+
+// What a mission leaves for its report, tick by tick: the navigator's view of the tick (behaviour, command,
+// λ, what it knows of the target) beside the simulator's ground truth (true pose, clearance). The writers of
+// metrics.json, trajectory.csv, the plots, the video and report.html all read these records, so that every
+// output of a run shows the same numbers.
+
+#include <Eigen/Core>
+#include <array>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vsnav/geometry/pose2.hpp"
+
+namespace vsnav::report {
+
+/// What the navigator knows of its target in a tick.
+enum class TargetState {
+  unseen,     //!< not recognised yet
+  tracked,    //!< seen and tracked in this image
+  estimated,  //!< out of sight; a virtual target is estimated from the remembered plane and the motion
+  lost,       //!< out of sight and not estimated (e.g. the `no-loss-handling` method)
+};
+
+/// The name written in files: "unseen", "tracked", "estimated", "lost".
+std::string_view target_state_name(TargetState state);
+/// The state of a name target_state_name writes; throws InputError for another text.
+TargetState parse_target_state(std::string_view name);
+
+/// One tick of a mission.
+struct MissionTick {
+  double t = 0.0;                                //!< [s] time since the start
+  geometry::Pose2 world_T_robot;                 //!< [m, m, rad] true pose
+  geometry::Pose2 world_T_robot_estimated;       //!< [m, m, rad] the navigator's estimate, started at the true start
+  double v = 0.0;                                //!< [m/s] commanded forward speed υ
+  double omega = 0.0;                            //!< [rad/s] commanded turn rate ω
+  std::string behavior;                          //!< the active behaviour's name
+  double lambda = 0.0;                           //!< [1] weight of the avoidance task in the blend (THESIS §5)
+  double visual_error_px = std::numeric_limits<double>::quiet_NaN();  //!< [px] RMS distance of the target's
+                                                                      //!< corners to the reference's; NaN: none
+  TargetState target = TargetState::unseen;      //!< what is known of the target
+  double clearance = 0.0;                        //!< [m] true gap from the robot's footprint to the nearest surface
+};
+
+/// What the map shows of the navigator's mind at a key instant (a change of behaviour): the obstacle boundary
+/// it follows and where it believes the target is, both put in the world frame with the true pose.
+struct MissionSnapshot {
+  double t = 0.0;                                  //!< [s]
+  std::string behavior;                            //!< the behaviour that starts at t
+  std::vector<Eigen::Vector2d> boundary;           //!< [m] the obstacle's B-spline, sampled; empty when none
+  std::optional<std::array<Eigen::Vector2d, 2>> target_estimate;  //!< [m] the target's bottom edge on the floor
+};
+
+}  // namespace vsnav::report

@@ -1,0 +1,182 @@
+#include "vsnav/report/mission_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "vsnav/error.hpp"
+#include "vsnav/geometry/angle.hpp"
+#include "vsnav/version.hpp"
+
+namespace vsnav::report {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+bool out_of_sight(TargetState state) { return state == TargetState::estimated || state == TargetState::lost; }
+
+Json optional_number(const std::optional<double>& value) {
+  return value && std::isfinite(*value) ? Json(*value) : Json(nullptr);
+}
+
+// The entry `key` of `object`, converted to T; InputError naming the key when it is missing or mistyped.
+template <typename T>
+T required(const Json& object, const char* key) {
+  const auto found = object.find(key);
+  if (found == object.end()) {
+    throw InputError(std::string("metrics.json: the key '") + key + "' is missing");
+  }
+  try {
+    return found->get<T>();
+  } catch (const Json::exception& e) {
+    throw InputError(std::string("metrics.json: the key '") + key + "' has the wrong type: " + e.what());
+  }
+}
+
+template <typename T>
+T optional_key(const Json& object, const char* key, T fallback) {
+  return object.contains(key) && !object.at(key).is_null() ? required<T>(object, key) : fallback;
+}
+
+std::optional<double> optional_double(const Json& object, const char* key) {
+  if (!object.contains(key) || object.at(key).is_null()) {
+    return std::nullopt;
+  }
+  return required<double>(object, key);
+}
+
+}  // namespace
+
+MissionMetrics compute_mission_metrics(std::span<const MissionTick> ticks, const geometry::Pose2& world_T_goal,
+                                       const MissionVerdict& verdict) {
+  if (ticks.empty()) {
+    throw InputError("compute_mission_metrics: a mission needs at least one tick");
+  }
+  MissionMetrics metrics;
+  metrics.success = verdict.success;
+  metrics.collided = verdict.collided;
+  metrics.failure_reason = verdict.failure_reason;
+  metrics.stops_for_recognition = verdict.stops_for_recognition;
+  metrics.version = std::string(vsnav::version);
+  metrics.min_clearance_m = ticks.front().clearance;
+  metrics.duration_s = ticks.back().t;
+  bool seen = false;
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    const MissionTick& tick = ticks[i];
+    metrics.min_clearance_m = std::min(metrics.min_clearance_m, tick.clearance);
+    if (i == 0 || tick.behavior != ticks[i - 1].behavior) {
+      metrics.behaviors.push_back({tick.t, tick.behavior});
+    }
+    if (i > 0) {
+      const MissionTick& previous = ticks[i - 1];
+      metrics.path_length_m += (tick.world_T_robot.translation() - previous.world_T_robot.translation()).norm();
+      // A state holds from its tick to the next one.
+      if (seen && out_of_sight(previous.target)) {
+        metrics.target_lost_s += tick.t - previous.t;
+      }
+      if (tick.target == TargetState::tracked && out_of_sight(previous.target)) {
+        ++metrics.reacquisitions;
+      }
+    }
+    seen = seen || tick.target == TargetState::tracked;
+  }
+  const geometry::Pose2& final_pose = ticks.back().world_T_robot;
+  metrics.final_position_error_m = (final_pose.translation() - world_T_goal.translation()).norm();
+  metrics.final_heading_error_deg =
+      std::abs(geometry::rad_to_deg(geometry::angle_difference(final_pose.theta, world_T_goal.theta)));
+  return metrics;
+}
+
+std::string mission_metrics_json(const MissionMetrics& m) {
+  Json behaviors = Json::array();
+  for (const BehaviorChange& change : m.behaviors) {
+    behaviors.push_back({{"t", change.t}, {"name", change.name}});
+  }
+  const Json json = {
+      {"success", m.success},
+      {"collided", m.collided},
+      {"min_clearance_m", m.min_clearance_m},
+      {"final_position_error_m", m.final_position_error_m},
+      {"final_heading_error_deg", m.final_heading_error_deg},
+      {"duration_s", m.duration_s},
+      {"path_length_m", m.path_length_m},
+      {"target_lost_s", m.target_lost_s},
+      {"reacquisitions", m.reacquisitions},
+      {"stops_for_recognition", m.stops_for_recognition},
+      {"behaviors", behaviors},
+      {"seed", m.seed},
+      {"version", m.version},
+      {"real_time_factor", m.real_time_factor},
+      {"method", m.method},
+      {"scenario", m.scenario},
+      {"failure_reason", m.failure_reason.empty() ? Json(nullptr) : Json(m.failure_reason)},
+      {"shortest_path_m", optional_number(m.shortest_path_m)},
+      {"path_length_ratio", optional_number(m.path_length_ratio)},
+  };
+  return json.dump(2) + "\n";
+}
+
+MissionMetrics parse_mission_metrics(const std::string& json_text) {
+  Json json;
+  try {
+    json = Json::parse(json_text);
+  } catch (const Json::exception& e) {
+    throw InputError(std::string("metrics.json: not valid JSON: ") + e.what());
+  }
+  if (!json.is_object()) {
+    throw InputError("metrics.json: expected a JSON object");
+  }
+  MissionMetrics m;
+  m.success = required<bool>(json, "success");
+  m.collided = required<bool>(json, "collided");
+  m.min_clearance_m = required<double>(json, "min_clearance_m");
+  m.final_position_error_m = required<double>(json, "final_position_error_m");
+  m.final_heading_error_deg = required<double>(json, "final_heading_error_deg");
+  m.duration_s = required<double>(json, "duration_s");
+  m.path_length_m = required<double>(json, "path_length_m");
+  m.target_lost_s = required<double>(json, "target_lost_s");
+  m.reacquisitions = required<int>(json, "reacquisitions");
+  m.stops_for_recognition = required<int>(json, "stops_for_recognition");
+  for (const Json& change : required<Json>(json, "behaviors")) {
+    m.behaviors.push_back({required<double>(change, "t"), required<std::string>(change, "name")});
+  }
+  m.seed = required<std::uint64_t>(json, "seed");
+  m.version = required<std::string>(json, "version");
+  m.real_time_factor = optional_key<double>(json, "real_time_factor", 0.0);
+  m.method = optional_key<std::string>(json, "method", "");
+  m.scenario = optional_key<std::string>(json, "scenario", "");
+  m.failure_reason = optional_key<std::string>(json, "failure_reason", "");
+  m.shortest_path_m = optional_double(json, "shortest_path_m");
+  m.path_length_ratio = optional_double(json, "path_length_ratio");
+  return m;
+}
+
+void write_mission_metrics(const MissionMetrics& metrics, const std::filesystem::path& path) {
+  std::ofstream out(path);
+  if (!out) {
+    throw InputError("cannot write '" + path.string() + "' (is the folder there and writable?)");
+  }
+  out << mission_metrics_json(metrics);
+  if (!out) {
+    throw InputError("cannot write '" + path.string() + "'");
+  }
+}
+
+MissionMetrics read_mission_metrics(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw InputError("cannot read '" + path.string() + "'");
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return parse_mission_metrics(text.str());
+  } catch (const InputError& e) {
+    throw InputError(std::string(e.what()) + " (in " + path.string() + ")");
+  }
+}
+
+}  // namespace vsnav::report

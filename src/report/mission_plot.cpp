@@ -1,0 +1,138 @@
+#include "vsnav/report/mission_plot.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "vsnav/report/world_plot.hpp"
+
+namespace vsnav::report {
+
+namespace {
+
+const Color kEstimate = palette(1);  // orange: what the navigator estimates (as in camera.mp4)
+// tab10 without orange (estimates) and red (the goal's colour on the map).
+constexpr std::array<std::size_t, 8> kBehaviorPalette{0, 2, 4, 5, 6, 8, 9, 7};
+
+// Behaviour names in the order they first appear.
+std::vector<std::string> behavior_names(std::span<const MissionTick> ticks) {
+  std::vector<std::string> names;
+  for (const MissionTick& tick : ticks) {
+    if (std::find(names.begin(), names.end(), tick.behavior) == names.end()) {
+      names.push_back(tick.behavior);
+    }
+  }
+  return names;
+}
+
+std::string time_label(double t) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.1f s", t);
+  return text;
+}
+
+}  // namespace
+
+Color behavior_color(std::span<const MissionTick> ticks, const std::string& name) {
+  const std::vector<std::string> names = behavior_names(ticks);
+  const auto found = std::find(names.begin(), names.end(), name);
+  const auto index = static_cast<std::size_t>(found - names.begin());
+  return palette(kBehaviorPalette[index % kBehaviorPalette.size()]);
+}
+
+void draw_mission(Axes& axes, const sim::Scenario& scenario, std::span<const MissionTick> ticks,
+                  std::span<const MissionSnapshot> snapshots) {
+  draw_world(axes, scenario);
+  std::vector<Eigen::Vector2d> estimate;
+  for (const MissionTick& tick : ticks) {
+    estimate.push_back(tick.world_T_robot_estimated.translation());
+  }
+  axes.line(estimate, LineStyle{colors::grey, 1.0, Dash::dashed, "estimated path"});
+  // The true path in pieces of one behaviour each; a piece starts where the previous one ended.
+  std::vector<std::string> labelled;
+  std::size_t begin = 0;
+  while (begin < ticks.size()) {
+    std::size_t end = begin + 1;
+    while (end < ticks.size() && ticks[end].behavior == ticks[begin].behavior) {
+      ++end;
+    }
+    std::vector<Eigen::Vector2d> piece;
+    for (std::size_t i = begin; i < std::min(end + 1, ticks.size()); ++i) {
+      piece.push_back(ticks[i].world_T_robot.translation());
+    }
+    const std::string& name = ticks[begin].behavior;
+    const bool first = std::find(labelled.begin(), labelled.end(), name) == labelled.end();
+    if (first) {
+      labelled.push_back(name);
+    }
+    axes.line(piece, LineStyle{behavior_color(ticks, name), 2.5, Dash::solid, first ? name : ""});
+    begin = end;
+  }
+  bool first_boundary = true;
+  bool first_target = true;
+  for (const MissionSnapshot& snapshot : snapshots) {
+    if (!snapshot.boundary.empty()) {
+      axes.line(snapshot.boundary,
+                LineStyle{kEstimate, 1.5, Dash::dashed, first_boundary ? "obstacle B-spline" : ""});
+      axes.text(snapshot.boundary.front(), time_label(snapshot.t), kEstimate, 9.0);
+      first_boundary = false;
+    }
+    if (snapshot.target_estimate) {
+      const std::vector<Eigen::Vector2d> edge{(*snapshot.target_estimate)[0], (*snapshot.target_estimate)[1]};
+      axes.line(edge, LineStyle{kEstimate, 4.0, Dash::solid, first_target ? "virtual target" : ""});
+      axes.text(edge[1], time_label(snapshot.t), kEstimate, 9.0);
+      first_target = false;
+    }
+  }
+}
+
+void save_mission_map(const sim::Scenario& scenario, std::span<const MissionTick> ticks,
+                      std::span<const MissionSnapshot> snapshots, const std::filesystem::path& path) {
+  Figure figure(1, 1, 1100, 800);
+  draw_mission(figure.axes(), scenario, ticks, snapshots);
+  figure.save(path);
+}
+
+void save_mission_timeseries(std::span<const MissionTick> ticks, const std::filesystem::path& path) {
+  std::vector<double> t, v, omega, lambda, error, behavior;
+  const std::vector<std::string> names = behavior_names(ticks);
+  for (const MissionTick& tick : ticks) {
+    t.push_back(tick.t);
+    v.push_back(tick.v);
+    omega.push_back(tick.omega);
+    lambda.push_back(tick.lambda);
+    error.push_back(tick.visual_error_px);
+    behavior.push_back(static_cast<double>(std::find(names.begin(), names.end(), tick.behavior) - names.begin()));
+  }
+  Figure figure(5, 1, 1000, 1250);
+  figure.axes(0, 0).line(t, v, LineStyle{palette(0), 1.5, Dash::solid, ""}).ylabel("υ [m/s]").title("command");
+  figure.axes(1, 0).line(t, omega, LineStyle{palette(0), 1.5, Dash::solid, ""}).ylabel("ω [rad/s]");
+  figure.axes(2, 0).step(t, lambda, LineStyle{palette(1), 1.5, Dash::solid, ""}).ylabel("λ").y_limits(-0.05, 1.05);
+  figure.axes(3, 0)
+      .line(t, error, LineStyle{palette(2), 1.5, Dash::solid, ""})
+      .ylabel("visual error [px]")
+      .title("visual error (gaps: target out of sight)");
+  Axes& behaviors = figure.axes(4, 0);
+  behaviors.step(t, behavior, LineStyle{colors::grey, 1.0, Dash::solid, ""})
+      .ylabel("behaviour")
+      .xlabel("t [s]")
+      .y_limits(-0.5, static_cast<double>(names.size()) - 0.5);
+  // Each behaviour's stretches drawn in its colour, its name where it first starts.
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    std::vector<double> level(t.size(), std::nan(""));
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (behavior[i] == static_cast<double>(k)) {
+        level[i] = behavior[i];
+      }
+    }
+    behaviors.step(t, level, LineStyle{behavior_color(ticks, names[k]), 5.0, Dash::solid, ""});
+    const auto first = std::find(behavior.begin(), behavior.end(), static_cast<double>(k)) - behavior.begin();
+    behaviors.text({t[static_cast<std::size_t>(first)], static_cast<double>(k) + 0.15}, names[k], colors::black, 10.0);
+  }
+  figure.save(path);
+}
+
+}  // namespace vsnav::report

@@ -1,0 +1,122 @@
+#include "vsnav/report/mission_report.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "vsnav/error.hpp"
+
+namespace vsnav::report {
+
+namespace {
+
+std::string escape(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string number(double value, const char* format = "%.3f") {
+  char text[64];
+  std::snprintf(text, sizeof(text), format, value);
+  return text;
+}
+
+std::string row(const std::string& name, const std::string& value, const std::string& meaning) {
+  return "<tr><th>" + name + "</th><td>" + value + "</td><td>" + meaning + "</td></tr>\n";
+}
+
+}  // namespace
+
+std::string mission_report_html(const MissionMetrics& m, const MissionReportFiles& files) {
+  const std::string title = "vsnav run: " + escape(m.scenario.empty() ? std::string("mission") : m.scenario);
+  std::string html =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + title +
+      "</title>\n<style>\n"
+      "body { font-family: sans-serif; margin: 2em auto; max-width: 1100px; color: #222; }\n"
+      "table { border-collapse: collapse; margin: 1em 0; }\n"
+      "th, td { border: 1px solid #ccc; padding: 0.3em 0.7em; text-align: left; }\n"
+      "th { background: #f4f4f4; font-weight: normal; font-family: monospace; }\n"
+      ".verdict { font-size: 1.4em; padding: 0.5em 0.8em; border-radius: 4px; }\n"
+      ".success { background: #dff0d8; } .failure { background: #f2dede; }\n"
+      "img, video { max-width: 100%; border: 1px solid #ddd; }\n"
+      "</style>\n</head>\n<body>\n<h1>" +
+      title + "</h1>\n";
+  html += std::string("<p class=\"verdict ") + (m.success ? "success\">SUCCESS" : "failure\">FAILED") +
+          (m.failure_reason.empty() ? "" : ": " + escape(m.failure_reason)) + "</p>\n";
+  html += "<p>method <code>" + escape(m.method) + "</code>, seed " + std::to_string(m.seed) + ", vsnav " +
+          escape(m.version) + "</p>\n";
+  html += "<h2>Metrics</h2>\n<table>\n<tr><th>key</th><td>value</td><td>meaning</td></tr>\n";
+  html += row("success", m.success ? "true" : "false", "stopped at the goal within tolerance, no collision");
+  html += row("collided", m.collided ? "true" : "false", "touched a wall or an obstacle");
+  html += row("min_clearance_m", number(m.min_clearance_m), "least gap between the robot and any surface [m]");
+  html += row("final_position_error_m", number(m.final_position_error_m, "%.4f"), "distance from the goal [m]");
+  html += row("final_heading_error_deg", number(m.final_heading_error_deg, "%.2f"), "heading error at the end [deg]");
+  html += row("duration_s", number(m.duration_s, "%.2f"), "simulated time [s]");
+  html += row("path_length_m", number(m.path_length_m), "length of the true path [m]");
+  html += row("shortest_path_m", m.shortest_path_m ? number(*m.shortest_path_m) : "—",
+              "shortest collision-free path for the robot's radius [m]");
+  html += row("path_length_ratio", m.path_length_ratio ? number(*m.path_length_ratio) : "—",
+              "path length / shortest path");
+  html += row("target_lost_s", number(m.target_lost_s, "%.2f"), "time with the target out of sight [s]");
+  html += row("reacquisitions", std::to_string(m.reacquisitions), "times the target was tracked again after a loss");
+  html += row("stops_for_recognition", std::to_string(m.stops_for_recognition),
+              "times the robot stopped to recognise the target");
+  html += row("real_time_factor", number(m.real_time_factor, "%.1f"), "simulated time / wall-clock time");
+  html += "</table>\n<h2>Behaviours</h2>\n<table>\n<tr><th>t [s]</th><td>behaviour</td></tr>\n";
+  for (const BehaviorChange& change : m.behaviors) {
+    html += "<tr><th>" + number(change.t, "%.2f") + "</th><td>" + escape(change.name) + "</td></tr>\n";
+  }
+  html += "</table>\n";
+  if (!files.map.empty()) {
+    html += "<h2>Map</h2>\n<p>True path coloured by behaviour, the navigator's estimate dashed grey, obstacle "
+            "B-splines and the virtual target in orange at the changes of behaviour.</p>\n<img src=\"" +
+            escape(files.map) + "\" alt=\"map\">\n";
+  }
+  if (!files.timeseries.empty()) {
+    html += "<h2>Time series</h2>\n<img src=\"" + escape(files.timeseries) + "\" alt=\"time series\">\n";
+  }
+  if (!files.video.empty()) {
+    html += "<h2>Camera</h2>\n<p>Tracked target in green, virtual target in orange.</p>\n<video controls src=\"" +
+            escape(files.video) + "\"></video>\n";
+  }
+  html += "<h2>Data</h2>\n<ul>\n";
+  for (const std::string& file : {files.trajectory, files.metrics}) {
+    if (!file.empty()) {
+      html += "<li><a href=\"" + escape(file) + "\">" + escape(file) + "</a></li>\n";
+    }
+  }
+  html += "</ul>\n</body>\n</html>\n";
+  return html;
+}
+
+void write_mission_report(const MissionMetrics& metrics, const MissionReportFiles& files,
+                          const std::filesystem::path& path) {
+  std::ofstream out(path);
+  if (!out) {
+    throw InputError("cannot write '" + path.string() + "' (is the folder there and writable?)");
+  }
+  out << mission_report_html(metrics, files);
+  if (!out) {
+    throw InputError("cannot write '" + path.string() + "'");
+  }
+}
+
+}  // namespace vsnav::report
