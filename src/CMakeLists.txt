@@ -124,5 +124,7 @@ vsnav_add_module(experiments
     experiments/avoidance_experiment.cpp
     experiments/servo_simulation.cpp
     experiments/servo_experiment.cpp
+    experiments/batch_plan.cpp
+    experiments/batch_summary.cpp
   DEPENDS geometry vision control report
-  PRIVATE_LIBS nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS nlohmann_json::nlohmann_json yaml-cpp)

@@ -1,0 +1,76 @@
+#pragma once
+
+// What `vsnav batch` reports: one record per method — `method`, `runs`, `success_rate`, `collisions`,
+// `crashes` and the medians `final_position_error_m`, `time_to_goal_s`, `path_length_ratio`,
+// `target_lost_s` — in summary.json (with every run's metrics) and summary.md; and the merge of the summaries
+// of a batch's shards into the summary the whole batch would have written.
+
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "vsnav/experiments/batch_plan.hpp"
+#include "vsnav/report/mission_metrics.hpp"
+
+namespace vsnav::experiments {
+
+/// How one run of a batch ended.
+struct BatchRecord {
+  BatchRun run;
+  std::optional<report::MissionMetrics> metrics;  //!< nothing when the run crashed
+  std::string crash;                              //!< what went wrong, when it crashed
+};
+
+/// One method over its runs. The medians are over the runs that have the quantity: final position error and
+/// time without the target over every run that did not crash, time to goal and path length ratio over the
+/// successful ones; nothing when no run has it.
+struct MethodSummary {
+  std::string method;
+  int runs = 0;                      //!< [1] runs of the method, crashes included
+  double success_rate = 0.0;         //!< [1] successful runs / runs
+  int collisions = 0;                //!< [1] runs that touched something
+  int crashes = 0;                   //!< [1] runs that ended in an internal error
+  std::optional<double> final_position_error_m;  //!< [m] median
+  std::optional<double> time_to_goal_s;          //!< [s] median duration of the successful runs
+  std::optional<double> path_length_ratio;       //!< [1] median path length / shortest collision-free path
+  std::optional<double> target_lost_s;           //!< [s] median time with the target out of sight
+};
+
+/// The median of `values` (the mean of the middle two for an even count); nothing when empty.
+std::optional<double> median(std::vector<double> values);
+
+/// One summary per method, in the order the methods first appear in `records`. The result depends only on the
+/// set of records, not on their order (the order in which parallel runs finished).
+std::vector<MethodSummary> summarize_batch(std::span<const BatchRecord> records);
+
+struct BatchSummary {
+  std::string label;                 //!< what was run: the suite file or `--random N`
+  std::size_t batch_runs = 0;        //!< [1] runs in the whole batch, every shard together
+  std::vector<MethodSummary> methods;
+  std::vector<BatchRecord> records;  //!< in index order
+};
+
+/// The summary of `records` (sorted by index here).
+BatchSummary make_batch_summary(std::string label, std::size_t batch_runs, std::vector<BatchRecord> records);
+
+/// summary.json's text.
+std::string batch_summary_json(const BatchSummary& summary);
+/// summary.md's text: the table of methods, the targets of the `full` method, the crashed runs.
+std::string batch_summary_markdown(const BatchSummary& summary);
+/// Lines saying whether the `full` method meets the targets (≥ 95 % success, no collision, median path
+/// length ratio ≤ 1.3), each starting PASS or FAIL; empty when `full` was not run.
+std::vector<std::string> batch_target_lines(const BatchSummary& summary);
+
+/// Writes `dir`/summary.json and `dir`/summary.md; throws InputError when they cannot be written.
+void write_batch_summary(const BatchSummary& summary, const std::filesystem::path& dir);
+/// Reads `dir`/summary.json; throws InputError naming the file when it is missing or not a batch summary.
+BatchSummary read_batch_summary(const std::filesystem::path& dir);
+
+/// The summaries of the shards in `dirs` as one: their records together, the methods summarised again.
+/// Throws InputError when a run appears in two of them, when they come from different batches (labels or
+/// sizes differ), or when `dirs` is empty.
+BatchSummary merge_batch_summaries(std::span<const std::filesystem::path> dirs);
+
+}  // namespace vsnav::experiments

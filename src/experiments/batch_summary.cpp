@@ -1,0 +1,284 @@
+#include "vsnav/experiments/batch_summary.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "output_files.hpp"
+#include "vsnav/error.hpp"
+#include "vsnav/version.hpp"
+
+namespace vsnav::experiments {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// The targets for `vsnav batch --random 200 --method full`.
+constexpr double kTargetSuccessRate = 0.95;
+constexpr double kTargetPathLengthRatio = 1.3;
+
+Json optional_number(const std::optional<double>& value) { return value ? Json(*value) : Json(nullptr); }
+
+std::string cell(const std::optional<double>& value, const char* format) {
+  if (!value) {
+    return "—";
+  }
+  char text[32];
+  std::snprintf(text, sizeof(text), format, *value);
+  return text;
+}
+
+Json record_json(const BatchRecord& record) {
+  const BatchRun& run = record.run;
+  return {{"index", run.index},
+          {"mission", run.mission},
+          {"id", run.id()},
+          {"scenario", run.scenario_label()},
+          {"scenario_file", run.scenario_file.empty() ? Json(nullptr) : Json(run.scenario_file.string())},
+          {"random_scenario", run.random_scenario ? Json(*run.random_scenario) : Json(nullptr)},
+          {"seed", run.seed},
+          {"method", run.method},
+          {"crash", record.crash.empty() ? Json(nullptr) : Json(record.crash)},
+          {"metrics", record.metrics ? Json::parse(report::mission_metrics_json(*record.metrics)) : Json(nullptr)}};
+}
+
+BatchRecord record_from_json(const Json& json) {
+  BatchRecord record;
+  record.run.index = json.at("index").get<std::size_t>();
+  record.run.mission = json.at("mission").get<std::size_t>();
+  if (!json.at("scenario_file").is_null()) {
+    record.run.scenario_file = json.at("scenario_file").get<std::string>();
+  }
+  if (!json.at("random_scenario").is_null()) {
+    record.run.random_scenario = json.at("random_scenario").get<std::uint64_t>();
+  }
+  record.run.seed = json.at("seed").get<std::uint64_t>();
+  record.run.method = json.at("method").get<std::string>();
+  if (!json.at("crash").is_null()) {
+    record.crash = json.at("crash").get<std::string>();
+  }
+  if (!json.at("metrics").is_null()) {
+    record.metrics = report::parse_mission_metrics(json.at("metrics").dump());
+  }
+  return record;
+}
+
+}  // namespace
+
+std::optional<double> median(std::vector<double> values) {
+  if (values.empty()) {
+    return std::nullopt;
+  }
+  std::sort(values.begin(), values.end());
+  const std::size_t middle = values.size() / 2;
+  return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
+}
+
+std::vector<MethodSummary> summarize_batch(std::span<const BatchRecord> records) {
+  std::vector<const BatchRecord*> sorted;
+  for (const BatchRecord& record : records) {
+    sorted.push_back(&record);
+  }
+  std::sort(sorted.begin(), sorted.end(), [](const auto* a, const auto* b) { return a->run.index < b->run.index; });
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const BatchRecord*>> by_method;
+  for (const BatchRecord* record : sorted) {
+    if (by_method.find(record->run.method) == by_method.end()) {
+      order.push_back(record->run.method);
+    }
+    by_method[record->run.method].push_back(record);
+  }
+  std::vector<MethodSummary> summaries;
+  for (const std::string& method : order) {
+    MethodSummary summary;
+    summary.method = method;
+    std::vector<double> errors, times, ratios, lost;
+    int successes = 0;
+    for (const BatchRecord* record : by_method[method]) {
+      ++summary.runs;
+      if (!record->metrics) {
+        ++summary.crashes;
+        continue;
+      }
+      const report::MissionMetrics& m = *record->metrics;
+      summary.collisions += m.collided ? 1 : 0;
+      errors.push_back(m.final_position_error_m);
+      lost.push_back(m.target_lost_s);
+      if (m.success) {
+        ++successes;
+        times.push_back(m.duration_s);
+        if (m.path_length_ratio) {
+          ratios.push_back(*m.path_length_ratio);
+        }
+      }
+    }
+    summary.success_rate = static_cast<double>(successes) / summary.runs;
+    summary.final_position_error_m = median(errors);
+    summary.time_to_goal_s = median(times);
+    summary.path_length_ratio = median(ratios);
+    summary.target_lost_s = median(lost);
+    summaries.push_back(summary);
+  }
+  return summaries;
+}
+
+BatchSummary make_batch_summary(std::string label, std::size_t batch_runs, std::vector<BatchRecord> records) {
+  std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) { return a.run.index < b.run.index; });
+  BatchSummary summary;
+  summary.label = std::move(label);
+  summary.batch_runs = batch_runs;
+  summary.methods = summarize_batch(records);
+  summary.records = std::move(records);
+  return summary;
+}
+
+std::string batch_summary_json(const BatchSummary& summary) {
+  Json methods = Json::array();
+  for (const MethodSummary& m : summary.methods) {
+    methods.push_back({{"method", m.method},
+                       {"runs", m.runs},
+                       {"success_rate", m.success_rate},
+                       {"collisions", m.collisions},
+                       {"crashes", m.crashes},
+                       {"final_position_error_m", optional_number(m.final_position_error_m)},
+                       {"time_to_goal_s", optional_number(m.time_to_goal_s)},
+                       {"path_length_ratio", optional_number(m.path_length_ratio)},
+                       {"target_lost_s", optional_number(m.target_lost_s)}});
+  }
+  Json runs = Json::array();
+  for (const BatchRecord& record : summary.records) {
+    runs.push_back(record_json(record));
+  }
+  const Json json = {{"batch", summary.label},
+                     {"version", std::string(vsnav::version)},
+                     {"batch_runs", summary.batch_runs},
+                     {"runs_here", summary.records.size()},
+                     {"medians", "final_position_error_m and target_lost_s over the runs that did not crash; "
+                                 "time_to_goal_s and path_length_ratio over the successful ones"},
+                     {"methods", methods},
+                     {"runs", runs}};
+  return json.dump(2) + "\n";
+}
+
+std::vector<std::string> batch_target_lines(const BatchSummary& summary) {
+  std::vector<std::string> lines;
+  for (const MethodSummary& m : summary.methods) {
+    if (m.method != "full") {
+      continue;
+    }
+    char text[160];
+    std::snprintf(text, sizeof(text), "%s full: success rate %.1f %% (target ≥ %.0f %%)",
+                  m.success_rate >= kTargetSuccessRate ? "PASS" : "FAIL", 100.0 * m.success_rate,
+                  100.0 * kTargetSuccessRate);
+    lines.emplace_back(text);
+    std::snprintf(text, sizeof(text), "%s full: %d collisions (target 0)", m.collisions == 0 ? "PASS" : "FAIL",
+                  m.collisions);
+    lines.emplace_back(text);
+    const bool ratio_ok = m.path_length_ratio && *m.path_length_ratio <= kTargetPathLengthRatio;
+    lines.push_back(std::string(ratio_ok ? "PASS" : "FAIL") + " full: median path length ratio " +
+                    cell(m.path_length_ratio, "%.3f") + " (target ≤ 1.3)");
+  }
+  return lines;
+}
+
+std::string batch_summary_markdown(const BatchSummary& summary) {
+  std::ostringstream md;
+  md << "# vsnav batch: " << summary.label << "\n\n";
+  md << summary.records.size() << " of " << summary.batch_runs << " runs of the batch";
+  if (summary.records.size() < summary.batch_runs) {
+    md << " (one shard, or shards still to merge with `vsnav batch --merge`)";
+  }
+  md << ", vsnav " << vsnav::version << ".\n\n";
+  md << "| method | runs | success | collisions | crashes | final position error [m] | time to goal [s] | "
+        "path length ratio | target lost [s] |\n";
+  md << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const MethodSummary& m : summary.methods) {
+    char rate[32];
+    std::snprintf(rate, sizeof(rate), "%.1f %%", 100.0 * m.success_rate);
+    md << "| " << m.method << " | " << m.runs << " | " << rate << " | " << m.collisions << " | " << m.crashes << " | "
+       << cell(m.final_position_error_m, "%.4f") << " | " << cell(m.time_to_goal_s, "%.1f") << " | "
+       << cell(m.path_length_ratio, "%.3f") << " | " << cell(m.target_lost_s, "%.1f") << " |\n";
+  }
+  md << "\nMedians: final position error and time without the target over the runs that did not crash; time to "
+        "goal and path length ratio (path length / shortest collision-free path for the robot's radius) over the "
+        "successful runs.\n";
+  if (const auto targets = batch_target_lines(summary); !targets.empty()) {
+    md << "\n## Targets\n\n";
+    for (const std::string& line : targets) {
+      md << "- " << line << "\n";
+    }
+  }
+  bool first = true;
+  for (const BatchRecord& record : summary.records) {
+    if (record.crash.empty()) {
+      continue;
+    }
+    if (first) {
+      md << "\n## Crashed runs\n\n";
+      first = false;
+    }
+    md << "- " << record.run.id() << ": " << record.crash << "\n";
+  }
+  return md.str();
+}
+
+void write_batch_summary(const BatchSummary& summary, const std::filesystem::path& dir) {
+  detail::ensure_directory(dir);
+  detail::open_for_writing(dir / "summary.json") << batch_summary_json(summary);
+  detail::open_for_writing(dir / "summary.md") << batch_summary_markdown(summary);
+}
+
+BatchSummary read_batch_summary(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "summary.json";
+  std::ifstream in(file);
+  if (!in) {
+    throw InputError("cannot read '" + file.string() + "' (is '" + dir.string() + "' the --out folder of a batch?)");
+  }
+  try {
+    const Json json = Json::parse(in);
+    std::vector<BatchRecord> records;
+    for (const Json& run : json.at("runs")) {
+      records.push_back(record_from_json(run));
+    }
+    return make_batch_summary(json.at("batch").get<std::string>(), json.at("batch_runs").get<std::size_t>(),
+                              std::move(records));
+  } catch (const Json::exception& e) {
+    throw InputError("'" + file.string() + "' is not a vsnav batch summary: " + e.what());
+  } catch (const InputError& e) {
+    throw InputError("'" + file.string() + "': " + e.what());
+  }
+}
+
+BatchSummary merge_batch_summaries(std::span<const std::filesystem::path> dirs) {
+  if (dirs.empty()) {
+    throw InputError("--merge: give the output folders of the shards to merge");
+  }
+  std::vector<BatchRecord> records;
+  std::map<std::size_t, std::filesystem::path> seen;
+  std::optional<BatchSummary> first;
+  for (const std::filesystem::path& dir : dirs) {
+    BatchSummary shard = read_batch_summary(dir);
+    if (!first) {
+      first = shard;
+    } else if (shard.label != first->label || shard.batch_runs != first->batch_runs) {
+      throw InputError("--merge: '" + dir.string() + "' holds another batch (" + shard.label + ", " +
+                       std::to_string(shard.batch_runs) + " runs) than '" + dirs.front().string() + "' (" +
+                       first->label + ", " + std::to_string(first->batch_runs) + " runs)");
+    }
+    for (BatchRecord& record : shard.records) {
+      const auto [where, inserted] = seen.emplace(record.run.index, dir);
+      if (!inserted) {
+        throw InputError("--merge: run " + record.run.id() + " is in both '" + where->second.string() + "' and '" +
+                         dir.string() + "'; give each shard once");
+      }
+      records.push_back(std::move(record));
+    }
+  }
+  return make_batch_summary(first->label, first->batch_runs, std::move(records));
+}
+
+}  // namespace vsnav::experiments
