@@ -126,5 +126,6 @@ vsnav_add_module(experiments
     experiments/servo_experiment.cpp
     experiments/batch_plan.cpp
     experiments/batch_summary.cpp
+    experiments/setting_overrides.cpp
   DEPENDS geometry vision control report
   PRIVATE_LIBS nlohmann_json::nlohmann_json yaml-cpp)

@@ -9,4 +9,5 @@ vsnav_add_test_executable(vsnav_batch_tests
   SOURCES
     batch_plan_test.cpp
     batch_summary_test.cpp
-  LIBS vsnav::experiments)
+    setting_overrides_test.cpp
+  LIBS vsnav::experiments yaml-cpp)
