@@ -127,5 +127,6 @@ vsnav_add_module(experiments
     experiments/batch_plan.cpp
     experiments/batch_summary.cpp
     experiments/setting_overrides.cpp
+    experiments/batch_runner.cpp
   DEPENDS geometry vision control report
   PRIVATE_LIBS nlohmann_json::nlohmann_json yaml-cpp)

@@ -10,4 +10,5 @@ vsnav_add_test_executable(vsnav_batch_tests
     batch_plan_test.cpp
     batch_summary_test.cpp
     setting_overrides_test.cpp
+    batch_runner_test.cpp
   LIBS vsnav::experiments yaml-cpp)
