@@ -47,6 +47,8 @@ endif()
 # Package: find_package(vsnav) from an install prefix gives vsnav::vsnav and one target per module.
 install(DIRECTORY include/vsnav DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 install(FILES "${PROJECT_BINARY_DIR}/include/vsnav/version.hpp" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vsnav")
+# The scenario files, so that an installed `vsnav run` finds its default (apps/vsnav/scenario_lookup.cpp).
+install(DIRECTORY scenarios/ DESTINATION "${CMAKE_INSTALL_DATADIR}/vsnav/scenarios")
 
 set(VSNAV_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/vsnav")
 install(EXPORT vsnavTargets NAMESPACE vsnav:: DESTINATION "${VSNAV_INSTALL_CMAKEDIR}")

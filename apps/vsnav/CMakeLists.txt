@@ -5,6 +5,8 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
 add_executable(vsnav_cli
   main.cpp
   command.cpp
+  progress.cpp
+  scenario_lookup.cpp
   homography_command.cpp
   track_command.cpp
   laser_command.cpp
@@ -14,4 +16,6 @@ add_executable(vsnav_cli
 set_target_properties(vsnav_cli PROPERTIES OUTPUT_NAME vsnav)
 target_link_libraries(vsnav_cli PRIVATE vsnav::vsnav CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgcodecs)
 vsnav_warnings(vsnav_cli)
+# The installed scenarios (see the top-level install rules), for scenario names given on the command line.
+target_compile_definitions(vsnav_cli PRIVATE "VSNAV_INSTALL_DATADIR=\"${CMAKE_INSTALL_FULL_DATADIR}/vsnav\"")
 install(TARGETS vsnav_cli RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

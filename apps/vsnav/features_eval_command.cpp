@@ -2,15 +2,13 @@
 // THESIS Chapter 1: local features on scale, viewpoint and blur sequences with ground truth (Figs 1.9–1.11)
 // and 2-point vs 4-point RANSAC against the outlier ratio (Figs 1.12–1.13): markdown, CSV and PNG plots.
 
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
-#include <cstdio>
 #include <iostream>
 #include <sstream>
 #include <string>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "vsnav/experiments/features_eval.hpp"
 #include "vsnav/vision/feature_extractor.hpp"
 
@@ -25,21 +23,6 @@ struct FeaturesEvalOptions {
   int trials = 50;
   std::uint64_t seed = 1;
 };
-
-// A bar on a terminal, plain lines otherwise (DESIGN.md: long work shows progress).
-void show_progress(int done, int total, const std::string& what) {
-  if (isatty(STDERR_FILENO) != 0) {
-    const int width = 30;
-    const int filled = total > 0 ? done * width / total : width;
-    std::fprintf(stderr, "\r[%s%s] %3d/%d %-50.50s", std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                 std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), done, total, what.c_str());
-    if (done == total) {
-      std::fprintf(stderr, "\n");
-    }
-  } else {
-    std::fprintf(stderr, "features-eval: %d/%d %s\n", done, total, what.c_str());
-  }
-}
 
 int run_features_eval_command(const FeaturesEvalOptions& o) {
   experiments::FeaturesEvalParams params;
@@ -57,7 +40,11 @@ int run_features_eval_command(const FeaturesEvalOptions& o) {
   params.frames_per_sequence = o.frames;
   params.ransac_trials = o.trials;
   params.seed = o.seed;
-  const auto result = experiments::run_features_eval(params, show_progress);
+  Progress progress("features-eval");
+  const auto result = experiments::run_features_eval(
+      params, [&](int done, int total, const std::string& what) {
+        progress.count(static_cast<std::size_t>(done), static_cast<std::size_t>(total), what);
+      });
   const auto written = experiments::write_features_eval(result, o.out);
   std::cout << "features-eval: wrote";
   for (const auto& path : written) {
