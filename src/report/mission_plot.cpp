@@ -72,19 +72,23 @@ void draw_mission(Axes& axes, const sim::Scenario& scenario, std::span<const Mis
     begin = end;
   }
   bool first_boundary = true;
-  bool first_target = true;
+  bool first_goal = true;
   for (const MissionSnapshot& snapshot : snapshots) {
-    if (!snapshot.boundary.empty()) {
-      axes.line(snapshot.boundary,
-                LineStyle{kEstimate, 1.5, Dash::dashed, first_boundary ? "obstacle B-spline" : ""});
-      axes.text(snapshot.boundary.front(), time_label(snapshot.t), kEstimate, 9.0);
+    axes.scatter(std::vector<Eigen::Vector2d>{snapshot.world_T_robot.translation()},
+                 MarkerStyle{colors::black, 3.0, Marker::circle, ""});
+    axes.text(snapshot.world_T_robot.translation() + Eigen::Vector2d(0.05, -0.25), time_label(snapshot.t),
+              colors::black, 9.0);
+    for (const auto& boundary : snapshot.boundaries) {
+      axes.line(boundary, LineStyle{kEstimate, 1.5, Dash::dashed, first_boundary ? "obstacle B-spline" : ""});
       first_boundary = false;
     }
-    if (snapshot.target_estimate) {
-      const std::vector<Eigen::Vector2d> edge{(*snapshot.target_estimate)[0], (*snapshot.target_estimate)[1]};
-      axes.line(edge, LineStyle{kEstimate, 4.0, Dash::solid, first_target ? "virtual target" : ""});
-      axes.text(edge[1], time_label(snapshot.t), kEstimate, 9.0);
-      first_target = false;
+    if (snapshot.world_T_goal_estimated) {
+      const geometry::Pose2& goal = *snapshot.world_T_goal_estimated;
+      const Eigen::Vector2d tip = goal.translation() + 0.4 * Eigen::Vector2d(std::cos(goal.theta), std::sin(goal.theta));
+      axes.scatter(std::vector<Eigen::Vector2d>{goal.translation()},
+                   MarkerStyle{kEstimate, 4.0, Marker::cross, first_goal ? "estimated goal (virtual target)" : ""});
+      axes.arrow(goal.translation(), tip, LineStyle{kEstimate, 1.5, Dash::solid, ""});
+      first_goal = false;
     }
   }
 }

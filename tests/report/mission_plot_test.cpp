@@ -69,15 +69,16 @@ TEST_F(MissionPlot, TheMapDrawsThePathInTheBehavioursColoursAndTheSnapshotsInOra
   MissionSnapshot snapshot;
   snapshot.t = 3.0;
   snapshot.behavior = "avoidance";
-  snapshot.boundary = {{0.5, 0.3}, {0.8, 0.25}, {1.1, 0.3}};
-  snapshot.target_estimate = std::array<Eigen::Vector2d, 2>{Eigen::Vector2d(3.9, -0.3), Eigen::Vector2d(3.9, 0.3)};
+  snapshot.world_T_robot = ticks[30].world_T_robot;
+  snapshot.boundaries = {{{0.5, 0.3}, {0.8, 0.25}, {1.1, 0.3}}};
+  snapshot.world_T_goal_estimated = geometry::Pose2{1.45, 0.05, 0.02};
   const std::vector<MissionSnapshot> snapshots{snapshot};
   save_mission_map(small_scenario(), ticks, snapshots, directory_ / "map.png");
   const cv::Mat map = cv::imread((directory_ / "map.png").string(), cv::IMREAD_COLOR);
   ASSERT_FALSE(map.empty());
   EXPECT_GT(count_pixels(map, behavior_color(ticks, "goal-driven")), 50);
   EXPECT_GT(count_pixels(map, behavior_color(ticks, "avoidance")), 50);
-  EXPECT_GT(count_pixels(map, palette(1)), 50);  // the B-spline and the virtual target (the world has no obstacle)
+  EXPECT_GT(count_pixels(map, palette(1)), 50);  // the B-spline and the estimated goal (the world has no obstacle)
   save_mission_map(small_scenario(), ticks, {}, directory_ / "bare.png");
   EXPECT_EQ(count_pixels(cv::imread((directory_ / "bare.png").string(), cv::IMREAD_COLOR), palette(1)), 0);
 

@@ -2,7 +2,7 @@
 
 // The plots of a mission (`vsnav run`): map.png / map.svg, the top view of the world with the true path
 // coloured by behaviour, the navigator's own estimate of it, and at each change of behaviour the obstacle
-// boundary it followed and where it believed the target was; timeseries.png, the command (υ, ω), the blending
+// boundaries it modelled and where it believed the goal was (its virtual target); timeseries.png, the command (υ, ω), the blending
 // weight λ, the visual error and the behaviour against time.
 
 #include <filesystem>
@@ -15,7 +15,7 @@
 namespace vsnav::report {
 
 /// The colour of the path while behaviour `name` runs: one per name, in the order the names first appear in
-/// `ticks` (orange is kept for the estimates: B-splines and the virtual target).
+/// `ticks` (orange is kept for the estimates: B-splines and the estimated goal).
 Color behavior_color(std::span<const MissionTick> ticks, const std::string& name);
 
 /// Draws the world, the paths and the snapshots on `axes`.

@@ -6,7 +6,6 @@
 // output of a run shows the same numbers.
 
 #include <Eigen/Core>
-#include <array>
 #include <limits>
 #include <optional>
 #include <string>
@@ -45,13 +44,15 @@ struct MissionTick {
   double clearance = 0.0;                        //!< [m] true gap from the robot's footprint to the nearest surface
 };
 
-/// What the map shows of the navigator's mind at a key instant (a change of behaviour): the obstacle boundary
-/// it follows and where it believes the target is, both put in the world frame with the true pose.
+/// What the map shows of the navigator's mind at a key instant (a change of behaviour), put in the world frame
+/// with the true pose: the obstacle boundaries it modelled and where it believed the goal was — the pose from
+/// which the reference image was taken, i.e. the virtual target it servoed on while the target was lost.
 struct MissionSnapshot {
-  double t = 0.0;                                  //!< [s]
-  std::string behavior;                            //!< the behaviour that starts at t
-  std::vector<Eigen::Vector2d> boundary;           //!< [m] the obstacle's B-spline, sampled; empty when none
-  std::optional<std::array<Eigen::Vector2d, 2>> target_estimate;  //!< [m] the target's bottom edge on the floor
+  double t = 0.0;                                      //!< [s]
+  std::string behavior;                                //!< the behaviour that starts at t
+  geometry::Pose2 world_T_robot;                       //!< [m, m, rad] the true pose then
+  std::vector<std::vector<Eigen::Vector2d>> boundaries;  //!< [m] each obstacle's B-spline, sampled
+  std::optional<geometry::Pose2> world_T_goal_estimated;  //!< [m, m, rad] the goal as the navigator estimated it
 };
 
 }  // namespace vsnav::report
