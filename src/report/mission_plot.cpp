@@ -101,14 +101,15 @@ void save_mission_map(const sim::Scenario& scenario, std::span<const MissionTick
 }
 
 void save_mission_timeseries(std::span<const MissionTick> ticks, const std::filesystem::path& path) {
-  std::vector<double> t, v, omega, lambda, error, behavior;
+  std::vector<double> t, v, omega, lambda, tracked_error, virtual_error, behavior;
   const std::vector<std::string> names = behavior_names(ticks);
   for (const MissionTick& tick : ticks) {
     t.push_back(tick.t);
     v.push_back(tick.v);
     omega.push_back(tick.omega);
     lambda.push_back(tick.lambda);
-    error.push_back(tick.visual_error_px);
+    tracked_error.push_back(tick.target == TargetState::tracked ? tick.visual_error_px : std::nan(""));
+    virtual_error.push_back(tick.target == TargetState::estimated ? tick.visual_error_px : std::nan(""));
     behavior.push_back(static_cast<double>(std::find(names.begin(), names.end(), tick.behavior) - names.begin()));
   }
   Figure figure(5, 1, 1000, 1250);
@@ -116,9 +117,11 @@ void save_mission_timeseries(std::span<const MissionTick> ticks, const std::file
   figure.axes(1, 0).line(t, omega, LineStyle{palette(0), 1.5, Dash::solid, ""}).ylabel("ω [rad/s]");
   figure.axes(2, 0).step(t, lambda, LineStyle{palette(1), 1.5, Dash::solid, ""}).ylabel("λ").y_limits(-0.05, 1.05);
   figure.axes(3, 0)
-      .line(t, error, LineStyle{palette(2), 1.5, Dash::solid, ""})
+      .line(t, tracked_error, LineStyle{palette(2), 1.5, Dash::solid, "tracked target"})
+      .line(t, virtual_error, LineStyle{palette(1), 1.5, Dash::dashed, "virtual target"})
       .ylabel("visual error [px]")
-      .title("visual error (gaps: target out of sight)");
+      .title("RMS corner distance to the reference image")
+      .legend();
   Axes& behaviors = figure.axes(4, 0);
   behaviors.step(t, behavior, LineStyle{colors::grey, 1.0, Dash::solid, ""})
       .ylabel("behaviour")

@@ -97,6 +97,7 @@ TEST_F(MissionPlot, TheTimeSeriesIsWritten) {
   EXPECT_EQ(plot.cols, 1000);
   EXPECT_EQ(plot.rows, 1250);
   EXPECT_GT(count_pixels(plot, behavior_color(ticks, "reacquisition")), 20);
+  EXPECT_GT(count_pixels(plot, palette(2)), 100);  // the visual error on the tracked target (and 'goal-driven')
 }
 
 }  // namespace

@@ -99,7 +99,8 @@ TEST_F(TrajectoryCsv, TheSameTicksGiveTheSameBytes) {
   const std::string first = contents();
   write_all();
   EXPECT_EQ(contents(), first);
-  EXPECT_THAT(first, HasSubstr(",avoidance,1,nan,estimated,"));
+  EXPECT_THAT(first, HasSubstr(",avoidance,1,150,estimated,"));
+  EXPECT_THAT(first, HasSubstr(",recognition,0,nan,unseen,"));
 }
 
 TEST_F(TrajectoryCsv, AFolderThatIsNotThereIsAnInputErrorNamingThePath) {

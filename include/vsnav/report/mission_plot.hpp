@@ -26,7 +26,8 @@ void draw_mission(Axes& axes, const sim::Scenario& scenario, std::span<const Mis
 void save_mission_map(const sim::Scenario& scenario, std::span<const MissionTick> ticks,
                       std::span<const MissionSnapshot> snapshots, const std::filesystem::path& path);
 
-/// υ, ω, λ, visual error and behaviour against time, one panel each.
+/// υ, ω, λ, visual error (on the tracked target, and on the virtual one while it is estimated) and behaviour
+/// against time, one panel each.
 void save_mission_timeseries(std::span<const MissionTick> ticks, const std::filesystem::path& path);
 
 }  // namespace vsnav::report
