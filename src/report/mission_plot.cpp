@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,11 +74,15 @@ void draw_mission(Axes& axes, const sim::Scenario& scenario, std::span<const Mis
   }
   bool first_boundary = true;
   bool first_goal = true;
+  std::optional<Eigen::Vector2d> last_label;
   for (const MissionSnapshot& snapshot : snapshots) {
-    axes.scatter(std::vector<Eigen::Vector2d>{snapshot.world_T_robot.translation()},
-                 MarkerStyle{colors::black, 3.0, Marker::circle, ""});
-    axes.text(snapshot.world_T_robot.translation() + Eigen::Vector2d(0.05, -0.25), time_label(snapshot.t),
-              colors::black, 9.0);
+    const Eigen::Vector2d at = snapshot.world_T_robot.translation();
+    axes.scatter(std::vector<Eigen::Vector2d>{at}, MarkerStyle{colors::black, 3.0, Marker::circle, ""});
+    constexpr double kLabelSpacing = 0.3;  // [m] closer changes share the first one's label
+    if (!last_label || (at - *last_label).norm() > kLabelSpacing) {
+      axes.text(at + Eigen::Vector2d(0.05, -0.25), time_label(snapshot.t), colors::black, 9.0);
+      last_label = at;
+    }
     for (const auto& boundary : snapshot.boundaries) {
       axes.line(boundary, LineStyle{kEstimate, 1.5, Dash::dashed, first_boundary ? "obstacle B-spline" : ""});
       first_boundary = false;

@@ -33,6 +33,30 @@ void draw_quad(cv::Mat& image, const std::array<Eigen::Vector2d, 4>& corners, co
   }
 }
 
+// A virtual target wholly outside the image is shown by an arrow from the image centre towards it, to the border.
+void draw_pointer_if_outside(cv::Mat& image, const std::array<Eigen::Vector2d, 4>& corners) {
+  const cv::Rect2d inside(0.0, 0.0, image.cols, image.rows);
+  for (const Eigen::Vector2d& corner : corners) {
+    if (inside.contains(cv::Point2d(corner.x(), corner.y()))) {
+      return;
+    }
+  }
+  const Eigen::Vector2d center(0.5 * image.cols, 0.5 * image.rows);
+  Eigen::Vector2d toward = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& corner : corners) {
+    toward += 0.25 * corner;
+  }
+  toward -= center;
+  if (toward.norm() < 1e-9) {
+    return;
+  }
+  // Scaled to stop 20 px inside the nearer border.
+  const double scale = std::min((0.5 * image.cols - 20.0) / std::max(std::abs(toward.x()), 1e-9),
+                                (0.5 * image.rows - 20.0) / std::max(std::abs(toward.y()), 1e-9));
+  const Eigen::Vector2d tip = center + std::min(scale, 1.0) * toward;
+  cv::arrowedLine(image, to_pixel(center), to_pixel(tip), kVirtualColor, 3, cv::LINE_AA, 0, 0.08);
+}
+
 }  // namespace
 
 cv::Mat annotate_camera_frame(const CameraFrame& frame) {
@@ -47,6 +71,7 @@ cv::Mat annotate_camera_frame(const CameraFrame& frame) {
   }
   if (frame.virtual_corners) {
     draw_quad(out, *frame.virtual_corners, kVirtualColor, 2);
+    draw_pointer_if_outside(out, *frame.virtual_corners);
   }
   if (frame.tracked_corners) {
     draw_quad(out, *frame.tracked_corners, kTrackedColor, 2);
@@ -54,9 +79,11 @@ cv::Mat annotate_camera_frame(const CameraFrame& frame) {
   char caption[160];
   std::snprintf(caption, sizeof(caption), "t = %6.2f s   %s   target: %s", frame.t, frame.behavior.c_str(),
                 std::string(target_state_name(frame.target)).c_str());
-  const int band = 26;  // [px] a dark band keeps the caption readable on any image
-  cv::rectangle(out, cv::Rect(0, 0, out.cols, std::min(band, out.rows)), cv::Scalar(0, 0, 0), cv::FILLED);
-  cv::putText(out, caption, cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX, 0.55, kCaptionColor, 1, cv::LINE_AA);
+  // A dark band at the bottom (the floor, below any poster) keeps the caption readable on any image.
+  const int band = std::min(26, out.rows);  // [px]
+  cv::rectangle(out, cv::Rect(0, out.rows - band, out.cols, band), cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::putText(out, caption, cv::Point(8, out.rows - 8), cv::FONT_HERSHEY_SIMPLEX, 0.55, kCaptionColor, 1,
+              cv::LINE_AA);
   return out;
 }
 

@@ -49,14 +49,24 @@ TEST(MissionVideo, DrawsAVirtualTargetThatIsMostlyOutsideTheImage) {
   EXPECT_EQ(out.at<cv::Vec3b>(100, 100), kOrange); // the right edge, inside
 }
 
-TEST(MissionVideo, WritesTheCaptionInADarkBand) {
+TEST(MissionVideo, PointsAtAVirtualTargetWhollyOutsideTheImage) {
+  CameraFrame frame = grey_frame();
+  frame.virtual_corners = std::array<Eigen::Vector2d, 4>{Eigen::Vector2d(-900, 100), Eigen::Vector2d(-800, 100),
+                                                         Eigen::Vector2d(-800, 140), Eigen::Vector2d(-900, 140)};
+  const cv::Mat out = annotate_camera_frame(frame);
+  EXPECT_EQ(out.at<cv::Vec3b>(120, 100), kOrange);  // on the arrow from the centre (160, 120) to the left border
+  EXPECT_EQ(out.at<cv::Vec3b>(120, 240), cv::Vec3b(128, 128, 128));  // nothing on the other side
+}
+
+TEST(MissionVideo, WritesTheCaptionInADarkBandAtTheBottom) {
   const cv::Mat out = annotate_camera_frame(grey_frame());
   int bright = 0;
   for (int x = 0; x < out.cols; ++x) {
-    bright += out.at<cv::Vec3b>(13, x)[0] > 200 ? 1 : 0;
+    bright += out.at<cv::Vec3b>(out.rows - 14, x)[0] > 200 ? 1 : 0;
   }
   EXPECT_GT(bright, 20);  // white text across the band
-  EXPECT_EQ(out.at<cv::Vec3b>(2, out.cols - 2), cv::Vec3b(0, 0, 0));
+  EXPECT_EQ(out.at<cv::Vec3b>(out.rows - 2, out.cols - 2), cv::Vec3b(0, 0, 0));
+  EXPECT_EQ(out.at<cv::Vec3b>(2, 2), cv::Vec3b(128, 128, 128));  // the top of the image is left as it is
 }
 
 TEST(MissionVideo, RejectsAnEmptyImage) {

@@ -1,8 +1,9 @@
 #pragma once
 
 // camera.mp4 (`vsnav run --video`): what the robot's camera saw, with the target it tracked drawn in green,
-// the virtual target it estimated while the target was out of sight in orange (also where it falls partly
-// outside the image), and the behaviour and time written on every frame. Frames are written as the run goes.
+// the virtual target it estimated while the target was out of sight in orange (clipped where it leaves the
+// image; an orange arrow points towards it when it is wholly outside), and the time, behaviour and target
+// state written in a band at the bottom of every frame. Frames are written as the run goes.
 
 #include <Eigen/Core>
 #include <array>
