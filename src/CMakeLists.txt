@@ -74,6 +74,21 @@ vsnav_add_module(control
     control/goal_reaching.cpp
   DEPENDS geometry)
 
+# The robot's brain: perception, estimation, behaviours and motion joined (THESIS §7). yaml-cpp reads the
+# navigator's configuration.
+vsnav_add_module(navigation
+  SOURCES
+    navigation/tick_report.cpp
+    navigation/mission_target.cpp
+    navigation/motion_estimate.cpp
+    navigation/target_memory.cpp
+    navigation/behavior_machine.cpp
+    navigation/navigator_config.cpp
+    navigation/navigation_method.cpp
+    navigation/navigator.cpp
+  DEPENDS geometry vision laser control
+  PRIVATE_LIBS yaml-cpp)
+
 # The simulator knows only geometry (DESIGN.md): OpenCV for its images, yaml-cpp for scenario files.
 vsnav_add_module(sim
   SOURCES
@@ -117,5 +132,6 @@ vsnav_add_module(experiments
     experiments/avoidance_experiment.cpp
     experiments/servo_simulation.cpp
     experiments/servo_experiment.cpp
-  DEPENDS geometry vision control report
+    experiments/mission.cpp
+  DEPENDS geometry vision laser control navigation sim report
   PRIVATE_LIBS nlohmann_json::nlohmann_json)

@@ -342,15 +342,23 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
   }
   const Field top(root, "");
   if (!root.IsMap()) {
-    throw ConfigError("(file)", "expected a map with the keys name, world, robot, sensors, mission");
+    throw ConfigError("(file)", "expected a map with the keys name, world, robot, sensors, mission, navigator");
   }
-  top.expect_map({"name", "world", "robot", "sensors", "mission"});
+  top.expect_map({"name", "world", "robot", "sensors", "mission", "navigator"});
   Scenario scenario;
   scenario.name = top.find("name") ? top.get("name").text() : default_name;
   scenario.world = read_world(top.get("world"), base_directory);
   scenario.robot = read_robot(top.find("robot"));
   scenario.sensors = read_sensors(top.find("sensors"));
   scenario.mission = read_mission(top.get("mission"));
+  if (const std::optional<Field> navigator = top.find("navigator")) {
+    if (!navigator->node().IsMap()) {
+      throw ConfigError("navigator", "expected a map of navigator parameters (docs/navigation.md)");
+    }
+    YAML::Emitter text;
+    text << navigator->node();
+    scenario.navigator_yaml = std::string(text.c_str()) + "\n";
+  }
   validate_scenario(scenario);
   return scenario;
 }

@@ -136,6 +136,9 @@ std::string scenario_to_yaml(const Scenario& scenario) {
   pose(out, scenario.mission.goal);
   out << YAML::Key << "timeout_s" << YAML::Value << scenario.mission.timeout_s;
   out << YAML::EndMap;
+  if (!scenario.navigator_yaml.empty()) {
+    out << YAML::Key << "navigator" << YAML::Value << YAML::Load(scenario.navigator_yaml);
+  }
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -2,4 +2,5 @@ vsnav_add_test_executable(vsnav_experiments_tests
   SOURCES
     avoidance_experiment_test.cpp
     servo_experiment_test.cpp
+    mission_test.cpp
   LIBS vsnav::experiments)

@@ -178,6 +178,19 @@ TEST(Scenario, InvalidYamlIsAConfigError) {
   EXPECT_THROW(parse_scenario("world: [unclosed", "."), vsnav::ConfigError);
 }
 
+TEST(Scenario, KeepsTheNavigatorSectionAsOpaqueText) {
+  EXPECT_EQ(parse_scenario(kExample, ".").navigator_yaml, "");
+  const auto scenario = parse_scenario(kExample + "navigator:\n  avoidance: {d0: 0.7}\n  motion: odometry\n", ".");
+  EXPECT_THAT(scenario.navigator_yaml, HasSubstr("d0: 0.7"));
+  EXPECT_THAT(scenario.navigator_yaml, HasSubstr("motion: odometry"));
+  try {
+    parse_scenario(kExample + "navigator: 3\n", ".");
+    FAIL() << "a navigator section that is not a map must be refused";
+  } catch (const vsnav::ConfigError& error) {
+    EXPECT_EQ(error.key_path(), "navigator");
+  }
+}
+
 }  // namespace
 
 namespace {
@@ -205,6 +218,13 @@ TEST(ScenarioToYaml, ReadsBackIntoTheSameScenario) {
   ASSERT_TRUE(copy.sensors.stereo.has_value());
   EXPECT_NEAR(copy.mission.goal.x, original.mission.goal.x, 1e-12);
   EXPECT_EQ(copy.mission.timeout_s, original.mission.timeout_s);
+  EXPECT_EQ(copy.navigator_yaml, "");
+}
+
+TEST(ScenarioToYaml, KeepsTheNavigatorSection) {
+  const auto original = parse_scenario(kExample + "navigator: {avoidance: {d0: 0.7}}\n", ".");
+  const auto copy = parse_scenario(vsnav::sim::scenario_to_yaml(original), ".");
+  EXPECT_EQ(copy.navigator_yaml, original.navigator_yaml);
 }
 
 }  // namespace

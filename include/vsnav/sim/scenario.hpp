@@ -47,6 +47,9 @@ struct Scenario {
   RobotConfig robot;
   SensorsConfig sensors;
   MissionConfig mission;
+  /// The file's `navigator:` section as YAML text, kept for the navigation layer and opaque to the
+  /// simulator (which knows nothing of the robot's software); empty when the file has none.
+  std::string navigator_yaml;
 };
 
 /// Reads and validates a scenario file; relative image paths are relative to the file's folder.

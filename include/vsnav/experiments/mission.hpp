@@ -1,0 +1,64 @@
+#pragma once
+
+// The simulated mission: the simulator and the navigator joined in a closed loop, with the real pipeline on
+// both sides (rendered images, ray-cast scans, drifting odometry in; velocity commands out). One tick per
+// camera frame.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+
+#include "vsnav/navigation/mission_target.hpp"
+#include "vsnav/navigation/navigator_config.hpp"
+#include "vsnav/navigation/tick_report.hpp"
+#include "vsnav/sim/scenario.hpp"
+#include "vsnav/sim/simulation.hpp"
+
+namespace vsnav::experiments {
+
+enum class MissionResult {
+  success,    //!< the navigator stopped at the goal
+  collided,   //!< the robot touched a wall or an obstacle
+  timed_out,  //!< the scenario's mission.timeout_s passed first
+  failed,     //!< the navigator gave up (MissionOutcome::reason says why)
+};
+
+/// "success", "collided", "timed-out", "failed".
+std::string_view to_string(MissionResult result);
+
+struct MissionOutcome {
+  MissionResult result = MissionResult::failed;
+  std::string reason;                  //!< why, in words (the navigator's failure reason, or what ended the run)
+  double final_position_error_m = 0.0;  //!< [m] true robot position at the end to the scenario's goal
+  double final_heading_error_deg = 0.0; //!< [deg] |true heading − goal heading| at the end
+  double duration_s = 0.0;             //!< [s] simulated time of the mission
+  double wall_time_s = 0.0;            //!< [s] real time the loop took (rendering included)
+  int ticks = 0;                       //!< navigator ticks
+  int stops_for_recognition = 0;       //!< the navigator's count
+  int reacquisitions = 0;              //!< the navigator's count
+
+  /// Simulated over real time: > 1 is faster than real time.
+  double real_time_factor() const { return wall_time_s > 0.0 ? duration_s / wall_time_s : 0.0; }
+};
+
+/// Called after every tick with what the navigator reported and what was true then.
+using MissionObserver = std::function<void(const navigation::TickReport&, const sim::GroundTruth&)>;
+
+/// The mission's target for a simulation: the noise-free view at the scenario's goal as the reference image,
+/// the landmark's true corners in it, the camera and laser mounts and the poster's size.
+navigation::MissionTarget mission_target(const sim::Simulation& simulation);
+
+/// The navigator's configuration for a scenario: `base` with the scenario's `navigator:` section applied,
+/// and the robot's body (radius, speed and turn-rate limits) taken from the scenario. Throws ConfigError.
+navigation::NavigatorConfig navigator_config_for(const sim::Scenario& scenario,
+                                                 const navigation::NavigatorConfig& base = {});
+
+/// Runs the mission of `scenario` with noise streams from `seed` and the navigator configured by `config`
+/// (the scenario's `navigator:` section is NOT applied here: pass navigator_config_for(scenario) for that),
+/// calling `observer` after each tick. Ends when the navigator finishes, the robot collides, or the
+/// scenario's timeout passes. Throws ConfigError/InputError for a bad configuration or scenario.
+MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, const navigation::NavigatorConfig& config,
+                           const MissionObserver& observer = {});
+
+}  // namespace vsnav::experiments

@@ -1,0 +1,127 @@
+#pragma once
+
+// Visual data estimation (THESIS §7): what the robot knows of its target at every tick, seen or not.
+//
+// Unknown planar target (the thesis method): while the poster is tracked, the homography cur_H_ref is
+// decomposed into (R, t/d*, n*) — d* the poster plane's distance from the camera at the goal, n* its normal
+// there. d* itself is measured from odometry: between two views j and k the decompositions give the camera
+// motion in units of d*, odometry gives it in metres, so d* = ‖t̂_kj‖ / ‖t_kj/d*‖ (the thesis's
+// d = ‖λ t̂‖ / ‖t_H‖ with λ = 1 for metric odometry), averaged by least squares over every pair at least
+// `min_baseline` apart. When the poster is lost, the plane in the camera frame at the loss, (n_rem, d_rem),
+// is remembered; with the camera motion since the loss from odometry (R̂_lost, t̂_lost)
+//     H_lost = R̂_lost + t̂_lost n_remᵀ / d_rem
+// maps the poster as last seen into the current view: the virtual target, whose corners may fall outside
+// the image (or behind the camera).
+//
+// Known target: the poster's size is known, so its pose comes from PnP on its four corners while visible;
+// while lost, the remembered pose of the poster in the odometry frame is projected into the current view.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "vsnav/navigation/mission_target.hpp"
+#include "vsnav/navigation/tick_report.hpp"
+#include "vsnav/vision/landmark_tracker.hpp"
+
+namespace vsnav::navigation {
+
+enum class TargetModel {
+  unknown_plane,  //!< "unknown-plane": decompose H, d* from odometry (THESIS §7, the thesis method)
+  known_target,   //!< "known-target": PnP on the poster's model (needs MissionTarget::poster_size)
+};
+
+/// "unknown-plane" or "known-target"; throws ConfigError (`<key_path>`) naming both for anything else.
+TargetModel target_model_from_name(std::string_view name, const std::string& key_path = "memory.model");
+std::string_view to_string(TargetModel model);
+
+struct TargetMemoryParams {
+  bool loss_handling = true;  //!< estimate the target while it is lost (false: the no-loss-handling method)
+  TargetModel model = TargetModel::unknown_plane;
+  double initial_plane_distance = 2.0;  //!< [m] d* assumed until odometry has measured it (unknown plane), > 0
+  double min_baseline = 0.2;  //!< [m] camera travel between two views that measure d*, > 0
+  double max_baseline = 1.5;  //!< [m] a pair longer than this restarts from the newer view (odometry drift), > min_baseline
+};
+
+/// Throws ConfigError (`<key_path>.<field>`) for a value out of its range.
+void validate(const TargetMemoryParams& params, const std::string& key_path = "memory");
+
+/// The target at one tick.
+struct TargetEstimate {
+  TargetState state = TargetState::absent;
+  /// Normalized-coordinate homography reference → current view (x_cur ∝ H x_ref), tracked or virtual.
+  Eigen::Matrix3d cur_H_ref = Eigen::Matrix3d::Identity();
+  std::optional<vision::Quad> corners;  //!< [px] the poster's corners in the current view; absent if one is behind the camera
+  Eigen::Isometry3d desired_T_current = Eigen::Isometry3d::Identity();  //!< [m] current camera in the goal camera frame
+  std::array<Eigen::Vector3d, 4> cam_corners{};  //!< [m] the poster's corners in the current camera frame
+  Eigen::Vector3d cam_centre = Eigen::Vector3d::UnitZ();  //!< [m] the poster's centre in the current camera frame
+  double plane_distance = 0.0;          //!< [m] d* used
+  bool plane_distance_measured = false;  //!< d* measured (or known), not the initial guess
+};
+
+/// State: the reference's plane (desired corners, normal), the d* estimate and its last anchor view, and
+/// what was remembered at the loss.
+class TargetMemory {
+ public:
+  /// Throws InputError for an invalid target, ConfigError for invalid params or for the known-target model
+  /// without a poster size.
+  TargetMemory(const MissionTarget& target, const TargetMemoryParams& params = {});
+
+  /// One tick. `observation`: the tracker's result on this tick's image (nothing when no image was looked
+  /// at); `odom_T_cam`: the camera's pose in the odometry frame at the image (motion estimate · robot_T_cam).
+  TargetEstimate update(const std::optional<vision::LandmarkObservation>& observation,
+                        const Eigen::Isometry3d& odom_T_cam);
+
+  /// The estimate of the last update.
+  const TargetEstimate& estimate() const { return estimate_; }
+  bool has_seen() const { return has_seen_; }
+  /// [m] d* (the initial guess until measured).
+  double plane_distance() const { return plane_distance_; }
+  bool plane_distance_measured() const { return plane_distance_measured_; }
+  /// Unit normal n* of the poster plane in the goal camera frame (points from the camera to the plane).
+  const Eigen::Vector3d& plane_normal() const { return normal_; }
+
+  /// The poster's corners [m] in a camera frame at `desired_T_camera` (goal camera frame), from the
+  /// reference's plane and d*: what the camera there would see (prediction, virtual targets).
+  std::array<Eigen::Vector3d, 4> corners_in(const Eigen::Isometry3d& desired_T_camera) const;
+
+ private:
+  std::optional<Eigen::Isometry3d> decompose(const Eigen::Matrix3d& cur_H_ref_normalized);
+  std::optional<Eigen::Isometry3d> pnp(const vision::Quad& corners) const;
+  void measure_plane_distance(const Eigen::Isometry3d& current_T_desired_unit, const Eigen::Isometry3d& odom_T_cam);
+  TargetEstimate estimate_at(TargetState state, const Eigen::Isometry3d& desired_T_current) const;
+
+  MissionTarget target_;
+  TargetMemoryParams params_;
+  Eigen::Matrix3d K_;
+  Eigen::Matrix3d K_inverse_;
+  std::array<Eigen::Vector3d, 4> ref_rays_{};  // reference corners as rays (x, y, 1), normalized
+  Eigen::Vector3d ref_centre_ray_ = Eigen::Vector3d::UnitZ();  // the diagonals' intersection, as a ray
+  Eigen::Vector3d normal_ = Eigen::Vector3d::UnitZ();
+  bool normal_known_ = false;
+  Eigen::Vector3d normal_sum_ = Eigen::Vector3d::Zero();  // Σ ‖t/d‖² n over the views that observe n
+  double plane_distance_ = 2.0;
+  bool plane_distance_measured_ = false;
+  double baseline_products_ = 0.0;  // Σ ‖t̂‖·‖t/d*‖ over measured pairs
+  double baseline_squares_ = 0.0;   // Σ ‖t/d*‖²
+  // The anchor view of the d* measurement: the camera in the odometry frame and in units of d*.
+  std::optional<Eigen::Isometry3d> anchor_odom_T_cam_;
+  Eigen::Isometry3d anchor_cur_T_desired_unit_ = Eigen::Isometry3d::Identity();
+  // At the loss: the camera in the odometry frame and in the goal camera frame (metric), the plane there.
+  std::optional<Eigen::Isometry3d> loss_odom_T_cam_;
+  Eigen::Isometry3d loss_desired_T_cam_ = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d loss_H_ref_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d loss_normal_ = Eigen::Vector3d::UnitZ();
+  double loss_distance_ = 1.0;
+  vision::Quad loss_corners_{};  // [px] the poster as last tracked
+  bool has_seen_ = false;
+  bool visible_ = false;
+  // Known target: the poster frame (centre, x right, y down, z into the wall) in the goal camera frame.
+  Eigen::Isometry3d desired_T_poster_ = Eigen::Isometry3d::Identity();
+  TargetEstimate estimate_;
+};
+
+}  // namespace vsnav::navigation

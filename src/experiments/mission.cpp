@@ -1,0 +1,138 @@
+#include "vsnav/experiments/mission.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "vsnav/error.hpp"
+#include "vsnav/geometry/angle.hpp"
+#include "vsnav/geometry/se3.hpp"
+#include "vsnav/navigation/navigator.hpp"
+#include "vsnav/sim/ground_truth.hpp"
+
+namespace vsnav::experiments {
+
+namespace {
+
+navigation::SensorFrame to_frame(const sim::SimulatedReadings& readings, double stamp) {
+  navigation::SensorFrame frame;
+  frame.stamp = stamp;
+  frame.image = readings.image;
+  frame.stereo = readings.right_image;
+  if (readings.scan) {
+    const sim::SimulatedScan& simulated = *readings.scan;
+    laser::LaserScan scan;
+    scan.stamp = simulated.stamp;
+    scan.angle_min = simulated.angle_min;
+    scan.angle_increment = simulated.angle_increment;
+    scan.range_min = simulated.range_min;
+    scan.range_max = simulated.range_max;
+    scan.ranges.assign(simulated.ranges.begin(), simulated.ranges.end());
+    frame.scan = std::move(scan);
+  }
+  if (readings.odometry) {
+    const sim::OdometryReading& odometry = *readings.odometry;
+    frame.odom = navigation::OdometryReading{odometry.stamp, odometry.odom_T_robot, odometry.velocity.v,
+                                             odometry.velocity.omega};
+  }
+  return frame;
+}
+
+}  // namespace
+
+std::string_view to_string(MissionResult result) {
+  switch (result) {
+    case MissionResult::success:
+      return "success";
+    case MissionResult::collided:
+      return "collided";
+    case MissionResult::timed_out:
+      return "timed-out";
+    case MissionResult::failed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+navigation::MissionTarget mission_target(const sim::Simulation& simulation) {
+  const sim::Scenario& scenario = simulation.scenario();
+  const sim::Poster* poster = scenario.world.find_poster(scenario.mission.landmark);
+  if (poster == nullptr) {
+    throw ConfigError("mission.landmark", "no poster has the id '" + scenario.mission.landmark + "'");
+  }
+  const sim::CameraConfig& camera = scenario.sensors.camera;
+  navigation::MissionTarget target;
+  target.camera = camera.pinhole();
+  target.reference_image = simulation.render_view(scenario.mission.goal);
+  const auto corners = sim::poster_corners_in_image(
+      *poster, sim::camera_pose_on_robot(scenario.mission.goal, camera.mount), target.camera);
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!corners[i] || !target.camera.in_image(*corners[i])) {
+      throw ConfigError("mission.goal", "the landmark '" + poster->id + "' is not wholly in view from the goal");
+    }
+    target.reference_corners[i] = *corners[i];
+  }
+  target.robot_T_cam = geometry::robot_T_cam(camera.mount.x, camera.mount.y, camera.mount.z);
+  target.robot_T_laser = scenario.sensors.laser.mount.robot_T_sensor();
+  target.poster_size = Eigen::Vector2d(poster->width, poster->height);
+  return target;
+}
+
+navigation::NavigatorConfig navigator_config_for(const sim::Scenario& scenario, const navigation::NavigatorConfig& base) {
+  navigation::NavigatorConfig config = navigation::parse_navigator_config(scenario.navigator_yaml, base);
+  config.robot.radius = scenario.robot.radius;
+  config.robot.limits.max_linear_speed = scenario.robot.limits.max_speed;
+  config.robot.limits.max_angular_speed = scenario.robot.limits.max_turn_rate;
+  navigation::validate(config);
+  return config;
+}
+
+MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, const navigation::NavigatorConfig& config,
+                           const MissionObserver& observer) {
+  const auto start = std::chrono::steady_clock::now();
+  sim::Simulation simulation(scenario, seed);
+  navigation::Navigator navigator(config, mission_target(simulation));
+  const double period = 1.0 / scenario.sensors.camera.rate_hz;  // one tick per camera frame
+
+  MissionOutcome outcome;
+  sim::UnicycleVelocity command;
+  double dt = 0.0;  // the first tick reads what every sensor gives at t = 0
+  while (true) {
+    const sim::SimulatedReadings readings = simulation.step(command, dt);
+    dt = period;
+    const navigation::TickReport report = navigator.step(to_frame(readings, simulation.time()));
+    ++outcome.ticks;
+    const sim::GroundTruth truth = simulation.ground_truth();
+    if (observer) {
+      observer(report, truth);
+    }
+    command = {report.command.linear, report.command.angular};
+    if (truth.collided) {
+      outcome.result = MissionResult::collided;
+      outcome.reason = "the robot touched a wall or an obstacle at t = " + std::to_string(truth.stamp) + " s";
+      break;
+    }
+    if (navigator.finished()) {
+      const bool reached = navigator.state() == navigation::MissionState::reached;
+      outcome.result = reached ? MissionResult::success : MissionResult::failed;
+      outcome.reason = reached ? "the navigator stopped at the goal" : navigator.failure_reason();
+      break;
+    }
+    if (simulation.time() >= scenario.mission.timeout_s) {
+      outcome.result = MissionResult::timed_out;
+      outcome.reason = "the mission took longer than mission.timeout_s = " + std::to_string(scenario.mission.timeout_s) + " s";
+      break;
+    }
+  }
+  const sim::GroundTruth truth = simulation.ground_truth();
+  const geometry::Pose2& goal = scenario.mission.goal;
+  outcome.final_position_error_m = (truth.world_T_robot.translation() - goal.translation()).norm();
+  outcome.final_heading_error_deg =
+      std::abs(geometry::rad_to_deg(geometry::angle_difference(truth.world_T_robot.theta, goal.theta)));
+  outcome.duration_s = simulation.time();
+  outcome.stops_for_recognition = navigator.behavior_machine().stops_for_recognition();
+  outcome.reacquisitions = navigator.behavior_machine().reacquisitions();
+  outcome.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+}  // namespace vsnav::experiments

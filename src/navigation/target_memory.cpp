@@ -1,0 +1,299 @@
+#include "vsnav/navigation/target_memory.hpp"
+
+#include <Eigen/SVD>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
+#include <vector>
+
+#include "config_checks.hpp"
+#include "vsnav/error.hpp"
+#include "vsnav/geometry/homography.hpp"
+#include "vsnav/geometry/se3.hpp"
+
+namespace vsnav::navigation {
+
+namespace {
+
+// The poster's corners in its own frame (centre, x right, y down as the camera sees it, z into the wall), in
+// the order of vision::Quad: top-left, top-right, bottom-right, bottom-left.
+std::vector<cv::Point3d> poster_model(const Eigen::Vector2d& size) {
+  const double w = 0.5 * size.x();
+  const double h = 0.5 * size.y();
+  return {{-w, -h, 0.0}, {w, -h, 0.0}, {w, h, 0.0}, {-w, h, 0.0}};
+}
+
+// Depths below this are behind (or at) the camera: no pixel.
+constexpr double kMinDepth = 1e-3;
+
+// [1] ‖t/d‖ above which a decomposition's normal is trusted (t/d → 0 leaves n unobservable).
+constexpr double kMinNormalRatio = 0.3;
+
+}  // namespace
+
+TargetModel target_model_from_name(std::string_view name, const std::string& key_path) {
+  if (name == "unknown-plane") {
+    return TargetModel::unknown_plane;
+  }
+  if (name == "known-target") {
+    return TargetModel::known_target;
+  }
+  throw ConfigError(key_path, "must be unknown-plane or known-target (got '" + std::string(name) + "')");
+}
+
+std::string_view to_string(TargetModel model) {
+  return model == TargetModel::unknown_plane ? "unknown-plane" : "known-target";
+}
+
+void validate(const TargetMemoryParams& params, const std::string& key_path) {
+  detail::require_positive(params.initial_plane_distance, key_path, "initial_plane_distance", "m");
+  detail::require_positive(params.min_baseline, key_path, "min_baseline", "m");
+  if (!(params.max_baseline > params.min_baseline) || !std::isfinite(params.max_baseline)) {
+    throw ConfigError(detail::key(key_path, "max_baseline"),
+                      "must exceed min_baseline = " + detail::format_number(params.min_baseline) + " m (got " +
+                          detail::format_number(params.max_baseline) + ")");
+  }
+}
+
+TargetMemory::TargetMemory(const MissionTarget& target, const TargetMemoryParams& params)
+    : target_(target), params_(params) {
+  validate(target_);
+  validate(params_);
+  K_ = target_.camera.K();
+  K_inverse_ = target_.camera.K_inverse();
+  for (std::size_t i = 0; i < 4; ++i) {
+    ref_rays_[i] = K_inverse_ * target_.reference_corners[i].homogeneous();
+  }
+  // The centre of a rectangle is where its diagonals cross, in any perspective view of it.
+  const Eigen::Vector3d diagonal_a = ref_rays_[0].cross(ref_rays_[2]);
+  const Eigen::Vector3d diagonal_b = ref_rays_[1].cross(ref_rays_[3]);
+  const Eigen::Vector3d centre = diagonal_a.cross(diagonal_b);
+  if (std::abs(centre.z()) < 1e-12) {
+    throw InputError("mission target: the reference corners do not form a quadrilateral");
+  }
+  ref_centre_ray_ = centre / centre.z();
+  plane_distance_ = params_.initial_plane_distance;
+
+  if (params_.model == TargetModel::known_target) {
+    if (!target_.poster_size) {
+      throw ConfigError("navigator.memory.model", "known-target needs the poster's size (MissionTarget::poster_size)");
+    }
+    const std::optional<Eigen::Isometry3d> desired_T_poster = pnp(target_.reference_corners);
+    if (!desired_T_poster) {
+      throw InputError("mission target: PnP finds no pose of the poster in the reference image");
+    }
+    desired_T_poster_ = *desired_T_poster;
+    normal_ = desired_T_poster_.linear().col(2);
+    normal_known_ = true;
+    plane_distance_ = normal_.dot(desired_T_poster_.translation());
+    plane_distance_measured_ = true;
+  }
+  estimate_.plane_distance = plane_distance_;
+  estimate_.plane_distance_measured = plane_distance_measured_;
+}
+
+std::optional<Eigen::Isometry3d> TargetMemory::pnp(const vision::Quad& corners) const {
+  std::vector<cv::Point2d> image_points;
+  for (const Eigen::Vector2d& corner : corners) {
+    image_points.emplace_back(corner.x(), corner.y());
+  }
+  cv::Mat camera_matrix;
+  cv::eigen2cv(K_, camera_matrix);
+  cv::Mat rvec;
+  cv::Mat tvec;
+  if (!cv::solvePnP(poster_model(*target_.poster_size), image_points, camera_matrix, cv::noArray(), rvec, tvec, false,
+                    cv::SOLVEPNP_IPPE)) {
+    return std::nullopt;
+  }
+  cv::Mat rotation;
+  cv::Rodrigues(rvec, rotation);
+  Eigen::Matrix3d R;
+  Eigen::Vector3d t;
+  cv::cv2eigen(rotation, R);
+  cv::cv2eigen(tvec, t);
+  if (!R.allFinite() || !t.allFinite() || t.z() <= 0.0) {
+    return std::nullopt;
+  }
+  return geometry::make_isometry(R, t);
+}
+
+std::optional<Eigen::Isometry3d> TargetMemory::decompose(const Eigen::Matrix3d& cur_H_ref_normalized) {
+  std::array<Eigen::Vector2d, 4> reference_points;
+  for (std::size_t i = 0; i < 4; ++i) {
+    reference_points[i] = ref_rays_[i].head<2>();
+  }
+  std::vector<geometry::HomographyDecomposition> solutions;
+  Eigen::Matrix3d H;
+  try {
+    H = geometry::normalize_homography(cur_H_ref_normalized);
+    solutions = geometry::decompose_homography(H, reference_points);
+  } catch (const InputError&) {
+    return std::nullopt;  // a degenerate homography this tick
+  }
+  if (solutions.empty()) {
+    return std::nullopt;
+  }
+  geometry::DecompositionPriors priors;
+  // The vertical in the camera frame, from how the camera is mounted (−y for a level camera).
+  priors.camera_up = target_.robot_T_cam.linear().transpose() * Eigen::Vector3d::UnitZ();
+  // The reference view faces the poster; once a normal is known, the solution must agree with it.
+  priors.expected_normal = normal_known_ ? normal_ : Eigen::Vector3d::UnitZ();
+  const geometry::HomographyDecomposition best = geometry::select_decomposition(solutions, priors);
+  // The normal is observable only with enough translation (t/d → 0 makes every n fit): it is averaged over
+  // the views where ‖t/d‖ is large, weighted by ‖t/d‖², and then held.
+  const double ratio = best.t_over_d.norm();
+  if (ratio > kMinNormalRatio) {
+    normal_sum_ += ratio * ratio * best.n.normalized();
+    normal_ = normal_sum_.normalized();
+    normal_known_ = true;
+  }
+  if (!normal_known_) {
+    return geometry::make_isometry(best.R, best.t_over_d);
+  }
+  // With n known, H = R + (t/d) nᵀ has one solution, stable however small t is: H u = R u for every u ⊥ n,
+  // so R is the rotation that best maps (u₁, u₂, u₁ × u₂) to (H u₁, H u₂, H u₁ × H u₂) (orthogonal
+  // Procrustes), and t/d = (H − R) n.
+  Eigen::Vector3d u1 = normal_.unitOrthogonal();
+  Eigen::Vector3d u2 = normal_.cross(u1);
+  Eigen::Matrix3d from;
+  Eigen::Matrix3d to;
+  from << u1, u2, u1.cross(u2);
+  const Eigen::Vector3d a1 = H * u1;
+  const Eigen::Vector3d a2 = H * u2;
+  to << a1, a2, a1.cross(a2);
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(to * from.transpose(), Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d R = svd.matrixU() * svd.matrixV().transpose();
+  if (R.determinant() < 0.0) {
+    Eigen::Matrix3d flip = Eigen::Matrix3d::Identity();
+    flip(2, 2) = -1.0;
+    R = svd.matrixU() * flip * svd.matrixV().transpose();
+  }
+  return geometry::make_isometry(R, (H - R) * normal_);
+}
+
+void TargetMemory::measure_plane_distance(const Eigen::Isometry3d& current_T_desired_unit,
+                                          const Eigen::Isometry3d& odom_T_cam) {
+  if (!anchor_odom_T_cam_) {
+    anchor_odom_T_cam_ = odom_T_cam;
+    anchor_cur_T_desired_unit_ = current_T_desired_unit;
+    return;
+  }
+  // The camera's travel from the anchor view j to this view k: in metres from odometry, in units of d*
+  // from the two decompositions; d* is their ratio (THESIS §7, d = ‖λ t̂‖ / ‖t_H‖ with λ = 1).
+  const double metric = (odom_T_cam.inverse() * *anchor_odom_T_cam_).translation().norm();
+  if (metric < params_.min_baseline) {
+    return;
+  }
+  if (metric > params_.max_baseline) {
+    anchor_odom_T_cam_ = odom_T_cam;
+    anchor_cur_T_desired_unit_ = current_T_desired_unit;
+    return;
+  }
+  const double unit = (current_T_desired_unit * anchor_cur_T_desired_unit_.inverse()).translation().norm();
+  anchor_odom_T_cam_ = odom_T_cam;
+  anchor_cur_T_desired_unit_ = current_T_desired_unit;
+  if (!(unit > 1e-9) || !std::isfinite(unit)) {
+    return;
+  }
+  // Least squares over every pair: d* = Σ ab / Σ b².
+  baseline_products_ += metric * unit;
+  baseline_squares_ += unit * unit;
+  plane_distance_ = baseline_products_ / baseline_squares_;
+  plane_distance_measured_ = true;
+}
+
+std::array<Eigen::Vector3d, 4> TargetMemory::corners_in(const Eigen::Isometry3d& desired_T_camera) const {
+  const Eigen::Isometry3d camera_T_desired = desired_T_camera.inverse();
+  std::array<Eigen::Vector3d, 4> corners;
+  for (std::size_t i = 0; i < 4; ++i) {
+    // The reference ray meets the plane n*ᵀX = d* at depth d*/(n*ᵀm).
+    corners[i] = camera_T_desired * (plane_distance_ / normal_.dot(ref_rays_[i]) * ref_rays_[i]);
+  }
+  return corners;
+}
+
+TargetEstimate TargetMemory::estimate_at(TargetState state, const Eigen::Isometry3d& desired_T_current) const {
+  TargetEstimate estimate;
+  estimate.state = state;
+  estimate.desired_T_current = desired_T_current;
+  estimate.plane_distance = plane_distance_;
+  estimate.plane_distance_measured = plane_distance_measured_;
+  const Eigen::Isometry3d current_T_desired = desired_T_current.inverse();
+  estimate.cam_corners = corners_in(desired_T_current);
+  estimate.cam_centre = current_T_desired * (plane_distance_ / normal_.dot(ref_centre_ray_) * ref_centre_ray_);
+  // H = R + t n*ᵀ/d* (THESIS §2) between the goal view and this one.
+  estimate.cur_H_ref =
+      current_T_desired.linear() + current_T_desired.translation() * normal_.transpose() / plane_distance_;
+  bool in_front = true;
+  vision::Quad corners;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Eigen::Vector3d& p = estimate.cam_corners[i];
+    in_front = in_front && p.z() > kMinDepth;
+    corners[i] = (K_ * (p / p.z())).head<2>();
+  }
+  if (in_front) {
+    estimate.corners = corners;
+  }
+  return estimate;
+}
+
+TargetEstimate TargetMemory::update(const std::optional<vision::LandmarkObservation>& observation,
+                                    const Eigen::Isometry3d& odom_T_cam) {
+  const bool tracked = observation && observation->status != vision::LandmarkStatus::lost;
+  if (tracked) {
+    const Eigen::Matrix3d cur_H_ref = geometry::normalized_homography(K_, observation->cur_H_ref, K_);
+    std::optional<Eigen::Isometry3d> current_T_desired;
+    if (params_.model == TargetModel::known_target) {
+      if (const auto cur_T_poster = pnp(observation->corners)) {
+        current_T_desired = *cur_T_poster * desired_T_poster_.inverse();
+      }
+    } else if (const auto unit = decompose(cur_H_ref)) {
+      measure_plane_distance(*unit, odom_T_cam);
+      current_T_desired = geometry::make_isometry(unit->linear(), unit->translation() * plane_distance_);
+    }
+    if (current_T_desired) {
+      estimate_ = estimate_at(TargetState::visible, current_T_desired->inverse());
+      estimate_.cur_H_ref = cur_H_ref;
+      estimate_.corners = observation->corners;
+      has_seen_ = true;
+      visible_ = true;
+      // What is remembered at a loss is the last view in which the target was tracked (THESIS §7): the
+      // camera there, its pose relative to the goal, the homography, and the plane (n_rem, d_rem) in it.
+      loss_odom_T_cam_ = odom_T_cam;
+      loss_desired_T_cam_ = estimate_.desired_T_current;
+      loss_H_ref_ = cur_H_ref;
+      loss_corners_ = observation->corners;
+      loss_normal_ = current_T_desired->linear() * normal_;
+      loss_distance_ = plane_distance_ + loss_normal_.dot(current_T_desired->translation());
+      return estimate_;
+    }
+  }
+  if (observation) {
+    visible_ = false;  // looked at (or deliberately not), and not tracked
+  }
+  if (!loss_odom_T_cam_ || (!visible_ && !params_.loss_handling)) {
+    estimate_ = TargetEstimate{};
+    estimate_.plane_distance = plane_distance_;
+    estimate_.plane_distance_measured = plane_distance_measured_;
+    return estimate_;
+  }
+  // The camera motion since the last tracked view, from odometry: X_now = R̂ X_loss + t̂.
+  const Eigen::Isometry3d now_T_loss = odom_T_cam.inverse() * *loss_odom_T_cam_;
+  estimate_ = estimate_at(visible_ ? TargetState::visible : TargetState::estimated,
+                          loss_desired_T_cam_ * now_T_loss.inverse());
+  // H_lost = R̂_lost + t̂_lost n_remᵀ / d_rem (THESIS §7) carries the poster as last seen into this view.
+  const Eigen::Matrix3d H_lost =
+      now_T_loss.linear() + now_T_loss.translation() * loss_normal_.transpose() / loss_distance_;
+  estimate_.cur_H_ref = H_lost * loss_H_ref_;
+  if (estimate_.corners) {
+    // The virtual target: the corners as last tracked, mapped through H_lost (in pixels, K H_lost K⁻¹).
+    const Eigen::Matrix3d pixel_H_lost = geometry::pixel_homography(K_, H_lost, K_);
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (const auto corner = geometry::transfer(pixel_H_lost, loss_corners_[i])) {
+        (*estimate_.corners)[i] = *corner;
+      }
+    }
+  }
+  return estimate_;
+}
+
+}  // namespace vsnav::navigation

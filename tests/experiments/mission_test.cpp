@@ -1,0 +1,123 @@
+#include "vsnav/experiments/mission.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "vsnav/navigation/navigator.hpp"
+
+namespace {
+
+using vsnav::experiments::MissionOutcome;
+using vsnav::experiments::MissionResult;
+using vsnav::experiments::run_mission;
+using vsnav::navigation::Behavior;
+using vsnav::navigation::TargetState;
+using vsnav::navigation::TickReport;
+
+// A 9 m × 6 m room, the poster on the far wall (x = 7) facing −x, the goal 1.8 m in front of it.
+std::string room(const std::string& obstacles, const std::string& start, const std::string& extra = "") {
+  return R"(
+name: mission_test
+world:
+  walls: [[[-1, -3], [7, -3], [7, 3], [-1, 3], [-1, -3]]]
+  posters: [{id: goal, image: procedural:7, center: [7.0, 0.3, 1.2], facing_deg: 180}]
+  obstacles: [)" + obstacles + R"(]
+robot: {start: )" + start + R"(}
+mission: {landmark: goal, goal: {x: 5.2, y: 0.3, heading_deg: 0}, timeout_s: 90}
+)" + extra;
+}
+
+struct MissionRun {
+  MissionOutcome outcome;
+  std::vector<TickReport> ticks;
+  bool ever_estimated = false;
+  double min_clearance = 1e9;
+};
+
+MissionRun run(const std::string& yaml, std::uint64_t seed = 1) {
+  const vsnav::sim::Scenario scenario = vsnav::sim::parse_scenario(yaml, ".");
+  MissionRun result;
+  result.outcome = run_mission(scenario, seed, vsnav::experiments::navigator_config_for(scenario),
+                               [&](const TickReport& report, const vsnav::sim::GroundTruth& truth) {
+                                 result.ticks.push_back(report);
+                                 result.ever_estimated |= report.target == TargetState::estimated;
+                                 result.min_clearance = std::min(result.min_clearance, truth.clearance);
+                               });
+  return result;
+}
+
+bool saw(const MissionRun& r, Behavior behavior) {
+  return std::any_of(r.ticks.begin(), r.ticks.end(), [&](const TickReport& t) { return t.behavior == behavior; });
+}
+
+// The issue's accuracy targets: within 3 cm and 1.5° of the goal.
+void expect_reached(const MissionRun& r) {
+  EXPECT_EQ(r.outcome.result, MissionResult::success) << r.outcome.reason;
+  EXPECT_LT(r.outcome.final_position_error_m, 0.03);
+  EXPECT_LT(r.outcome.final_heading_error_deg, 1.5);
+  EXPECT_GT(r.min_clearance, 0.0);
+  EXPECT_EQ(r.outcome.stops_for_recognition, 0);
+}
+
+TEST(Mission, ReachesTheGoalInAnEmptyRoom) {
+  const MissionRun r = run(room("", "{x: 2.5, y: -0.4, heading_deg: 10}"));
+  expect_reached(r);
+  EXPECT_FALSE(saw(r, Behavior::avoid) || saw(r, Behavior::estimate));
+  EXPECT_EQ(r.ticks.front().behavior, Behavior::recognize);
+  EXPECT_EQ(r.ticks.back().behavior, Behavior::stop);
+}
+
+TEST(Mission, GoesRoundAnObstacleThatTakesTheTargetOutOfViewAndReacquiresIt) {
+  // A box low enough for the camera to see over, on the straight way: going round it loses the poster.
+  const MissionRun r = run(room("{box: {center: [3.4, 0.1], size: [0.5, 0.8], yaw_deg: 0, height: 0.5}}",
+                         "{x: 1.8, y: -0.1, heading_deg: 4}"));
+  expect_reached(r);
+  EXPECT_TRUE(saw(r, Behavior::estimate));
+  EXPECT_TRUE(r.ever_estimated);
+  EXPECT_GE(r.outcome.reacquisitions, 1);
+}
+
+TEST(Mission, ReachesAGoalWithAnObstacleJustBeforeIt) {
+  const MissionRun r = run(room("{box: {center: [4.3, -0.1], size: [0.4, 0.4], yaw_deg: 0, height: 0.5}}",
+                         "{x: 2.0, y: -0.3, heading_deg: 0}"));
+  expect_reached(r);
+}
+
+TEST(Mission, SearchesInPlaceForATargetBehindItsBack) {
+  const MissionRun r = run(room("", "{x: 3.0, y: 0.0, heading_deg: 180}"));
+  EXPECT_TRUE(saw(r, Behavior::search));
+  expect_reached(r);
+}
+
+TEST(Mission, FailsWithAReasonWhenTheSearchTimesOut) {
+  const MissionRun r = run(room("", "{x: 3.0, y: 0.0, heading_deg: 180}", "navigator: {behavior: {search_timeout: 2}}\n"));
+  EXPECT_EQ(r.outcome.result, MissionResult::failed);
+  EXPECT_THAT(r.outcome.reason, ::testing::HasSubstr("not found"));
+  EXPECT_LT(r.outcome.duration_s, 2.5);
+}
+
+TEST(Mission, TimesOutAtTheScenarioTimeout) {
+  std::string yaml = room("", "{x: 2.5, y: -0.4, heading_deg: 10}");
+  yaml.replace(yaml.find("timeout_s: 90"), 13, "timeout_s: 2");
+  const MissionRun r = run(yaml);
+  EXPECT_EQ(r.outcome.result, MissionResult::timed_out);
+  EXPECT_NEAR(r.outcome.duration_s, 2.0, 0.07);
+}
+
+TEST(Mission, TheSameSeedGivesTheSameRun) {
+  std::string yaml = room("", "{x: 2.5, y: -0.4, heading_deg: 10}");
+  yaml.replace(yaml.find("timeout_s: 90"), 13, "timeout_s: 3");
+  const MissionRun a = run(yaml, 5);
+  const MissionRun b = run(yaml, 5);
+  ASSERT_EQ(a.ticks.size(), b.ticks.size());
+  for (std::size_t i = 0; i < a.ticks.size(); ++i) {
+    EXPECT_EQ(a.ticks[i].command.linear, b.ticks[i].command.linear) << i;
+    EXPECT_EQ(a.ticks[i].command.angular, b.ticks[i].command.angular) << i;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,161 @@
+#include "vsnav/navigation/navigator_config.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "vsnav/error.hpp"
+#include "vsnav/navigation/navigation_method.hpp"
+
+namespace {
+
+using ::testing::HasSubstr;
+using vsnav::ConfigError;
+using vsnav::navigation::NavigatorConfig;
+using vsnav::navigation::parse_navigator_config;
+
+// Runs `action` expecting a ConfigError at `key_path` whose message contains `words`.
+template <typename Action>
+void expect_config_error(Action&& action, const std::string& key_path, const std::string& words) {
+  try {
+    action();
+    ADD_FAILURE() << "no ConfigError; expected one at " << key_path;
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.key_path(), key_path) << error.what();
+    EXPECT_THAT(error.what(), HasSubstr(words));
+  }
+}
+
+TEST(NavigatorConfig, DefaultsAreValidAndShareOneEnvelopeDistance) {
+  const NavigatorConfig config;
+  EXPECT_NO_THROW(vsnav::navigation::validate(config));
+  EXPECT_DOUBLE_EQ(config.avoidance.envelopes.d0, 0.6);
+  EXPECT_DOUBLE_EQ(config.avoidance.envelopes.d_plus, 1.1);
+  EXPECT_EQ(config.servo.law, "goal-reaching");
+}
+
+TEST(NavigatorConfig, NestedYamlMapsSetDottedKeys) {
+  const NavigatorConfig config = parse_navigator_config(R"(
+avoidance: {d0: 0.7, d_plus: 1.3, switching: direct, method: potential-field}
+servo: {law: pbvs, goal: {stop_distance: 0.02}}
+laser: {segmentation: {break_distance: 0.25}}
+memory: {model: known-target, loss_handling: false}
+tracker: {esm: {min_zncc: 0.6}, detector: {ransac: {model: planar-refit}}}
+)");
+  EXPECT_DOUBLE_EQ(config.avoidance.envelopes.d0, 0.7);
+  EXPECT_DOUBLE_EQ(config.avoidance.envelopes.d_plus, 1.3);
+  EXPECT_EQ(config.avoidance.switching, vsnav::control::SwitchingMode::direct);
+  EXPECT_EQ(config.avoidance.method, vsnav::navigation::AvoidanceMethod::potential_field);
+  EXPECT_EQ(config.servo.law, "pbvs");
+  EXPECT_DOUBLE_EQ(config.servo.law_params.goal.stop_distance, 0.02);
+  EXPECT_DOUBLE_EQ(config.laser.segmentation.break_distance, 0.25);
+  EXPECT_EQ(config.memory.model, vsnav::navigation::TargetModel::known_target);
+  EXPECT_FALSE(config.memory.loss_handling);
+  EXPECT_DOUBLE_EQ(config.tracker.esm.min_zncc, 0.6);
+  EXPECT_EQ(config.tracker.detector.ransac.model, vsnav::vision::HomographyModel::planar_refit);
+}
+
+TEST(NavigatorConfig, EmptyTextGivesTheBase) {
+  NavigatorConfig base;
+  base.avoidance.linear_velocity = 0.15;
+  EXPECT_DOUBLE_EQ(parse_navigator_config("", base).avoidance.linear_velocity, 0.15);
+}
+
+TEST(NavigatorConfig, UnknownKeysNameTheirPathAndTheKnownOnes) {
+  expect_config_error([] { parse_navigator_config("avoidance: {dzero: 1}"); }, "navigator.avoidance.dzero",
+                      "avoidance.d0");
+  expect_config_error([] { parse_navigator_config("wheels: 2"); }, "navigator.wheels", "known sections");
+  expect_config_error([] { parse_navigator_config("laser: {segmentation: {gap: 1}}"); },
+                      "navigator.laser.segmentation.gap", "laser.segmentation.break_distance");
+}
+
+TEST(NavigatorConfig, ValuesOutOfRangeNameTheirPathAndRange) {
+  expect_config_error([] { parse_navigator_config("avoidance: {d0: 1.5}"); }, "navigator.avoidance.d_plus", "");
+  expect_config_error([] { parse_navigator_config("avoidance: {d0: 0.2}"); }, "navigator.avoidance.d0",
+                      "robot's radius");
+  expect_config_error([] { parse_navigator_config("safety: {laser_timeout: 0}"); }, "navigator.safety.laser_timeout",
+                      "> 0");
+  expect_config_error([] { parse_navigator_config("avoidance: {release_step: 2}"); },
+                      "navigator.avoidance.release_step", "(0, 1]");
+  expect_config_error([] { parse_navigator_config("safety: {prediction: {horizon: -1}}"); },
+                      "navigator.safety.prediction.horizon", "");
+  expect_config_error([] { parse_navigator_config("tracker: {esm: {pyramid_levels: 9}}"); },
+                      "navigator.tracker.esm.pyramid_levels", "1 … 6");
+  expect_config_error([] { parse_navigator_config("laser: {segmentation: {break_distance: -1}}"); },
+                      "navigator.laser.segmentation.break_distance", "");
+  expect_config_error([] { parse_navigator_config("servo: {law: magic}"); }, "navigator.servo.law", "goal-reaching");
+}
+
+TEST(NavigatorConfig, ValuesThatDoNotParseNameTheirPath) {
+  expect_config_error([] { parse_navigator_config("avoidance: {d0: near}"); }, "navigator.avoidance.d0",
+                      "not a number");
+  expect_config_error([] { parse_navigator_config("avoidance: {enabled: perhaps}"); }, "navigator.avoidance.enabled",
+                      "true or false");
+  expect_config_error([] { parse_navigator_config("avoidance: {d0: [1, 2]}"); }, "navigator.avoidance.d0",
+                      "single value");
+  expect_config_error([] { parse_navigator_config("avoidance: {method: sideways}"); }, "navigator.avoidance.method",
+                      "path-following or potential-field");
+  expect_config_error([] { parse_navigator_config("motion: stereo"); }, "navigator.motion", "odometry");
+  expect_config_error([] { parse_navigator_config("[1, 2]"); }, "navigator", "map");
+  expect_config_error([] { parse_navigator_config("avoidance: {d0: 0.7"); }, "navigator", "not valid YAML");
+}
+
+TEST(NavigatorConfig, OverridesApplyInOrderAndAreValidated) {
+  const std::vector<std::string> sets{"avoidance.d0=0.65", "navigator.servo.law=pbvs", "avoidance.d0=0.7",
+                                      "laser.segmentation.break_distance=0.3"};
+  const NavigatorConfig config = vsnav::navigation::apply_overrides(NavigatorConfig{}, sets);
+  EXPECT_DOUBLE_EQ(config.avoidance.envelopes.d0, 0.7);
+  EXPECT_EQ(config.servo.law, "pbvs");
+  EXPECT_DOUBLE_EQ(config.laser.segmentation.break_distance, 0.3);
+  const std::vector<std::string> no_equals{"avoidance.d0"};
+  expect_config_error([&] { vsnav::navigation::apply_overrides(NavigatorConfig{}, no_equals); }, "--set",
+                      "key.path=value");
+  const std::vector<std::string> out_of_range{"avoidance.d_plus=0.5"};
+  expect_config_error([&] { vsnav::navigation::apply_overrides(NavigatorConfig{}, out_of_range); },
+                      "navigator.avoidance.d_plus", "");
+}
+
+TEST(NavigatorConfig, EveryListedKeyIsKnownToSetParameter) {
+  for (const std::string& key : vsnav::navigation::navigator_parameter_keys()) {
+    NavigatorConfig config;
+    try {
+      vsnav::navigation::set_parameter(config, key, "1");
+    } catch (const ConfigError& error) {
+      EXPECT_THAT(error.what(), ::testing::Not(HasSubstr("unknown parameter"))) << key;
+    }
+  }
+}
+
+TEST(NavigatorConfig, FilesNameThemselvesInErrors) {
+  const auto file = std::filesystem::temp_directory_path() / "vsnav_navigator_config_test.yaml";
+  {
+    std::ofstream out(file);
+    out << "avoidance:\n  d0: 0.1\n";
+  }
+  expect_config_error([&] { vsnav::navigation::load_navigator_config(file); }, "navigator.avoidance.d0",
+                      file.string());
+  std::filesystem::remove(file);
+  EXPECT_THROW(vsnav::navigation::load_navigator_config(file), vsnav::InputError);
+}
+
+TEST(NavigationMethod, EachNameChangesItsOnePart) {
+  const NavigatorConfig full;
+  EXPECT_EQ(vsnav::navigation::navigation_method_names().size(), 5u);
+  EXPECT_FALSE(vsnav::navigation::with_method(full, "no-avoidance").avoidance.enabled);
+  EXPECT_FALSE(vsnav::navigation::with_method(full, "no-loss-handling").memory.loss_handling);
+  EXPECT_EQ(vsnav::navigation::with_method(full, "straight-line").avoidance.deactivation,
+            vsnav::navigation::DeactivationRule::straight_line);
+  EXPECT_EQ(vsnav::navigation::with_method(full, "potential-field").avoidance.method,
+            vsnav::navigation::AvoidanceMethod::potential_field);
+  EXPECT_TRUE(vsnav::navigation::with_method(full, "full").avoidance.enabled);
+  for (const std::string& name : vsnav::navigation::navigation_method_names()) {
+    EXPECT_NO_THROW(vsnav::navigation::validate(vsnav::navigation::with_method(full, name))) << name;
+  }
+  expect_config_error([&] { vsnav::navigation::with_method(full, "teleport"); }, "method", "no-avoidance");
+}
+
+}  // namespace

@@ -1,0 +1,149 @@
+#include "vsnav/navigation/navigator.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "navigation_scene.hpp"
+#include "vsnav/error.hpp"
+
+namespace {
+
+namespace scene = vsnav::navigation::testscene;
+using vsnav::navigation::Behavior;
+using vsnav::navigation::Navigator;
+using vsnav::navigation::NavigatorConfig;
+using vsnav::navigation::SensorFrame;
+using vsnav::navigation::TickReport;
+
+// A 240° scan with nothing in range.
+vsnav::laser::LaserScan empty_scan(double stamp) {
+  vsnav::laser::LaserScan scan;
+  scan.stamp = stamp;
+  scan.angle_min = -2.0943951023931953;
+  scan.angle_increment = 4.1887902047863905 / 681.0;
+  scan.range_min = 0.02;
+  scan.range_max = 5.0;
+  scan.ranges.assign(682, std::numeric_limits<double>::infinity());
+  return scan;
+}
+
+// A frame at `stamp` with a blank image (no poster in it), odometry at rest, and a scan when `with_scan`.
+SensorFrame blank_frame(double stamp, bool with_scan) {
+  SensorFrame frame;
+  frame.stamp = stamp;
+  frame.image = cv::Mat(480, 640, CV_8UC1, cv::Scalar(90));
+  frame.odom = vsnav::navigation::OdometryReading{stamp, {}, 0.0, 0.0};
+  if (with_scan) {
+    frame.scan = empty_scan(stamp);
+  }
+  return frame;
+}
+
+TEST(Navigator, SearchesByTurningInPlaceWhenTheTargetWasNeverSeen) {
+  Navigator navigator(NavigatorConfig{}, scene::textured_target());
+  const TickReport first = navigator.step(blank_frame(0.0, true));
+  EXPECT_EQ(first.behavior, Behavior::recognize);
+  EXPECT_TRUE(first.detector_ran);
+  EXPECT_EQ(first.command.linear, 0.0);
+  TickReport report;
+  for (int k = 1; k <= 15; ++k) {
+    report = navigator.step(blank_frame(k / 15.0, k % 2 == 0));
+  }
+  EXPECT_EQ(report.behavior, Behavior::search);
+  EXPECT_EQ(report.command.linear, 0.0);
+  EXPECT_NEAR(report.command.angular, NavigatorConfig{}.search.turn_rate, 1e-12);
+  EXPECT_TRUE(report.detector_ran);
+}
+
+TEST(Navigator, GivesUpAfterTheSearchTimeoutWithAReason) {
+  NavigatorConfig config;
+  config.behavior.search_timeout = 1.0;
+  Navigator navigator(config, scene::textured_target());
+  int k = 0;
+  while (!navigator.finished() && k < 100) {
+    navigator.step(blank_frame(k / 15.0, true));
+    ++k;
+  }
+  ASSERT_TRUE(navigator.finished());
+  EXPECT_EQ(navigator.state(), vsnav::navigation::MissionState::failed);
+  EXPECT_THAT(navigator.failure_reason(), ::testing::HasSubstr("not found"));
+  EXPECT_NEAR(k / 15.0, 1.07, 0.07);  // the first tick past 1 s
+  const TickReport after = navigator.step(blank_frame(k / 15.0, true));
+  EXPECT_EQ(after.behavior, Behavior::failed);
+  EXPECT_EQ(after.command.angular, 0.0);
+}
+
+TEST(Navigator, StopsWithinOneTickWhenTheLaserGoesQuiet) {
+  NavigatorConfig config;
+  Navigator navigator(config, scene::textured_target());
+  double t = 0.0;
+  const double period = 1.0 / 15.0;
+  for (int k = 0; k < 10; ++k, t += period) {
+    navigator.step(blank_frame(t, true));
+  }
+  const double last_scan = t - period;
+  // No scan from now on: the first tick later than the laser timeout commands zero velocity.
+  TickReport report;
+  while (true) {
+    report = navigator.step(blank_frame(t, false));
+    if (t - last_scan > config.safety.laser_timeout) {
+      break;
+    }
+    EXPECT_EQ(report.behavior, Behavior::search) << t;
+    t += period;
+  }
+  EXPECT_EQ(report.behavior, Behavior::safe_stop);
+  EXPECT_TRUE(report.laser_stale);
+  EXPECT_EQ(report.command.linear, 0.0);
+  EXPECT_EQ(report.command.angular, 0.0);
+  // When scans come back the search resumes.
+  t += period;
+  EXPECT_EQ(navigator.step(blank_frame(t, true)).behavior, Behavior::search);
+}
+
+TEST(Navigator, NoScanAtAllIsASafeStopFromTheStart) {
+  Navigator navigator(NavigatorConfig{}, scene::textured_target());
+  navigator.step(blank_frame(0.0, false));
+  const TickReport report = navigator.step(blank_frame(0.1, false));
+  EXPECT_EQ(report.behavior, Behavior::safe_stop);
+  EXPECT_EQ(report.command.angular, 0.0);
+}
+
+TEST(Navigator, FindsItsTargetInTheReferenceViewAndStopsThere) {
+  Navigator navigator(NavigatorConfig{}, scene::textured_target());
+  SensorFrame frame = blank_frame(0.0, true);
+  frame.image = scene::textured_target().reference_image;
+  TickReport report = navigator.step(frame);
+  EXPECT_EQ(report.target, vsnav::navigation::TargetState::visible);
+  ASSERT_TRUE(report.visible_corners.has_value());
+  for (int k = 1; k < 5 && !navigator.finished(); ++k) {
+    frame.stamp = k / 15.0;
+    frame.scan = empty_scan(frame.stamp);
+    report = navigator.step(frame);
+  }
+  // At the goal the pose error is zero: the goal task's stop criterion holds on the tracked target.
+  EXPECT_EQ(report.behavior, Behavior::stop);
+  EXPECT_EQ(navigator.state(), vsnav::navigation::MissionState::reached);
+  EXPECT_LT(report.visual_error, 1e-3);
+}
+
+TEST(Navigator, RefusesStampsThatDoNotAdvanceAndImagesThatAreNotGrey) {
+  Navigator navigator(NavigatorConfig{}, scene::textured_target());
+  navigator.step(blank_frame(1.0, true));
+  EXPECT_THROW(navigator.step(blank_frame(1.0, true)), vsnav::InputError);
+  EXPECT_THROW(navigator.step(blank_frame(std::nan(""), true)), vsnav::InputError);
+  SensorFrame colour = blank_frame(2.0, true);
+  colour.image = cv::Mat(480, 640, CV_8UC3, cv::Scalar(1, 2, 3));
+  EXPECT_THROW(navigator.step(colour), vsnav::InputError);
+}
+
+TEST(Navigator, RefusesAnInvalidConfiguration) {
+  NavigatorConfig config;
+  config.avoidance.envelopes.d0 = 0.1;  // inside the footprint
+  EXPECT_THROW(Navigator(config, scene::textured_target()), vsnav::ConfigError);
+}
+
+}  // namespace

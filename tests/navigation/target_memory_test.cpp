@@ -1,0 +1,193 @@
+#include "vsnav/navigation/target_memory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "navigation_scene.hpp"
+#include "support/random.hpp"
+#include "vsnav/error.hpp"
+#include "vsnav/geometry/angle.hpp"
+#include "vsnav/geometry/homography.hpp"
+#include "vsnav/sim/odometry_model.hpp"
+
+namespace {
+
+namespace scene = vsnav::navigation::testscene;
+using vsnav::geometry::Pose2;
+using vsnav::navigation::TargetEstimate;
+using vsnav::navigation::TargetMemory;
+using vsnav::navigation::TargetMemoryParams;
+using vsnav::navigation::TargetModel;
+using vsnav::navigation::TargetState;
+
+// The camera in the odometry frame for an odometry pose (the odometry frame's origin is the start).
+Eigen::Isometry3d odom_T_cam(const Pose2& odom_T_robot) {
+  return vsnav::geometry::to_isometry3(odom_T_robot) * scene::kRobotTCam;
+}
+
+double max_corner_error(const vsnav::vision::Quad& a, const vsnav::vision::Quad& b) {
+  double error = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    error = std::max(error, (a[i] - b[i]).norm());
+  }
+  return error;
+}
+
+// The largest angle between the rays of corresponding corners, as pixels at the image centre (f · angle): far
+// outside the image a pixel distance says little (a corner at grazing angle moves hundreds of pixels for a
+// fraction of a degree), an angle says the same everywhere.
+double max_ray_error_px(const vsnav::vision::Quad& a, const vsnav::vision::Quad& b) {
+  const vsnav::geometry::PinholeCamera camera = scene::camera();
+  double error = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Eigen::Vector3d ray_a = camera.unproject(a[i]).normalized();
+    const Eigen::Vector3d ray_b = camera.unproject(b[i]).normalized();
+    error = std::max(error, std::atan2(ray_a.cross(ray_b).norm(), ray_a.dot(ray_b)));
+  }
+  return camera.intrinsics().fu * error;
+}
+
+// A drive from `start` at υ = 0.3 m/s, ω = `omega`, `steps` steps of 0.1 s.
+std::vector<Pose2> drive(const Pose2& start, double omega, int steps) {
+  std::vector<Pose2> poses{start};
+  for (int k = 0; k < steps; ++k) {
+    poses.push_back(vsnav::geometry::unicycle_motion(poses.back(), 0.3, omega, 0.1));
+  }
+  return poses;
+}
+
+TEST(TargetMemory, MeasuresThePlaneDistanceFromOdometryWhileTheTargetIsVisible) {
+  TargetMemory memory(scene::target());
+  EXPECT_FALSE(memory.plane_distance_measured());
+  const Pose2 start{2.0, -0.1, 0.07};
+  for (const Pose2& pose : drive(start, 0.02, 15)) {  // 1.5 m, exact odometry
+    memory.update(scene::exact_observation(pose), odom_T_cam(vsnav::geometry::between(start, pose)));
+  }
+  ASSERT_TRUE(memory.plane_distance_measured());
+  // The goal camera is at x = 5.3, the poster at x = 7: d* = 1.7 m (exact homographies and odometry).
+  EXPECT_NEAR(memory.plane_distance(), 1.7, 1e-6);
+  // The normal of the poster in the goal camera frame is its optical axis (the goal faces the poster).
+  EXPECT_NEAR((memory.plane_normal() - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-6);
+}
+
+TEST(TargetMemory, TheVisibleTargetGivesThePoseRelativeToTheGoal) {
+  TargetMemory memory(scene::target());
+  const Pose2 start{2.0, -0.1, 0.07};
+  const std::vector<Pose2> poses = drive(start, 0.02, 15);
+  TargetEstimate estimate;
+  for (const Pose2& pose : poses) {
+    estimate = memory.update(scene::exact_observation(pose), odom_T_cam(vsnav::geometry::between(start, pose)));
+  }
+  EXPECT_EQ(estimate.state, TargetState::visible);
+  const Eigen::Isometry3d truth = scene::world_T_cam(scene::kGoal).inverse() * scene::world_T_cam(poses.back());
+  EXPECT_NEAR((estimate.desired_T_current.translation() - truth.translation()).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((estimate.desired_T_current.linear() - truth.linear()).norm(), 0.0, 1e-9);
+}
+
+TEST(TargetMemory, VirtualCornersFollowTheTruthExactlyWithExactOdometry) {
+  vsnav::testutil::Rng rng(11);
+  for (int trial = 0; trial < vsnav::testutil::property_cases(20); ++trial) {
+    SCOPED_TRACE(trial);
+    TargetMemory memory(scene::target());
+    const Pose2 start{vsnav::testutil::uniform(rng, 1.5, 2.5), vsnav::testutil::uniform(rng, -0.5, 0.5),
+                      vsnav::testutil::uniform(rng, -0.2, 0.2)};
+    const std::vector<Pose2> seen = drive(start, vsnav::testutil::uniform(rng, -0.05, 0.05), 12);
+    for (const Pose2& pose : seen) {
+      memory.update(scene::exact_observation(pose), odom_T_cam(vsnav::geometry::between(start, pose)));
+    }
+    // Lost: a turn away and back that keeps every corner in front of the camera.
+    for (const Pose2& pose : drive(seen.back(), vsnav::testutil::uniform(rng, -0.6, 0.6), 8)) {
+      const TargetEstimate estimate =
+          memory.update(scene::lost_observation(), odom_T_cam(vsnav::geometry::between(start, pose)));
+      ASSERT_EQ(estimate.state, TargetState::estimated);
+      const auto truth = scene::pixels(pose);
+      if (truth && estimate.corners) {
+        EXPECT_LT(max_corner_error(*estimate.corners, *truth), 1e-6);  // H_lost is exact for exact motion
+      }
+    }
+  }
+}
+
+// The check: virtual corners within a few pixels after 2 m of odometry at the simulator's default noise.
+void expect_virtual_target_after_two_metres(TargetModel model, double tolerance_px) {
+  TargetMemoryParams params;
+  params.model = model;
+  TargetMemory memory(scene::target(model == TargetModel::known_target), params);
+  vsnav::sim::OdometryModel odometry(vsnav::sim::OdometryConfig{}, 3);
+  const double dt = 0.02;  // 50 Hz, the simulator's default odometry rate
+  Pose2 world_T_robot{2.0, -0.1, 0.07};
+  double travelled = 0.0;
+  double worst = 0.0;
+  int k = 0;
+  // Seen for 1.5 m while approaching, then lost while the robot swerves 2 m round an imaginary box.
+  while (travelled < 3.5) {
+    const double omega = travelled < 1.5 ? 0.0 : (travelled < 2.5 ? 0.35 : -0.35);
+    const vsnav::sim::UnicycleVelocity velocity{0.3, omega};
+    world_T_robot = vsnav::sim::integrate_unicycle(world_T_robot, velocity, dt);
+    const auto reading = odometry.measure(velocity, dt, k * dt);
+    travelled += 0.3 * dt;
+    ++k;
+    if (k % 5 != 0) {
+      continue;  // the camera at 10 Hz
+    }
+    const Eigen::Isometry3d camera = odom_T_cam(reading.odom_T_robot);
+    if (travelled < 1.5) {
+      memory.update(scene::exact_observation(world_T_robot), camera);
+      continue;
+    }
+    const TargetEstimate estimate = memory.update(scene::lost_observation(), camera);
+    ASSERT_EQ(estimate.state, TargetState::estimated);
+    const auto truth = scene::pixels(world_T_robot);
+    ASSERT_TRUE(truth && estimate.corners);
+    worst = std::max(worst, max_ray_error_px(*estimate.corners, *truth));
+  }
+  EXPECT_LT(worst, tolerance_px);
+  ::testing::Test::RecordProperty("worst_virtual_corner_error_px", std::to_string(worst));
+}
+
+TEST(TargetMemory, UnknownPlaneVirtualCornersStayWithinAFewPixelsAfterTwoMetresOfNoisyOdometry) {
+  // 1 % wheel and track errors and white velocity noise over 2 m with two 67° turns: about 0.3°, 3 px at
+  // f = 554 px; 8 px (0.8°) leaves room for other seeds.
+  expect_virtual_target_after_two_metres(TargetModel::unknown_plane, 8.0);
+}
+
+TEST(TargetMemory, KnownTargetVirtualCornersStayWithinAFewPixelsAfterTwoMetresOfNoisyOdometry) {
+  expect_virtual_target_after_two_metres(TargetModel::known_target, 8.0);
+}
+
+TEST(TargetMemory, KnownTargetHasItsPlaneDistanceFromTheStart) {
+  TargetMemoryParams params;
+  params.model = TargetModel::known_target;
+  const TargetMemory memory(scene::target(true), params);
+  EXPECT_TRUE(memory.plane_distance_measured());
+  EXPECT_NEAR(memory.plane_distance(), 1.7, 1e-6);
+}
+
+TEST(TargetMemory, KnownTargetNeedsThePosterSize) {
+  TargetMemoryParams params;
+  params.model = TargetModel::known_target;
+  EXPECT_THROW(TargetMemory(scene::target(false), params), vsnav::ConfigError);
+}
+
+TEST(TargetMemory, WithoutLossHandlingALostTargetIsAbsent) {
+  TargetMemoryParams params;
+  params.loss_handling = false;
+  TargetMemory memory(scene::target(), params);
+  const Pose2 pose{3.0, 0.0, 0.0};
+  EXPECT_EQ(memory.update(scene::exact_observation(pose), odom_T_cam({})).state, TargetState::visible);
+  EXPECT_EQ(memory.update(scene::lost_observation(), odom_T_cam({0.1, 0.0, 0.0})).state, TargetState::absent);
+}
+
+TEST(TargetMemory, NeverSeenIsAbsentAndNoImageKeepsTheLastState) {
+  TargetMemory memory(scene::target());
+  EXPECT_EQ(memory.update(scene::lost_observation(), odom_T_cam({})).state, TargetState::absent);
+  EXPECT_EQ(memory.update(std::nullopt, odom_T_cam({})).state, TargetState::absent);
+  const Pose2 pose{3.0, 0.0, 0.0};
+  memory.update(scene::exact_observation(pose), odom_T_cam({}));
+  const TargetEstimate moved = memory.update(std::nullopt, odom_T_cam({0.1, 0.0, 0.0}));
+  EXPECT_EQ(moved.state, TargetState::visible);
+  EXPECT_LT(moved.desired_T_current.translation().z(), 0.0);  // the camera is behind the goal camera
+}
+
+}  // namespace
