@@ -2,6 +2,7 @@ vsnav_add_test_executable(vsnav_experiments_tests
   SOURCES
     avoidance_experiment_test.cpp
     servo_experiment_test.cpp
+    mission_test.cpp
   LIBS vsnav::experiments)
 
 # The batch's plan (suite files, shards) and its summary (medians, merge), on made-up metrics.
