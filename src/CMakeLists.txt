@@ -144,5 +144,7 @@ vsnav_add_module(experiments
     experiments/batch_summary.cpp
     experiments/setting_overrides.cpp
     experiments/batch_runner.cpp
+    experiments/mission_setup.cpp
+    experiments/mission_recorder.cpp
   DEPENDS geometry vision laser control navigation sim report
   PRIVATE_LIBS nlohmann_json::nlohmann_json yaml-cpp)

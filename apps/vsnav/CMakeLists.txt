@@ -12,7 +12,9 @@ add_executable(vsnav_cli
   laser_command.cpp
   features_eval_command.cpp
   experiment_command.cpp
-  world_command.cpp)
+  world_command.cpp
+  run_command.cpp
+  batch_command.cpp)
 set_target_properties(vsnav_cli PROPERTIES OUTPUT_NAME vsnav)
 target_link_libraries(vsnav_cli PRIVATE vsnav::vsnav CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgcodecs)
 vsnav_warnings(vsnav_cli)

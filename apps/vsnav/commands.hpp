@@ -6,6 +6,12 @@
 
 namespace vsnav::cli {
 
+/// `vsnav run [SCENARIO] [--out DIR] [--seed N] [--set KEY=VALUE]... [--config FILE] [--method NAME] [--video]
+/// [--quiet]`: the main job (run_command.cpp).
+void add_run_command(CLI::App& app, Dispatch& dispatch);
+/// `vsnav batch (SUITE | --random N) --out DIR [--jobs J] [--shard I/N] [--method NAME]...`, `vsnav batch --merge
+/// DIR... --out DIR` (batch_command.cpp).
+void add_batch_command(CLI::App& app, Dispatch& dispatch);
 /// `vsnav homography REF CUR [--model planar|planar-refit|full] [--features NAME] [--json]` (homography_command.cpp).
 void add_homography_command(CLI::App& app, Dispatch& dispatch);
 /// `vsnav track REF --corners x1,y1,...,x4,y4 (--video FILE | --frames GLOB) [--out FILE.csv]` (track_command.cpp).

@@ -1,5 +1,5 @@
 find_package(nlohmann_json 3.2 REQUIRED CONFIG)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs videoio)
 
 # vsnav_add_cli_test_executable(NAME SOURCES ... LIBS ...): tests that run the built `vsnav` binary as a
 # user would (tests/support/run_vsnav.hpp). One executable per command group, so that each builds apart.
@@ -26,3 +26,13 @@ vsnav_add_cli_test_executable(vsnav_experiment_cli_tests
 vsnav_add_cli_test_executable(vsnav_world_cli_tests
   SOURCES world_cli_test.cpp
   LIBS opencv_core opencv_imgcodecs)
+# vsnav run and vsnav batch on short missions (tests/data).
+vsnav_add_cli_test_executable(vsnav_run_cli_tests
+  SOURCES run_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json opencv_core opencv_videoio)
+vsnav_add_cli_test_executable(vsnav_batch_cli_tests
+  SOURCES batch_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+foreach(target vsnav_run_cli_tests vsnav_batch_cli_tests)
+  target_compile_definitions(${target} PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")
+endforeach()

@@ -13,3 +13,10 @@ vsnav_add_test_executable(vsnav_batch_tests
     setting_overrides_test.cpp
     batch_runner_test.cpp
   LIBS vsnav::experiments yaml-cpp)
+
+# A mission's outputs from the navigator's tick reports, and a short real mission recorded.
+vsnav_add_test_executable(vsnav_mission_recorder_tests
+  SOURCES
+    mission_recorder_test.cpp
+  LIBS vsnav::experiments)
+target_compile_definitions(vsnav_mission_recorder_tests PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")

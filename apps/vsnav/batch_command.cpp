@@ -1,0 +1,203 @@
+// vsnav batch (SUITE.yaml | --random N) --out DIR [--jobs J] [--shard I/N] [--method NAME]... [--quiet]
+// vsnav batch --merge DIR... --out DIR
+// The system benchmark (DESIGN.md): many missions, the methods compared on the same ones, summary.json and
+// summary.md with one record per method, every run's metrics in DIR/runs/.
+
+#include <opencv2/core/utility.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <set>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "commands.hpp"
+#include "progress.hpp"
+#include "scenario_lookup.hpp"
+#include "vsnav/error.hpp"
+#include "vsnav/experiments/batch_plan.hpp"
+#include "vsnav/experiments/batch_runner.hpp"
+#include "vsnav/experiments/batch_summary.hpp"
+#include "vsnav/experiments/mission.hpp"
+#include "vsnav/experiments/mission_recorder.hpp"
+#include "vsnav/experiments/mission_setup.hpp"
+#include "vsnav/navigation/navigation_method.hpp"
+#include "vsnav/sim/scenario_generator.hpp"
+
+namespace vsnav::cli {
+
+namespace {
+
+struct BatchOptions {
+  std::string suite;
+  std::optional<int> random;
+  std::string out;
+  int jobs = 1;
+  std::string shard;
+  std::vector<std::string> methods;
+  std::vector<std::string> merge;
+  bool quiet = false;
+};
+
+void print_table(const experiments::BatchSummary& summary) {
+  std::printf("%-18s %5s %8s %10s %7s %10s %9s %7s %8s\n", "method", "runs", "success", "collisions", "crashes",
+              "final [m]", "goal [s]", "ratio", "lost [s]");
+  const auto cell = [](const std::optional<double>& value, const char* pattern) {
+    char text[32];
+    if (!value) {
+      return std::string("—");
+    }
+    std::snprintf(text, sizeof(text), pattern, *value);
+    return std::string(text);
+  };
+  for (const experiments::MethodSummary& m : summary.methods) {
+    std::printf("%-18s %5d %7.1f%% %10d %7d %10s %9s %7s %8s\n", m.method.c_str(), m.runs, 100.0 * m.success_rate,
+                m.collisions, m.crashes, cell(m.final_position_error_m, "%.4f").c_str(),
+                cell(m.time_to_goal_s, "%.1f").c_str(), cell(m.path_length_ratio, "%.3f").c_str(),
+                cell(m.target_lost_s, "%.1f").c_str());
+  }
+  for (const std::string& line : experiments::batch_target_lines(summary)) {
+    std::printf("%s\n", line.c_str());
+  }
+}
+
+// Copies every run's metrics of the shards into `out`/runs, so that the merged folder holds them all too.
+void copy_runs(const std::vector<std::string>& shards, const std::filesystem::path& out) {
+  const std::filesystem::path runs = out / "runs";
+  std::filesystem::create_directories(runs);
+  for (const std::string& shard : shards) {
+    const std::filesystem::path from = std::filesystem::path(shard) / "runs";
+    if (!std::filesystem::is_directory(from)) {
+      continue;
+    }
+    for (const auto& entry : std::filesystem::directory_iterator(from)) {
+      if (entry.path().extension() == ".json") {
+        std::filesystem::copy_file(entry.path(), runs / entry.path().filename(),
+                                   std::filesystem::copy_options::overwrite_existing);
+      }
+    }
+  }
+}
+
+int run_merge(const BatchOptions& o) {
+  if (!o.suite.empty() || o.random || !o.shard.empty() || !o.methods.empty()) {
+    throw InputError("--merge takes only the shards' folders and --out DIR");
+  }
+  std::vector<std::filesystem::path> dirs(o.merge.begin(), o.merge.end());
+  const experiments::BatchSummary summary = experiments::merge_batch_summaries(dirs);
+  experiments::write_batch_summary(summary, o.out);
+  copy_runs(o.merge, o.out);
+  print_table(summary);
+  std::cout << "vsnav batch --merge: " << summary.records.size() << " of " << summary.batch_runs << " runs from "
+            << dirs.size() << " folders → " << o.out << "/summary.json, summary.md\n";
+  return kExitSuccess;
+}
+
+int run_batch_command(const BatchOptions& o) {
+  if (o.out.empty()) {
+    throw InputError("--out DIR is required: the folder for summary.json, summary.md and runs/");
+  }
+  if (!o.merge.empty()) {
+    return run_merge(o);
+  }
+  if (o.suite.empty() == !o.random.has_value()) {
+    throw InputError("give either a SUITE.yaml file or --random N (run 'vsnav batch --help')");
+  }
+  const experiments::Suite suite = o.random ? experiments::random_suite(*o.random)
+                                            : experiments::load_suite(o.suite);
+  std::vector<std::string> methods = o.methods;
+  if (methods.empty()) {
+    methods = suite.methods.empty() ? navigation::navigation_method_names() : suite.methods;
+  }
+  for (const std::string& method : methods) {
+    experiments::check_method_name(method);
+  }
+  const std::vector<experiments::BatchRun> plan = experiments::plan_batch(suite, methods);
+  const std::vector<experiments::BatchRun> runs =
+      o.shard.empty() ? plan : experiments::select_shard(plan, experiments::parse_shard(o.shard));
+  // Bad input stops the batch before any mission runs: every scenario file is read once here.
+  std::set<std::filesystem::path> files;
+  for (const experiments::BatchRun& run : runs) {
+    if (!run.scenario_file.empty() && files.insert(run.scenario_file).second) {
+      experiments::load_mission_setup(run.scenario_file);
+    }
+  }
+  const std::filesystem::path out = o.out;
+  const std::filesystem::path runs_dir = out / "runs";
+  std::error_code error;
+  std::filesystem::create_directories(runs_dir, error);
+  if (error) {
+    throw InputError("--out: cannot create '" + runs_dir.string() + "' (" + error.message() + ")");
+  }
+  // One thread per mission and none inside it: the results cannot depend on --jobs.
+  cv::setNumThreads(1);
+  const auto run_one = [&](const experiments::BatchRun& run) {
+    const experiments::MissionSetup setup =
+        run.random_scenario
+            ? experiments::mission_setup_for(sim::generate_scenario(*run.random_scenario), std::nullopt, run.method)
+            : experiments::load_mission_setup(run.scenario_file, {}, std::nullopt, run.method);
+    experiments::MissionRecorder recorder(setup.scenario, {});
+    const auto outcome = experiments::run_mission(
+        setup.scenario, run.seed, setup.config,
+        [&](const navigation::TickReport& tick, const sim::GroundTruth& truth) { recorder.observe(tick, truth); });
+    const report::MissionMetrics metrics = recorder.finish(outcome, run.seed, run.method);
+    report::write_mission_metrics(metrics, runs_dir / (run.id() + ".json"));
+    return metrics;
+  };
+  Progress progress("batch", !o.quiet);
+  progress.note(std::to_string(runs.size()) + " runs" +
+                (o.shard.empty() ? std::string() : " (shard " + o.shard + " of " + std::to_string(plan.size()) + ")") +
+                " on " + std::to_string(o.jobs) + " thread(s) → " + out.string() + "/");
+  const auto records =
+      experiments::run_batch(runs, o.jobs, run_one, [&](std::size_t done, std::size_t total, const auto& record) {
+        const std::string verdict =
+            !record.metrics ? "CRASH " + record.crash : (record.metrics->success ? "success" : "failed");
+        progress.count(done, total, record.run.id() + " " + verdict);
+      });
+  const std::string label =
+      o.random ? "--random " + std::to_string(*o.random) : std::filesystem::path(o.suite).string();
+  const experiments::BatchSummary summary = experiments::make_batch_summary(label, plan.size(), records);
+  experiments::write_batch_summary(summary, out);
+  print_table(summary);
+  std::cout << "vsnav batch: " << records.size() << " runs → " << out.string() << "/summary.json, summary.md, runs/\n";
+  const bool crashed = std::any_of(records.begin(), records.end(), [](const auto& r) { return !r.metrics; });
+  return crashed ? kExitInternal : kExitSuccess;
+}
+
+}  // namespace
+
+void add_batch_command(CLI::App& app, Dispatch& dispatch) {
+  auto options = std::make_shared<BatchOptions>();
+  CLI::App* batch = app.add_subcommand(
+      "batch",
+      "Run many missions in parallel and compare the methods on them: summary.json and summary.md with one "
+      "record per method (success rate, collisions, crashes, medians of the final error, time to goal, path "
+      "length over the shortest collision-free path, time without the target), every run's metrics in runs/");
+  batch->add_option("suite", options->suite,
+                    "Suite file (YAML: scenarios with seeds, methods; docs/experiments.md)");
+  batch->add_option("--random", options->random,
+                    "Instead of a suite: N random scenarios (generate_scenario with seeds 0 … N−1)");
+  batch->add_option("--out", options->out, "Output folder (required)");
+  batch->add_option("--jobs", options->jobs, "Missions run in parallel (threads)")->capture_default_str();
+  batch->add_option("--shard", options->shard,
+                    "Run only shard I of N (I/N, 1 ≤ I ≤ N) of the batch, for spreading it over machines; merge the "
+                    "shards' folders with --merge");
+  std::string methods;
+  for (const std::string& name : navigation::navigation_method_names()) {
+    methods += (methods.empty() ? "" : ", ") + name;
+  }
+  batch->add_option("--method", options->methods,
+                    "A method to run (repeatable; default: the suite's methods, else all: " + methods + ")")
+      ->expected(1)
+      ->take_all();
+  batch->add_option("--merge", options->merge, "Merge the summaries of these shard folders into --out");
+  batch->add_flag("--quiet", options->quiet, "No progress on the console, only the summary");
+  batch->footer("Exit codes: 0 the batch ran (whatever the missions' outcomes), 2 bad suite or option, 3 a run "
+                "crashed (the summary is still written and lists it).");
+  on_selected(*batch, dispatch, options, [](const BatchOptions& o) { return run_batch_command(o); });
+}
+
+}  // namespace vsnav::cli

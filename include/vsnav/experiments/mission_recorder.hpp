@@ -1,0 +1,74 @@
+#pragma once
+
+// A mission's outputs, made as it runs (`vsnav run`): the observer of run_mission turns each tick's
+// TickReport and ground truth into the report module's records, streams trajectory.csv (and camera.mp4),
+// and at the end writes metrics.json, map.png/.svg, timeseries.png and report.html. Without an output folder
+// it only keeps the records, for the metrics (`vsnav batch`).
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vsnav/experiments/mission.hpp"
+#include "vsnav/navigation/tick_report.hpp"
+#include "vsnav/report/mission_metrics.hpp"
+#include "vsnav/report/mission_record.hpp"
+#include "vsnav/report/mission_video.hpp"
+#include "vsnav/report/trajectory_csv.hpp"
+#include "vsnav/sim/camera_renderer.hpp"
+#include "vsnav/sim/scenario.hpp"
+#include "vsnav/sim/simulation.hpp"
+
+namespace vsnav::experiments {
+
+struct MissionOutputOptions {
+  std::filesystem::path out_dir;  //!< where the files go (created); empty: no files, records only
+  bool video = false;             //!< also camera.mp4 (needs out_dir)
+};
+
+/// The report module's view of one tick. The visual error is the RMS pixel distance of the tracked (or
+/// virtual) corners to the reference corners `reference_px`; the target is `lost` when absent after it was
+/// tracked (`seen_before`); the estimated pose is the odometry put in the world at the start pose.
+report::MissionTick mission_tick(const navigation::TickReport& tick, const sim::GroundTruth& truth,
+                                 const geometry::Pose2& world_T_start, const vision::Quad& reference_px,
+                                 bool seen_before);
+
+/// The snapshot of a tick for the map, in the world with the true pose: the B-spline (from the report's de Boor
+/// points) of the obstacle being avoided, else of the one a collision is predicted with; and, while the target
+/// is estimated, the goal where the virtual target puts it.
+report::MissionSnapshot mission_snapshot(const navigation::TickReport& tick, const sim::GroundTruth& truth);
+
+class MissionRecorder {
+ public:
+  /// Opens trajectory.csv (and camera.mp4) in options.out_dir. Throws InputError when the folder cannot be
+  /// made or a file written, or when the video cannot be encoded (before the mission starts).
+  MissionRecorder(const sim::Scenario& scenario, const MissionOutputOptions& options);
+
+  /// Records one tick (run_mission's observer).
+  void observe(const navigation::TickReport& tick, const sim::GroundTruth& truth);
+
+  /// The metrics of the run that ended with `outcome`, with the shortest collision-free path for the robot's
+  /// radius; with an output folder also writes metrics.json, the plots and report.html.
+  report::MissionMetrics finish(const MissionOutcome& outcome, std::uint64_t seed, const std::string& method);
+
+  const std::vector<report::MissionTick>& ticks() const { return ticks_; }
+  /// Every file written so far.
+  const std::vector<std::filesystem::path>& files() const { return files_; }
+
+ private:
+  const sim::Scenario& scenario_;
+  MissionOutputOptions options_;
+  vision::Quad reference_px_{};
+  std::vector<report::MissionTick> ticks_;
+  std::vector<report::MissionSnapshot> snapshots_;
+  bool seen_ = false;
+  std::optional<report::TrajectoryCsvWriter> csv_;
+  std::optional<report::MissionVideoWriter> video_;
+  std::unique_ptr<sim::CameraRenderer> renderer_;
+  std::vector<std::filesystem::path> files_;
+};
+
+}  // namespace vsnav::experiments

@@ -1,0 +1,41 @@
+#pragma once
+
+// What `vsnav run` and `vsnav batch` need before a mission starts: the scenario, read from its file with the
+// command line's `--set` changes, and the navigator's configuration — the defaults, the scenario's `navigator:`
+// section, a `--config FILE` on top, then the method (`full`, `no-avoidance`, ...).
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "vsnav/navigation/navigator_config.hpp"
+#include "vsnav/sim/scenario.hpp"
+
+namespace vsnav::experiments {
+
+struct MissionSetup {
+  sim::Scenario scenario;
+  navigation::NavigatorConfig config;
+  std::string method = "full";
+};
+
+/// Reads `scenario_file` with `settings` (`KEY=VALUE`, apply_setting_overrides) applied to it first. A key whose
+/// first part is not a scenario section (name, world, robot, sensors, mission, navigator) is a navigator
+/// parameter: `avoidance.d0=0.7` means `navigator.avoidance.d0=0.7`. Then the configuration as above, with
+/// `config_file` (when given) applied over the scenario's section. Throws ConfigError naming the key path (and
+/// the file), InputError for a file that cannot be read or an unknown method (listing the known ones).
+MissionSetup load_mission_setup(const std::filesystem::path& scenario_file, std::span<const std::string> settings = {},
+                                const std::optional<std::filesystem::path>& config_file = std::nullopt,
+                                const std::string& method = "full");
+
+/// The same for a scenario already made (a random one).
+MissionSetup mission_setup_for(sim::Scenario scenario,
+                               const std::optional<std::filesystem::path>& config_file = std::nullopt,
+                               const std::string& method = "full");
+
+/// Throws InputError listing navigation::navigation_method_names() unless `method` is one of them.
+void check_method_name(const std::string& method);
+
+}  // namespace vsnav::experiments

@@ -1,0 +1,220 @@
+#include "vsnav/experiments/mission_recorder.hpp"
+
+#include <cmath>
+#include <limits>
+#include <system_error>
+
+#include "vsnav/error.hpp"
+#include "vsnav/report/mission_plot.hpp"
+#include "vsnav/report/mission_report.hpp"
+#include "vsnav/sim/ground_truth.hpp"
+#include "vsnav/sim/shortest_path.hpp"
+
+namespace vsnav::experiments {
+
+namespace {
+
+constexpr int kSamplesPerSegment = 12;
+
+// The curve of de Boor points B₀ … B_n (THESIS §4 step 7): S₀ = B₀, S_n = B_n, S_i = (B_{i−1} + 4B_i + B_{i+1})/6,
+// and segment i is the Bézier curve S_i, (2B_i + B_{i+1})/3, (B_i + 2B_{i+1})/3, S_{i+1}.
+std::vector<Eigen::Vector2d> sample_de_boor_curve(const std::vector<Eigen::Vector2d>& b) {
+  std::vector<Eigen::Vector2d> samples;
+  const std::size_t n = b.size();
+  if (n < 2) {
+    return samples;
+  }
+  const auto s = [&](std::size_t i) -> Eigen::Vector2d {
+    return i == 0 || i == n - 1 ? b[i] : Eigen::Vector2d((b[i - 1] + 4.0 * b[i] + b[i + 1]) / 6.0);
+  };
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Eigen::Vector2d p0 = s(i);
+    const Eigen::Vector2d p1 = (2.0 * b[i] + b[i + 1]) / 3.0;
+    const Eigen::Vector2d p2 = (b[i] + 2.0 * b[i + 1]) / 3.0;
+    const Eigen::Vector2d p3 = s(i + 1);
+    for (int k = i == 0 ? 0 : 1; k <= kSamplesPerSegment; ++k) {
+      const double u = static_cast<double>(k) / kSamplesPerSegment;
+      const double w = 1.0 - u;
+      samples.push_back(w * w * w * p0 + 3.0 * w * w * u * p1 + 3.0 * w * u * u * p2 + u * u * u * p3);
+    }
+  }
+  return samples;
+}
+
+report::TargetState target_state(navigation::TargetState state, bool seen_before) {
+  switch (state) {
+    case navigation::TargetState::visible:
+      return report::TargetState::tracked;
+    case navigation::TargetState::estimated:
+      return report::TargetState::estimated;
+    case navigation::TargetState::absent:
+      break;
+  }
+  return seen_before ? report::TargetState::lost : report::TargetState::unseen;
+}
+
+double rms_distance(const vision::Quad& a, const vision::Quad& b) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    sum += (a[i] - b[i]).squaredNorm();
+  }
+  return std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+// The landmark's corners in the reference image (the view at the goal), as the navigator's target has them.
+vision::Quad reference_corners(const sim::Scenario& scenario) {
+  const sim::Poster* poster = scenario.world.find_poster(scenario.mission.landmark);
+  vision::Quad corners{};
+  if (poster == nullptr) {
+    return corners;
+  }
+  const auto projected = sim::poster_corners_in_image(
+      *poster, sim::camera_pose_on_robot(scenario.mission.goal, scenario.sensors.camera.mount),
+      scenario.sensors.camera.pinhole());
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    corners[i] = projected[i].value_or(Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  }
+  return corners;
+}
+
+}  // namespace
+
+report::MissionTick mission_tick(const navigation::TickReport& tick, const sim::GroundTruth& truth,
+                                 const geometry::Pose2& world_T_start, const vision::Quad& reference_px,
+                                 bool seen_before) {
+  report::MissionTick out;
+  out.t = tick.stamp;
+  out.world_T_robot = truth.world_T_robot;
+  out.world_T_robot_estimated = world_T_start * tick.odom_T_robot;
+  out.v = tick.command.linear;
+  out.omega = tick.command.angular;
+  out.behavior = std::string(navigation::to_string(tick.behavior));
+  out.lambda = tick.lambda;
+  out.target = target_state(tick.target, seen_before);
+  const std::optional<vision::Quad>& corners =
+      tick.target == navigation::TargetState::visible ? tick.visible_corners : tick.virtual_corners;
+  if (tick.target != navigation::TargetState::absent && corners) {
+    out.visual_error_px = rms_distance(*corners, reference_px);
+  }
+  out.clearance = truth.clearance;
+  return out;
+}
+
+report::MissionSnapshot mission_snapshot(const navigation::TickReport& tick, const sim::GroundTruth& truth) {
+  report::MissionSnapshot snapshot;
+  snapshot.t = tick.stamp;
+  snapshot.behavior = std::string(navigation::to_string(tick.behavior));
+  snapshot.world_T_robot = truth.world_T_robot;
+  // The obstacle it goes round, else the one it predicts a collision with: the boundaries of everything else
+  // the laser sees (walls included) would hide the map.
+  std::optional<std::size_t> obstacle = tick.avoided_obstacle;
+  if (!obstacle && tick.predicted_collision) {
+    obstacle = tick.predicted_collision->obstacle;
+  }
+  if (obstacle && *obstacle < tick.obstacle_boundaries.size()) {
+    std::vector<Eigen::Vector2d> curve = sample_de_boor_curve(tick.obstacle_boundaries[*obstacle]);
+    for (Eigen::Vector2d& point : curve) {
+      point = truth.world_T_robot * point;  // the boundary is in the robot frame of the tick
+    }
+    if (!curve.empty()) {
+      snapshot.boundaries.push_back(std::move(curve));
+    }
+  }
+  // The goal it servos on while the target is out of sight: where its virtual target puts it.
+  if (tick.target == navigation::TargetState::estimated && tick.goal_T_robot) {
+    snapshot.world_T_goal_estimated = truth.world_T_robot * tick.goal_T_robot->inverse();
+  }
+  return snapshot;
+}
+
+MissionRecorder::MissionRecorder(const sim::Scenario& scenario, const MissionOutputOptions& options)
+    : scenario_(scenario), options_(options), reference_px_(reference_corners(scenario)) {
+  if (options_.out_dir.empty()) {
+    if (options_.video) {
+      throw InputError("the camera video needs an output folder");
+    }
+    return;
+  }
+  std::error_code error;
+  std::filesystem::create_directories(options_.out_dir, error);
+  if (error || !std::filesystem::is_directory(options_.out_dir)) {
+    throw InputError("--out: cannot create the folder '" + options_.out_dir.string() + "' (" + error.message() + ")");
+  }
+  csv_.emplace(options_.out_dir / "trajectory.csv");
+  files_.push_back(csv_->path());
+  if (options_.video) {
+    const sim::CameraConfig& camera = scenario.sensors.camera;
+    video_.emplace(options_.out_dir / "camera.mp4", cv::Size(camera.width, camera.height), camera.rate_hz);
+    renderer_ = std::make_unique<sim::CameraRenderer>(scenario.world, camera.pinhole());
+    files_.push_back(options_.out_dir / "camera.mp4");
+  }
+}
+
+void MissionRecorder::observe(const navigation::TickReport& tick, const sim::GroundTruth& truth) {
+  ticks_.push_back(mission_tick(tick, truth, scenario_.robot.start, reference_px_, seen_));
+  const report::MissionTick& recorded = ticks_.back();
+  seen_ = seen_ || recorded.target == report::TargetState::tracked;
+  if (ticks_.size() == 1 || recorded.behavior != ticks_[ticks_.size() - 2].behavior) {
+    snapshots_.push_back(mission_snapshot(tick, truth));
+  }
+  if (csv_) {
+    csv_->write(recorded);
+  }
+  if (video_) {
+    // The view at the true pose, rendered again without sensor noise: run_mission's observer does not get the
+    // image the navigator saw.
+    report::CameraFrame frame;
+    frame.t = recorded.t;
+    frame.image = renderer_->render(sim::camera_pose_on_robot(truth.world_T_robot, scenario_.sensors.camera.mount));
+    frame.tracked_corners = tick.visible_corners;
+    frame.virtual_corners = tick.virtual_corners;
+    frame.behavior = recorded.behavior;
+    frame.target = recorded.target;
+    video_->write(frame);
+  }
+}
+
+report::MissionMetrics MissionRecorder::finish(const MissionOutcome& outcome, std::uint64_t seed,
+                                               const std::string& method) {
+  if (ticks_.empty()) {
+    throw Error("MissionRecorder::finish: the mission made no tick");
+  }
+  report::MissionVerdict verdict;
+  verdict.success = outcome.result == MissionResult::success;
+  verdict.collided = outcome.result == MissionResult::collided;
+  verdict.failure_reason = verdict.success ? "" : std::string(to_string(outcome.result)) + ": " + outcome.reason;
+  verdict.stops_for_recognition = outcome.stops_for_recognition;
+  report::MissionMetrics metrics = report::compute_mission_metrics(ticks_, scenario_.mission.goal, verdict);
+  metrics.seed = seed;
+  metrics.method = method;
+  metrics.scenario = scenario_.name;
+  metrics.real_time_factor = outcome.real_time_factor();
+  if (const auto shortest = sim::shortest_free_path(scenario_.world, scenario_.robot.start.translation(),
+                                                    scenario_.mission.goal.translation(), scenario_.robot.radius)) {
+    metrics.shortest_path_m = shortest->length;
+    if (shortest->length > 0.0) {
+      metrics.path_length_ratio = metrics.path_length_m / shortest->length;
+    }
+  }
+  if (options_.out_dir.empty()) {
+    return metrics;
+  }
+  csv_.reset();    // closes trajectory.csv
+  video_.reset();  // finishes camera.mp4
+  const std::filesystem::path& dir = options_.out_dir;
+  report::write_mission_metrics(metrics, dir / "metrics.json");
+  report::save_mission_map(scenario_, ticks_, snapshots_, dir / "map.png");
+  report::save_mission_map(scenario_, ticks_, snapshots_, dir / "map.svg");
+  report::save_mission_timeseries(ticks_, dir / "timeseries.png");
+  report::MissionReportFiles links;
+  if (options_.video) {
+    links.video = "camera.mp4";
+  }
+  report::write_mission_report(metrics, links, dir / "report.html");
+  for (const char* name : {"metrics.json", "map.png", "map.svg", "timeseries.png", "report.html"}) {
+    files_.push_back(dir / name);
+  }
+  return metrics;
+}
+
+}  // namespace vsnav::experiments
