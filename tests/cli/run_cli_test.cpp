@@ -106,12 +106,24 @@ TEST_F(RunCommand, BadOptionsAreExit2WithAMessage) {
   const auto missing = run_vsnav("run no_such_scenario.yaml --out " + out());
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_THAT(missing.output, HasSubstr("no scenario file 'no_such_scenario.yaml'"));
+  EXPECT_THAT(missing.output, HasSubstr("share/vsnav/scenarios"));  // where installed scenarios are looked for
   const auto method = run_vsnav("run " + kShortMission + " --method teleport --out " + out());
   EXPECT_EQ(method.exit_code, 2);
   EXPECT_THAT(method.output, HasSubstr("straight-line"));
   const auto setting = run_vsnav("run " + kShortMission + " --set mission.timeout_s --out " + out());
   EXPECT_EQ(setting.exit_code, 2);
   EXPECT_THAT(setting.output, HasSubstr("KEY=VALUE"));
+}
+
+TEST_F(RunCommand, ABadNavigatorParameterIsExit2NamingItInASettingOrAConfigFile) {
+  const auto setting = run_vsnav("run " + kShortMission + " --set avoidance.bogus=1 --out " + out());
+  EXPECT_EQ(setting.exit_code, 2) << setting.output;
+  EXPECT_THAT(setting.output, HasSubstr("avoidance.bogus"));
+  const auto config = directory_ / "navigator.yaml";
+  std::ofstream(config) << "avoidance: {linear_velocity: -1}\n";
+  const auto from_file = run_vsnav("run " + kShortMission + " --config '" + config.string() + "' --out " + out());
+  EXPECT_EQ(from_file.exit_code, 2) << from_file.output;
+  EXPECT_THAT(from_file.output, HasSubstr("linear_velocity"));
 }
 
 TEST_F(RunCommand, HelpNamesTheOutputsAndTheExitCodes) {
