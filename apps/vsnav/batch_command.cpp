@@ -185,12 +185,9 @@ void add_batch_command(CLI::App& app, Dispatch& dispatch) {
   batch->add_option("--shard", options->shard,
                     "Run only shard I of N (I/N, 1 ≤ I ≤ N) of the batch, for spreading it over machines; merge the "
                     "shards' folders with --merge");
-  std::string methods;
-  for (const std::string& name : navigation::navigation_method_names()) {
-    methods += (methods.empty() ? "" : ", ") + name;
-  }
   batch->add_option("--method", options->methods,
-                    "A method to run (repeatable; default: the suite's methods, else all: " + methods + ")")
+                    "A method to run (repeatable; default: the suite's methods, else all: " +
+                        experiments::method_name_list() + ")")
       ->expected(1)
       ->take_all();
   batch->add_option("--merge", options->merge, "Merge the summaries of these shard folders into --out");

@@ -3,11 +3,11 @@
 // The main job (DESIGN.md): one mission in the simulator with the real pipeline, and everything a person needs
 // to judge it: metrics.json, trajectory.csv, map.png/.svg, timeseries.png, report.html (and camera.mp4).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,7 +17,6 @@
 #include "vsnav/experiments/mission.hpp"
 #include "vsnav/experiments/mission_recorder.hpp"
 #include "vsnav/experiments/mission_setup.hpp"
-#include "vsnav/navigation/navigation_method.hpp"
 
 namespace vsnav::cli {
 
@@ -124,11 +123,8 @@ void add_run_command(CLI::App& app, Dispatch& dispatch) {
       ->take_all();
   run->add_option("--config", options->config,
                   "Navigator parameters (a YAML map like the scenario's navigator: section), applied over it");
-  std::string methods;
-  for (const std::string& name : navigation::navigation_method_names()) {
-    methods += (methods.empty() ? "" : ", ") + name;
-  }
-  run->add_option("--method", options->method, "Navigation method: " + methods)->capture_default_str();
+  run->add_option("--method", options->method, "Navigation method: " + experiments::method_name_list())
+      ->capture_default_str();
   run->add_flag("--video", options->video, "Also write camera.mp4 (camera view, tracked target green, virtual orange)");
   run->add_flag("--quiet", options->quiet, "No progress on the console, only the summary");
   run->footer("Exit codes: 0 success, 1 mission failed, 2 bad scenario or option (the message names the key), "

@@ -29,14 +29,18 @@ std::string with_section(const std::string& setting) {
 
 }  // namespace
 
+std::string method_name_list() {
+  std::string list;
+  for (const std::string& name : navigation::navigation_method_names()) {
+    list += (list.empty() ? "" : ", ") + name;
+  }
+  return list;
+}
+
 void check_method_name(const std::string& method) {
   const auto& names = navigation::navigation_method_names();
   if (std::find(names.begin(), names.end(), method) == names.end()) {
-    std::string list;
-    for (const std::string& name : names) {
-      list += (list.empty() ? "" : ", ") + name;
-    }
-    throw InputError("--method: unknown method '" + method + "' (known: " + list + ")");
+    throw InputError("--method: unknown method '" + method + "' (known: " + method_name_list() + ")");
   }
 }
 

@@ -43,8 +43,9 @@ report::MissionSnapshot mission_snapshot(const navigation::TickReport& tick, con
 
 class MissionRecorder {
  public:
-  /// Opens trajectory.csv (and camera.mp4) in options.out_dir. Throws InputError when the folder cannot be
-  /// made or a file written, or when the video cannot be encoded (before the mission starts).
+  /// Opens trajectory.csv (and camera.mp4) in options.out_dir. `scenario` must outlive the recorder. Throws
+  /// InputError when the folder cannot be made or a file written, or when the video cannot be encoded (before the
+  /// mission starts).
   MissionRecorder(const sim::Scenario& scenario, const MissionOutputOptions& options);
 
   /// Records one tick (run_mission's observer).

@@ -35,7 +35,10 @@ MissionSetup mission_setup_for(sim::Scenario scenario,
                                const std::optional<std::filesystem::path>& config_file = std::nullopt,
                                const std::string& method = "full");
 
-/// Throws InputError listing navigation::navigation_method_names() unless `method` is one of them.
+/// navigation::navigation_method_names() as one line: "full, no-avoidance, ...".
+std::string method_name_list();
+
+/// Throws InputError listing the methods unless `method` is one of them.
 void check_method_name(const std::string& method);
 
 }  // namespace vsnav::experiments
