@@ -189,6 +189,7 @@ void add_batch_command(CLI::App& app, Dispatch& dispatch) {
                     "A method to run (repeatable; default: the suite's methods, else all: " +
                         experiments::method_name_list() + ")")
       ->expected(1)
+      ->allow_extra_args(false)
       ->take_all();
   batch->add_option("--merge", options->merge, "Merge the summaries of these shard folders into --out");
   batch->add_flag("--quiet", options->quiet, "No progress on the console, only the summary");

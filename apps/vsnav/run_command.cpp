@@ -120,6 +120,7 @@ void add_run_command(CLI::App& app, Dispatch& dispatch) {
                   "world.obstacles[0].box.center=[3,0]); a navigator parameter without its section "
                   "(avoidance.d0=0.7 is navigator.avoidance.d0). Repeatable")
       ->expected(1)
+      ->allow_extra_args(false)
       ->take_all();
   run->add_option("--config", options->config,
                   "Navigator parameters (a YAML map like the scenario's navigator: section), applied over it");

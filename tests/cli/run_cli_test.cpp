@@ -72,7 +72,9 @@ TEST_F(RunCommand, TheSameSeedWritesTheSameTrajectory) {
 }
 
 TEST_F(RunCommand, AMissionThatRunsOutOfTimeIsExit1WithTheReason) {
-  const auto outcome = run_vsnav("run " + kShortMission + " --quiet --set mission.timeout_s=1 --out " + out());
+  // --set before the scenario: each --set takes one KEY=VALUE, the scenario stays the positional argument.
+  const auto outcome = run_vsnav("run --set mission.timeout_s=1 --set robot.max_speed=0.3 " + kShortMission +
+                                 " --quiet --out " + out());
   EXPECT_EQ(outcome.exit_code, 1) << outcome.output;
   EXPECT_THAT(outcome.output, HasSubstr("FAILED"));
   const auto metrics = nlohmann::json::parse(contents(file("metrics.json")));
