@@ -1,6 +1,7 @@
 #include "vsnav/experiments/batch_summary.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -65,6 +66,22 @@ BatchRecord record_from_json(const Json& json) {
     record.metrics = report::parse_mission_metrics(json.at("metrics").dump());
   }
   return record;
+}
+
+// "lost for more than 60.000000 s" → "lost for more than N s": reasons that differ only in their numbers group.
+std::string without_numbers(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (std::isdigit(static_cast<unsigned char>(text[i])) != 0) {
+      while (i + 1 < text.size() && (std::isdigit(static_cast<unsigned char>(text[i + 1])) != 0 || text[i + 1] == '.')) {
+        ++i;
+      }
+      out += 'N';
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -210,6 +227,22 @@ std::string batch_summary_markdown(const BatchSummary& summary) {
     md << "\n## Targets\n\n";
     for (const std::string& line : targets) {
       md << "- " << line << "\n";
+    }
+  }
+  // Why runs failed, per method: `timed-out`, `collided`, or the navigator's reason for giving up.
+  std::map<std::pair<std::string, std::string>, int> failures;
+  for (const BatchRecord& record : summary.records) {
+    if (record.metrics && !record.metrics->success) {
+      const std::string& reason = record.metrics->failure_reason;
+      const std::string kind = reason.substr(0, reason.find(':'));
+      const std::string why = kind == "failed" ? without_numbers(reason) : kind;
+      ++failures[{record.run.method, why}];
+    }
+  }
+  if (!failures.empty()) {
+    md << "\n## Failures\n\n| method | runs | why |\n| --- | ---: | --- |\n";
+    for (const auto& [key, count] : failures) {
+      md << "| " << key.first << " | " << count << " | " << key.second << " |\n";
     }
   }
   bool first = true;

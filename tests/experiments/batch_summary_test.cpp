@@ -20,6 +20,7 @@ report::MissionMetrics metrics(bool success, bool collided, double error, double
                                std::optional<double> ratio, double lost) {
   report::MissionMetrics m;
   m.success = success;
+  m.failure_reason = success ? "" : collided ? "collided: the robot touched a wall at t = 3 s" : "timed-out: 180 s";
   m.collided = collided;
   m.final_position_error_m = error;
   m.duration_s = duration;
@@ -104,6 +105,21 @@ TEST(BatchSummary, MarkdownHasTheTableTheTargetsAndTheCrashes) {
   EXPECT_THAT(md, HasSubstr("PASS full: 0 collisions"));
   EXPECT_THAT(md, HasSubstr("PASS full: median path length ratio 1.250"));
   EXPECT_THAT(md, HasSubstr("0005_random2_s2_no-avoidance: internal error: made up"));
+  EXPECT_THAT(md, HasSubstr("| full | 1 | timed-out |"));
+  EXPECT_THAT(md, HasSubstr("| no-avoidance | 2 | collided |"));
+}
+
+TEST(BatchSummary, MarkdownGroupsTheNavigatorsReasonsForGivingUpWhateverTheirNumbers) {
+  auto records = made_up_records();
+  records[0].metrics->success = false;  // full on mission 0 fails too, besides mission 2
+  for (BatchRecord& record : records) {
+    if (record.run.method == "full" && record.metrics && !record.metrics->success) {
+      record.metrics->failure_reason = "failed: the target was lost for more than " +
+                                       std::to_string(60 + record.run.mission) + ".5 s";
+    }
+  }
+  const std::string md = batch_summary_markdown(make_batch_summary("--random 5", records.size(), records));
+  EXPECT_THAT(md, HasSubstr("| full | 2 | failed: the target was lost for more than N s |"));  // 60.5 s and 62.5 s
 }
 
 class BatchMerge : public ::testing::Test {
