@@ -20,3 +20,9 @@ add_executable(vsnav_vision_bench vision_bench.cpp)
 target_include_directories(vsnav_vision_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 target_link_libraries(vsnav_vision_bench PRIVATE vsnav::vision opencv_video benchmark::benchmark)
 vsnav_warnings(vsnav_vision_bench)
+
+# The stereo benchmarks reuse the tests' planted stereo scenes (tests/vision) and render pairs with the simulator.
+add_executable(vsnav_stereo_bench stereo_bench.cpp)
+target_include_directories(vsnav_stereo_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+target_link_libraries(vsnav_stereo_bench PRIVATE vsnav::vision vsnav::sim opencv_calib3d benchmark::benchmark)
+vsnav_warnings(vsnav_stereo_bench)

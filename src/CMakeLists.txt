@@ -35,6 +35,11 @@ vsnav_add_module(vision
     vision/image_io.cpp
     vision/image_pair_homography.cpp
     vision/synthetic_views.cpp
+    vision/stereo_rig.cpp
+    vision/stereo_matching.cpp
+    vision/subpixel_refinement.cpp
+    vision/stereo_motion.cpp
+    vision/stereo_odometry.cpp
   DEPENDS geometry
   PUBLIC_LIBS opencv_core opencv_imgproc opencv_features2d opencv_flann opencv_calib3d opencv_imgcodecs
               opencv_videoio)

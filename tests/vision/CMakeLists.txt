@@ -12,3 +12,15 @@ vsnav_add_test_executable(vsnav_vision_tests
     landmark_detector_test.cpp
     landmark_tracker_test.cpp
   LIBS vsnav::vision)
+
+# Stereo visual odometry: its own executable, since the test on rendered images needs the simulator and the
+# allocation test the counting operator new.
+vsnav_add_test_executable(vsnav_stereo_tests
+  SOURCES
+    stereo_rig_test.cpp
+    stereo_matching_test.cpp
+    stereo_motion_test.cpp
+    subpixel_refinement_test.cpp
+    stereo_odometry_test.cpp
+    "${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp"
+  LIBS vsnav::vision vsnav::sim)
