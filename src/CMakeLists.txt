@@ -70,7 +70,10 @@ vsnav_add_module(control
     control/image_based_servo.cpp
     control/pose_based_servo.cpp
     control/hybrid_servo.cpp
+    control/spherical_features.cpp
+    control/symmetric_features.cpp
     control/spherical_servo.cpp
+    control/spherical_switching.cpp
     control/goal_reaching.cpp
   DEPENDS geometry)
 
@@ -117,5 +120,7 @@ vsnav_add_module(experiments
     experiments/avoidance_experiment.cpp
     experiments/servo_simulation.cpp
     experiments/servo_experiment.cpp
+    experiments/spherical_simulation.cpp
+    experiments/spherical_experiment.cpp
   DEPENDS geometry vision control report
   PRIVATE_LIBS nlohmann_json::nlohmann_json)

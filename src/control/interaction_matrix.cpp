@@ -47,6 +47,14 @@ PointInteractionMatrix spherical_interaction_matrix(const geometry::SphericalPoi
   return L;
 }
 
+PlanarSphericalInteractionMatrix planar_spherical_interaction_matrix(const geometry::SphericalPoint& point,
+                                                                     double distance) {
+  const PointInteractionMatrix L = spherical_interaction_matrix(point, distance);
+  PlanarSphericalInteractionMatrix planar;
+  planar << L.col(0), L.col(1), L.col(5);
+  return planar;
+}
+
 HybridInteractionMatrix hybrid_interaction_matrix(const Eigen::Vector2d& normalized, double desired_depth, double rho,
                                                   const Eigen::Vector3d& theta_u) {
   require_positive_argument(desired_depth, "desired depth Z*");

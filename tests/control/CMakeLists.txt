@@ -10,4 +10,7 @@ vsnav_add_test_executable(vsnav_control_tests
     heading_controller_test.cpp
     interaction_matrix_test.cpp
     servo_law_test.cpp
+    spherical_features_test.cpp
+    symmetric_features_test.cpp
+    spherical_switching_test.cpp
   LIBS vsnav::control)

@@ -78,8 +78,65 @@ TEST(SphericalInteractionMatrix, MatchesFiniteDifferencesInBothSphereFrames) {
         return Eigen::Vector2d(q.theta, q.phi);
       };
       const Eigen::Vector2d predicted = spherical_interaction_matrix(p, P.norm()) * v_sphere;
-      EXPECT_LT((numeric_rate<2>(s, v_optical) - predicted).norm(), 1e-5);
+      EXPECT_LT((numeric_rate<2>(s, v_optical) - predicted).norm(), 1e-6);
     }
+  }
+}
+
+TEST(SphericalInteractionMatrix, ThesisPrintedTranslationSignsDisagreeWithFiniteDifferences) {
+  // Eq. 3.35 as printed has the opposite signs on the three translational columns. For a pure translation the
+  // printed form predicts the opposite rate, which the finite differences rule out: the checked form stands.
+  testutil::Rng rng(35);
+  const geometry::SphericalCamera camera(geometry::SphereFrame::conventional);
+  for (int i = 0; i < testutil::property_cases(100); ++i) {
+    SCOPED_TRACE(i);
+    const Eigen::Vector3d P(testutil::uniform(rng, -2, 2), testutil::uniform(rng, -2, 2), testutil::uniform(rng, 1, 3));
+    const geometry::SphericalPoint p = camera.coordinates(camera.project(P));
+    Twist v = Twist::Zero();
+    v.head<3>() = testutil::random_unit_vector(rng);
+    const std::function<Eigen::Vector2d(const Eigen::Isometry3d&)> s = [&](const Eigen::Isometry3d& cam0_T_cam) {
+      const geometry::SphericalPoint q = camera.coordinates(camera.project(cam0_T_cam.inverse() * P));
+      return Eigen::Vector2d(q.theta, q.phi);
+    };
+    PointInteractionMatrix printed = spherical_interaction_matrix(p, P.norm());
+    printed.leftCols<3>() *= -1.0;
+    const Eigen::Vector2d numeric = numeric_rate<2>(s, v);
+    EXPECT_LT((numeric - spherical_interaction_matrix(p, P.norm()) * v).norm(), 1e-6);
+    if (numeric.norm() > 0.05) {  // a rate large enough that a sign flip is visible
+      EXPECT_GT((numeric - printed * v).norm(), numeric.norm());
+    }
+  }
+}
+
+TEST(PlanarSphericalInteractionMatrix, IsTheFullMatrixForPlanarMotionOfEquation337) {
+  // In the modified frame of a level camera, the robot moves in the sphere's x-y plane and turns about z:
+  // only (υ_x, υ_y, ω_z) are excited, and the reduced matrix predicts the feature rates of such motions.
+  testutil::Rng rng(36);
+  const geometry::SphericalCamera camera(geometry::SphereFrame::modified);
+  for (int i = 0; i < testutil::property_cases(200); ++i) {
+    SCOPED_TRACE(i);
+    const Eigen::Vector3d P_optical(testutil::uniform(rng, -2, 2), testutil::uniform(rng, -1, 1),
+                                    testutil::uniform(rng, 0.5, 4));
+    const geometry::SphericalPoint p = camera.coordinates(camera.project(P_optical));
+    const double R = P_optical.norm();
+    const Eigen::Vector3d planar(testutil::uniform(rng, -1, 1), testutil::uniform(rng, -1, 1),
+                                 testutil::uniform(rng, -1, 1));
+    Twist v_sphere = Twist::Zero();
+    v_sphere << planar.x(), planar.y(), 0.0, 0.0, 0.0, planar.z();
+    Twist v_optical;
+    v_optical << camera.optical_from_sphere(v_sphere.head<3>()), camera.optical_from_sphere(v_sphere.tail<3>());
+    const std::function<Eigen::Vector2d(const Eigen::Isometry3d&)> s = [&](const Eigen::Isometry3d& cam0_T_cam) {
+      const geometry::SphericalPoint q = camera.coordinates(camera.project(cam0_T_cam.inverse() * P_optical));
+      return Eigen::Vector2d(q.theta, q.phi);
+    };
+    const PlanarSphericalInteractionMatrix L = planar_spherical_interaction_matrix(p, R);
+    EXPECT_LT((numeric_rate<2>(s, v_optical) - L * planar).norm(), 1e-6);
+    const PointInteractionMatrix full = spherical_interaction_matrix(p, R);
+    EXPECT_EQ(L.col(0), full.col(0));
+    EXPECT_EQ(L.col(1), full.col(1));
+    EXPECT_EQ(L.col(2), full.col(5));
+    EXPECT_DOUBLE_EQ(L(0, 2), 0.0);  // eq. 3.37: a turn about the vertical leaves θ unchanged
+    EXPECT_DOUBLE_EQ(L(1, 2), -1.0);
   }
 }
 

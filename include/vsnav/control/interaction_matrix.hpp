@@ -11,6 +11,8 @@ namespace vsnav::control {
 
 using PointInteractionMatrix = Eigen::Matrix<double, 2, 6>;
 using HybridInteractionMatrix = Eigen::Matrix<double, 6, 6>;
+/// Rows (θ, φ), columns (υ_x, υ_y, ω_z): the planar-motion part of the spherical matrix (eq. 3.37).
+using PlanarSphericalInteractionMatrix = Eigen::Matrix<double, 2, 3>;
 
 /// L_p of the normalized image point (x, y) at depth Z [m] > 0 in the optical frame:
 /// [[−1/Z, 0, x/Z, xy, −(1+x²), y], [0, −1/Z, y/Z, 1+y², −xy, −x]]. Throws InputError for Z ≤ 0.
@@ -21,6 +23,13 @@ PointInteractionMatrix point_interaction_matrix(const Eigen::Vector2d& normalize
 /// sphere coordinates: L_θ = [−cφcθ/R, −sφcθ/R, sθ/R, sφ, −cφ, 0], L_φ = [sφ/(R sθ), −cφ/(R sθ), 0,
 /// cφcθ/sθ, sφcθ/sθ, −1]. Throws InputError for R ≤ 0 or a point on the polar axis (sin θ < 1e-9).
 PointInteractionMatrix spherical_interaction_matrix(const geometry::SphericalPoint& point, double distance);
+
+/// Eq. 3.37: the columns (υ_x, υ_y, ω_z) of spherical_interaction_matrix, the only ones a camera moving in its
+/// sphere frame's x-y plane and turning about its z axis excites (the modified frame of a level camera on the
+/// robot: x forward, y left, z up): [[−cφcθ/R, −sφcθ/R, 0], [sφ/(R sθ), −cφ/(R sθ), −1]]. Same errors as
+/// spherical_interaction_matrix.
+PlanarSphericalInteractionMatrix planar_spherical_interaction_matrix(const geometry::SphericalPoint& point,
+                                                                     double distance);
 
 /// L of the 2½-D features s = (x, y, log(Z/Z*), θu) (THESIS §6): [[L_υ, L_ω], [0, L_θu]] with
 /// L_υ = −1/(Z*ρ) [[1, 0, −x], [0, 1, −y], [0, 0, 1]], ρ = Z/Z*, L_ω = [[xy, −(1+x²), y], [1+y², −xy, −x],

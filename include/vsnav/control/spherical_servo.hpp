@@ -7,6 +7,7 @@
 
 #include "vsnav/control/robot_camera_jacobian.hpp"
 #include "vsnav/control/servo_law.hpp"
+#include "vsnav/control/spherical_features.hpp"
 
 namespace vsnav::control {
 
@@ -22,8 +23,12 @@ class SphericalServo final : public ServoLaw {
   /// Throws ConfigError for invalid parameters.
   SphericalServo(SphericalServoMode mode, const ServoLawParams& params, const Eigen::Isometry3d& robot_T_cam);
   std::string_view name() const override;
-  /// Needs the current depths (the points' distances R follow from them).
+  /// Needs the current and desired depths (the points' distances R follow from them): compute_spherical of
+  /// spherical_input(input).
   ServoOutput compute(const ServoInput& input) const override;
+  /// The law on sphere points directly (points behind the camera or in its image plane included). Throws
+  /// InputError as spherical_feature_error does, and for the scaled laws when L J is singular.
+  ServoOutput compute_spherical(const SphericalServoInput& input) const;
 
  private:
   SphericalServoMode mode_;
