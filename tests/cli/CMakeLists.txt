@@ -26,3 +26,6 @@ vsnav_add_cli_test_executable(vsnav_experiment_cli_tests
 vsnav_add_cli_test_executable(vsnav_world_cli_tests
   SOURCES world_cli_test.cpp
   LIBS opencv_core opencv_imgcodecs)
+vsnav_add_cli_test_executable(vsnav_spherical_cli_tests
+  SOURCES spherical_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
