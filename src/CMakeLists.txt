@@ -75,7 +75,10 @@ vsnav_add_module(control
     control/image_based_servo.cpp
     control/pose_based_servo.cpp
     control/hybrid_servo.cpp
+    control/spherical_features.cpp
+    control/symmetric_features.cpp
     control/spherical_servo.cpp
+    control/spherical_switching.cpp
     control/goal_reaching.cpp
   DEPENDS geometry)
 
@@ -151,5 +154,7 @@ vsnav_add_module(experiments
     experiments/batch_runner.cpp
     experiments/mission_setup.cpp
     experiments/mission_recorder.cpp
+    experiments/spherical_simulation.cpp
+    experiments/spherical_experiment.cpp
   DEPENDS geometry vision laser control navigation sim report
   PRIVATE_LIBS nlohmann_json::nlohmann_json yaml-cpp)
