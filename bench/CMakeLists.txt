@@ -20,3 +20,19 @@ add_executable(vsnav_vision_bench vision_bench.cpp)
 target_include_directories(vsnav_vision_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 target_link_libraries(vsnav_vision_bench PRIVATE vsnav::vision opencv_video benchmark::benchmark)
 vsnav_warnings(vsnav_vision_bench)
+
+# ViSP, a bench-only optional dependency (scripts/install-deps.sh --bench): its template trackers are
+# baselines of our ESM tracker. Without it those baselines are skipped and the bench says so.
+find_package(VISP 3.5 QUIET COMPONENTS visp_core visp_tt)
+if(VISP_FOUND)
+  # ViSP 3.5's headers are not valid C++20: its adapter is compiled apart, as C++17.
+  add_library(vsnav_visp_baselines STATIC visp_template_trackers.cpp)
+  set_target_properties(vsnav_visp_baselines PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+  target_link_libraries(vsnav_visp_baselines PRIVATE visp_core visp_tt PUBLIC Eigen3::Eigen opencv_core)
+  vsnav_warnings(vsnav_visp_baselines)
+  target_link_libraries(vsnav_vision_bench PRIVATE vsnav_visp_baselines)
+  target_compile_definitions(vsnav_vision_bench PRIVATE VSNAV_HAVE_VISP)
+  message(STATUS "vision bench: ViSP ${VISP_VERSION} found; its template trackers are ESM baselines")
+else()
+  message(STATUS "vision bench: ViSP not found; its ESM baselines are skipped (scripts/install-deps.sh --bench)")
+endif()

@@ -2,7 +2,12 @@
 //   ESM tracking of a poster under approach  vs  cv::findTransformECC (homography), same frames and guesses
 //   2-point RANSAC at 85 % outliers          vs  cv::findHomography (RANSAC), same matches
 //   4-point RANSAC (ours) at 85 % outliers   (reference: what the 2-point model saves)
+//   ESM (same approach)                      vs  ViSP 3.5 vpTemplateTrackerSSDESM and
+//                                                vpTemplateTrackerSSDInverseCompositional (SL3 warp, sampling 2,
+//                                                2-level pyramid), when ViSP is installed (a bench-only dependency)
 //   poster detection (multi-scale ORB model) vs  SIFT features + matching + RANSAC on the same frames
+//   Oxford graf1 → graf3, `--model full`     vs  SIFT + ratio test + cv::findHomography (RANSAC), when
+//                                                opencv-doc's sample images are installed
 // Counters give the accuracy each method reached (corner error p95, rate of correct models, detection
 // success), so that a speed-up is never bought with a wrong answer unseen.
 // Run: build/<preset>/bench/vsnav_vision_bench; the ratios follow the table.
@@ -16,8 +21,18 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <random>
+#include <string>
 #include <vector>
+
+#ifdef VSNAV_HAVE_VISP
+#include "visp_template_trackers.hpp"
+#endif
 
 #include "ratio_reporter.hpp"
 #include "support/random.hpp"
@@ -25,6 +40,9 @@
 #include "vision/planted_matches.hpp"
 #include "vsnav/vision/esm_tracker.hpp"
 #include "vsnav/vision/feature_matcher.hpp"
+#include "vsnav/vision/homography_accuracy.hpp"
+#include "vsnav/vision/image_io.hpp"
+#include "vsnav/vision/image_pair_homography.hpp"
 #include "vsnav/vision/landmark_detector.hpp"
 #include "vsnav/vision/robust_homography.hpp"
 
@@ -127,6 +145,36 @@ void BM_EsmTrackFrame_Baseline_OpenCvFindTransformECC(benchmark::State& state) {
   state.counters["corner_p95_px"] = seq.p95_corner_error(estimates);
 }
 BENCHMARK(BM_EsmTrackFrame_Baseline_OpenCvFindTransformECC)->Unit(benchmark::kMillisecond);
+
+#ifdef VSNAV_HAVE_VISP
+// ---- ViSP's template trackers on the same frames, each frame started from the previous frame's truth (as
+// ours and ECC are).
+void run_visp_benchmark(benchmark::State& state, vsnav::bench::VispMethod method) {
+  const ApproachSequence& seq = approach();
+  vsnav::bench::VispTemplateTracker tracker(method, seq.reference, seq.ref_corners, seq.frames);
+  std::size_t k = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tracker.track(k, seq.truths[k - 1]));
+    k = k + 1 < seq.frames.size() ? k + 1 : 1;
+  }
+  std::vector<Eigen::Matrix3d> estimates(seq.frames.size());
+  estimates[0] = seq.truths[0];
+  for (std::size_t i = 1; i < seq.frames.size(); ++i) {
+    estimates[i] = tracker.track(i, seq.truths[i - 1]);
+  }
+  state.counters["corner_p95_px"] = seq.p95_corner_error(estimates);
+}
+
+void BM_EsmTrackFrame_Baseline_VispSsdEsm(benchmark::State& state) {
+  run_visp_benchmark(state, vsnav::bench::VispMethod::ssd_esm);
+}
+BENCHMARK(BM_EsmTrackFrame_Baseline_VispSsdEsm)->Unit(benchmark::kMillisecond);
+
+void BM_EsmTrackFrame_Baseline_VispSsdInverseCompositional(benchmark::State& state) {
+  run_visp_benchmark(state, vsnav::bench::VispMethod::ssd_inverse_compositional);
+}
+BENCHMARK(BM_EsmTrackFrame_Baseline_VispSsdInverseCompositional)->Unit(benchmark::kMillisecond);
+#endif
 
 // ---- RANSAC at 85 % outliers: 200 matches of a planar scene (THESIS §2.1), σ = 0.5 px.
 struct RansacScenes {
@@ -326,6 +374,105 @@ void BM_DetectPoster_Baseline_Sift(benchmark::State& state) {
 }
 BENCHMARK(BM_DetectPoster_Baseline_Sift)->Unit(benchmark::kMillisecond);
 
+// ---- Real images: the Oxford graf1 → graf3 pair (a ~40° change of viewpoint on a painted wall) with its
+// published ground truth, from Debian's opencv-doc. The directory can be moved with VSNAV_OPENCV_SAMPLES.
+struct GrafPair {
+  cv::Mat ref;
+  cv::Mat cur;
+  Eigen::Matrix3d truth;
+};
+
+std::filesystem::path opencv_samples_directory() {
+  const char* moved = std::getenv("VSNAV_OPENCV_SAMPLES");
+  return moved != nullptr ? std::filesystem::path(moved) : std::filesystem::path("/usr/share/doc/opencv-doc/examples/data");
+}
+
+std::optional<GrafPair> load_graf_pair() {
+  const std::filesystem::path dir = opencv_samples_directory();
+  for (const char* name : {"graf1.png", "graf3.png", "H1to3p.xml"}) {
+    if (!std::filesystem::is_regular_file(dir / name)) {
+      return std::nullopt;
+    }
+  }
+  return GrafPair{load_grey_image((dir / "graf1.png").string()), load_grey_image((dir / "graf3.png").string()),
+                  load_homography((dir / "H1to3p.xml").string())};
+}
+
+void report_accuracy(benchmark::State& state, const GrafPair& pair, const std::optional<Eigen::Matrix3d>& H) {
+  if (!H) {
+    state.SkipWithError("no homography found");
+    return;
+  }
+  const HomographyAccuracy a = homography_accuracy(*H, pair.truth, pair.ref.size(), pair.cur.size());
+  state.counters["corner_mean_px"] = a.corner_mean_px;
+  state.counters["inside_corner_mean_px"] = a.inside_corner_mean_px;
+  state.counters["overlap_mean_px"] = a.overlap_mean_px;
+}
+
+void BM_GrafHomography(benchmark::State& state, const GrafPair& pair, const ImagePairParams& params) {
+  std::optional<Eigen::Matrix3d> H;
+  for (auto _ : state) {
+    const ImagePairHomography result = estimate_image_pair_homography(pair.ref, pair.cur, params);
+    H = result.estimate ? std::optional<Eigen::Matrix3d>(result.estimate->cur_H_ref) : std::nullopt;
+  }
+  report_accuracy(state, pair, H);
+}
+
+void BM_GrafHomography_Baseline_SiftRansac(benchmark::State& state, const GrafPair& pair) {
+  const cv::Ptr<cv::SIFT> sift = cv::SIFT::create();
+  cv::BFMatcher matcher(cv::NORM_L2);
+  std::optional<Eigen::Matrix3d> H;
+  for (auto _ : state) {
+    std::vector<cv::KeyPoint> ref_keypoints;
+    std::vector<cv::KeyPoint> cur_keypoints;
+    cv::Mat ref_descriptors;
+    cv::Mat cur_descriptors;
+    sift->detectAndCompute(pair.ref, cv::noArray(), ref_keypoints, ref_descriptors);
+    sift->detectAndCompute(pair.cur, cv::noArray(), cur_keypoints, cur_descriptors);
+    std::vector<std::vector<cv::DMatch>> knn;
+    matcher.knnMatch(cur_descriptors, ref_descriptors, knn, 2);
+    std::vector<cv::Point2f> ref;
+    std::vector<cv::Point2f> cur;
+    for (const auto& m : knn) {
+      if (m.size() == 2 && m[0].distance < 0.8f * m[1].distance) {
+        ref.push_back(ref_keypoints[static_cast<std::size_t>(m[0].trainIdx)].pt);
+        cur.push_back(cur_keypoints[static_cast<std::size_t>(m[0].queryIdx)].pt);
+      }
+    }
+    const cv::Mat found = ref.size() >= 4 ? cv::findHomography(ref, cur, cv::RANSAC, 3.0) : cv::Mat();
+    H.reset();
+    if (!found.empty()) {
+      Eigen::Matrix3d E;
+      cv::cv2eigen(found, E);
+      H = E;
+    }
+  }
+  report_accuracy(state, pair, H);
+}
+
+void register_graf_benchmarks() {
+  static const std::optional<GrafPair> pair = load_graf_pair();
+  if (!pair) {
+    std::printf("opencv-doc's graf1.png, graf3.png, H1to3p.xml not found in %s: graf benchmarks skipped "
+                "(scripts/install-deps.sh --bench installs opencv-doc)\n",
+                opencv_samples_directory().string().c_str());
+    return;
+  }
+  ImagePairParams ours;
+  ours.features = "orb";
+  ours.feature_params.max_features = 3000;
+  benchmark::RegisterBenchmark("BM_GrafHomography", BM_GrafHomography, *pair, ours)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_GrafHomography_Baseline_SiftRansac", BM_GrafHomography_Baseline_SiftRansac, *pair)
+      ->Unit(benchmark::kMillisecond);
+}
+
 }  // namespace
 
-int main(int argc, char** argv) { return vsnav::bench::run_benchmarks_with_ratios(argc, argv); }
+int main(int argc, char** argv) {
+#ifndef VSNAV_HAVE_VISP
+  std::printf("ViSP not installed: skipped (its ESM and inverse compositional baselines; scripts/install-deps.sh "
+              "--bench installs libvisp-dev)\n");
+#endif
+  register_graf_benchmarks();
+  return vsnav::bench::run_benchmarks_with_ratios(argc, argv);
+}

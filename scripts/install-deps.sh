@@ -3,7 +3,28 @@
 # Idempotent: when every package is already installed it changes nothing and needs no network;
 # otherwise it runs `apt-get update` first (a fresh machine has no package lists), then installs.
 # Run as root, or as a user with sudo.
+#
+#   scripts/install-deps.sh          what the build, the tests and the benchmarks need
+#   scripts/install-deps.sh --bench  also the benchmarks' optional baselines and data: ViSP (libvisp-dev, the
+#                                    template trackers vsnav_vision_bench compares ESM with) and opencv-doc
+#                                    (the Oxford graf images of its real-image homography benchmark); without
+#                                    them those benchmarks are skipped with a message
 set -euo pipefail
+
+with_bench=false
+for argument in "$@"; do
+  case "$argument" in
+    --bench) with_bench=true ;;
+    -h | --help)
+      sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
+      exit 0
+      ;;
+    *)
+      echo "install-deps: unknown option '$argument' (expected --bench or --help)" >&2
+      exit 2
+      ;;
+  esac
+done
 
 packages=(
   # toolchain
@@ -18,6 +39,9 @@ packages=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
 )
+if [ "$with_bench" = true ]; then
+  packages+=(libvisp-dev opencv-doc)
+fi
 
 missing=()
 for package in "${packages[@]}"; do

@@ -34,6 +34,7 @@ vsnav_add_module(vision
     vision/landmark_tracker.cpp
     vision/image_io.cpp
     vision/image_pair_homography.cpp
+    vision/homography_accuracy.cpp
     vision/synthetic_views.cpp
   DEPENDS geometry
   PUBLIC_LIBS opencv_core opencv_imgproc opencv_features2d opencv_flann opencv_calib3d opencv_imgcodecs

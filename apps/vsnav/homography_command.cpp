@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -14,6 +15,7 @@
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/pinhole_camera.hpp"
 #include "vsnav/vision/feature_extractor.hpp"
+#include "vsnav/vision/homography_accuracy.hpp"
 #include "vsnav/vision/image_io.hpp"
 #include "vsnav/vision/image_pair_homography.hpp"
 #include "vsnav/vision/poster_quad.hpp"
@@ -34,6 +36,7 @@ struct HomographyOptions {
   std::uint64_t seed = 1;
   bool json = false;
   bool no_esm = false;
+  std::string truth_path;
 };
 
 std::string join(const std::vector<std::string>& names) {
@@ -47,6 +50,8 @@ std::string join(const std::vector<std::string>& names) {
 int run_homography(const HomographyOptions& o) {
   const cv::Mat ref = vision::load_grey_image(o.ref_path);
   const cv::Mat cur = vision::load_grey_image(o.cur_path);
+  const std::optional<Eigen::Matrix3d> truth =
+      o.truth_path.empty() ? std::nullopt : std::optional<Eigen::Matrix3d>(vision::load_homography(o.truth_path));
   vision::ImagePairParams params;
   params.features = o.features;
   params.matching.matcher = vision::matcher_kind_from_string(o.matcher);
@@ -102,6 +107,16 @@ int run_homography(const HomographyOptions& o) {
     out["time_esm_ms"] = result.esm_ms;
     out["esm_refined"] = result.esm_refined;
     out["esm_zncc"] = result.esm_zncc;
+    if (truth) {
+      const vision::HomographyAccuracy a = vision::homography_accuracy(H, *truth, ref.size(), cur.size());
+      out["truth_error"] = {{"corner_mean_px", a.corner_mean_px},
+                            {"corner_max_px", a.corner_max_px},
+                            {"corners_inside", a.corners_inside},
+                            {"inside_corner_mean_px", a.inside_corner_mean_px},
+                            {"overlap_mean_px", a.overlap_mean_px},
+                            {"overlap_max_px", a.overlap_max_px},
+                            {"overlap_samples", a.overlap_samples}};
+    }
     std::cout << out.dump(2) << "\n";
     return kExitSuccess;
   }
@@ -131,6 +146,13 @@ int run_homography(const HomographyOptions& o) {
                                          : "did not converge (ZNCC " + std::to_string(result.esm_zncc) +
                                                "); the RANSAC homography is printed")
        << "\n";
+  if (truth) {
+    const vision::HomographyAccuracy a = vision::homography_accuracy(H, *truth, ref.size(), cur.size());
+    text << "error against the truth: REF's corners mean " << a.corner_mean_px << " px (max " << a.corner_max_px
+         << "; " << a.corners_inside << " of 4 inside CUR, mean " << a.inside_corner_mean_px
+         << " px); overlap region mean " << a.overlap_mean_px << " px (max " << a.overlap_max_px << ", "
+         << a.overlap_samples << " points)\n";
+  }
   std::cout << text.str();
   return kExitSuccess;
 }
@@ -170,6 +192,10 @@ void add_homography_command(CLI::App& app, Dispatch& dispatch) {
   command->add_option("--seed", options->seed, "RANSAC random seed")->capture_default_str();
   command->add_flag("--no-esm", options->no_esm,
                     "skip the dense ESM refinement of the RANSAC homography over the whole reference image");
+  command->add_option("--truth", options->truth_path,
+                      "ground-truth homography REF → CUR (OpenCV .xml/.yml matrix or nine numbers row by row, e.g. "
+                      "the Oxford sequences' H1to3p): also print the error at REF's corners and over the overlap "
+                      "region (REF pixels whose true image is inside CUR)");
   command->add_flag("--json", options->json,
                     "print JSON: H (3×3 row-major), corners (4×2), inliers, iterations, time_ms, and more");
   on_selected(*command, dispatch, options, [](const HomographyOptions& o) { return run_homography(o); });

@@ -77,6 +77,10 @@ void EsmParams::validate() const {
   if (!(min_zncc >= -1.0 && min_zncc <= 1.0)) {
     throw ConfigError("esm.min_zncc", "must lie in [−1, 1] (got " + std::to_string(min_zncc) + ")");
   }
+  if (!(robust_cutoff == 0.0 || (robust_cutoff >= 1.0 && std::isfinite(robust_cutoff)))) {
+    throw ConfigError("esm.robust_cutoff", "must be 0 (least squares) or a finite value ≥ 1 robust standard deviation (got " +
+                                               std::to_string(robust_cutoff) + ")");
+  }
   if (!(min_visible_fraction > 0.0 && min_visible_fraction <= 1.0)) {
     throw ConfigError("esm.min_visible_fraction",
                       "must lie in (0, 1] (got " + std::to_string(min_visible_fraction) + ")");
@@ -187,6 +191,7 @@ EsmTracker::EsmTracker(const cv::Mat& reference, const Quad& ref_corners,
   warped_.resize(finest.value.size());
   jacobian_.resize(static_cast<Eigen::Index>(finest.active.size()), 10);
   residual_.resize(static_cast<Eigen::Index>(finest.active.size()));
+  abs_residuals_.reserve(finest.active.size());
 }
 
 void EsmTracker::warp_grid(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& level_H_norm) {
@@ -225,6 +230,7 @@ EsmTracker::LevelOutcome EsmTracker::refine_on_level(int level_index, const cv::
     const float a = static_cast<float>(gain);
     const float b = static_cast<float>(bias);
     int valid = 0;
+    abs_residuals_.clear();
     const int cols = level.cols;
     for (Eigen::Index s = 0; s < n_active; ++s) {
       const int k = level.active[static_cast<std::size_t>(s)];
@@ -258,10 +264,16 @@ EsmTracker::LevelOutcome EsmTracker::refine_on_level(int level_index, const cv::
       J(s, 8) = params_.estimate_gain_bias ? -T : 0.0f;
       J(s, 9) = params_.estimate_gain_bias ? -1.0f : 0.0f;
       r(s) = w - (a * T + b);
+      if (params_.robust_cutoff > 0.0) {
+        abs_residuals_.push_back(std::abs(r(s)));
+      }
     }
     if (valid < 2 * unknowns) {
       outcome.finite = false;
       return outcome;
+    }
+    if (params_.robust_cutoff > 0.0) {
+      reweight(J, r);
     }
     // The normal equations as one float matrix product (vectorized by Eigen), solved in double.
     const Eigen::Matrix<float, 10, 10> JtJ_f = J.transpose() * J;
@@ -293,6 +305,26 @@ EsmTracker::LevelOutcome EsmTracker::refine_on_level(int level_index, const cv::
     }
   }
   return outcome;
+}
+
+void EsmTracker::reweight(Eigen::Ref<Eigen::Matrix<float, Eigen::Dynamic, 10>> J, Eigen::Ref<Eigen::VectorXf> r) {
+  // Robust scale: σ = 1.4826 · median |r| over the valid samples (collected by refine_on_level; masked
+  // samples have zero rows, which any weight keeps zero).
+  if (abs_residuals_.empty()) {
+    return;
+  }
+  const auto middle = abs_residuals_.begin() + static_cast<std::ptrdiff_t>(abs_residuals_.size() / 2);
+  std::nth_element(abs_residuals_.begin(), middle, abs_residuals_.end());
+  // A floor of one grey level: a perfect fit must not turn sensor noise into outliers.
+  const float cutoff = static_cast<float>(params_.robust_cutoff) * std::max(1.4826f * *middle, 1.0f);
+  const float inv_cutoff_sq = 1.0f / (cutoff * cutoff);
+  // Tukey's biweight w = (1 − (r/c)²)² for |r| < c, else 0; IRLS scales each row by √w = 1 − (r/c)².
+  for (Eigen::Index s = 0; s < r.size(); ++s) {
+    const float t = r(s) * r(s) * inv_cutoff_sq;
+    const float root_weight = t < 1.0f ? 1.0f - t : 0.0f;
+    J.row(s) *= root_weight;
+    r(s) *= root_weight;
+  }
 }
 
 EsmResult EsmTracker::track(const cv::Mat& current, const Eigen::Matrix3d& cur_H_ref_guess) {

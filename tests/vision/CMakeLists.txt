@@ -11,4 +11,5 @@ vsnav_add_test_executable(vsnav_vision_tests
     feature_matcher_test.cpp
     landmark_detector_test.cpp
     landmark_tracker_test.cpp
+    homography_accuracy_test.cpp
   LIBS vsnav::vision)

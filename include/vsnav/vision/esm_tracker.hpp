@@ -9,6 +9,9 @@
 // converges like Newton's method with first derivatives only. A Gaussian pyramid takes large inter-frame
 // motions; samples that leave the current image are masked out; a health check (zero-mean normalized
 // cross-correlation, visible fraction) reports a lost track instead of returning a wrong homography.
+// Optionally the SSD is replaced by Tukey's biweight (iteratively reweighted least squares, the scale from
+// the residuals' median absolute deviation), so that template pixels the homography cannot explain (an
+// object in front of the plane, a reflection) stop pulling the estimate.
 
 #include <Eigen/Core>
 #include <array>
@@ -27,6 +30,8 @@ struct EsmParams {
   bool estimate_gain_bias = true;  //!< estimate the affine illumination change a T + b jointly
   double min_zncc = 0.7;           //!< [1] ZNCC of warped image and template below this → lost, in [−1, 1]
   double min_visible_fraction = 0.25;  //!< [1] fraction of the template inside the image below this → lost, (0, 1]
+  double robust_cutoff = 0.0;  //!< [σ] Tukey biweight cut-off in robust standard deviations of the residuals (4.685
+                               //!< is Tukey's 95 %-efficiency value); 0: plain least squares. 0 or ≥ 1
 
   /// Throws ConfigError naming the field (`esm.<field>`) and its allowed range.
   void validate() const;
@@ -88,6 +93,8 @@ class EsmTracker {
   LevelOutcome refine_on_level(int level, const cv::Mat& image, Eigen::Matrix3d& cur_H_norm, double& gain,
                                double& bias);
   void warp_grid(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& level_H_norm);
+  // Tukey IRLS: scales the rows of J and r by the square root of each sample's weight.
+  void reweight(Eigen::Ref<Eigen::Matrix<float, Eigen::Dynamic, 10>> J, Eigen::Ref<Eigen::VectorXf> r);
 
   EsmParams params_;
   Quad ref_corners_;
@@ -100,6 +107,7 @@ class EsmTracker {
   std::vector<float> warped_;                                         // Ĩ at every grid sample (NaN: outside)
   Eigen::Matrix<float, Eigen::Dynamic, 10, Eigen::ColMajor> jacobian_;  // ESM Jacobian rows, 0 when masked
   Eigen::VectorXf residual_;
+  std::vector<float> abs_residuals_;  // |r| of the valid samples, for the robust scale (median)
   std::vector<cv::Mat> pyramid_;
 };
 

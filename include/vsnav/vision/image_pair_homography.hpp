@@ -24,7 +24,8 @@ struct ImagePairParams {
   std::uint64_t seed = 1;         //!< RANSAC's random seed
   int min_inliers = 15;           //!< [1] fewer RANSAC inliers → no homography (chance agreements), ≥ 4
   bool refine_with_esm = true;    //!< refine RANSAC's homography by ESM over the inliers' bounding box
-  EsmParams esm;                  //!< the refinement's parameters
+  EsmParams esm{.robust_cutoff = 4.685};  //!< the refinement's parameters: robust (Tukey), since REF may show
+                                          //!< things off the plane (graf1's car) that CUR does not
 };
 
 struct ImagePairHomography {
