@@ -83,9 +83,38 @@ TEST_F(VisionCli, HomographyPrintsJsonWithTheContractKeys) {
   EXPECT_NEAR(json["corners"][2][0].get<double>(), (truth * corner).hnormalized().x(), 1.0);
 }
 
+TEST_F(VisionCli, HomographyMeasuresItsErrorAgainstAGroundTruthFile) {
+  const std::string ref = write_view("ref.png", Eigen::Matrix3d::Identity(), 0.0);
+  const Eigen::Matrix3d truth = view_change(0.8, 0.2, 20, -10);
+  const std::string cur = write_view("cur.png", truth);
+  std::ofstream(path("truth.txt")) << truth(0, 0) << " " << truth(0, 1) << " " << truth(0, 2) << "\n"
+                                   << truth(1, 0) << " " << truth(1, 1) << " " << truth(1, 2) << "\n0 0 1\n";
+  const auto json_run =
+      run_vsnav("homography '" + ref + "' '" + cur + "' --features orb --json --truth '" + path("truth.txt") + "'");
+  ASSERT_EQ(json_run.exit_code, 0) << json_run.output;
+  const auto error = nlohmann::json::parse(json_run.output)["truth_error"];
+  EXPECT_LT(error["overlap_mean_px"].get<double>(), 0.5);  // ESM-refined on a noise σ = 1 view
+  EXPECT_LT(error["corner_mean_px"].get<double>(), 1.0);
+  EXPECT_GT(error["overlap_samples"].get<int>(), 1000);
+  const auto text_run = run_vsnav("homography '" + ref + "' '" + cur + "' --features orb --truth '" + path("truth.txt") + "'");
+  EXPECT_EQ(text_run.exit_code, 0) << text_run.output;
+  EXPECT_THAT(text_run.output, HasSubstr("error against the truth: REF's corners mean"));
+  EXPECT_THAT(text_run.output, HasSubstr("overlap region mean"));
+}
+
+TEST_F(VisionCli, HomographyRejectsAnUnreadableGroundTruthFile) {
+  const std::string ref = write_view("ref.png", Eigen::Matrix3d::Identity(), 0.0);
+  std::ofstream(path("truth.txt")) << "1 0 0 0 1";
+  const auto outcome = run_vsnav("homography '" + ref + "' '" + ref + "' --truth '" + path("truth.txt") + "'");
+  EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
+  EXPECT_THAT(outcome.output, HasSubstr("holds no invertible 3×3 matrix"));
+}
+
 TEST_F(VisionCli, HomographyExplainsItsResultInText) {
   const std::string ref = write_view("ref.png", Eigen::Matrix3d::Identity(), 0.0);
-  const std::string cur = write_view("cur.png", view_change(0.9, 0.1, 0, 0));
+  // A motion of the constrained model (scale about the principal point, sideways shift), large enough that
+  // the rendering's static background (a second plane, identity motion) does not win RANSAC.
+  const std::string cur = write_view("cur.png", view_change(0.8, 0.0, 20, 0));
   const auto outcome = run_vsnav("homography '" + ref + "' '" + cur + "' --features orb --model planar-refit");
   EXPECT_EQ(outcome.exit_code, 0) << outcome.output;
   EXPECT_THAT(outcome.output, HasSubstr("cur_H_ref (pixels, planar-refit model, orb features)"));
