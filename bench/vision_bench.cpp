@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <random>
@@ -469,6 +470,9 @@ void register_graf_benchmarks() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // One thread for OpenCV too: every subject and baseline then runs on one core, as the peers were
+  // measured, and a shared machine's load does not favour whichever method OpenCV parallelizes.
+  cv::setNumThreads(1);
 #ifndef VSNAV_HAVE_VISP
   std::printf("ViSP not installed: skipped (its ESM and inverse compositional baselines; scripts/install-deps.sh "
               "--bench installs libvisp-dev)\n");

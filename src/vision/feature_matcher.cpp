@@ -1,5 +1,10 @@
 #include "vsnav/vision/feature_matcher.hpp"
 
+#include <algorithm>
+#include <bit>
+#include <climits>
+#include <cstdint>
+#include <cstring>
 #include <opencv2/flann.hpp>
 #include <string>
 
@@ -20,6 +25,88 @@ cv::Ptr<cv::DescriptorMatcher> make_matcher(MatcherKind kind, DescriptorType typ
   // 4 randomized k-d trees, 64 leaves checked per query.
   return cv::makePtr<cv::FlannBasedMatcher>(cv::makePtr<cv::flann::KDTreeIndexParams>(4),
                                             cv::makePtr<cv::flann::SearchParams>(64));
+}
+
+// Exact 2-nearest-neighbour search in Hamming distance, descriptors packed in 64-bit words. The distance
+// is accumulated in stages of 128 bits (16 bytes), coarse to fine in FREAK's order, and a candidate is
+// dropped as soon as its partial distance reaches the current second-best: the rest of the string can
+// only add to it, so the result is exactly brute force's (the FREAK paper's cascade, without its
+// approximate thresholds). The popcount instruction is used where the CPU has it (GCC's target clones
+// pick the version at load time).
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__)
+#define VSNAV_POPCNT_CLONES __attribute__((target_clones("popcnt", "default")))
+#define VSNAV_ALWAYS_INLINE inline __attribute__((always_inline))  // into each clone, with its instructions
+#else
+#define VSNAV_POPCNT_CLONES
+#define VSNAV_ALWAYS_INLINE inline
+#endif
+
+// `Words` > 0: the descriptor length known at compile time (ORB, BRIEF: 4; BRISK, FREAK: 8), so that the
+// stages unroll; 0: any length, given by `words`.
+template <int Words>
+VSNAV_ALWAYS_INLINE void hamming_two_nearest_kernel(const std::uint64_t* queries, int query_count, const std::uint64_t* references,
+                                       int reference_count, int words, std::vector<std::vector<cv::DMatch>>& nearest) {
+  constexpr int kStageWords = 2;  // 128 bits
+  const int length = Words > 0 ? Words : words;
+  nearest.assign(static_cast<std::size_t>(query_count), {});
+  for (int q = 0; q < query_count; ++q) {
+    const std::uint64_t* a = queries + static_cast<std::ptrdiff_t>(q) * length;
+    int best = INT_MAX;
+    int second = INT_MAX;
+    int best_index = -1;
+    int second_index = -1;
+    for (int r = 0; r < reference_count; ++r) {
+      const std::uint64_t* b = references + static_cast<std::ptrdiff_t>(r) * length;
+      int distance = 0;
+      for (int w = 0; w < length && distance < second; w += kStageWords) {
+        const int end = std::min(w + kStageWords, length);
+        for (int k = w; k < end; ++k) {
+          distance += std::popcount(a[k] ^ b[k]);
+        }
+      }
+      if (distance >= second) {
+        continue;
+      }
+      if (distance < best) {
+        second = best;
+        second_index = best_index;
+        best = distance;
+        best_index = r;
+      } else {
+        second = distance;
+        second_index = r;
+      }
+    }
+    auto& out = nearest[static_cast<std::size_t>(q)];
+    if (best_index >= 0) {
+      out.emplace_back(q, best_index, static_cast<float>(best));
+    }
+    if (second_index >= 0) {
+      out.emplace_back(q, second_index, static_cast<float>(second));
+    }
+  }
+}
+
+VSNAV_POPCNT_CLONES
+void hamming_two_nearest(const std::uint64_t* queries, int query_count, const std::uint64_t* references,
+                         int reference_count, int words, std::vector<std::vector<cv::DMatch>>& nearest) {
+  if (words == 4) {
+    hamming_two_nearest_kernel<4>(queries, query_count, references, reference_count, words, nearest);
+  } else if (words == 8) {
+    hamming_two_nearest_kernel<8>(queries, query_count, references, reference_count, words, nearest);
+  } else {
+    hamming_two_nearest_kernel<0>(queries, query_count, references, reference_count, words, nearest);
+  }
+}
+
+// Rows of 8-bit descriptors copied into zero-padded 64-bit words (zero bits add nothing to a distance).
+std::vector<std::uint64_t> pack_words(const cv::Mat& descriptors, int words) {
+  std::vector<std::uint64_t> packed(static_cast<std::size_t>(descriptors.rows) * static_cast<std::size_t>(words), 0);
+  for (int r = 0; r < descriptors.rows; ++r) {
+    std::memcpy(packed.data() + static_cast<std::ptrdiff_t>(r) * words, descriptors.ptr<std::uint8_t>(r),
+                static_cast<std::size_t>(descriptors.cols));
+  }
+  return packed;
 }
 
 }  // namespace
@@ -52,6 +139,14 @@ FeatureMatcher::FeatureMatcher(const Features& reference, const MatchParams& par
   if (reference_.type == DescriptorType::float_l2 && reference_.descriptors.type() != CV_32F) {
     reference_.descriptors.convertTo(reference_.descriptors, CV_32F);
   }
+  if (params_.matcher == MatcherKind::brute_force && reference_.type == DescriptorType::binary_hamming) {
+    if (reference_.descriptors.type() != CV_8U) {
+      throw InputError("feature matching: binary descriptors must be 8-bit rows");
+    }
+    words_ = (reference_.descriptors.cols + 7) / 8;
+    packed_reference_ = pack_words(reference_.descriptors, words_);
+    return;
+  }
   matcher_ = make_matcher(params_.matcher, reference_.type);
   matcher_->add(std::vector<cv::Mat>{reference_.descriptors});
   matcher_->train();
@@ -70,7 +165,13 @@ std::vector<cv::DMatch> FeatureMatcher::match(const Features& current) {
     throw InputError("feature matching: the current descriptors differ in type or length from the reference's");
   }
   std::vector<std::vector<cv::DMatch>> nearest;
-  matcher_->knnMatch(descriptors, nearest, 2);
+  if (matcher_) {
+    matcher_->knnMatch(descriptors, nearest, 2);
+  } else {
+    const std::vector<std::uint64_t> packed = pack_words(descriptors, words_);
+    hamming_two_nearest(packed.data(), descriptors.rows, packed_reference_.data(), reference_.descriptors.rows, words_,
+                        nearest);
+  }
   std::vector<cv::DMatch> kept;
   for (const auto& candidates : nearest) {
     if (candidates.empty()) {

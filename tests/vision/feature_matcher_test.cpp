@@ -68,6 +68,32 @@ TEST(FeatureMatcher, FlannLshAgreesMostlyWithBruteForceOnBinaryDescriptors) {
   EXPECT_GT(overlap(a, b), 0.7);  // LSH is coarser than k-d trees; the ratio test keeps the clear cases
 }
 
+// Our exhaustive Hamming search (with the cascade's early exit) must find exactly OpenCV's two nearest
+// distances, for 32-byte (ORB), 64-byte (FREAK) and odd-length (AKAZE's 61 bytes) descriptors.
+TEST(FeatureMatcher, ExhaustiveBinaryMatchingFindsExactlyTheTwoNearestDistances) {
+  for (const std::string name : {"orb", "freak", "akaze"}) {
+    SCOPED_TRACE(name);
+    const Pair p = features_of_a_view_pair(name);
+    FeatureMatcher ours(p.ref, MatchParams{.ratio = 1.0});
+    const auto matches = ours.match(p.cur);
+    cv::BFMatcher opencv(cv::NORM_HAMMING);
+    std::vector<std::vector<cv::DMatch>> nearest;
+    opencv.knnMatch(p.cur.descriptors, p.ref.descriptors, nearest, 2);
+    ASSERT_EQ(matches.size(), nearest.size());
+    ASSERT_GT(matches.size(), 100U);
+    for (std::size_t i = 0; i < matches.size(); ++i) {
+      EXPECT_EQ(matches[i].distance, nearest[i][0].distance);
+    }
+    // The ratio test then needs the second distance: the same matches survive it as with OpenCV's.
+    FeatureMatcher ratio_tested(p.ref, MatchParams{.ratio = 0.8});
+    std::size_t opencv_kept = 0;
+    for (const auto& n : nearest) {
+      opencv_kept += n.size() == 2 && n[0].distance < 0.8f * n[1].distance ? 1 : 0;
+    }
+    EXPECT_EQ(ratio_tested.match(p.cur).size(), opencv_kept);
+  }
+}
+
 TEST(FeatureMatcher, TheRatioTestKeepsFewerMatches) {
   const Pair p = features_of_a_view_pair("orb");
   FeatureMatcher strict(p.ref, MatchParams{.ratio = 0.6});

@@ -3,8 +3,10 @@
 // Matching current-image features against a fixed set of reference features (THESIS §3): nearest
 // neighbours by L2 (float descriptors) or Hamming distance (binary ones), exhaustively or through FLANN
 // (randomized k-d trees for float descriptors, LSH for binary ones), filtered by Lowe's ratio test and,
-// optionally, a cross-check.
+// optionally, a cross-check. Exhaustive binary matching is our own: exact, with the FREAK cascade's early
+// exit (a candidate is dropped once its distance over the first 128-bit stages reaches the second-best).
 
+#include <cstdint>
 #include <opencv2/core/types.hpp>
 #include <opencv2/features2d.hpp>
 #include <string>
@@ -50,7 +52,9 @@ class FeatureMatcher {
  private:
   Features reference_;
   MatchParams params_;
-  cv::Ptr<cv::DescriptorMatcher> matcher_;
+  cv::Ptr<cv::DescriptorMatcher> matcher_;   // OpenCV's search; null for exhaustive binary matching
+  int words_ = 0;                            // 64-bit words per binary descriptor (zero-padded)
+  std::vector<std::uint64_t> packed_reference_;
 };
 
 }  // namespace vsnav::vision
