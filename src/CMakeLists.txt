@@ -34,6 +34,7 @@ vsnav_add_module(vision
     vision/landmark_tracker.cpp
     vision/image_io.cpp
     vision/image_pair_homography.cpp
+    vision/homography_accuracy.cpp
     vision/synthetic_views.cpp
     vision/stereo_rig.cpp
     vision/stereo_matching.cpp
