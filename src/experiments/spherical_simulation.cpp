@@ -96,7 +96,7 @@ CameraServoRun simulate_camera_servo(const CameraServoCase& servo_case, const Ca
     CameraServoSample sample;
     sample.t = k * settings.sample_time;
     sample.world_T_cam = world_T_cam;
-    Eigen::MatrixXd L;
+    Eigen::MatrixXd L;  // 2n × 6, or 2n × 3 for the planar model
     if (servo_case.model == CameraServoModel::perspective) {
       const std::size_t n = seen.current_bearings.size();
       sample.error.resize(static_cast<Eigen::Index>(2 * n));
@@ -133,6 +133,13 @@ CameraServoRun simulate_camera_servo(const CameraServoCase& servo_case, const Ca
         run.desired_view = features.desired;
       }
       L = features.interaction;
+      if (servo_case.model == CameraServoModel::sphere_modified_planar) {
+        L.resize(features.error.size(), 3);
+        for (std::size_t i = 0; i < features.current.size(); ++i) {
+          L.middleRows<2>(static_cast<Eigen::Index>(2 * i)) =
+              control::planar_spherical_interaction_matrix(features.current[i], servoed.current_distances[i]);
+        }
+      }
     }
     if (sample.error.norm() < settings.stop_error) {
       run.stop_reason = "converged";
@@ -146,9 +153,7 @@ CameraServoRun simulate_camera_servo(const CameraServoCase& servo_case, const Ca
     }
     if (servo_case.model == CameraServoModel::sphere_modified_planar) {
       // Eq. 3.37: only (υ_x, υ_y, ω_z).
-      Eigen::MatrixXd planar(L.rows(), 3);
-      planar << L.col(0), L.col(1), L.col(5);
-      const Eigen::Vector3d v = -settings.gain * planar.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(sample.error);
+      const Eigen::Vector3d v = -settings.gain * L.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(sample.error);
       sample.twist << v(0), v(1), 0.0, 0.0, 0.0, v(2);
     } else {
       sample.twist = -settings.gain * L.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(sample.error);
@@ -185,8 +190,11 @@ SphericalRobotRun simulate_spherical_robot(const std::string& method, const geom
                                                  : control::SphericalServoMode::scaled_velocity;
     law = std::make_unique<control::SphericalServo>(mode, scenario.law_params, scenario.robot_T_cam);
   } else {
-    throw ConfigError("spherical.method", "unknown method '" + method +
-                                              "' (allowed: sibvs, sibvs-scaled-error, sibvs-scaled-velocity, switching)");
+    std::string known;
+    for (const std::string& name : spherical_robot_methods()) {
+      known += (known.empty() ? "" : ", ") + name;
+    }
+    throw ConfigError("spherical.method", "unknown method '" + method + "' (allowed: " + known + ")");
   }
   const Eigen::Isometry3d world_T_desired = scenario.robot_T_cam;  // the goal frame is the world
   control::ErrorGrowthStop growth(scenario.growth_ticks);

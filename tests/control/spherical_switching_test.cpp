@@ -45,6 +45,7 @@ struct SwitchingRun {
   Pose2 final_pose;
   bool reached = false;
   std::vector<SwitchingStep> steps;  // in the order they ran
+  SwitchingStep final_step = SwitchingStep::face_axis;
 };
 
 SwitchingRun run(const Scene& scene, Pose2 pose, int max_steps = 6000) {
@@ -62,6 +63,7 @@ SwitchingRun run(const Scene& scene, Pose2 pose, int max_steps = 6000) {
     pose = integrate_unicycle(pose, output.command, 0.1);
   }
   result.final_pose = pose;
+  result.final_step = servo.step();
   return result;
 }
 
@@ -100,6 +102,7 @@ TEST(SphericalSwitching, RunsTheFourStepsInOrderFromAnOffsetStart) {
   EXPECT_EQ(result.steps, (std::vector<SwitchingStep>{SwitchingStep::face_axis, SwitchingStep::reach_axis,
                                                       SwitchingStep::align_heading, SwitchingStep::approach_goal,
                                                       SwitchingStep::done}));
+  EXPECT_EQ(result.final_step, SwitchingStep::done);
 }
 
 TEST(SphericalSwitching, StartOnTheAxisBehindTheGoalSkipsTheFirstTwoSteps) {
