@@ -34,7 +34,13 @@ vsnav_add_module(vision
     vision/landmark_tracker.cpp
     vision/image_io.cpp
     vision/image_pair_homography.cpp
+    vision/homography_accuracy.cpp
     vision/synthetic_views.cpp
+    vision/stereo_rig.cpp
+    vision/stereo_matching.cpp
+    vision/subpixel_refinement.cpp
+    vision/stereo_motion.cpp
+    vision/stereo_odometry.cpp
   DEPENDS geometry
   PUBLIC_LIBS opencv_core opencv_imgproc opencv_features2d opencv_flann opencv_calib3d opencv_imgcodecs
               opencv_videoio)
@@ -70,7 +76,10 @@ vsnav_add_module(control
     control/image_based_servo.cpp
     control/pose_based_servo.cpp
     control/hybrid_servo.cpp
+    control/spherical_features.cpp
+    control/symmetric_features.cpp
     control/spherical_servo.cpp
+    control/spherical_switching.cpp
     control/goal_reaching.cpp
   DEPENDS geometry)
 
@@ -146,5 +155,7 @@ vsnav_add_module(experiments
     experiments/batch_runner.cpp
     experiments/mission_setup.cpp
     experiments/mission_recorder.cpp
+    experiments/spherical_simulation.cpp
+    experiments/spherical_experiment.cpp
   DEPENDS geometry vision laser control navigation sim report
   PRIVATE_LIBS nlohmann_json::nlohmann_json yaml-cpp)

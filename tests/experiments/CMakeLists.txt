@@ -1,9 +1,11 @@
+find_package(nlohmann_json 3 REQUIRED CONFIG)
 vsnav_add_test_executable(vsnav_experiments_tests
   SOURCES
     avoidance_experiment_test.cpp
     servo_experiment_test.cpp
     mission_test.cpp
-  LIBS vsnav::experiments)
+    spherical_experiment_test.cpp
+  LIBS vsnav::experiments nlohmann_json::nlohmann_json)
 
 # The batch's plan (suite files, shards) and its summary (medians, merge), on made-up metrics.
 vsnav_add_test_executable(vsnav_batch_tests
