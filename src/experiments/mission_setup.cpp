@@ -24,7 +24,7 @@ std::string with_section(const std::string& setting) {
   const std::size_t end = setting.find_first_of(".[=");
   const std::string_view first = std::string_view(setting).substr(0, end);
   const bool scenario_key = std::find(kScenarioSections.begin(), kScenarioSections.end(), first) != kScenarioSections.end();
-  return scenario_key || end == std::string::npos || setting[end] == '=' ? setting : "navigator." + setting;
+  return scenario_key || end == std::string::npos ? setting : "navigator." + setting;
 }
 
 }  // namespace

@@ -16,9 +16,10 @@ vsnav_add_test_executable(vsnav_batch_tests
     batch_runner_test.cpp
   LIBS vsnav::experiments yaml-cpp)
 
-# A mission's outputs from the navigator's tick reports, and a short real mission recorded.
-vsnav_add_test_executable(vsnav_mission_recorder_tests
+# What vsnav run builds before a mission (scenario, settings, configuration) and records of it (a short real mission).
+vsnav_add_test_executable(vsnav_mission_run_tests
   SOURCES
+    mission_setup_test.cpp
     mission_recorder_test.cpp
   LIBS vsnav::experiments)
-target_compile_definitions(vsnav_mission_recorder_tests PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")
+target_compile_definitions(vsnav_mission_run_tests PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")
