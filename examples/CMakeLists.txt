@@ -6,7 +6,7 @@ project(vsnav_examples LANGUAGES CXX)
 find_package(vsnav 0.1 REQUIRED CONFIG)
 
 enable_testing()
-foreach(example 01_homography 02_laser_boundary)
+foreach(example 01_homography 02_laser_boundary 03_simulated_mission)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE vsnav::vsnav)
   target_compile_options(${example} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
