@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -24,6 +25,9 @@ constexpr double kMinSampleArea = 1e-4;
 constexpr double kConvergedStep = 1e-10;
 // Normal equations whose reciprocal condition number is below this leave a direction of motion unobserved.
 constexpr double kMinReciprocalCondition = 1e-12;
+// The final inlier bound: this many times the inliers' RMS error, but not below this fraction of the configured one.
+constexpr double kNoiseMultiple = 4.0;
+constexpr double kTightestThreshold = 0.3;
 // Iterations that polish a sample's closed-form hypothesis on its own 12 residuals.
 constexpr int kSampleIterations = 2;
 
@@ -227,15 +231,28 @@ std::optional<StereoMotion> estimate_stereo_motion(std::span<const StereoCorresp
     return std::nullopt;
   }
 
-  // Refine on all inliers, take the inliers of the refined motion and refine once more on them: the sample's
-  // motion is only as good as its three points, so it misses inliers that the refined one explains.
+  // Refine on all inliers, take the inliers of the refined motion and refine again on them: the sample's
+  // motion is only as good as its three points, so it misses inliers that the refined one explains. From the
+  // second round the bound follows the noise the inliers show (kNoiseMultiple × their RMS, at least
+  // kTightestThreshold of the configured one): matches 1–2 px off pass a bound set for the worst images, and in
+  // sharp images they are what pulls a least-squares motion along its weakest direction.
   Motion motion = *best;
-  for (int round = 0; round < 2; ++round) {
+  double round_threshold_sq = threshold_sq;
+  for (int round = 0; round < 3; ++round) {
     if (!gauss_newton(rig, correspondences, scratch.prev_points, scratch.best_inliers, params.gauss_newton_iterations,
                       motion)) {
       return std::nullopt;
     }
-    collect_inliers(rig, motion, correspondences, scratch.prev_points, scratch.usable, threshold_sq,
+    if (round == 2) {
+      break;
+    }
+    if (round == 1) {
+      const double noise_bound =
+          kNoiseMultiple * rms_reprojection_error(rig, motion, correspondences, scratch.prev_points, scratch.best_inliers);
+      round_threshold_sq = std::clamp(noise_bound * noise_bound, kTightestThreshold * kTightestThreshold * threshold_sq,
+                                      threshold_sq);
+    }
+    collect_inliers(rig, motion, correspondences, scratch.prev_points, scratch.usable, round_threshold_sq,
                     scratch.best_inliers);
     if (static_cast<int>(scratch.best_inliers.size()) < params.min_inliers) {
       return std::nullopt;

@@ -10,6 +10,7 @@
 #include "vision/stereo_scene.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
+#include "vsnav/geometry/pose2.hpp"
 #include "vsnav/sim/scenario.hpp"
 #include "vsnav/sim/simulation.hpp"
 
@@ -37,6 +38,31 @@ mission: {landmark: goal, goal: {x: 5.2, y: 0.3, heading_deg: 0}}
                              ".");
 }
 
+// The same room furnished: posters on every wall, as pictures, shelves and doors give a real room texture at
+// all depths (the simulator's walls are smooth and give ORB few corners).
+sim::Scenario furnished_stereo_room() {
+  return sim::parse_scenario(R"(
+name: furnished_stereo_room
+world:
+  wall_height: 2.5
+  walls:
+    - [[7.0, 1.9], [7.0, 3.5], [0.0, 3.5], [0.0, -2.5], [7.0, -2.5], [7.0, 1.0]]
+    - [[7.0, 1.0], [8.5, 1.0], [8.5, 1.9], [7.0, 1.9]]
+  posters:
+    - {id: goal, image: procedural:7, size: [0.558, 0.735], center: [7.0, 0.3, 1.2], facing_deg: 180}
+    - {id: right_near, image: procedural:11, size: [1.2, 0.9], center: [2.5, -2.5, 1.1], facing_deg: 90}
+    - {id: right_far, image: procedural:12, size: [1.2, 0.9], center: [5.0, -2.5, 1.1], facing_deg: 90}
+    - {id: left_near, image: procedural:13, size: [1.2, 0.9], center: [2.5, 3.5, 1.1], facing_deg: -90}
+    - {id: left_far, image: procedural:14, size: [1.2, 0.9], center: [5.0, 3.5, 1.1], facing_deg: -90}
+    - {id: far_right, image: procedural:15, size: [1.2, 0.9], center: [7.0, -1.5, 1.1], facing_deg: 180}
+    - {id: far_left, image: procedural:16, size: [1.0, 0.9], center: [7.0, 2.7, 1.1], facing_deg: 180}
+robot: {start: {x: 1.0, y: 0.0, heading_deg: 0}}
+sensors: {stereo: {baseline: 0.12}}
+mission: {landmark: goal, goal: {x: 5.2, y: 0.3, heading_deg: 0}}
+)",
+                             ".");
+}
+
 StereoRig rig_of(const sim::Scenario& scenario) {
   return {scenario.sensors.camera.pinhole(), scenario.sensors.stereo->baseline};
 }
@@ -52,7 +78,10 @@ struct DriveResult {
   double distance_m = 0.0;           // travelled by the left camera
   double position_error_m = 0.0;     // of the chained VO motions at the end
   double rotation_error_deg = 0.0;
+  double heading_error_deg = 0.0;    // of the rotation about the vertical (the level camera's y axis) alone
   double circle_inlier_ratio = 0.0;  // inliers over closed circles, mean over frames
+  double wheel_position_error_m = 0.0;    // of the wheel odometry at the end, on the floor plane
+  double wheel_heading_error_deg = 0.0;
 };
 
 // Drives the scenario's robot under `command(t)` for `duration` [s], one step per camera frame, chains the VO
@@ -60,6 +89,8 @@ struct DriveResult {
 DriveResult drive(const sim::Scenario& scenario, const std::function<sim::UnicycleVelocity(double)>& command,
                   double duration, const StereoOdometryParams& params = {}) {
   sim::Simulation simulation(scenario, 3);
+  const geometry::Pose2 world_T_robot_start = simulation.ground_truth().world_T_robot;
+  geometry::Pose2 odom_T_robot;
   StereoOdometry odometry(rig_of(scenario), params);
   const double period = 1.0 / scenario.sensors.camera.rate_hz;
   DriveResult result;
@@ -70,6 +101,9 @@ DriveResult drive(const sim::Scenario& scenario, const std::function<sim::Unicyc
   for (double t = 0.0; t < duration; t += period) {
     const Eigen::Isometry3d world_T_now = world_T_left_camera(simulation);  // the camera fires at the step's start
     const sim::SimulatedReadings readings = simulation.step(command(t), period);
+    if (readings.odometry) {
+      odom_T_robot = readings.odometry->odom_T_robot;
+    }
     if (!readings.image || !readings.right_image) {
       ADD_FAILURE() << "no stereo pair at t = " << t;
       return result;
@@ -92,6 +126,16 @@ DriveResult drive(const sim::Scenario& scenario, const std::function<sim::Unicyc
   const Eigen::Isometry3d start_T_truth = world_T_start.inverse() * world_T_last;
   result.position_error_m = (start_T_truth.translation() - start_T_estimate.translation()).norm();
   result.rotation_error_deg = geometry::rad_to_deg(testutil::rotation_error(start_T_truth, start_T_estimate));
+  // The level camera's heading: the rotation about its y axis (down), from where its z axis points.
+  const auto heading = [](const Eigen::Isometry3d& a_T_b) {
+    return std::atan2(a_T_b.rotation()(0, 2), a_T_b.rotation()(2, 2));
+  };
+  result.heading_error_deg =
+      std::abs(geometry::rad_to_deg(geometry::angle_difference(heading(start_T_estimate), heading(start_T_truth))));
+  const geometry::Pose2 start_T_robot = geometry::between(world_T_robot_start, simulation.ground_truth().world_T_robot);
+  result.wheel_position_error_m = (start_T_robot.translation() - odom_T_robot.translation()).norm();
+  result.wheel_heading_error_deg =
+      std::abs(geometry::rad_to_deg(geometry::angle_difference(odom_T_robot.theta, start_T_robot.theta)));
   result.circle_inlier_ratio = ratio_sum / std::max(1, result.frames - 1 - result.failures);
   return result;
 }
@@ -141,18 +185,43 @@ TEST(StereoOdometry, FollowsARenderedDriveWithSmallDriftPerMetre) {
     return sim::UnicycleVelocity{0.0, -0.5};
   };
   const DriveResult result = drive(stereo_room(), command, 8.7);
+  const DriveResult furnished = drive(furnished_stereo_room(), command, 8.7);
+  std::printf("furnished room: position error %.4f m (%.2f %%), rotation error %.3f deg (heading %.3f), %d failures\n",
+              furnished.position_error_m, 100.0 * furnished.position_error_m / furnished.distance_m,
+              furnished.rotation_error_deg, furnished.heading_error_deg, furnished.failures);
   std::printf("stereo VO over %.2f m (%d frames): position error %.4f m (%.2f %% of the distance), rotation "
-              "error %.3f deg, %d failures, inliers/circles %.3f\n",
+              "error %.3f deg (heading %.3f deg), %d failures, inliers/circles %.3f; wheel odometry %.4f m, %.3f deg\n",
               result.distance_m, result.frames, result.position_error_m,
-              100.0 * result.position_error_m / result.distance_m, result.rotation_error_deg, result.failures,
-              result.circle_inlier_ratio);
-  // Measured (ORB, seed 3): 0.100 m over 2.45 m (4.1 %), 0.78°. Most of it is the yaw of the first metre, where
-  // nearly every feature lies on the far wall 6 m away and a sideways motion is hard to tell from a turn.
+              100.0 * result.position_error_m / result.distance_m, result.rotation_error_deg, result.heading_error_deg,
+              result.failures, result.circle_inlier_ratio, result.wheel_position_error_m, result.wheel_heading_error_deg);
+  // Measured (ORB, seed 3): 0.074 m over 2.45 m (3.0 %), 0.84°. Most of it is the yaw of the first metre, where
+  // nearly every feature lies on the far wall 6 m away and a sideways motion is hard to tell from a turn. With
+  // posters on every wall: 0.029 m (1.2 %), but 2.2° (from the final turn).
   EXPECT_EQ(result.failures, 0);
   EXPECT_GT(result.distance_m, 2.0);
-  EXPECT_LT(result.position_error_m, 0.06 * result.distance_m);
+  EXPECT_LT(result.position_error_m, 0.05 * result.distance_m);
   EXPECT_LT(result.rotation_error_deg, 1.5);
+  EXPECT_EQ(furnished.failures, 0);
+  EXPECT_LT(furnished.position_error_m, 0.025 * furnished.distance_m);
+  EXPECT_LT(furnished.rotation_error_deg, 3.0);
   EXPECT_GT(result.circle_inlier_ratio, 0.8) << "circle matching should leave few outliers to RANSAC";
+}
+
+// What stereo buys against wheels whose radius is 3 % and track width 5 % off (the turn rate reads 2 % low), with
+// the default white noise. On a turn on the spot the wheels' heading error grows with the angle; the images
+// measure the turn directly (measured: 0.035° against 0.44° over 40°). In the bare room the same turn ends
+// facing a smooth corner and the stereo heading is off by 2°: VO needs texture.
+TEST(StereoOdometry, MeasuresATurnOnTheSpotBetterThanWheelsWithSystematicErrors) {
+  sim::Scenario scenario = furnished_stereo_room();
+  scenario.robot.start.theta = geometry::deg_to_rad(15.0);
+  scenario.sensors.odometry.wheel_radius_error = 0.03;
+  scenario.sensors.odometry.track_width_error = 0.05;
+  const DriveResult turn = drive(scenario, [](double) { return sim::UnicycleVelocity{0.0, -0.5}; }, 1.4);
+  std::printf("40° turn: stereo VO heading %.3f deg (3-D rotation %.3f deg, position %.4f m), wheel odometry heading "
+              "%.3f deg\n",
+              turn.heading_error_deg, turn.rotation_error_deg, turn.position_error_m, turn.wheel_heading_error_deg);
+  EXPECT_EQ(turn.failures, 0);
+  EXPECT_LT(turn.heading_error_deg, 0.5 * turn.wheel_heading_error_deg);
 }
 
 TEST(StereoOdometry, RejectsImagesOfTheWrongSizeOrType) {
