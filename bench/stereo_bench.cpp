@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "ratio_reporter.hpp"
+#include "vision/stereo_room.hpp"
 #include "vision/stereo_scene.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/sim/scenario.hpp"
@@ -131,21 +132,8 @@ struct RenderedDrive {
 
 const RenderedDrive& rendered_drive() {
   static const RenderedDrive drive = [] {
-    const sim::Scenario scenario = sim::parse_scenario(R"(
-world:
-  wall_height: 2.5
-  walls:
-    - [[7.0, 1.9], [7.0, 3.5], [0.0, 3.5], [0.0, -2.5], [7.0, -2.5], [7.0, 1.0]]
-    - [[7.0, 1.0], [8.5, 1.0], [8.5, 1.9], [7.0, 1.9]]
-  posters:
-    - {id: goal, image: procedural:7, size: [0.558, 0.735], center: [7.0, 0.3, 1.2], facing_deg: 180}
-  obstacles:
-    - box: {center: [3.6, 0.1], size: [0.5, 0.8], yaw_deg: 0, height: 0.5}
-robot: {start: {x: 1.0, y: 1.5, heading_deg: -10}}
-sensors: {stereo: {baseline: 0.12}}
-mission: {landmark: goal, goal: {x: 5.2, y: 0.3, heading_deg: 0}}
-)",
-                                                       ".");
+    sim::Scenario scenario = testutil::stereo_room(testutil::RoomFurniture::box);
+    scenario.robot.start = {1.0, 1.5, vsnav::geometry::deg_to_rad(-10.0)};
     RenderedDrive d{{scenario.sensors.camera.pinhole(), scenario.sensors.stereo->baseline}, {}, {}};
     sim::Simulation simulation(scenario, 1);
     const double period = 1.0 / scenario.sensors.camera.rate_hz;

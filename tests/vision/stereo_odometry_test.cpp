@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "vision/stereo_room.hpp"
 #include "vision/stereo_scene.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
@@ -20,48 +21,8 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-// The thesis experiment's room (scenarios/thesis_experiment.yaml) without its box, with a stereo camera.
-sim::Scenario stereo_room() {
-  return sim::parse_scenario(R"(
-name: stereo_room
-world:
-  wall_height: 2.5
-  walls:
-    - [[7.0, 1.9], [7.0, 3.5], [0.0, 3.5], [0.0, -2.5], [7.0, -2.5], [7.0, 1.0]]
-    - [[7.0, 1.0], [8.5, 1.0], [8.5, 1.9], [7.0, 1.9]]
-  posters:
-    - {id: goal, image: procedural:7, size: [0.558, 0.735], center: [7.0, 0.3, 1.2], facing_deg: 180}
-robot: {start: {x: 1.0, y: 0.0, heading_deg: 0}}
-sensors: {stereo: {baseline: 0.12}}
-mission: {landmark: goal, goal: {x: 5.2, y: 0.3, heading_deg: 0}}
-)",
-                             ".");
-}
-
-// The same room furnished: posters on every wall, as pictures, shelves and doors give a real room texture at
-// all depths (the simulator's walls are smooth and give ORB few corners).
-sim::Scenario furnished_stereo_room() {
-  return sim::parse_scenario(R"(
-name: furnished_stereo_room
-world:
-  wall_height: 2.5
-  walls:
-    - [[7.0, 1.9], [7.0, 3.5], [0.0, 3.5], [0.0, -2.5], [7.0, -2.5], [7.0, 1.0]]
-    - [[7.0, 1.0], [8.5, 1.0], [8.5, 1.9], [7.0, 1.9]]
-  posters:
-    - {id: goal, image: procedural:7, size: [0.558, 0.735], center: [7.0, 0.3, 1.2], facing_deg: 180}
-    - {id: right_near, image: procedural:11, size: [1.2, 0.9], center: [2.5, -2.5, 1.1], facing_deg: 90}
-    - {id: right_far, image: procedural:12, size: [1.2, 0.9], center: [5.0, -2.5, 1.1], facing_deg: 90}
-    - {id: left_near, image: procedural:13, size: [1.2, 0.9], center: [2.5, 3.5, 1.1], facing_deg: -90}
-    - {id: left_far, image: procedural:14, size: [1.2, 0.9], center: [5.0, 3.5, 1.1], facing_deg: -90}
-    - {id: far_right, image: procedural:15, size: [1.2, 0.9], center: [7.0, -1.5, 1.1], facing_deg: 180}
-    - {id: far_left, image: procedural:16, size: [1.0, 0.9], center: [7.0, 2.7, 1.1], facing_deg: 180}
-robot: {start: {x: 1.0, y: 0.0, heading_deg: 0}}
-sensors: {stereo: {baseline: 0.12}}
-mission: {landmark: goal, goal: {x: 5.2, y: 0.3, heading_deg: 0}}
-)",
-                             ".");
-}
+using testutil::RoomFurniture;
+using testutil::stereo_room;
 
 StereoRig rig_of(const sim::Scenario& scenario) {
   return {scenario.sensors.camera.pinhole(), scenario.sensors.stereo->baseline};
@@ -185,7 +146,7 @@ TEST(StereoOdometry, FollowsARenderedDriveWithSmallDriftPerMetre) {
     return sim::UnicycleVelocity{0.0, -0.5};
   };
   const DriveResult result = drive(stereo_room(), command, 8.7);
-  const DriveResult furnished = drive(furnished_stereo_room(), command, 8.7);
+  const DriveResult furnished = drive(stereo_room(RoomFurniture::posters), command, 8.7);
   std::printf("furnished room: position error %.4f m (%.2f %%), rotation error %.3f deg (heading %.3f), %d failures\n",
               furnished.position_error_m, 100.0 * furnished.position_error_m / furnished.distance_m,
               furnished.rotation_error_deg, furnished.heading_error_deg, furnished.failures);
@@ -212,7 +173,7 @@ TEST(StereoOdometry, FollowsARenderedDriveWithSmallDriftPerMetre) {
 // measure the turn directly (measured: 0.035° against 0.44° over 40°). In the bare room the same turn ends
 // facing a smooth corner and the stereo heading is off by 2°: VO needs texture.
 TEST(StereoOdometry, MeasuresATurnOnTheSpotBetterThanWheelsWithSystematicErrors) {
-  sim::Scenario scenario = furnished_stereo_room();
+  sim::Scenario scenario = stereo_room(RoomFurniture::posters);
   scenario.robot.start.theta = geometry::deg_to_rad(15.0);
   scenario.sensors.odometry.wheel_radius_error = 0.03;
   scenario.sensors.odometry.track_width_error = 0.05;
