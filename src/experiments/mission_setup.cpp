@@ -24,19 +24,23 @@ std::string with_section(const std::string& setting) {
   const std::size_t end = setting.find_first_of(".[=");
   const std::string_view first = std::string_view(setting).substr(0, end);
   const bool scenario_key = std::find(kScenarioSections.begin(), kScenarioSections.end(), first) != kScenarioSections.end();
-  return scenario_key || end == std::string::npos || setting[end] == '=' ? setting : "navigator." + setting;
+  return scenario_key || end == std::string::npos ? setting : "navigator." + setting;
 }
 
 }  // namespace
 
+std::string method_name_list() {
+  std::string list;
+  for (const std::string& name : navigation::navigation_method_names()) {
+    list += (list.empty() ? "" : ", ") + name;
+  }
+  return list;
+}
+
 void check_method_name(const std::string& method) {
   const auto& names = navigation::navigation_method_names();
   if (std::find(names.begin(), names.end(), method) == names.end()) {
-    std::string list;
-    for (const std::string& name : names) {
-      list += (list.empty() ? "" : ", ") + name;
-    }
-    throw InputError("--method: unknown method '" + method + "' (known: " + list + ")");
+    throw InputError("--method: unknown method '" + method + "' (known: " + method_name_list() + ")");
   }
 }
 
