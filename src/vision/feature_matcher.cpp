@@ -129,27 +129,67 @@ void MatchParams::validate() const {
   }
 }
 
+namespace {
+
+// Which index a feature of Laplacian sign `sign` is searched in (0: negative, 1: positive).
+std::size_t sign_group(std::int8_t sign) { return sign > 0 ? 1 : 0; }
+
+// Keeps the two nearest of `into` ∪ {m}.
+void keep_two_nearest(std::vector<cv::DMatch>& into, const cv::DMatch& m) {
+  into.push_back(m);
+  std::sort(into.begin(), into.end(), [](const cv::DMatch& a, const cv::DMatch& b) { return a.distance < b.distance; });
+  if (into.size() > 2) {
+    into.resize(2);
+  }
+}
+
+cv::Mat rows_of(const cv::Mat& all, const std::vector<int>& rows) {
+  cv::Mat picked(static_cast<int>(rows.size()), all.cols, all.type());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    all.row(rows[k]).copyTo(picked.row(static_cast<int>(k)));
+  }
+  return picked;
+}
+
+}  // namespace
+
 FeatureMatcher::FeatureMatcher(const Features& reference, const MatchParams& params)
     : reference_(reference), params_(params) {
   params_.validate();
   if (reference_.descriptors.empty() || reference_.keypoints.empty()) {
     throw InputError("feature matching: the reference has no features (is the reference image textured?)");
   }
+  if (!reference_.laplacian_sign.empty() && reference_.laplacian_sign.size() != reference_.keypoints.size()) {
+    throw InputError("feature matching: the reference has a Laplacian sign for some keypoints only");
+  }
   // FLANN's k-d trees need float descriptors.
   if (reference_.type == DescriptorType::float_l2 && reference_.descriptors.type() != CV_32F) {
     reference_.descriptors.convertTo(reference_.descriptors, CV_32F);
   }
-  if (params_.matcher == MatcherKind::brute_force && reference_.type == DescriptorType::binary_hamming) {
-    if (reference_.descriptors.type() != CV_8U) {
-      throw InputError("feature matching: binary descriptors must be 8-bit rows");
-    }
-    words_ = (reference_.descriptors.cols + 7) / 8;
-    packed_reference_ = pack_words(reference_.descriptors, words_);
-    return;
+  if (reference_.type == DescriptorType::binary_hamming && reference_.descriptors.type() != CV_8U) {
+    throw InputError("feature matching: binary descriptors must be 8-bit rows");
   }
-  matcher_ = make_matcher(params_.matcher, reference_.type);
-  matcher_->add(std::vector<cv::Mat>{reference_.descriptors});
-  matcher_->train();
+  words_ = (reference_.descriptors.cols + 7) / 8;
+  // One index, or two when the features carry the sign of the Laplacian (SURF): half the comparisons.
+  indexes_.resize(reference_.laplacian_sign.empty() ? 1 : 2);
+  for (int row = 0; row < reference_.descriptors.rows; ++row) {
+    const std::size_t group =
+        reference_.laplacian_sign.empty() ? 0 : sign_group(reference_.laplacian_sign[static_cast<std::size_t>(row)]);
+    indexes_[group].rows.push_back(row);
+  }
+  for (Index& index : indexes_) {
+    if (index.rows.empty()) {
+      continue;
+    }
+    index.descriptors = indexes_.size() == 1 ? reference_.descriptors : rows_of(reference_.descriptors, index.rows);
+    if (params_.matcher == MatcherKind::brute_force && reference_.type == DescriptorType::binary_hamming) {
+      index.packed = pack_words(index.descriptors, words_);
+      continue;
+    }
+    index.matcher = make_matcher(params_.matcher, reference_.type);
+    index.matcher->add(std::vector<cv::Mat>{index.descriptors});
+    index.matcher->train();
+  }
 }
 
 std::vector<cv::DMatch> FeatureMatcher::match(const Features& current) {
@@ -164,13 +204,41 @@ std::vector<cv::DMatch> FeatureMatcher::match(const Features& current) {
       descriptors.type() != reference_.descriptors.type()) {
     throw InputError("feature matching: the current descriptors differ in type or length from the reference's");
   }
-  std::vector<std::vector<cv::DMatch>> nearest;
-  if (matcher_) {
-    matcher_->knnMatch(descriptors, nearest, 2);
-  } else {
-    const std::vector<std::uint64_t> packed = pack_words(descriptors, words_);
-    hamming_two_nearest(packed.data(), descriptors.rows, packed_reference_.data(), reference_.descriptors.rows, words_,
-                        nearest);
+  if (!current.laplacian_sign.empty() && current.laplacian_sign.size() != current.keypoints.size()) {
+    throw InputError("feature matching: the current features have a Laplacian sign for some keypoints only");
+  }
+  // With signs on both sides a query is searched only among reference features of its sign; otherwise
+  // in every index, the two nearest over all kept.
+  const bool gated = indexes_.size() == 2 && !current.laplacian_sign.empty();
+  std::vector<std::vector<cv::DMatch>> nearest(static_cast<std::size_t>(descriptors.rows));
+  for (std::size_t group = 0; group < indexes_.size(); ++group) {
+    const Index& index = indexes_[group];
+    std::vector<int> queries;
+    for (int q = 0; q < descriptors.rows; ++q) {
+      if (!gated || sign_group(current.laplacian_sign[static_cast<std::size_t>(q)]) == group) {
+        queries.push_back(q);
+      }
+    }
+    if (queries.empty() || index.rows.empty()) {
+      continue;
+    }
+    const cv::Mat searched = static_cast<int>(queries.size()) == descriptors.rows ? descriptors : rows_of(descriptors, queries);
+    std::vector<std::vector<cv::DMatch>> found;
+    if (index.matcher) {
+      index.matcher->knnMatch(searched, found, 2);
+    } else {
+      const std::vector<std::uint64_t> packed = pack_words(searched, words_);
+      hamming_two_nearest(packed.data(), searched.rows, index.packed.data(), static_cast<int>(index.rows.size()), words_,
+                          found);
+    }
+    for (std::size_t k = 0; k < found.size(); ++k) {
+      for (cv::DMatch m : found[k]) {
+        m.queryIdx = queries[k];
+        m.trainIdx = index.rows[static_cast<std::size_t>(m.trainIdx)];
+        m.imgIdx = 0;
+        keep_two_nearest(nearest[static_cast<std::size_t>(queries[k])], m);
+      }
+    }
   }
   std::vector<cv::DMatch> kept;
   for (const auto& candidates : nearest) {
@@ -188,13 +256,31 @@ std::vector<cv::DMatch> FeatureMatcher::match(const Features& current) {
   }
   // Cross-check: the reference feature's own nearest neighbour among the current features must be the
   // query (exact search from the reference side: the current set changes every frame).
+  // With signs, the reference feature's nearest is sought among current features of its own sign.
   const cv::Ptr<cv::BFMatcher> reverse =
       cv::BFMatcher::create(reference_.type == DescriptorType::binary_hamming ? cv::NORM_HAMMING : cv::NORM_L2);
+  std::vector<cv::Mat> masks;
+  cv::Mat same_sign;
+  if (gated) {
+    same_sign = cv::Mat(reference_.descriptors.rows, descriptors.rows, CV_8U);
+    for (int r = 0; r < same_sign.rows; ++r) {
+      for (int c = 0; c < same_sign.cols; ++c) {
+        same_sign.at<std::uint8_t>(r, c) = reference_.laplacian_sign[static_cast<std::size_t>(r)] ==
+                                                   current.laplacian_sign[static_cast<std::size_t>(c)]
+                                               ? 1
+                                               : 0;
+      }
+    }
+  }
   std::vector<cv::DMatch> backwards;
-  reverse->match(reference_.descriptors, descriptors, backwards);
+  reverse->match(reference_.descriptors, descriptors, backwards, same_sign);
+  std::vector<int> nearest_current(static_cast<std::size_t>(reference_.descriptors.rows), -1);
+  for (const cv::DMatch& b : backwards) {
+    nearest_current[static_cast<std::size_t>(b.queryIdx)] = b.trainIdx;
+  }
   std::vector<cv::DMatch> consistent;
   for (const cv::DMatch& m : kept) {
-    if (backwards[static_cast<std::size_t>(m.trainIdx)].trainIdx == m.queryIdx) {
+    if (nearest_current[static_cast<std::size_t>(m.trainIdx)] == m.queryIdx) {
       consistent.push_back(m);
     }
   }

@@ -85,6 +85,7 @@ LandmarkDetector::LandmarkDetector(const cv::Mat& reference, const Quad& ref_cor
     if (!at_scale.descriptors.empty()) {
       rows.push_back(at_scale.descriptors);
     }
+    model.laplacian_sign.insert(model.laplacian_sign.end(), at_scale.laplacian_sign.begin(), at_scale.laplacian_sign.end());
   }
   if (rows.empty()) {
     throw InputError("the poster region of the reference image has no " + params_.features +

@@ -59,8 +59,15 @@ class IntegralImage {
   int rows_ = 0;
 };
 
-// The determinant-of-Hessian response of filter size L (lobe l = L/3) at pixel (x, y), normalized by L².
-double hessian_response(const IntegralImage& ii, int x, int y, int L) {
+// The box-filter second derivatives Dxx, Dyy, Dxy of filter size L (lobe l = L/3) at pixel (x, y),
+// normalized by L².
+struct HessianTerms {
+  double xx = 0.0;
+  double yy = 0.0;
+  double xy = 0.0;
+};
+
+HessianTerms hessian_terms(const IntegralImage& ii, int x, int y, int L) {
   const int l = L / 3;
   const int b = (L - 1) / 2;  // half the filter
   const int w = 2 * l - 1;    // width of the lobes of Dxx / Dyy across their direction
@@ -71,10 +78,13 @@ double hessian_response(const IntegralImage& ii, int x, int y, int L) {
   const double dxy = ii.box(x - l, y - l, l, l) + ii.box(x + 1, y + 1, l, l) - ii.box(x + 1, y - l, l, l) -
                      ii.box(x - l, y + 1, l, l);
   const double inverse_area = 1.0 / (static_cast<double>(L) * L);
-  const double xx = dxx * inverse_area;
-  const double yy = dyy * inverse_area;
-  const double xy = dxy * inverse_area;
-  return xx * yy - 0.81 * xy * xy;
+  return {dxx * inverse_area, dyy * inverse_area, dxy * inverse_area};
+}
+
+// The determinant-of-Hessian response, with the paper's 0.9 weight on Dxy.
+double hessian_response(const IntegralImage& ii, int x, int y, int L) {
+  const HessianTerms h = hessian_terms(ii, x, y, L);
+  return h.xx * h.yy - 0.81 * h.xy * h.xy;
 }
 
 // One octave's response layers: filter size, sampling step and the responses on that step's grid.
@@ -126,6 +136,7 @@ class SurfFeatures final : public FeatureExtractor {
     features.descriptors = cv::Mat(static_cast<int>(features.keypoints.size()), 64, CV_32F);
     for (std::size_t i = 0; i < features.keypoints.size(); ++i) {
       cv::KeyPoint& k = features.keypoints[i];
+      features.laplacian_sign.push_back(static_cast<std::int8_t>(k.class_id));
       const double s = k.size / 20.0;  // size is the 20s descriptor window
       const double angle = params_.upright ? 0.0 : orientation(ii, k.pt.x, k.pt.y, s);
       k.angle = static_cast<float>(angle * 180.0 / std::numbers::pi);
@@ -145,13 +156,13 @@ class SurfFeatures final : public FeatureExtractor {
         layers[static_cast<std::size_t>(i)] = compute_layer(ii, base + i * increment, step);
       }
       for (int i = 1; i <= 2; ++i) {
-        find_maxima(layers[static_cast<std::size_t>(i - 1)], layers[static_cast<std::size_t>(i)],
+        find_maxima(ii, layers[static_cast<std::size_t>(i - 1)], layers[static_cast<std::size_t>(i)],
                     layers[static_cast<std::size_t>(i + 1)], keypoints, octave);
       }
     }
   }
 
-  void find_maxima(const Layer& below, const Layer& middle, const Layer& above, std::vector<cv::KeyPoint>& keypoints,
+  void find_maxima(const IntegralImage& ii, const Layer& below, const Layer& middle, const Layer& above, std::vector<cv::KeyPoint>& keypoints,
                    int octave) const {
     // Stay clear of where the largest filter of the triple leaves the image.
     const int border = (above.filter / 2) / middle.step + 1;
@@ -193,8 +204,10 @@ class SurfFeatures final : public FeatureExtractor {
         const double y = (r + offset.y()) * middle.step;
         const double filter = middle.filter + offset.z() * (above.filter - middle.filter);
         const double s = 1.2 * filter / 9.0;
+        // The sign of the Laplacian (trace of the Hessian) rides in class_id, as in the paper's implementation.
+        const HessianTerms h = hessian_terms(ii, c * middle.step, r * middle.step, middle.filter);
         keypoints.emplace_back(cv::Point2f(static_cast<float>(x), static_cast<float>(y)), static_cast<float>(20.0 * s), -1.0f,
-                               v, octave);
+                               v, octave, h.xx + h.yy >= 0.0 ? 1 : -1);
       }
     }
   }

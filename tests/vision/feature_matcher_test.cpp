@@ -94,6 +94,47 @@ TEST(FeatureMatcher, ExhaustiveBinaryMatchingFindsExactlyTheTwoNearestDistances)
   }
 }
 
+TEST(FeatureMatcher, ComparesSurfFeaturesOnlyWithFeaturesOfTheSameLaplacianSign) {
+  const Pair p = features_of_a_view_pair("surf");
+  ASSERT_EQ(p.ref.laplacian_sign.size(), p.ref.keypoints.size());
+  ASSERT_EQ(p.cur.laplacian_sign.size(), p.cur.keypoints.size());
+  const auto positive = std::count(p.ref.laplacian_sign.begin(), p.ref.laplacian_sign.end(), 1);
+  EXPECT_GT(positive, 0.2 * static_cast<double>(p.ref.keypoints.size()));  // both signs are common
+  EXPECT_LT(positive, 0.8 * static_cast<double>(p.ref.keypoints.size()));
+  FeatureMatcher gated(p.ref, MatchParams{.ratio = 1.0});
+  const auto matches = gated.match(p.cur);
+  ASSERT_EQ(matches.size(), p.cur.keypoints.size());
+  // Each match is the exact nearest neighbour among the reference features of the query's sign.
+  cv::Mat same_sign(p.cur.descriptors.rows, p.ref.descriptors.rows, CV_8U);
+  for (int q = 0; q < same_sign.rows; ++q) {
+    for (int r = 0; r < same_sign.cols; ++r) {
+      same_sign.at<std::uint8_t>(q, r) = p.cur.laplacian_sign[static_cast<std::size_t>(q)] ==
+                                                 p.ref.laplacian_sign[static_cast<std::size_t>(r)]
+                                             ? 1
+                                             : 0;
+    }
+  }
+  cv::BFMatcher opencv(cv::NORM_L2);
+  std::vector<cv::DMatch> expected;
+  opencv.match(p.cur.descriptors, p.ref.descriptors, expected, same_sign);
+  for (std::size_t i = 0; i < matches.size(); ++i) {
+    EXPECT_EQ(matches[i].queryIdx, expected[i].queryIdx);
+    EXPECT_EQ(p.cur.laplacian_sign[static_cast<std::size_t>(matches[i].queryIdx)],
+              p.ref.laplacian_sign[static_cast<std::size_t>(matches[i].trainIdx)]);
+    EXPECT_NEAR(matches[i].distance, expected[i].distance, 1e-5);
+  }
+  // Without signs on the current side every reference feature is a candidate again.
+  Features unsigned_cur = p.cur;
+  unsigned_cur.laplacian_sign.clear();
+  FeatureMatcher plain(p.ref, MatchParams{.ratio = 1.0});
+  std::vector<cv::DMatch> everywhere;
+  opencv.match(p.cur.descriptors, p.ref.descriptors, everywhere);
+  const auto ungated = plain.match(unsigned_cur);
+  for (std::size_t i = 0; i < ungated.size(); ++i) {
+    EXPECT_NEAR(ungated[i].distance, everywhere[i].distance, 1e-5);
+  }
+}
+
 TEST(FeatureMatcher, TheRatioTestKeepsFewerMatches) {
   const Pair p = features_of_a_view_pair("orb");
   FeatureMatcher strict(p.ref, MatchParams{.ratio = 0.6});

@@ -3,6 +3,7 @@
 // Local features behind one interface, chosen by name (THESIS §3, Chapter 1's comparison). Images are 8-bit
 // grey; keypoints and descriptors are OpenCV's types so that any OpenCV matcher takes them.
 
+#include <cstdint>
 #include <memory>
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
@@ -20,6 +21,10 @@ struct Features {
   std::vector<cv::KeyPoint> keypoints;
   cv::Mat descriptors;
   DescriptorType type = DescriptorType::float_l2;
+  /// The sign (±1) of the Laplacian (trace of the Hessian) at each keypoint, for detectors that have it
+  /// (SURF): a bright blob on a dark background never matches a dark one on a bright background, so the
+  /// matcher compares only features of equal sign. Empty when the detector gives none.
+  std::vector<std::int8_t> laplacian_sign;
 };
 
 struct FeatureParams {

@@ -5,6 +5,8 @@
 // (randomized k-d trees for float descriptors, LSH for binary ones), filtered by Lowe's ratio test and,
 // optionally, a cross-check. Exhaustive binary matching is our own: exact, with the FREAK cascade's early
 // exit (a candidate is dropped once its distance over the first 128-bit stages reaches the second-best).
+// Features that carry the sign of the Laplacian (SURF) are compared only with features of the same sign,
+// as in the SURF paper: two indexes, half the comparisons.
 
 #include <cstdint>
 #include <opencv2/core/types.hpp>
@@ -52,9 +54,15 @@ class FeatureMatcher {
  private:
   Features reference_;
   MatchParams params_;
-  cv::Ptr<cv::DescriptorMatcher> matcher_;   // OpenCV's search; null for exhaustive binary matching
-  int words_ = 0;                            // 64-bit words per binary descriptor (zero-padded)
-  std::vector<std::uint64_t> packed_reference_;
+  // A searchable part of the reference: all of it, or the features of one sign of the Laplacian.
+  struct Index {
+    std::vector<int> rows;                   // reference rows it holds
+    cv::Mat descriptors;                     // those rows
+    cv::Ptr<cv::DescriptorMatcher> matcher;  // OpenCV's search; null for exhaustive binary matching
+    std::vector<std::uint64_t> packed;       // exhaustive binary matching: the rows in zero-padded 64-bit words
+  };
+  int words_ = 0;               // 64-bit words per binary descriptor
+  std::vector<Index> indexes_;  // one; or two, [0] negative and [1] positive Laplacian
 };
 
 }  // namespace vsnav::vision
