@@ -6,6 +6,8 @@
 //                                                vpTemplateTrackerSSDInverseCompositional (SL3 warp, sampling 2,
 //                                                2-level pyramid), when ViSP is installed (a bench-only dependency)
 //   poster detection (multi-scale ORB model) vs  SIFT features + matching + RANSAC on the same frames
+//   matching ORB, FREAK (ours: exact Hamming   vs  cv::BFMatcher knnMatch, same descriptors, same ratio test
+//   search, cascade exit), SURF (sign-gated)
 //   Oxford graf1 → graf3, `--model full`     vs  SIFT + ratio test + cv::findHomography (RANSAC), when
 //                                                opencv-doc's sample images are installed
 // Counters give the accuracy each method reached (corner error p95, rate of correct models, detection
@@ -24,6 +26,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
@@ -40,6 +43,7 @@
 #include "vsnav/vision/synthetic_views.hpp"
 #include "vision/planted_matches.hpp"
 #include "vsnav/vision/esm_tracker.hpp"
+#include "vsnav/vision/feature_extractor.hpp"
 #include "vsnav/vision/feature_matcher.hpp"
 #include "vsnav/vision/homography_accuracy.hpp"
 #include "vsnav/vision/image_io.hpp"
@@ -375,6 +379,68 @@ void BM_DetectPoster_Baseline_Sift(benchmark::State& state) {
 }
 BENCHMARK(BM_DetectPoster_Baseline_Sift)->Unit(benchmark::kMillisecond);
 
+// ---- Matching one view's features against a reference's (a 640 × 480 poster, then turned by 0.1 rad,
+// scaled by 0.9 and noisy): our matcher against OpenCV's exhaustive one with the same ratio test.
+struct MatchingPair {
+  Features ref;
+  Features cur;
+};
+
+const MatchingPair& matching_pair(const std::string& name) {
+  static std::map<std::string, MatchingPair> pairs;
+  auto found = pairs.find(name);
+  if (found == pairs.end()) {
+    const cv::Mat poster = procedural_poster(640, 480, 5);
+    Eigen::Matrix3d H;
+    H << 0.9, -0.1, 40.0, 0.1, 0.9, 10.0, 0.0, 0.0, 1.0;
+    const auto extractor = make_feature_extractor(name);
+    found = pairs.emplace(name, MatchingPair{extractor->extract(poster),
+                                             extractor->extract(render_view(poster, H, 640, 480, 1.0, 6))}).first;
+  }
+  return found->second;
+}
+
+void run_our_matching(benchmark::State& state, const std::string& name) {
+  const MatchingPair& p = matching_pair(name);
+  FeatureMatcher matcher(p.ref);
+  std::size_t kept = 0;
+  for (auto _ : state) {
+    kept = matcher.match(p.cur).size();
+    benchmark::DoNotOptimize(kept);
+  }
+  state.counters["matches"] = static_cast<double>(kept);
+  state.counters["comparisons_M"] = static_cast<double>(p.ref.keypoints.size() * p.cur.keypoints.size()) * 1e-6;
+}
+
+void run_opencv_matching(benchmark::State& state, const std::string& name) {
+  const MatchingPair& p = matching_pair(name);
+  const auto matcher = cv::BFMatcher::create(p.ref.type == DescriptorType::binary_hamming ? cv::NORM_HAMMING : cv::NORM_L2);
+  std::size_t kept = 0;
+  for (auto _ : state) {
+    std::vector<std::vector<cv::DMatch>> nearest;
+    matcher->knnMatch(p.cur.descriptors, p.ref.descriptors, nearest, 2);
+    kept = 0;
+    for (const auto& n : nearest) {
+      kept += n.size() == 2 && n[0].distance < 0.8f * n[1].distance ? 1 : 0;
+    }
+    benchmark::DoNotOptimize(kept);
+  }
+  state.counters["matches"] = static_cast<double>(kept);
+}
+
+void BM_MatchOrb(benchmark::State& state) { run_our_matching(state, "orb"); }
+BENCHMARK(BM_MatchOrb)->Unit(benchmark::kMillisecond);
+void BM_MatchOrb_Baseline_OpenCvBruteForce(benchmark::State& state) { run_opencv_matching(state, "orb"); }
+BENCHMARK(BM_MatchOrb_Baseline_OpenCvBruteForce)->Unit(benchmark::kMillisecond);
+void BM_MatchFreak(benchmark::State& state) { run_our_matching(state, "freak"); }
+BENCHMARK(BM_MatchFreak)->Unit(benchmark::kMillisecond);
+void BM_MatchFreak_Baseline_OpenCvBruteForce(benchmark::State& state) { run_opencv_matching(state, "freak"); }
+BENCHMARK(BM_MatchFreak_Baseline_OpenCvBruteForce)->Unit(benchmark::kMillisecond);
+void BM_MatchSurf(benchmark::State& state) { run_our_matching(state, "surf"); }
+BENCHMARK(BM_MatchSurf)->Unit(benchmark::kMillisecond);
+void BM_MatchSurf_Baseline_OpenCvBruteForce(benchmark::State& state) { run_opencv_matching(state, "surf"); }
+BENCHMARK(BM_MatchSurf_Baseline_OpenCvBruteForce)->Unit(benchmark::kMillisecond);
+
 // ---- Real images: the Oxford graf1 → graf3 pair (a ~40° change of viewpoint on a painted wall) with its
 // published ground truth, from Debian's opencv-doc. The directory can be moved with VSNAV_OPENCV_SAMPLES.
 struct GrafPair {
@@ -459,11 +525,20 @@ void register_graf_benchmarks() {
                 opencv_samples_directory().string().c_str());
     return;
   }
+  // ORB (3000 features: 500 cover too little of graf1 for the ESM region), then the robust ESM refinement.
   ImagePairParams ours;
   ours.features = "orb";
   ours.feature_params.max_features = 3000;
   benchmark::RegisterBenchmark("BM_GrafHomography", BM_GrafHomography, *pair, ours)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_GrafHomography_Baseline_SiftRansac", BM_GrafHomography_Baseline_SiftRansac, *pair)
+      ->Unit(benchmark::kMillisecond);
+  // FREAK (ours): slower than ORB, but matched over more of graf1 (ORB's matches stop short of the
+  // foreshortened right side), so the ESM region is larger and its extrapolation to the corners better.
+  ImagePairParams freak;
+  freak.features = "freak";
+  freak.feature_params.max_features = 1500;
+  benchmark::RegisterBenchmark("BM_GrafHomographyFreak", BM_GrafHomography, *pair, freak)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_GrafHomographyFreak_Baseline_SiftRansac", BM_GrafHomography_Baseline_SiftRansac, *pair)
       ->Unit(benchmark::kMillisecond);
 }
 
