@@ -172,6 +172,24 @@ TEST_F(EsmTrackerTest, ReportsALostTrackWhenThePosterIsOccluded) {
   EXPECT_LT(result.zncc, 0.7);
 }
 
+// graf1's car in miniature: a textured box covers a fifth of the poster in the current image only. Least
+// squares is pulled by it; Tukey's biweight gives its pixels no weight and stays sub-pixel.
+TEST_F(EsmTrackerTest, TheRobustCostIgnoresAnOccluderThatLeastSquaresFollows) {
+  const Eigen::Matrix3d truth = view_change(0.9, 0.05, 1e-4, 0.0, 10.0, -5.0);
+  cv::Mat current = view(truth, 1.0);
+  const cv::Mat box = procedural_poster(640, 480, 4321);
+  const cv::Rect hidden(180, 250, 140, 160);  // bottom-left part of the poster's image
+  box(hidden).copyTo(current(hidden));
+  const Eigen::Matrix3d guess = view_change(0.91, 0.04, 1e-4, 0.0, 12.0, -3.0);
+  EsmTracker plain(reference_, ref_corners_);
+  EsmTracker robust(reference_, ref_corners_, EsmParams{.robust_cutoff = 4.685});
+  const EsmResult least_squares = plain.track(current, guess);
+  const EsmResult tukey = robust.track(current, guess);
+  EXPECT_EQ(tukey.status, TrackStatus::tracked);
+  EXPECT_LT(corner_error(tukey.cur_H_ref, truth), 0.3);
+  EXPECT_GT(corner_error(least_squares.cur_H_ref, truth), 2.0 * corner_error(tukey.cur_H_ref, truth));
+}
+
 TEST_F(EsmTrackerTest, ReportsALostTrackWhereThereIsNoPoster) {
   EsmTracker tracker(reference_, ref_corners_);
   const cv::Mat elsewhere = procedural_poster(640, 480, 555);
@@ -204,6 +222,8 @@ TEST(EsmParams, RejectsOutOfRangeValuesNamingTheKey) {
   params = EsmParams{};
   params.min_visible_fraction = 0.0;
   EXPECT_THAT([&] { params.validate(); }, ThrowsMessage<ConfigError>(HasSubstr("esm.min_visible_fraction")));
+  params = EsmParams{.robust_cutoff = 0.5};
+  EXPECT_THAT([&] { params.validate(); }, ThrowsMessage<ConfigError>(HasSubstr("esm.robust_cutoff")));
 }
 
 }  // namespace
