@@ -11,7 +11,9 @@ target_include_directories(vsnav_laser_bench PRIVATE "${PROJECT_SOURCE_DIR}/test
 target_link_libraries(vsnav_laser_bench PRIVATE vsnav::laser opencv_core opencv_imgproc benchmark::benchmark)
 vsnav_warnings(vsnav_laser_bench)
 
-add_executable(vsnav_sim_bench sim_bench.cpp)
+# The renderer's baseline is the previous renderer the tests keep as their oracle (tests/sim).
+add_executable(vsnav_sim_bench sim_bench.cpp "${PROJECT_SOURCE_DIR}/tests/sim/previous_renderer.cpp")
+target_include_directories(vsnav_sim_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 target_link_libraries(vsnav_sim_bench PRIVATE vsnav::sim opencv_core opencv_imgproc benchmark::benchmark)
 vsnav_warnings(vsnav_sim_bench)
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "ratio_reporter.hpp"
+#include "sim/previous_renderer.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/sim/camera_renderer.hpp"
 #include "vsnav/sim/laser_simulator.hpp"
@@ -61,6 +62,31 @@ void BM_RenderCamera(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RenderCamera)->Unit(benchmark::kMillisecond);
+
+// The renderer before issue #7's speed work, the tests' oracle: same images, the ratio is the speed-up.
+void BM_RenderCamera_Baseline_PreviousRenderer(benchmark::State& state) {
+  const vsnav::testutil::PreviousCameraRenderer renderer(render_world(), kCamera);
+  cv::Mat image;
+  for (auto _ : state) {
+    renderer.render(kViewpoint, image);
+    benchmark::DoNotOptimize(image.data);
+  }
+}
+BENCHMARK(BM_RenderCamera_Baseline_PreviousRenderer)->Unit(benchmark::kMillisecond);
+
+// A frame's sensor effects while turning at 0.5 rad/s: motion blur, exposure, Gaussian noise of σ = 2.
+void BM_CameraEffects(benchmark::State& state) {
+  const cv::Mat rendered = CameraRenderer(render_world(), kCamera).render(kViewpoint);
+  CameraConfig config;
+  std::mt19937_64 rng(3);
+  cv::Mat image;
+  for (auto _ : state) {
+    rendered.copyTo(image);
+    apply_camera_effects(image, config, 0.5, rng);
+    benchmark::DoNotOptimize(image.data);
+  }
+}
+BENCHMARK(BM_CameraEffects)->Unit(benchmark::kMillisecond);
 
 // Every pixel's 3-D ray against every wall rectangle, the poster and every obstacle; the nearest hit wins.
 // Flat shading except the poster, which is sampled bilinearly: less than the renderer draws.

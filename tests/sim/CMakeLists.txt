@@ -4,6 +4,8 @@ vsnav_add_test_executable(vsnav_sim_tests
   SOURCES
     ray_intersection_test.cpp
     camera_renderer_test.cpp
+    camera_renderer_equivalence_test.cpp
+    previous_renderer.cpp
     laser_simulator_test.cpp
     unicycle_motion_test.cpp
     odometry_model_test.cpp

@@ -1,0 +1,455 @@
+#include "sim/previous_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "vsnav/error.hpp"
+#include "vsnav/geometry/angle.hpp"
+#include "vsnav/geometry/se3.hpp"
+#include "vsnav/sim/procedural_texture.hpp"
+#include "vsnav/sim/ray_intersection.hpp"
+
+namespace vsnav::testutil {
+
+using namespace vsnav::sim;
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kWallTexel = 0.01;         // [m] finest wall texel; coarser for very long walls
+constexpr int kMaxStripTexels = 1 << 16;    // texels along all walls together
+constexpr double kFloorTexel = 0.02;        // [m]
+constexpr int kFloorTile = 1024;            // [texel] periodic floor tile: 20.48 m before it repeats
+constexpr double kWallMean = 175.0;         // [grey] plaster
+constexpr double kWallAmplitude = 22.0;     // [grey]
+constexpr double kFloorMean = 105.0;        // [grey]
+constexpr double kFloorAmplitude = 30.0;    // [grey]
+constexpr double kCeilingGrey = 215.0;      // [grey]
+// Direction of the light on the floor plane: walls and box sides facing it are brighter.
+const Eigen::Vector2d kLight = Eigen::Vector2d(0.6, 0.8);
+
+float side_shade(const Eigen::Vector2d& normal, double ambient) {
+  return static_cast<float>(ambient + (1.0 - ambient) * std::abs(normal.normalized().dot(kLight)));
+}
+
+std::uint8_t to_grey(double value) {
+  return static_cast<std::uint8_t>(std::clamp(value + 0.5, 0.0, 255.0));
+}
+
+// Bilinear sample of a CV_32F image (at least 2 × 2) at (x, y) in pixel-centre coordinates, clamped to the border.
+float sample_bilinear(const cv::Mat& image, double x, double y) {
+  x = std::clamp(x, 0.0, image.cols - 1.0);
+  y = std::clamp(y, 0.0, image.rows - 1.0);
+  const int x0 = std::min(static_cast<int>(x), image.cols - 2);
+  const int y0 = std::min(static_cast<int>(y), image.rows - 2);
+  const float fx = static_cast<float>(x - x0);
+  const float fy = static_cast<float>(y - y0);
+  const float* row0 = image.ptr<float>(y0);
+  const float* row1 = image.ptr<float>(y0 + 1);
+  const float top = row0[x0] + fx * (row0[x0 + 1] - row0[x0]);
+  const float bottom = row1[x0] + fx * (row1[x0 + 1] - row1[x0]);
+  return top + fy * (bottom - top);
+}
+
+double cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
+
+// Ray parameter and line position of the ray's crossing with the infinite line a + s (b − a).
+bool intersect_line(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction, const Eigen::Vector2d& a,
+                    const Eigen::Vector2d& b, double& t, double& s) {
+  const Eigen::Vector2d edge = b - a;
+  const double denominator = cross(direction, edge);
+  if (denominator == 0.0) {
+    return false;
+  }
+  const Eigen::Vector2d to_a = a - origin;
+  t = cross(to_a, edge) / denominator;
+  s = cross(to_a, direction) / denominator;
+  return true;
+}
+
+}  // namespace
+
+// Per-row values of a frame: the floor's depth [m] and shading (grey = offset + gain · texture), and the
+// ceiling's grey.
+struct PreviousCameraRenderer::RowTables {
+  std::vector<float> floor_depth;
+  std::vector<float> floor_gain;
+  std::vector<float> floor_offset;
+  std::vector<std::uint8_t> ceiling_grey;
+};
+
+// What a column needs besides its ray, allocated once per frame: the rows already painted and the obstacles
+// along the ray.
+struct PreviousCameraRenderer::Candidate {
+  const ObstacleSurface* surface;
+  RayInterval interval;
+};
+struct PreviousCameraRenderer::ColumnScratch {
+  std::vector<std::uint8_t> painted;
+  std::vector<Candidate> candidates;
+};
+
+// One image column: its ray on the floor plan, origin at the optical centre, scaled so that the ray
+// parameter is the depth Z along the optical axis.
+struct PreviousCameraRenderer::ColumnRay {
+  Eigen::Vector2d origin;     // [m] optical centre
+  Eigen::Vector2d direction;  // forward + x_n · right
+  Eigen::Vector2d forward;    // unit optical axis
+  Eigen::Vector2d right;      // unit image x axis
+  double u;                   // [px] column centre
+};
+
+PreviousCameraRenderer::PreviousCameraRenderer(const World& world, const geometry::PinholeCamera& camera,
+                               const SceneAppearance& appearance)
+    : camera_(camera), appearance_(appearance), wall_height_(world.wall_height) {
+  if (camera.intrinsics().skew != 0.0) {
+    throw InputError("previous camera renderer: the camera must have zero skew (got " +
+                     std::to_string(camera.intrinsics().skew) + " px)");
+  }
+  if (!(appearance.texture_contrast >= 0.0) || !(appearance.near_plane > 0.0)) {
+    throw InputError("previous camera renderer: texture_contrast must be ≥ 0 and near_plane > 0 m");
+  }
+  if (!(world.wall_height > 0.0)) {
+    throw InputError("previous camera renderer: wall_height must be > 0 m");
+  }
+
+  // The walls share one strip of wall texture, box faces and cylinder sides another, each surface on its own
+  // stretch of its strip so that no two look alike. Two strips: adding an obstacle leaves the walls unchanged.
+  double wall_length = 0.0;
+  for (const WallSegment& segment : world.wall_segments()) {
+    wall_length += (segment.b - segment.a).norm();
+  }
+  texel_ = std::max(kWallTexel, wall_length / kMaxStripTexels);
+
+  double offset = 0.0;
+  for (const WallSegment& segment : world.wall_segments()) {
+    const Eigen::Vector2d along = segment.b - segment.a;
+    const double length = along.norm();
+    walls_.push_back({segment.a, segment.b, offset / texel_, length, side_shade({-along.y(), along.x()}, 0.7)});
+    offset += length;
+  }
+  double obstacle_offset = 0.0;
+  std::mt19937_64 albedo_rng(world.texture_seed ^ 0x0b5fac1e5ULL);
+  for (const Obstacle& obstacle : world.obstacles) {
+    const float albedo = static_cast<float>(std::uniform_real_distribution<double>(0.55, 0.85)(albedo_rng));
+    obstacles_.push_back({obstacle, obstacle_height(obstacle), albedo, obstacle_offset / texel_});
+    if (const auto* box = std::get_if<BoxObstacle>(&obstacle)) {
+      obstacle_offset += 2.0 * (box->size.x() + box->size.y());
+    } else {
+      obstacle_offset += 2.0 * geometry::pi * std::get<CylinderObstacle>(obstacle).radius;
+    }
+  }
+
+  const double contrast = appearance.texture_contrast;
+  const int height_texels = std::max(2, static_cast<int>(std::ceil(world.wall_height / texel_)) + 2);
+  // Finest features 4 cm: finer ones would alias on distant walls, which have no mip-map.
+  const int finest_cell = std::max(1, static_cast<int>(std::lround(0.04 / texel_)));
+  const auto strip = [&](double length, std::uint64_t seed) {
+    return make_value_noise(seed, std::max(2, static_cast<int>(std::ceil(length / texel_)) + 2), height_texels,
+                            finest_cell, kWallMean, kWallAmplitude * contrast);
+  };
+  wall_strip_ = strip(offset, world.texture_seed);
+  obstacle_strip_ = strip(obstacle_offset, world.texture_seed + 2);
+  floor_tile_ = make_value_noise(world.texture_seed + 1, kFloorTile, kFloorTile, 4, kFloorMean,
+                                 kFloorAmplitude * contrast);
+
+  for (const Poster& poster : world.posters) {
+    if (poster.texture.type() != CV_8UC1 || poster.texture.cols < 2 || poster.texture.rows < 2) {
+      throw InputError("previous camera renderer: poster '" + poster.id + "' needs an 8-bit grey texture of at least 2 x 2 px");
+    }
+    const auto corners = poster.corners();
+    PosterSurface surface;
+    surface.left = corners[3].head<2>();
+    surface.right = corners[2].head<2>();
+    surface.normal = poster.normal();
+    surface.bottom = corners[3].z();
+    surface.top = corners[0].z();
+    cv::Mat base;
+    poster.texture.convertTo(base, CV_32F);
+    surface.mip.push_back(base);
+    // Each level by area averaging from the base: its texels tile the poster exactly (also for odd sizes, where
+    // a pyramid of halvings would shift), so texture coordinates mean the same point on every level.
+    for (int factor = 2; base.cols / factor >= 2 && base.rows / factor >= 2; factor *= 2) {
+      cv::Mat level;
+      cv::resize(base, level, cv::Size(base.cols / factor, base.rows / factor), 0, 0, cv::INTER_AREA);
+      surface.mip.push_back(level);
+    }
+    posters_.push_back(std::move(surface));
+  }
+}
+
+cv::Mat PreviousCameraRenderer::render(const LevelCameraPose& pose) const {
+  cv::Mat image;
+  render(pose, image);
+  return image;
+}
+
+void PreviousCameraRenderer::render(const LevelCameraPose& pose, cv::Mat& image) const {
+  if (!(pose.height > 0.0 && pose.height < wall_height_)) {
+    throw InputError("previous camera renderer: the camera height must be in (0, wall_height = " +
+                     std::to_string(wall_height_) + ") m (got " + std::to_string(pose.height) + ")");
+  }
+  const int width = camera_.width();
+  const int height = camera_.height();
+  const auto& k = camera_.intrinsics();
+
+  // Floor and ceiling depend on the row only (a level camera): their depth and shading, once per frame.
+  RowTables tables;
+  tables.floor_depth.resize(height);
+  tables.floor_gain.resize(height);
+  tables.floor_offset.resize(height);
+  tables.ceiling_grey.resize(height);
+  for (int v = 0; v < height; ++v) {
+    const double below = v - k.vc;
+    const double ceiling_depth = below < 0.0 ? k.fv * (wall_height_ - pose.height) / -below : kInfinity;
+    tables.ceiling_grey[v] = to_grey(kCeilingGrey * (0.8 + 0.2 * std::exp(-ceiling_depth / 4.0)));
+    const double depth = below > 0.0 ? k.fv * pose.height / below : 0.0;
+    // Far floor fades to its mean: there one pixel covers many texels and the texture would alias.
+    const double detail = std::clamp(1.0 - depth / 12.0, 0.0, 1.0);
+    const double shade = 0.6 + 0.4 * std::exp(-depth / 6.0);
+    tables.floor_depth[v] = static_cast<float>(depth);
+    tables.floor_gain[v] = static_cast<float>(shade * detail);
+    tables.floor_offset[v] = static_cast<float>(shade * kFloorMean * (1.0 - detail));
+  }
+
+  // Rendered column by column into a transposed buffer (each column contiguous), transposed at the end.
+  cv::Mat columns(width, height, CV_8U);
+  ColumnScratch scratch;
+  scratch.painted.resize(height);
+  scratch.candidates.reserve(obstacles_.size());
+  const double heading = pose.world_T_camera.theta;
+  const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
+  const Eigen::Vector2d right(std::sin(heading), -std::cos(heading));
+  const Eigen::Vector2d origin = pose.world_T_camera.translation();
+  for (int u = 0; u < width; ++u) {
+    const double xn = (u - k.uc) / k.fu;
+    const ColumnRay ray{origin, forward + xn * right, forward, right, static_cast<double>(u)};
+    render_column(pose, ray, tables, scratch, columns.ptr<std::uint8_t>(u));
+  }
+  cv::transpose(columns, image);
+}
+
+void PreviousCameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay& ray, const RowTables& tables,
+                                   ColumnScratch& scratch, std::uint8_t* out) const {
+  std::uint8_t* painted = scratch.painted.data();
+  const int rows = camera_.height();
+  const auto& k = camera_.intrinsics();
+  const double camera_height = pose.height;
+  const double near = appearance_.near_plane;
+  std::memset(painted, 0, static_cast<std::size_t>(rows));
+  // Image row of the point at depth z_depth and height z [m]: v = v_c + f_v (h − z) / Z.
+  const auto row_at = [&](double depth, double z) { return k.vc + k.fv * (camera_height - z) / depth; };
+  const auto first_row = [&](double v) { return std::max(0, static_cast<int>(std::ceil(v))); };
+  const auto last_row = [&](double v) { return std::min(rows - 1, static_cast<int>(std::floor(v))); };
+
+  // The nearest wall along the column's ray.
+  double wall_depth = kInfinity;
+  const Wall* wall = nullptr;
+  double wall_s = 0.0;
+  for (const Wall& candidate : walls_) {
+    const auto hit = intersect_ray_segment(ray.origin, ray.direction, candidate.a, candidate.b);
+    if (hit && hit->t > near && hit->t < wall_depth) {
+      wall_depth = hit->t;
+      wall = &candidate;
+      wall_s = hit->s;
+    }
+  }
+
+  // Obstacles nearer than the wall, drawn front to back: each paints only rows nothing nearer has painted.
+  std::vector<Candidate>& nearest = scratch.candidates;
+  nearest.clear();
+  for (const ObstacleSurface& surface : obstacles_) {
+    const auto interval = intersect_ray_obstacle(ray.origin, ray.direction, surface.shape);
+    if (interval && interval->t_exit > near && interval->t_enter < wall_depth) {
+      nearest.push_back({&surface, *interval});
+    }
+  }
+  std::sort(nearest.begin(), nearest.end(),
+            [](const Candidate& a, const Candidate& b) { return a.interval.t_enter < b.interval.t_enter; });
+  for (const Candidate& candidate : nearest) {
+    const ObstacleSurface& surface = *candidate.surface;
+    const double enter = std::max(candidate.interval.t_enter, near);
+    const double exit = candidate.interval.t_exit;
+    const double top = surface.height;
+    // The side facing the camera: texture from the strip, shaded by its orientation.
+    const Eigen::Vector2d hit = ray.origin + enter * ray.direction;
+    double along = 0.0;
+    if (const auto* box = std::get_if<BoxObstacle>(&surface.shape)) {
+      const Eigen::Vector2d local = geometry::Pose2{box->center.x(), box->center.y(), box->yaw}.inverse() * hit;
+      along = local.x() + local.y() + 0.5 * (box->size.x() + box->size.y());
+    } else {
+      const auto& cylinder = std::get<CylinderObstacle>(surface.shape);
+      const Eigen::Vector2d radial = hit - cylinder.center;
+      along = cylinder.radius * (std::atan2(radial.y(), radial.x()) + geometry::pi);
+    }
+    const float shade = surface.albedo * side_shade(candidate.interval.enter_normal, 0.55);
+    const std::uint8_t* strip = obstacle_strip_.ptr<std::uint8_t>(
+        std::clamp(static_cast<int>(surface.texture_offset + along / texel_), 0, obstacle_strip_.rows - 1));
+    const int v_first = first_row(row_at(enter, top));
+    const int v_last = last_row(row_at(enter, 0.0));
+    for (int v = v_first; v <= v_last; ++v) {
+      if (painted[v] == 0) {
+        const double z = camera_height - (v - k.vc) * enter / k.fv;
+        const int texel = std::clamp(static_cast<int>((wall_height_ - z) / texel_), 0, obstacle_strip_.cols - 1);
+        out[v] = to_grey(shade * strip[texel]);
+        painted[v] = 1;
+      }
+    }
+    // The top, seen from above: lit from the ceiling, brighter than the sides.
+    if (camera_height > top) {
+      const std::uint8_t top_grey = to_grey(surface.albedo * 0.95 * kWallMean);
+      for (int v = first_row(row_at(exit, top)); v < v_first && v < rows; ++v) {
+        if (painted[v] == 0) {
+          out[v] = top_grey;
+          painted[v] = 1;
+        }
+      }
+    }
+  }
+
+  // Ceiling above the wall, floor below it; both shaded by their depth, which depends on the row only.
+  const double wall_top = std::isfinite(wall_depth) ? row_at(wall_depth, wall_height_) : k.vc;
+  const double wall_bottom = std::isfinite(wall_depth) ? row_at(wall_depth, 0.0) : k.vc;
+  const int ceiling_last = std::min(rows - 1, static_cast<int>(std::ceil(wall_top)) - 1);
+  for (int v = 0; v <= ceiling_last; ++v) {
+    if (painted[v] == 0) {
+      out[v] = tables.ceiling_grey[v];
+    }
+  }
+  const double step_x = ray.direction.x() / kFloorTexel;
+  const double step_y = ray.direction.y() / kFloorTexel;
+  const double origin_x = ray.origin.x() / kFloorTexel;
+  const double origin_y = ray.origin.y() / kFloorTexel;
+  const auto floor_grey = [&](int v) {
+    const float depth = tables.floor_depth[v];
+    if (!(depth > 0.0f)) {
+      return 0.6f * static_cast<float>(kFloorMean);  // the horizon of an open world: the floor infinitely far
+    }
+    const double texel_x = origin_x + depth * step_x;
+    const double texel_y = origin_y + depth * step_y;
+    const double fx = std::floor(texel_x);
+    const double fy = std::floor(texel_y);
+    const int x0 = static_cast<int>(static_cast<long long>(fx) & (kFloorTile - 1));
+    const int y0 = static_cast<int>(static_cast<long long>(fy) & (kFloorTile - 1));
+    const int x1 = (x0 + 1) & (kFloorTile - 1);
+    const int y1 = (y0 + 1) & (kFloorTile - 1);
+    const float ax = static_cast<float>(texel_x - fx);
+    const float ay = static_cast<float>(texel_y - fy);
+    const std::uint8_t* r0 = floor_tile_.ptr<std::uint8_t>(y0);
+    const std::uint8_t* r1 = floor_tile_.ptr<std::uint8_t>(y1);
+    const float top = r0[x0] + ax * (r0[x1] - r0[x0]);
+    const float sample = top + ay * (r1[x0] + ax * (r1[x1] - r1[x0]) - top);
+    return tables.floor_offset[v] + tables.floor_gain[v] * sample;
+  };
+  for (int v = std::max(0, static_cast<int>(std::floor(wall_bottom)) + 1); v < rows; ++v) {
+    if (painted[v] == 0) {
+      out[v] = to_grey(floor_grey(v));
+    }
+  }
+
+  if (wall == nullptr) {
+    return;
+  }
+  // The wall: one column of the strip, bilinear between the two strip rows around the hit.
+  const double strip_position = std::clamp(wall->texture_offset + wall_s * wall->length / texel_, 0.0,
+                                           wall_strip_.rows - 1.001);
+  const int strip_row = static_cast<int>(strip_position);
+  const float strip_weight = static_cast<float>(strip_position - strip_row);
+  const std::uint8_t* strip0 = wall_strip_.ptr<std::uint8_t>(strip_row);
+  const std::uint8_t* strip1 = wall_strip_.ptr<std::uint8_t>(std::min(strip_row + 1, wall_strip_.rows - 1));
+  const int wall_first = first_row(wall_top);
+  const int wall_last = last_row(wall_bottom);
+  // Texel along the height as a linear function of the row: (H − z(v)) / texel.
+  const double texel_at_row0 = (wall_height_ - camera_height - k.vc * wall_depth / k.fv) / texel_;
+  const double texel_per_row = wall_depth / (k.fv * texel_);
+  const int texel_last = wall_strip_.cols - 2;
+  const auto wall_grey = [&](int v) {
+    const double texel = std::clamp(texel_at_row0 + v * texel_per_row, 0.0, static_cast<double>(texel_last));
+    const int i = static_cast<int>(texel);
+    const float f = static_cast<float>(texel - i);
+    const float a = strip0[i] + f * (strip0[i + 1] - strip0[i]);
+    const float b = strip1[i] + f * (strip1[i + 1] - strip1[i]);
+    return wall->shade * (a + strip_weight * (b - a));
+  };
+  for (int v = wall_first; v <= wall_last; ++v) {
+    if (painted[v] == 0) {
+      out[v] = to_grey(wall_grey(v));
+    }
+  }
+  // The rows that hold the wall's top and bottom edges: blended by the fraction of the pixel the wall covers,
+  // so that the lines where walls meet floor and ceiling are not staircases.
+  const int bottom_row = static_cast<int>(std::lround(wall_bottom));
+  if (bottom_row >= 0 && bottom_row < rows && painted[bottom_row] == 0) {
+    const double coverage = std::clamp(wall_bottom - (bottom_row - 0.5), 0.0, 1.0);
+    out[bottom_row] = to_grey(coverage * wall_grey(bottom_row) + (1.0 - coverage) * floor_grey(bottom_row));
+  }
+  const int top_row = static_cast<int>(std::lround(wall_top));
+  if (top_row >= 0 && top_row < rows && painted[top_row] == 0) {
+    const double coverage = std::clamp((top_row + 0.5) - wall_top, 0.0, 1.0);
+    out[top_row] = to_grey(coverage * wall_grey(top_row) + (1.0 - coverage) * tables.ceiling_grey[top_row]);
+  }
+
+  // Posters on the visible wall, blended over it by the fraction of each pixel they cover.
+  for (const PosterSurface& poster : posters_) {
+    if (poster.normal.dot(ray.origin - poster.left) <= 0.0) {
+      continue;  // seen from behind
+    }
+    double depth = 0.0;
+    double s = 0.0;
+    if (!intersect_line(ray.origin, ray.direction, poster.left, poster.right, depth, s) || depth <= near ||
+        depth > wall_depth * (1.0 + 1e-9) + 1e-3) {
+      continue;
+    }
+    // Horizontal coverage from the image columns of its vertical edges (a level camera keeps them vertical).
+    const auto edge_column = [&](const Eigen::Vector2d& end, double behind_value) {
+      const Eigen::Vector2d offset = end - ray.origin;
+      const double end_depth = offset.dot(ray.forward);
+      return end_depth <= near ? behind_value : k.uc + k.fu * offset.dot(ray.right) / end_depth;
+    };
+    const double u_min = edge_column(poster.left, -kInfinity);
+    const double u_max = edge_column(poster.right, kInfinity);
+    const double coverage_u = std::clamp(std::min(ray.u + 0.5, u_max) - std::max(ray.u - 0.5, u_min), 0.0, 1.0);
+    if (coverage_u <= 0.0) {
+      continue;
+    }
+    s = std::clamp(s, 0.0, 1.0);
+    // Mip level from the texels per pixel, the larger of the horizontal and the vertical rates.
+    double next_depth = 0.0;
+    double next_s = 0.0;
+    intersect_line(ray.origin, ray.direction + ray.right / k.fu, poster.left, poster.right, next_depth, next_s);
+    const double v_top = row_at(depth, poster.top);
+    const double v_bottom = row_at(depth, poster.bottom);
+    const cv::Mat& base = poster.mip.front();
+    const double rate = std::max(std::abs(next_s - s) * base.cols, base.rows / (v_bottom - v_top));
+    const double level = std::clamp(std::log2(std::max(rate, 1.0)), 0.0, poster.mip.size() - 1.0);
+    const int level0 = static_cast<int>(level);
+    const int level1 = std::min(level0 + 1, static_cast<int>(poster.mip.size()) - 1);
+    const float level_weight = static_cast<float>(level - level0);
+    const cv::Mat& mip0 = poster.mip[level0];
+    const cv::Mat& mip1 = poster.mip[level1];
+    const int v_first = std::max(0, static_cast<int>(std::ceil(v_top - 0.5)));
+    const int v_last = std::min(rows - 1, static_cast<int>(std::floor(v_bottom + 0.5)));
+    for (int v = v_first; v <= v_last; ++v) {
+      if (painted[v] != 0) {
+        continue;
+      }
+      const double coverage = coverage_u * std::clamp(std::min(v + 0.5, v_bottom) - std::max(v - 0.5, v_top), 0.0, 1.0);
+      if (coverage <= 0.0) {
+        continue;
+      }
+      const double z = camera_height - (v - k.vc) * depth / k.fv;
+      const double t = std::clamp((poster.top - z) / (poster.top - poster.bottom), 0.0, 1.0);
+      const float g0 = sample_bilinear(mip0, s * mip0.cols - 0.5, t * mip0.rows - 0.5);
+      const float g1 = sample_bilinear(mip1, s * mip1.cols - 0.5, t * mip1.rows - 0.5);
+      const double grey = g0 + level_weight * (g1 - g0);
+      out[v] = to_grey(out[v] + coverage * (grey - out[v]));
+    }
+  }
+}
+
+}  // namespace vsnav::testutil
