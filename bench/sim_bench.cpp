@@ -53,26 +53,32 @@ const LevelCameraPose kViewpoint{Pose2{1.0, 0.2, 0.05}, 0.9};
 const vsnav::geometry::PinholeCamera kCamera =
     vsnav::geometry::PinholeCamera::from_horizontal_fov(640, 480, vsnav::geometry::deg_to_rad(60.0));
 
-void BM_RenderCamera(benchmark::State& state) {
-  const CameraRenderer renderer(render_world(), kCamera);
+// The end of the approach: the poster 1.5 m ahead fills a third of the image, most pixels are poster texture.
+const LevelCameraPose kNearPosterViewpoint{Pose2{7.5, -0.1, 0.0}, 0.9};
+
+template <typename Renderer>
+void render_frames(benchmark::State& state, const LevelCameraPose& viewpoint) {
+  const Renderer renderer(render_world(), kCamera);
   cv::Mat image;
   for (auto _ : state) {
-    renderer.render(kViewpoint, image);
+    renderer.render(viewpoint, image);
     benchmark::DoNotOptimize(image.data);
   }
 }
-BENCHMARK(BM_RenderCamera)->Unit(benchmark::kMillisecond);
 
-// The renderer before issue #7's speed work, the tests' oracle: same images, the ratio is the speed-up.
+// Each view by the renderer and by the renderer before issue #7's speed work (the tests' oracle, same images).
+void BM_RenderCamera(benchmark::State& state) { render_frames<CameraRenderer>(state, kViewpoint); }
+BENCHMARK(BM_RenderCamera)->Unit(benchmark::kMillisecond);
 void BM_RenderCamera_Baseline_PreviousRenderer(benchmark::State& state) {
-  const vsnav::testutil::PreviousCameraRenderer renderer(render_world(), kCamera);
-  cv::Mat image;
-  for (auto _ : state) {
-    renderer.render(kViewpoint, image);
-    benchmark::DoNotOptimize(image.data);
-  }
+  render_frames<vsnav::testutil::PreviousCameraRenderer>(state, kViewpoint);
 }
 BENCHMARK(BM_RenderCamera_Baseline_PreviousRenderer)->Unit(benchmark::kMillisecond);
+void BM_RenderCameraNearPoster(benchmark::State& state) { render_frames<CameraRenderer>(state, kNearPosterViewpoint); }
+BENCHMARK(BM_RenderCameraNearPoster)->Unit(benchmark::kMillisecond);
+void BM_RenderCameraNearPoster_Baseline_PreviousRenderer(benchmark::State& state) {
+  render_frames<vsnav::testutil::PreviousCameraRenderer>(state, kNearPosterViewpoint);
+}
+BENCHMARK(BM_RenderCameraNearPoster_Baseline_PreviousRenderer)->Unit(benchmark::kMillisecond);
 
 // A frame's sensor effects while turning at 0.5 rad/s: motion blur, exposure, Gaussian noise of σ = 2.
 void BM_CameraEffects(benchmark::State& state) {

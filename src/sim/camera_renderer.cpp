@@ -23,6 +23,10 @@ constexpr double kWallTexel = 0.01;         // [m] finest wall texel; coarser fo
 constexpr int kMaxStripTexels = 1 << 16;    // texels along all walls together
 constexpr double kFloorTexel = 0.02;        // [m]
 constexpr int kFloorTile = 1024;            // [texel] periodic floor tile: 20.48 m before it repeats
+// [texel] whole tiles added to floor texel coordinates to keep them positive: the floor is textured up to
+// 12 m deep, ≤ 11.5 × 12 m / kFloorTexel = 6900 texels from the camera along a ray of a 170° camera.
+constexpr double kFloorDetailDepth = 12.0;  // [m] the floor texture fades out towards this depth
+constexpr double kFloorTileShift = 16.0 * kFloorTile;
 constexpr double kWallMean = 175.0;         // [grey] plaster
 constexpr double kWallAmplitude = 22.0;     // [grey]
 constexpr double kFloorMean = 105.0;        // [grey]
@@ -35,24 +39,38 @@ float side_shade(const Eigen::Vector2d& normal, double ambient) {
   return static_cast<float>(ambient + (1.0 - ambient) * std::abs(normal.normalized().dot(kLight)));
 }
 
+// Rounded and saturated. min/max rather than std::clamp: they compile to single instructions, std::clamp to
+// jumps that the inner loops mispredict.
 std::uint8_t to_grey(double value) {
-  return static_cast<std::uint8_t>(std::clamp(value + 0.5, 0.0, 255.0));
+  return static_cast<std::uint8_t>(std::min(std::max(value + 0.5, 0.0), 255.0));
 }
 
-// Bilinear sample of a CV_32F image (at least 2 × 2) at (x, y) in pixel-centre coordinates, clamped to the border.
-float sample_bilinear(const cv::Mat& image, double x, double y) {
-  x = std::clamp(x, 0.0, image.cols - 1.0);
-  y = std::clamp(y, 0.0, image.rows - 1.0);
-  const int x0 = std::min(static_cast<int>(x), image.cols - 2);
-  const int y0 = std::min(static_cast<int>(y), image.rows - 2);
-  const float fx = static_cast<float>(x - x0);
-  const float fy = static_cast<float>(y - y0);
-  const float* row0 = image.ptr<float>(y0);
-  const float* row1 = image.ptr<float>(y0 + 1);
-  const float top = row0[x0] + fx * (row0[x0 + 1] - row0[x0]);
-  const float bottom = row1[x0] + fx * (row1[x0 + 1] - row1[x0]);
-  return top + fy * (bottom - top);
-}
+// One column of a CV_32F poster level (at least 2 × 2) at texture abscissa s ∈ [0, 1]: bilinear samples at
+// ordinates t ∈ [0, 1], pixel-centre convention, clamped to the border. The horizontal weights are computed
+// once for the column.
+class PosterColumn {
+ public:
+  PosterColumn(const cv::Mat& level, double s) : level_(level) {
+    const double x = std::clamp(s * level.cols - 0.5, 0.0, level.cols - 1.0);
+    x0_ = std::min(static_cast<int>(x), level.cols - 2);
+    fx_ = static_cast<float>(x - x0_);
+  }
+  float sample(double t) const {
+    const double y = std::min(std::max(t * level_.rows - 0.5, 0.0), level_.rows - 1.0);
+    const int y0 = std::min(static_cast<int>(y), level_.rows - 2);
+    const float fy = static_cast<float>(y - y0);
+    const float* row0 = level_.ptr<float>(y0) + x0_;
+    const float* row1 = level_.ptr<float>(y0 + 1) + x0_;
+    const float top = row0[0] + fx_ * (row0[1] - row0[0]);
+    const float bottom = row1[0] + fx_ * (row1[1] - row1[0]);
+    return top + fy * (bottom - top);
+  }
+
+ private:
+  const cv::Mat& level_;
+  int x0_ = 0;
+  float fx_ = 0.0f;
+};
 
 double cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
 
@@ -238,18 +256,19 @@ void CameraRenderer::render(const LevelCameraPose& pose, cv::Mat& image) const {
     tables.ceiling_grey[v] = to_grey(kCeilingGrey * (0.8 + 0.2 * std::exp(-ceiling_depth / 4.0)));
     const double depth = below > 0.0 ? k.fv * pose.height / below : 0.0;
     // Far floor fades to its mean: there one pixel covers many texels and the texture would alias.
-    const double detail = std::clamp(1.0 - depth / 12.0, 0.0, 1.0);
+    const double detail = std::clamp(1.0 - depth / kFloorDetailDepth, 0.0, 1.0);
     const double shade = 0.6 + 0.4 * std::exp(-depth / 6.0);
     tables.floor_depth[v] = static_cast<float>(depth);
     tables.floor_gain[v] = static_cast<float>(shade * detail);
     tables.floor_offset[v] = static_cast<float>(shade * kFloorMean * (1.0 - detail));
   }
 
-  // Rendered column by column into a transposed buffer (each column contiguous), transposed at the end.
-  cv::Mat columns(width, height, CV_8U);
-  ColumnScratch scratch;
+  // Rendered column by column into a transposed buffer (each column contiguous), transposed at the end. The
+  // buffers live as long as the thread: a simulation renders hundreds of frames of one size.
+  thread_local cv::Mat columns;
+  thread_local ColumnScratch scratch;
+  columns.create(width, height, CV_8U);
   scratch.painted.resize(height);
-  scratch.candidates.reserve(obstacles_.size());
   const double heading = pose.world_T_camera.theta;
   const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
   const Eigen::Vector2d right(std::sin(heading), -std::cos(heading));
@@ -269,7 +288,6 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
   const auto& k = camera_.intrinsics();
   const double camera_height = pose.height;
   const double near = appearance_.near_plane;
-  std::memset(painted, 0, static_cast<std::size_t>(rows));
   // Image row of the point at depth z_depth and height z [m]: v = v_c + f_v (h − z) / Z.
   const auto row_at = [&](double depth, double z) { return k.vc + k.fv * (camera_height - z) / depth; };
   const auto first_row = [&](double v) { return std::max(0, static_cast<int>(std::ceil(v))); };
@@ -296,6 +314,11 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     if (interval && interval->t_exit > near && interval->t_enter < wall_depth) {
       nearest.push_back({&surface, *interval});
     }
+  }
+  // Most columns see no obstacle: then nothing is painted and the fills below need no per-row test.
+  const bool occluded = !nearest.empty();
+  if (occluded) {
+    std::memset(painted, 0, static_cast<std::size_t>(rows));
   }
   std::sort(nearest.begin(), nearest.end(),
             [](const Candidate& a, const Candidate& b) { return a.interval.t_enter < b.interval.t_enter; });
@@ -339,43 +362,54 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
       }
     }
   }
+  const auto is_free = [&](int v) { return !occluded || painted[v] == 0; };
 
   // Ceiling above the wall, floor below it; both shaded by their depth, which depends on the row only.
   const double wall_top = std::isfinite(wall_depth) ? row_at(wall_depth, wall_height_) : k.vc;
   const double wall_bottom = std::isfinite(wall_depth) ? row_at(wall_depth, 0.0) : k.vc;
   const int ceiling_last = std::min(rows - 1, static_cast<int>(std::ceil(wall_top)) - 1);
-  for (int v = 0; v <= ceiling_last; ++v) {
-    if (painted[v] == 0) {
-      out[v] = tables.ceiling_grey[v];
+  if (!occluded && ceiling_last >= 0) {
+    std::memcpy(out, tables.ceiling_grey.data(), static_cast<std::size_t>(ceiling_last + 1));
+  } else {
+    for (int v = 0; v <= ceiling_last; ++v) {
+      if (painted[v] == 0) {
+        out[v] = tables.ceiling_grey[v];
+      }
     }
   }
+  // Floor texel coordinates, shifted by whole tiles (the tile is periodic) so that they stay positive where
+  // the texture is drawn (depth < kFloorDetailDepth): truncation is then the floor, without a call per pixel.
   const double step_x = ray.direction.x() / kFloorTexel;
   const double step_y = ray.direction.y() / kFloorTexel;
-  const double origin_x = ray.origin.x() / kFloorTexel;
-  const double origin_y = ray.origin.y() / kFloorTexel;
+  const double origin_x = std::fmod(ray.origin.x() / kFloorTexel, kFloorTile) + kFloorTileShift;
+  const double origin_y = std::fmod(ray.origin.y() / kFloorTexel, kFloorTile) + kFloorTileShift;
   const auto floor_grey = [&](int v) {
     const float depth = tables.floor_depth[v];
     if (!(depth > 0.0f)) {
       return 0.6f * static_cast<float>(kFloorMean);  // the horizon of an open world: the floor infinitely far
     }
+    const float gain = tables.floor_gain[v];
+    if (gain == 0.0f) {
+      return tables.floor_offset[v];  // beyond the detail depth: the mean alone
+    }
     const double texel_x = origin_x + depth * step_x;
     const double texel_y = origin_y + depth * step_y;
-    const double fx = std::floor(texel_x);
-    const double fy = std::floor(texel_y);
-    const int x0 = static_cast<int>(static_cast<long long>(fx) & (kFloorTile - 1));
-    const int y0 = static_cast<int>(static_cast<long long>(fy) & (kFloorTile - 1));
+    const int ix = static_cast<int>(texel_x);
+    const int iy = static_cast<int>(texel_y);
+    const int x0 = ix & (kFloorTile - 1);
+    const int y0 = iy & (kFloorTile - 1);
     const int x1 = (x0 + 1) & (kFloorTile - 1);
     const int y1 = (y0 + 1) & (kFloorTile - 1);
-    const float ax = static_cast<float>(texel_x - fx);
-    const float ay = static_cast<float>(texel_y - fy);
+    const float ax = static_cast<float>(texel_x - ix);
+    const float ay = static_cast<float>(texel_y - iy);
     const std::uint8_t* r0 = floor_tile_.ptr<std::uint8_t>(y0);
     const std::uint8_t* r1 = floor_tile_.ptr<std::uint8_t>(y1);
     const float top = r0[x0] + ax * (r0[x1] - r0[x0]);
     const float sample = top + ay * (r1[x0] + ax * (r1[x1] - r1[x0]) - top);
-    return tables.floor_offset[v] + tables.floor_gain[v] * sample;
+    return tables.floor_offset[v] + gain * sample;
   };
   for (int v = std::max(0, static_cast<int>(std::floor(wall_bottom)) + 1); v < rows; ++v) {
-    if (painted[v] == 0) {
+    if (is_free(v)) {
       out[v] = to_grey(floor_grey(v));
     }
   }
@@ -397,7 +431,7 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
   const double texel_per_row = wall_depth / (k.fv * texel_);
   const int texel_last = wall_strip_.cols - 2;
   const auto wall_grey = [&](int v) {
-    const double texel = std::clamp(texel_at_row0 + v * texel_per_row, 0.0, static_cast<double>(texel_last));
+    const double texel = std::min(std::max(texel_at_row0 + v * texel_per_row, 0.0), static_cast<double>(texel_last));
     const int i = static_cast<int>(texel);
     const float f = static_cast<float>(texel - i);
     const float a = strip0[i] + f * (strip0[i + 1] - strip0[i]);
@@ -405,19 +439,19 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     return wall->shade * (a + strip_weight * (b - a));
   };
   for (int v = wall_first; v <= wall_last; ++v) {
-    if (painted[v] == 0) {
+    if (is_free(v)) {
       out[v] = to_grey(wall_grey(v));
     }
   }
   // The rows that hold the wall's top and bottom edges: blended by the fraction of the pixel the wall covers,
   // so that the lines where walls meet floor and ceiling are not staircases.
   const int bottom_row = static_cast<int>(std::lround(wall_bottom));
-  if (bottom_row >= 0 && bottom_row < rows && painted[bottom_row] == 0) {
+  if (bottom_row >= 0 && bottom_row < rows && is_free(bottom_row)) {
     const double coverage = std::clamp(wall_bottom - (bottom_row - 0.5), 0.0, 1.0);
     out[bottom_row] = to_grey(coverage * wall_grey(bottom_row) + (1.0 - coverage) * floor_grey(bottom_row));
   }
   const int top_row = static_cast<int>(std::lround(wall_top));
-  if (top_row >= 0 && top_row < rows && painted[top_row] == 0) {
+  if (top_row >= 0 && top_row < rows && is_free(top_row)) {
     const double coverage = std::clamp((top_row + 0.5) - wall_top, 0.0, 1.0);
     out[top_row] = to_grey(coverage * wall_grey(top_row) + (1.0 - coverage) * tables.ceiling_grey[top_row]);
   }
@@ -458,28 +492,29 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     const int level0 = static_cast<int>(level);
     const int level1 = std::min(level0 + 1, static_cast<int>(poster.mip.size()) - 1);
     const float level_weight = static_cast<float>(level - level0);
-    const cv::Mat& mip0 = poster.mip[level0];
-    const cv::Mat& mip1 = poster.mip[level1];
+    // The column meets the poster at one texture abscissa s: the horizontal half of each bilinear lookup is
+    // the same for every row, and the texture ordinate is linear in the row.
+    const PosterColumn column0(poster.mip[level0], s);
+    const PosterColumn column1(poster.mip[level1], s);
+    const double t_per_row = depth / (k.fv * (poster.top - poster.bottom));
+    const double t_at_row0 = (poster.top - camera_height - k.vc * depth / k.fv) / (poster.top - poster.bottom);
     const int v_first = std::max(0, static_cast<int>(std::ceil(v_top - 0.5)));
     const int v_last = std::min(rows - 1, static_cast<int>(std::floor(v_bottom + 0.5)));
     for (int v = v_first; v <= v_last; ++v) {
-      if (painted[v] != 0) {
+      if (!is_free(v)) {
         continue;
       }
       const double coverage = coverage_u * std::clamp(std::min(v + 0.5, v_bottom) - std::max(v - 0.5, v_top), 0.0, 1.0);
       if (coverage <= 0.0) {
         continue;
       }
-      const double z = camera_height - (v - k.vc) * depth / k.fv;
-      const double t = std::clamp((poster.top - z) / (poster.top - poster.bottom), 0.0, 1.0);
-      const float g0 = sample_bilinear(mip0, s * mip0.cols - 0.5, t * mip0.rows - 0.5);
-      const float g1 = sample_bilinear(mip1, s * mip1.cols - 0.5, t * mip1.rows - 0.5);
-      const double grey = g0 + level_weight * (g1 - g0);
+      const double t = t_at_row0 + v * t_per_row;
+      const float g0 = column0.sample(t);
+      const float grey = level_weight == 0.0f ? g0 : g0 + level_weight * (column1.sample(t) - g0);
       out[v] = to_grey(out[v] + coverage * (grey - out[v]));
     }
   }
 }
-
 void apply_camera_effects(cv::Mat& image, const CameraConfig& config, double turn_rate, std::mt19937_64& rng) {
   config.validate();
   if (image.type() != CV_8UC1) {
