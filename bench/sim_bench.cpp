@@ -1,7 +1,10 @@
 // Hot paths of the simulator, each beside a named baseline measured in the same run:
 //   CameraRenderer::render (640 × 480, a poster, two obstacles)
+//       vs  the renderer before issue #7's speed work (tests/sim/previous_renderer: the same images)
 //       vs  a naive per-pixel 3-D ray caster of the same scene (every pixel against every surface)
 //       vs  cv::warpPerspective of the poster alone into the image (what the poster costs by the textbook way)
+//   CameraRenderer::render near the poster (a third of the image is poster)  vs  the same previous renderer
+//   apply_camera_effects (blur, gain, noise)  vs  the previous implementation (cv::RNG noise, float passes)
 //   LaserRayCaster::cast (682 beams, 20 wall segments and two obstacles)
 //       vs  brute force: every beam against every segment and obstacle
 // Targets (issue #6): rendering ≤ 3 ms and a scan ≤ 50 µs on one core; the table gives the absolute times.
@@ -80,19 +83,26 @@ void BM_RenderCameraNearPoster_Baseline_PreviousRenderer(benchmark::State& state
 }
 BENCHMARK(BM_RenderCameraNearPoster_Baseline_PreviousRenderer)->Unit(benchmark::kMillisecond);
 
-// A frame's sensor effects while turning at 0.5 rad/s: motion blur, exposure, Gaussian noise of σ = 2.
-void BM_CameraEffects(benchmark::State& state) {
+// A frame's sensor effects while turning at 0.5 rad/s: motion blur, exposure, Gaussian noise of σ = 2; now
+// and as they were (noise from cv::RNG, then two conversions through a float image).
+template <typename Effects>
+void apply_effects(benchmark::State& state, Effects effects) {
   const cv::Mat rendered = CameraRenderer(render_world(), kCamera).render(kViewpoint);
-  CameraConfig config;
+  const CameraConfig config;
   std::mt19937_64 rng(3);
   cv::Mat image;
   for (auto _ : state) {
     rendered.copyTo(image);
-    apply_camera_effects(image, config, 0.5, rng);
+    effects(image, config, 0.5, rng);
     benchmark::DoNotOptimize(image.data);
   }
 }
+void BM_CameraEffects(benchmark::State& state) { apply_effects(state, apply_camera_effects); }
 BENCHMARK(BM_CameraEffects)->Unit(benchmark::kMillisecond);
+void BM_CameraEffects_Baseline_PreviousEffects(benchmark::State& state) {
+  apply_effects(state, vsnav::testutil::previous_apply_camera_effects);
+}
+BENCHMARK(BM_CameraEffects_Baseline_PreviousEffects)->Unit(benchmark::kMillisecond);
 
 // Every pixel's 3-D ray against every wall rectangle, the poster and every obstacle; the nearest hit wins.
 // Flat shading except the poster, which is sampled bilinearly: less than the renderer draws.

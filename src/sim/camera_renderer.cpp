@@ -11,6 +11,7 @@
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/se3.hpp"
+#include "vsnav/sim/pixel_noise.hpp"
 #include "vsnav/sim/procedural_texture.hpp"
 #include "vsnav/sim/ray_intersection.hpp"
 
@@ -43,6 +44,14 @@ float side_shade(const Eigen::Vector2d& normal, double ambient) {
 // jumps that the inner loops mispredict.
 std::uint8_t to_grey(double value) {
   return static_cast<std::uint8_t>(std::min(std::max(value + 0.5, 0.0), 255.0));
+}
+
+// to_grey of `count` floats: branch-free float arithmetic, vectorized by the compiler. Equal to to_grey
+// except that a value within a float ulp of k + ½ may round to the other side (values < 256: ulp ≤ 3e-5).
+void round_to_grey(const float* values, std::uint8_t* greys, int count) {
+  for (int i = 0; i < count; ++i) {
+    greys[i] = static_cast<std::uint8_t>(static_cast<int>(std::min(std::max(values[i] + 0.5f, 0.0f), 255.0f)));
+  }
 }
 
 // One column of a CV_32F poster level (at least 2 × 2) at texture abscissa s ∈ [0, 1]: bilinear samples at
@@ -138,6 +147,7 @@ struct CameraRenderer::Candidate {
 struct CameraRenderer::ColumnScratch {
   std::vector<std::uint8_t> painted;
   std::vector<Candidate> candidates;
+  std::vector<float> greys;  // [grey] a run of rows shaded before rounding, so that the rounding vectorizes
 };
 
 // One image column: its ray on the floor plan, origin at the optical centre, scaled so that the ray
@@ -269,6 +279,7 @@ void CameraRenderer::render(const LevelCameraPose& pose, cv::Mat& image) const {
   thread_local ColumnScratch scratch;
   columns.create(width, height, CV_8U);
   scratch.painted.resize(height);
+  scratch.greys.resize(height);
   const double heading = pose.world_T_camera.theta;
   const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
   const Eigen::Vector2d right(std::sin(heading), -std::cos(heading));
@@ -363,6 +374,23 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     }
   }
   const auto is_free = [&](int v) { return !occluded || painted[v] == 0; };
+  // Rows [first, last] shaded by grey(v): first into floats, then rounded in a loop of its own, which the
+  // compiler vectorizes (the shading's texture lookups do not).
+  float* greys = scratch.greys.data();
+  const auto fill_rows = [&](int first, int last, const auto& grey) {
+    for (int v = first; v <= last; ++v) {
+      greys[v] = grey(v);
+    }
+    if (occluded) {
+      for (int v = first; v <= last; ++v) {
+        if (painted[v] == 0) {
+          out[v] = to_grey(greys[v]);
+        }
+      }
+    } else {
+      round_to_grey(greys + first, out + first, last - first + 1);
+    }
+  };
 
   // Ceiling above the wall, floor below it; both shaded by their depth, which depends on the row only.
   const double wall_top = std::isfinite(wall_depth) ? row_at(wall_depth, wall_height_) : k.vc;
@@ -408,11 +436,7 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     const float sample = top + ay * (r1[x0] + ax * (r1[x1] - r1[x0]) - top);
     return tables.floor_offset[v] + gain * sample;
   };
-  for (int v = std::max(0, static_cast<int>(std::floor(wall_bottom)) + 1); v < rows; ++v) {
-    if (is_free(v)) {
-      out[v] = to_grey(floor_grey(v));
-    }
-  }
+  fill_rows(std::max(0, static_cast<int>(std::floor(wall_bottom)) + 1), rows - 1, floor_grey);
 
   if (wall == nullptr) {
     return;
@@ -438,11 +462,7 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     const float b = strip1[i] + f * (strip1[i + 1] - strip1[i]);
     return wall->shade * (a + strip_weight * (b - a));
   };
-  for (int v = wall_first; v <= wall_last; ++v) {
-    if (is_free(v)) {
-      out[v] = to_grey(wall_grey(v));
-    }
-  }
+  fill_rows(wall_first, wall_last, wall_grey);
   // The rows that hold the wall's top and bottom edges: blended by the fraction of the pixel the wall covers,
   // so that the lines where walls meet floor and ceiling are not staircases.
   const int bottom_row = static_cast<int>(std::lround(wall_bottom));
@@ -515,6 +535,7 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     }
   }
 }
+
 void apply_camera_effects(cv::Mat& image, const CameraConfig& config, double turn_rate, std::mt19937_64& rng) {
   config.validate();
   if (image.type() != CV_8UC1) {
@@ -534,17 +555,10 @@ void apply_camera_effects(cv::Mat& image, const CameraConfig& config, double tur
   // Drawn for every frame, jitter or not, so that the pixel noise below does not depend on the jitter.
   const double gain = config.exposure * std::max(0.0, 1.0 + config.exposure_jitter *
                                                                std::normal_distribution<double>(0.0, 1.0)(rng));
-  if (gain != 1.0) {
-    image.convertTo(image, CV_8U, gain);
-  }
   if (config.noise_sigma > 0.0) {
-    cv::Mat noisy;
-    image.convertTo(noisy, CV_32F);
-    cv::Mat noise(image.size(), CV_32F);
-    cv::RNG noise_rng(rng());
-    noise_rng.fill(noise, cv::RNG::NORMAL, 0.0, config.noise_sigma);
-    noisy += noise;
-    noisy.convertTo(image, CV_8U);
+    scale_and_add_gaussian_noise(image, gain, config.noise_sigma, rng());
+  } else if (gain != 1.0) {
+    image.convertTo(image, CV_8U, gain);
   }
 }
 

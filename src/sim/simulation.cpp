@@ -20,6 +20,15 @@ std::uint64_t stream_seed(std::uint64_t seed, std::uint64_t stream) {
   return z ^ (z >> 31);
 }
 
+// The buffer to render the next frame into: last frame's memory when no one else holds that frame any more
+// (the caller has dropped its readings), otherwise a fresh one, so that a frame a caller keeps never changes.
+cv::Mat& reusable(cv::Mat& buffer) {
+  if (buffer.u != nullptr && buffer.u->refcount > 1) {
+    buffer.release();
+  }
+  return buffer;
+}
+
 // Events closer than this are simultaneous: rates given in Hz rarely make exact binary periods.
 constexpr double kTimeEpsilon = 1e-9;
 
@@ -75,12 +84,13 @@ SimulatedReadings Simulation::step(const UnicycleVelocity& command, double dt) {
       next_scan_ += 1.0 / sensors.laser.rate_hz;
     }
     if (next_image_ <= time_ + kTimeEpsilon) {
-      cv::Mat image = renderer_.render(camera_pose_on_robot(world_T_robot_, sensors.camera.mount));
+      cv::Mat& image = reusable(image_buffer_);
+      renderer_.render(camera_pose_on_robot(world_T_robot_, sensors.camera.mount), image);
       apply_camera_effects(image, sensors.camera, velocity_.omega, camera_rng_);
       readings.image = image;
       if (sensors.stereo) {
-        cv::Mat right =
-            renderer_.render(camera_pose_on_robot(world_T_robot_, sensors.camera.mount, sensors.stereo->baseline));
+        cv::Mat& right = reusable(right_image_buffer_);
+        renderer_.render(camera_pose_on_robot(world_T_robot_, sensors.camera.mount, sensors.stereo->baseline), right);
         apply_camera_effects(right, sensors.camera, velocity_.omega, camera_rng_);
         readings.right_image = right;
       }

@@ -71,6 +71,25 @@ TEST(Simulation, SameSeedGivesBitIdenticalImagesScansAndOdometry) {
   EXPECT_GT(cv::norm(*c.image, *d.image, cv::NORM_L1), 0.0);  // another seed, other noise
 }
 
+TEST(Simulation, AnImageTheCallerKeepsNeverChangesWhileADroppedOneLendsItsMemoryToTheNext) {
+  Simulation simulation(scenario(true), 2);
+  const auto first = simulation.step({0.3, 0.2}, 0.0);
+  ASSERT_TRUE(first.image && first.right_image);
+  const cv::Mat kept = *first.image;
+  const cv::Mat kept_copy = kept.clone();
+  const std::uint8_t* dropped_memory = nullptr;
+  for (int k = 0; k < 6; ++k) {  // 0.4 s: six more frames, the robot moving and turning
+    const auto readings = simulation.step({0.3, 0.2}, 1.0 / 15.0);
+    ASSERT_TRUE(readings.image);
+    EXPECT_NE(readings.image->data, kept.data) << "frame " << k;
+    if (dropped_memory != nullptr) {
+      EXPECT_EQ(readings.image->data, dropped_memory) << "frame " << k;  // the frame let go of last step
+    }
+    dropped_memory = readings.image->data;
+  }
+  EXPECT_EQ(cv::norm(kept, kept_copy, cv::NORM_INF), 0.0);
+}
+
 TEST(Simulation, GroundTruthCornersAreTheProjectionOfThePoster) {
   Simulation simulation(scenario(false), 1);
   simulation.step({0.0, 0.0}, 0.0);

@@ -71,6 +71,8 @@ class Simulation {
   double next_scan_ = 0.0;
   double next_odometry_ = 0.0;
   double last_odometry_ = 0.0;
+  cv::Mat image_buffer_;        // the last (left) image, its memory reused once callers let it go
+  cv::Mat right_image_buffer_;  // the same for the right camera
 };
 
 }  // namespace vsnav::sim
