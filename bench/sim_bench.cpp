@@ -4,7 +4,7 @@
 //       vs  a naive per-pixel 3-D ray caster of the same scene (every pixel against every surface)
 //       vs  cv::warpPerspective of the poster alone into the image (what the poster costs by the textbook way)
 //   CameraRenderer::render near the poster (a third of the image is poster)  vs  the same previous renderer
-//   apply_camera_effects (blur, gain, noise)  vs  the previous implementation (cv::RNG noise, float passes)
+//   apply_camera_effects (blur, gain, noise): the absolute time, beside the rendering's
 //   LaserRayCaster::cast (682 beams, 20 wall segments and two obstacles)
 //       vs  brute force: every beam against every segment and obstacle
 // Targets (issue #6): rendering ≤ 3 ms and a scan ≤ 50 µs on one core; the table gives the absolute times.
@@ -83,26 +83,20 @@ void BM_RenderCameraNearPoster_Baseline_PreviousRenderer(benchmark::State& state
 }
 BENCHMARK(BM_RenderCameraNearPoster_Baseline_PreviousRenderer)->Unit(benchmark::kMillisecond);
 
-// A frame's sensor effects while turning at 0.5 rad/s: motion blur, exposure, Gaussian noise of σ = 2; now
-// and as they were (noise from cv::RNG, then two conversions through a float image).
-template <typename Effects>
-void apply_effects(benchmark::State& state, Effects effects) {
+// A frame's sensor effects while turning at 0.5 rad/s: motion blur, exposure, Gaussian noise of σ = 2. No
+// baseline: the absolute time, to weigh against the rendering.
+void BM_CameraEffects(benchmark::State& state) {
   const cv::Mat rendered = CameraRenderer(render_world(), kCamera).render(kViewpoint);
   const CameraConfig config;
   std::mt19937_64 rng(3);
   cv::Mat image;
   for (auto _ : state) {
     rendered.copyTo(image);
-    effects(image, config, 0.5, rng);
+    apply_camera_effects(image, config, 0.5, rng);
     benchmark::DoNotOptimize(image.data);
   }
 }
-void BM_CameraEffects(benchmark::State& state) { apply_effects(state, apply_camera_effects); }
 BENCHMARK(BM_CameraEffects)->Unit(benchmark::kMillisecond);
-void BM_CameraEffects_Baseline_PreviousEffects(benchmark::State& state) {
-  apply_effects(state, vsnav::testutil::previous_apply_camera_effects);
-}
-BENCHMARK(BM_CameraEffects_Baseline_PreviousEffects)->Unit(benchmark::kMillisecond);
 
 // Every pixel's 3-D ray against every wall rectangle, the poster and every obstacle; the nearest hit wins.
 // Flat shading except the poster, which is sampled bilinearly: less than the renderer draws.

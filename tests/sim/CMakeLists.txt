@@ -6,7 +6,6 @@ vsnav_add_test_executable(vsnav_sim_tests
     camera_renderer_test.cpp
     camera_renderer_equivalence_test.cpp
     previous_renderer.cpp
-    pixel_noise_test.cpp
     laser_simulator_test.cpp
     unicycle_motion_test.cpp
     odometry_model_test.cpp

@@ -452,37 +452,4 @@ void PreviousCameraRenderer::render_column(const LevelCameraPose& pose, const Co
   }
 }
 
-void previous_apply_camera_effects(cv::Mat& image, const CameraConfig& config, double turn_rate, std::mt19937_64& rng) {
-  config.validate();
-  if (image.type() != CV_8UC1) {
-    throw InputError("previous_apply_camera_effects: the image must be 8-bit grey");
-  }
-  const double blur_px = std::abs(turn_rate) * config.shutter_time * config.pinhole().intrinsics().fu;
-  if (blur_px > 1.0) {
-    // A box of length blur_px along the rows, its end taps weighted by the fraction they cover.
-    const int half = static_cast<int>(std::ceil((blur_px - 1.0) / 2.0));
-    cv::Mat kernel(1, 2 * half + 1, CV_32F);
-    for (int tap = -half; tap <= half; ++tap) {
-      kernel.at<float>(0, tap + half) = static_cast<float>(std::clamp(blur_px / 2.0 + 0.5 - std::abs(tap), 0.0, 1.0));
-    }
-    kernel /= cv::sum(kernel)[0];
-    cv::filter2D(image, image, -1, kernel, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
-  }
-  // Drawn for every frame, jitter or not, so that the pixel noise below does not depend on the jitter.
-  const double gain = config.exposure * std::max(0.0, 1.0 + config.exposure_jitter *
-                                                               std::normal_distribution<double>(0.0, 1.0)(rng));
-  if (gain != 1.0) {
-    image.convertTo(image, CV_8U, gain);
-  }
-  if (config.noise_sigma > 0.0) {
-    cv::Mat noisy;
-    image.convertTo(noisy, CV_32F);
-    cv::Mat noise(image.size(), CV_32F);
-    cv::RNG noise_rng(rng());
-    noise_rng.fill(noise, cv::RNG::NORMAL, 0.0, config.noise_sigma);
-    noisy += noise;
-    noisy.convertTo(image, CV_8U);
-  }
-}
-
 }  // namespace vsnav::testutil

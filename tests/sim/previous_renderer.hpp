@@ -1,13 +1,12 @@
 #pragma once
 
-// The camera renderer and camera effects as they were before the speed work of issue #7 (commit 2ef5d03), kept verbatim as the
+// The camera renderer as it was before the speed work of issue #7 (commit 2ef5d03), kept verbatim as the
 // oracle of the optimised vsnav::sim::CameraRenderer: the tests compare the two images pixel by pixel and the
 // simulator benchmark measures the speed-up against it. Test and benchmark code only.
 
 #include <Eigen/Core>
 #include <cstdint>
 #include <opencv2/core/mat.hpp>
-#include <random>
 #include <vector>
 
 #include "vsnav/geometry/pinhole_camera.hpp"
@@ -74,9 +73,5 @@ class PreviousCameraRenderer {
   cv::Mat floor_tile_;   // CV_8U, periodic, kFloorTile × kFloorTile
   double texel_;         // [m] of wall and floor texels
 };
-
-/// apply_camera_effects as it was: the same blur and gain, the noise from cv::RNG's normal generator.
-void previous_apply_camera_effects(cv::Mat& image, const sim::CameraConfig& config, double turn_rate,
-                                   std::mt19937_64& rng);
 
 }  // namespace vsnav::testutil
