@@ -1,7 +1,10 @@
 // Hot paths of the simulator, each beside a named baseline measured in the same run:
 //   CameraRenderer::render (640 × 480, a poster, two obstacles)
+//       vs  the renderer before issue #7's speed work (tests/sim/previous_renderer: the same images)
 //       vs  a naive per-pixel 3-D ray caster of the same scene (every pixel against every surface)
 //       vs  cv::warpPerspective of the poster alone into the image (what the poster costs by the textbook way)
+//   CameraRenderer::render near the poster (a third of the image is poster)  vs  the same previous renderer
+//   apply_camera_effects (blur, gain, noise): the absolute time, beside the rendering's
 //   LaserRayCaster::cast (682 beams, 20 wall segments and two obstacles)
 //       vs  brute force: every beam against every segment and obstacle
 // Targets (issue #6): rendering ≤ 3 ms and a scan ≤ 50 µs on one core; the table gives the absolute times.
@@ -16,6 +19,7 @@
 #include <vector>
 
 #include "ratio_reporter.hpp"
+#include "sim/previous_renderer.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/sim/camera_renderer.hpp"
 #include "vsnav/sim/laser_simulator.hpp"
@@ -52,15 +56,47 @@ const LevelCameraPose kViewpoint{Pose2{1.0, 0.2, 0.05}, 0.9};
 const vsnav::geometry::PinholeCamera kCamera =
     vsnav::geometry::PinholeCamera::from_horizontal_fov(640, 480, vsnav::geometry::deg_to_rad(60.0));
 
-void BM_RenderCamera(benchmark::State& state) {
-  const CameraRenderer renderer(render_world(), kCamera);
+// The end of the approach: the poster 1.5 m ahead fills a third of the image, most pixels are poster texture.
+const LevelCameraPose kNearPosterViewpoint{Pose2{7.5, -0.1, 0.0}, 0.9};
+
+template <typename Renderer>
+void render_frames(benchmark::State& state, const LevelCameraPose& viewpoint) {
+  const Renderer renderer(render_world(), kCamera);
   cv::Mat image;
   for (auto _ : state) {
-    renderer.render(kViewpoint, image);
+    renderer.render(viewpoint, image);
     benchmark::DoNotOptimize(image.data);
   }
 }
+
+// Each view by the renderer and by the renderer before issue #7's speed work (the tests' oracle, same images).
+void BM_RenderCamera(benchmark::State& state) { render_frames<CameraRenderer>(state, kViewpoint); }
 BENCHMARK(BM_RenderCamera)->Unit(benchmark::kMillisecond);
+void BM_RenderCamera_Baseline_PreviousRenderer(benchmark::State& state) {
+  render_frames<vsnav::testutil::PreviousCameraRenderer>(state, kViewpoint);
+}
+BENCHMARK(BM_RenderCamera_Baseline_PreviousRenderer)->Unit(benchmark::kMillisecond);
+void BM_RenderCameraNearPoster(benchmark::State& state) { render_frames<CameraRenderer>(state, kNearPosterViewpoint); }
+BENCHMARK(BM_RenderCameraNearPoster)->Unit(benchmark::kMillisecond);
+void BM_RenderCameraNearPoster_Baseline_PreviousRenderer(benchmark::State& state) {
+  render_frames<vsnav::testutil::PreviousCameraRenderer>(state, kNearPosterViewpoint);
+}
+BENCHMARK(BM_RenderCameraNearPoster_Baseline_PreviousRenderer)->Unit(benchmark::kMillisecond);
+
+// A frame's sensor effects while turning at 0.5 rad/s: motion blur, exposure, Gaussian noise of σ = 2. No
+// baseline: the absolute time, to weigh against the rendering.
+void BM_CameraEffects(benchmark::State& state) {
+  const cv::Mat rendered = CameraRenderer(render_world(), kCamera).render(kViewpoint);
+  const CameraConfig config;
+  std::mt19937_64 rng(3);
+  cv::Mat image;
+  for (auto _ : state) {
+    rendered.copyTo(image);
+    apply_camera_effects(image, config, 0.5, rng);
+    benchmark::DoNotOptimize(image.data);
+  }
+}
+BENCHMARK(BM_CameraEffects)->Unit(benchmark::kMillisecond);
 
 // Every pixel's 3-D ray against every wall rectangle, the poster and every obstacle; the nearest hit wins.
 // Flat shading except the poster, which is sampled bilinearly: less than the renderer draws.
