@@ -194,10 +194,11 @@ void TargetMemory::measure_plane_distance(const Eigen::Isometry3d& current_T_des
   if (!(unit > 1e-9) || !std::isfinite(unit)) {
     return;
   }
-  // Least squares over every pair: d* = Σ ab / Σ b².
-  baseline_products_ += metric * unit;
-  baseline_squares_ += unit * unit;
-  plane_distance_ = baseline_products_ / baseline_squares_;
+  // Over every pair, d* = Σ‖t̂‖ / Σ‖t/d*‖: the image noise in t/d* averages out in the sum, where a least-squares
+  // ratio Σab/Σb² would be biased low by it (E b² = b² + σ²).
+  metric_travel_ += metric;
+  unit_travel_ += unit;
+  plane_distance_ = metric_travel_ / unit_travel_;
   plane_distance_measured_ = true;
 }
 

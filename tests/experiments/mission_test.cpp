@@ -38,8 +38,7 @@ struct MissionRun {
   double min_clearance = 1e9;
 };
 
-MissionRun run(const std::string& yaml, std::uint64_t seed = 1) {
-  const vsnav::sim::Scenario scenario = vsnav::sim::parse_scenario(yaml, ".");
+MissionRun run_scenario(const vsnav::sim::Scenario& scenario, std::uint64_t seed = 1) {
   MissionRun result;
   result.outcome = run_mission(scenario, seed, vsnav::experiments::navigator_config_for(scenario),
                                [&](const TickReport& report, const vsnav::sim::GroundTruth& truth) {
@@ -48,6 +47,10 @@ MissionRun run(const std::string& yaml, std::uint64_t seed = 1) {
                                  result.min_clearance = std::min(result.min_clearance, truth.clearance);
                                });
   return result;
+}
+
+MissionRun run(const std::string& yaml, std::uint64_t seed = 1) {
+  return run_scenario(vsnav::sim::parse_scenario(yaml, "."), seed);
 }
 
 bool saw(const MissionRun& r, Behavior behavior) {
@@ -118,6 +121,17 @@ TEST(Mission, TheSameSeedGivesTheSameRun) {
     EXPECT_EQ(a.ticks[i].command.linear, b.ticks[i].command.linear) << i;
     EXPECT_EQ(a.ticks[i].command.angular, b.ticks[i].command.angular) << i;
   }
+}
+
+TEST(Mission, TheThesisExperimentMeetsTheIssueTargets) {
+  const MissionRun r = run_scenario(vsnav::sim::load_scenario(VSNAV_SCENARIOS_DIR "/thesis_experiment.yaml"));
+  expect_reached(r);
+  EXPECT_TRUE(r.ever_estimated);
+  EXPECT_GE(r.outcome.reacquisitions, 1);
+  RecordProperty("real_time_factor", std::to_string(r.outcome.real_time_factor()));
+  RecordProperty("final_position_error_m", std::to_string(r.outcome.final_position_error_m));
+  RecordProperty("final_heading_error_deg", std::to_string(r.outcome.final_heading_error_deg));
+  RecordProperty("duration_s", std::to_string(r.outcome.duration_s));
 }
 
 }  // namespace

@@ -92,10 +92,12 @@ TEST(TargetMemory, VirtualCornersFollowTheTruthExactlyWithExactOdometry) {
     TargetMemory memory(scene::target());
     const Pose2 start{vsnav::testutil::uniform(rng, 1.5, 2.5), vsnav::testutil::uniform(rng, -0.5, 0.5),
                       vsnav::testutil::uniform(rng, -0.2, 0.2)};
-    const std::vector<Pose2> seen = drive(start, vsnav::testutil::uniform(rng, -0.05, 0.05), 12);
+    // 0.6 m while seen: longer than memory.min_baseline, so that d* is measured.
+    const std::vector<Pose2> seen = drive(start, vsnav::testutil::uniform(rng, -0.05, 0.05), 20);
     for (const Pose2& pose : seen) {
       memory.update(scene::exact_observation(pose), odom_T_cam(vsnav::geometry::between(start, pose)));
     }
+    ASSERT_TRUE(memory.plane_distance_measured());
     // Lost: a turn away and back that keeps every corner in front of the camera.
     for (const Pose2& pose : drive(seen.back(), vsnav::testutil::uniform(rng, -0.6, 0.6), 8)) {
       const TargetEstimate estimate =

@@ -6,7 +6,7 @@
 // decomposed into (R, t/d*, n*) — d* the poster plane's distance from the camera at the goal, n* its normal
 // there. d* itself is measured from odometry: between two views j and k the decompositions give the camera
 // motion in units of d*, odometry gives it in metres, so d* = ‖t̂_kj‖ / ‖t_kj/d*‖ (the thesis's
-// d = ‖λ t̂‖ / ‖t_H‖ with λ = 1 for metric odometry), averaged by least squares over every pair at least
+// d = ‖λ t̂‖ / ‖t_H‖ with λ = 1 for metric odometry), as Σ‖t̂‖ / Σ‖t/d*‖ over every pair of views at least
 // `min_baseline` apart. When the poster is lost, the plane in the camera frame at the loss, (n_rem, d_rem),
 // is remembered; with the camera motion since the loss from odometry (R̂_lost, t̂_lost)
 //     H_lost = R̂_lost + t̂_lost n_remᵀ / d_rem
@@ -42,8 +42,8 @@ struct TargetMemoryParams {
   bool loss_handling = true;  //!< estimate the target while it is lost (false: the no-loss-handling method)
   TargetModel model = TargetModel::unknown_plane;
   double initial_plane_distance = 2.0;  //!< [m] d* assumed until odometry has measured it (unknown plane), > 0
-  double min_baseline = 0.2;  //!< [m] camera travel between two views that measure d*, > 0
-  double max_baseline = 1.5;  //!< [m] a pair longer than this restarts from the newer view (odometry drift), > min_baseline
+  double min_baseline = 0.4;  //!< [m] camera travel between two views that measure d*, > 0
+  double max_baseline = 2.0;  //!< [m] a pair longer than this restarts from the newer view (odometry drift), > min_baseline
 };
 
 /// Throws ConfigError (`<key_path>.<field>`) for a value out of its range.
@@ -105,8 +105,8 @@ class TargetMemory {
   Eigen::Vector3d normal_sum_ = Eigen::Vector3d::Zero();  // Σ ‖t/d‖² n over the views that observe n
   double plane_distance_ = 2.0;
   bool plane_distance_measured_ = false;
-  double baseline_products_ = 0.0;  // Σ ‖t̂‖·‖t/d*‖ over measured pairs
-  double baseline_squares_ = 0.0;   // Σ ‖t/d*‖²
+  double metric_travel_ = 0.0;  // Σ ‖t̂‖ over measured pairs [m]
+  double unit_travel_ = 0.0;    // Σ ‖t/d*‖ over the same pairs
   // The anchor view of the d* measurement: the camera in the odometry frame and in units of d*.
   std::optional<Eigen::Isometry3d> anchor_odom_T_cam_;
   Eigen::Isometry3d anchor_cur_T_desired_unit_ = Eigen::Isometry3d::Identity();
