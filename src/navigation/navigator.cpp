@@ -91,7 +91,8 @@ struct Navigator::Impl {
                 vision::PlanarCamera{target.camera.K(), 0.0}),
         obstacles(config.laser, target.robot_T_laser),
         law(control::make_servo_law(config.servo.law, config.servo.law_params, target.robot_T_cam)),
-        footprint(laser::Footprint::disk(config.robot.radius)) {
+        footprint(laser::Footprint::disk(config.robot.radius)),
+        guarded_footprint(laser::Footprint::disk(config.robot.radius + config.safety.prediction_margin)) {
     for (std::size_t i = 0; i < 4; ++i) {
       const Eigen::Vector3d ray = target.camera.K_inverse() * target.reference_corners[i].homogeneous();
       desired_points.push_back(ray.head<2>());
@@ -102,7 +103,8 @@ struct Navigator::Impl {
   vision::LandmarkTracker tracker;
   laser::ObstacleModel obstacles;
   std::unique_ptr<control::ServoLaw> law;
-  laser::Footprint footprint;
+  laser::Footprint footprint;          // the robot's body: the emergency check
+  laser::Footprint guarded_footprint;  // with the prediction margin: what motion prediction checks
   std::vector<Eigen::Vector2d> desired_points;  // s*: the reference corners, normalized
 
   bool docking = false;                 // the goal-reaching law's final approach is under way
@@ -291,7 +293,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
       const control::UnicycleCommand u = goal_output(estimate.desired_T_current * now_T_predicted).command;
       return laser::UnicycleInput{u.linear, u.angular};
     };
-    contact = laser::predict_collision(scan_T_robot, goal_controller, s.footprint, s.obstacles.clusters(),
+    contact = laser::predict_collision(scan_T_robot, goal_controller, s.guarded_footprint, s.obstacles.clusters(),
                                        config_.safety.prediction);
     if (contact) {
       report.predicted_collision = PredictedCollision{contact->time, robot_T_scan * contact->point, contact->obstacle};

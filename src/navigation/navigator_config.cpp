@@ -132,6 +132,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
     number("avoidance.potential_field.control_point_offset", [](NavigatorConfig& c) -> auto& { return c.avoidance.potential_field.control_point_offset; });
 
     number("safety.laser_timeout", [](NavigatorConfig& c) -> auto& { return c.safety.laser_timeout; });
+    number("safety.prediction_margin", [](NavigatorConfig& c) -> auto& { return c.safety.prediction_margin; });
     number("safety.emergency_time", [](NavigatorConfig& c) -> auto& { return c.safety.emergency_time; });
     number("safety.prediction.horizon", [](NavigatorConfig& c) -> auto& { return c.safety.prediction.horizon; });
     number("safety.prediction.control_period", [](NavigatorConfig& c) -> auto& { return c.safety.prediction.control_period; });
@@ -309,6 +310,7 @@ void validate(const NavigatorConfig& config) {
   }
   require_positive(config.safety.laser_timeout, root + ".safety", "laser_timeout", "s");
   require_positive(config.safety.emergency_time, root + ".safety", "emergency_time", "s");
+  require_in(config.safety.prediction_margin, 0.0, 1.0, root + ".safety", "prediction_margin");
   try {
     laser::validate(config.safety.prediction);
   } catch (const ConfigError& error) {

@@ -3,6 +3,7 @@
 #include <Eigen/SVD>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
+#include <algorithm>
 #include <vector>
 
 #include "config_checks.hpp"
@@ -27,6 +28,10 @@ constexpr double kMinDepth = 1e-3;
 
 // [1] ‖t/d‖ above which a decomposition's normal is trusted (t/d → 0 leaves n unobservable).
 constexpr double kMinNormalRatio = 0.3;
+
+// [1] the poster's image area relative to the reference's below which its homography is too imprecise to
+// measure n or d* (0.05: a poster at 4.5 times its distance at the goal, about 40 px wide for the thesis's).
+constexpr double kMinAreaRatio = 0.05;
 
 }  // namespace
 
@@ -91,6 +96,10 @@ TargetMemory::TargetMemory(const MissionTarget& target, const TargetMemoryParams
   estimate_.plane_distance_measured = plane_distance_measured_;
 }
 
+double TargetMemory::area_ratio(const vision::Quad& corners) const {
+  return std::abs(vision::signed_area(corners)) / std::abs(vision::signed_area(target_.reference_corners));
+}
+
 std::optional<Eigen::Isometry3d> TargetMemory::pnp(const vision::Quad& corners) const {
   std::vector<cv::Point2d> image_points;
   for (const Eigen::Vector2d& corner : corners) {
@@ -116,7 +125,7 @@ std::optional<Eigen::Isometry3d> TargetMemory::pnp(const vision::Quad& corners) 
   return geometry::make_isometry(R, t);
 }
 
-std::optional<Eigen::Isometry3d> TargetMemory::decompose(const Eigen::Matrix3d& cur_H_ref_normalized) {
+std::optional<Eigen::Isometry3d> TargetMemory::decompose(const Eigen::Matrix3d& cur_H_ref_normalized, double precision) {
   std::array<Eigen::Vector2d, 4> reference_points;
   for (std::size_t i = 0; i < 4; ++i) {
     reference_points[i] = ref_rays_[i].head<2>();
@@ -138,11 +147,14 @@ std::optional<Eigen::Isometry3d> TargetMemory::decompose(const Eigen::Matrix3d& 
   // The reference view faces the poster; once a normal is known, the solution must agree with it.
   priors.expected_normal = normal_known_ ? normal_ : Eigen::Vector3d::UnitZ();
   const geometry::HomographyDecomposition best = geometry::select_decomposition(solutions, priors);
-  // The normal is observable only with enough translation (t/d → 0 makes every n fit): it is averaged over
-  // the views where ‖t/d‖ is large, weighted by ‖t/d‖², and then held.
+  // The normal is observable only with enough translation (t/d → 0 makes every n fit) and a poster big
+  // enough in the image to be measured well: it is averaged over the views where ‖t/d‖ is large, weighted by
+  // the poster's precision (its area relative to the reference's) and by (‖t/d‖ / (1 + ‖t/d‖))², the
+  // parallax relative to the current distance, and then held.
   const double ratio = best.t_over_d.norm();
-  if (ratio > kMinNormalRatio) {
-    normal_sum_ += ratio * ratio * best.n.normalized();
+  if (ratio > kMinNormalRatio && precision >= kMinAreaRatio) {
+    const double parallax = ratio / (1.0 + ratio);
+    normal_sum_ += precision * parallax * parallax * best.n.normalized();
     normal_ = normal_sum_.normalized();
     normal_known_ = true;
   }
@@ -194,11 +206,13 @@ void TargetMemory::measure_plane_distance(const Eigen::Isometry3d& current_T_des
   if (!(unit > 1e-9) || !std::isfinite(unit)) {
     return;
   }
-  // Over every pair, d* = Σ‖t̂‖ / Σ‖t/d*‖: the image noise in t/d* averages out in the sum, where a least-squares
-  // ratio Σab/Σb² would be biased low by it (E b² = b² + σ²).
-  metric_travel_ += metric;
-  unit_travel_ += unit;
-  plane_distance_ = metric_travel_ / unit_travel_;
+  // Each pair gives d* = ‖t̂‖ / ‖t/d*‖; far from the poster the decompositions are noisy (a poster of 30 px
+  // gives t/d* to 10 %) and a pair can be wildly off, so d* is the median over every pair.
+  pair_distances_.push_back(metric / unit);
+  std::vector<double> sorted = pair_distances_;
+  const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
+  std::nth_element(sorted.begin(), middle, sorted.end());
+  plane_distance_ = *middle;
   plane_distance_measured_ = true;
 }
 
@@ -247,8 +261,12 @@ TargetEstimate TargetMemory::update(const std::optional<vision::LandmarkObservat
       if (const auto cur_T_poster = pnp(observation->corners)) {
         current_T_desired = *cur_T_poster * desired_T_poster_.inverse();
       }
-    } else if (const auto unit = decompose(cur_H_ref)) {
-      measure_plane_distance(*unit, odom_T_cam);
+    } else if (const auto unit = decompose(cur_H_ref, area_ratio(observation->corners))) {
+      if (area_ratio(observation->corners) >= kMinAreaRatio) {
+        measure_plane_distance(*unit, odom_T_cam);
+      } else {
+        anchor_odom_T_cam_.reset();  // too small to measure: the next pair starts afresh
+      }
       current_T_desired = geometry::make_isometry(unit->linear(), unit->translation() * plane_distance_);
     }
     if (current_T_desired) {

@@ -77,6 +77,9 @@ struct AvoidanceParams {
 struct SafetyParams {
   double laser_timeout = 0.35;  //!< [s] no scan newer than this → safe stop (3.5 periods of a 10 Hz laser), > 0
   laser::CollisionPredictionParams prediction;  //!< horizon, control period, contact tolerance
+  /// [m] motion prediction grows the footprint by this much: a path that would pass closer than this to an
+  /// obstacle is a predicted collision and starts its avoidance, ≥ 0
+  double prediction_margin = 0.1;
   /// [s] a contact predicted sooner than this under the command about to be sent takes away its forward
   /// speed (turning in place cannot hit anything with a disk footprint), > 0
   double emergency_time = 0.8;

@@ -6,7 +6,7 @@
 // decomposed into (R, t/d*, n*) — d* the poster plane's distance from the camera at the goal, n* its normal
 // there. d* itself is measured from odometry: between two views j and k the decompositions give the camera
 // motion in units of d*, odometry gives it in metres, so d* = ‖t̂_kj‖ / ‖t_kj/d*‖ (the thesis's
-// d = ‖λ t̂‖ / ‖t_H‖ with λ = 1 for metric odometry), as Σ‖t̂‖ / Σ‖t/d*‖ over every pair of views at least
+// d = ‖λ t̂‖ / ‖t_H‖ with λ = 1 for metric odometry), the median over every pair of views at least
 // `min_baseline` apart. When the poster is lost, the plane in the camera frame at the loss, (n_rem, d_rem),
 // is remembered; with the camera motion since the loss from odometry (R̂_lost, t̂_lost)
 //     H_lost = R̂_lost + t̂_lost n_remᵀ / d_rem
@@ -22,6 +22,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "vsnav/navigation/mission_target.hpp"
 #include "vsnav/navigation/tick_report.hpp"
@@ -89,7 +90,8 @@ class TargetMemory {
   std::array<Eigen::Vector3d, 4> corners_in(const Eigen::Isometry3d& desired_T_camera) const;
 
  private:
-  std::optional<Eigen::Isometry3d> decompose(const Eigen::Matrix3d& cur_H_ref_normalized);
+  std::optional<Eigen::Isometry3d> decompose(const Eigen::Matrix3d& cur_H_ref_normalized, double precision);
+  double area_ratio(const vision::Quad& corners) const;
   std::optional<Eigen::Isometry3d> pnp(const vision::Quad& corners) const;
   void measure_plane_distance(const Eigen::Isometry3d& current_T_desired_unit, const Eigen::Isometry3d& odom_T_cam);
   TargetEstimate estimate_at(TargetState state, const Eigen::Isometry3d& desired_T_current) const;
@@ -105,8 +107,7 @@ class TargetMemory {
   Eigen::Vector3d normal_sum_ = Eigen::Vector3d::Zero();  // Σ ‖t/d‖² n over the views that observe n
   double plane_distance_ = 2.0;
   bool plane_distance_measured_ = false;
-  double metric_travel_ = 0.0;  // Σ ‖t̂‖ over measured pairs [m]
-  double unit_travel_ = 0.0;    // Σ ‖t/d*‖ over the same pairs
+  std::vector<double> pair_distances_;  // [m] d* = ‖t̂‖ / ‖t/d*‖ of every measured pair of views
   // The anchor view of the d* measurement: the camera in the odometry frame and in units of d*.
   std::optional<Eigen::Isometry3d> anchor_odom_T_cam_;
   Eigen::Isometry3d anchor_cur_T_desired_unit_ = Eigen::Isometry3d::Identity();
