@@ -23,3 +23,4 @@ vsnav_add_test_executable(vsnav_mission_run_tests
     mission_recorder_test.cpp
   LIBS vsnav::experiments)
 target_compile_definitions(vsnav_mission_run_tests PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")
+target_compile_definitions(vsnav_experiments_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")
