@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "parameter_checks.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 
@@ -21,7 +21,7 @@ std::string_view name_of(SwitchingMode mode) { return mode == SwitchingMode::dir
 
 UnicycleCommand blend(const UnicycleCommand& goal, const UnicycleCommand& avoidance, double lambda) {
   if (!(lambda >= 0.0 && lambda <= 1.0)) {
-    throw InputError("blending weight lambda must be in [0, 1] (got " + detail::format_number(lambda) + ")");
+    throw InputError("blending weight lambda must be in [0, 1] (got " + format_number(lambda) + ")");
   }
   return {(1.0 - lambda) * goal.linear + lambda * avoidance.linear,
           (1.0 - lambda) * goal.angular + lambda * avoidance.angular};
@@ -38,7 +38,7 @@ AvoidanceBlender::AvoidanceBlender(const AvoidanceEnvelopes& envelopes, Switchin
   validate(envelopes_);
   if (!(release_step > 0.0 && release_step <= 1.0)) {
     throw ConfigError("avoidance.release_step",
-                      "must be in (0, 1] (got " + detail::format_number(release_step) + ")");
+                      "must be in (0, 1] (got " + format_number(release_step) + ")");
   }
 }
 
@@ -63,11 +63,11 @@ double AvoidanceBlender::lambda_after_escape(double distance) const {
 AvoidanceBlender::Decision AvoidanceBlender::update(double obstacle_distance, Circumnavigation direction_if_starting,
                                                     double goal_omega, double avoidance_omega,
                                                     bool entry_predicted) {
-  detail::require_finite_argument(obstacle_distance, "obstacle distance");
-  detail::require_finite_argument(goal_omega, "goal angular velocity");
-  detail::require_finite_argument(avoidance_omega, "avoidance angular velocity");
+  require_finite_argument(obstacle_distance, "obstacle distance");
+  require_finite_argument(goal_omega, "goal angular velocity");
+  require_finite_argument(avoidance_omega, "avoidance angular velocity");
   if (obstacle_distance < 0.0) {
-    throw InputError("obstacle distance |delta_obs| must be >= 0 (got " + detail::format_number(obstacle_distance) +
+    throw InputError("obstacle distance |delta_obs| must be >= 0 (got " + format_number(obstacle_distance) +
                      " m)");
   }
   const double entry = mode_ == SwitchingMode::direct ? envelopes_.d0 : envelopes_.d_plus;

@@ -2,13 +2,13 @@
 
 #include <cmath>
 
-#include "parameter_checks.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 
 void validate(const HeadingControllerParams& params, const std::string& key_path) {
-  detail::require_positive(params.gain, key_path, "gain");
-  detail::require_positive(params.termination_threshold, key_path, "termination_threshold");
+  require_positive(params.gain, key_path, "gain");
+  require_positive(params.termination_threshold, key_path, "termination_threshold");
 }
 
 HeadingCommand heading_command(const Eigen::Vector3d& cam_target_centre, const HeadingControllerParams& params) {

@@ -2,17 +2,17 @@
 
 #include <cmath>
 
-#include "parameter_checks.hpp"
 #include "vsnav/geometry/se3.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 
 namespace {
 
 void require_positive_argument(double value, const char* what) {
-  detail::require_finite_argument(value, what);
+  require_finite_argument(value, what);
   if (value <= 0.0) {
-    throw InputError(std::string(what) + " must be > 0 (got " + detail::format_number(value) + ")");
+    throw InputError(std::string(what) + " must be > 0 (got " + format_number(value) + ")");
   }
 }
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "parameter_checks.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 
@@ -11,7 +11,7 @@ double predict_min_distance(const geometry::Pose2& start, const UnicycleCommand&
                             const PoseController& controller, const PoseDistance& distance,
                             const VelocityLimits& limits, double dt, int steps) {
   if (!(dt > 0.0)) {
-    throw InputError("prediction step dt must be > 0 (got " + detail::format_number(dt) + ")");
+    throw InputError("prediction step dt must be > 0 (got " + format_number(dt) + ")");
   }
   if (steps < 1) {
     throw InputError("prediction horizon must be >= 1 step (got " + std::to_string(steps) + ")");

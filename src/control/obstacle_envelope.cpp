@@ -3,16 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
-#include "parameter_checks.hpp"
 #include "vsnav/geometry/angle.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 
 void validate(const AvoidanceEnvelopes& envelopes, const std::string& key_path) {
-  detail::require_positive(envelopes.d0, key_path, "d0");
+  require_positive(envelopes.d0, key_path, "d0");
   if (!std::isfinite(envelopes.d_plus) || envelopes.d_plus <= envelopes.d0) {
-    throw ConfigError(detail::key(key_path, "d_plus"), "must be > d0 = " + detail::format_number(envelopes.d0) +
-                                                           " m (got " + detail::format_number(envelopes.d_plus) + ")");
+    throw ConfigError(join_key(key_path, "d_plus"), "must be > d0 = " + format_number(envelopes.d0) +
+                                                           " m (got " + format_number(envelopes.d_plus) + ")");
   }
 }
 

@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "parameter_checks.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 
 void validate(const PathFollowingGains& gains, const std::string& key_path) {
-  detail::require_positive(gains.k, key_path, "k");
+  require_positive(gains.k, key_path, "k");
 }
 
 double path_following_omega(double linear_velocity, const geometry::PathError& error, const PathFollowingGains& gains) {

@@ -3,8 +3,8 @@
 #include <Eigen/LU>
 
 #include "command_bounds.hpp"
-#include "parameter_checks.hpp"
 #include "vsnav/geometry/se3.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 

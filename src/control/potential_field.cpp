@@ -2,26 +2,26 @@
 
 #include <cmath>
 
-#include "parameter_checks.hpp"
 #include "vsnav/geometry/angle.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 
 void validate(const PotentialFieldGains& gains, const std::string& key_path) {
-  detail::require_positive(gains.k1, key_path, "k1");
-  detail::require_positive(gains.k2, key_path, "k2");
-  detail::require_positive(gains.k_linear, key_path, "k_linear");
-  detail::require_positive(gains.k_angular, key_path, "k_angular");
-  detail::require_positive(gains.control_point_offset, key_path, "control_point_offset");
+  require_positive(gains.k1, key_path, "k1");
+  require_positive(gains.k2, key_path, "k2");
+  require_positive(gains.k_linear, key_path, "k_linear");
+  require_positive(gains.k_angular, key_path, "k_angular");
+  require_positive(gains.control_point_offset, key_path, "control_point_offset");
 }
 
 namespace {
 
 void require_positive_distance(double obstacle_distance) {
-  detail::require_finite_argument(obstacle_distance, "obstacle distance");
+  require_finite_argument(obstacle_distance, "obstacle distance");
   if (obstacle_distance <= 0.0) {
     throw InputError("obstacle distance |delta_obs| must be > 0 for the potential field (got " +
-                     detail::format_number(obstacle_distance) + " m): the robot is on the boundary");
+                     format_number(obstacle_distance) + " m): the robot is on the boundary");
   }
 }
 

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "parameter_checks.hpp"
 #include "vsnav/control/servo_law.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control::detail {
 

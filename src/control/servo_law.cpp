@@ -2,33 +2,33 @@
 
 #include <cmath>
 
-#include "parameter_checks.hpp"
 #include "vsnav/control/goal_reaching.hpp"
 #include "vsnav/control/hybrid_servo.hpp"
 #include "vsnav/control/image_based_servo.hpp"
 #include "vsnav/control/pose_based_servo.hpp"
 #include "vsnav/control/spherical_servo.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 
 void validate(const ServoLawParams& params, const std::string& key_path) {
-  detail::require_positive(params.gain, key_path, "gain");
-  detail::require_positive(params.linear_velocity, key_path, "linear_velocity");
-  detail::require_positive(params.profile_error_scale, key_path, "profile_error_scale");
-  detail::require_positive(params.uniform_depth, key_path, "uniform_depth");
-  detail::require_positive(params.max_linear_velocity, key_path, "max_linear_velocity");
-  detail::require_positive(params.max_angular_velocity, key_path, "max_angular_velocity");
-  const std::string goal = detail::key(key_path, "goal");
-  detail::require_positive(params.goal.distance_gain, goal, "distance_gain");
-  detail::require_positive(params.goal.bearing_gain, goal, "bearing_gain");
-  detail::require_positive(params.goal.heading_weight, goal, "heading_weight");
-  detail::require_positive(params.goal.stop_distance, goal, "stop_distance");
-  detail::require_positive(params.goal.stop_heading, goal, "stop_heading");
-  const std::string spherical = detail::key(key_path, "spherical");
-  detail::require_positive(params.spherical.lambda_theta, spherical, "lambda_theta");
-  detail::require_positive(params.spherical.lambda_phi, spherical, "lambda_phi");
-  detail::require_positive(params.spherical.lambda_linear, spherical, "lambda_linear");
-  detail::require_positive(params.spherical.lambda_angular, spherical, "lambda_angular");
+  require_positive(params.gain, key_path, "gain");
+  require_positive(params.linear_velocity, key_path, "linear_velocity");
+  require_positive(params.profile_error_scale, key_path, "profile_error_scale");
+  require_positive(params.uniform_depth, key_path, "uniform_depth");
+  require_positive(params.max_linear_velocity, key_path, "max_linear_velocity");
+  require_positive(params.max_angular_velocity, key_path, "max_angular_velocity");
+  const std::string goal = join_key(key_path, "goal");
+  require_positive(params.goal.distance_gain, goal, "distance_gain");
+  require_positive(params.goal.bearing_gain, goal, "bearing_gain");
+  require_positive(params.goal.heading_weight, goal, "heading_weight");
+  require_positive(params.goal.stop_distance, goal, "stop_distance");
+  require_positive(params.goal.stop_heading, goal, "stop_heading");
+  const std::string spherical = join_key(key_path, "spherical");
+  require_positive(params.spherical.lambda_theta, spherical, "lambda_theta");
+  require_positive(params.spherical.lambda_phi, spherical, "lambda_phi");
+  require_positive(params.spherical.lambda_linear, spherical, "lambda_linear");
+  require_positive(params.spherical.lambda_angular, spherical, "lambda_angular");
 }
 
 const std::vector<std::string>& servo_law_names() {
@@ -94,11 +94,11 @@ ErrorGrowthStop::ErrorGrowthStop(int growth_ticks, double tolerance)
   if (growth_ticks < 1) {
     throw ConfigError("servo.growth_ticks", "must be >= 1 (got " + std::to_string(growth_ticks) + ")");
   }
-  detail::require_non_negative(tolerance, "servo", "error_tolerance");
+  require_non_negative(tolerance, "servo", "error_tolerance");
 }
 
 bool ErrorGrowthStop::update(double error_norm) {
-  detail::require_finite_argument(error_norm, "servo error norm");
+  require_finite_argument(error_norm, "servo error norm");
   if (error_norm < tolerance_) {
     return true;
   }

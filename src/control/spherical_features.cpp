@@ -3,11 +3,11 @@
 #include <cmath>
 #include <string>
 
-#include "parameter_checks.hpp"
 #include "servo_inputs.hpp"
 #include "vsnav/control/interaction_matrix.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/se3.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 
@@ -20,7 +20,7 @@ void require_distances(const std::vector<double>& distances, std::size_t n, cons
   }
   for (const double r : distances) {
     if (!std::isfinite(r) || r <= 0.0) {
-      throw InputError(std::string("spherical features: ") + which + " must be > 0 (got " + detail::format_number(r) +
+      throw InputError(std::string("spherical features: ") + which + " must be > 0 (got " + format_number(r) +
                        ")");
     }
   }

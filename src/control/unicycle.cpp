@@ -3,29 +3,29 @@
 #include <algorithm>
 #include <cmath>
 
-#include "parameter_checks.hpp"
 #include "vsnav/geometry/angle.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 
 geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const UnicycleCommand& u, double dt) {
-  detail::require_finite_argument(world_T_robot.x, "robot x");
-  detail::require_finite_argument(world_T_robot.y, "robot y");
-  detail::require_finite_argument(world_T_robot.theta, "robot heading");
-  detail::require_finite_argument(u.linear, "linear velocity");
-  detail::require_finite_argument(u.angular, "angular velocity");
-  detail::require_finite_argument(dt, "time step");
+  require_finite_argument(world_T_robot.x, "robot x");
+  require_finite_argument(world_T_robot.y, "robot y");
+  require_finite_argument(world_T_robot.theta, "robot heading");
+  require_finite_argument(u.linear, "linear velocity");
+  require_finite_argument(u.angular, "angular velocity");
+  require_finite_argument(dt, "time step");
   if (dt < 0.0) {
-    throw InputError("time step must be >= 0 (got " + detail::format_number(dt) + " s)");
+    throw InputError("time step must be >= 0 (got " + format_number(dt) + " s)");
   }
   return geometry::unicycle_motion(world_T_robot, u.linear, u.angular, dt);
 }
 
 void validate(const VelocityLimits& limits, const std::string& key_path) {
-  detail::require_positive(limits.max_linear_speed, key_path, "max_linear_speed");
-  detail::require_positive(limits.max_angular_speed, key_path, "max_angular_speed");
-  detail::require_positive(limits.max_linear_acceleration, key_path, "max_linear_acceleration");
-  detail::require_positive(limits.max_angular_acceleration, key_path, "max_angular_acceleration");
+  require_positive(limits.max_linear_speed, key_path, "max_linear_speed");
+  require_positive(limits.max_angular_speed, key_path, "max_angular_speed");
+  require_positive(limits.max_linear_acceleration, key_path, "max_linear_acceleration");
+  require_positive(limits.max_angular_acceleration, key_path, "max_angular_acceleration");
 }
 
 namespace {
@@ -40,11 +40,11 @@ double limit_component(double desired, double previous, double max_speed, double
 UnicycleCommand limit_command(const UnicycleCommand& desired, const UnicycleCommand& previous,
                               const VelocityLimits& limits, double dt) {
   validate(limits);
-  detail::require_finite_argument(desired.linear, "desired linear velocity");
-  detail::require_finite_argument(desired.angular, "desired angular velocity");
-  detail::require_finite_argument(dt, "time step");
+  require_finite_argument(desired.linear, "desired linear velocity");
+  require_finite_argument(desired.angular, "desired angular velocity");
+  require_finite_argument(dt, "time step");
   if (dt <= 0.0) {
-    throw InputError("time step must be > 0 (got " + detail::format_number(dt) + " s)");
+    throw InputError("time step must be > 0 (got " + format_number(dt) + " s)");
   }
   return {limit_component(desired.linear, previous.linear, limits.max_linear_speed, limits.max_linear_acceleration * dt),
           limit_component(desired.angular, previous.angular, limits.max_angular_speed,

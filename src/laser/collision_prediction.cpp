@@ -6,10 +6,10 @@
 #include <string>
 #include <utility>
 
-#include "parameter_checks.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/polyline.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
 
@@ -59,7 +59,7 @@ void require_finite_pose(const geometry::Pose2& pose, const char* what) {
 }  // namespace
 
 Footprint Footprint::disk(double radius) {
-  detail::require_positive(radius, "laser.collision.footprint.radius", "m");
+  require_positive(radius, "laser.collision.footprint", "radius", "m");
   return Footprint(radius, {}, radius);
 }
 
@@ -101,9 +101,9 @@ double Footprint::clearance(const Eigen::Vector2d& robot_point) const {
 }
 
 void validate(const CollisionPredictionParams& params) {
-  detail::require_positive(params.horizon, "laser.collision.horizon", "s");
-  detail::require_positive(params.control_period, "laser.collision.control_period", "s");
-  detail::require_positive(params.contact_tolerance, "laser.collision.contact_tolerance", "m");
+  require_positive(params.horizon, "laser.collision", "horizon", "s");
+  require_positive(params.control_period, "laser.collision", "control_period", "s");
+  require_positive(params.contact_tolerance, "laser.collision", "contact_tolerance", "m");
 }
 
 std::optional<PredictedContact> predict_collision(const geometry::Pose2& frame_T_robot, const ControlFunction& control,

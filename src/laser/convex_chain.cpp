@@ -1,7 +1,7 @@
 #include "vsnav/laser/convex_chain.hpp"
 
 #include "chain_split.hpp"
-#include "parameter_checks.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
 
@@ -44,7 +44,7 @@ void split_convex(std::span<const Eigen::Vector2d> points, const Eigen::Vector2d
 }  // namespace
 
 void validate(const ConvexChainParams& params) {
-  detail::require_positive(params.split_threshold, "laser.convex_chain.split_threshold", "m");
+  require_positive(params.split_threshold, "laser.convex_chain", "split_threshold", "m");
 }
 
 void convex_chain(std::span<const Eigen::Vector2d> points, const Eigen::Vector2d& viewpoint,

@@ -1,11 +1,11 @@
 #include "vsnav/laser/isolated_point_filter.hpp"
 
-#include "parameter_checks.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
 
 void validate(const IsolatedPointFilterParams& params) {
-  detail::require_positive(params.isolated_point_threshold, "laser.filter.isolated_point_threshold", "m");
+  require_positive(params.isolated_point_threshold, "laser.filter", "isolated_point_threshold", "m");
 }
 
 void remove_isolated_points(std::span<const ScanPoint> points, const IsolatedPointFilterParams& params,

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <string>
 
-#include "parameter_checks.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
 
@@ -30,8 +30,8 @@ Eigen::Vector2d left_normal(const Eigen::Vector2d& t) { return {-t.y(), t.x()}; 
 }  // namespace
 
 void validate(const EnvelopeDistances& envelopes) {
-  detail::require_positive(envelopes.inner, "laser.envelopes.inner", "m");
-  detail::require_positive(envelopes.outer, "laser.envelopes.outer", "m");
+  require_positive(envelopes.inner, "laser.envelopes", "inner", "m");
+  require_positive(envelopes.outer, "laser.envelopes", "outer", "m");
   if (envelopes.outer <= envelopes.inner) {
     throw ConfigError("laser.envelopes.outer", "must exceed inner (d₊ > d₀; got outer " +
                                                    std::to_string(envelopes.outer) + " m, inner " +
@@ -99,7 +99,7 @@ Circumnavigation heading_circumnavigation(const geometry::CubicBSpline& boundary
 
 std::vector<Eigen::Vector2d> envelope_polyline(const geometry::CubicBSpline& boundary, double distance,
                                                std::size_t samples_per_piece) {
-  detail::require_positive(distance, "envelope distance", "m");
+  require_positive(distance, "", "envelope distance", "m");
   if (samples_per_piece < 1) {
     throw InputError("envelope_polyline: samples_per_piece must be ≥ 1");
   }

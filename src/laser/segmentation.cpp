@@ -2,12 +2,12 @@
 
 #include <string>
 
-#include "parameter_checks.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
 
 void validate(const SegmentationParams& params) {
-  detail::require_positive(params.break_distance, "laser.segmentation.break_distance", "m");
+  require_positive(params.break_distance, "laser.segmentation", "break_distance", "m");
   if (params.min_points < 1) {
     throw ConfigError("laser.segmentation.min_points", "must be ≥ 1 point (got " +
                                                            std::to_string(params.min_points) + ")");

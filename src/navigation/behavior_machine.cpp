@@ -2,13 +2,13 @@
 
 #include <utility>
 
-#include "config_checks.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::navigation {
 
 void validate(const BehaviorParams& params, const std::string& key_path) {
-  detail::require_positive(params.search_timeout, key_path, "search_timeout", "s");
-  detail::require_positive(params.lost_timeout, key_path, "lost_timeout", "s");
+  require_positive(params.search_timeout, key_path, "search_timeout", "s");
+  require_positive(params.lost_timeout, key_path, "lost_timeout", "s");
 }
 
 BehaviorMachine::BehaviorMachine(const BehaviorParams& params) : params_(params) { validate(params_); }
@@ -42,11 +42,11 @@ Behavior BehaviorMachine::update(const BehaviorInputs& inputs) {
   }
 
   if (lost_ && inputs.stamp - lost_since_ > params_.lost_timeout) {
-    return fail("the target was lost for more than " + detail::format_number(params_.lost_timeout) +
+    return fail("the target was lost for more than " + format_number(params_.lost_timeout) +
                 " s (behavior.lost_timeout)");
   }
   if (!ever_seen_ && !first_tick && inputs.stamp - search_since_ > params_.search_timeout) {
-    return fail("the target was not found within " + detail::format_number(params_.search_timeout) +
+    return fail("the target was not found within " + format_number(params_.search_timeout) +
                 " s of search (behavior.search_timeout)");
   }
   if (first_tick) {

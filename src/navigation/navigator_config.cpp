@@ -9,8 +9,8 @@
 #include <map>
 #include <sstream>
 
-#include "config_checks.hpp"
 #include "vsnav/error.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::navigation {
 
@@ -273,8 +273,6 @@ std::string_view to_string(AvoidanceMethod method) {
 }
 
 void validate(const NavigatorConfig& config) {
-  using detail::require_in;
-  using detail::require_positive;
   const std::string root(kRoot);
   require_positive(config.robot.radius, root + ".robot", "radius", "m");
   control::validate(config.robot.limits, root + ".robot.limits");
@@ -293,8 +291,8 @@ void validate(const NavigatorConfig& config) {
   const AvoidanceParams& avoidance = config.avoidance;
   control::validate(avoidance.envelopes, root + ".avoidance");
   if (config.robot.radius >= avoidance.envelopes.d0) {
-    throw ConfigError(root + ".avoidance.d0", "must exceed the robot's radius " + detail::format_number(config.robot.radius) +
-                                                  " m (got " + detail::format_number(avoidance.envelopes.d0) +
+    throw ConfigError(root + ".avoidance.d0", "must exceed the robot's radius " + format_number(config.robot.radius) +
+                                                  " m (got " + format_number(avoidance.envelopes.d0) +
                                                   "), or following the envelope ξ₀ would touch the obstacle");
   }
   require_in(avoidance.release_step, 0.0, 1.0, root + ".avoidance", "release_step", true);

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <vector>
 
-#include "config_checks.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/homography.hpp"
 #include "vsnav/geometry/se3.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::navigation {
 
@@ -50,12 +50,12 @@ std::string_view to_string(TargetModel model) {
 }
 
 void validate(const TargetMemoryParams& params, const std::string& key_path) {
-  detail::require_positive(params.initial_plane_distance, key_path, "initial_plane_distance", "m");
-  detail::require_positive(params.min_baseline, key_path, "min_baseline", "m");
+  require_positive(params.initial_plane_distance, key_path, "initial_plane_distance", "m");
+  require_positive(params.min_baseline, key_path, "min_baseline", "m");
   if (!(params.max_baseline > params.min_baseline) || !std::isfinite(params.max_baseline)) {
-    throw ConfigError(detail::key(key_path, "max_baseline"),
-                      "must exceed min_baseline = " + detail::format_number(params.min_baseline) + " m (got " +
-                          detail::format_number(params.max_baseline) + ")");
+    throw ConfigError(join_key(key_path, "max_baseline"),
+                      "must exceed min_baseline = " + format_number(params.min_baseline) + " m (got " +
+                          format_number(params.max_baseline) + ")");
   }
 }
 

@@ -155,7 +155,7 @@ TEST_F(LaserCli, BadArgumentsAreUsageErrors) {
   const auto out_of_range =
       run_vsnav("laser '" + scans.string() + "' --set filter.isolated_point_threshold=-1 --out '" + (dir_ / "o").string() + "'");
   EXPECT_EQ(out_of_range.exit_code, 2);
-  EXPECT_THAT(out_of_range.output, HasSubstr("must be a finite value > 0 m"));
+  EXPECT_THAT(out_of_range.output, HasSubstr("must be > 0 m (got -1)"));
   const auto unwritable = run_vsnav("laser '" + scans.string() + "' --out /dev/null/out");
   EXPECT_EQ(unwritable.exit_code, 2);
   EXPECT_THAT(unwritable.output, HasSubstr("cannot create the output directory /dev/null/out"));
