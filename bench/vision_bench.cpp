@@ -259,7 +259,11 @@ void BM_Ransac85PercentOutliersFourPoint(benchmark::State& state) {
 }
 BENCHMARK(BM_Ransac85PercentOutliersFourPoint)->Unit(benchmark::kMillisecond);
 
-// ---- Detection: 640 × 480 frames of the poster at scales 1 … 0.3, viewpoint changes and blur.
+// ---- Detection: 640 × 480 frames of the poster at scales 1 … 0.3, viewpoint changes and blur. The same 10
+// views are rendered with several image-noise seeds, so that the success rate says how reliably each
+// method finds them, not whether one noise draw happened to suit it.
+constexpr int kDetectionNoiseSeeds = 5;
+
 struct DetectionFrames {
   cv::Mat poster = vsnav::vision::procedural_poster(300, 380, 7);
   Eigen::Matrix3d ref_H_poster;
@@ -268,7 +272,9 @@ struct DetectionFrames {
   std::vector<cv::Mat> frames;
   std::vector<Eigen::Matrix3d> truths;
 
-  DetectionFrames() {
+  // `noise_set` 0 gives the frames the timed loop runs on; 1 … kDetectionNoiseSeeds − 1 the same views
+  // with other noise.
+  explicit DetectionFrames(int noise_set) {
     ref_H_poster << 1, 0, 170, 0, 1, 50, 0, 0, 1;
     reference = vsnav::vision::render_view(poster, ref_H_poster, 640, 480, 0.0, 1);
     ref_corners = vsnav::vision::poster_corners_in_view(poster, ref_H_poster);
@@ -279,7 +285,8 @@ struct DetectionFrames {
       T.topRightCorner<2, 1>() << -320, -240;
       return Eigen::Matrix3d(T.inverse() * M * T);
     };
-    int seed = 0;
+    const std::uint64_t seed_base = 1000 * static_cast<std::uint64_t>(noise_set);
+    std::uint64_t seed = seed_base;
     for (const double s : {0.9, 0.7, 0.5, 0.4, 0.3}) {  // scale
       truths.push_back(about_centre(s, 0.1, 0.0));
     }
@@ -287,12 +294,13 @@ struct DetectionFrames {
       truths.push_back(about_centre(0.8, 0.0, p));
     }
     for (const Eigen::Matrix3d& H : truths) {
-      frames.push_back(vsnav::vision::render_view(poster, H * ref_H_poster, 640, 480, 1.0, static_cast<std::uint64_t>(++seed)));
+      frames.push_back(vsnav::vision::render_view(poster, H * ref_H_poster, 640, 480, 1.0, ++seed));
     }
     for (const double sigma : {1.5, 3.0}) {  // blur
       const Eigen::Matrix3d H = about_centre(0.8, 0.05, 0.0);
       cv::Mat blurred;
-      cv::GaussianBlur(vsnav::vision::render_view(poster, H * ref_H_poster, 640, 480, 1.0, 50), blurred, cv::Size(), sigma);
+      cv::GaussianBlur(vsnav::vision::render_view(poster, H * ref_H_poster, 640, 480, 1.0, seed_base + 50), blurred,
+                       cv::Size(), sigma);
       truths.push_back(H);
       frames.push_back(blurred);
     }
@@ -310,11 +318,21 @@ struct DetectionFrames {
   }
 };
 
-const DetectionFrames& detection_frames() {
-  static const DetectionFrames frames;
-  return frames;
+const std::vector<DetectionFrames>& detection_frame_sets() {
+  static const std::vector<DetectionFrames> sets = [] {
+    std::vector<DetectionFrames> s;
+    for (int n = 0; n < kDetectionNoiseSeeds; ++n) {
+      s.emplace_back(n);
+    }
+    return s;
+  }();
+  return sets;
 }
 
+const DetectionFrames& detection_frames() { return detection_frame_sets().front(); }
+
+// Times the first set's frames; success_rate counts correct detections over every set's frames
+// (kDetectionNoiseSeeds × 10), worst_set_rate the rate of the set where the method did worst.
 template <typename Detect>
 void run_detection_benchmark(benchmark::State& state, Detect detect) {
   const DetectionFrames& d = detection_frames();
@@ -324,10 +342,20 @@ void run_detection_benchmark(benchmark::State& state, Detect detect) {
     k = (k + 1) % d.frames.size();
   }
   int found = 0;
-  for (std::size_t i = 0; i < d.frames.size(); ++i) {
-    found += d.correct(detect(d.frames[i]), i) ? 1 : 0;
+  int frames = 0;
+  double worst_set_rate = 1.0;
+  for (const DetectionFrames& set : detection_frame_sets()) {
+    int found_in_set = 0;
+    for (std::size_t i = 0; i < set.frames.size(); ++i) {
+      found_in_set += set.correct(detect(set.frames[i]), i) ? 1 : 0;
+    }
+    found += found_in_set;
+    frames += static_cast<int>(set.frames.size());
+    worst_set_rate = std::min(worst_set_rate, static_cast<double>(found_in_set) / static_cast<double>(set.frames.size()));
   }
-  state.counters["success_rate"] = static_cast<double>(found) / static_cast<double>(d.frames.size());
+  state.counters["success_rate"] = static_cast<double>(found) / static_cast<double>(frames);
+  state.counters["worst_set_rate"] = worst_set_rate;
+  state.counters["frames_checked"] = frames;
 }
 
 void BM_DetectPoster(benchmark::State& state) {

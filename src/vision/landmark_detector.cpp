@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
+#include <random>
 #include <string>
 
 #include "vsnav/error.hpp"
@@ -27,6 +28,7 @@ void DetectorParams::validate() const {
   feature_params.validate();
   matching.validate();
   ransac.validate();
+  esm.validate();
   if (reference_scales.empty()) {
     throw ConfigError("detector.reference_scales", "must list at least one scale in (0, 1]");
   }
@@ -46,7 +48,7 @@ void DetectorParams::validate() const {
 
 LandmarkDetector::LandmarkDetector(const cv::Mat& reference, const Quad& ref_corners, const DetectorParams& params,
                                    const std::optional<PlanarCamera>& camera)
-    : params_(params), ref_corners_(ref_corners), camera_(camera), rng_(params.seed) {
+    : params_(params), ref_corners_(ref_corners), camera_(camera) {
   params_.validate();
   if (reference.empty() || reference.type() != CV_8UC1) {
     throw InputError("the reference image must be a non-empty 8-bit grey image");
@@ -93,6 +95,9 @@ LandmarkDetector::LandmarkDetector(const cv::Mat& reference, const Quad& ref_cor
   }
   cv::vconcat(rows, model.descriptors);
   matcher_ = std::make_unique<FeatureMatcher>(model, params_.matching);
+  if (params_.refine_with_esm) {
+    esm_.emplace(reference, ref_corners_, params_.esm);
+  }
 }
 
 std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame) {
@@ -115,13 +120,24 @@ std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame) 
     const cv::Point2f& c = features.keypoints[static_cast<std::size_t>(m.queryIdx)].pt;
     points.push_back({Eigen::Vector2d(r.x, r.y), Eigen::Vector2d(c.x, c.y)});
   }
-  const auto estimate = estimate_homography(points, params_.ransac, camera_, rng_);
+  // A fresh engine per frame: the answer for a frame must not depend on the frames detected before it.
+  std::mt19937_64 rng(params_.seed);
+  const auto estimate = estimate_homography(points, params_.ransac, camera_, rng);
   if (!estimate || static_cast<int>(estimate->inliers.size()) < params_.min_inliers ||
       !is_plausible_poster_image(estimate->cur_H_ref, ref_corners_)) {
     return std::nullopt;
   }
   detection.cur_H_ref = estimate->cur_H_ref;
-  detection.corners = *map_quad(estimate->cur_H_ref, ref_corners_);
+  if (esm_) {
+    const EsmResult refined = esm_->track(frame, estimate->cur_H_ref);
+    if (refined.status != TrackStatus::tracked || !is_plausible_poster_image(refined.cur_H_ref, ref_corners_)) {
+      return std::nullopt;
+    }
+    detection.cur_H_ref = refined.cur_H_ref;
+    detection.refined = true;
+    detection.zncc = refined.zncc;
+  }
+  detection.corners = *map_quad(detection.cur_H_ref, ref_corners_);
   detection.inliers = static_cast<int>(estimate->inliers.size());
   detection.iterations = estimate->iterations;
   detection.rms_px = estimate->rms_px;

@@ -1,6 +1,17 @@
 #include "vsnav/vision/landmark_tracker.hpp"
 
 namespace vsnav::vision {
+namespace {
+
+// A redetection is refined and checked by ESM with the tracker's own ESM settings, inside the detector.
+DetectorParams refining_detector(const LandmarkTrackerParams& params) {
+  DetectorParams detector = params.detector;
+  detector.refine_with_esm = true;
+  detector.esm = params.esm;
+  return detector;
+}
+
+}  // namespace
 
 void LandmarkTrackerParams::validate() const {
   detector.validate();
@@ -21,7 +32,7 @@ const char* to_string(LandmarkStatus status) {
 
 LandmarkTracker::LandmarkTracker(const cv::Mat& reference, const Quad& ref_corners, const LandmarkTrackerParams& params,
                                  const std::optional<PlanarCamera>& camera)
-    : detector_(reference, ref_corners, params.detector, camera), esm_(reference, ref_corners, params.esm) {}
+    : detector_(reference, ref_corners, refining_detector(params), camera), esm_(reference, ref_corners, params.esm) {}
 
 LandmarkObservation LandmarkTracker::update(const cv::Mat& frame) {
   LandmarkObservation observation;
@@ -37,22 +48,18 @@ LandmarkObservation LandmarkTracker::update(const cv::Mat& frame) {
     }
     last_cur_H_ref_.reset();
   }
-  // Lost, or never found: detect in this same frame, then let ESM refine the detection to sub-pixel
-  // accuracy and confirm it with its health check.
+  // Lost, or never found: detect in this same frame; the detector's ESM refines the detection to sub-pixel
+  // accuracy and confirms it with its health check.
   observation.detector_ran = true;
   const auto detection = detector_.detect(frame);
   if (!detection) {
     return observation;
   }
-  const EsmResult refined = esm_.track(frame, detection->cur_H_ref);
-  observation.zncc = refined.zncc;
-  if (refined.status != TrackStatus::tracked) {
-    return observation;
-  }
+  observation.zncc = detection->zncc;
   observation.status = LandmarkStatus::redetected;
-  observation.cur_H_ref = refined.cur_H_ref;
-  observation.corners = *map_quad(refined.cur_H_ref, esm_.reference_corners());
-  last_cur_H_ref_ = refined.cur_H_ref;
+  observation.cur_H_ref = detection->cur_H_ref;
+  observation.corners = detection->corners;
+  last_cur_H_ref_ = detection->cur_H_ref;
   return observation;
 }
 

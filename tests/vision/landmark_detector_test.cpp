@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <opencv2/imgproc.hpp>
 
 #include "vision/landmark_test_scene.hpp"
 #include "vsnav/error.hpp"
@@ -38,6 +39,46 @@ TEST(LandmarkDetector, TheMultiScaleModelFindsAPosterSeenFarAway) {
   const auto found = multi_scale.detect(frame);
   ASSERT_TRUE(found.has_value());
   EXPECT_LT(scene.corner_error(found->cur_H_ref, truth), 3.0);
+}
+
+TEST(LandmarkDetector, GivesAFrameTheSameAnswerWhateverWasDetectedBefore) {
+  const LandmarkScene scene;
+  const cv::Mat frame_a = scene.view(LandmarkScene::view_change(0.4, 0.1, 0.0, 0.0, 0.0, 0.0), 1.0, 11);
+  const cv::Mat frame_b = scene.view(LandmarkScene::view_change(0.8, -0.2, 3e-4, 0.0, 20.0, 0.0), 1.0, 12);
+  for (const bool refine : {false, true}) {
+    DetectorParams params;
+    params.refine_with_esm = refine;
+    LandmarkDetector detector(scene.reference, scene.ref_corners, params);
+    const auto first = detector.detect(frame_a);
+    ASSERT_TRUE(detector.detect(frame_b).has_value());
+    const auto again = detector.detect(frame_a);
+    ASSERT_TRUE(first.has_value());
+    ASSERT_TRUE(again.has_value());
+    EXPECT_EQ(first->cur_H_ref, again->cur_H_ref) << "refine_with_esm = " << refine;
+    EXPECT_EQ(first->inliers, again->inliers);
+  }
+}
+
+// The frames where keypoints alone left a corner 6 px off: the poster at 0.3 of its reference size, and
+// a strong blur (σ = 3 px). ESM's refinement on the poster's pixels brings every corner within a pixel, far
+// inside the 5 px that the detection bench counts as found.
+TEST(LandmarkDetector, RefinedCornersOfAFarOrBlurredPosterAreWithinAPixel) {
+  const LandmarkScene scene;
+  LandmarkDetector detector(scene.reference, scene.ref_corners);
+  const Eigen::Matrix3d far = LandmarkScene::view_change(0.3, 0.1, 0.0, 0.0, 0.0, 0.0);
+  const Eigen::Matrix3d near = LandmarkScene::view_change(0.8, 0.05, 0.0, 0.0, 0.0, 0.0);
+  for (const std::uint64_t seed : {3U, 4U, 5U}) {
+    const auto far_found = detector.detect(scene.view(far, 1.0, seed));
+    ASSERT_TRUE(far_found.has_value()) << "seed " << seed;
+    EXPECT_TRUE(far_found->refined);
+    EXPECT_GE(far_found->zncc, 0.7);
+    EXPECT_LT(scene.corner_error(far_found->cur_H_ref, far), 1.0) << "seed " << seed;
+    cv::Mat blurred;
+    cv::GaussianBlur(scene.view(near, 1.0, seed), blurred, cv::Size(), 3.0);
+    const auto blurred_found = detector.detect(blurred);
+    ASSERT_TRUE(blurred_found.has_value()) << "seed " << seed;
+    EXPECT_LT(scene.corner_error(blurred_found->cur_H_ref, near), 1.0) << "seed " << seed;
+  }
 }
 
 TEST(LandmarkDetector, FindsNothingWhereThereIsNoPoster) {

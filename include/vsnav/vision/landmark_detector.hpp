@@ -4,16 +4,18 @@
 // reference's, a robust homography, the poster's corners. The reference is known in advance, so its
 // features are computed once, at several scales: a poster seen far away (small) then still meets
 // reference features of its own size, which is what makes a fast detector (ORB) as robust to scale as
-// SIFT at a fraction of its time.
+// SIFT at a fraction of its time. The RANSAC estimate rests on keypoints located at their scale (a pixel
+// or more at a coarse reference scale); ESM on the poster's pixels then refines it to sub-pixel accuracy,
+// and its ZNCC health check rejects a wrong one.
 
 #include <Eigen/Core>
 #include <memory>
 #include <opencv2/core/mat.hpp>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
+#include "vsnav/vision/esm_tracker.hpp"
 #include "vsnav/vision/feature_extractor.hpp"
 #include "vsnav/vision/feature_matcher.hpp"
 #include "vsnav/vision/poster_quad.hpp"
@@ -29,7 +31,11 @@ struct DetectorParams {
   MatchParams matching;   //!< nearest neighbours, ratio test, cross-check
   RansacParams ransac;    //!< model and thresholds of the robust homography
   int min_inliers = 15;   //!< [1] fewer RANSAC inliers → not detected, ≥ 4
-  std::uint64_t seed = 1; //!< RANSAC's random seed (the detector is deterministic for a frame sequence)
+  std::uint64_t seed = 1; //!< RANSAC's random seed, the same for every frame: a frame's detection does not
+                          //!< depend on what was detected before
+  bool refine_with_esm = true;  //!< refine the RANSAC homography with ESM on the poster and reject it when
+                                //!< ESM reports it lost (ZNCC below esm.min_zncc)
+  EsmParams esm;          //!< the refinement (used when refine_with_esm)
 
   /// Throws ConfigError naming the field (`detector.<field>`, or the nested struct's keys).
   void validate() const;
@@ -42,10 +48,13 @@ struct LandmarkDetection {
   int matches = 0;         //!< [1] putative matches after the ratio test
   int inliers = 0;         //!< [1] RANSAC inliers
   int iterations = 0;      //!< [1] RANSAC samples
-  double rms_px = 0.0;     //!< [px] RMS transfer error of the inliers
+  double rms_px = 0.0;     //!< [px] RMS transfer error of the inliers (of the RANSAC estimate)
+  bool refined = false;    //!< whether cur_H_ref is ESM's refinement of the RANSAC estimate
+  double zncc = 0.0;       //!< [1] ESM's ZNCC of the refined homography (0 when not refined)
 };
 
-/// State: the reference model (multi-scale features, matcher index) and RANSAC's random engine.
+/// State: the reference model (multi-scale features, matcher index) and the ESM template. `detect` gives
+/// the same answer for the same frame whatever ran before (RANSAC is reseeded from params.seed each call).
 class LandmarkDetector {
  public:
   /// `reference`: 8-bit grey image of the poster at the goal; `ref_corners`: the poster in it [px].
@@ -55,7 +64,7 @@ class LandmarkDetector {
                    const std::optional<PlanarCamera>& camera = std::nullopt);
 
   /// The poster in `frame` (8-bit grey, InputError otherwise), or nothing when it is not found (too few
-  /// matches or inliers, an implausible quadrilateral): a normal outcome.
+  /// matches or inliers, an implausible quadrilateral, ESM's refinement lost): a normal outcome.
   std::optional<LandmarkDetection> detect(const cv::Mat& frame);
 
   const Quad& reference_corners() const { return ref_corners_; }
@@ -67,7 +76,7 @@ class LandmarkDetector {
   std::optional<PlanarCamera> camera_;
   std::unique_ptr<FeatureExtractor> extractor_;
   std::unique_ptr<FeatureMatcher> matcher_;
-  std::mt19937_64 rng_;
+  std::optional<EsmTracker> esm_;  // engaged when params_.refine_with_esm
 };
 
 }  // namespace vsnav::vision

@@ -15,8 +15,9 @@
 namespace vsnav::vision {
 
 struct LandmarkTrackerParams {
-  DetectorParams detector;  //!< how the poster is found from scratch
-  EsmParams esm;            //!< how it is followed
+  DetectorParams detector;  //!< how the poster is found from scratch (its refine_with_esm and esm are
+                            //!< overridden: a redetection is always refined with `esm` below)
+  EsmParams esm;            //!< how it is followed, and how a redetection is refined
 
   /// Throws ConfigError naming the field.
   void validate() const;
