@@ -43,3 +43,9 @@ if(VISP_FOUND)
 else()
   message(STATUS "vision bench: ViSP not found; its ESM baselines are skipped (scripts/install-deps.sh --bench)")
 endif()
+
+# Detection success against distance on posters rendered by the simulator (tests/vision/poster_range_scene.hpp).
+add_executable(vsnav_detection_range_bench detection_range_bench.cpp)
+target_include_directories(vsnav_detection_range_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+target_link_libraries(vsnav_detection_range_bench PRIVATE vsnav::vision vsnav::sim)
+vsnav_warnings(vsnav_detection_range_bench)

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "vsnav/error.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::vision {
 namespace {
@@ -124,9 +125,7 @@ MatcherKind matcher_kind_from_string(std::string_view name) {
 }
 
 void MatchParams::validate() const {
-  if (!(ratio > 0.0 && ratio <= 1.0)) {
-    throw ConfigError("matching.ratio", "must lie in (0, 1] (got " + std::to_string(ratio) + ")");
-  }
+  require_in(ratio, 0.0, 1.0, "matching", "ratio", /*lo_open=*/true);
 }
 
 namespace {

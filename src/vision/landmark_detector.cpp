@@ -1,11 +1,14 @@
 #include "vsnav/vision/landmark_detector.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <string>
 
 #include "vsnav/error.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::vision {
 namespace {
@@ -33,10 +36,9 @@ void DetectorParams::validate() const {
     throw ConfigError("detector.reference_scales", "must list at least one scale in (0, 1]");
   }
   for (const double s : reference_scales) {
-    if (!(s > 0.0 && s <= 1.0)) {
-      throw ConfigError("detector.reference_scales", "every scale must lie in (0, 1] (got " + std::to_string(s) + ")");
-    }
+    require_in(s, 0.0, 1.0, "detector", "reference_scales", /*lo_open=*/true);
   }
+  require_positive(esm_min_level_size_px, "detector", "esm_min_level_size_px", "px");
   if (reference_features_per_scale < 10) {
     throw ConfigError("detector.reference_features_per_scale",
                       "must be ≥ 10 (got " + std::to_string(reference_features_per_scale) + ")");
@@ -96,8 +98,21 @@ LandmarkDetector::LandmarkDetector(const cv::Mat& reference, const Quad& ref_cor
   cv::vconcat(rows, model.descriptors);
   matcher_ = std::make_unique<FeatureMatcher>(model, params_.matching);
   if (params_.refine_with_esm) {
-    esm_.emplace(reference, ref_corners_, params_.esm);
+    for (int levels = 1; levels <= params_.esm.pyramid_levels; ++levels) {
+      EsmParams esm = params_.esm;
+      esm.pyramid_levels = levels;
+      esm_by_levels_.emplace_back(reference, ref_corners_, esm);
+    }
   }
+}
+
+EsmTracker& LandmarkDetector::refinement_for(const Eigen::Matrix3d& cur_H_ref) {
+  // Level l shows the poster 2^−l times its full-resolution size; keep the levels where it is still
+  // esm_min_level_size_px across.
+  const double size_px = std::sqrt(std::abs(signed_area(*map_quad(cur_H_ref, ref_corners_))));
+  const double levels_fitting = 1.0 + std::floor(std::log2(size_px / params_.esm_min_level_size_px));
+  const int levels = std::clamp(static_cast<int>(levels_fitting), 1, static_cast<int>(esm_by_levels_.size()));
+  return esm_by_levels_[static_cast<std::size_t>(levels - 1)];
 }
 
 std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame) {
@@ -128,8 +143,8 @@ std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame) 
     return std::nullopt;
   }
   detection.cur_H_ref = estimate->cur_H_ref;
-  if (esm_) {
-    const EsmResult refined = esm_->track(frame, estimate->cur_H_ref);
+  if (!esm_by_levels_.empty()) {
+    const EsmResult refined = refinement_for(estimate->cur_H_ref).track(frame, estimate->cur_H_ref);
     if (refined.status != TrackStatus::tracked || !is_plausible_poster_image(refined.cur_H_ref, ref_corners_)) {
       return std::nullopt;
     }

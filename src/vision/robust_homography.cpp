@@ -7,6 +7,7 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/se3.hpp"
+#include "vsnav/parameter_checks.hpp"
 #include "vsnav/vision/homography_fit.hpp"
 
 namespace vsnav::vision {
@@ -119,13 +120,8 @@ HomographyModel homography_model_from_string(std::string_view name) {
 }
 
 void RansacParams::validate() const {
-  if (!(inlier_threshold_px > 0.0) || !std::isfinite(inlier_threshold_px)) {
-    throw ConfigError("ransac.inlier_threshold_px", "must be a finite value > 0 px (got " +
-                                                        std::to_string(inlier_threshold_px) + ")");
-  }
-  if (!(confidence > 0.0 && confidence < 1.0)) {
-    throw ConfigError("ransac.confidence", "must lie in (0, 1) (got " + std::to_string(confidence) + ")");
-  }
+  require_positive(inlier_threshold_px, "ransac", "inlier_threshold_px", "px");
+  require_open_interval(confidence, 0.0, 1.0, "ransac", "confidence");
   if (max_iterations < 1) {
     throw ConfigError("ransac.max_iterations", "must be ≥ 1 (got " + std::to_string(max_iterations) + ")");
   }

@@ -25,3 +25,9 @@ vsnav_add_test_executable(vsnav_stereo_tests
     stereo_odometry_test.cpp
     "${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp"
   LIBS vsnav::vision vsnav::sim)
+
+# The detector on posters rendered by the simulator (far away, next to another poster): needs vsnav::sim.
+vsnav_add_test_executable(vsnav_detection_range_tests
+  SOURCES
+    landmark_detector_range_test.cpp
+  LIBS vsnav::vision vsnav::sim)

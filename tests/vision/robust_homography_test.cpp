@@ -142,7 +142,7 @@ TEST(RansacParams, RejectsOutOfRangeValuesNamingTheKey) {
   EXPECT_THAT([&] { params.validate(); }, ThrowsMessage<ConfigError>(HasSubstr("ransac.inlier_threshold_px")));
   params = RansacParams{};
   params.confidence = 1.0;
-  EXPECT_THAT([&] { params.validate(); }, ThrowsMessage<ConfigError>(HasSubstr("ransac.confidence: must lie in (0, 1)")));
+  EXPECT_THAT([&] { params.validate(); }, ThrowsMessage<ConfigError>(HasSubstr("ransac.confidence: must be in (0, 1)")));
   params = RansacParams{};
   params.max_iterations = 0;
   EXPECT_THAT([&] { params.validate(); }, ThrowsMessage<ConfigError>(HasSubstr("ransac.max_iterations")));

@@ -6,7 +6,9 @@
 // reference features of its own size, which is what makes a fast detector (ORB) as robust to scale as
 // SIFT at a fraction of its time. The RANSAC estimate rests on keypoints located at their scale (a pixel
 // or more at a coarse reference scale); ESM on the poster's pixels then refines it to sub-pixel accuracy,
-// and its ZNCC health check rejects a wrong one.
+// and its ZNCC health check rejects a wrong one. ESM's coarse pyramid levels are there for large
+// displacements; on a poster only 30 px wide they hold a blob of a few pixels from which ESM diverges, so
+// the refinement starts on the coarsest level where the poster is still esm_min_level_size_px across.
 
 #include <Eigen/Core>
 #include <memory>
@@ -36,6 +38,9 @@ struct DetectorParams {
   bool refine_with_esm = true;  //!< refine the RANSAC homography with ESM on the poster and reject it when
                                 //!< ESM reports it lost (ZNCC below esm.min_zncc)
   EsmParams esm;          //!< the refinement (used when refine_with_esm)
+  double esm_min_level_size_px = 16.0;  //!< [px] the refinement uses no pyramid level of esm on which the poster
+                                        //!< (√area of its image) is smaller than this: a far poster is refined on
+                                        //!< the finer levels only, > 0
 
   /// Throws ConfigError naming the field (`detector.<field>`, or the nested struct's keys).
   void validate() const;
@@ -71,12 +76,16 @@ class LandmarkDetector {
   int reference_feature_count() const { return static_cast<int>(matcher_->reference().keypoints.size()); }
 
  private:
+  // The ESM whose coarsest level still shows the poster of `cur_H_ref` esm_min_level_size_px across.
+  EsmTracker& refinement_for(const Eigen::Matrix3d& cur_H_ref);
+
   DetectorParams params_;
   Quad ref_corners_;
   std::optional<PlanarCamera> camera_;
   std::unique_ptr<FeatureExtractor> extractor_;
   std::unique_ptr<FeatureMatcher> matcher_;
-  std::optional<EsmTracker> esm_;  // engaged when params_.refine_with_esm
+  // When params_.refine_with_esm: ESM on the first k + 1 pyramid levels of params_.esm at index k.
+  std::vector<EsmTracker> esm_by_levels_;
 };
 
 }  // namespace vsnav::vision
