@@ -4,7 +4,7 @@
 //       vs  a naive per-pixel 3-D ray caster of the same scene (every pixel against every surface)
 //       vs  cv::warpPerspective of the poster alone into the image (what the poster costs by the textbook way)
 //   CameraRenderer::render near the poster (a third of the image is poster)  vs  the same previous renderer
-//   apply_camera_effects (blur, gain, noise): the absolute time, beside the rendering's
+//   apply_camera_effects (blur, gain, noise)  vs  the same with cv::RNG noise through a float image
 //   LaserRayCaster::cast (682 beams, 20 wall segments and two obstacles)
 //       vs  brute force: every beam against every segment and obstacle
 // Targets (issue #6): rendering ≤ 3 ms and a scan ≤ 50 µs on one core; the table gives the absolute times.
@@ -83,20 +83,38 @@ void BM_RenderCameraNearPoster_Baseline_PreviousRenderer(benchmark::State& state
 }
 BENCHMARK(BM_RenderCameraNearPoster_Baseline_PreviousRenderer)->Unit(benchmark::kMillisecond);
 
-// A frame's sensor effects while turning at 0.5 rad/s: motion blur, exposure, Gaussian noise of σ = 2. No
-// baseline: the absolute time, to weigh against the rendering.
-void BM_CameraEffects(benchmark::State& state) {
+// A frame's sensor effects while turning at 0.5 rad/s: motion blur, exposure, Gaussian noise of σ = 2; now
+// and with the textbook noise (cv::RNG normal deviates into a float image, added, converted back: the
+// simulator's way before sim/pixel_noise).
+template <typename Effects>
+void apply_effects(benchmark::State& state, Effects effects) {
   const cv::Mat rendered = CameraRenderer(render_world(), kCamera).render(kViewpoint);
   const CameraConfig config;
   std::mt19937_64 rng(3);
   cv::Mat image;
   for (auto _ : state) {
     rendered.copyTo(image);
-    apply_camera_effects(image, config, 0.5, rng);
+    effects(image, config, 0.5, rng);
     benchmark::DoNotOptimize(image.data);
   }
 }
+void BM_CameraEffects(benchmark::State& state) { apply_effects(state, apply_camera_effects); }
 BENCHMARK(BM_CameraEffects)->Unit(benchmark::kMillisecond);
+void BM_CameraEffects_Baseline_CvRngNoise(benchmark::State& state) {
+  apply_effects(state, [](cv::Mat& image, const CameraConfig& config, double turn_rate, std::mt19937_64& rng) {
+    apply_camera_effects(image, CameraConfig{config.width, config.height, config.hfov, config.rate_hz, config.mount,
+                                             0.0, config.shutter_time, config.exposure, config.exposure_jitter},
+                         turn_rate, rng);  // blur and gain alone
+    cv::Mat noisy;
+    image.convertTo(noisy, CV_32F);
+    cv::Mat noise(image.size(), CV_32F);
+    cv::RNG noise_rng(rng());
+    noise_rng.fill(noise, cv::RNG::NORMAL, 0.0, config.noise_sigma);
+    noisy += noise;
+    noisy.convertTo(image, CV_8U);
+  });
+}
+BENCHMARK(BM_CameraEffects_Baseline_CvRngNoise)->Unit(benchmark::kMillisecond);
 
 // Every pixel's 3-D ray against every wall rectangle, the poster and every obstacle; the nearest hit wins.
 // Flat shading except the poster, which is sampled bilinearly: less than the renderer draws.

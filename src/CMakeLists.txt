@@ -108,6 +108,7 @@ vsnav_add_module(sim
     sim/odometry_model.cpp
     sim/procedural_texture.cpp
     sim/camera_renderer.cpp
+    sim/pixel_noise.cpp
     sim/yaml_fields.cpp
     sim/scenario.cpp
     sim/scenario_writer.cpp

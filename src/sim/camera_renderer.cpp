@@ -11,6 +11,7 @@
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/se3.hpp"
+#include "vsnav/sim/pixel_noise.hpp"
 #include "vsnav/sim/procedural_texture.hpp"
 #include "vsnav/sim/ray_intersection.hpp"
 
@@ -554,17 +555,10 @@ void apply_camera_effects(cv::Mat& image, const CameraConfig& config, double tur
   // Drawn for every frame, jitter or not, so that the pixel noise below does not depend on the jitter.
   const double gain = config.exposure * std::max(0.0, 1.0 + config.exposure_jitter *
                                                                std::normal_distribution<double>(0.0, 1.0)(rng));
-  if (gain != 1.0) {
-    image.convertTo(image, CV_8U, gain);
-  }
   if (config.noise_sigma > 0.0) {
-    cv::Mat noisy;
-    image.convertTo(noisy, CV_32F);
-    cv::Mat noise(image.size(), CV_32F);
-    cv::RNG noise_rng(rng());
-    noise_rng.fill(noise, cv::RNG::NORMAL, 0.0, config.noise_sigma);
-    noisy += noise;
-    noisy.convertTo(image, CV_8U);
+    scale_and_add_gaussian_noise(image, gain, config.noise_sigma, rng());
+  } else if (gain != 1.0) {
+    image.convertTo(image, CV_8U, gain);
   }
 }
 

@@ -5,6 +5,7 @@ vsnav_add_test_executable(vsnav_sim_tests
     ray_intersection_test.cpp
     camera_renderer_test.cpp
     camera_renderer_equivalence_test.cpp
+    pixel_noise_test.cpp
     previous_renderer.cpp
     laser_simulator_test.cpp
     unicycle_motion_test.cpp
