@@ -107,6 +107,7 @@ vsnav_add_module(sim
     sim/unicycle_motion.cpp
     sim/odometry_model.cpp
     sim/procedural_texture.cpp
+    sim/scene_shading.cpp
     sim/camera_renderer.cpp
     sim/pixel_noise.cpp
     sim/yaml_fields.cpp

@@ -12,7 +12,6 @@
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/se3.hpp"
 #include "vsnav/sim/pixel_noise.hpp"
-#include "vsnav/sim/procedural_texture.hpp"
 #include "vsnav/sim/ray_intersection.hpp"
 
 namespace vsnav::sim {
@@ -20,25 +19,11 @@ namespace vsnav::sim {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kWallTexel = 0.01;         // [m] finest wall texel; coarser for very long walls
-constexpr int kMaxStripTexels = 1 << 16;    // texels along all walls together
-constexpr double kFloorTexel = 0.02;        // [m]
-constexpr int kFloorTile = 1024;            // [texel] periodic floor tile: 20.48 m before it repeats
+constexpr int kFloorTile = SceneShading::kFloorTile;
+constexpr double kFloorTexel = SceneShading::kFloorTexel;
 // [texel] whole tiles added to floor texel coordinates to keep them positive: the floor is textured up to
 // 12 m deep, ≤ 11.5 × 12 m / kFloorTexel = 6900 texels from the camera along a ray of a 170° camera.
-constexpr double kFloorDetailDepth = 12.0;  // [m] the floor texture fades out towards this depth
 constexpr double kFloorTileShift = 16.0 * kFloorTile;
-constexpr double kWallMean = 175.0;         // [grey] plaster
-constexpr double kWallAmplitude = 22.0;     // [grey]
-constexpr double kFloorMean = 105.0;        // [grey]
-constexpr double kFloorAmplitude = 30.0;    // [grey]
-constexpr double kCeilingGrey = 215.0;      // [grey]
-// Direction of the light on the floor plane: walls and box sides facing it are brighter.
-const Eigen::Vector2d kLight = Eigen::Vector2d(0.6, 0.8);
-
-float side_shade(const Eigen::Vector2d& normal, double ambient) {
-  return static_cast<float>(ambient + (1.0 - ambient) * std::abs(normal.normalized().dot(kLight)));
-}
 
 // Rounded and saturated. min/max rather than std::clamp: they compile to single instructions, std::clamp to
 // jumps that the inner loops mispredict.
@@ -141,7 +126,7 @@ struct CameraRenderer::RowTables {
 // What a column needs besides its ray, allocated once per frame: the rows already painted and the obstacles
 // along the ray.
 struct CameraRenderer::Candidate {
-  const ObstacleSurface* surface;
+  const SceneShading::ObstacleSurface* surface;
   RayInterval interval;
 };
 struct CameraRenderer::ColumnScratch {
@@ -162,80 +147,10 @@ struct CameraRenderer::ColumnRay {
 
 CameraRenderer::CameraRenderer(const World& world, const geometry::PinholeCamera& camera,
                                const SceneAppearance& appearance)
-    : camera_(camera), appearance_(appearance), wall_height_(world.wall_height) {
+    : camera_(camera), appearance_(appearance), shading_(world, appearance) {
   if (camera.intrinsics().skew != 0.0) {
     throw InputError("camera renderer: the camera must have zero skew (got " +
                      std::to_string(camera.intrinsics().skew) + " px)");
-  }
-  if (!(appearance.texture_contrast >= 0.0) || !(appearance.near_plane > 0.0)) {
-    throw InputError("camera renderer: texture_contrast must be ≥ 0 and near_plane > 0 m");
-  }
-  if (!(world.wall_height > 0.0)) {
-    throw InputError("camera renderer: wall_height must be > 0 m");
-  }
-
-  // The walls share one strip of wall texture, box faces and cylinder sides another, each surface on its own
-  // stretch of its strip so that no two look alike. Two strips: adding an obstacle leaves the walls unchanged.
-  double wall_length = 0.0;
-  for (const WallSegment& segment : world.wall_segments()) {
-    wall_length += (segment.b - segment.a).norm();
-  }
-  texel_ = std::max(kWallTexel, wall_length / kMaxStripTexels);
-
-  double offset = 0.0;
-  for (const WallSegment& segment : world.wall_segments()) {
-    const Eigen::Vector2d along = segment.b - segment.a;
-    const double length = along.norm();
-    walls_.push_back({segment.a, segment.b, offset / texel_, length, side_shade({-along.y(), along.x()}, 0.7)});
-    offset += length;
-  }
-  double obstacle_offset = 0.0;
-  std::mt19937_64 albedo_rng(world.texture_seed ^ 0x0b5fac1e5ULL);
-  for (const Obstacle& obstacle : world.obstacles) {
-    const float albedo = static_cast<float>(std::uniform_real_distribution<double>(0.55, 0.85)(albedo_rng));
-    obstacles_.push_back({obstacle, obstacle_height(obstacle), albedo, obstacle_offset / texel_});
-    if (const auto* box = std::get_if<BoxObstacle>(&obstacle)) {
-      obstacle_offset += 2.0 * (box->size.x() + box->size.y());
-    } else {
-      obstacle_offset += 2.0 * geometry::pi * std::get<CylinderObstacle>(obstacle).radius;
-    }
-  }
-
-  const double contrast = appearance.texture_contrast;
-  const int height_texels = std::max(2, static_cast<int>(std::ceil(world.wall_height / texel_)) + 2);
-  // Finest features 4 cm: finer ones would alias on distant walls, which have no mip-map.
-  const int finest_cell = std::max(1, static_cast<int>(std::lround(0.04 / texel_)));
-  const auto strip = [&](double length, std::uint64_t seed) {
-    return make_value_noise(seed, std::max(2, static_cast<int>(std::ceil(length / texel_)) + 2), height_texels,
-                            finest_cell, kWallMean, kWallAmplitude * contrast);
-  };
-  wall_strip_ = strip(offset, world.texture_seed);
-  obstacle_strip_ = strip(obstacle_offset, world.texture_seed + 2);
-  floor_tile_ = make_value_noise(world.texture_seed + 1, kFloorTile, kFloorTile, 4, kFloorMean,
-                                 kFloorAmplitude * contrast);
-
-  for (const Poster& poster : world.posters) {
-    if (poster.texture.type() != CV_8UC1 || poster.texture.cols < 2 || poster.texture.rows < 2) {
-      throw InputError("camera renderer: poster '" + poster.id + "' needs an 8-bit grey texture of at least 2 x 2 px");
-    }
-    const auto corners = poster.corners();
-    PosterSurface surface;
-    surface.left = corners[3].head<2>();
-    surface.right = corners[2].head<2>();
-    surface.normal = poster.normal();
-    surface.bottom = corners[3].z();
-    surface.top = corners[0].z();
-    cv::Mat base;
-    poster.texture.convertTo(base, CV_32F);
-    surface.mip.push_back(base);
-    // Each level by area averaging from the base: its texels tile the poster exactly (also for odd sizes, where
-    // a pyramid of halvings would shift), so texture coordinates mean the same point on every level.
-    for (int factor = 2; base.cols / factor >= 2 && base.rows / factor >= 2; factor *= 2) {
-      cv::Mat level;
-      cv::resize(base, level, cv::Size(base.cols / factor, base.rows / factor), 0, 0, cv::INTER_AREA);
-      surface.mip.push_back(level);
-    }
-    posters_.push_back(std::move(surface));
   }
 }
 
@@ -246,9 +161,10 @@ cv::Mat CameraRenderer::render(const LevelCameraPose& pose) const {
 }
 
 void CameraRenderer::render(const LevelCameraPose& pose, cv::Mat& image) const {
-  if (!(pose.height > 0.0 && pose.height < wall_height_)) {
+  const double wall_height = shading_.wall_height();
+  if (!(pose.height > 0.0 && pose.height < wall_height)) {
     throw InputError("camera renderer: the camera height must be in (0, wall_height = " +
-                     std::to_string(wall_height_) + ") m (got " + std::to_string(pose.height) + ")");
+                     std::to_string(wall_height) + ") m (got " + std::to_string(pose.height) + ")");
   }
   const int width = camera_.width();
   const int height = camera_.height();
@@ -262,15 +178,13 @@ void CameraRenderer::render(const LevelCameraPose& pose, cv::Mat& image) const {
   tables.ceiling_grey.resize(height);
   for (int v = 0; v < height; ++v) {
     const double below = v - k.vc;
-    const double ceiling_depth = below < 0.0 ? k.fv * (wall_height_ - pose.height) / -below : kInfinity;
-    tables.ceiling_grey[v] = to_grey(kCeilingGrey * (0.8 + 0.2 * std::exp(-ceiling_depth / 4.0)));
+    const double ceiling_depth = below < 0.0 ? k.fv * (wall_height - pose.height) / -below : kInfinity;
+    tables.ceiling_grey[v] = to_grey(SceneShading::ceiling_grey(ceiling_depth));
     const double depth = below > 0.0 ? k.fv * pose.height / below : 0.0;
-    // Far floor fades to its mean: there one pixel covers many texels and the texture would alias.
-    const double detail = std::clamp(1.0 - depth / kFloorDetailDepth, 0.0, 1.0);
-    const double shade = 0.6 + 0.4 * std::exp(-depth / 6.0);
+    const SceneShading::FloorShade shade = SceneShading::floor_shade(depth);
     tables.floor_depth[v] = static_cast<float>(depth);
-    tables.floor_gain[v] = static_cast<float>(shade * detail);
-    tables.floor_offset[v] = static_cast<float>(shade * kFloorMean * (1.0 - detail));
+    tables.floor_gain[v] = shade.gain;
+    tables.floor_offset[v] = shade.offset;
   }
 
   // Rendered column by column into a transposed buffer (each column contiguous), transposed at the end. The
@@ -299,6 +213,11 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
   const auto& k = camera_.intrinsics();
   const double camera_height = pose.height;
   const double near = appearance_.near_plane;
+  const double wall_height = shading_.wall_height();
+  const double texel_size = shading_.texel();  // [m]
+  const cv::Mat& wall_strip = shading_.wall_strip();
+  const cv::Mat& obstacle_strip = shading_.obstacle_strip();
+  const cv::Mat& floor_tile = shading_.floor_tile();
   // Image row of the point at depth z_depth and height z [m]: v = v_c + f_v (h − z) / Z.
   const auto row_at = [&](double depth, double z) { return k.vc + k.fv * (camera_height - z) / depth; };
   const auto first_row = [&](double v) { return std::max(0, static_cast<int>(std::ceil(v))); };
@@ -306,9 +225,9 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
 
   // The nearest wall along the column's ray.
   double wall_depth = kInfinity;
-  const Wall* wall = nullptr;
+  const SceneShading::WallSurface* wall = nullptr;
   double wall_s = 0.0;
-  for (const Wall& candidate : walls_) {
+  for (const SceneShading::WallSurface& candidate : shading_.walls()) {
     const auto hit = intersect_ray_segment(ray.origin, ray.direction, candidate.a, candidate.b);
     if (hit && hit->t > near && hit->t < wall_depth) {
       wall_depth = hit->t;
@@ -320,7 +239,7 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
   // Obstacles nearer than the wall, drawn front to back: each paints only rows nothing nearer has painted.
   std::vector<Candidate>& nearest = scratch.candidates;
   nearest.clear();
-  for (const ObstacleSurface& surface : obstacles_) {
+  for (const SceneShading::ObstacleSurface& surface : shading_.obstacles()) {
     const auto interval = intersect_ray_obstacle(ray.origin, ray.direction, surface.shape);
     if (interval && interval->t_exit > near && interval->t_enter < wall_depth) {
       nearest.push_back({&surface, *interval});
@@ -334,37 +253,29 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
   std::sort(nearest.begin(), nearest.end(),
             [](const Candidate& a, const Candidate& b) { return a.interval.t_enter < b.interval.t_enter; });
   for (const Candidate& candidate : nearest) {
-    const ObstacleSurface& surface = *candidate.surface;
+    const SceneShading::ObstacleSurface& surface = *candidate.surface;
     const double enter = std::max(candidate.interval.t_enter, near);
     const double exit = candidate.interval.t_exit;
     const double top = surface.height;
     // The side facing the camera: texture from the strip, shaded by its orientation.
     const Eigen::Vector2d hit = ray.origin + enter * ray.direction;
-    double along = 0.0;
-    if (const auto* box = std::get_if<BoxObstacle>(&surface.shape)) {
-      const Eigen::Vector2d local = geometry::Pose2{box->center.x(), box->center.y(), box->yaw}.inverse() * hit;
-      along = local.x() + local.y() + 0.5 * (box->size.x() + box->size.y());
-    } else {
-      const auto& cylinder = std::get<CylinderObstacle>(surface.shape);
-      const Eigen::Vector2d radial = hit - cylinder.center;
-      along = cylinder.radius * (std::atan2(radial.y(), radial.x()) + geometry::pi);
-    }
-    const float shade = surface.albedo * side_shade(candidate.interval.enter_normal, 0.55);
-    const std::uint8_t* strip = obstacle_strip_.ptr<std::uint8_t>(
-        std::clamp(static_cast<int>(surface.texture_offset + along / texel_), 0, obstacle_strip_.rows - 1));
+    const double along = SceneShading::obstacle_side_position(surface, hit);
+    const float shade = SceneShading::obstacle_side_shade(surface, candidate.interval.enter_normal);
+    const std::uint8_t* strip = obstacle_strip.ptr<std::uint8_t>(
+        std::clamp(static_cast<int>(surface.texture_offset + along / texel_size), 0, obstacle_strip.rows - 1));
     const int v_first = first_row(row_at(enter, top));
     const int v_last = last_row(row_at(enter, 0.0));
     for (int v = v_first; v <= v_last; ++v) {
       if (painted[v] == 0) {
         const double z = camera_height - (v - k.vc) * enter / k.fv;
-        const int texel = std::clamp(static_cast<int>((wall_height_ - z) / texel_), 0, obstacle_strip_.cols - 1);
+        const int texel = std::clamp(static_cast<int>((wall_height - z) / texel_size), 0, obstacle_strip.cols - 1);
         out[v] = to_grey(shade * strip[texel]);
         painted[v] = 1;
       }
     }
     // The top, seen from above: lit from the ceiling, brighter than the sides.
     if (camera_height > top) {
-      const std::uint8_t top_grey = to_grey(surface.albedo * 0.95 * kWallMean);
+      const std::uint8_t top_grey = to_grey(SceneShading::obstacle_top_grey(surface));
       for (int v = first_row(row_at(exit, top)); v < v_first && v < rows; ++v) {
         if (painted[v] == 0) {
           out[v] = top_grey;
@@ -393,7 +304,7 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
   };
 
   // Ceiling above the wall, floor below it; both shaded by their depth, which depends on the row only.
-  const double wall_top = std::isfinite(wall_depth) ? row_at(wall_depth, wall_height_) : k.vc;
+  const double wall_top = std::isfinite(wall_depth) ? row_at(wall_depth, wall_height) : k.vc;
   const double wall_bottom = std::isfinite(wall_depth) ? row_at(wall_depth, 0.0) : k.vc;
   const int ceiling_last = std::min(rows - 1, static_cast<int>(std::ceil(wall_top)) - 1);
   if (!occluded && ceiling_last >= 0) {
@@ -406,7 +317,7 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     }
   }
   // Floor texel coordinates, shifted by whole tiles (the tile is periodic) so that they stay positive where
-  // the texture is drawn (depth < kFloorDetailDepth): truncation is then the floor, without a call per pixel.
+  // the texture is drawn (depth < SceneShading::kFloorDetailDepth): truncation is then the floor, without a call per pixel.
   const double step_x = ray.direction.x() / kFloorTexel;
   const double step_y = ray.direction.y() / kFloorTexel;
   const double origin_x = std::fmod(ray.origin.x() / kFloorTexel, kFloorTile) + kFloorTileShift;
@@ -414,7 +325,7 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
   const auto floor_grey = [&](int v) {
     const float depth = tables.floor_depth[v];
     if (!(depth > 0.0f)) {
-      return 0.6f * static_cast<float>(kFloorMean);  // the horizon of an open world: the floor infinitely far
+      return static_cast<float>(SceneShading::horizon_grey());  // the horizon of an open world: the floor infinitely far
     }
     const float gain = tables.floor_gain[v];
     if (gain == 0.0f) {
@@ -430,8 +341,8 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     const int y1 = (y0 + 1) & (kFloorTile - 1);
     const float ax = static_cast<float>(texel_x - ix);
     const float ay = static_cast<float>(texel_y - iy);
-    const std::uint8_t* r0 = floor_tile_.ptr<std::uint8_t>(y0);
-    const std::uint8_t* r1 = floor_tile_.ptr<std::uint8_t>(y1);
+    const std::uint8_t* r0 = floor_tile.ptr<std::uint8_t>(y0);
+    const std::uint8_t* r1 = floor_tile.ptr<std::uint8_t>(y1);
     const float top = r0[x0] + ax * (r0[x1] - r0[x0]);
     const float sample = top + ay * (r1[x0] + ax * (r1[x1] - r1[x0]) - top);
     return tables.floor_offset[v] + gain * sample;
@@ -442,18 +353,18 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     return;
   }
   // The wall: one column of the strip, bilinear between the two strip rows around the hit.
-  const double strip_position = std::clamp(wall->texture_offset + wall_s * wall->length / texel_, 0.0,
-                                           wall_strip_.rows - 1.001);
+  const double strip_position = std::clamp(wall->texture_offset + wall_s * wall->length / texel_size, 0.0,
+                                           wall_strip.rows - 1.001);
   const int strip_row = static_cast<int>(strip_position);
   const float strip_weight = static_cast<float>(strip_position - strip_row);
-  const std::uint8_t* strip0 = wall_strip_.ptr<std::uint8_t>(strip_row);
-  const std::uint8_t* strip1 = wall_strip_.ptr<std::uint8_t>(std::min(strip_row + 1, wall_strip_.rows - 1));
+  const std::uint8_t* strip0 = wall_strip.ptr<std::uint8_t>(strip_row);
+  const std::uint8_t* strip1 = wall_strip.ptr<std::uint8_t>(std::min(strip_row + 1, wall_strip.rows - 1));
   const int wall_first = first_row(wall_top);
   const int wall_last = last_row(wall_bottom);
   // Texel along the height as a linear function of the row: (H − z(v)) / texel.
-  const double texel_at_row0 = (wall_height_ - camera_height - k.vc * wall_depth / k.fv) / texel_;
-  const double texel_per_row = wall_depth / (k.fv * texel_);
-  const int texel_last = wall_strip_.cols - 2;
+  const double texel_at_row0 = (wall_height - camera_height - k.vc * wall_depth / k.fv) / texel_size;
+  const double texel_per_row = wall_depth / (k.fv * texel_size);
+  const int texel_last = wall_strip.cols - 2;
   const auto wall_grey = [&](int v) {
     const double texel = std::min(std::max(texel_at_row0 + v * texel_per_row, 0.0), static_cast<double>(texel_last));
     const int i = static_cast<int>(texel);
@@ -477,7 +388,7 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
   }
 
   // Posters on the visible wall, blended over it by the fraction of each pixel they cover.
-  for (const PosterSurface& poster : posters_) {
+  for (const SceneShading::PosterSurface& poster : shading_.posters()) {
     if (poster.normal.dot(ray.origin - poster.left) <= 0.0) {
       continue;  // seen from behind
     }

@@ -21,6 +21,7 @@
 
 #include "vsnav/geometry/pinhole_camera.hpp"
 #include "vsnav/geometry/pose2.hpp"
+#include "vsnav/sim/scene_shading.hpp"
 #include "vsnav/sim/sensor_mount.hpp"
 #include "vsnav/sim/world.hpp"
 
@@ -57,14 +58,8 @@ struct LevelCameraPose {
 /// of a stereo pair).
 LevelCameraPose camera_pose_on_robot(const geometry::Pose2& world_T_robot, const SensorMount& mount, double right = 0.0);
 
-/// How the scene looks, independently of the camera.
-struct SceneAppearance {
-  double texture_contrast = 1.0;  //!< [1] scale of the wall, floor and box texture amplitudes (0 = flat), ≥ 0
-  double near_plane = 0.05;       //!< [m] nothing closer than this depth is drawn, > 0
-};
-
-/// Renders one world through one camera model. Holds the textures it prepared for the world (wall strip,
-/// floor tile, poster mip-maps), so build it once and render many frames.
+/// Renders one world through one camera model. Holds the textures it prepared for the world (SceneShading:
+/// wall strip, floor tile, poster mip-maps), so build it once and render many frames.
 class CameraRenderer {
  public:
   /// Throws InputError for a skewed camera, an empty poster texture or a bad appearance value.
@@ -79,24 +74,6 @@ class CameraRenderer {
   const geometry::PinholeCamera& camera() const { return camera_; }
 
  private:
-  struct Wall {
-    Eigen::Vector2d a, b;
-    double texture_offset;  // [texel] of `a` along the wall strip
-    double length;          // [m]
-    float shade;            // [1] lighting by orientation
-  };
-  struct PosterSurface {
-    Eigen::Vector2d left, right;   // bottom ends as the viewer sees them, on the floor plan
-    Eigen::Vector2d normal;
-    double bottom, top;            // [m] heights
-    std::vector<cv::Mat> mip;      // CV_32F levels, level 0 = the texture
-  };
-  struct ObstacleSurface {
-    Obstacle shape;
-    double height;
-    float albedo;
-    double texture_offset;  // [texel] where its faces start on the wall strip
-  };
   struct ColumnRay;
   struct RowTables;
   struct Candidate;
@@ -107,14 +84,7 @@ class CameraRenderer {
 
   geometry::PinholeCamera camera_;
   SceneAppearance appearance_;
-  double wall_height_;
-  std::vector<Wall> walls_;
-  std::vector<PosterSurface> posters_;
-  std::vector<ObstacleSurface> obstacles_;
-  cv::Mat wall_strip_;      // CV_8U, transposed: one row per texel along the walls, one column per texel of height
-  cv::Mat obstacle_strip_;  // the same for the sides of the obstacles
-  cv::Mat floor_tile_;   // CV_8U, periodic, kFloorTile × kFloorTile
-  double texel_;         // [m] of wall and floor texels
+  SceneShading shading_;  // textures and shading of the world's surfaces
 };
 
 /// The imperfections of a real camera, applied to a rendered image in place: horizontal motion blur of
