@@ -60,8 +60,9 @@ DriveResult drive(const sim::Scenario& scenario, const std::function<sim::Unicyc
   Eigen::Isometry3d world_T_last = Eigen::Isometry3d::Identity();
   double ratio_sum = 0.0;
   for (double t = 0.0; t < duration; t += period) {
-    const Eigen::Isometry3d world_T_now = world_T_left_camera(simulation);  // the camera fires at the step's start
     const sim::SimulatedReadings readings = simulation.step(command(t), period);
+    // The camera fires at the step's end (its frame period is the step), so the truth is the pose after the step.
+    const Eigen::Isometry3d world_T_now = world_T_left_camera(simulation);
     if (readings.odometry) {
       odom_T_robot = readings.odometry->odom_T_robot;
     }
@@ -155,16 +156,18 @@ TEST(StereoOdometry, FollowsARenderedDriveWithSmallDriftPerMetre) {
               result.distance_m, result.frames, result.position_error_m,
               100.0 * result.position_error_m / result.distance_m, result.rotation_error_deg, result.heading_error_deg,
               result.failures, result.circle_inlier_ratio, result.wheel_position_error_m, result.wheel_heading_error_deg);
-  // Measured (ORB, seed 3): 0.074 m over 2.45 m (3.0 %), 0.84°. Most of it is the yaw of the first metre, where
-  // nearly every feature lies on the far wall 6 m away and a sideways motion is hard to tell from a turn. With
-  // posters on every wall: 0.029 m (1.2 %), but 2.2° (from the final turn).
+  // Measured (ORB) over camera-noise seeds 1-6: bare room 1.1-7.1 % of the distance and 0.4-2.8° (seed 3: 1.1 %,
+  // 0.41°); furnished room 0.37-0.76 % and 0.13-0.27°. The bare room's drift is mostly the yaw of the first metre,
+  // where nearly every feature lies on the far wall 6 m away and a sideways motion is hard to tell from a turn:
+  // how much depends on the noise, so its bounds cover the spread; with posters on every wall the estimate is
+  // well conditioned and the bounds are tight.
   EXPECT_EQ(result.failures, 0);
   EXPECT_GT(result.distance_m, 2.0);
-  EXPECT_LT(result.position_error_m, 0.05 * result.distance_m);
-  EXPECT_LT(result.rotation_error_deg, 1.5);
+  EXPECT_LT(result.position_error_m, 0.08 * result.distance_m);
+  EXPECT_LT(result.rotation_error_deg, 3.0);
   EXPECT_EQ(furnished.failures, 0);
-  EXPECT_LT(furnished.position_error_m, 0.025 * furnished.distance_m);
-  EXPECT_LT(furnished.rotation_error_deg, 3.0);
+  EXPECT_LT(furnished.position_error_m, 0.015 * furnished.distance_m);
+  EXPECT_LT(furnished.rotation_error_deg, 0.5);
   EXPECT_GT(result.circle_inlier_ratio, 0.8) << "circle matching should leave few outliers to RANSAC";
 }
 
