@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -107,6 +108,39 @@ void print_table(const std::string& title, const DetectorParams& params, const s
   std::fflush(stdout);
 }
 
+// What a frame costs when the poster is not in it (the detector runs on every such frame while the target
+// is lost or not yet seen): the camera turned 40° away from it, and turned so that only another poster,
+// 1.5 m beside it, is in view. Any detection is a false one.
+void print_absent_table(const std::string& title, const DetectorParams& params) {
+  std::printf("\n### No poster in view: %s\n\n| view | frames | false detections | ms/frame |\n| --- | --- | --- | --- |\n",
+              title.c_str());
+  for (const bool other_poster : {false, true}) {
+    int frames = 0;
+    int false_detections = 0;
+    double seconds = 0.0;
+    for (const std::uint64_t seed : kPosterSeeds) {
+      const PosterRangeScene scene(seed, other_poster ? seed + 100 : 0);
+      LandmarkDetector detector(scene.reference(), scene.reference_corners(), params);
+      for (const double distance : {4.0, 8.0, 11.0, 14.0}) {
+        // The other poster is 1.5 m to the right: turning right by its bearing + 24° keeps it in view and
+        // the poster out.
+        const double turn = other_poster ? -(std::atan2(1.5, distance) + deg_to_rad(24.0)) : deg_to_rad(40.0);
+        const PosterRangeView view = scene.view(distance, 0.0, turn, 5 + seed);
+        if (view.whole) {
+          continue;
+        }
+        const auto start = std::chrono::steady_clock::now();
+        false_detections += detector.detect(view.image).has_value() ? 1 : 0;
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        ++frames;
+      }
+    }
+    std::printf("| %s | %d | %d | %.1f |\n", other_poster ? "another poster only" : "walls and floor", frames,
+                false_detections, 1e3 * seconds / std::max(1, frames));
+  }
+  std::fflush(stdout);
+}
+
 // ESM (the tracker's default settings) started on the true homography of a noisy view: does its health
 // check keep the poster at this distance?
 void print_tracking_table(const std::string& title, const vsnav::vision::EsmParams& params,
@@ -156,9 +190,15 @@ int main() {
               100.0 * kToleranceFraction);
   DetectorParams every_level;
   every_level.esm_min_level_size_px = 1e-3;
+  every_level.far_search.enabled = false;
   print_table("Refinement on every ESM level whatever the poster's size (the detector before the range work)",
               every_level, scenes);
-  print_table("Refinement on the levels where the poster is >= 16 px (default)", DetectorParams{}, scenes);
+  DetectorParams features_only;
+  features_only.far_search.enabled = false;
+  print_table("Feature path, refined on the levels where the poster is >= 16 px, no far search", features_only, scenes);
+  print_table("Feature path, then the far search (default)", DetectorParams{}, scenes);
+  print_absent_table("feature path only", features_only);
+  print_absent_table("feature path, then the far search (default)", DetectorParams{});
   print_tracking_table("tracker defaults: 3 levels", {}, scenes);
   vsnav::vision::EsmParams two_levels;
   two_levels.pyramid_levels = 2;

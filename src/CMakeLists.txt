@@ -30,6 +30,7 @@ vsnav_add_module(vision
     vision/surf.cpp
     vision/freak.cpp
     vision/feature_matcher.cpp
+    vision/far_poster_search.cpp
     vision/landmark_detector.cpp
     vision/landmark_tracker.cpp
     vision/image_io.cpp

@@ -39,6 +39,7 @@ void DetectorParams::validate() const {
     require_in(s, 0.0, 1.0, "detector", "reference_scales", /*lo_open=*/true);
   }
   require_positive(esm_min_level_size_px, "detector", "esm_min_level_size_px", "px");
+  far_search.validate();
   if (reference_features_per_scale < 10) {
     throw ConfigError("detector.reference_features_per_scale",
                       "must be ≥ 10 (got " + std::to_string(reference_features_per_scale) + ")");
@@ -103,6 +104,9 @@ LandmarkDetector::LandmarkDetector(const cv::Mat& reference, const Quad& ref_cor
       esm.pyramid_levels = levels;
       esm_by_levels_.emplace_back(reference, ref_corners_, esm);
     }
+    if (params_.far_search.enabled) {
+      far_search_.emplace(reference, ref_corners_, params_.far_search);
+    }
   }
 }
 
@@ -115,17 +119,21 @@ EsmTracker& LandmarkDetector::refinement_for(const Eigen::Matrix3d& cur_H_ref) {
   return esm_by_levels_[static_cast<std::size_t>(levels - 1)];
 }
 
-std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame) {
-  if (frame.empty() || frame.type() != CV_8UC1) {
-    throw InputError("the frame must be a non-empty 8-bit grey image");
+std::optional<EsmResult> LandmarkDetector::refine(const cv::Mat& frame, const Eigen::Matrix3d& cur_H_ref_guess) {
+  const EsmResult refined = refinement_for(cur_H_ref_guess).track(frame, cur_H_ref_guess);
+  if (refined.status != TrackStatus::tracked || !is_plausible_poster_image(refined.cur_H_ref, ref_corners_)) {
+    return std::nullopt;
   }
+  return refined;
+}
+
+bool LandmarkDetector::detect_by_features(const cv::Mat& frame, LandmarkDetection& detection) {
   const Features features = extractor_->extract(frame);
-  LandmarkDetection detection;
   detection.keypoints = static_cast<int>(features.keypoints.size());
   const std::vector<cv::DMatch> matches = matcher_->match(features);
   detection.matches = static_cast<int>(matches.size());
   if (detection.matches < params_.min_inliers) {
-    return std::nullopt;
+    return false;
   }
   std::vector<PointMatch> points;
   points.reserve(matches.size());
@@ -140,22 +148,47 @@ std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame) 
   const auto estimate = estimate_homography(points, params_.ransac, camera_, rng);
   if (!estimate || static_cast<int>(estimate->inliers.size()) < params_.min_inliers ||
       !is_plausible_poster_image(estimate->cur_H_ref, ref_corners_)) {
-    return std::nullopt;
+    return false;
   }
-  detection.cur_H_ref = estimate->cur_H_ref;
-  if (!esm_by_levels_.empty()) {
-    const EsmResult refined = refinement_for(estimate->cur_H_ref).track(frame, estimate->cur_H_ref);
-    if (refined.status != TrackStatus::tracked || !is_plausible_poster_image(refined.cur_H_ref, ref_corners_)) {
-      return std::nullopt;
-    }
-    detection.cur_H_ref = refined.cur_H_ref;
-    detection.refined = true;
-    detection.zncc = refined.zncc;
-  }
-  detection.corners = *map_quad(detection.cur_H_ref, ref_corners_);
   detection.inliers = static_cast<int>(estimate->inliers.size());
   detection.iterations = estimate->iterations;
   detection.rms_px = estimate->rms_px;
+  detection.cur_H_ref = estimate->cur_H_ref;
+  if (esm_by_levels_.empty()) {
+    return true;
+  }
+  const auto refined = refine(frame, estimate->cur_H_ref);
+  if (!refined) {
+    return false;
+  }
+  detection.cur_H_ref = refined->cur_H_ref;
+  detection.refined = true;
+  detection.zncc = refined->zncc;
+  return true;
+}
+
+std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame) {
+  if (frame.empty() || frame.type() != CV_8UC1) {
+    throw InputError("the frame must be a non-empty 8-bit grey image");
+  }
+  LandmarkDetection detection;
+  bool found = detect_by_features(frame, detection);
+  if (!found && far_search_) {
+    for (const FarCandidate& candidate : far_search_->candidates(frame)) {
+      if (const auto refined = refine(frame, candidate.cur_H_ref)) {
+        detection.cur_H_ref = refined->cur_H_ref;
+        detection.refined = true;
+        detection.zncc = refined->zncc;
+        detection.far_search = true;
+        found = true;
+        break;
+      }
+    }
+  }
+  if (!found) {
+    return std::nullopt;
+  }
+  detection.corners = *map_quad(detection.cur_H_ref, ref_corners_);
   return detection;
 }
 

@@ -9,6 +9,7 @@ vsnav_add_test_executable(vsnav_vision_tests
     freak_test.cpp
     synthetic_views_test.cpp
     feature_matcher_test.cpp
+    far_poster_search_test.cpp
     landmark_detector_test.cpp
     landmark_tracker_test.cpp
     homography_accuracy_test.cpp

@@ -15,23 +15,39 @@ namespace {
 using geometry::deg_to_rad;
 using testutil::PosterRangeScene;
 
-// At 11 m the poster is 29 px wide, at 13 m 25 px: ESM on its pixels puts every corner within a pixel
-// (docs/vision.md's range table: worst 0.99 px), so 1.5 px (5 % of its width) is a real bound, where a
-// keypoint-only estimate is off by 2 px.
+// At 11 m the poster is 29 px wide, at 13 m 25 px (and 40° off its normal 0.77 as wide): ESM on its pixels
+// puts every corner within a pixel (docs/vision.md's range table: worst 1.02 px), so 1.5 px (5 % of its
+// width) is a real bound, where a keypoint-only estimate is off by 2 px. Beyond ~11 m the feature path
+// finds nothing at 40° and the far search must.
 TEST(LandmarkDetectorRange, FindsThePosterAt11And13MetresWithCornersWithinOneAndAHalfPixels) {
   const PosterRangeScene scene;
   LandmarkDetector detector(scene.reference(), scene.reference_corners());
-  for (const auto& [distance, bearing_deg] : {std::pair{11.0, 0.0}, std::pair{11.0, 20.0}, std::pair{13.0, 0.0}}) {
-    for (const std::uint64_t noise_seed : {3U, 4U}) {
-      const auto view = scene.view(distance, deg_to_rad(bearing_deg), 0.0, noise_seed);
-      ASSERT_TRUE(view.whole);
-      const auto found = detector.detect(view.image);
-      ASSERT_TRUE(found.has_value()) << distance << " m, " << bearing_deg << "°, noise seed " << noise_seed;
-      EXPECT_TRUE(found->refined);
-      EXPECT_LT(PosterRangeScene::corner_error(found->corners, view.corners), 1.5)
-          << distance << " m, " << bearing_deg << "°, noise seed " << noise_seed;
+  for (const double distance : {11.0, 13.0}) {
+    for (const double bearing_deg : {0.0, 20.0, 40.0}) {
+      for (const std::uint64_t noise_seed : {3U, 4U}) {
+        const auto view = scene.view(distance, deg_to_rad(bearing_deg), 0.0, noise_seed);
+        ASSERT_TRUE(view.whole);
+        const auto found = detector.detect(view.image);
+        ASSERT_TRUE(found.has_value()) << distance << " m, " << bearing_deg << "°, noise seed " << noise_seed;
+        EXPECT_TRUE(found->refined);
+        EXPECT_LT(PosterRangeScene::corner_error(found->corners, view.corners), 1.5)
+            << distance << " m, " << bearing_deg << "°, noise seed " << noise_seed;
+      }
     }
   }
+}
+
+TEST(LandmarkDetectorRange, WithoutTheFarSearchThePosterIsLostAt13Metres40DegreesOff) {
+  const PosterRangeScene scene;
+  DetectorParams params;
+  params.far_search.enabled = false;
+  LandmarkDetector features_only(scene.reference(), scene.reference_corners(), params);
+  LandmarkDetector with_far_search(scene.reference(), scene.reference_corners());
+  const auto view = scene.view(13.0, deg_to_rad(40.0), 0.0, 3);
+  EXPECT_FALSE(features_only.detect(view.image).has_value());
+  const auto found = with_far_search.detect(view.image);
+  ASSERT_TRUE(found.has_value());
+  EXPECT_TRUE(found->far_search);
 }
 
 TEST(LandmarkDetectorRange, FindsNothingFarAwayWhenThePosterIsOutOfView) {

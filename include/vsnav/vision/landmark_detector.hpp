@@ -9,6 +9,8 @@
 // and its ZNCC health check rejects a wrong one. ESM's coarse pyramid levels are there for large
 // displacements; on a poster only 30 px wide they hold a blob of a few pixels from which ESM diverges, so
 // the refinement starts on the coarsest level where the poster is still esm_min_level_size_px across.
+// Farther still (under ~30 px wide) keypoints fail: then a far-range search correlates shrunk copies of the
+// reference poster with the frame (far_poster_search.hpp), and ESM refines and checks its candidates.
 
 #include <Eigen/Core>
 #include <memory>
@@ -18,6 +20,7 @@
 #include <vector>
 
 #include "vsnav/vision/esm_tracker.hpp"
+#include "vsnav/vision/far_poster_search.hpp"
 #include "vsnav/vision/feature_extractor.hpp"
 #include "vsnav/vision/feature_matcher.hpp"
 #include "vsnav/vision/poster_quad.hpp"
@@ -41,6 +44,8 @@ struct DetectorParams {
   double esm_min_level_size_px = 16.0;  //!< [px] the refinement uses no pyramid level of esm on which the poster
                                         //!< (√area of its image) is smaller than this: a far poster is refined on
                                         //!< the finer levels only, > 0
+  FarSearchParams far_search;  //!< the far-range stage, run when the feature path finds nothing (needs
+                               //!< refine_with_esm: only ESM's check accepts its candidates)
 
   /// Throws ConfigError naming the field (`detector.<field>`, or the nested struct's keys).
   void validate() const;
@@ -56,6 +61,8 @@ struct LandmarkDetection {
   double rms_px = 0.0;     //!< [px] RMS transfer error of the inliers (of the RANSAC estimate)
   bool refined = false;    //!< whether cur_H_ref is ESM's refinement of the RANSAC estimate
   double zncc = 0.0;       //!< [1] ESM's ZNCC of the refined homography (0 when not refined)
+  bool far_search = false; //!< found by the far-range search (keypoints … rms_px then describe the feature
+                           //!< path that found nothing)
 };
 
 /// State: the reference model (multi-scale features, matcher index) and the ESM template. `detect` gives
@@ -69,7 +76,8 @@ class LandmarkDetector {
                    const std::optional<PlanarCamera>& camera = std::nullopt);
 
   /// The poster in `frame` (8-bit grey, InputError otherwise), or nothing when it is not found (too few
-  /// matches or inliers, an implausible quadrilateral, ESM's refinement lost): a normal outcome.
+  /// matches or inliers, an implausible quadrilateral, ESM's refinement lost, and no far-search candidate
+  /// that ESM accepts): a normal outcome.
   std::optional<LandmarkDetection> detect(const cv::Mat& frame);
 
   const Quad& reference_corners() const { return ref_corners_; }
@@ -78,6 +86,10 @@ class LandmarkDetector {
  private:
   // The ESM whose coarsest level still shows the poster of `cur_H_ref` esm_min_level_size_px across.
   EsmTracker& refinement_for(const Eigen::Matrix3d& cur_H_ref);
+  // ESM's refinement of `cur_H_ref_guess` when it is tracked and plausible.
+  std::optional<EsmResult> refine(const cv::Mat& frame, const Eigen::Matrix3d& cur_H_ref_guess);
+  // The feature path: fills `detection`'s counts; true when it found the poster.
+  bool detect_by_features(const cv::Mat& frame, LandmarkDetection& detection);
 
   DetectorParams params_;
   Quad ref_corners_;
@@ -86,6 +98,7 @@ class LandmarkDetector {
   std::unique_ptr<FeatureMatcher> matcher_;
   // When params_.refine_with_esm: ESM on the first k + 1 pyramid levels of params_.esm at index k.
   std::vector<EsmTracker> esm_by_levels_;
+  std::optional<FarPosterSearch> far_search_;  // engaged when far_search.enabled and refine_with_esm
 };
 
 }  // namespace vsnav::vision
