@@ -76,6 +76,11 @@ FarPosterSearch::FarPosterSearch(const cv::Mat& reference, const Quad& ref_corne
     throw InputError("far search: the reference image must be a non-empty 8-bit grey image");
   }
   const cv::Rect box = inner_box(ref_corners) & cv::Rect(0, 0, reference.cols, reference.rows);
+  if (box.width < params_.min_width_px || box.height < params_.min_template_px) {
+    throw InputError("far search: the poster in the reference image is " + std::to_string(box.width) + " × " +
+                     std::to_string(box.height) + " px inside, narrower than detector.far_search.min_width_px = " +
+                     format_number(params_.min_width_px));
+  }
   ref_box_ = cv::Rect2d(box);
   const cv::Mat poster = reference(box);
   const double height_per_width = static_cast<double>(box.height) / box.width;

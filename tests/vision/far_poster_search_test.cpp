@@ -62,6 +62,13 @@ TEST(FarPosterSearch, RejectsAColourFrame) {
               ThrowsMessage<InputError>(HasSubstr("8-bit grey")));
 }
 
+TEST(FarPosterSearch, RejectsAReferencePosterNarrowerThanItsNarrowestTemplate) {
+  const LandmarkScene scene;
+  const Quad tiny{Eigen::Vector2d(100, 100), Eigen::Vector2d(110, 100), Eigen::Vector2d(110, 114), Eigen::Vector2d(100, 114)};
+  EXPECT_THAT([&] { FarPosterSearch(scene.reference, tiny); },
+              ThrowsMessage<InputError>(HasSubstr("narrower than detector.far_search.min_width_px = 18")));
+}
+
 TEST(FarSearchParams, NamesTheOffendingKeyAndItsRange) {
   const auto rejects = [](FarSearchParams params, const std::string& message) {
     EXPECT_THAT([&] { params.validate(); }, ThrowsMessage<ConfigError>(HasSubstr(message)));
