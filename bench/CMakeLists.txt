@@ -17,10 +17,13 @@ target_include_directories(vsnav_sim_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests"
 target_link_libraries(vsnav_sim_bench PRIVATE vsnav::sim opencv_core opencv_imgproc benchmark::benchmark)
 vsnav_warnings(vsnav_sim_bench)
 
-# The vision benchmarks reuse the tests' synthetic posters and planted matches (tests/support, tests/vision).
-add_executable(vsnav_vision_bench vision_bench.cpp)
+# The vision benchmarks reuse the tests' synthetic posters and planted matches (tests/support, tests/vision), and
+# measure the ESM tracker against its previous implementation, the tests' oracle (tests/vision), also on the
+# thesis experiment's frames (a mission flown by vsnav::experiments, scenarios/).
+add_executable(vsnav_vision_bench vision_bench.cpp "${PROJECT_SOURCE_DIR}/tests/vision/previous_esm_tracker.cpp")
 target_include_directories(vsnav_vision_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests")
-target_link_libraries(vsnav_vision_bench PRIVATE vsnav::vision opencv_video benchmark::benchmark)
+target_link_libraries(vsnav_vision_bench PRIVATE vsnav::vision vsnav::experiments opencv_video benchmark::benchmark)
+target_compile_definitions(vsnav_vision_bench PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")
 vsnav_warnings(vsnav_vision_bench)
 
 # The stereo benchmarks reuse the tests' planted stereo scenes (tests/vision) and render pairs with the simulator.

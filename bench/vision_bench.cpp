@@ -1,5 +1,7 @@
 // Hot paths of the vision module, each beside a named baseline measured in the same run:
 //   ESM tracking of a poster under approach  vs  cv::findTransformECC (homography), same frames and guesses
+//   ESM (same approach; the thesis           vs  the ESM tracker before issue #7's speed work
+//   experiment's frames, one tracker step)       (tests/vision/previous_esm_tracker), same frames and guesses
 //   2-point RANSAC at 85 % outliers          vs  cv::findHomography (RANSAC), same matches
 //   4-point RANSAC (ours) at 85 % outliers   (reference: what the 2-point model saves)
 //   ESM (same approach)                      vs  ViSP 3.5 vpTemplateTrackerSSDESM and
@@ -42,7 +44,13 @@
 #include "support/random.hpp"
 #include "vsnav/vision/synthetic_views.hpp"
 #include "vision/planted_matches.hpp"
+#include "vision/previous_esm_tracker.hpp"
+#include "vsnav/experiments/mission.hpp"
+#include "vsnav/sim/camera_renderer.hpp"
+#include "vsnav/sim/scenario.hpp"
+#include "vsnav/sim/simulation.hpp"
 #include "vsnav/vision/esm_tracker.hpp"
+#include "vsnav/vision/homography_fit.hpp"
 #include "vsnav/vision/feature_extractor.hpp"
 #include "vsnav/vision/feature_matcher.hpp"
 #include "vsnav/vision/homography_accuracy.hpp"
@@ -150,6 +158,124 @@ void BM_EsmTrackFrame_Baseline_OpenCvFindTransformECC(benchmark::State& state) {
   state.counters["corner_p95_px"] = seq.p95_corner_error(estimates);
 }
 BENCHMARK(BM_EsmTrackFrame_Baseline_OpenCvFindTransformECC)->Unit(benchmark::kMillisecond);
+
+// ---- ESM against its implementation before issue #7's speed work (tests/vision/previous_esm_tracker), on the
+// approach above and on the thesis experiment's own frames.
+template <typename Tracker>
+void run_approach_benchmark(benchmark::State& state) {
+  const ApproachSequence& seq = approach();
+  Tracker tracker(seq.reference, seq.ref_corners);
+  std::size_t k = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tracker.track(seq.frames[k], seq.truths[k - 1]));
+    k = k + 1 < seq.frames.size() ? k + 1 : 1;
+  }
+  std::vector<Eigen::Matrix3d> estimates(seq.frames.size());
+  estimates[0] = seq.truths[0];
+  int iterations = 0;
+  for (std::size_t i = 1; i < seq.frames.size(); ++i) {
+    const EsmResult result = tracker.track(seq.frames[i], seq.truths[i - 1]);
+    estimates[i] = result.cur_H_ref;
+    iterations += result.iterations;
+  }
+  state.counters["corner_p95_px"] = seq.p95_corner_error(estimates);
+  state.counters["iterations"] = iterations / static_cast<double>(seq.frames.size() - 1);
+}
+
+void BM_EsmTrackApproach(benchmark::State& state) { run_approach_benchmark<EsmTracker>(state); }
+BENCHMARK(BM_EsmTrackApproach)->Unit(benchmark::kMillisecond);
+void BM_EsmTrackApproach_Baseline_PreviousEsm(benchmark::State& state) {
+  run_approach_benchmark<vsnav::testutil::PreviousEsmTracker>(state);
+}
+BENCHMARK(BM_EsmTrackApproach_Baseline_PreviousEsm)->Unit(benchmark::kMillisecond);
+
+// The thesis experiment (scenarios/thesis_experiment.yaml, seed 1) as `vsnav run` flies it: the true robot
+// poses of the mission, the camera's views from them re-rendered with the scenario's camera effects (noise,
+// motion blur), and the true homography of every frame whose poster and predecessor's poster are wholly in
+// view. Each step tracks one frame from the previous frame's truth, with the navigator's ESM settings.
+struct ThesisFrames {
+  cv::Mat reference;
+  Quad ref_corners;
+  EsmParams params;
+  std::vector<cv::Mat> frames;
+  std::vector<Eigen::Matrix3d> truths;    // cur_H_ref of each frame
+  std::vector<Eigen::Matrix3d> previous;  // cur_H_ref of the frame before it
+
+  ThesisFrames() {
+    const vsnav::sim::Scenario scenario = vsnav::sim::load_scenario(VSNAV_SCENARIOS_DIR "/thesis_experiment.yaml");
+    const vsnav::navigation::NavigatorConfig config = vsnav::experiments::navigator_config_for(scenario);
+    params = config.tracker.esm;
+    std::vector<vsnav::sim::GroundTruth> ticks;
+    vsnav::experiments::run_mission(scenario, 1, config,
+                                    [&](const vsnav::navigation::TickReport&, const vsnav::sim::GroundTruth& truth) {
+                                      ticks.push_back(truth);
+                                    });
+    const vsnav::sim::Simulation simulation(scenario, 1);
+    const vsnav::navigation::MissionTarget target = vsnav::experiments::mission_target(simulation);
+    reference = target.reference_image;
+    ref_corners = target.reference_corners;
+    std::mt19937_64 rng(7);
+    std::optional<Eigen::Matrix3d> last;
+    for (const vsnav::sim::GroundTruth& tick : ticks) {
+      std::optional<Eigen::Matrix3d> truth;
+      if (tick.landmark_fully_visible) {
+        std::vector<PointMatch> matches;
+        for (std::size_t c = 0; c < 4; ++c) {
+          matches.push_back({ref_corners[c], *tick.landmark_corners[c]});
+        }
+        truth = fit_full_homography(matches);
+      }
+      if (truth && last) {
+        cv::Mat frame = simulation.render_view(tick.world_T_robot);
+        vsnav::sim::apply_camera_effects(frame, scenario.sensors.camera, tick.velocity.omega, rng);
+        frames.push_back(frame);
+        truths.push_back(*truth);
+        previous.push_back(*last);
+      }
+      last = truth;
+    }
+  }
+};
+
+const ThesisFrames& thesis_frames() {
+  static const ThesisFrames frames;
+  return frames;
+}
+
+template <typename Tracker>
+void run_thesis_benchmark(benchmark::State& state) {
+  const ThesisFrames& seq = thesis_frames();
+  Tracker tracker(seq.reference, seq.ref_corners, seq.params);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tracker.track(seq.frames[k], seq.previous[k]));
+    k = (k + 1) % seq.frames.size();
+  }
+  std::vector<double> errors;
+  int iterations = 0;
+  int tracked = 0;
+  for (std::size_t i = 0; i < seq.frames.size(); ++i) {
+    const EsmResult result = tracker.track(seq.frames[i], seq.previous[i]);
+    iterations += result.iterations;
+    tracked += result.status == TrackStatus::tracked ? 1 : 0;
+    for (const Eigen::Vector2d& c : seq.ref_corners) {
+      errors.push_back(((result.cur_H_ref * c.homogeneous()).hnormalized() -
+                        (seq.truths[i] * c.homogeneous()).hnormalized()).norm());
+    }
+  }
+  std::sort(errors.begin(), errors.end());
+  state.counters["frames"] = static_cast<double>(seq.frames.size());
+  state.counters["tracked_rate"] = tracked / static_cast<double>(seq.frames.size());
+  state.counters["corner_p95_px"] = errors[static_cast<std::size_t>(0.95 * static_cast<double>(errors.size() - 1))];
+  state.counters["iterations"] = iterations / static_cast<double>(seq.frames.size());
+}
+
+void BM_EsmTrackThesisFrame(benchmark::State& state) { run_thesis_benchmark<EsmTracker>(state); }
+BENCHMARK(BM_EsmTrackThesisFrame)->Unit(benchmark::kMillisecond);
+void BM_EsmTrackThesisFrame_Baseline_PreviousEsm(benchmark::State& state) {
+  run_thesis_benchmark<vsnav::testutil::PreviousEsmTracker>(state);
+}
+BENCHMARK(BM_EsmTrackThesisFrame_Baseline_PreviousEsm)->Unit(benchmark::kMillisecond);
 
 #ifdef VSNAV_HAVE_VISP
 // ---- ViSP's template trackers on the same frames, each frame started from the previous frame's truth (as

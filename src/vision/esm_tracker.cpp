@@ -4,7 +4,9 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
@@ -18,6 +20,7 @@ namespace {
 constexpr float kOutside = std::numeric_limits<float>::quiet_NaN();
 constexpr int kMinSamplesFinest = 64;   // below this the 10 unknowns are poorly constrained
 constexpr int kMinSamplesCoarse = 100;  // a coarser level with fewer samples is dropped
+constexpr Eigen::Index kBlockRows = 1024;  // Jacobian rows summed in float before the sum moves to double
 
 // Bilinear grey level of an 8-bit image at (x, y) [px], NaN outside [0, w−1) × [0, h−1).
 inline float sample_bilinear(const cv::Mat& image, double x, double y) {
@@ -33,6 +36,44 @@ inline float sample_bilinear(const cv::Mat& image, double x, double y) {
   const float top = row0[0] + fx * (static_cast<float>(row0[1]) - row0[0]);
   const float bottom = row1[0] + fx * (static_cast<float>(row1[1]) - row1[0]);
   return top + fy * (bottom - top);
+}
+
+// Grey level and gradient [grey level / px] of an 8-bit image at (x, y), the gradient a central difference over
+// ±1 px of the bilinear interpolant. Requires (x, y) in [1, w − 2) × [1, h − 2) (not checked).
+struct PixelSample {
+  float value;
+  float dx;
+  float dy;
+};
+
+inline PixelSample sample_inside(const std::uint8_t* data, std::ptrdiff_t stride, float x, float y) {
+  const int x0 = static_cast<int>(x);
+  const int y0 = static_cast<int>(y);
+  const float fx = x - static_cast<float>(x0);
+  const float fy = y - static_cast<float>(y0);
+  const float gx = 1.0f - fx;
+  const float gy = 1.0f - fy;
+  const std::uint8_t* r0 = data + static_cast<std::ptrdiff_t>(y0) * stride + x0;  // row y0, column x0
+  const std::uint8_t* rm = r0 - stride;
+  const std::uint8_t* r1 = r0 + stride;
+  const std::uint8_t* r2 = r1 + stride;
+  const auto at = [](const std::uint8_t* row, int dx) { return static_cast<float>(row[dx]); };
+  PixelSample s{};
+  s.value = gy * (gx * at(r0, 0) + fx * at(r0, 1)) + fy * (gx * at(r1, 0) + fx * at(r1, 1));
+  s.dx = 0.5f * (gy * (gx * (at(r0, 1) - at(r0, -1)) + fx * (at(r0, 2) - at(r0, 0))) +
+                 fy * (gx * (at(r1, 1) - at(r1, -1)) + fx * (at(r1, 2) - at(r1, 0))));
+  s.dy = 0.5f * (gx * (gy * (at(r1, 0) - at(rm, 0)) + fy * (at(r2, 0) - at(r0, 0))) +
+                 fx * (gy * (at(r1, 1) - at(rm, 1)) + fy * (at(r2, 1) - at(r0, 1))));
+  return s;
+}
+
+// The same with its bounds checked: nullopt unless (x, y) lies in [1, w − 2) × [1, h − 2).
+inline std::optional<PixelSample> sample_with_gradient(const cv::Mat& image, double x, double y) {
+  if (!(x >= 1.0 && y >= 1.0 && x < image.cols - 2 && y < image.rows - 2)) {
+    return std::nullopt;
+  }
+  return sample_inside(image.ptr<std::uint8_t>(), static_cast<std::ptrdiff_t>(image.step[0]), static_cast<float>(x),
+                       static_cast<float>(y));
 }
 
 // Pixel coordinates at pyramid level l from full-resolution ones: pixel k of level l covers full-resolution
@@ -126,160 +167,237 @@ EsmTracker::EsmTracker(const cv::Mat& reference, const Quad& ref_corners,
   for (int l = 0; l < params_.pyramid_levels; ++l) {
     Level level;
     level.scale = std::ldexp(1.0, -l);
+    std::vector<float> u, v, value, grad_u, grad_v;
     const double spacing_px = params_.sampling_step / level.scale;  // full-resolution pixels between samples
-    level.cols = static_cast<int>(std::floor((x_max - x_min) / spacing_px)) + 1;
-    level.rows = static_cast<int>(std::floor((y_max - y_min) / spacing_px)) + 1;
-    if (level.cols < 3 || level.rows < 3) {
+    const int cols = static_cast<int>(std::floor((x_max - x_min) / spacing_px)) + 1;
+    const int rows = static_cast<int>(std::floor((y_max - y_min) / spacing_px)) + 1;
+    if (cols < 3 || rows < 3) {
       break;
     }
     const cv::Mat& image = ref_pyramid[static_cast<std::size_t>(l)];
-    level.value.resize(static_cast<std::size_t>(level.cols) * static_cast<std::size_t>(level.rows));
-    std::vector<bool> inside(level.value.size());
-    for (int i = 0; i < level.cols; ++i) {
-      level.u.push_back(static_cast<float>((x_min + i * spacing_px - centre.x()) / norm_unit_px_));
-    }
-    for (int j = 0; j < level.rows; ++j) {
-      level.v.push_back(static_cast<float>((y_min + j * spacing_px - centre.y()) / norm_unit_px_));
-    }
-    for (int j = 0; j < level.rows; ++j) {
-      for (int i = 0; i < level.cols; ++i) {
-        const double x = x_min + i * spacing_px;
-        const double y = y_min + j * spacing_px;
-        const auto k = static_cast<std::size_t>(j * level.cols + i);
-        level.value[k] = sample_bilinear(image, (x + 0.5) * level.scale - 0.5, (y + 0.5) * level.scale - 0.5);
-        inside[k] = !std::isnan(level.value[k]) &&
-                    cv::pointPolygonTest(polygon, cv::Point2f(static_cast<float>(x), static_cast<float>(y)), false) >= 0;
+    // Grid samples inside the poster; a sample is used when its four grid neighbours are inside too, so that
+    // no sample's neighbourhood straddles the poster's edge (where the background differs between images).
+    std::vector<bool> inside(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows));
+    const auto x_of = [&](int i) { return x_min + i * spacing_px; };
+    const auto y_of = [&](int j) { return y_min + j * spacing_px; };
+    for (int j = 0; j < rows; ++j) {
+      for (int i = 0; i < cols; ++i) {
+        inside[static_cast<std::size_t>(j * cols + i)] =
+            cv::pointPolygonTest(polygon, cv::Point2f(static_cast<float>(x_of(i)), static_cast<float>(y_of(j))), false) >= 0;
       }
     }
-    // The same central difference on the template grid as on the warped current image (ESM needs both
-    // gradients from one operator), in normalized units.
-    const float spacing_norm = static_cast<float>(spacing_px / norm_unit_px_);
+    // The template's gradient by the same operator as the current image's (a central difference over ±1 level
+    // pixel of the bilinear interpolant): ESM's mean of the two gradients is second-order only when they agree.
+    const float level_px_per_norm = static_cast<float>(norm_unit_px_ * level.scale);
     double sum = 0.0;
     double sum_sq = 0.0;
-    for (int j = 1; j + 1 < level.rows; ++j) {
-      for (int i = 1; i + 1 < level.cols; ++i) {
-        const int k = j * level.cols + i;
+    for (int j = 1; j + 1 < rows; ++j) {
+      for (int i = 1; i + 1 < cols; ++i) {
+        const int k = j * cols + i;
         const auto at = [&](int index) { return inside[static_cast<std::size_t>(index)]; };
-        if (!at(k) || !at(k - 1) || !at(k + 1) || !at(k - level.cols) || !at(k + level.cols)) {
+        if (!at(k) || !at(k - 1) || !at(k + 1) || !at(k - cols) || !at(k + cols)) {
           continue;
         }
-        const auto T = [&](int index) { return level.value[static_cast<std::size_t>(index)]; };
-        level.active.push_back(k);
-        level.grad_u.push_back((T(k + 1) - T(k - 1)) / (2.0f * spacing_norm));
-        level.grad_v.push_back((T(k + level.cols) - T(k - level.cols)) / (2.0f * spacing_norm));
-        sum += T(k);
-        sum_sq += static_cast<double>(T(k)) * T(k);
+        const double x = (x_of(i) + 0.5) * level.scale - 0.5;
+        const double y = (y_of(j) + 0.5) * level.scale - 0.5;
+        const auto sample = sample_with_gradient(image, x, y);
+        if (!sample) {
+          continue;
+        }
+        u.push_back(static_cast<float>((x_of(i) - centre.x()) / norm_unit_px_));
+        v.push_back(static_cast<float>((y_of(j) - centre.y()) / norm_unit_px_));
+        value.push_back(sample->value);
+        grad_u.push_back(sample->dx * level_px_per_norm);
+        grad_v.push_back(sample->dy * level_px_per_norm);
+        sum += sample->value;
+        sum_sq += static_cast<double>(sample->value) * sample->value;
       }
     }
-    const auto count = static_cast<double>(level.active.size());
+    const auto to_array = [](const std::vector<float>& values) {
+      return Eigen::ArrayXf(Eigen::Map<const Eigen::ArrayXf>(values.data(), static_cast<Eigen::Index>(values.size())));
+    };
+    level.u = to_array(u);
+    level.v = to_array(v);
+    level.value = to_array(value);
+    level.grad_u = to_array(grad_u);
+    level.grad_v = to_array(grad_v);
+    const auto count = static_cast<double>(level.size());
     if (count < (l == 0 ? kMinSamplesFinest : kMinSamplesCoarse)) {
       if (l == 0) {
-        throw InputError("the poster region is too small to track (" + std::to_string(level.active.size()) +
+        throw InputError("the poster region is too small to track (" + std::to_string(level.size()) +
                          " template samples at sampling_step " + std::to_string(params_.sampling_step) +
                          "; at least " + std::to_string(kMinSamplesFinest) + " are needed)");
       }
       break;
     }
-    level.value_mean = sum / count;
-    level.value_std = std::sqrt(std::max(sum_sq / count - level.value_mean * level.value_mean, 0.0));
-    if (l == 0 && level.value_std < 1.0) {
+    const double mean = sum / count;
+    if (l == 0 && std::sqrt(std::max(sum_sq / count - mean * mean, 0.0)) < 1.0) {
       throw InputError("the poster region of the reference image has no texture (grey-level spread below 1)");
     }
     levels_.push_back(std::move(level));
   }
-  const Level& finest = levels_.front();
-  warped_.resize(finest.value.size());
-  jacobian_.resize(static_cast<Eigen::Index>(finest.active.size()), 10);
-  residual_.resize(static_cast<Eigen::Index>(finest.active.size()));
-  abs_residuals_.reserve(finest.active.size());
+  const auto finest = static_cast<Eigen::Index>(levels_.front().size());
+  for (Eigen::ArrayXf* buffer : {&x_, &y_, &inv_z_, &value_, &image_dx_, &image_dy_, &mask_, &gx_, &gy_}) {
+    buffer->resize(finest);
+  }
+  warped_.resize(static_cast<std::size_t>(finest));
+  jacobian_.resize(finest, 10);
+  residual_.resize(finest);
+  abs_residuals_.reserve(static_cast<std::size_t>(finest));
 }
 
-void EsmTracker::warp_grid(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& level_H_norm) {
-  const Eigen::Vector3d c0 = level_H_norm.col(0);
-  for (int j = 0; j < level.rows; ++j) {
-    const Eigen::Vector3d row_base = level_H_norm.col(1) * level.v[static_cast<std::size_t>(j)] + level_H_norm.col(2);
-    float* out = warped_.data() + static_cast<std::ptrdiff_t>(j) * level.cols;
-    for (int i = 0; i < level.cols; ++i) {
-      const Eigen::Vector3d p = row_base + c0 * level.u[static_cast<std::size_t>(i)];
-      out[i] = p.z() > 0.0 ? sample_bilinear(image, p.x() / p.z(), p.y() / p.z()) : kOutside;
+void EsmTracker::warp_values(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& level_H_norm) {
+  const Eigen::Matrix3d& H = level_H_norm;
+  for (Eigen::Index s = 0; s < level.u.size(); ++s) {
+    const double u = level.u(s);
+    const double v = level.v(s);
+    const double z = H(2, 0) * u + H(2, 1) * v + H(2, 2);
+    if (!(z > 0.0)) {
+      warped_[static_cast<std::size_t>(s)] = kOutside;
+      continue;
+    }
+    const double inv_z = 1.0 / z;
+    warped_[static_cast<std::size_t>(s)] = sample_bilinear(image, (H(0, 0) * u + H(0, 1) * v + H(0, 2)) * inv_z,
+                                 (H(1, 0) * u + H(1, 1) * v + H(1, 2)) * inv_z);
+  }
+}
+
+EsmTracker::Statistics EsmTracker::statistics(const Level& level, const cv::Mat& image,
+                                              const Eigen::Matrix3d& cur_H_norm) {
+  warp_values(level, image, level_from_full(level.scale) * cur_H_norm);
+  double sw = 0.0, sww = 0.0, st = 0.0, stt = 0.0, swt = 0.0;
+  int n = 0;
+  for (Eigen::Index s = 0; s < level.value.size(); ++s) {
+    const double w = warped_[static_cast<std::size_t>(s)];
+    if (std::isnan(w)) {
+      continue;
+    }
+    const double t = level.value(s);
+    sw += w;
+    sww += w * w;
+    st += t;
+    stt += t * t;
+    swt += w * t;
+    ++n;
+  }
+  Statistics stats;
+  stats.visible = n;
+  if (n > 1) {
+    stats.mean_warped = sw / n;
+    stats.mean_template = st / n;
+    const double var_w = std::max(sww / n - stats.mean_warped * stats.mean_warped, 0.0);
+    const double var_t = std::max(stt / n - stats.mean_template * stats.mean_template, 0.0);
+    stats.std_warped = std::sqrt(var_w);
+    stats.std_template = std::sqrt(var_t);
+    const double cov = swt / n - stats.mean_warped * stats.mean_template;
+    stats.zncc = (var_w > 0 && var_t > 0) ? cov / (stats.std_warped * stats.std_template) : 0.0;
+  }
+  return stats;
+}
+
+void EsmTracker::sample_current(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& level_H_norm) {
+  const auto n = static_cast<Eigen::Index>(level.size());
+  const Eigen::Matrix3f H = level_H_norm.cast<float>();
+  // The projective warp of every sample, one division each (a loop the compiler vectorizes).
+  auto x = x_.head(n);
+  auto y = y_.head(n);
+  auto inv_z = inv_z_.head(n);
+  inv_z = (H(2, 0) * level.u + H(2, 1) * level.v + H(2, 2)).inverse();
+  x = (H(0, 0) * level.u + H(0, 1) * level.v + H(0, 2)) * inv_z;
+  y = (H(1, 0) * level.u + H(1, 1) * level.v + H(1, 2)) * inv_z;
+  // The image at the warped samples; those whose ±1 px neighbourhood (for the gradient) leaves the image,
+  // x ∉ [1, w − 2) × [1, h − 2), or that fall behind the camera are masked.
+  const auto x_end = static_cast<float>(image.cols - 2);
+  const auto y_end = static_cast<float>(image.rows - 2);
+  const std::uint8_t* data = image.ptr<std::uint8_t>();
+  const auto stride = static_cast<std::ptrdiff_t>(image.step[0]);
+  for (Eigen::Index s = 0; s < n; ++s) {
+    if (inv_z(s) > 0.0f && x(s) >= 1.0f && y(s) >= 1.0f && x(s) < x_end && y(s) < y_end) {
+      const PixelSample p = sample_inside(data, stride, x(s), y(s));
+      value_(s) = p.value;
+      image_dx_(s) = p.dx;
+      image_dy_(s) = p.dy;
+      mask_(s) = 1.0f;
+    } else {
+      value_(s) = 0.0f;
+      image_dx_(s) = 0.0f;
+      image_dy_(s) = 0.0f;
+      mask_(s) = 0.0f;
     }
   }
 }
 
-EsmTracker::LevelOutcome EsmTracker::refine_on_level(int level_index, const cv::Mat& image,
+EsmTracker::LevelOutcome EsmTracker::refine_on_level(const Level& level, const cv::Mat& image,
                                                       Eigen::Matrix3d& cur_H_norm, double& gain, double& bias) {
-  const Level& level = levels_[static_cast<std::size_t>(level_index)];
   const Eigen::Matrix3d S = level_from_full(level.scale);
-  const auto n_active = static_cast<Eigen::Index>(level.active.size());
+  const auto n = static_cast<Eigen::Index>(level.size());
   const int unknowns = params_.estimate_gain_bias ? 10 : 8;
-  const float spacing_norm =
-      static_cast<float>(params_.sampling_step / level.scale / norm_unit_px_);
-  const float inv_two_spacing = 1.0f / (2.0f * spacing_norm);
   // Template corners in normalized coordinates, to measure how far each increment moves the poster.
   std::array<Eigen::Vector3d, 4> corners_norm;
   for (std::size_t c = 0; c < 4; ++c) {
     corners_norm[c] = norm_from_ref_ * ref_corners_[c].homogeneous();
   }
+  auto J = jacobian_.topRows(n);
+  auto r = residual_.head(n);
+  const auto& u = level.u;
+  const auto& v = level.v;
   LevelOutcome outcome;
-  auto J = jacobian_.topRows(n_active);
-  auto r = residual_.head(n_active);
   for (int iteration = 0; iteration < params_.max_iterations; ++iteration) {
     ++outcome.iterations;
-    const Eigen::Matrix3d level_H = S * cur_H_norm;
-    warp_grid(level, image, level_H);
-    const float a = static_cast<float>(gain);
-    const float b = static_cast<float>(bias);
-    int valid = 0;
-    abs_residuals_.clear();
-    const int cols = level.cols;
-    for (Eigen::Index s = 0; s < n_active; ++s) {
-      const int k = level.active[static_cast<std::size_t>(s)];
-      const float w = warped_[static_cast<std::size_t>(k)];
-      const float w_left = warped_[static_cast<std::size_t>(k - 1)];
-      const float w_right = warped_[static_cast<std::size_t>(k + 1)];
-      const float w_up = warped_[static_cast<std::size_t>(k - cols)];
-      const float w_down = warped_[static_cast<std::size_t>(k + cols)];
-      if (std::isnan(w) || std::isnan(w_left) || std::isnan(w_right) || std::isnan(w_up) || std::isnan(w_down)) {
-        J.row(s).setZero();  // masked: outside the current image
-        r(s) = 0.0f;
-        continue;
-      }
-      ++valid;
-      const float T = level.value[static_cast<std::size_t>(k)];
-      // ESM: the mean of the current image's gradient and the (illumination-scaled) template's.
-      const float gx = 0.5f * ((w_right - w_left) * inv_two_spacing + a * level.grad_u[static_cast<std::size_t>(s)]);
-      const float gy = 0.5f * ((w_down - w_up) * inv_two_spacing + a * level.grad_v[static_cast<std::size_t>(s)]);
-      const float u = level.u[static_cast<std::size_t>(k % cols)];
-      const float v = level.v[static_cast<std::size_t>(k / cols)];
-      const float radial = gx * u + gy * v;
-      // ∇ · ∂π(exp(A) p)/∂x at x = 0, one column per generator of sl3_matrix.
-      J(s, 0) = gx;
-      J(s, 1) = gy;
-      J(s, 2) = gx * v;
-      J(s, 3) = gy * u;
-      J(s, 4) = gx * u - gy * v;
-      J(s, 5) = -gx * u - 2.0f * gy * v;
-      J(s, 6) = -u * radial;
-      J(s, 7) = -v * radial;
-      J(s, 8) = params_.estimate_gain_bias ? -T : 0.0f;
-      J(s, 9) = params_.estimate_gain_bias ? -1.0f : 0.0f;
-      r(s) = w - (a * T + b);
-      if (params_.robust_cutoff > 0.0) {
-        abs_residuals_.push_back(std::abs(r(s)));
-      }
-    }
+    const Eigen::Matrix3d H = S * cur_H_norm;  // normalized template coordinates → level pixels
+    sample_current(level, image, H);
+    const auto mask = mask_.head(n);
+    const auto valid = static_cast<int>(mask.sum());
     if (valid < 2 * unknowns) {
       outcome.finite = false;
       return outcome;
     }
+    const float a = static_cast<float>(gain);
+    const float b = static_cast<float>(bias);
+    const Eigen::Matrix3f Hf = H.cast<float>();
+    const auto x = x_.head(n);
+    const auto y = y_.head(n);
+    const auto inv_z = inv_z_.head(n);
+    const auto Ix = image_dx_.head(n);
+    const auto Iy = image_dy_.head(n);
+    // ESM: the mean of the current image's gradient, brought into template coordinates by ∂(x, y)/∂(u, v) of
+    // the projective warp, and the (illumination-scaled) template's; 0 at masked samples.
+    auto gx = gx_.head(n);
+    auto gy = gy_.head(n);
+    gx = 0.5f * mask * (inv_z * (Ix * (Hf(0, 0) - x * Hf(2, 0)) + Iy * (Hf(1, 0) - y * Hf(2, 0))) + a * level.grad_u);
+    gy = 0.5f * mask * (inv_z * (Ix * (Hf(0, 1) - x * Hf(2, 1)) + Iy * (Hf(1, 1) - y * Hf(2, 1))) + a * level.grad_v);
+    // ∇ · ∂π(exp(A) p)/∂x at x = 0, one column per generator of sl3_matrix; then gain and bias.
+    J.col(0).array() = gx;
+    J.col(1).array() = gy;
+    J.col(2).array() = gx * v;
+    J.col(3).array() = gy * u;
+    J.col(4).array() = gx * u - gy * v;
+    J.col(5).array() = -gx * u - 2.0f * gy * v;
+    J.col(6).array() = -u * (gx * u + gy * v);
+    J.col(7).array() = -v * (gx * u + gy * v);
+    if (params_.estimate_gain_bias) {
+      J.col(8).array() = -mask * level.value;
+      J.col(9).array() = -mask;
+    } else {
+      J.rightCols<2>().setZero();
+    }
+    r.array() = mask * (value_.head(n) - (a * level.value + b));
     if (params_.robust_cutoff > 0.0) {
       reweight(J, r);
     }
-    // The normal equations as one float matrix product (vectorized by Eigen), solved in double.
-    const Eigen::Matrix<float, 10, 10> JtJ_f = J.transpose() * J;
-    const Eigen::Matrix<float, 10, 1> Jtr_f = J.transpose() * r;
-    const Eigen::Matrix<double, 10, 10> JtJ = JtJ_f.cast<double>();
-    const Eigen::Matrix<double, 10, 1> Jtr = Jtr_f.cast<double>();
+    // The normal equations, a float product per block of rows (vectorized by Eigen) summed in double, so that
+    // tens of thousands of samples lose no precision the convergence test (thousandths of a pixel) notices.
+    Eigen::Matrix<double, 10, 10> JtJ = Eigen::Matrix<double, 10, 10>::Zero();
+    Eigen::Matrix<double, 10, 1> Jtr = Eigen::Matrix<double, 10, 1>::Zero();
+    for (Eigen::Index first = 0; first < n; first += kBlockRows) {
+      const Eigen::Index rows = std::min(kBlockRows, n - first);
+      const auto block = J.middleRows(first, rows);
+      Eigen::Matrix<float, 10, 10> block_JtJ = Eigen::Matrix<float, 10, 10>::Zero();
+      block_JtJ.selfadjointView<Eigen::Lower>().rankUpdate(block.transpose());
+      JtJ += block_JtJ.cast<double>();
+      Jtr += (block.transpose() * r.segment(first, rows)).cast<double>();
+    }
+    JtJ = JtJ.selfadjointView<Eigen::Lower>();
     Eigen::Matrix<double, 10, 1> step = Eigen::Matrix<double, 10, 1>::Zero();
     step.head(unknowns) = -JtJ.topLeftCorner(unknowns, unknowns).ldlt().solve(Jtr.head(unknowns));
     if (!step.allFinite()) {
@@ -289,7 +407,7 @@ EsmTracker::LevelOutcome EsmTracker::refine_on_level(int level_index, const cv::
     const Eigen::Matrix3d updated = cur_H_norm * sl3_matrix(step.head<8>()).exp();
     double largest_move = 0.0;
     for (const Eigen::Vector3d& c : corners_norm) {
-      const Eigen::Vector2d before = (level_H * c).hnormalized();
+      const Eigen::Vector2d before = (H * c).hnormalized();
       const Eigen::Vector2d after = (S * updated * c).hnormalized();
       largest_move = std::max(largest_move, (after - before).norm());
     }
@@ -308,8 +426,14 @@ EsmTracker::LevelOutcome EsmTracker::refine_on_level(int level_index, const cv::
 }
 
 void EsmTracker::reweight(Eigen::Ref<Eigen::Matrix<float, Eigen::Dynamic, 10>> J, Eigen::Ref<Eigen::VectorXf> r) {
-  // Robust scale: σ = 1.4826 · median |r| over the valid samples (collected by refine_on_level; masked
-  // samples have zero rows, which any weight keeps zero).
+  // Robust scale: σ = 1.4826 · median |r| over the valid samples (masked samples have zero rows, which any
+  // weight keeps zero).
+  abs_residuals_.clear();
+  for (Eigen::Index s = 0; s < r.size(); ++s) {
+    if (mask_(s) > 0.0f) {
+      abs_residuals_.push_back(std::abs(r(s)));
+    }
+  }
   if (abs_residuals_.empty()) {
     return;
   }
@@ -341,49 +465,16 @@ EsmResult EsmTracker::track(const cv::Mat& current, const Eigen::Matrix3d& cur_H
   // level, so that a large gain change does not masquerade as motion.
   double gain = 1.0;
   double bias = 0.0;
-  const auto statistics = [&](int level_index, const Eigen::Matrix3d& H) {
-    const Level& level = levels_[static_cast<std::size_t>(level_index)];
-    warp_grid(level, pyramid_[static_cast<std::size_t>(level_index)], level_from_full(level.scale) * H);
-    double sw = 0.0, sww = 0.0, st = 0.0, stt = 0.0, swt = 0.0;
-    int n = 0;
-    for (const int k : level.active) {
-      const double w = warped_[static_cast<std::size_t>(k)];
-      if (std::isnan(w)) {
-        continue;
-      }
-      const double t = level.value[static_cast<std::size_t>(k)];
-      sw += w;
-      sww += w * w;
-      st += t;
-      stt += t * t;
-      swt += w * t;
-      ++n;
-    }
-    struct Stats {
-      int visible;
-      double mean_w, std_w, mean_t, std_t, zncc;
-    } s{n, 0, 0, 0, 0, 0};
-    if (n > 1) {
-      s.mean_w = sw / n;
-      s.mean_t = st / n;
-      const double var_w = std::max(sww / n - s.mean_w * s.mean_w, 0.0);
-      const double var_t = std::max(stt / n - s.mean_t * s.mean_t, 0.0);
-      s.std_w = std::sqrt(var_w);
-      s.std_t = std::sqrt(var_t);
-      const double cov = swt / n - s.mean_w * s.mean_t;
-      s.zncc = (var_w > 0 && var_t > 0) ? cov / (s.std_w * s.std_t) : 0.0;
-    }
-    return s;
-  };
   if (params_.estimate_gain_bias) {
-    const auto start = statistics(levels - 1, cur_H_norm);
-    if (start.visible > 1 && start.std_t > 0.0 && start.std_w > 0.0) {
-      gain = start.std_w / start.std_t;
-      bias = start.mean_w - gain * start.mean_t;
+    const Statistics start = statistics(levels_.back(), pyramid_.back(), cur_H_norm);
+    if (start.visible > 1 && start.std_template > 0.0 && start.std_warped > 0.0) {
+      gain = start.std_warped / start.std_template;
+      bias = start.mean_warped - gain * start.mean_template;
     }
   }
   for (int l = levels - 1; l >= 0; --l) {
-    const LevelOutcome outcome = refine_on_level(l, pyramid_[static_cast<std::size_t>(l)], cur_H_norm, gain, bias);
+    const auto index = static_cast<std::size_t>(l);
+    const LevelOutcome outcome = refine_on_level(levels_[index], pyramid_[index], cur_H_norm, gain, bias);
     result.iterations += outcome.iterations;
     if (!outcome.finite) {
       result.cur_H_ref = cur_H_ref_guess;
@@ -395,9 +486,9 @@ EsmResult EsmTracker::track(const cv::Mat& current, const Eigen::Matrix3d& cur_H
   result.cur_H_ref = cur_H_ref;
   result.gain = gain;
   result.bias = bias;
-  const auto health = statistics(0, cur_H_norm);
+  const Statistics health = statistics(levels_.front(), pyramid_.front(), cur_H_norm);
   result.zncc = health.zncc;
-  result.visible_fraction = static_cast<double>(health.visible) / static_cast<double>(levels_.front().active.size());
+  result.visible_fraction = static_cast<double>(health.visible) / static_cast<double>(levels_.front().size());
   const bool healthy = health.zncc >= params_.min_zncc && result.visible_fraction >= params_.min_visible_fraction &&
                        cur_H_ref.allFinite() && is_plausible_poster_image(cur_H_ref, ref_corners_);
   result.status = healthy ? TrackStatus::tracked : TrackStatus::lost;

@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstddef>
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
@@ -52,9 +53,9 @@ struct EsmResult {
   int iterations = 0;             //!< [1] ESM iterations over all levels
 };
 
-/// State: the template's pyramid and every quantity that depends only on it (sample grid, grey levels, their
-/// gradients), computed once; and the working buffers, sized once, so that tracking allocates nothing per
-/// iteration (only the current image's pyramid, per frame, when its size changes).
+/// State: the template's pyramid and every quantity that depends only on it (sample positions, grey levels,
+/// their gradients), computed once; and the working buffers, sized once, so that tracking allocates nothing per
+/// frame (only the current image's pyramid, when its size changes).
 class EsmTracker {
  public:
   /// `reference`: 8-bit grey reference image; `ref_corners`: the poster's corners in it [px], in order
@@ -70,19 +71,16 @@ class EsmTracker {
   const EsmParams& params() const { return params_; }
 
  private:
-  // One pyramid level of the template: a grid of cols × rows samples, stored row-major.
+  // One pyramid level of the template: its samples (grid points inside the poster, away from its edge), in
+  // grid order, each with its normalized template coordinate, grey level and gradient.
   struct Level {
-    int cols = 0;
-    int rows = 0;
-    double scale = 1.0;               // level pixels per full-resolution pixel, 2^−l
-    std::vector<float> u;             // normalized template coordinate of each grid column
-    std::vector<float> v;             // … of each grid row
-    std::vector<float> value;         // T at every grid sample
-    std::vector<int> active;          // samples inside the poster whose four neighbours are too
-    std::vector<float> grad_u;        // ∂T/∂u at active samples (normalized coordinates)
-    std::vector<float> grad_v;        // ∂T/∂v
-    double value_mean = 0.0;          // over active samples
-    double value_std = 0.0;
+    double scale = 1.0;      // level pixels per full-resolution pixel, 2^−l
+    Eigen::ArrayXf u;        // normalized template coordinate of each sample
+    Eigen::ArrayXf v;        // …
+    Eigen::ArrayXf value;    // T
+    Eigen::ArrayXf grad_u;   // ∂T/∂u (normalized coordinates)
+    Eigen::ArrayXf grad_v;   // ∂T/∂v
+    std::size_t size() const { return static_cast<std::size_t>(value.size()); }
   };
 
   struct LevelOutcome {
@@ -90,11 +88,21 @@ class EsmTracker {
     bool finite = true;
   };
 
-  LevelOutcome refine_on_level(int level, const cv::Mat& image, Eigen::Matrix3d& cur_H_norm, double& gain,
+  struct Statistics {
+    int visible = 0;
+    double mean_warped = 0.0, std_warped = 0.0, mean_template = 0.0, std_template = 0.0, zncc = 0.0;
+  };
+
+  LevelOutcome refine_on_level(const Level& level, const cv::Mat& image, Eigen::Matrix3d& cur_H_norm, double& gain,
                                double& bias);
-  void warp_grid(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& level_H_norm);
+  // The warp of every sample of `level` (x_, y_, inv_z_) and the image's grey level and gradient there
+  // (value_, image_dx_, image_dy_; mask_ 0 where masked).
+  void sample_current(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& level_H_norm);
   // Tukey IRLS: scales the rows of J and r by the square root of each sample's weight.
   void reweight(Eigen::Ref<Eigen::Matrix<float, Eigen::Dynamic, 10>> J, Eigen::Ref<Eigen::VectorXf> r);
+  // Ĩ at every sample of `level` (NaN outside the image), into warped_: the health check's bilinear values.
+  void warp_values(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& level_H_norm);
+  Statistics statistics(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& cur_H_norm);
 
   EsmParams params_;
   Quad ref_corners_;
@@ -103,11 +111,15 @@ class EsmTracker {
   double norm_unit_px_ = 1.0;  // full-resolution pixels per normalized unit
   std::vector<Level> levels_;
 
-  // Working buffers, sized for the finest level.
-  std::vector<float> warped_;                                         // Ĩ at every grid sample (NaN: outside)
+  // Working buffers, sized for the finest level, per sample.
+  Eigen::ArrayXf x_, y_, inv_z_;                 // the warped sample [level px] and 1/z of its homogeneous point
+  Eigen::ArrayXf value_, image_dx_, image_dy_;  // Ĩ and its gradient [grey level / level px] there
+  Eigen::ArrayXf mask_;                          // 1: inside the current image, 0: masked
+  Eigen::ArrayXf gx_, gy_;                       // ESM gradient in normalized template coordinates
   Eigen::Matrix<float, Eigen::Dynamic, 10, Eigen::ColMajor> jacobian_;  // ESM Jacobian rows, 0 when masked
   Eigen::VectorXf residual_;
   std::vector<float> abs_residuals_;  // |r| of the valid samples, for the robust scale (median)
+  std::vector<float> warped_;         // the health check's Ĩ (NaN: outside)
   std::vector<cv::Mat> pyramid_;
 };
 
