@@ -45,6 +45,9 @@ bool centre_in_view(const TargetEstimate& estimate, const geometry::PinholeCamer
 // [1] the final approach starts this many stop distances from the goal.
 constexpr double kDockingRadius = 3.0;
 
+// [m] an avoidance that has not moved the robot this far within avoidance.blocked_timeout is blocked.
+constexpr double kProgressDistance = 0.15;
+
 // The final approach to the goal: υ = γ x_g, ω = −k θ, with x_g the goal's offset along the robot's heading,
 // θ the heading error; the goal is reached when both are within the law's stop tolerances.
 control::ServoOutput docking_command(const geometry::Pose2& goal_T_robot, const control::ServoLawParams& params) {
@@ -124,6 +127,12 @@ struct Navigator::Impl {
   Eigen::Vector2d line_direction = Eigen::Vector2d::UnitX();
   bool released = false;
   double released_lambda = 0.0;
+  // A blocked avoidance (another obstacle or a wall across the envelope: the emergency check holds the robot)
+  // goes round the other way: the way round of the next blender, and where and when the robot last made
+  // progress.
+  std::optional<control::Circumnavigation> reversed_direction;
+  Eigen::Vector2d progress_point = Eigen::Vector2d::Zero();
+  double progress_stamp = 0.0;
 };
 
 Navigator::Navigator(const NavigatorConfig& config, const MissionTarget& target)
@@ -309,7 +318,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
   if (guard) {
     // The obstacle: the one being avoided, found again near its last closest point, else the dangerous one.
     std::optional<std::size_t> obstacle;
-    if (s.blender && s.avoided_point_odom) {
+    if ((s.blender || s.reversed_direction) && s.avoided_point_odom) {
       const Eigen::Vector2d scan_point = s.odom_T_scan.inverse() * *s.avoided_point_odom;
       double best = 0.5;  // [m] the boundary moves less than this between two scans of the same obstacle
       for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
@@ -328,6 +337,8 @@ TickReport Navigator::step(const SensorFrame& frame) {
       control::Circumnavigation direction;
       if (s.blender && s.blender->direction()) {
         direction = *s.blender->direction();
+      } else if (s.reversed_direction) {
+        direction = *s.reversed_direction;
       } else if (report.goal_T_robot) {
         // Go round on the goal's side (THESIS §5), the goal's position coming from the target estimate.
         const Eigen::Vector2d goal_in_robot = report.goal_T_robot->inverse().translation();
@@ -361,6 +372,9 @@ TickReport Navigator::step(const SensorFrame& frame) {
       }
       if (!s.blender) {
         s.blender.emplace(avoidance.envelopes, avoidance.switching, avoidance.release_step);
+        s.reversed_direction.reset();
+        s.progress_point = odom_T_robot.translation();
+        s.progress_stamp = frame.stamp;
         s.released = false;
         // The straight-line rule's line: from here towards the target's estimated position.
         s.line_point = odom_T_robot.translation();
@@ -402,8 +416,21 @@ TickReport Navigator::step(const SensorFrame& frame) {
     if (!avoiding) {
       s.blender.reset();
       s.avoided_point_odom.reset();
+      s.reversed_direction.reset();
       lambda = 0.0;
       avoid_command = {};
+    } else if ((odom_T_robot.translation() - s.progress_point).norm() > kProgressDistance) {
+      s.progress_point = odom_T_robot.translation();
+      s.progress_stamp = frame.stamp;
+    } else if (frame.stamp - s.progress_stamp > config_.avoidance.blocked_timeout && s.blender->direction()) {
+      // No progress round the obstacle: something (a wall, another obstacle closer than 2 d₊, the thesis's
+      // assumption) blocks this way round. The next tick starts an avoidance of the same obstacle the other way.
+      s.reversed_direction = *s.blender->direction() == control::Circumnavigation::clockwise
+                                 ? control::Circumnavigation::counter_clockwise
+                                 : control::Circumnavigation::clockwise;
+      s.blender.reset();
+      s.progress_point = odom_T_robot.translation();
+      s.progress_stamp = frame.stamp;
     }
   }
   report.lambda = lambda;

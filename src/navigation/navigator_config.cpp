@@ -120,6 +120,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
     };
     number("avoidance.release_step", [](NavigatorConfig& c) -> auto& { return c.avoidance.release_step; });
     number("avoidance.linear_velocity", [](NavigatorConfig& c) -> auto& { return c.avoidance.linear_velocity; });
+    number("avoidance.blocked_timeout", [](NavigatorConfig& c) -> auto& { return c.avoidance.blocked_timeout; });
     number("avoidance.envelope_gain", [](NavigatorConfig& c) -> auto& { return c.avoidance.envelope_gains.k; });
     t["avoidance.deactivation"] = [](NavigatorConfig& c, const Text& v) {
       c.avoidance.deactivation = deactivation_rule_from_name(v.text(), v.key_path());
@@ -165,6 +166,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
     number("memory.initial_plane_distance", [](NavigatorConfig& c) -> auto& { return c.memory.initial_plane_distance; });
     number("memory.min_baseline", [](NavigatorConfig& c) -> auto& { return c.memory.min_baseline; });
     number("memory.max_baseline", [](NavigatorConfig& c) -> auto& { return c.memory.max_baseline; });
+    number("memory.goal_filter_gain", [](NavigatorConfig& c) -> auto& { return c.memory.goal_filter_gain; });
 
     number("behavior.search_timeout", [](NavigatorConfig& c) -> auto& { return c.behavior.search_timeout; });
     number("behavior.lost_timeout", [](NavigatorConfig& c) -> auto& { return c.behavior.lost_timeout; });
@@ -297,6 +299,7 @@ void validate(const NavigatorConfig& config) {
   }
   require_in(avoidance.release_step, 0.0, 1.0, root + ".avoidance", "release_step", true);
   require_positive(avoidance.linear_velocity, root + ".avoidance", "linear_velocity", "m/s");
+  require_positive(avoidance.blocked_timeout, root + ".avoidance", "blocked_timeout", "s");
   require_positive(avoidance.envelope_gains.k, root + ".avoidance", "envelope_gain", "1/m");
   control::validate(avoidance.potential_field, root + ".avoidance.potential_field");
   require_positive(avoidance.line_gains.k, root + ".avoidance", "line_gain", "1/m");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "vsnav/error.hpp"
+#include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/homography.hpp"
 #include "vsnav/geometry/se3.hpp"
 #include "vsnav/parameter_checks.hpp"
@@ -33,6 +34,12 @@ constexpr double kMinNormalRatio = 0.3;
 // measure n or d* (0.05: a poster at 4.5 times its distance at the goal, about 40 px wide for the thesis's).
 constexpr double kMinAreaRatio = 0.05;
 
+// A robot pose in 3-D as the robot's pose on the floor: position and the heading of its x axis.
+geometry::Pose2 floor_pose(const Eigen::Isometry3d& pose) {
+  const Eigen::Matrix3d& R = pose.linear();
+  return {pose.translation().x(), pose.translation().y(), std::atan2(R(1, 0), R(0, 0))};
+}
+
 }  // namespace
 
 TargetModel target_model_from_name(std::string_view name, const std::string& key_path) {
@@ -57,6 +64,7 @@ void validate(const TargetMemoryParams& params, const std::string& key_path) {
                       "must exceed min_baseline = " + format_number(params.min_baseline) + " m (got " +
                           format_number(params.max_baseline) + ")");
   }
+  require_in(params.goal_filter_gain, 0.0, 1.0, key_path, "goal_filter_gain", true);
 }
 
 TargetMemory::TargetMemory(const MissionTarget& target, const TargetMemoryParams& params)
@@ -251,6 +259,32 @@ TargetEstimate TargetMemory::estimate_at(TargetState state, const Eigen::Isometr
   return estimate;
 }
 
+Eigen::Isometry3d TargetMemory::filter_goal(const Eigen::Isometry3d& current_T_desired,
+                                           const Eigen::Isometry3d& odom_T_cam) {
+  // The goal robot pose this view puts in the odometry frame, on the floor (the robot moves on it).
+  const Eigen::Isometry3d& robot_T_cam = target_.robot_T_cam;
+  const geometry::Pose2 measured = floor_pose(odom_T_cam * current_T_desired * robot_T_cam.inverse());
+  if (odom_T_goal_ && filtered_plane_distance_ != plane_distance_) {
+    // d* has been measured anew: the goal as this camera sees it moves along its line of sight by the ratio
+    // (t = d* · t/d*), so the average is carried over instead of being dragged by the jump.
+    Eigen::Isometry3d current_T_goal_cam = odom_T_cam.inverse() * geometry::to_isometry3(*odom_T_goal_) * robot_T_cam;
+    current_T_goal_cam.translation() *= plane_distance_ / filtered_plane_distance_;
+    *odom_T_goal_ = floor_pose(odom_T_cam * current_T_goal_cam * robot_T_cam.inverse());
+  }
+  filtered_plane_distance_ = plane_distance_;
+  if (!odom_T_goal_) {
+    odom_T_goal_ = measured;
+  } else {
+    const double gain = params_.goal_filter_gain;
+    geometry::Pose2& goal = *odom_T_goal_;
+    goal.x += gain * (measured.x - goal.x);
+    goal.y += gain * (measured.y - goal.y);
+    goal.theta = geometry::wrap_angle(goal.theta + gain * geometry::angle_difference(measured.theta, goal.theta));
+  }
+  // desired_T_current = (odom_T_goal · robot_T_cam)⁻¹ · odom_T_cam.
+  return (geometry::to_isometry3(*odom_T_goal_) * robot_T_cam).inverse() * odom_T_cam;
+}
+
 TargetEstimate TargetMemory::update(const std::optional<vision::LandmarkObservation>& observation,
                                     const Eigen::Isometry3d& odom_T_cam) {
   const bool tracked = observation && observation->status != vision::LandmarkStatus::lost;
@@ -270,7 +304,7 @@ TargetEstimate TargetMemory::update(const std::optional<vision::LandmarkObservat
       current_T_desired = geometry::make_isometry(unit->linear(), unit->translation() * plane_distance_);
     }
     if (current_T_desired) {
-      estimate_ = estimate_at(TargetState::visible, current_T_desired->inverse());
+      estimate_ = estimate_at(TargetState::visible, filter_goal(*current_T_desired, odom_T_cam));
       estimate_.cur_H_ref = cur_H_ref;
       estimate_.corners = observation->corners;
       has_seen_ = true;

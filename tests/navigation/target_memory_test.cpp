@@ -72,7 +72,9 @@ TEST(TargetMemory, MeasuresThePlaneDistanceFromOdometryWhileTheTargetIsVisible) 
 }
 
 TEST(TargetMemory, TheVisibleTargetGivesThePoseRelativeToTheGoal) {
-  TargetMemory memory(scene::target());
+  TargetMemoryParams params;
+  params.goal_filter_gain = 1.0;  // each view alone: the decomposition itself is under test
+  TargetMemory memory(scene::target(), params);
   const Pose2 start{2.0, -0.1, 0.07};
   const std::vector<Pose2> poses = drive(start, 0.02, 15);
   TargetEstimate estimate;
@@ -83,6 +85,43 @@ TEST(TargetMemory, TheVisibleTargetGivesThePoseRelativeToTheGoal) {
   const Eigen::Isometry3d truth = scene::world_T_cam(scene::kGoal).inverse() * scene::world_T_cam(poses.back());
   EXPECT_NEAR((estimate.desired_T_current.translation() - truth.translation()).norm(), 0.0, 1e-6);
   EXPECT_NEAR((estimate.desired_T_current.linear() - truth.linear()).norm(), 0.0, 1e-9);
+}
+
+TEST(TargetMemory, TheAveragedGoalFollowsThePlaneDistanceWhenItIsMeasured) {
+  // Exact views, exact odometry: every view puts the goal at the same place in the odometry frame, also
+  // across the jump of d* from its initial guess to the measured value (the average is rescaled then).
+  TargetMemory memory(scene::target());
+  const Pose2 start{2.0, -0.1, 0.07};
+  const std::vector<Pose2> poses = drive(start, 0.02, 40);
+  TargetEstimate estimate;
+  for (const Pose2& pose : poses) {
+    estimate = memory.update(scene::exact_observation(pose), odom_T_cam(vsnav::geometry::between(start, pose)));
+  }
+  ASSERT_TRUE(memory.plane_distance_measured());
+  const Eigen::Isometry3d truth = scene::world_T_cam(scene::kGoal).inverse() * scene::world_T_cam(poses.back());
+  // The views before d* was measured (the first 0.4 m) put the goal where d* = 2 m said; their average, carried
+  // over at the measurement, has converged to the exact views of the last 0.8 m.
+  EXPECT_NEAR((estimate.desired_T_current.translation() - truth.translation()).norm(), 0.0, 0.005);
+  EXPECT_NEAR((estimate.desired_T_current.linear() - truth.linear()).norm(), 0.0, 1e-3);
+}
+
+TEST(TargetMemory, TheGoalIsAveragedOverTheViewsSoThatAViewsJitterIsDamped) {
+  // The robot stands still at 2 m from the goal and the views alternate between the truth shifted 10 cm to
+  // either side (the lateral jitter of a small poster's homography): the goal estimate stays within 2 cm.
+  TargetMemoryParams params;
+  params.initial_plane_distance = 1.7;  // d* right from the start: only the jitter is averaged
+  TargetMemory memory(scene::target(), params);
+  const Pose2 robot{3.2, 0.3, 0.0};
+  double worst = 0.0;
+  for (int k = 0; k < 60; ++k) {
+    const Pose2 seen{robot.x, robot.y + (k % 2 == 0 ? 0.1 : -0.1), robot.theta};
+    const TargetEstimate estimate = memory.update(scene::exact_observation(seen), odom_T_cam({}));
+    const Eigen::Isometry3d truth = scene::world_T_cam(scene::kGoal).inverse() * scene::world_T_cam(robot);
+    if (k >= 20) {  // after the first views, whose average is still settling
+      worst = std::max(worst, (estimate.desired_T_current.translation() - truth.translation()).norm());
+    }
+  }
+  EXPECT_LT(worst, 0.02);
 }
 
 TEST(TargetMemory, VirtualCornersFollowTheTruthExactlyWithExactOdometry) {

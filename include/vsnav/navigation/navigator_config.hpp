@@ -72,6 +72,9 @@ struct AvoidanceParams {
   control::PotentialFieldGains potential_field;     //!< k₁, k₂, k_υ, k_ω, D_x
   DeactivationRule deactivation = DeactivationRule::escape;
   control::PathFollowingGains line_gains{1.0};      //!< k of the virtual line-following law (straight-line rule)
+  /// [s] an avoidance that moves the robot less than 0.15 m in this long is blocked (a wall or another
+  /// obstacle across the envelope, where the emergency check holds the robot) and goes round the other way, > 0
+  double blocked_timeout = 4.0;
 };
 
 struct SafetyParams {

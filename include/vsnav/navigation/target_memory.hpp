@@ -24,6 +24,7 @@
 #include <string_view>
 #include <vector>
 
+#include "vsnav/geometry/pose2.hpp"
 #include "vsnav/navigation/mission_target.hpp"
 #include "vsnav/navigation/tick_report.hpp"
 #include "vsnav/vision/landmark_tracker.hpp"
@@ -45,6 +46,12 @@ struct TargetMemoryParams {
   double initial_plane_distance = 2.0;  //!< [m] d* assumed until odometry has measured it (unknown plane), > 0
   double min_baseline = 0.4;  //!< [m] camera travel between two views that measure d*, > 0
   double max_baseline = 2.0;  //!< [m] a pair longer than this restarts from the newer view (odometry drift), > min_baseline
+  /// [1] weight of each tracked view in the goal's position in the odometry frame, (0, 1]; 1: every view
+  /// alone (no filtering). The goal does not move, so between views its pose in the odometry frame changes
+  /// only by odometry drift, while one view's pose from the homography jitters by ±15 cm sideways and ±3° at
+  /// 3 m from a 0.5 m poster (a sideways shift and a turn change the image by well under a pixel): 0.1
+  /// averages over about 20 views (1.3 s at 15 Hz) and leaves a quarter of the jitter.
+  double goal_filter_gain = 0.1;
 };
 
 /// Throws ConfigError (`<key_path>.<field>`) for a value out of its range.
@@ -95,6 +102,7 @@ class TargetMemory {
   std::optional<Eigen::Isometry3d> pnp(const vision::Quad& corners) const;
   void measure_plane_distance(const Eigen::Isometry3d& current_T_desired_unit, const Eigen::Isometry3d& odom_T_cam);
   TargetEstimate estimate_at(TargetState state, const Eigen::Isometry3d& desired_T_current) const;
+  Eigen::Isometry3d filter_goal(const Eigen::Isometry3d& current_T_desired, const Eigen::Isometry3d& odom_T_cam);
 
   MissionTarget target_;
   TargetMemoryParams params_;
@@ -118,6 +126,9 @@ class TargetMemory {
   Eigen::Vector3d loss_normal_ = Eigen::Vector3d::UnitZ();
   double loss_distance_ = 1.0;
   vision::Quad loss_corners_{};  // [px] the poster as last tracked
+  // The goal robot pose in the odometry frame, averaged over the tracked views (goal_filter_gain).
+  std::optional<geometry::Pose2> odom_T_goal_;
+  double filtered_plane_distance_ = 0.0;  // [m] the d* odom_T_goal_ was computed with
   bool has_seen_ = false;
   bool visible_ = false;
   // Known target: the poster frame (centre, x right, y down, z into the wall) in the goal camera frame.
