@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "vsnav/navigation/navigator.hpp"
+#include "vsnav/sim/scenario_generator.hpp"
 
 namespace {
 
@@ -84,10 +85,14 @@ TEST(Mission, GoesRoundAnObstacleThatTakesTheTargetOutOfViewAndReacquiresIt) {
   EXPECT_GE(r.outcome.reacquisitions, 1);
 }
 
-TEST(Mission, ReachesAGoalWithAnObstacleJustBeforeIt) {
-  const MissionRun r = run(room("{box: {center: [4.3, -0.1], size: [0.4, 0.4], yaw_deg: 0, height: 0.5}}",
-                         "{x: 2.0, y: -0.3, heading_deg: 0}"));
-  expect_reached(r);
+TEST(Mission, ReachesAGoalWithAnObstacleJustBeforeItWhateverTheNoise) {
+  // The docking must not depend on one noise draw (it once ended 3.9 cm off with another pixel-noise generator).
+  const std::string yaml = room("{box: {center: [4.3, -0.1], size: [0.4, 0.4], yaw_deg: 0, height: 0.5}}",
+                                "{x: 2.0, y: -0.3, heading_deg: 0}");
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    SCOPED_TRACE("noise seed " + std::to_string(seed));
+    expect_reached(run(yaml, seed));
+  }
 }
 
 TEST(Mission, SearchesInPlaceForATargetBehindItsBack) {
@@ -121,6 +126,36 @@ TEST(Mission, TheSameSeedGivesTheSameRun) {
     EXPECT_EQ(a.ticks[i].command.linear, b.ticks[i].command.linear) << i;
     EXPECT_EQ(a.ticks[i].command.angular, b.ticks[i].command.angular) << i;
   }
+}
+
+// Failure classes of `vsnav batch --random 200` on the navigator before these fixes, each on the batch's own
+// scenario and noise seed (generate_scenario(i), seed i).
+
+TEST(Mission, GoesRoundTheOtherWayWhenAWallBlocksTheWayRound) {
+  // random 36: the box stands 0.5 m from a wall and the goal's side of it is the wall's; the envelope runs into
+  // the wall, the emergency check held the robot there until the lost timeout. Now the blocked avoidance turns
+  // round and goes the other way.
+  const MissionRun r = run_scenario(vsnav::sim::generate_scenario(36), 36);
+  expect_reached(r);
+  const auto avoiding_clockwise = [&](bool clockwise) {
+    return std::any_of(r.ticks.begin(), r.ticks.end(), [&](const TickReport& t) {
+      return (t.behavior == Behavior::avoid || t.behavior == Behavior::estimate) && t.clockwise == clockwise;
+    });
+  };
+  EXPECT_TRUE(avoiding_clockwise(true) && avoiding_clockwise(false));
+}
+
+TEST(Mission, ReachesTheGoalOfASmallPosterWhoseSingleViewsJitterSideways) {
+  // random 13: a 0.5 m poster 2.9 m from the goal; one view's pose jitters by ±15 cm sideways there, and the
+  // goal-reaching law on it swung the robot away from the poster at 4 cm from the goal, over and over, until
+  // the timeout. The goal averaged in the odometry frame (memory.goal_filter_gain) docks.
+  const MissionRun r = run_scenario(vsnav::sim::generate_scenario(13), 13);
+  EXPECT_EQ(r.outcome.result, MissionResult::success) << r.outcome.reason;
+  EXPECT_GT(r.min_clearance, 0.0);
+  EXPECT_LT(r.outcome.final_heading_error_deg, 1.5);
+  // 4.1 cm, not the issue's 3: what is left is sideways, where this poster's views cannot tell a 4 cm shift
+  // from a 0.8° turn (both move its image by under half a pixel at the goal), and docking does not correct it.
+  EXPECT_LT(r.outcome.final_position_error_m, 0.05);
 }
 
 TEST(Mission, TheThesisExperimentMeetsTheIssueTargets) {
