@@ -35,9 +35,8 @@ mission: {landmark: goal, goal: {x: 4.8, y: 0.0, heading_deg: 0}, timeout_s: 120
   const std::uint64_t seed = 1;  // the sensor noise: the same seed gives the same run
   const experiments::MissionOutcome outcome = experiments::run_mission(
       setup.scenario, seed, setup.config,
-      [&](const vsnav::navigation::TickReport& tick, const vsnav::sim::GroundTruth& truth) {
-        recorder.observe(tick, truth);
-      });
+      [&](const vsnav::navigation::TickReport& tick, const vsnav::sim::GroundTruth& truth,
+          const vsnav::navigation::SensorFrame& frame) { recorder.observe(tick, truth, frame); });
   const vsnav::report::MissionMetrics metrics = recorder.finish(outcome, seed, setup.method);
 
   std::cout << std::fixed << std::setprecision(3);

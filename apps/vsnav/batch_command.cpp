@@ -142,7 +142,9 @@ int run_batch_command(const BatchOptions& o) {
     experiments::MissionRecorder recorder(setup.scenario, {});
     const auto outcome = experiments::run_mission(
         setup.scenario, run.seed, setup.config,
-        [&](const navigation::TickReport& tick, const sim::GroundTruth& truth) { recorder.observe(tick, truth); });
+        [&](const navigation::TickReport& tick, const sim::GroundTruth& truth, const navigation::SensorFrame& frame) {
+          recorder.observe(tick, truth, frame);
+        });
     const report::MissionMetrics metrics = recorder.finish(outcome, run.seed, run.method);
     report::write_mission_metrics(metrics, runs_dir / (run.id() + ".json"));
     return metrics;

@@ -42,7 +42,8 @@ std::string format(const char* pattern, double value) {
 }
 
 void print_summary(const report::MissionMetrics& m, const experiments::MissionOutcome& outcome,
-                   const std::filesystem::path& out, const std::vector<std::filesystem::path>& files) {
+                   navigation::MotionSource motion, const std::filesystem::path& out,
+                   const std::vector<std::filesystem::path>& files) {
   std::cout << "vsnav run: " << m.scenario << " (method " << m.method << ", seed " << m.seed << ")\n";
   std::cout << "  result: " << (m.success ? "SUCCESS" : "FAILED") << " — " << outcome.reason << "\n";
   std::cout << "  final error: " << format("%.4f", m.final_position_error_m) << " m, "
@@ -56,6 +57,10 @@ void print_summary(const report::MissionMetrics& m, const experiments::MissionOu
             << (m.collided ? "COLLIDED" : "no collision") << "\n";
   std::cout << "  target out of sight " << format("%.1f", m.target_lost_s) << " s, re-acquired " << m.reacquisitions
             << " time(s), stops for recognition " << m.stops_for_recognition << "\n";
+  if (motion == navigation::MotionSource::stereo) {
+    std::cout << "  motion: stereo visual odometry, " << m.stereo_fallbacks << " of " << outcome.ticks
+              << " tick(s) on wheel odometry (pairs it could not measure)\n";
+  }
   std::cout << "  behaviours:";
   for (std::size_t i = 0; i < m.behaviors.size(); ++i) {
     std::cout << (i == 0 ? " " : " → ") << m.behaviors[i].name << " " << format("%.1f", m.behaviors[i].t) << " s";
@@ -82,9 +87,10 @@ int run_run(const RunOptions& o) {
                 std::to_string(o.seed) + " → " + out.string() + "/");
   const Eigen::Vector2d goal = setup.scenario.mission.goal.translation();
   const double initial_distance = std::max(1e-6, (setup.scenario.robot.start.translation() - goal).norm());
-  const auto observer = [&](const navigation::TickReport& tick, const sim::GroundTruth& truth) {
+  const auto observer = [&](const navigation::TickReport& tick, const sim::GroundTruth& truth,
+                            const navigation::SensorFrame& frame) {
     const std::size_t before = recorder.ticks().size();
-    recorder.observe(tick, truth);
+    recorder.observe(tick, truth, frame);
     const report::MissionTick& now = recorder.ticks().back();
     if (before == 0 || now.behavior != recorder.ticks()[before - 1].behavior) {
       progress.note(format("t = %6.2f s: ", now.t) + now.behavior + " (target " +
@@ -97,7 +103,7 @@ int run_run(const RunOptions& o) {
   const experiments::MissionOutcome outcome = experiments::run_mission(setup.scenario, o.seed, setup.config, observer);
   const report::MissionMetrics metrics = recorder.finish(outcome, o.seed, setup.method);
   progress.finish();
-  print_summary(metrics, outcome, out, recorder.files());
+  print_summary(metrics, outcome, setup.config.motion, out, recorder.files());
   return metrics.success ? kExitSuccess : kExitMissionFailed;
 }
 

@@ -74,6 +74,9 @@ navigation::MissionTarget mission_target(const sim::Simulation& simulation) {
   target.robot_T_cam = geometry::robot_T_cam(camera.mount.x, camera.mount.y, camera.mount.z);
   target.robot_T_laser = scenario.sensors.laser.mount.robot_T_sensor();
   target.poster_size = Eigen::Vector2d(poster->width, poster->height);
+  if (scenario.sensors.stereo) {
+    target.stereo_baseline = scenario.sensors.stereo->baseline;
+  }
   return target;
 }
 
@@ -99,11 +102,13 @@ MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, co
   while (true) {
     const sim::SimulatedReadings readings = simulation.step(command, dt);
     dt = period;
-    const navigation::TickReport report = navigator.step(to_frame(readings, simulation.time()));
+    const navigation::SensorFrame frame = to_frame(readings, simulation.time());
+    const navigation::TickReport report = navigator.step(frame);
     ++outcome.ticks;
+    outcome.stereo_fallbacks += report.stereo_fallback ? 1 : 0;
     const sim::GroundTruth truth = simulation.ground_truth();
     if (observer) {
-      observer(report, truth);
+      observer(report, truth, frame);
     }
     command = {report.command.linear, report.command.angular};
     if (truth.collided) {

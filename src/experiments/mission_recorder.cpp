@@ -145,12 +145,12 @@ MissionRecorder::MissionRecorder(const sim::Scenario& scenario, const MissionOut
   if (options_.video) {
     const sim::CameraConfig& camera = scenario.sensors.camera;
     video_.emplace(options_.out_dir / "camera.mp4", cv::Size(camera.width, camera.height), camera.rate_hz);
-    renderer_ = std::make_unique<sim::CameraRenderer>(scenario.world, camera.pinhole());
     files_.push_back(options_.out_dir / "camera.mp4");
   }
 }
 
-void MissionRecorder::observe(const navigation::TickReport& tick, const sim::GroundTruth& truth) {
+void MissionRecorder::observe(const navigation::TickReport& tick, const sim::GroundTruth& truth,
+                              const navigation::SensorFrame& frame) {
   ticks_.push_back(mission_tick(tick, truth, scenario_.robot.start, reference_px_, seen_));
   const report::MissionTick& recorded = ticks_.back();
   seen_ = seen_ || recorded.target == report::TargetState::tracked;
@@ -161,16 +161,21 @@ void MissionRecorder::observe(const navigation::TickReport& tick, const sim::Gro
     csv_->write(recorded);
   }
   if (video_) {
-    // The view at the true pose, rendered again without sensor noise: run_mission's observer does not get the
-    // image the navigator saw.
-    report::CameraFrame frame;
-    frame.t = recorded.t;
-    frame.image = renderer_->render(sim::camera_pose_on_robot(truth.world_T_robot, scenario_.sensors.camera.mount));
-    frame.tracked_corners = tick.visible_corners;
-    frame.virtual_corners = tick.virtual_corners;
-    frame.behavior = recorded.behavior;
-    frame.target = recorded.target;
-    video_->write(frame);
+    // The image the navigator saw, noise, blur and exposure included; a tick without one shows the last
+    // image again, so that the video keeps the mission's time.
+    if (frame.image) {
+      last_image_ = frame.image->clone();  // the simulator reuses the frame's memory for its next image
+    }
+    if (!last_image_.empty()) {
+      report::CameraFrame camera_frame;
+      camera_frame.t = recorded.t;
+      camera_frame.image = last_image_;
+      camera_frame.tracked_corners = tick.visible_corners;
+      camera_frame.virtual_corners = tick.virtual_corners;
+      camera_frame.behavior = recorded.behavior;
+      camera_frame.target = recorded.target;
+      video_->write(camera_frame);
+    }
   }
 }
 
@@ -184,6 +189,7 @@ report::MissionMetrics MissionRecorder::finish(const MissionOutcome& outcome, st
   verdict.collided = outcome.result == MissionResult::collided;
   verdict.failure_reason = verdict.success ? "" : std::string(to_string(outcome.result)) + ": " + outcome.reason;
   verdict.stops_for_recognition = outcome.stops_for_recognition;
+  verdict.stereo_fallbacks = outcome.stereo_fallbacks;
   report::MissionMetrics metrics = report::compute_mission_metrics(ticks_, scenario_.mission.goal, verdict);
   metrics.seed = seed;
   metrics.method = method;

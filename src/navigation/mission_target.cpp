@@ -28,6 +28,10 @@ void validate(const MissionTarget& target) {
   if (target.poster_size && !(target.poster_size->allFinite() && (target.poster_size->array() > 0.0).all())) {
     throw InputError("mission target: the poster size must be two positive lengths [m]");
   }
+  if (target.stereo_baseline && !(std::isfinite(*target.stereo_baseline) && *target.stereo_baseline > 0.0)) {
+    throw InputError("mission target: the stereo baseline must be > 0 m (got " + std::to_string(*target.stereo_baseline) +
+                     ")");
+  }
 }
 
 }  // namespace vsnav::navigation

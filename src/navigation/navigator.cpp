@@ -86,7 +86,7 @@ std::string_view to_string(MissionState state) {
 
 struct Navigator::Impl {
   Impl(const NavigatorConfig& config, const MissionTarget& target)
-      : motion(make_motion_estimator(config.motion)),
+      : motion(make_motion_estimator(config.motion, config.stereo, target)),
         tracker(target.reference_image, target.reference_corners, config.tracker,
                 vision::PlanarCamera{target.camera.K(), 0.0}),
         obstacles(config.laser, target.robot_T_laser),
@@ -170,6 +170,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
   const MotionEstimate motion = s.motion->update(frame);
   const geometry::Pose2 odom_T_robot = motion.odom_T_robot;
   report.odom_T_robot = odom_T_robot;
+  report.stereo_fallback = motion.fallback;
 
   if (frame.scan) {
     s.obstacles.update(*frame.scan);  // validates the scan (InputError)

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -166,6 +168,37 @@ const std::map<std::string, Setter, std::less<>>& setters() {
     number("memory.min_baseline", [](NavigatorConfig& c) -> auto& { return c.memory.min_baseline; });
     number("memory.max_baseline", [](NavigatorConfig& c) -> auto& { return c.memory.max_baseline; });
 
+    // Stereo visual odometry (motion: stereo): the vision module's StereoOdometryParams, then the checks.
+    t["stereo.features"] = [](NavigatorConfig& c, const Text& v) { c.stereo.odometry.features = v.text(); };
+    integer("stereo.max_features", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.max_features; });
+    number("stereo.matching.ratio", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.matching.ratio; });
+    number("stereo.matching.min_disparity_px", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.matching.min_disparity_px; });
+    number("stereo.matching.max_disparity_px", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.matching.max_disparity_px; });
+    number("stereo.matching.row_tolerance_px", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.matching.row_tolerance_px; });
+    number("stereo.matching.max_flow_px", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.matching.max_flow_px; });
+    boolean("stereo.subpixel_refinement", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.subpixel_refinement; });
+    integer("stereo.subpixel.half_window", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.subpixel.half_window; });
+    integer("stereo.subpixel.search_px", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.subpixel.search_px; });
+    number("stereo.ransac.inlier_threshold_px", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.ransac.inlier_threshold_px; });
+    number("stereo.ransac.confidence", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.ransac.confidence; });
+    integer("stereo.ransac.max_iterations", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.ransac.max_iterations; });
+    integer("stereo.ransac.gauss_newton_iterations", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.ransac.gauss_newton_iterations; });
+    integer("stereo.ransac.min_inliers", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.ransac.min_inliers; });
+    number("stereo.keyframe_translation", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.keyframe_translation; });
+    number("stereo.keyframe_rotation", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.keyframe_rotation; });
+    integer("stereo.keyframe_min_inliers", [](NavigatorConfig& c) -> auto& { return c.stereo.odometry.keyframe_min_inliers; });
+    t["stereo.seed"] = [](NavigatorConfig& c, const Text& v) {
+      const double seed = v.number();
+      if (seed < 0.0 || seed != std::floor(seed) || seed > 9007199254740992.0) {
+        throw ConfigError(v.key_path(), "must be a whole number >= 0 (got " + v.text() + ")");
+      }
+      c.stereo.odometry.seed = static_cast<std::uint64_t>(seed);
+    };
+    number("stereo.max_vertical_step", [](NavigatorConfig& c) -> auto& { return c.stereo.max_vertical_step; });
+    number("stereo.max_tilt_step", [](NavigatorConfig& c) -> auto& { return c.stereo.max_tilt_step; });
+    number("stereo.max_wheel_disagreement", [](NavigatorConfig& c) -> auto& { return c.stereo.max_wheel_disagreement; });
+    number("stereo.max_wheel_disagreement_angle", [](NavigatorConfig& c) -> auto& { return c.stereo.max_wheel_disagreement_angle; });
+
     number("behavior.search_timeout", [](NavigatorConfig& c) -> auto& { return c.behavior.search_timeout; });
     number("behavior.lost_timeout", [](NavigatorConfig& c) -> auto& { return c.behavior.lost_timeout; });
     number("search.turn_rate", [](NavigatorConfig& c) -> auto& { return c.search.turn_rate; });
@@ -324,6 +357,7 @@ void validate(const NavigatorConfig& config) {
   validate(config.memory, root + ".memory");
   validate(config.behavior, root + ".behavior");
   require_positive(config.search.turn_rate, root + ".search", "turn_rate", "rad/s");
+  validate(config.stereo, root + ".stereo");
 }
 
 void set_parameter(NavigatorConfig& config, std::string_view key, std::string_view value) {

@@ -60,6 +60,7 @@ MissionMetrics compute_mission_metrics(std::span<const MissionTick> ticks, const
   metrics.collided = verdict.collided;
   metrics.failure_reason = verdict.failure_reason;
   metrics.stops_for_recognition = verdict.stops_for_recognition;
+  metrics.stereo_fallbacks = verdict.stereo_fallbacks;
   metrics.version = std::string(vsnav::version);
   metrics.min_clearance_m = ticks.front().clearance;
   metrics.duration_s = ticks.back().t;
@@ -115,6 +116,7 @@ std::string mission_metrics_json(const MissionMetrics& m) {
       {"failure_reason", m.failure_reason.empty() ? Json(nullptr) : Json(m.failure_reason)},
       {"shortest_path_m", optional_number(m.shortest_path_m)},
       {"path_length_ratio", optional_number(m.path_length_ratio)},
+      {"stereo_fallbacks", m.stereo_fallbacks},
   };
   return json.dump(2) + "\n";
 }
@@ -151,6 +153,7 @@ MissionMetrics parse_mission_metrics(const std::string& json_text) {
   m.failure_reason = optional_key<std::string>(json, "failure_reason", "");
   m.shortest_path_m = optional_double(json, "shortest_path_m");
   m.path_length_ratio = optional_double(json, "path_length_ratio");
+  m.stereo_fallbacks = optional_key<int>(json, "stereo_fallbacks", 0);
   return m;
 }
 

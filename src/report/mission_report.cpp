@@ -79,6 +79,8 @@ std::string mission_report_html(const MissionMetrics& m, const MissionReportFile
   html += row("reacquisitions", std::to_string(m.reacquisitions), "times the target was tracked again after a loss");
   html += row("stops_for_recognition", std::to_string(m.stops_for_recognition),
               "times the robot stopped to recognise the target");
+  html += row("stereo_fallbacks", std::to_string(m.stereo_fallbacks),
+              "stereo pairs the visual odometry could not measure (wheel odometry instead)");
   html += row("real_time_factor", number(m.real_time_factor, "%.1f"), "simulated time / wall-clock time");
   html += "</table>\n<h2>Behaviours</h2>\n<table>\n<tr><th>t [s]</th><td>behaviour</td></tr>\n";
   for (const BehaviorChange& change : m.behaviors) {

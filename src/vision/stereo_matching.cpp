@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "vsnav/error.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::vision {
 
@@ -19,7 +20,11 @@ struct Region {
 };
 
 void require_comparable(const Features& a, const Features& b) {
-  if (a.type != b.type || a.descriptors.cols != b.descriptors.cols || a.descriptors.type() != b.descriptors.type()) {
+  // An image without features (a blank wall filling the view) has an empty descriptor matrix of no particular
+  // type: nothing to compare, and nothing that can match.
+  const bool either_empty = a.keypoints.empty() || b.keypoints.empty();
+  if (!either_empty && (a.type != b.type || a.descriptors.cols != b.descriptors.cols ||
+                        a.descriptors.type() != b.descriptors.type())) {
     throw InputError("stereo matching: both images' features must have the same descriptor type and length");
   }
   if (static_cast<int>(a.keypoints.size()) != a.descriptors.rows ||
@@ -38,27 +43,17 @@ double descriptor_distance(const Features& a, int i, const Features& b, int j) {
 }  // namespace
 
 void StereoMatchParams::validate() const {
-  const std::string_view prefix = "stereo_odometry.matching.";  // no allocation unless a value is wrong
-  if (!(ratio > 0.0 && ratio <= 1.0)) {
-    throw ConfigError(std::string(prefix) + "ratio", "must lie in (0, 1] (got " + std::to_string(ratio) + ")");
+  constexpr std::string_view prefix = "stereo_odometry.matching";  // no allocation unless a value is wrong
+  require_in(ratio, 0.0, 1.0, prefix, "ratio", true);
+  require_positive(min_disparity_px, prefix, "min_disparity_px", "px");
+  require_positive(max_disparity_px, prefix, "max_disparity_px", "px");
+  if (max_disparity_px <= min_disparity_px) {
+    throw ConfigError(join_key(prefix, "max_disparity_px"), "must be > min_disparity_px = " +
+                                                                format_number(min_disparity_px) + " px (got " +
+                                                                format_number(max_disparity_px) + ")");
   }
-  if (!(min_disparity_px > 0.0) || !std::isfinite(min_disparity_px)) {
-    throw ConfigError(std::string(prefix) + "min_disparity_px",
-                      "must be a finite value > 0 px (got " + std::to_string(min_disparity_px) + ")");
-  }
-  if (!(max_disparity_px > min_disparity_px) || !std::isfinite(max_disparity_px)) {
-    throw ConfigError(std::string(prefix) + "max_disparity_px", "must be finite and > min_disparity_px = " +
-                                                       std::to_string(min_disparity_px) + " px (got " +
-                                                       std::to_string(max_disparity_px) + ")");
-  }
-  if (!(row_tolerance_px >= 0.0) || !std::isfinite(row_tolerance_px)) {
-    throw ConfigError(std::string(prefix) + "row_tolerance_px",
-                      "must be a finite value ≥ 0 px (got " + std::to_string(row_tolerance_px) + ")");
-  }
-  if (!(max_flow_px > 0.0) || !std::isfinite(max_flow_px)) {
-    throw ConfigError(std::string(prefix) + "max_flow_px",
-                      "must be a finite value > 0 px (got " + std::to_string(max_flow_px) + ")");
-  }
+  require_non_negative(row_tolerance_px, prefix, "row_tolerance_px");
+  require_positive(max_flow_px, prefix, "max_flow_px", "px");
 }
 
 StereoMatcher::StereoMatcher(const StereoMatchParams& params) : params_(params) { params_.validate(); }

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "vsnav/error.hpp"
+#include "vsnav/parameter_checks.hpp"
 #include "vsnav/geometry/se3.hpp"
 #include "vsnav/vision/robust_homography.hpp"
 
@@ -151,23 +152,18 @@ double rms_reprojection_error(const StereoRig& rig, const Motion& motion,
 }  // namespace
 
 void StereoRansacParams::validate() const {
-  const std::string_view prefix = "stereo_odometry.ransac.";  // no allocation unless a value is wrong
-  if (!(inlier_threshold_px > 0.0) || !std::isfinite(inlier_threshold_px)) {
-    throw ConfigError(std::string(prefix) + "inlier_threshold_px",
-                      "must be a finite value > 0 px (got " + std::to_string(inlier_threshold_px) + ")");
-  }
-  if (!(confidence > 0.0 && confidence < 1.0)) {
-    throw ConfigError(std::string(prefix) + "confidence", "must lie in (0, 1) (got " + std::to_string(confidence) + ")");
-  }
+  constexpr std::string_view prefix = "stereo_odometry.ransac";  // no allocation unless a value is wrong
+  require_positive(inlier_threshold_px, prefix, "inlier_threshold_px", "px");
+  require_open_interval(confidence, 0.0, 1.0, prefix, "confidence");
   if (max_iterations < 1) {
-    throw ConfigError(std::string(prefix) + "max_iterations", "must be ≥ 1 (got " + std::to_string(max_iterations) + ")");
+    throw ConfigError(join_key(prefix, "max_iterations"), "must be ≥ 1 (got " + std::to_string(max_iterations) + ")");
   }
   if (gauss_newton_iterations < 1) {
-    throw ConfigError(std::string(prefix) + "gauss_newton_iterations",
+    throw ConfigError(join_key(prefix, "gauss_newton_iterations"),
                       "must be ≥ 1 (got " + std::to_string(gauss_newton_iterations) + ")");
   }
   if (min_inliers < 3) {
-    throw ConfigError(std::string(prefix) + "min_inliers",
+    throw ConfigError(join_key(prefix, "min_inliers"),
                       "must be ≥ 3, the minimal sample (got " + std::to_string(min_inliers) + ")");
   }
 }

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "vsnav/error.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::vision {
 
@@ -23,14 +24,8 @@ void StereoOdometryParams::validate() const {
     throw ConfigError("stereo_odometry.max_features",
                       "must be ≥ 0 (0: the method's default; got " + std::to_string(max_features) + ")");
   }
-  if (!(keyframe_translation > 0.0) || !std::isfinite(keyframe_translation)) {
-    throw ConfigError("stereo_odometry.keyframe_translation",
-                      "must be a finite value > 0 m (got " + std::to_string(keyframe_translation) + ")");
-  }
-  if (!(keyframe_rotation > 0.0) || !std::isfinite(keyframe_rotation)) {
-    throw ConfigError("stereo_odometry.keyframe_rotation",
-                      "must be a finite value > 0 rad (got " + std::to_string(keyframe_rotation) + ")");
-  }
+  require_positive(keyframe_translation, "stereo_odometry", "keyframe_translation", "m");
+  require_positive(keyframe_rotation, "stereo_odometry", "keyframe_rotation", "rad");
   if (keyframe_min_inliers < ransac.min_inliers) {
     throw ConfigError("stereo_odometry.keyframe_min_inliers",
                       "must be ≥ ransac.min_inliers = " + std::to_string(ransac.min_inliers) + " (got " +

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "vsnav/error.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::vision {
 
@@ -64,14 +65,9 @@ bool zero_mean_patch(const cv::Mat& image, const Eigen::Vector2d& centre, int ha
 }  // namespace
 
 void SubpixelParams::validate() const {
-  if (half_window < 1 || half_window > kMaxHalfWindow) {
-    throw ConfigError("stereo_odometry.subpixel.half_window",
-                      "must lie in [1, " + std::to_string(kMaxHalfWindow) + "] px (got " + std::to_string(half_window) + ")");
-  }
-  if (search_px < 1 || search_px > kMaxSearch) {
-    throw ConfigError("stereo_odometry.subpixel.search_px",
-                      "must lie in [1, " + std::to_string(kMaxSearch) + "] px (got " + std::to_string(search_px) + ")");
-  }
+  // Called for every refined match: the checks allocate nothing unless a value is wrong.
+  require_in(half_window, 1, kMaxHalfWindow, "stereo_odometry.subpixel", "half_window");
+  require_in(search_px, 1, kMaxSearch, "stereo_odometry.subpixel", "search_px");
 }
 
 std::optional<Eigen::Vector2d> refine_match(const cv::Mat& from, const Eigen::Vector2d& from_point, const cv::Mat& to,

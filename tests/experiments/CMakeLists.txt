@@ -7,6 +7,13 @@ vsnav_add_test_executable(vsnav_experiments_tests
     spherical_experiment_test.cpp
   LIBS vsnav::experiments nlohmann_json::nlohmann_json)
 
+# The thesis experiment with stereo visual odometry (a full mission rendering two cameras: its own executable).
+vsnav_add_test_executable(vsnav_stereo_mission_tests
+  SOURCES
+    stereo_mission_test.cpp
+  LIBS vsnav::experiments)
+target_compile_definitions(vsnav_stereo_mission_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")
+
 # The batch's plan (suite files, shards) and its summary (medians, merge), on made-up metrics.
 vsnav_add_test_executable(vsnav_batch_tests
   SOURCES
@@ -16,11 +23,13 @@ vsnav_add_test_executable(vsnav_batch_tests
     batch_runner_test.cpp
   LIBS vsnav::experiments yaml-cpp)
 
-# What vsnav run builds before a mission (scenario, settings, configuration) and records of it (a short real mission).
+# What vsnav run builds before a mission (scenario, settings, configuration) and records of it (a short real
+# mission; camera.mp4 read back with OpenCV).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc videoio)
 vsnav_add_test_executable(vsnav_mission_run_tests
   SOURCES
     mission_setup_test.cpp
     mission_recorder_test.cpp
-  LIBS vsnav::experiments)
+  LIBS vsnav::experiments opencv_core opencv_imgproc opencv_videoio)
 target_compile_definitions(vsnav_mission_run_tests PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")
 target_compile_definitions(vsnav_experiments_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")

@@ -3,8 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "vsnav/experiments/mission_setup.hpp"
 #include "vsnav/geometry/cubic_bspline.hpp"
@@ -109,7 +113,7 @@ TEST(MissionRecorder, ItsMetricsAgreeWithTheMissionLoopsOutcomeAndItsTrajectoryF
   const MissionSetup setup = load_mission_setup(std::string(VSNAV_TEST_DATA_DIR) + "/short_mission.yaml");
   MissionRecorder recorder(setup.scenario, {out, false});
   const MissionOutcome outcome = run_mission(setup.scenario, 3, setup.config,
-                                             [&](const auto& tick, const auto& truth) { recorder.observe(tick, truth); });
+                                             [&](const auto& tick, const auto& truth, const auto& frame) { recorder.observe(tick, truth, frame); });
   const report::MissionMetrics metrics = recorder.finish(outcome, 3, setup.method);
   EXPECT_EQ(metrics.success, outcome.result == MissionResult::success);
   EXPECT_NEAR(metrics.final_position_error_m, outcome.final_position_error_m, 1e-12);
@@ -124,6 +128,66 @@ TEST(MissionRecorder, ItsMetricsAgreeWithTheMissionLoopsOutcomeAndItsTrajectoryF
   // The triangle inequality: the path reaches within the final error of the goal.
   EXPECT_GE(metrics.path_length_m, *metrics.shortest_path_m - metrics.final_position_error_m - 1e-9);
   EXPECT_NEAR(*metrics.path_length_ratio, metrics.path_length_m / *metrics.shortest_path_m, 1e-12);
+  std::filesystem::remove_all(out);
+}
+
+// A picture no renderer makes of a world: a horizontal ramp with a vertical one added, 40 grey levels brighter
+// from one tick to the next (three levels in turn).
+cv::Mat sensor_image(int tick) {
+  cv::Mat image(480, 640, CV_8UC1);
+  for (int v = 0; v < image.rows; ++v) {
+    for (int u = 0; u < image.cols; ++u) {
+      image.at<std::uint8_t>(v, u) =
+          static_cast<std::uint8_t>((u * 120) / image.cols + (v * 20) / image.rows + 40 * (tick % 3));
+    }
+  }
+  return image;
+}
+
+TEST(MissionRecorder, TheCameraVideoShowsTheImageTheNavigatorSawWithTheTargetDrawnOnIt) {
+  const auto out = std::filesystem::temp_directory_path() / "vsnav_mission_recorder_video_test";
+  std::filesystem::remove_all(out);
+  const MissionSetup setup = load_mission_setup(std::string(VSNAV_TEST_DATA_DIR) + "/short_mission.yaml");
+  constexpr int kTicks = 6;
+  {
+    MissionRecorder recorder(setup.scenario, {out, true});
+    for (int i = 0; i < kTicks; ++i) {
+      navigation::TickReport tick;
+      tick.stamp = i / setup.scenario.sensors.camera.rate_hz;
+      tick.behavior = navigation::Behavior::goal_driven;
+      tick.target = navigation::TargetState::visible;
+      tick.visible_corners = kReference;
+      navigation::SensorFrame frame;
+      frame.stamp = tick.stamp;
+      if (i != kTicks - 1) {  // the last tick has no image: the video holds the previous one
+        frame.image = sensor_image(i);
+      }
+      recorder.observe(tick, {}, frame);
+    }
+    MissionOutcome outcome;
+    outcome.ticks = kTicks;
+    recorder.finish(outcome, 1, setup.method);
+  }
+  cv::VideoCapture capture((out / "camera.mp4").string());
+  ASSERT_TRUE(capture.isOpened());
+  EXPECT_EQ(static_cast<int>(capture.get(cv::CAP_PROP_FRAME_COUNT)), kTicks);
+  cv::Mat decoded;
+  for (int i = 0; i < kTicks; ++i) {
+    ASSERT_TRUE(capture.read(decoded));
+    cv::Mat grey;
+    cv::cvtColor(decoded, grey, cv::COLOR_BGR2GRAY);
+    // Away from the drawn target and the caption band the frame is this tick's sensor image, to the codec's
+    // error (measured: 2 grey levels, mostly the YUV conversion's bias), not the previous or the next one (40
+    // levels off).
+    const cv::Rect plain(20, 200, 600, 200);
+    cv::Mat difference;
+    cv::absdiff(grey(plain), sensor_image(std::min(i, kTicks - 2))(plain), difference);
+    EXPECT_LT(cv::mean(difference)[0], 6.0) << "frame " << i;
+    // The tracked target's top edge (y = 100) is drawn in green.
+    const cv::Vec3b edge = decoded.at<cv::Vec3b>(100, 320);
+    EXPECT_GT(edge[1], edge[0] + 60) << "frame " << i;
+    EXPECT_GT(edge[1], edge[2] + 60) << "frame " << i;
+  }
   std::filesystem::remove_all(out);
 }
 

@@ -41,7 +41,8 @@ struct MissionRun {
 MissionRun run_scenario(const vsnav::sim::Scenario& scenario, std::uint64_t seed = 1) {
   MissionRun result;
   result.outcome = run_mission(scenario, seed, vsnav::experiments::navigator_config_for(scenario),
-                               [&](const TickReport& report, const vsnav::sim::GroundTruth& truth) {
+                               [&](const TickReport& report, const vsnav::sim::GroundTruth& truth,
+                                   const vsnav::navigation::SensorFrame&) {
                                  result.ticks.push_back(report);
                                  result.ever_estimated |= report.target == TargetState::estimated;
                                  result.min_clearance = std::min(result.min_clearance, truth.clearance);

@@ -99,9 +99,34 @@ TEST(NavigatorConfig, ValuesThatDoNotParseNameTheirPath) {
                       "single value");
   expect_config_error([] { parse_navigator_config("avoidance: {method: sideways}"); }, "navigator.avoidance.method",
                       "path-following or potential-field");
-  expect_config_error([] { parse_navigator_config("motion: stereo"); }, "navigator.motion", "odometry");
+  expect_config_error([] { parse_navigator_config("motion: gps"); }, "navigator.motion", "odometry or stereo");
   expect_config_error([] { parse_navigator_config("[1, 2]"); }, "navigator", "map");
   expect_config_error([] { parse_navigator_config("avoidance: {d0: 0.7"); }, "navigator", "not valid YAML");
+}
+
+TEST(NavigatorConfig, ReadsTheStereoOdometrysParametersAndNamesTheirPaths) {
+  const NavigatorConfig config = parse_navigator_config(
+      "motion: stereo\nstereo: {features: akaze, keyframe_translation: 0.2, ransac: {min_inliers: 20}, seed: 9, "
+      "matching: {max_flow_px: 60}, subpixel: {half_window: 5}, max_wheel_disagreement: 0.08}");
+  EXPECT_EQ(config.motion, vsnav::navigation::MotionSource::stereo);
+  EXPECT_EQ(config.stereo.odometry.features, "akaze");
+  EXPECT_DOUBLE_EQ(config.stereo.odometry.keyframe_translation, 0.2);
+  EXPECT_EQ(config.stereo.odometry.ransac.min_inliers, 20);
+  EXPECT_EQ(config.stereo.odometry.seed, 9u);
+  EXPECT_DOUBLE_EQ(config.stereo.odometry.matching.max_flow_px, 60.0);
+  EXPECT_EQ(config.stereo.odometry.subpixel.half_window, 5);
+  EXPECT_DOUBLE_EQ(config.stereo.max_wheel_disagreement, 0.08);
+  expect_config_error([] { parse_navigator_config("stereo: {features: harris}"); }, "navigator.stereo.features",
+                      "unknown features");
+  expect_config_error([] { parse_navigator_config("stereo: {ransac: {confidence: 1.5}}"); },
+                      "navigator.stereo.ransac.confidence", "(0, 1)");
+  expect_config_error([] { parse_navigator_config("stereo: {matching: {max_flow_px: -1}}"); },
+                      "navigator.stereo.matching.max_flow_px", "> 0");
+  expect_config_error([] { parse_navigator_config("stereo: {max_vertical_step: 0}"); },
+                      "navigator.stereo.max_vertical_step", "> 0");
+  expect_config_error([] { parse_navigator_config("stereo: {seed: -3}"); }, "navigator.stereo.seed", ">= 0");
+  expect_config_error([] { parse_navigator_config("stereo: {baseline: 0.1}"); }, "navigator.stereo.baseline",
+                      "unknown parameter");
 }
 
 TEST(NavigatorConfig, OverridesApplyInOrderAndAreValidated) {

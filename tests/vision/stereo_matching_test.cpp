@@ -129,6 +129,20 @@ TEST(StereoMatcher, RejectsFeaturesOfAnotherDescriptorType) {
               ThrowsMessage<InputError>(HasSubstr("descriptor type")));
 }
 
+TEST(StereoMatcher, AnImageWithoutFeaturesMatchesNothingWhateverItsEmptyDescriptorsType) {
+  // ORB on a blank wall returns no keypoints and an untyped empty matrix: no match, not an error.
+  Rng rng(7);
+  const Features binary = binary_features({{10, 10}, {40, 12}}, random_descriptors(2, rng));
+  Features none;
+  none.type = binary.type;
+  StereoMatcher matcher;
+  std::vector<int> match;
+  matcher.match_along_rows(binary, none, StereoSide::left, match);
+  EXPECT_THAT(match, ElementsAre(-1, -1));
+  matcher.match_within_flow(none, binary, match);
+  EXPECT_TRUE(match.empty());
+}
+
 TEST(CloseCircles, KeepsOnlyTheCirclesThatComeBackToTheirStart) {
   Rng rng(6);
   // Feature i of an image sits at (base + i, base): the pixels say which features a correspondence joined.

@@ -11,6 +11,7 @@
 
 #include "vsnav/navigation/mission_target.hpp"
 #include "vsnav/navigation/navigator_config.hpp"
+#include "vsnav/navigation/sensor_frame.hpp"
 #include "vsnav/navigation/tick_report.hpp"
 #include "vsnav/sim/scenario.hpp"
 #include "vsnav/sim/simulation.hpp"
@@ -37,16 +38,20 @@ struct MissionOutcome {
   int ticks = 0;                       //!< navigator ticks
   int stops_for_recognition = 0;       //!< the navigator's count
   int reacquisitions = 0;              //!< the navigator's count
+  int stereo_fallbacks = 0;            //!< ticks whose stereo pair gave no motion (wheel odometry instead)
 
   /// Simulated over real time: > 1 is faster than real time.
   double real_time_factor() const { return wall_time_s > 0.0 ? duration_s / wall_time_s : 0.0; }
 };
 
-/// Called after every tick with what the navigator reported and what was true then.
-using MissionObserver = std::function<void(const navigation::TickReport&, const sim::GroundTruth&)>;
+/// Called after every tick with what the navigator reported, what was true then, and the frame the navigator
+/// read (its image is the noisy one it saw; the frame lives for the call only, and its images' memory is
+/// reused by the simulator unless the observer keeps a reference).
+using MissionObserver =
+    std::function<void(const navigation::TickReport&, const sim::GroundTruth&, const navigation::SensorFrame&)>;
 
 /// The mission's target for a simulation: the noise-free view at the scenario's goal as the reference image,
-/// the landmark's true corners in it, the camera and laser mounts and the poster's size.
+/// the landmark's true corners in it, the camera and laser mounts, the poster's size and the stereo baseline.
 navigation::MissionTarget mission_target(const sim::Simulation& simulation);
 
 /// The navigator's configuration for a scenario: `base` with the scenario's `navigator:` section applied,

@@ -7,18 +7,18 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <memory>
+#include <opencv2/core/mat.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "vsnav/experiments/mission.hpp"
+#include "vsnav/navigation/sensor_frame.hpp"
 #include "vsnav/navigation/tick_report.hpp"
 #include "vsnav/report/mission_metrics.hpp"
 #include "vsnav/report/mission_record.hpp"
 #include "vsnav/report/mission_video.hpp"
 #include "vsnav/report/trajectory_csv.hpp"
-#include "vsnav/sim/camera_renderer.hpp"
 #include "vsnav/sim/scenario.hpp"
 #include "vsnav/sim/simulation.hpp"
 
@@ -48,8 +48,8 @@ class MissionRecorder {
   /// mission starts).
   MissionRecorder(const sim::Scenario& scenario, const MissionOutputOptions& options);
 
-  /// Records one tick (run_mission's observer).
-  void observe(const navigation::TickReport& tick, const sim::GroundTruth& truth);
+  /// Records one tick (run_mission's observer); camera.mp4 shows `frame`'s image, the one the navigator saw.
+  void observe(const navigation::TickReport& tick, const sim::GroundTruth& truth, const navigation::SensorFrame& frame);
 
   /// The metrics of the run that ended with `outcome`, with the shortest collision-free path for the robot's
   /// radius; with an output folder also writes metrics.json, the plots and report.html.
@@ -68,7 +68,7 @@ class MissionRecorder {
   bool seen_ = false;
   std::optional<report::TrajectoryCsvWriter> csv_;
   std::optional<report::MissionVideoWriter> video_;
-  std::unique_ptr<sim::CameraRenderer> renderer_;
+  cv::Mat last_image_;  // the last camera image, for the video's ticks without one
   std::vector<std::filesystem::path> files_;
 };
 

@@ -23,10 +23,14 @@ struct MissionTarget {
   /// [m] width and height of the poster when they are known: enables the known-target estimation (PnP on
   /// the poster's model, `memory.model: known-target`). Absent: only the unknown-planar-target method works.
   std::optional<Eigen::Vector2d> poster_size;
+  /// [m] present when the camera is the left one of a rectified stereo pair whose right camera sits this far
+  /// to its right (along the optical x axis): enables stereo visual odometry (`motion: stereo`).
+  std::optional<double> stereo_baseline;
 };
 
 /// Throws InputError naming the field: an empty or non-grey reference image, corners that are not finite or
-/// not inside it, a reference image whose size differs from the camera's, a non-positive poster size.
+/// not inside it, a reference image whose size differs from the camera's, a non-positive poster size or
+/// stereo baseline.
 void validate(const MissionTarget& target);
 
 }  // namespace vsnav::navigation

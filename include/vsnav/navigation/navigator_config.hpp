@@ -91,7 +91,7 @@ struct SearchParams {
 };
 
 struct NavigatorConfig {
-  MotionSource motion = MotionSource::wheel_odometry;  //!< `motion`: odometry
+  MotionSource motion = MotionSource::wheel_odometry;  //!< `motion`: odometry or stereo
   RobotParams robot;                                   //!< `robot.*`
   ServoParams servo;                                   //!< `servo.*`
   control::HeadingControllerParams heading;            //!< `heading.*`: re-acquisition (eqs. 3.27–3.29)
@@ -102,6 +102,7 @@ struct NavigatorConfig {
   TargetMemoryParams memory;                           //!< `memory.*`: visual data estimation
   BehaviorParams behavior;                             //!< `behavior.*`: timeouts
   SearchParams search;                                 //!< `search.*`
+  StereoMotionParams stereo;                           //!< `stereo.*`: stereo visual odometry (motion: stereo)
 };
 
 /// Throws ConfigError naming the first parameter out of its range (`navigator.avoidance.d0: …`), with the

@@ -77,6 +77,9 @@ struct TickReport {
   bool laser_stale = false;      //!< no scan newer than the laser timeout
 
   geometry::Pose2 odom_T_robot;  //!< the motion estimate used (odometry frame)
+  /// Stereo visual odometry could not measure this tick's pair (no estimate, or an implausible one): the
+  /// motion since the previous pair is the wheels'.
+  bool stereo_fallback = false;
   /// The robot's pose relative to the goal as the navigator estimates it (goal frame: the robot at the goal).
   std::optional<geometry::Pose2> goal_T_robot;
   double plane_distance = 0.0;   //!< [m] d*, the poster plane's distance from the camera at the goal (estimated)

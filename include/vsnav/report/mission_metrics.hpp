@@ -42,6 +42,7 @@ struct MissionMetrics {
   std::string failure_reason;           //!< empty on success; else why the mission failed
   std::optional<double> shortest_path_m;    //!< [m] shortest collision-free path from start to goal
   std::optional<double> path_length_ratio;  //!< [1] path_length_m / shortest_path_m
+  int stereo_fallbacks = 0;             //!< [1] stereo pairs the visual odometry could not measure (wheels instead)
 };
 
 /// How the run ended, as the mission loop tells it (the ticks alone cannot say it).
@@ -50,6 +51,7 @@ struct MissionVerdict {
   bool collided = false;
   std::string failure_reason;      //!< empty on success
   int stops_for_recognition = 0;   //!< [1]
+  int stereo_fallbacks = 0;        //!< [1] ticks on wheel odometry because stereo VO failed (0 without stereo)
 };
 
 /// The metrics of a run from its ticks (in time order, at least one), the goal, and how it ended. The
