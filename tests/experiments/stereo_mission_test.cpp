@@ -1,6 +1,7 @@
-// The thesis experiment with stereo visual odometry as the motion source (scenarios/thesis_experiment_stereo.yaml):
-// the mission succeeds, and while the poster is out of sight the virtual target the navigator servoes on — the
-// remembered plane moved by the stereo motion since the loss — stays within a few pixels of the true poster.
+// The thesis experiment with stereo visual odometry as the motion source (scenarios/thesis_experiment_stereo.yaml),
+// on a robot whose wheels slip: the mission succeeds, and while the poster is out of sight the virtual target the
+// navigator servoes on — the remembered plane moved by the stereo motion since the loss — stays within a few
+// pixels of the true poster, closer than with the same wheels' odometry.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -8,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -25,8 +25,7 @@ struct VirtualTargetErrors {
   // corner's, as pixels at the image centre (f · angle: the corners may lie far outside the image, where pixel
   // distances grow with tan).
   std::vector<double> ray_errors_px;
-  int fallbacks = 0;
-  std::map<std::string, std::pair<int, int>> fallbacks_per_behavior;  // fallbacks, ticks
+  int fallbacks = 0;  // ticks on the wheels (stereo VO could not measure the pair)
 };
 
 VirtualTargetErrors run_with_virtual_target_errors(const sim::Scenario& scenario,
@@ -40,10 +39,6 @@ VirtualTargetErrors run_with_virtual_target_errors(const sim::Scenario& scenario
                                [&](const navigation::TickReport& tick, const sim::GroundTruth& truth,
                                    const navigation::SensorFrame&) {
                                  result.fallbacks += tick.stereo_fallback ? 1 : 0;
-                                 auto& [fallbacks, ticks] =
-                                     result.fallbacks_per_behavior[std::string(navigation::to_string(tick.behavior))];
-                                 fallbacks += tick.stereo_fallback ? 1 : 0;
-                                 ++ticks;
                                  if (tick.target != navigation::TargetState::estimated || !tick.virtual_corners) {
                                    return;
                                  }
@@ -66,37 +61,46 @@ double median(std::vector<double> values) {
   return values[values.size() / 2];
 }
 
+double worst_of(const std::vector<double>& values) { return *std::max_element(values.begin(), values.end()); }
+
+// The wheels of a robot on a slippery floor: radius and track width 5 % off, 2.5× the default white noise.
+sim::Scenario with_poor_wheels(sim::Scenario scenario) {
+  scenario.sensors.odometry.wheel_radius_error = 0.05;
+  scenario.sensors.odometry.track_width_error = 0.05;
+  scenario.sensors.odometry.v_sigma = 0.05;
+  scenario.sensors.odometry.w_sigma = 0.05;
+  return scenario;
+}
+
 TEST(StereoMission, ReachesTheGoalAndKeepsTheVirtualTargetOnThePosterWhileItIsLost) {
-  const sim::Scenario scenario = sim::load_scenario(std::string(VSNAV_SCENARIOS_DIR) + "/thesis_experiment_stereo.yaml");
+  const sim::Scenario scenario = with_poor_wheels(
+      sim::load_scenario(std::string(VSNAV_SCENARIOS_DIR) + "/thesis_experiment_stereo.yaml"));
   ASSERT_TRUE(scenario.sensors.stereo.has_value());
-  ASSERT_EQ(navigator_config_for(scenario).motion, navigation::MotionSource::stereo);
-  const VirtualTargetErrors run = run_with_virtual_target_errors(scenario, navigator_config_for(scenario), 1);
-  ASSERT_FALSE(run.ray_errors_px.empty()) << "the target was never estimated: the box did not hide it";
-  const double worst = *std::max_element(run.ray_errors_px.begin(), run.ray_errors_px.end());
-  std::printf("stereo: %s in %.1f s, %zu estimated ticks: corner ray error median %.2f px, worst %.2f px; %d "
-              "fallbacks in %d ticks\n",
-              std::string(to_string(run.outcome.result)).c_str(), run.outcome.duration_s, run.ray_errors_px.size(),
-              median(run.ray_errors_px), worst, run.fallbacks, run.outcome.ticks);
-  {
-    navigation::NavigatorConfig wheels = navigator_config_for(scenario);
-    wheels.motion = navigation::MotionSource::wheel_odometry;
-    const VirtualTargetErrors w = run_with_virtual_target_errors(scenario, wheels, 1);
-    std::printf("wheels: %s, %zu estimated ticks: median %.2f px, worst %.2f px\n",
-                std::string(to_string(w.outcome.result)).c_str(), w.ray_errors_px.size(), median(w.ray_errors_px),
-                *std::max_element(w.ray_errors_px.begin(), w.ray_errors_px.end()));
-  }
-  for (const auto& [behavior, counts] : run.fallbacks_per_behavior) {
-    std::printf("  %s: %d fallbacks in %d ticks\n", behavior.c_str(), counts.first, counts.second);
-  }
-  EXPECT_EQ(run.outcome.result, MissionResult::success) << run.outcome.reason;
-  EXPECT_LT(run.outcome.final_position_error_m, 0.03);
-  EXPECT_LT(run.outcome.final_heading_error_deg, 1.5);
-  EXPECT_GE(run.outcome.reacquisitions, 1);
-  EXPECT_EQ(run.outcome.stops_for_recognition, 0);
-  EXPECT_EQ(run.outcome.stereo_fallbacks, run.fallbacks);
-  EXPECT_LT(run.fallbacks, run.outcome.ticks / 20) << "the visual odometry should measure nearly every pair";
-  EXPECT_LT(median(run.ray_errors_px), 5.0);
-  EXPECT_LT(worst, 15.0);
+  const navigation::NavigatorConfig config = navigator_config_for(scenario);
+  ASSERT_EQ(config.motion, navigation::MotionSource::stereo);
+  const VirtualTargetErrors stereo = run_with_virtual_target_errors(scenario, config, 1);
+  ASSERT_FALSE(stereo.ray_errors_px.empty()) << "the target was never estimated: the box did not hide it";
+  navigation::NavigatorConfig wheels_config = config;
+  wheels_config.motion = navigation::MotionSource::wheel_odometry;
+  const VirtualTargetErrors wheels = run_with_virtual_target_errors(scenario, wheels_config, 1);
+  ASSERT_FALSE(wheels.ray_errors_px.empty());
+  std::printf("virtual corners while lost, ray error as px at f: stereo median %.2f, worst %.2f (%zu ticks, %d of %d "
+              "ticks on the wheels); wheels median %.2f, worst %.2f (%zu ticks)\n",
+              median(stereo.ray_errors_px), worst_of(stereo.ray_errors_px), stereo.ray_errors_px.size(),
+              stereo.fallbacks, stereo.outcome.ticks, median(wheels.ray_errors_px), worst_of(wheels.ray_errors_px),
+              wheels.ray_errors_px.size());
+  EXPECT_EQ(stereo.outcome.result, MissionResult::success) << stereo.outcome.reason;
+  EXPECT_LT(stereo.outcome.final_position_error_m, 0.03);
+  EXPECT_LT(stereo.outcome.final_heading_error_deg, 1.5);
+  EXPECT_GE(stereo.outcome.reacquisitions, 1);
+  EXPECT_EQ(stereo.outcome.stops_for_recognition, 0);
+  EXPECT_EQ(stereo.outcome.stereo_fallbacks, stereo.fallbacks);
+  EXPECT_LT(stereo.fallbacks, stereo.outcome.ticks / 20) << "the visual odometry should measure nearly every pair";
+  // A few pixels (the plane's estimate at the loss and the motion since); the wheels' error grows with their
+  // slip, the stereo's does not depend on them.
+  EXPECT_LT(median(stereo.ray_errors_px), 5.0);
+  EXPECT_LT(worst_of(stereo.ray_errors_px), 10.0);
+  EXPECT_LT(worst_of(stereo.ray_errors_px), worst_of(wheels.ray_errors_px));
 }
 
 }  // namespace
