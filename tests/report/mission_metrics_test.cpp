@@ -104,6 +104,18 @@ TEST(MissionMetrics, ReadBackWhatWasWritten) {
   EXPECT_EQ(mission_metrics_json(back), mission_metrics_json(m));
 }
 
+TEST(MissionMetrics, CountTheStereoFallbacksTheMissionLoopReports) {
+  MissionVerdict verdict;
+  verdict.stereo_fallbacks = 7;
+  const std::vector<MissionTick> ticks(2);
+  const MissionMetrics m = compute_mission_metrics(ticks, {}, verdict);
+  EXPECT_EQ(m.stereo_fallbacks, 7);
+  auto json = nlohmann::json::parse(mission_metrics_json(m));
+  EXPECT_EQ(json["stereo_fallbacks"], 7);
+  json.erase("stereo_fallbacks");  // a metrics.json written before stereo odometry existed
+  EXPECT_EQ(parse_mission_metrics(json.dump()).stereo_fallbacks, 0);
+}
+
 TEST(MissionMetrics, ReadingNamesAMissingKey) {
   auto json = nlohmann::json::parse(mission_metrics_json(trace_metrics()));
   json.erase("target_lost_s");
