@@ -94,6 +94,7 @@ vsnav_add_module(navigation
     navigation/behavior_machine.cpp
     navigation/navigator_config.cpp
     navigation/navigation_method.cpp
+    navigation/spherical_goal_task.cpp
     navigation/navigator.cpp
   DEPENDS geometry vision laser control
   PRIVATE_LIBS yaml-cpp)

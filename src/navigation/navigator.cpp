@@ -36,6 +36,17 @@ control::UnicycleCommand to_unicycle(const Command& c) { return {c.linear, c.ang
 // The laws that need only the pose, not the image points (which a virtual target behind the camera lacks).
 bool law_needs_points(const std::string& law) { return law != "goal-reaching" && law != "pbvs"; }
 
+// The laws that run as a SphericalGoalTask: every law on spherical features, and the switching scheme (on
+// perspective points lifted to the sphere, for the perspective model).
+bool uses_spherical_task(const ServoParams& servo) {
+  return servo.features == FeatureModel::spherical || servo.law == kSwitchingLawName;
+}
+
+// The behaviours after which the switching scheme plans afresh: an avoidance moved the robot off its path.
+bool after_detour(Behavior behavior) {
+  return behavior == Behavior::avoid || behavior == Behavior::estimate || behavior == Behavior::reacquire;
+}
+
 // Where the poster's centre must be for the detector to be worth running while the target is lost: in
 // front of the camera and inside the image.
 bool centre_in_view(const TargetEstimate& estimate, const geometry::PinholeCamera& camera) {
@@ -90,19 +101,26 @@ struct Navigator::Impl {
         tracker(target.reference_image, target.reference_corners, config.tracker,
                 vision::PlanarCamera{target.camera.K(), 0.0}),
         obstacles(config.laser, target.robot_T_laser),
-        law(control::make_servo_law(config.servo.law, config.servo.law_params, target.robot_T_cam)),
+        law(uses_spherical_task(config.servo)
+                ? nullptr
+                : control::make_servo_law(config.servo.law, config.servo.law_params, target.robot_T_cam)),
         footprint(laser::Footprint::disk(config.robot.radius)),
         guarded_footprint(laser::Footprint::disk(config.robot.radius + config.safety.prediction_margin)) {
     for (std::size_t i = 0; i < 4; ++i) {
       const Eigen::Vector3d ray = target.camera.K_inverse() * target.reference_corners[i].homogeneous();
       desired_points.push_back(ray.head<2>());
     }
+    if (uses_spherical_task(config.servo)) {
+      spherical.emplace(config.servo.law, config.servo.law_params, config.servo.switching, target.robot_T_cam,
+                        config.servo.switching_replan_offset, config.servo.switching_replan_distance);
+    }
   }
 
   std::unique_ptr<MotionEstimator> motion;
   vision::LandmarkTracker tracker;
   laser::ObstacleModel obstacles;
-  std::unique_ptr<control::ServoLaw> law;
+  std::unique_ptr<control::ServoLaw> law;     // the goal task's law, unless it runs as `spherical`
+  std::optional<SphericalGoalTask> spherical;  // the goal task on sphere points (spherical_goal_task.hpp)
   laser::Footprint footprint;          // the robot's body: the emergency check
   laser::Footprint guarded_footprint;  // with the prediction margin: what motion prediction checks
   std::vector<Eigen::Vector2d> desired_points;  // s*: the reference corners, normalized
@@ -218,6 +236,9 @@ TickReport Navigator::step(const SensorFrame& frame) {
   } else if (estimate.state == TargetState::estimated) {
     report.virtual_corners = estimate.corners;
   }
+  if (estimate.state != TargetState::absent) {
+    report.target_bearings = estimate.bearings;
+  }
 
   // --- The goal task (visual servoing on the tracked or virtual target).
   const bool has_target = estimate.state != TargetState::absent;
@@ -246,10 +267,27 @@ TickReport Navigator::step(const SensorFrame& frame) {
     }
     return s.law->compute(servo_input(desired_T_camera, corners));
   };
+  // The goal task on sphere points (THESIS §8) for the camera at `desired_T_camera`: `task` is the navigator's
+  // own, or a copy in motion prediction. Spherical features: the bearings of the corners there (this tick's
+  // tracked pixels lifted, when `measured`); perspective: image points, undefined behind the image plane.
+  const auto spherical_output = [&](SphericalGoalTask& task, const Eigen::Isometry3d& desired_T_camera,
+                                    bool measured) -> control::ServoOutput {
+    const std::array<Eigen::Vector3d, 4> corners = memory_.corners_in(desired_T_camera);
+    if (config_.servo.features == FeatureModel::perspective) {
+      if (!all_in_front(corners)) {
+        return {};
+      }
+      return task.compute(control::spherical_input(servo_input(desired_T_camera, corners)));
+    }
+    return task.compute(spherical_target_view(
+        corners, memory_.corners_in(Eigen::Isometry3d::Identity()), desired_T_camera,
+        measured ? std::optional<std::array<Eigen::Vector3d, 4>>(estimate.bearings) : std::nullopt));
+  };
   control::ServoOutput goal;
   if (has_target) {
     report.goal_T_robot = control::goal_T_robot_from_camera(estimate.desired_T_current, target_.robot_T_cam);
-    goal = goal_output(estimate.desired_T_current);
+    goal = s.spherical ? spherical_output(*s.spherical, estimate.desired_T_current, true)
+                       : goal_output(estimate.desired_T_current);
     if (config_.servo.law == "goal-reaching") {
       // Final approach (docking): within a few centimetres the direction to the goal is the position
       // estimate's noise, and the law, which steers along it, swings the robot round. Inside
@@ -264,10 +302,13 @@ TickReport Navigator::step(const SensorFrame& frame) {
       if (s.docking) {
         goal = docking_command(pose, config_.servo.law_params);
       }
-    } else if (estimate.state == TargetState::visible) {
-      // The laws without a stop of their own stop when the visual error has grown after decreasing (THESIS §6).
-      goal.at_goal = s.growth_stop.update(control::image_point_error(
-          servo_input(estimate.desired_T_current, estimate.cam_corners)));
+    } else if (config_.servo.law != kSwitchingLawName && estimate.state == TargetState::visible) {
+      // The laws without a stop of their own stop when the visual error has grown after decreasing (THESIS §6);
+      // on spherical features the error is the law's own ‖e‖ of (θ, φ).
+      goal.at_goal = s.growth_stop.update(
+          config_.servo.features == FeatureModel::spherical
+              ? goal.error_norm
+              : control::image_point_error(servo_input(estimate.desired_T_current, estimate.cam_corners)));
     }
     if (all_in_front(estimate.cam_corners)) {
       control::ServoInput input = servo_input(estimate.desired_T_current, estimate.cam_corners);
@@ -287,10 +328,13 @@ TickReport Navigator::step(const SensorFrame& frame) {
   std::optional<laser::PredictedContact> contact;
   if (guard && has_target) {
     const Eigen::Isometry3d cam_T_robot = target_.robot_T_cam.inverse();
+    std::optional<SphericalGoalTask> predicted_task = s.spherical;  // simulated ahead, the real one untouched
     const laser::ControlFunction goal_controller = [&](const geometry::Pose2& scan_T_predicted, double) {
       const Eigen::Isometry3d now_T_predicted =
           cam_T_robot * geometry::to_isometry3(robot_T_scan * scan_T_predicted) * target_.robot_T_cam;
-      const control::UnicycleCommand u = goal_output(estimate.desired_T_current * now_T_predicted).command;
+      const Eigen::Isometry3d desired_T_predicted = estimate.desired_T_current * now_T_predicted;
+      const control::UnicycleCommand u = predicted_task ? spherical_output(*predicted_task, desired_T_predicted, false).command
+                                                        : goal_output(desired_T_predicted).command;
       return laser::UnicycleInput{u.linear, u.angular};
     };
     contact = laser::predict_collision(scan_T_robot, goal_controller, s.guarded_footprint, s.obstacles.clusters(),
@@ -425,7 +469,14 @@ TickReport Navigator::step(const SensorFrame& frame) {
   inputs.at_goal = goal.at_goal;
   inputs.loss_handling = config_.memory.loss_handling;
   inputs.moving = s.last_command.linear != 0.0 || s.last_command.angular != 0.0;
+  const Behavior previous_behavior = behavior_.behavior();
   report.behavior = behavior_.update(inputs);
+  if (s.spherical && report.behavior == Behavior::goal_driven && after_detour(previous_behavior)) {
+    // The switching scheme planned its steps from where the robot was before the avoidance: plan again.
+    s.spherical->restart();
+    goal = spherical_output(*s.spherical, estimate.desired_T_current, true);
+    report.goal_command = to_command(goal.command);
+  }
   report.stopped_for_recognition = behavior_.stopped_for_recognition_now();
   report.reacquired = behavior_.reacquired_now();
 

@@ -105,6 +105,24 @@ const std::map<std::string, Setter, std::less<>>& setters() {
     number("servo.goal.heading_weight", [](NavigatorConfig& c) -> auto& { return c.servo.law_params.goal.heading_weight; });
     number("servo.goal.stop_distance", [](NavigatorConfig& c) -> auto& { return c.servo.law_params.goal.stop_distance; });
     number("servo.goal.stop_heading", [](NavigatorConfig& c) -> auto& { return c.servo.law_params.goal.stop_heading; });
+    // Spherical features (THESIS §8): the feature model, the gains of the laws (b), (c) and the switching scheme.
+    t["servo.features"] = [](NavigatorConfig& c, const Text& v) {
+      c.servo.features = feature_model_from_name(v.text(), v.key_path());
+    };
+    number("servo.spherical.lambda_theta", [](NavigatorConfig& c) -> auto& { return c.servo.law_params.spherical.lambda_theta; });
+    number("servo.spherical.lambda_phi", [](NavigatorConfig& c) -> auto& { return c.servo.law_params.spherical.lambda_phi; });
+    number("servo.spherical.lambda_linear", [](NavigatorConfig& c) -> auto& { return c.servo.law_params.spherical.lambda_linear; });
+    number("servo.spherical.lambda_angular", [](NavigatorConfig& c) -> auto& { return c.servo.law_params.spherical.lambda_angular; });
+    number("servo.switching.rotation_gain", [](NavigatorConfig& c) -> auto& { return c.servo.switching.rotation_gain; });
+    number("servo.switching.translation_gain", [](NavigatorConfig& c) -> auto& { return c.servo.switching.translation_gain; });
+    number("servo.switching.skip_cone", [](NavigatorConfig& c) -> auto& { return c.servo.switching.skip_cone; });
+    number("servo.switching.heading_tolerance", [](NavigatorConfig& c) -> auto& { return c.servo.switching.heading_tolerance; });
+    number("servo.switching.axis_tolerance", [](NavigatorConfig& c) -> auto& { return c.servo.switching.axis_tolerance; });
+    number("servo.switching.goal_tolerance", [](NavigatorConfig& c) -> auto& { return c.servo.switching.goal_tolerance; });
+    number("servo.switching.max_linear_velocity", [](NavigatorConfig& c) -> auto& { return c.servo.switching.max_linear_velocity; });
+    number("servo.switching_replan_offset", [](NavigatorConfig& c) -> auto& { return c.servo.switching_replan_offset; });
+    number("servo.switching_replan_distance", [](NavigatorConfig& c) -> auto& { return c.servo.switching_replan_distance; });
+    number("servo.switching.max_angular_velocity", [](NavigatorConfig& c) -> auto& { return c.servo.switching.max_angular_velocity; });
 
     number("heading.gain", [](NavigatorConfig& c) -> auto& { return c.heading.gain; });
     number("heading.termination_threshold", [](NavigatorConfig& c) -> auto& { return c.heading.termination_threshold; });
@@ -278,14 +296,18 @@ void validate(const NavigatorConfig& config) {
   control::validate(config.robot.limits, root + ".robot.limits");
 
   const std::vector<std::string>& laws = control::servo_law_names();
-  if (std::find(laws.begin(), laws.end(), config.servo.law) == laws.end()) {
+  if (std::find(laws.begin(), laws.end(), config.servo.law) == laws.end() && config.servo.law != kSwitchingLawName) {
     std::string known;
     for (const std::string& law : laws) {
       known += (known.empty() ? "" : ", ") + law;
     }
+    known += ", " + std::string(kSwitchingLawName);
     throw ConfigError(root + ".servo.law", "unknown servo law '" + config.servo.law + "' (known: " + known + ")");
   }
   control::validate(config.servo.law_params, root + ".servo");
+  validate_spherical_servo(config.servo.law, config.servo.features, config.servo.switching, root + ".servo");
+  require_positive(config.servo.switching_replan_offset, root + ".servo", "switching_replan_offset", "m");
+  require_positive(config.servo.switching_replan_distance, root + ".servo", "switching_replan_distance", "m");
   control::validate(config.heading, root + ".heading");
 
   const AvoidanceParams& avoidance = config.avoidance;

@@ -234,6 +234,9 @@ TargetEstimate TargetMemory::estimate_at(TargetState state, const Eigen::Isometr
   estimate.plane_distance_measured = plane_distance_measured_;
   const Eigen::Isometry3d current_T_desired = desired_T_current.inverse();
   estimate.cam_corners = corners_in(desired_T_current);
+  for (std::size_t i = 0; i < 4; ++i) {
+    estimate.bearings[i] = estimate.cam_corners[i].normalized();
+  }
   estimate.cam_centre = current_T_desired * (plane_distance_ / normal_.dot(ref_centre_ray_) * ref_centre_ray_);
   // H = R + t n*ᵀ/d* (THESIS §2) between the goal view and this one.
   estimate.cur_H_ref =
@@ -273,6 +276,9 @@ TargetEstimate TargetMemory::update(const std::optional<vision::LandmarkObservat
       estimate_ = estimate_at(TargetState::visible, current_T_desired->inverse());
       estimate_.cur_H_ref = cur_H_ref;
       estimate_.corners = observation->corners;
+      for (std::size_t i = 0; i < 4; ++i) {
+        estimate_.bearings[i] = (K_inverse_ * observation->corners[i].homogeneous()).normalized();
+      }
       has_seen_ = true;
       visible_ = true;
       // What is remembered at a loss is the last view in which the target was tracked (THESIS §7): the

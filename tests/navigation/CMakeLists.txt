@@ -5,4 +5,5 @@ vsnav_add_test_executable(vsnav_navigation_tests
     motion_estimate_test.cpp
     target_memory_test.cpp
     navigator_test.cpp
+    spherical_goal_task_test.cpp
   LIBS vsnav::navigation vsnav::sim)

@@ -17,11 +17,13 @@
 #include "vsnav/control/path_following.hpp"
 #include "vsnav/control/potential_field.hpp"
 #include "vsnav/control/servo_law.hpp"
+#include "vsnav/control/spherical_switching.hpp"
 #include "vsnav/control/unicycle.hpp"
 #include "vsnav/laser/collision_prediction.hpp"
 #include "vsnav/laser/obstacle_model.hpp"
 #include "vsnav/navigation/behavior_machine.hpp"
 #include "vsnav/navigation/motion_estimate.hpp"
+#include "vsnav/navigation/spherical_goal_task.hpp"
 #include "vsnav/navigation/target_memory.hpp"
 #include "vsnav/vision/landmark_tracker.hpp"
 
@@ -39,6 +41,15 @@ struct ServoParams {
   /// control::servo_law_names(); the goal-reaching law ends at the desired pose despite the nonholonomy.
   std::string law = "goal-reaching";
   control::ServoLawParams law_params;
+  /// `servo.features`: what the point laws see. spherical (bearings, defined behind the camera) needs a law of
+  /// spherical_law_names(); perspective keeps image points and a point law has no command while a corner is
+  /// behind the image plane.
+  FeatureModel features = FeatureModel::perspective;
+  control::SphericalSwitchingParams switching;  //!< `servo.switching.*`: the law sibvs-switching (THESIS §8)
+  /// [m] sibvs-switching plans again from step 1 when step 4, near the goal, finds the robot further than this to
+  /// the side of the goal axis (SphericalGoalTask), > 0; below the 2 cm the scheme must end within
+  double switching_replan_offset = 0.015;
+  double switching_replan_distance = 0.1;  //!< [m] "near the goal": this close along the axis, > 0
 };
 
 /// How an avoidance ends (THESIS §7).

@@ -59,6 +59,10 @@ struct TargetEstimate {
   Eigen::Isometry3d desired_T_current = Eigen::Isometry3d::Identity();  //!< [m] current camera in the goal camera frame
   std::array<Eigen::Vector3d, 4> cam_corners{};  //!< [m] the poster's corners in the current camera frame
   Eigen::Vector3d cam_centre = Eigen::Vector3d::UnitZ();  //!< [m] the poster's centre in the current camera frame
+  /// The corners on the unit sphere (THESIS §8), current optical frame: the tracked pixels lifted through K⁻¹,
+  /// or the directions of the virtual corners (the remembered plane carried by odometry), behind the camera
+  /// and near its image plane included, where `corners` has no pixels.
+  std::array<Eigen::Vector3d, 4> bearings{};
   double plane_distance = 0.0;          //!< [m] d* used
   bool plane_distance_measured = false;  //!< d* measured (or known), not the initial guess
 };

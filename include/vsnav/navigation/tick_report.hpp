@@ -4,6 +4,7 @@
 // exactly what the controller used).
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -66,6 +67,9 @@ struct TickReport {
   /// [px] the virtual (estimated) poster in this image, possibly outside it; absent when a corner is behind
   /// the camera or nothing is estimated.
   std::optional<vision::Quad> virtual_corners;
+  /// The target's corners on the unit sphere (TargetEstimate::bearings), current optical frame: tracked or
+  /// virtual, defined behind the camera too; absent when nothing is estimated.
+  std::optional<std::array<Eigen::Vector3d, 4>> target_bearings;
   double visual_error = 0.0;     //!< [1] ‖s − s*‖ over the four corners, normalized image units (0 when absent)
   bool detector_ran = false;     //!< the landmark detector ran on this tick's image
   bool stopped_for_recognition = false;  //!< this tick starts a stop of the moving robot to recognize its target
