@@ -39,3 +39,7 @@ endforeach()
 vsnav_add_cli_test_executable(vsnav_spherical_cli_tests
   SOURCES spherical_cli_test.cpp
   LIBS nlohmann_json::nlohmann_json)
+# vsnav run with spherical features (issue #8 item 3): messages on bad settings of scenarios/target_behind_camera.yaml.
+vsnav_add_cli_test_executable(vsnav_spherical_run_cli_tests
+  SOURCES spherical_run_cli_test.cpp)
+target_compile_definitions(vsnav_spherical_run_cli_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")

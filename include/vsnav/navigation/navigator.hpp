@@ -12,7 +12,8 @@
 //                step 4), every tick whatever the behaviour; the obstacle touched first is the dangerous one
 //   behaviour    the behaviour machine decides (recognize, search, goal-driven, avoid, estimate, re-acquire,
 //                stop, failed, safe-stop)
-//   motion       the servo law, the avoidance (envelope following or potential field) blended by λ
+//   motion       the servo law (on image points, or on bearings with servo.features = spherical:
+//                spherical_goal_task.hpp), the avoidance (envelope following or potential field) blended by λ
 //                (eq. 2.12), the heading controller, the search turn; a last prediction on the command about
 //                to be sent takes away its forward speed if it would touch something within the emergency time.
 
