@@ -207,9 +207,8 @@ struct ThesisFrames {
     params = config.tracker.esm;
     std::vector<vsnav::sim::GroundTruth> ticks;
     vsnav::experiments::run_mission(scenario, 1, config,
-                                    [&](const vsnav::navigation::TickReport&, const vsnav::sim::GroundTruth& truth) {
-                                      ticks.push_back(truth);
-                                    });
+                                    [&](const vsnav::navigation::TickReport&, const vsnav::sim::GroundTruth& truth,
+                                        const vsnav::navigation::SensorFrame&) { ticks.push_back(truth); });
     const vsnav::sim::Simulation simulation(scenario, 1);
     const vsnav::navigation::MissionTarget target = vsnav::experiments::mission_target(simulation);
     reference = target.reference_image;

@@ -40,7 +40,7 @@ MissionRun run(FeatureModel features) {
   config.servo.features = features;
   MissionRun result;
   result.outcome = vsnav::experiments::run_mission(
-      scenario, 0, config, [&](const TickReport& tick, const vsnav::sim::GroundTruth&) {
+      scenario, 0, config, [&](const TickReport& tick, const vsnav::sim::GroundTruth&, const vsnav::navigation::SensorFrame&) {
         if (tick.target != TargetState::estimated || !tick.target_bearings) {
           return;
         }
