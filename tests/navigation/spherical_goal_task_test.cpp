@@ -161,6 +161,29 @@ TEST(VirtualBearings, FollowTheTruthAfterOdometryInFrontOfAndBehindTheCamera) {
   EXPECT_GT(behind, 10);  // the property covered the case it exists for
 }
 
+// The thesis method (unknown plane): d* measured from odometry while the poster is seen, then the same property.
+TEST(VirtualBearings, FollowTheTruthWithThePlaneDistanceMeasuredByOdometry) {
+  vsnav::testutil::Rng rng(23);
+  for (int trial = 0; trial < vsnav::testutil::property_cases(30); ++trial) {
+    SCOPED_TRACE(trial);
+    TargetMemory memory(scene::target());
+    Pose2 pose{uniform(rng, 1.5, 2.5), uniform(rng, -0.5, 0.5), uniform(rng, -0.2, 0.2)};
+    const double omega = uniform(rng, -0.05, 0.05);
+    for (int k = 0; k <= 20; ++k) {  // 0.6 m seen: longer than memory.min_baseline
+      memory.update(scene::exact_observation(pose), odom_T_cam(pose));
+      pose = vsnav::geometry::unicycle_motion(pose, 0.3, omega, 0.1);
+    }
+    ASSERT_TRUE(memory.plane_distance_measured());
+    const Pose2 now{uniform(rng, 0.5, 6.0), uniform(rng, -2.0, 2.0), uniform(rng, -3.14, 3.14)};
+    const TargetEstimate estimate = memory.update(scene::lost_observation(), odom_T_cam(now));
+    ASSERT_EQ(estimate.state, TargetState::estimated);
+    const std::array<Eigen::Vector3d, 4> truth = scene::cam_corners(now);
+    for (std::size_t i = 0; i < 4; ++i) {
+      EXPECT_LT(angle_between(estimate.bearings[i], truth[i]), 1e-6);  // [rad] exact homographies and odometry
+    }
+  }
+}
+
 TEST(VirtualBearings, TheTrackedViewGivesTheLiftedPixels) {
   TargetMemory memory(scene::target());
   const Pose2 seen{2.0, -0.1, 0.07};
