@@ -40,15 +40,18 @@ struct MissionRun {
   double min_clearance = 1e9;
 };
 
-MissionRun run_scenario(const vsnav::sim::Scenario& scenario, std::uint64_t seed = 1) {
+MissionRun run_with(const vsnav::sim::Scenario& scenario, std::uint64_t seed, const vsnav::navigation::NavigatorConfig& config) {
   MissionRun result;
-  result.outcome = run_mission(scenario, seed, vsnav::experiments::navigator_config_for(scenario),
-                               [&](const TickReport& report, const vsnav::sim::GroundTruth& truth) {
-                                 result.ticks.push_back(report);
-                                 result.ever_estimated |= report.target == TargetState::estimated;
-                                 result.min_clearance = std::min(result.min_clearance, truth.clearance);
-                               });
+  result.outcome = run_mission(scenario, seed, config, [&](const TickReport& report, const vsnav::sim::GroundTruth& truth) {
+    result.ticks.push_back(report);
+    result.ever_estimated |= report.target == TargetState::estimated;
+    result.min_clearance = std::min(result.min_clearance, truth.clearance);
+  });
   return result;
+}
+
+MissionRun run_scenario(const vsnav::sim::Scenario& scenario, std::uint64_t seed = 1) {
+  return run_with(scenario, seed, vsnav::experiments::navigator_config_for(scenario));
 }
 
 MissionRun run(const std::string& yaml, std::uint64_t seed = 1) {
@@ -58,15 +61,7 @@ MissionRun run(const std::string& yaml, std::uint64_t seed = 1) {
 // The same with one of `vsnav batch --method`'s methods.
 MissionRun run_method(const std::string& yaml, const std::string& method) {
   const vsnav::sim::Scenario scenario = vsnav::sim::parse_scenario(yaml, ".");
-  MissionRun result;
-  result.outcome = run_mission(scenario, 1,
-                               vsnav::navigation::with_method(vsnav::experiments::navigator_config_for(scenario), method),
-                               [&](const TickReport& report, const vsnav::sim::GroundTruth& truth) {
-                                 result.ticks.push_back(report);
-                                 result.ever_estimated |= report.target == TargetState::estimated;
-                                 result.min_clearance = std::min(result.min_clearance, truth.clearance);
-                               });
-  return result;
+  return run_with(scenario, 1, vsnav::navigation::with_method(vsnav::experiments::navigator_config_for(scenario), method));
 }
 
 // A box low enough for the camera to see over, on the straight way: going round it loses the poster.
