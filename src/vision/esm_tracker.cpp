@@ -20,6 +20,7 @@ namespace {
 constexpr float kOutside = std::numeric_limits<float>::quiet_NaN();
 constexpr int kMinSamplesFinest = 64;   // below this the 10 unknowns are poorly constrained
 constexpr int kMinSamplesCoarse = 100;  // a coarser level with fewer samples is dropped
+constexpr int kScaleLevels = 3;         // template levels beyond the image pyramid: posters down to 1/8 of their reference size
 constexpr Eigen::Index kBlockRows = 1024;  // Jacobian rows summed in float before the sum moves to double
 
 // Bilinear grey level of an 8-bit image at (x, y) [px], NaN outside [0, w−1) × [0, h−1).
@@ -76,11 +77,13 @@ inline std::optional<PixelSample> sample_with_gradient(const cv::Mat& image, dou
                        static_cast<float>(y));
 }
 
-// Pixel coordinates at pyramid level l from full-resolution ones: pixel k of level l covers full-resolution
-// pixels 2^l k … 2^l (k + 1) − 1, so x_l = (x + ½) 2^−l − ½.
+// Pixel coordinates at pyramid level l from full-resolution ones: cv::pyrDown centres its 5-tap Gaussian on
+// pixel 2k of the finer level for pixel k, so x_l = x 2^−l. (The exact convention matters once a template
+// level meets a different image level; within one level a shared offset would cancel.)
 Eigen::Matrix3d level_from_full(double scale) {
-  Eigen::Matrix3d S;
-  S << scale, 0.0, 0.5 * scale - 0.5, 0.0, scale, 0.5 * scale - 0.5, 0.0, 0.0, 1.0;
+  Eigen::Matrix3d S = Eigen::Matrix3d::Identity();
+  S(0, 0) = scale;
+  S(1, 1) = scale;
   return S;
 }
 
@@ -158,13 +161,16 @@ EsmTracker::EsmTracker(const cv::Mat& reference, const Quad& ref_corners,
       -centre.y() / norm_unit_px_, 0.0, 0.0, 1.0;
   ref_from_norm_ = norm_from_ref_.inverse();
 
+  // The template's pyramid goes kScaleLevels further than the current image's, for posters seen smaller than
+  // in the reference (a level is kept only while it has enough samples).
+  const int template_levels = params_.pyramid_levels + (params_.match_scale ? kScaleLevels : 0);
   std::vector<cv::Mat> ref_pyramid;
-  cv::buildPyramid(reference, ref_pyramid, params_.pyramid_levels - 1);
+  cv::buildPyramid(reference, ref_pyramid, template_levels - 1);
   std::vector<cv::Point2f> polygon;
   for (const Eigen::Vector2d& c : ref_corners_) {
     polygon.emplace_back(static_cast<float>(c.x()), static_cast<float>(c.y()));
   }
-  for (int l = 0; l < params_.pyramid_levels; ++l) {
+  for (int l = 0; l < template_levels; ++l) {
     Level level;
     level.scale = std::ldexp(1.0, -l);
     std::vector<float> u, v, value, grad_u, grad_v;
@@ -198,8 +204,8 @@ EsmTracker::EsmTracker(const cv::Mat& reference, const Quad& ref_corners,
         if (!at(k) || !at(k - 1) || !at(k + 1) || !at(k - cols) || !at(k + cols)) {
           continue;
         }
-        const double x = (x_of(i) + 0.5) * level.scale - 0.5;
-        const double y = (y_of(j) + 0.5) * level.scale - 0.5;
+        const double x = x_of(i) * level.scale;
+        const double y = y_of(j) * level.scale;
         const auto sample = sample_with_gradient(image, x, y);
         if (!sample) {
           continue;
@@ -262,9 +268,9 @@ void EsmTracker::warp_values(const Level& level, const cv::Mat& image, const Eig
   }
 }
 
-EsmTracker::Statistics EsmTracker::statistics(const Level& level, const cv::Mat& image,
+EsmTracker::Statistics EsmTracker::statistics(const Level& level, const cv::Mat& image, double image_scale,
                                               const Eigen::Matrix3d& cur_H_norm) {
-  warp_values(level, image, level_from_full(level.scale) * cur_H_norm);
+  warp_values(level, image, level_from_full(image_scale) * cur_H_norm);
   double sw = 0.0, sww = 0.0, st = 0.0, stt = 0.0, swt = 0.0;
   int n = 0;
   for (Eigen::Index s = 0; s < level.value.size(); ++s) {
@@ -327,9 +333,9 @@ void EsmTracker::sample_current(const Level& level, const cv::Mat& image, const 
   }
 }
 
-EsmTracker::LevelOutcome EsmTracker::refine_on_level(const Level& level, const cv::Mat& image,
+EsmTracker::LevelOutcome EsmTracker::refine_on_level(const Level& level, const cv::Mat& image, double image_scale,
                                                       Eigen::Matrix3d& cur_H_norm, double& gain, double& bias) {
-  const Eigen::Matrix3d S = level_from_full(level.scale);
+  const Eigen::Matrix3d S = level_from_full(image_scale);
   const auto n = static_cast<Eigen::Index>(level.size());
   const int unknowns = params_.estimate_gain_bias ? 10 : 8;
   // Template corners in normalized coordinates, to measure how far each increment moves the poster.
@@ -456,25 +462,45 @@ EsmResult EsmTracker::track(const cv::Mat& current, const Eigen::Matrix3d& cur_H
   if (!cur_H_ref_guess.allFinite()) {
     throw InputError("the initial homography has a non-finite entry");
   }
-  const int levels = static_cast<int>(levels_.size());
-  cv::buildPyramid(current, pyramid_, levels - 1);
+  // Which template level meets which image level: the poster's scale in the frame (from the guess) picks the
+  // template level whose resolution matches the image's, 2^−offset ≈ scale. A template sharper than the image
+  // would make ESM's mean gradient wrong (linear, slow convergence) and oversample the image.
+  const int template_levels = static_cast<int>(levels_.size());
+  int offset = 0;
+  if (params_.match_scale) {
+    const auto seen = map_quad(cur_H_ref_guess, ref_corners_);
+    const double area_ratio = seen ? std::abs(signed_area(*seen)) / std::abs(signed_area(ref_corners_)) : 1.0;
+    if (area_ratio > 0.0 && std::isfinite(area_ratio)) {
+      offset = std::clamp(static_cast<int>(std::lround(-0.5 * std::log2(area_ratio))), 0, template_levels - 1);
+    }
+  }
+  // Passes from the coarsest image level down to full resolution, each while its template level exists.
+  const int image_levels = std::min(params_.pyramid_levels, template_levels - offset);
+  cv::buildPyramid(current, pyramid_, image_levels - 1);
   EsmResult result;
+  result.template_level = offset;
   Eigen::Matrix3d cur_H_norm = cur_H_ref_guess * ref_from_norm_;
+  const auto image_scale = [](int image_level) { return std::ldexp(1.0, -image_level); };
+  const auto template_level = [&](int image_level) -> const Level& {
+    return levels_[static_cast<std::size_t>(image_level + offset)];
+  };
 
   // Illumination start: match the mean and spread of the warped image to the template's at the coarsest
   // level, so that a large gain change does not masquerade as motion.
   double gain = 1.0;
   double bias = 0.0;
+  const int coarsest = image_levels - 1;
   if (params_.estimate_gain_bias) {
-    const Statistics start = statistics(levels_.back(), pyramid_.back(), cur_H_norm);
+    const Statistics start = statistics(template_level(coarsest), pyramid_[static_cast<std::size_t>(coarsest)],
+                                        image_scale(coarsest), cur_H_norm);
     if (start.visible > 1 && start.std_template > 0.0 && start.std_warped > 0.0) {
       gain = start.std_warped / start.std_template;
       bias = start.mean_warped - gain * start.mean_template;
     }
   }
-  for (int l = levels - 1; l >= 0; --l) {
-    const auto index = static_cast<std::size_t>(l);
-    const LevelOutcome outcome = refine_on_level(levels_[index], pyramid_[index], cur_H_norm, gain, bias);
+  for (int l = coarsest; l >= 0; --l) {
+    const LevelOutcome outcome = refine_on_level(template_level(l), pyramid_[static_cast<std::size_t>(l)],
+                                                 image_scale(l), cur_H_norm, gain, bias);
     result.iterations += outcome.iterations;
     if (!outcome.finite) {
       result.cur_H_ref = cur_H_ref_guess;
@@ -486,9 +512,9 @@ EsmResult EsmTracker::track(const cv::Mat& current, const Eigen::Matrix3d& cur_H
   result.cur_H_ref = cur_H_ref;
   result.gain = gain;
   result.bias = bias;
-  const Statistics health = statistics(levels_.front(), pyramid_.front(), cur_H_norm);
+  const Statistics health = statistics(template_level(0), pyramid_.front(), 1.0, cur_H_norm);
   result.zncc = health.zncc;
-  result.visible_fraction = static_cast<double>(health.visible) / static_cast<double>(levels_.front().size());
+  result.visible_fraction = static_cast<double>(health.visible) / static_cast<double>(template_level(0).size());
   const bool healthy = health.zncc >= params_.min_zncc && result.visible_fraction >= params_.min_visible_fraction &&
                        cur_H_ref.allFinite() && is_plausible_poster_image(cur_H_ref, ref_corners_);
   result.status = healthy ? TrackStatus::tracked : TrackStatus::lost;

@@ -25,12 +25,15 @@ namespace vsnav::vision {
 
 struct EsmParams {
   int pyramid_levels = 3;          //!< [1] Gaussian pyramid levels, 1 (full resolution only) … 6
-  int sampling_step = 2;           //!< [px] template grid step at full resolution, 1 … 16
+  int sampling_step = 2;           //!< [px] template grid step in reference pixels (with match_scale, within √2 of
+                                   //!< that in the current image's pixels), 1 … 16
   int max_iterations = 30;         //!< [1] ESM iterations per pyramid level, ≥ 1
   double convergence_px = 0.005;   //!< [px] stop a level when no template corner moves more than this, > 0
   bool estimate_gain_bias = true;  //!< estimate the affine illumination change a T + b jointly
   double min_zncc = 0.7;           //!< [1] ZNCC of warped image and template below this → lost, in [−1, 1]
   double min_visible_fraction = 0.25;  //!< [1] fraction of the template inside the image below this → lost, (0, 1]
+  bool match_scale = true;  //!< match the template's pyramid level to the poster's scale in the frame: a poster seen
+                            //!< at half its reference size is tracked with the half-resolution template
   double robust_cutoff = 0.0;  //!< [σ] Tukey biweight cut-off in robust standard deviations of the residuals (4.685
                                //!< is Tukey's 95 %-efficiency value); 0: plain least squares. 0 or ≥ 1
 
@@ -51,6 +54,8 @@ struct EsmResult {
   double gain = 1.0;              //!< [1] a of the illumination model Ĩ ≈ a T + b
   double bias = 0.0;              //!< [grey level] b of the illumination model
   int iterations = 0;             //!< [1] ESM iterations over all levels
+  int template_level = 0;         //!< [1] the template pyramid level matched with the full-resolution image
+                                  //!< (the poster's scale in the frame picks it, see EsmParams::match_scale)
 };
 
 /// State: the template's pyramid and every quantity that depends only on it (sample positions, grey levels,
@@ -93,8 +98,10 @@ class EsmTracker {
     double mean_warped = 0.0, std_warped = 0.0, mean_template = 0.0, std_template = 0.0, zncc = 0.0;
   };
 
-  LevelOutcome refine_on_level(const Level& level, const cv::Mat& image, Eigen::Matrix3d& cur_H_norm, double& gain,
-                               double& bias);
+  // ESM iterations of one pass: the samples of the template level `level` on the image level `image` (image_scale:
+  // its pixels per full-resolution pixel).
+  LevelOutcome refine_on_level(const Level& level, const cv::Mat& image, double image_scale, Eigen::Matrix3d& cur_H_norm,
+                               double& gain, double& bias);
   // The warp of every sample of `level` (x_, y_, inv_z_) and the image's grey level and gradient there
   // (value_, image_dx_, image_dy_; mask_ 0 where masked).
   void sample_current(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& level_H_norm);
@@ -102,7 +109,7 @@ class EsmTracker {
   void reweight(Eigen::Ref<Eigen::Matrix<float, Eigen::Dynamic, 10>> J, Eigen::Ref<Eigen::VectorXf> r);
   // Ĩ at every sample of `level` (NaN outside the image), into warped_: the health check's bilinear values.
   void warp_values(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& level_H_norm);
-  Statistics statistics(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& cur_H_norm);
+  Statistics statistics(const Level& level, const cv::Mat& image, double image_scale, const Eigen::Matrix3d& cur_H_norm);
 
   EsmParams params_;
   Quad ref_corners_;
