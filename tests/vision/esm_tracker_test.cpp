@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "support/random.hpp"
+#include "vision/previous_esm_tracker.hpp"
 #include "vsnav/vision/synthetic_views.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/homography.hpp"
@@ -126,6 +127,57 @@ TEST_F(EsmTrackerTest, TracksANoisyApproachToATenthOfAPixelAtP95) {
   std::sort(errors.begin(), errors.end());
   const double p95 = errors[static_cast<std::size_t>(0.95 * static_cast<double>(errors.size() - 1))];
   EXPECT_LE(p95, 0.1);  // the issue's target for σ = 2 grey levels
+}
+
+// The tracker before issue #7's speed work is the oracle: on the same noisy approach, from the same guesses,
+// the optimised one converges in fewer iterations, under the issue's 0.1 px, and within twice the previous
+// worst-frame error: matching the template's scale meets a half-size poster with a quarter of the samples
+// (noise-limited error × √4 at most; 0.056 px against 0.035 px here).
+TEST_F(EsmTrackerTest, IsAsAccurateAsThePreviousTrackerInFewerIterations) {
+  EsmTracker tracker(reference_, ref_corners_);
+  testutil::PreviousEsmTracker previous(reference_, ref_corners_);
+  double worst = 0.0;
+  double worst_previous = 0.0;
+  int iterations = 0;
+  int iterations_previous = 0;
+  Eigen::Matrix3d last_truth = view_change(0.45, 0.05, 1e-4, 0.0, -30.0, 10.0);
+  for (int frame = 0; frame <= 12; ++frame) {
+    const double progress = frame / 12.0;
+    const Eigen::Matrix3d truth = view_change(0.45 + 0.6 * progress, 0.05 * (1 - progress), 1e-4 * (1 - progress), 0.0,
+                                              -30.0 * (1 - progress), 10.0);
+    const cv::Mat current = view(truth, 2.0, static_cast<std::uint64_t>(frame) + 40);
+    const EsmResult ours = tracker.track(current, last_truth);
+    const EsmResult theirs = previous.track(current, last_truth);
+    ASSERT_EQ(ours.status, TrackStatus::tracked) << "frame " << frame;
+    ASSERT_EQ(theirs.status, TrackStatus::tracked) << "frame " << frame;
+    worst = std::max(worst, corner_error(ours.cur_H_ref, truth));
+    worst_previous = std::max(worst_previous, corner_error(theirs.cur_H_ref, truth));
+    iterations += ours.iterations;
+    iterations_previous += theirs.iterations;
+    last_truth = truth;
+  }
+  EXPECT_LE(worst, 2.0 * worst_previous);
+  EXPECT_LT(worst, 0.1);
+  EXPECT_LT(iterations, 0.8 * iterations_previous);
+}
+
+TEST_F(EsmTrackerTest, APosterSeenAtHalfItsReferenceSizeMeetsTheHalfResolutionTemplate) {
+  Rng rng(5);
+  const Eigen::Matrix3d half = view_change(0.5, 0.05, 1e-4, 0.0, 5.0, -5.0);
+  const Eigen::Matrix3d near_reference = view_change(0.9, 0.05, 1e-4, 0.0, 5.0, -5.0);
+  EsmTracker tracker(reference_, ref_corners_);
+  const EsmResult at_half = tracker.track(view(half, 2.0), perturbed(half, 3.0, rng));
+  EXPECT_EQ(at_half.status, TrackStatus::tracked);
+  EXPECT_EQ(at_half.template_level, 1);
+  EXPECT_LT(corner_error(at_half.cur_H_ref, half), 0.1);
+  const EsmResult near = tracker.track(view(near_reference, 2.0), perturbed(near_reference, 3.0, rng));
+  EXPECT_EQ(near.template_level, 0);
+  EXPECT_LT(corner_error(near.cur_H_ref, near_reference), 0.1);
+  // Without matching, the full-resolution template meets the half-size poster, as before.
+  EsmTracker unmatched(reference_, ref_corners_, EsmParams{.match_scale = false});
+  const EsmResult full = unmatched.track(view(half, 2.0), perturbed(half, 3.0, rng));
+  EXPECT_EQ(full.template_level, 0);
+  EXPECT_LT(corner_error(full.cur_H_ref, half), 0.1);
 }
 
 TEST_F(EsmTrackerTest, EstimatesGainAndBiasOfAnIlluminationChange) {
