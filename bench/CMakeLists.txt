@@ -12,7 +12,7 @@ target_link_libraries(vsnav_laser_bench PRIVATE vsnav::laser opencv_core opencv_
 vsnav_warnings(vsnav_laser_bench)
 
 # The renderer's baseline is the previous renderer the tests keep as their oracle (tests/sim).
-add_executable(vsnav_sim_bench sim_bench.cpp "${PROJECT_SOURCE_DIR}/tests/sim/previous_renderer.cpp")
+add_executable(vsnav_sim_bench sim_bench.cpp "${PROJECT_SOURCE_DIR}/tests/sim/reference_renderer.cpp")
 target_include_directories(vsnav_sim_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 target_link_libraries(vsnav_sim_bench PRIVATE vsnav::sim opencv_core opencv_imgproc benchmark::benchmark)
 vsnav_warnings(vsnav_sim_bench)

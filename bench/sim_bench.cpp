@@ -1,9 +1,8 @@
 // Hot paths of the simulator, each beside a named baseline measured in the same run:
 //   CameraRenderer::render (640 × 480, a poster, two obstacles)
-//       vs  the renderer before issue #7's speed work (tests/sim/previous_renderer: the same images)
-//       vs  a naive per-pixel 3-D ray caster of the same scene (every pixel against every surface)
+//       vs  the plain per-pixel reference ray caster of tests/sim/reference_renderer (the same images)
 //       vs  cv::warpPerspective of the poster alone into the image (what the poster costs by the textbook way)
-//   CameraRenderer::render near the poster (a third of the image is poster)  vs  the same previous renderer
+//   CameraRenderer::render near the poster (a third of the image is poster)  vs  the same reference
 //   apply_camera_effects (blur, gain, noise)  vs  the same with cv::RNG noise through a float image
 //   LaserRayCaster::cast (682 beams, 20 wall segments and two obstacles)
 //       vs  brute force: every beam against every segment and obstacle
@@ -19,7 +18,7 @@
 #include <vector>
 
 #include "ratio_reporter.hpp"
-#include "sim/previous_renderer.hpp"
+#include "sim/reference_renderer.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/sim/camera_renderer.hpp"
 #include "vsnav/sim/laser_simulator.hpp"
@@ -69,19 +68,20 @@ void render_frames(benchmark::State& state, const LevelCameraPose& viewpoint) {
   }
 }
 
-// Each view by the renderer and by the renderer before issue #7's speed work (the tests' oracle, same images).
+// Each view by the renderer and by the plain per-pixel reference ray caster (the tests' oracle: the same
+// images, one 3-D ray per pixel against every surface, shaded by the same point functions).
 void BM_RenderCamera(benchmark::State& state) { render_frames<CameraRenderer>(state, kViewpoint); }
 BENCHMARK(BM_RenderCamera)->Unit(benchmark::kMillisecond);
-void BM_RenderCamera_Baseline_PreviousRenderer(benchmark::State& state) {
-  render_frames<vsnav::testutil::PreviousCameraRenderer>(state, kViewpoint);
+void BM_RenderCamera_Baseline_ReferenceRayCaster(benchmark::State& state) {
+  render_frames<vsnav::testutil::ReferenceRenderer>(state, kViewpoint);
 }
-BENCHMARK(BM_RenderCamera_Baseline_PreviousRenderer)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderCamera_Baseline_ReferenceRayCaster)->Unit(benchmark::kMillisecond);
 void BM_RenderCameraNearPoster(benchmark::State& state) { render_frames<CameraRenderer>(state, kNearPosterViewpoint); }
 BENCHMARK(BM_RenderCameraNearPoster)->Unit(benchmark::kMillisecond);
-void BM_RenderCameraNearPoster_Baseline_PreviousRenderer(benchmark::State& state) {
-  render_frames<vsnav::testutil::PreviousCameraRenderer>(state, kNearPosterViewpoint);
+void BM_RenderCameraNearPoster_Baseline_ReferenceRayCaster(benchmark::State& state) {
+  render_frames<vsnav::testutil::ReferenceRenderer>(state, kNearPosterViewpoint);
 }
-BENCHMARK(BM_RenderCameraNearPoster_Baseline_PreviousRenderer)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderCameraNearPoster_Baseline_ReferenceRayCaster)->Unit(benchmark::kMillisecond);
 
 // A frame's sensor effects while turning at 0.5 rad/s: motion blur, exposure, Gaussian noise of σ = 2; now
 // and with the textbook noise (cv::RNG normal deviates into a float image, added, converted back: the
@@ -115,71 +115,6 @@ void BM_CameraEffects_Baseline_CvRngNoise(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_CameraEffects_Baseline_CvRngNoise)->Unit(benchmark::kMillisecond);
-
-// Every pixel's 3-D ray against every wall rectangle, the poster and every obstacle; the nearest hit wins.
-// Flat shading except the poster, which is sampled bilinearly: less than the renderer draws.
-void BM_RenderCamera_Baseline_NaivePerPixelRayCaster(benchmark::State& state) {
-  const World world = render_world();
-  const auto walls = world.wall_segments();
-  const Poster& poster = world.posters[0];
-  const auto corners = poster.corners();
-  cv::Mat texture;
-  poster.texture.convertTo(texture, CV_32F);
-  const Eigen::Isometry3d world_T_optical = kViewpoint.world_T_optical();
-  const Eigen::Vector3d eye = world_T_optical.translation();
-  cv::Mat image(480, 640, CV_8U);
-  for (auto _ : state) {
-    for (int v = 0; v < 480; ++v) {
-      for (int u = 0; u < 640; ++u) {
-        const Eigen::Vector3d ray = world_T_optical.linear() * kCamera.unproject({double(u), double(v)});
-        const Eigen::Vector2d origin = eye.head<2>();
-        const Eigen::Vector2d direction = ray.head<2>();
-        double nearest = kInf;
-        double grey = ray.z() < 0.0 ? 90.0 : 200.0;  // floor or ceiling
-        const double t_floor = ray.z() < 0.0 ? -eye.z() / ray.z() : (world.wall_height - eye.z()) / ray.z();
-        nearest = t_floor;
-        for (const auto& wall : walls) {
-          const auto hit = intersect_ray_segment(origin, direction, wall.a, wall.b);
-          const double z = hit ? eye.z() + hit->t * ray.z() : -1.0;
-          if (hit && hit->t < nearest && z >= 0.0 && z <= world.wall_height) {
-            nearest = hit->t;
-            grey = 170.0;
-          }
-        }
-        const auto poster_hit = intersect_ray_segment(origin, direction, corners[3].head<2>(), corners[2].head<2>());
-        if (poster_hit && poster_hit->t <= nearest + 1e-6) {
-          const double z = eye.z() + poster_hit->t * ray.z();
-          const double t = (corners[0].z() - z) / poster.height;
-          if (t >= 0.0 && t <= 1.0) {
-            const double x = poster_hit->s * (texture.cols - 1);
-            const double y = t * (texture.rows - 1);
-            const int x0 = std::min(int(x), texture.cols - 2);
-            const int y0 = std::min(int(y), texture.rows - 2);
-            const double fx = x - x0;
-            const double fy = y - y0;
-            const float* r0 = texture.ptr<float>(y0);
-            const float* r1 = texture.ptr<float>(y0 + 1);
-            grey = (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
-            nearest = poster_hit->t;
-          }
-        }
-        for (const Obstacle& obstacle : world.obstacles) {
-          const auto interval = intersect_ray_obstacle(origin, direction, obstacle);
-          if (interval && interval->t_enter > 0.0 && interval->t_enter < nearest) {
-            const double z = eye.z() + interval->t_enter * ray.z();
-            if (z >= 0.0 && z <= obstacle_height(obstacle)) {
-              nearest = interval->t_enter;
-              grey = 120.0;
-            }
-          }
-        }
-        image.at<std::uint8_t>(v, u) = static_cast<std::uint8_t>(grey);
-      }
-    }
-    benchmark::DoNotOptimize(image.data);
-  }
-}
-BENCHMARK(BM_RenderCamera_Baseline_NaivePerPixelRayCaster)->Unit(benchmark::kMillisecond);
 
 // Only the poster, warped into the image by its pixel homography with OpenCV's bilinear warp.
 void BM_RenderCamera_Baseline_WarpPerspectivePosterOnly(benchmark::State& state) {

@@ -6,7 +6,7 @@ vsnav_add_test_executable(vsnav_sim_tests
     camera_renderer_test.cpp
     camera_renderer_equivalence_test.cpp
     pixel_noise_test.cpp
-    previous_renderer.cpp
+    reference_renderer.cpp
     laser_simulator_test.cpp
     unicycle_motion_test.cpp
     odometry_model_test.cpp

@@ -1,16 +1,19 @@
-// The optimised renderer draws the same images as the renderer it replaced (tests/sim/previous_renderer.*,
-// kept verbatim): on a few poses of the thesis room and of a cluttered room, every pixel within 1 grey level,
-// except where a silhouette edge crosses the pixel and float rounding may move it to the other side.
+// The renderer draws what a plain per-pixel ray caster of the same scene draws (tests/sim/reference_renderer.*:
+// one ray per pixel, SceneShading's point functions): on poses of the thesis room and of a cluttered room,
+// every pixel within 1 grey level, except on silhouettes, where the renderer blends surfaces by the fraction
+// of the pixel they cover (poster edges, the lines where walls meet floor and ceiling) and the reference
+// shows whichever surface the pixel's centre sees.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
-#include "sim/previous_renderer.hpp"
+#include "sim/reference_renderer.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/sim/camera_renderer.hpp"
 #include "vsnav/sim/procedural_texture.hpp"
@@ -24,34 +27,49 @@ using vsnav::geometry::Pose2;
 using vsnav::sim::CameraRenderer;
 using vsnav::sim::LevelCameraPose;
 using vsnav::sim::World;
-using vsnav::testutil::PreviousCameraRenderer;
+using vsnav::testutil::ReferenceRenderer;
+using vsnav::testutil::ReferenceView;
 
 const PinholeCamera kCamera = PinholeCamera::from_horizontal_fov(640, 480, deg_to_rad(60.0));
 
-// Pixels whose 3 × 3 neighbourhood spans more than this are on an edge of the drawing.
-constexpr double kEdgeContrast = 24.0;  // [grey]
-
 struct Comparison {
-  int beyond_one = 0;           // pixels differing by more than 1 grey level
-  int beyond_one_off_edge = 0;  // ... of which not on an edge of the previous image
-  double largest = 0.0;         // [grey]
+  int off_silhouette = 0;         // pixels whose 3 × 3 neighbourhood sees one surface only
+  int beyond_one_off_silhouette = 0;  // ... of which differ by more than 1 grey level
+  double largest_off_silhouette = 0.0;  // [grey]
+  std::string first_differences;        // where, for the failure message
 };
 
-Comparison compare(const cv::Mat& previous, const cv::Mat& optimised) {
-  cv::Mat difference;
-  cv::absdiff(previous, optimised, difference);
-  cv::Mat dilated;
-  cv::Mat eroded;
-  cv::dilate(previous, dilated, cv::Mat());
-  cv::erode(previous, eroded, cv::Mat());
+// A pixel is on a silhouette when a pixel of its 3 × 3 neighbourhood (also beyond the image border) sees
+// another surface.
+bool on_silhouette(const ReferenceView& reference, int u, int v) {
+  const int id = reference.surface_at(u, v);
+  for (int dv = -1; dv <= 1; ++dv) {
+    for (int du = -1; du <= 1; ++du) {
+      if (reference.surface_at(u + du, v + dv) != id) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+Comparison compare(const ReferenceView& reference, const cv::Mat& rendered) {
   Comparison result;
-  cv::minMaxLoc(difference, nullptr, &result.largest);
-  for (int v = 0; v < difference.rows; ++v) {
-    for (int u = 0; u < difference.cols; ++u) {
-      if (difference.at<std::uint8_t>(v, u) > 1) {
-        ++result.beyond_one;
-        if (dilated.at<std::uint8_t>(v, u) - eroded.at<std::uint8_t>(v, u) <= kEdgeContrast) {
-          ++result.beyond_one_off_edge;
+  for (int v = 0; v < rendered.rows; ++v) {
+    for (int u = 0; u < rendered.cols; ++u) {
+      if (on_silhouette(reference, u, v)) {
+        continue;
+      }
+      ++result.off_silhouette;
+      const double difference =
+          std::abs(static_cast<double>(reference.grey.at<std::uint8_t>(v, u)) - rendered.at<std::uint8_t>(v, u));
+      result.largest_off_silhouette = std::max(result.largest_off_silhouette, difference);
+      if (difference > 1.0) {
+        if (++result.beyond_one_off_silhouette <= 5) {
+          result.first_differences += " (u " + std::to_string(u) + ", v " + std::to_string(v) + "): " +
+                                      std::to_string(reference.grey.at<std::uint8_t>(v, u)) + " vs " +
+                                      std::to_string(rendered.at<std::uint8_t>(v, u)) + " on surface " +
+                                      std::to_string(reference.surface_at(u, v)) + ";";
         }
       }
     }
@@ -60,24 +78,25 @@ Comparison compare(const cv::Mat& previous, const cv::Mat& optimised) {
 }
 
 void expect_same_images(const World& world, const std::vector<LevelCameraPose>& poses) {
-  const CameraRenderer optimised(world, kCamera);
-  const PreviousCameraRenderer previous(world, kCamera);
+  const CameraRenderer renderer(world, kCamera);
+  const ReferenceRenderer reference(world, kCamera);
   cv::Mat reused;  // one buffer across frames, as the simulation renders
   for (const LevelCameraPose& pose : poses) {
     SCOPED_TRACE("pose x " + std::to_string(pose.world_T_camera.x) + " y " + std::to_string(pose.world_T_camera.y) +
                  " theta " + std::to_string(pose.world_T_camera.theta));
-    const cv::Mat expected = previous.render(pose);
-    optimised.render(pose, reused);
-    ASSERT_EQ(reused.size(), expected.size());
+    const ReferenceView expected = reference.render_view(pose);
+    renderer.render(pose, reused);
+    ASSERT_EQ(reused.size(), expected.grey.size());
     ASSERT_EQ(reused.type(), CV_8UC1);
     const Comparison result = compare(expected, reused);
-    EXPECT_EQ(result.beyond_one_off_edge, 0) << "largest difference " << result.largest;
-    // Silhouette pixels that flip: a few per edge at most, far below 0.1 % of the image.
-    EXPECT_LE(result.beyond_one, static_cast<int>(0.001 * expected.total())) << "largest " << result.largest;
+    EXPECT_EQ(result.beyond_one_off_silhouette, 0) << "largest difference " << result.largest_off_silhouette
+                                                 << ", reference vs renderer at" << result.first_differences;
+    // Silhouettes are lines: most of the image is compared.
+    EXPECT_GT(result.off_silhouette, static_cast<int>(0.9 * expected.grey.total()));
   }
 }
 
-TEST(CameraRendererEquivalence, DrawsTheThesisRoomAsThePreviousRendererDid) {
+TEST(CameraRendererEquivalence, DrawsTheThesisRoomAsAPerPixelRayCasterDoes) {
   const World world =
       vsnav::sim::load_scenario(std::filesystem::path(VSNAV_SCENARIOS_DIR) / "thesis_experiment.yaml").world;
   expect_same_images(world, {
@@ -90,7 +109,7 @@ TEST(CameraRendererEquivalence, DrawsTheThesisRoomAsThePreviousRendererDid) {
                             });
 }
 
-TEST(CameraRendererEquivalence, DrawsACylinderABoxAndTwoPostersAsThePreviousRendererDid) {
+TEST(CameraRendererEquivalence, DrawsACylinderABoxAndTwoPostersAsAPerPixelRayCasterDoes) {
   World world;
   world.walls = {{{-1.0, -3.0}, {9.0, -3.0}, {9.0, 3.0}, {-1.0, 3.0}, {-1.0, -3.0}}};
   vsnav::sim::Poster goal;
