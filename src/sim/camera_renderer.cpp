@@ -133,6 +133,7 @@ struct CameraRenderer::ColumnScratch {
   std::vector<std::uint8_t> painted;
   std::vector<Candidate> candidates;
   std::vector<float> greys;  // [grey] a run of rows shaded before rounding, so that the rounding vectorizes
+  std::vector<float> wall_texels;  // [grey] the column of the wall strip at the hit, shaded, one per texel of height
 };
 
 // One image column: its ray on the floor plan, origin at the optical centre, scaled so that the ray
@@ -194,6 +195,7 @@ void CameraRenderer::render(const LevelCameraPose& pose, cv::Mat& image) const {
   columns.create(width, height, CV_8U);
   scratch.painted.resize(height);
   scratch.greys.resize(height);
+  scratch.wall_texels.resize(static_cast<std::size_t>(shading_.wall_strip().cols));
   const double heading = pose.world_T_camera.theta;
   const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
   const Eigen::Vector2d right(std::sin(heading), -std::cos(heading));
@@ -365,13 +367,25 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
   const double texel_at_row0 = (wall_height - camera_height - k.vc * wall_depth / k.fv) / texel_size;
   const double texel_per_row = wall_depth / (k.fv * texel_size);
   const int texel_last = wall_strip.cols - 2;
+  const auto texel_at = [&](int v) {
+    return std::min(std::max(texel_at_row0 + v * texel_per_row, 0.0), static_cast<double>(texel_last));
+  };
+  // The bilinear lookup is separable: the two strip rows are blended (and shaded) once for the texels the
+  // column's rows reach, in a loop the compiler vectorizes; each row then interpolates that one column.
+  const int wall_rows_first = std::clamp(std::min(wall_first, static_cast<int>(std::lround(wall_top))), 0, rows - 1);
+  const int wall_rows_last = std::clamp(std::max(wall_last, static_cast<int>(std::lround(wall_bottom))), 0, rows - 1);
+  const int blend_first = static_cast<int>(texel_at(wall_rows_first));
+  const int blend_last = static_cast<int>(texel_at(wall_rows_last)) + 1;
+  float* blended = scratch.wall_texels.data();
+  const float shade = wall->shade;
+  for (int i = blend_first; i <= blend_last; ++i) {
+    blended[i] = shade * (strip0[i] + strip_weight * (strip1[i] - strip0[i]));
+  }
   const auto wall_grey = [&](int v) {
-    const double texel = std::min(std::max(texel_at_row0 + v * texel_per_row, 0.0), static_cast<double>(texel_last));
+    const double texel = texel_at(v);
     const int i = static_cast<int>(texel);
     const float f = static_cast<float>(texel - i);
-    const float a = strip0[i] + f * (strip0[i + 1] - strip0[i]);
-    const float b = strip1[i] + f * (strip1[i + 1] - strip1[i]);
-    return wall->shade * (a + strip_weight * (b - a));
+    return blended[i] + f * (blended[i + 1] - blended[i]);
   };
   fill_rows(wall_first, wall_last, wall_grey);
   // The rows that hold the wall's top and bottom edges: blended by the fraction of the pixel the wall covers,
