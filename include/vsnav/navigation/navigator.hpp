@@ -4,9 +4,9 @@
 // everything it used. It knows nothing about where frames come from (simulator, ROS node, log replay).
 //
 // One tick:
-//   perception   motion estimate (odometry) · obstacle model of the latest scan (THESIS §4) · the poster
-//                tracked by the landmark tracker (detector → ESM), which runs while the target is visible or
-//                estimated inside the image, and while it was never seen
+//   perception   motion estimate (wheel or stereo visual odometry) · obstacle model of the latest scan
+//                (THESIS §4) · the poster tracked by the landmark tracker (detector → ESM), which runs while
+//                the target is visible or estimated inside the image, and while it was never seen
 //   estimation   the target memory: the tracked target, or the virtual one while lost (THESIS §7)
 //   prediction   the goal task's controller is simulated over the horizon against every obstacle (THESIS §4
 //                step 4), every tick whatever the behaviour; the obstacle touched first is the dangerous one
