@@ -30,6 +30,7 @@ vsnav_add_module(vision
     vision/surf.cpp
     vision/freak.cpp
     vision/feature_matcher.cpp
+    vision/far_poster_search.cpp
     vision/landmark_detector.cpp
     vision/landmark_tracker.cpp
     vision/image_io.cpp
@@ -94,6 +95,7 @@ vsnav_add_module(navigation
     navigation/behavior_machine.cpp
     navigation/navigator_config.cpp
     navigation/navigation_method.cpp
+    navigation/spherical_goal_task.cpp
     navigation/navigator.cpp
   DEPENDS geometry vision laser control
   PRIVATE_LIBS yaml-cpp)
@@ -107,7 +109,9 @@ vsnav_add_module(sim
     sim/unicycle_motion.cpp
     sim/odometry_model.cpp
     sim/procedural_texture.cpp
+    sim/scene_shading.cpp
     sim/camera_renderer.cpp
+    sim/pixel_noise.cpp
     sim/yaml_fields.cpp
     sim/scenario.cpp
     sim/scenario_writer.cpp

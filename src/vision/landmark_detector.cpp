@@ -1,11 +1,14 @@
 #include "vsnav/vision/landmark_detector.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <string>
 
 #include "vsnav/error.hpp"
+#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::vision {
 namespace {
@@ -33,10 +36,10 @@ void DetectorParams::validate() const {
     throw ConfigError("detector.reference_scales", "must list at least one scale in (0, 1]");
   }
   for (const double s : reference_scales) {
-    if (!(s > 0.0 && s <= 1.0)) {
-      throw ConfigError("detector.reference_scales", "every scale must lie in (0, 1] (got " + std::to_string(s) + ")");
-    }
+    require_in(s, 0.0, 1.0, "detector", "reference_scales", /*lo_open=*/true);
   }
+  require_positive(esm_min_level_size_px, "detector", "esm_min_level_size_px", "px");
+  far_search.validate();
   if (reference_features_per_scale < 10) {
     throw ConfigError("detector.reference_features_per_scale",
                       "must be ≥ 10 (got " + std::to_string(reference_features_per_scale) + ")");
@@ -96,21 +99,41 @@ LandmarkDetector::LandmarkDetector(const cv::Mat& reference, const Quad& ref_cor
   cv::vconcat(rows, model.descriptors);
   matcher_ = std::make_unique<FeatureMatcher>(model, params_.matching);
   if (params_.refine_with_esm) {
-    esm_.emplace(reference, ref_corners_, params_.esm);
+    for (int levels = 1; levels <= params_.esm.pyramid_levels; ++levels) {
+      EsmParams esm = params_.esm;
+      esm.pyramid_levels = levels;
+      esm_by_levels_.emplace_back(reference, ref_corners_, esm);
+    }
+    if (params_.far_search.enabled) {
+      far_search_.emplace(reference, ref_corners_, params_.far_search);
+    }
   }
 }
 
-std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame) {
-  if (frame.empty() || frame.type() != CV_8UC1) {
-    throw InputError("the frame must be a non-empty 8-bit grey image");
+EsmTracker& LandmarkDetector::refinement_for(const Eigen::Matrix3d& cur_H_ref) {
+  // Level l shows the poster 2^−l times its full-resolution size; keep the levels where it is still
+  // esm_min_level_size_px across.
+  const double size_px = std::sqrt(std::abs(signed_area(*map_quad(cur_H_ref, ref_corners_))));
+  const double levels_fitting = 1.0 + std::floor(std::log2(size_px / params_.esm_min_level_size_px));
+  const int levels = std::clamp(static_cast<int>(levels_fitting), 1, static_cast<int>(esm_by_levels_.size()));
+  return esm_by_levels_[static_cast<std::size_t>(levels - 1)];
+}
+
+std::optional<EsmResult> LandmarkDetector::refine(const cv::Mat& frame, const Eigen::Matrix3d& cur_H_ref_guess) {
+  const EsmResult refined = refinement_for(cur_H_ref_guess).track(frame, cur_H_ref_guess);
+  if (refined.status != TrackStatus::tracked || !is_plausible_poster_image(refined.cur_H_ref, ref_corners_)) {
+    return std::nullopt;
   }
+  return refined;
+}
+
+bool LandmarkDetector::detect_by_features(const cv::Mat& frame, LandmarkDetection& detection) {
   const Features features = extractor_->extract(frame);
-  LandmarkDetection detection;
   detection.keypoints = static_cast<int>(features.keypoints.size());
   const std::vector<cv::DMatch> matches = matcher_->match(features);
   detection.matches = static_cast<int>(matches.size());
   if (detection.matches < params_.min_inliers) {
-    return std::nullopt;
+    return false;
   }
   std::vector<PointMatch> points;
   points.reserve(matches.size());
@@ -125,22 +148,47 @@ std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame) 
   const auto estimate = estimate_homography(points, params_.ransac, camera_, rng);
   if (!estimate || static_cast<int>(estimate->inliers.size()) < params_.min_inliers ||
       !is_plausible_poster_image(estimate->cur_H_ref, ref_corners_)) {
-    return std::nullopt;
+    return false;
   }
-  detection.cur_H_ref = estimate->cur_H_ref;
-  if (esm_) {
-    const EsmResult refined = esm_->track(frame, estimate->cur_H_ref);
-    if (refined.status != TrackStatus::tracked || !is_plausible_poster_image(refined.cur_H_ref, ref_corners_)) {
-      return std::nullopt;
-    }
-    detection.cur_H_ref = refined.cur_H_ref;
-    detection.refined = true;
-    detection.zncc = refined.zncc;
-  }
-  detection.corners = *map_quad(detection.cur_H_ref, ref_corners_);
   detection.inliers = static_cast<int>(estimate->inliers.size());
   detection.iterations = estimate->iterations;
   detection.rms_px = estimate->rms_px;
+  detection.cur_H_ref = estimate->cur_H_ref;
+  if (esm_by_levels_.empty()) {
+    return true;
+  }
+  const auto refined = refine(frame, estimate->cur_H_ref);
+  if (!refined) {
+    return false;
+  }
+  detection.cur_H_ref = refined->cur_H_ref;
+  detection.refined = true;
+  detection.zncc = refined->zncc;
+  return true;
+}
+
+std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame) {
+  if (frame.empty() || frame.type() != CV_8UC1) {
+    throw InputError("the frame must be a non-empty 8-bit grey image");
+  }
+  LandmarkDetection detection;
+  bool found = detect_by_features(frame, detection);
+  if (!found && far_search_) {
+    for (const FarCandidate& candidate : far_search_->candidates(frame)) {
+      if (const auto refined = refine(frame, candidate.cur_H_ref)) {
+        detection.cur_H_ref = refined->cur_H_ref;
+        detection.refined = true;
+        detection.zncc = refined->zncc;
+        detection.far_search = true;
+        found = true;
+        break;
+      }
+    }
+  }
+  if (!found) {
+    return std::nullopt;
+  }
+  detection.corners = *map_quad(detection.cur_H_ref, ref_corners_);
   return detection;
 }
 
