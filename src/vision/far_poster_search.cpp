@@ -64,6 +64,7 @@ void FarSearchParams::validate() const {
   }
   require_in(min_template_px, 4.0, 64.0, kPrefix, "min_template_px");
   require_open_interval(min_score, 0.0, 1.0, kPrefix, "min_score");
+  require_open_interval(min_zncc, 0.0, 1.0, kPrefix, "min_zncc");
   if (max_candidates < 1) {
     throw ConfigError(join_key(kPrefix, "max_candidates"), "must be >= 1 (got " + std::to_string(max_candidates) + ")");
   }

@@ -175,7 +175,8 @@ std::optional<LandmarkDetection> LandmarkDetector::detect(const cv::Mat& frame) 
   bool found = detect_by_features(frame, detection);
   if (!found && far_search_) {
     for (const FarCandidate& candidate : far_search_->candidates(frame)) {
-      if (const auto refined = refine(frame, candidate.cur_H_ref)) {
+      const auto refined = refine(frame, candidate.cur_H_ref);
+      if (refined && refined->zncc >= params_.far_search.min_zncc) {
         detection.cur_H_ref = refined->cur_H_ref;
         detection.refined = true;
         detection.zncc = refined->zncc;

@@ -166,7 +166,11 @@ TEST(VirtualBearings, FollowTheTruthWithThePlaneDistanceMeasuredByOdometry) {
   vsnav::testutil::Rng rng(23);
   for (int trial = 0; trial < vsnav::testutil::property_cases(30); ++trial) {
     SCOPED_TRACE(trial);
-    TargetMemory memory(scene::target());
+    // Each view on its own: averaging the goal over views that d* rescales while it is being measured leaves
+    // ~1 mrad, which is the filter's business (target_memory_test), not the bearings'.
+    vsnav::navigation::TargetMemoryParams params;
+    params.goal_filter_gain = 1.0;
+    TargetMemory memory(scene::target(), params);
     Pose2 pose{uniform(rng, 1.5, 2.5), uniform(rng, -0.5, 0.5), uniform(rng, -0.2, 0.2)};
     const double omega = uniform(rng, -0.05, 0.05);
     for (int k = 0; k <= 20; ++k) {  // 0.6 m seen: longer than memory.min_baseline

@@ -81,6 +81,7 @@ TEST(FarSearchParams, NamesTheOffendingKeyAndItsRange) {
   rejects({.min_template_px = 2.0}, "detector.far_search.min_template_px: must be in [4, 64]");
   rejects({.min_score = 1.0}, "detector.far_search.min_score: must be in (0, 1)");
   rejects({.max_candidates = 0}, "detector.far_search.max_candidates: must be >= 1");
+  rejects({.min_zncc = 1.0}, "detector.far_search.min_zncc: must be in (0, 1)");
 }
 
 }  // namespace

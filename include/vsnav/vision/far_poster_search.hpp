@@ -30,6 +30,9 @@ struct FarSearchParams {
   double min_score = 0.65;          //!< [1] correlation peak below this is no candidate (far posters score
                                     //!< 0.78–0.97, walls and other posters up to 0.68), in (0, 1)
   int max_candidates = 3;           //!< [1] candidates returned (refined by the detector) per frame, ≥ 1
+  double min_zncc = 0.85;           //!< [1] ESM's ZNCC a refined candidate needs to be accepted: stricter than the
+                                    //!< tracker's esm.min_zncc, since a 20-px template fits some wall texture
+                                    //!< well enough for that, in (0, 1)
 
   /// Throws ConfigError naming the field (`detector.far_search.<field>`) and its allowed range.
   void validate() const;
