@@ -12,6 +12,7 @@ option(VSNAV_BUILD_APPS "Build the vsnav command-line tool" ON)
 option(VSNAV_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(VSNAV_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" OFF)
 option(VSNAV_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VSNAV_BUILD_FUZZERS "Build the libFuzzer harnesses of fuzz/ (clang; the code gets coverage instrumentation)" OFF)
 
 # Static libraries that can still be linked into a shared object (the ROS node).
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
@@ -23,6 +24,14 @@ include(VsnavModule)
 if(VSNAV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(VSNAV_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VSNAV_BUILD_FUZZERS needs clang (libFuzzer); use the fuzz preset")
+  endif()
+  # Coverage feedback for libFuzzer in every vsnav object; the harnesses link libFuzzer's main (fuzz/).
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -42,6 +51,10 @@ endif()
 
 if(VSNAV_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(VSNAV_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # Package: find_package(vsnav) from an install prefix gives vsnav::vsnav and one target per module.

@@ -38,6 +38,8 @@ packages=(
   libcairo2-dev fonts-dejavu-core  # plots; text needs a font on a minimal machine
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the fuzz preset (fuzz/, scripts/fuzz.sh): clang and its libFuzzer and sanitizer runtimes
+  clang-14 libclang-rt-14-dev
 )
 if [ "$with_bench" = true ]; then
   packages+=(libvisp-dev opencv-doc)

@@ -21,3 +21,10 @@ prefix=$(mktemp -d)
 trap 'rm -rf "$prefix"' EXIT
 cmake --install "build/$preset" --prefix "$prefix"
 "$root/scripts/build-examples.sh" "$prefix" "build/$preset-examples"
+
+# ---- Reliability (issue #10 items 1 and 4): the asan suite, the fuzz harnesses -----------------------------
+# scripts/sanitize-and-fuzz.sh says what it runs; VSNAV_RELIABILITY=0 skips it (a quick local run).
+if [ "$preset" = ci ] && [ "${VSNAV_RELIABILITY:-1}" != 0 ]; then
+  "$root/scripts/sanitize-and-fuzz.sh"
+fi
+# ---- end of reliability ---------------------------------------------------------------------------------------

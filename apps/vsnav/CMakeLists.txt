@@ -2,8 +2,10 @@ find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(nlohmann_json 3.2 REQUIRED CONFIG)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
 
-add_executable(vsnav_cli
-  main.cpp
+# Everything of the command line but main(): the vsnav binary and the command-line fuzz harness
+# (fuzz/cli_fuzz.cpp) parse with the same application.
+add_library(vsnav_cli_commands STATIC
+  app.cpp
   command.cpp
   progress.cpp
   scenario_lookup.cpp
@@ -15,9 +17,14 @@ add_executable(vsnav_cli
   world_command.cpp
   run_command.cpp
   batch_command.cpp)
-set_target_properties(vsnav_cli PROPERTIES OUTPUT_NAME vsnav)
-target_link_libraries(vsnav_cli PRIVATE vsnav::vsnav CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgcodecs)
-vsnav_warnings(vsnav_cli)
+target_include_directories(vsnav_cli_commands PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(vsnav_cli_commands PUBLIC vsnav::vsnav CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs)
+vsnav_warnings(vsnav_cli_commands)
 # The installed scenarios (see the top-level install rules), for scenario names given on the command line.
-target_compile_definitions(vsnav_cli PRIVATE "VSNAV_INSTALL_DATADIR=\"${CMAKE_INSTALL_FULL_DATADIR}/vsnav\"")
+target_compile_definitions(vsnav_cli_commands PRIVATE "VSNAV_INSTALL_DATADIR=\"${CMAKE_INSTALL_FULL_DATADIR}/vsnav\"")
+
+add_executable(vsnav_cli main.cpp)
+set_target_properties(vsnav_cli PROPERTIES OUTPUT_NAME vsnav)
+target_link_libraries(vsnav_cli PRIVATE vsnav_cli_commands)
+vsnav_warnings(vsnav_cli)
 install(TARGETS vsnav_cli RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

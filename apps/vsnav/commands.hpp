@@ -1,10 +1,20 @@
-// The subcommands of `vsnav`, one file each (DESIGN.md's command line). main.cpp calls every
-// function here once, in the order the help lists them.
+// The subcommands of `vsnav`, one file each (DESIGN.md's command line). configure_app (app.cpp) calls every
+// add_*_command once, in the order the help lists them; main.cpp and the command-line fuzz harness
+// (fuzz/cli_fuzz.cpp) both build their parser with it.
 #pragma once
 
 #include "command.hpp"
 
 namespace vsnav::cli {
+
+/// What `vsnav --help` says vsnav is.
+inline constexpr const char* kAppDescription =
+    "vsnav drives a differential-drive robot to the pose where a reference image of a poster was taken, "
+    "avoiding obstacles seen by a 2-D laser and surviving the loss of the poster from the camera's view.";
+
+/// The whole command line on `app`: --version, the footer, and every subcommand, whose action goes to
+/// `dispatch` when it is selected.
+void configure_app(CLI::App& app, Dispatch& dispatch);
 
 /// `vsnav run [SCENARIO] [--out DIR] [--seed N] [--set KEY=VALUE]... [--config FILE] [--method NAME] [--video]
 /// [--quiet]`: the main job (run_command.cpp).

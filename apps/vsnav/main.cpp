@@ -6,7 +6,6 @@
 #include <string>
 
 #include "commands.hpp"
-#include "vsnav/version.hpp"
 
 namespace {
 
@@ -27,24 +26,10 @@ void report_parse_error(const CLI::ParseError& error) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "vsnav drives a differential-drive robot to the pose where a reference image of a poster was taken, "
-      "avoiding obstacles seen by a 2-D laser and surviving the loss of the poster from the camera's view.",
-      "vsnav"};
-  app.set_version_flag("--version", "vsnav " + std::string(vsnav::version));
-  app.footer("Exit codes: 0 success, 1 mission failed, 2 bad input or usage, 3 internal error.");
-  app.require_subcommand(0, 1);
-
+  CLI::App app{vsnav::cli::kAppDescription, "vsnav"};
   // Each subcommand (commands.hpp) registers itself here and leaves its action in `dispatch`.
   vsnav::cli::Dispatch dispatch;
-  vsnav::cli::add_run_command(app, dispatch);
-  vsnav::cli::add_batch_command(app, dispatch);
-  vsnav::cli::add_homography_command(app, dispatch);
-  vsnav::cli::add_track_command(app, dispatch);
-  vsnav::cli::add_laser_command(app, dispatch);
-  vsnav::cli::add_features_eval_command(app, dispatch);
-  vsnav::cli::add_experiment_command(app, dispatch);
-  vsnav::cli::add_world_command(app, dispatch);
+  vsnav::cli::configure_app(app, dispatch);
 
   try {
     app.parse(argc, argv);

@@ -31,6 +31,51 @@ std::string_view trim(std::string_view text) {
   return text;
 }
 
+// One document of a YAML stream and the line [0-based] of the stream it starts on.
+struct YamlDocument {
+  std::size_t first_line = 0;
+  std::string text;
+};
+
+// The documents of a YAML stream, split at the document markers (`---` starts one, `...` ends one, each at
+// the start of a line, where the YAML spec forbids them inside content). yaml-cpp 0.7's LoadAll loops
+// forever, allocating, on some malformed streams (`,a: {b`: jbeder/yaml-cpp#1040, fixed upstream in #1319
+// after the version Debian 12 ships); YAML::Load on one document at a time ends with an error instead.
+std::vector<YamlDocument> yaml_documents(std::string_view text) {
+  std::vector<YamlDocument> documents(1);
+  std::size_t line_number = 0;
+  bool ended = false;       // after `...`: the next content starts a document of its own
+  bool in_directives = false;  // `%YAML`, `%TAG` lines belong to the document whose `---` follows them
+  for (std::size_t start = 0; start < text.size(); ++line_number) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string_view line = text.substr(start, end - start);
+    start = end + 1;
+    const auto is_marker = [&](std::string_view marker) {
+      return line.substr(0, 3) == marker &&
+             (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+    };
+    if (line.starts_with('%')) {
+      if (!in_directives) {
+        documents.push_back({line_number, {}});
+        in_directives = true;
+      }
+      ended = false;
+    } else if ((is_marker("---") && !in_directives) || (ended && !trim(line).empty())) {
+      documents.push_back({line_number, {}});
+      ended = false;
+    }
+    if (is_marker("---")) {
+      in_directives = false;
+    }
+    if (is_marker("...")) {
+      ended = true;
+      continue;
+    }
+    documents.back().text.append(line).push_back('\n');
+  }
+  return documents;
+}
+
 std::string lower(std::string_view text) {
   std::string result(text);
   std::transform(result.begin(), result.end(), result.begin(),
@@ -82,16 +127,25 @@ void validate_at(const LaserScan& scan, const std::string& where) {
 
 // ---- YAML ----
 
-std::string where(std::string_view source, const YAML::Node& node) {
-  const YAML::Mark mark = node.Mark();
-  std::string place(source);
+// Where YAML text comes from: the source's name and the line of the whole text its document starts on (a
+// node's mark counts from the start of its document).
+struct YamlSource {
+  std::string_view name;
+  std::size_t first_line = 0;
+};
+
+// `source:line` [1-based, in the whole text] of `mark`; `source` alone for a null mark.
+std::string where(const YamlSource& source, const YAML::Mark& mark) {
+  std::string place(source.name);
   if (!mark.is_null()) {
-    place.append(":").append(std::to_string(mark.line + 1));
+    place.append(":").append(std::to_string(source.first_line + static_cast<std::size_t>(mark.line) + 1));
   }
   return place;
 }
 
-double yaml_number(std::string_view source, const YAML::Node& node, const std::string& key) {
+std::string where(const YamlSource& source, const YAML::Node& node) { return where(source, node.Mark()); }
+
+double yaml_number(const YamlSource& source, const YAML::Node& node, const std::string& key) {
   if (!node.IsScalar()) {
     throw InputError(where(source, node) + ": field '" + key + "' must be a number");
   }
@@ -102,7 +156,7 @@ double yaml_number(std::string_view source, const YAML::Node& node, const std::s
   return *value;
 }
 
-double yaml_stamp(std::string_view source, const YAML::Node& stamp) {
+double yaml_stamp(const YamlSource& source, const YAML::Node& stamp) {
   if (stamp.IsScalar()) {
     return yaml_number(source, stamp, "header.stamp");
   }
@@ -124,7 +178,7 @@ double yaml_stamp(std::string_view source, const YAML::Node& stamp) {
   return seconds;
 }
 
-LaserScan yaml_scan(std::string_view source, const YAML::Node& node) {
+LaserScan yaml_scan(const YamlSource& source, const YAML::Node& node) {
   if (!node.IsMap()) {
     throw InputError(where(source, node) + ": a scan must be a mapping with the sensor_msgs/LaserScan fields");
   }
@@ -263,29 +317,29 @@ std::vector<LaserScan> parse_scan_csv(std::string_view text, std::string_view so
 }
 
 std::vector<LaserScan> parse_scan_yaml(std::string_view text, std::string_view source) {
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(std::string(text));
-  } catch (const YAML::Exception& error) {
-    throw InputError(std::string(source) + ":" + std::to_string(error.mark.line + 1) + ": not valid YAML (" +
-                     error.msg + ")");
-  }
   std::vector<LaserScan> scans;
-  try {
-    for (const YAML::Node& document : documents) {
-      if (document.IsNull()) {
+  for (const YamlDocument& document : yaml_documents(text)) {
+    const YamlSource in_document{source, document.first_line};
+    YAML::Node root;
+    try {
+      root = YAML::Load(document.text);
+    } catch (const YAML::Exception& error) {
+      throw InputError(where(in_document, error.mark) + ": not valid YAML (" + error.msg + ")");
+    }
+    try {
+      if (root.IsNull()) {
         continue;  // an empty document, as after rostopic echo's final ---
       }
-      if (document.IsSequence()) {
-        for (const YAML::Node& item : document) {
-          scans.push_back(yaml_scan(source, item));
+      if (root.IsSequence()) {
+        for (const YAML::Node& item : root) {
+          scans.push_back(yaml_scan(in_document, item));
         }
       } else {
-        scans.push_back(yaml_scan(source, document));
+        scans.push_back(yaml_scan(in_document, root));
       }
+    } catch (const YAML::Exception& error) {  // a key that is not a string, say
+      throw InputError(where(in_document, error.mark) + ": " + error.msg);
     }
-  } catch (const YAML::Exception& error) {  // a key that is not a string, say
-    throw InputError(std::string(source) + ":" + std::to_string(error.mark.line + 1) + ": " + error.msg);
   }
   return scans;
 }

@@ -40,3 +40,9 @@ vsnav_add_test_executable(vsnav_spherical_navigation_tests
   SOURCES spherical_navigation_test.cpp
   LIBS vsnav::experiments)
 target_compile_definitions(vsnav_spherical_navigation_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")
+
+# Issue #10 item 4: the same mission alone and on two batch threads writes the same trajectory.csv.
+vsnav_add_test_executable(vsnav_determinism_tests
+  SOURCES determinism_test.cpp
+  LIBS vsnav::experiments opencv_core)
+target_compile_definitions(vsnav_determinism_tests PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")

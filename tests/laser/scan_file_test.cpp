@@ -2,8 +2,10 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -150,6 +152,42 @@ TEST(ScanYaml, RejectsTextThatIsNotYaml) {
               ThrowsMessage<InputError>(AllOf(HasSubstr("s.yaml"), HasSubstr("not valid YAML"))));
   EXPECT_THAT([] { parse_scan_yaml("just a sentence\n", "s.yaml"); },
               ThrowsMessage<InputError>(HasSubstr("must be a mapping")));
+}
+
+TEST(ScanYaml, ReadsDocumentsEndedByDotsAndPrecededByDirectives) {
+  const auto scans = parse_scan_yaml(R"(%YAML 1.2
+---
+{stamp: 1.0, angle_min: 0, angle_increment: 0.1, range_min: 0, range_max: 5, ranges: [1, 2]}
+...
+# the next message
+--- {stamp: 2.0, angle_min: 0, angle_increment: 0.1, range_min: 0, range_max: 5, ranges: [3, 4]}
+...
+)");
+  ASSERT_EQ(scans.size(), 2U);
+  EXPECT_DOUBLE_EQ(scans[1].stamp, 2.0);
+  EXPECT_DOUBLE_EQ(scans[1].ranges[1], 4.0);
+  // Lines are counted in the whole text, also in a later document.
+  const std::string scan = "angle_min: 0\nangle_increment: 0.1\nrange_min: 0\nrange_max: 5\n";
+  EXPECT_THAT([&] { parse_scan_yaml(scan + "ranges: [1, 2]\n---\n" + scan + "ranges: [1, x]\n", "s.yaml"); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("s.yaml:11"), HasSubstr("ranges[1]"))));
+}
+
+// Found by fuzz/scan_yaml_fuzz: yaml-cpp 0.7's LoadAll loops forever, allocating, on the first two. All must
+// give scans or an InputError within moments (the child process is killed after 5 s).
+TEST(ScanYamlDeathTest, MalformedStreamsEndInsteadOfLoopingForever) {
+  for (const char* text : {",eader:r: {stam", ",", "a: 1\n,\n", "- !+(.,.)"}) {
+    EXPECT_EXIT(
+        {
+          alarm(5);
+          try {
+            parse_scan_yaml(text);
+          } catch (const InputError&) {
+          }
+          std::exit(0);
+        },
+        ::testing::ExitedWithCode(0), "")
+        << text;
+  }
 }
 
 TEST(ReadScanFile, ChoosesTheFormatByExtensionAndExplainsFailures) {

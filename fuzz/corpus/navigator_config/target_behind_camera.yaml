@@ -1,0 +1,2 @@
+servo:
+  law: sibvs-switching
