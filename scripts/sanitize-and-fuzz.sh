@@ -11,14 +11,16 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 fuzz_seconds=${VSNAV_FUZZ_SECONDS:-60}
 
-# The suite under ASan + UBSan is the unit tests of every module, the determinism test and the command-line
-# tests of the input surfaces (scan files, scenarios), ~N min on 2 cores. Left out, for time: the closed-loop
-# mission suites (vsnav_experiments_tests, vsnav_stereo_mission_tests, vsnav_spherical_navigation_tests, the
-# run/batch/stereo CLI tests), whose code the determinism test and the navigator fuzz harness already run
-# under the sanitizers. docs/reliability.md gives the measured times that chose this list.
+# The suite under ASan + UBSan: the unit tests of every module, the batch and mission-setup / recorder tests,
+# the determinism test, and the command-line tests of the scan files and `vsnav world` (~130 s of the Release
+# suite's ~360 s). Left out, for time (~225 s in Release, 3-5x that under ASan): the closed-loop mission suites
+# (vsnav_experiments_tests, vsnav_stereo_mission_tests, vsnav_spherical_navigation_tests), the rendered stereo
+# odometry and detection-range tests, and the run/batch/stereo/vision/experiment CLI tests. The determinism
+# test and the navigator fuzz harness still run the mission code under the sanitizers (docs/reliability.md).
 asan_tests=(
   vsnav_geometry_tests vsnav_vision_tests vsnav_laser_tests vsnav_control_tests vsnav_navigation_tests
-  vsnav_sim_tests vsnav_report_tests vsnav_batch_tests vsnav_mission_run_tests vsnav_determinism_tests
+  vsnav_sim_tests vsnav_report_tests vsnav_laser_plot_tests vsnav_mission_output_tests
+  vsnav_batch_tests vsnav_mission_run_tests vsnav_determinism_tests
   vsnav_laser_cli_tests vsnav_world_cli_tests
 )
 
