@@ -31,6 +31,12 @@ configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/vsnav/version
 
 add_subdirectory(src)
 
+# The ROS node and bag files (ros/, docs/ros.md): optional, found without catkin.
+include(VsnavRos)
+if(VSNAV_ROS_FOUND)
+  add_subdirectory(ros)
+endif()
+
 if(VSNAV_BUILD_APPS)
   add_subdirectory(apps/vsnav)
 endif()

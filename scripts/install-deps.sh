@@ -9,18 +9,23 @@
 #                                    template trackers vsnav_vision_bench compares ESM with) and opencv-doc
 #                                    (the Oxford graf images of its real-image homography benchmark); without
 #                                    them those benchmarks are skipped with a message
+#   scripts/install-deps.sh --ros    also ROS 1 (Debian's roscpp 1.15, rosbag, rosmaster and the message packages):
+#                                    the vsnav_ros node, `vsnav run --bag` and `vsnav replay` (docs/ros.md); about
+#                                    a minute. VSNAV_WITH_ROS=1 in the environment does the same
 set -euo pipefail
 
 with_bench=false
+with_ros=${VSNAV_WITH_ROS:-0}
 for argument in "$@"; do
   case "$argument" in
     --bench) with_bench=true ;;
+    --ros) with_ros=1 ;;
     -h | --help)
-      sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
+      sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'
       exit 0
       ;;
     *)
-      echo "install-deps: unknown option '$argument' (expected --bench or --help)" >&2
+      echo "install-deps: unknown option '$argument' (expected --bench, --ros or --help)" >&2
       exit 2
       ;;
   esac
@@ -41,6 +46,15 @@ packages=(
 )
 if [ "$with_bench" = true ]; then
   packages+=(libvisp-dev opencv-doc)
+fi
+# --- ROS 1 (the node and bag files; docs/ros.md) ---
+if [ "$with_ros" = 1 ]; then
+  packages+=(
+    libroscpp-dev librosbag-dev librosbag-storage-dev   # roscpp, rosbag's C++ API (pulls pluginlib, class_loader)
+    libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev libtf2-msgs-dev
+    libstd-msgs-dev libstd-srvs-dev
+    python3-rosmaster python3-rosbag                     # the tests' private master, `rosbag info`
+  )
 fi
 
 missing=()

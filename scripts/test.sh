@@ -2,15 +2,24 @@
 # The test command of the README (and of CI): installs the dependencies, builds with warnings as errors,
 # runs the test suite, installs vsnav to a temporary prefix and builds and runs the examples against it.
 # VSNAV_PRESET picks another configure preset (default: ci; e.g. asan).
+# VSNAV_WITH_ROS=0 leaves ROS out (default 1: CI builds and tests the ROS node and the bag commands).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 preset=${VSNAV_PRESET:-ci}
 
+# --- ROS (docs/ros.md): installed with the other packages, then required, so that CI cannot skip its tests ---
+export VSNAV_WITH_ROS=${VSNAV_WITH_ROS:-1}
+ros_option=()
+if [ "$VSNAV_WITH_ROS" = 1 ]; then
+  ros_option=(-DVSNAV_ROS=ON)
+fi
+# --- end ROS ---
+
 "$root/scripts/install-deps.sh"
 
 echo "== configure and build (preset $preset)"
-cmake --preset "$preset"
+cmake --preset "$preset" "${ros_option[@]}"
 cmake --build --preset "$preset"
 
 echo "== test suite"

@@ -7,6 +7,7 @@ add_executable(vsnav_cli
   command.cpp
   progress.cpp
   scenario_lookup.cpp
+  corners_option.cpp
   homography_command.cpp
   track_command.cpp
   laser_command.cpp
@@ -14,10 +15,18 @@ add_executable(vsnav_cli
   experiment_command.cpp
   world_command.cpp
   run_command.cpp
+  replay_command.cpp
   batch_command.cpp)
 set_target_properties(vsnav_cli PROPERTIES OUTPUT_NAME vsnav)
 target_link_libraries(vsnav_cli PRIVATE vsnav::vsnav CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgcodecs)
 vsnav_warnings(vsnav_cli)
+# Bags (`vsnav run --bag`, `vsnav replay`): rosbag's API when ROS was found, else a clear error (exit 2).
+target_include_directories(vsnav_cli PRIVATE "${PROJECT_SOURCE_DIR}/ros/include")
+if(VSNAV_ROS_FOUND)
+  target_link_libraries(vsnav_cli PRIVATE vsnav::ros)
+else()
+  target_sources(vsnav_cli PRIVATE bag_files_without_ros.cpp)
+endif()
 # The installed scenarios (see the top-level install rules), for scenario names given on the command line.
 target_compile_definitions(vsnav_cli PRIVATE "VSNAV_INSTALL_DATADIR=\"${CMAKE_INSTALL_FULL_DATADIR}/vsnav\"")
 install(TARGETS vsnav_cli RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -7,8 +7,11 @@
 namespace vsnav::cli {
 
 /// `vsnav run [SCENARIO] [--out DIR] [--seed N] [--set KEY=VALUE]... [--config FILE] [--method NAME] [--video]
-/// [--quiet]`: the main job (run_command.cpp).
+/// [--quiet] [--bag FILE]`: the main job (run_command.cpp).
 void add_run_command(CLI::App& app, Dispatch& dispatch);
+/// `vsnav replay FILE.bag [--reference IMAGE --corners ...] [--out DIR]`: a bag through the navigator offline
+/// (replay_command.cpp; needs ROS).
+void add_replay_command(CLI::App& app, Dispatch& dispatch);
 /// `vsnav batch (SUITE | --random N) --out DIR [--jobs J] [--shard I/N] [--method NAME]...`, `vsnav batch --merge
 /// DIR... --out DIR` (batch_command.cpp).
 void add_batch_command(CLI::App& app, Dispatch& dispatch);

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   // Each subcommand (commands.hpp) registers itself here and leaves its action in `dispatch`.
   vsnav::cli::Dispatch dispatch;
   vsnav::cli::add_run_command(app, dispatch);
+  vsnav::cli::add_replay_command(app, dispatch);
   vsnav::cli::add_batch_command(app, dispatch);
   vsnav::cli::add_homography_command(app, dispatch);
   vsnav::cli::add_track_command(app, dispatch);

@@ -1,5 +1,5 @@
 // vsnav run [SCENARIO] [--out DIR] [--seed N] [--set KEY=VALUE]... [--config FILE] [--method NAME] [--video]
-//           [--quiet]
+//           [--quiet] [--bag FILE.bag]
 // The main job (DESIGN.md): one mission in the simulator with the real pipeline, and everything a person needs
 // to judge it: metrics.json, trajectory.csv, map.png/.svg, timeseries.png, report.html (and camera.mp4).
 
@@ -17,6 +17,7 @@
 #include "vsnav/experiments/mission.hpp"
 #include "vsnav/experiments/mission_recorder.hpp"
 #include "vsnav/experiments/mission_setup.hpp"
+#include "vsnav_ros/bag_files.hpp"
 
 namespace vsnav::cli {
 
@@ -33,6 +34,7 @@ struct RunOptions {
   std::string method = "full";
   bool video = false;
   bool quiet = false;
+  std::string bag;
 };
 
 std::string format(const char* pattern, double value) {
@@ -82,6 +84,10 @@ int run_run(const RunOptions& o) {
   const std::filesystem::path out = o.out.empty() ? std::filesystem::path("out") / setup.scenario.name : std::filesystem::path(o.out);
 
   experiments::MissionRecorder recorder(setup.scenario, {out, o.video});
+  std::optional<ros_adapter::MissionBagWriter> bag;  // `--bag`: a clear error before the mission without ROS
+  if (!o.bag.empty()) {
+    bag.emplace(o.bag, setup.scenario, o.seed, setup.config);
+  }
   Progress progress("run", !o.quiet);
   progress.note(setup.scenario.name + " (" + file.string() + "), method " + setup.method + ", seed " +
                 std::to_string(o.seed) + " → " + out.string() + "/");
@@ -91,6 +97,9 @@ int run_run(const RunOptions& o) {
                             const navigation::SensorFrame& frame) {
     const std::size_t before = recorder.ticks().size();
     recorder.observe(tick, truth, frame);
+    if (bag) {
+      bag->observe(tick, truth, frame);
+    }
     const report::MissionTick& now = recorder.ticks().back();
     if (before == 0 || now.behavior != recorder.ticks()[before - 1].behavior) {
       progress.note(format("t = %6.2f s: ", now.t) + now.behavior + " (target " +
@@ -104,6 +113,10 @@ int run_run(const RunOptions& o) {
   const report::MissionMetrics metrics = recorder.finish(outcome, o.seed, setup.method);
   progress.finish();
   print_summary(metrics, outcome, setup.config.motion, out, recorder.files());
+  if (bag) {
+    bag->close();
+    std::cout << "  wrote " << bag->path().string() << " (rosbag info, rqt_bag, rviz; vsnav replay)\n";
+  }
   return metrics.success ? kExitSuccess : kExitMissionFailed;
 }
 
@@ -134,6 +147,9 @@ void add_run_command(CLI::App& app, Dispatch& dispatch) {
       ->capture_default_str();
   run->add_flag("--video", options->video, "Also write camera.mp4 (camera view, tracked target green, virtual orange)");
   run->add_flag("--quiet", options->quiet, "No progress on the console, only the summary");
+  run->add_option("--bag", options->bag,
+                  "Also record the mission as a ROS bag (image, camera_info, scan, odom, tf, cmd_vel, status, "
+                  "markers, ground truth; docs/ros.md); needs vsnav built with ROS");
   run->footer("Exit codes: 0 success, 1 mission failed, 2 bad scenario or option (the message names the key), "
               "3 internal error.");
   on_selected(*run, dispatch, options, [](const RunOptions& o) { return run_run(o); });

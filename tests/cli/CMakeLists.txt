@@ -47,3 +47,9 @@ vsnav_add_cli_test_executable(vsnav_spherical_cli_tests
 vsnav_add_cli_test_executable(vsnav_spherical_run_cli_tests
   SOURCES spherical_run_cli_test.cpp)
 target_compile_definitions(vsnav_spherical_run_cli_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")
+# vsnav run --bag and vsnav replay (ROS bags, docs/ros.md); without ROS they must fail with exit 2.
+vsnav_add_cli_test_executable(vsnav_bag_cli_tests
+  SOURCES bag_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(vsnav_bag_cli_tests PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\""
+                                                       "VSNAV_ROS_BUILT=$<BOOL:${VSNAV_ROS_FOUND}>")

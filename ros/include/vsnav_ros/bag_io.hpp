@@ -1,0 +1,106 @@
+#pragma once
+
+// rosbag's C++ API behind vsnav types: writing a mission's ticks, reading a recorded bag's sensors. C++17 header
+// and source (ROS 1's headers do not compile as C++20); bag_files.hpp builds the commands' features on it.
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <Eigen/Geometry>
+#include <opencv2/core/mat.hpp>
+
+#include "vsnav/geometry/pinhole_camera.hpp"
+#include "vsnav/laser/laser_scan.hpp"
+#include "vsnav/navigation/mission_target.hpp"
+#include "vsnav/navigation/sensor_frame.hpp"
+#include "vsnav/navigation/tick_report.hpp"
+#include "vsnav/sim/simulation.hpp"
+#include "vsnav/vision/poster_quad.hpp"
+#include "vsnav_ros/tick_drawing.hpp"
+
+namespace vsnav::ros_adapter {
+
+/// The topics and frames of a vsnav bag; the node's default topic names are the same.
+struct BagTopics {
+  std::string image = "/camera/image_raw";            //!< sensor_msgs/Image (mono8 when vsnav writes it)
+  std::string camera_info = "/camera/camera_info";    //!< sensor_msgs/CameraInfo
+  std::string scan = "/scan";                         //!< sensor_msgs/LaserScan
+  std::string odom = "/odom";                         //!< nav_msgs/Odometry, odom → base_link
+  std::string cmd_vel = "/cmd_vel";                   //!< geometry_msgs/Twist the navigator commanded
+  std::string status = "/vsnav/status";               //!< std_msgs/String, one JSON object per tick
+  std::string markers = "/vsnav/markers";             //!< visualization_msgs/MarkerArray
+  std::string reference_image = "/vsnav/reference_image";      //!< sensor_msgs/Image: the view at the goal
+  std::string reference_corners = "/vsnav/reference_corners";  //!< geometry_msgs/PolygonStamped [px], its poster
+  std::string ground_truth = "/ground_truth/odom";    //!< nav_msgs/Odometry, map → base_link (simulation only)
+  std::string base_frame = "base_link";
+  std::string odom_frame = "odom";
+  std::string map_frame = "map";
+  std::string laser_frame = "laser";
+  std::string camera_frame = "camera_optical";
+};
+
+/// [s] bag time of simulated time 0: rosbag refuses messages at time 0, and stamp 0 means "no stamp" in ROS.
+inline constexpr double kSimulationBagEpoch = 1.0;
+
+/// Writes a mission tick by tick.
+class BagTickWriter {
+ public:
+  /// Opens `bag` for writing (replacing it); throws InputError when it cannot.
+  BagTickWriter(const std::filesystem::path& bag, const BagTopics& topics);
+  ~BagTickWriter();
+  BagTickWriter(const BagTickWriter&) = delete;
+  BagTickWriter& operator=(const BagTickWriter&) = delete;
+
+  /// At `stamp` [bag time]: tf_static (base_link → camera optical frame, base_link → laser at `laser_height` [m]),
+  /// the reference image and its corners.
+  void write_mission_start(const navigation::MissionTarget& target, double laser_height, double stamp);
+
+  /// One tick at simulated time frame.stamp (bag time + `epoch`): image and camera_info, scan, odom, tf (odom →
+  /// base_link; map → odom from the ground truth), the ground truth, cmd_vel, `status` and the markers.
+  void write_tick(const navigation::TickReport& tick, const TickDrawing& drawing, const std::string& status,
+                  const sim::GroundTruth& truth, const navigation::SensorFrame& frame,
+                  const geometry::PinholeCamera& camera, double epoch);
+
+  void close();  //!< throws InputError when the bag cannot be finished
+
+ private:
+  struct Impl;
+  std::filesystem::path path_;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// What a replay needs before its first tick, from one pass over a bag.
+struct BagContents {
+  std::optional<geometry::PinholeCamera> camera;          //!< the first camera_info's
+  std::string image_frame;                                //!< the images' frame_id
+  std::string scan_frame;                                 //!< the scans' frame_id
+  std::map<std::string, Eigen::Isometry3d> base_T_frame;  //!< tf_static children of the base frame
+  cv::Mat reference_image;                                //!< empty when the bag has none
+  std::optional<vision::Quad> reference_corners;          //!< [px]
+  std::map<double, navigation::Command> commands;         //!< recorded cmd_vel by bag time [s]
+};
+
+/// Throws InputError when the bag cannot be read.
+BagContents read_bag_contents(const std::filesystem::path& bag, const BagTopics& topics);
+
+/// One sensor message of a bag, in bag-time order.
+struct BagSensorMessage {
+  enum class Kind { scan, odometry, image };
+  Kind kind = Kind::image;
+  double bag_time = 0.0;                 //!< [s] when it was recorded
+  laser::LaserScan scan;                 //!< kind scan
+  navigation::OdometryReading odometry;  //!< kind odometry
+  cv::Mat image;                         //!< kind image: 8-bit grey
+  double image_stamp = 0.0;              //!< [s] kind image: its header stamp
+};
+
+/// Calls `visit` for every scan, odometry and image message in bag-time order until it returns false. Throws
+/// InputError for a bag that cannot be read or a message that cannot be converted (naming its topic and time).
+void for_each_sensor_message(const std::filesystem::path& bag, const BagTopics& topics,
+                             const std::function<bool(const BagSensorMessage&)>& visit);
+
+}  // namespace vsnav::ros_adapter

@@ -1,0 +1,256 @@
+#include "vsnav_ros/bag_io.hpp"
+
+#include <geometry_msgs/PolygonStamped.h>
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Odometry.h>
+#include <rosbag/bag.h>
+#include <rosbag/exceptions.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/LaserScan.h>
+#include <std_msgs/String.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include <algorithm>
+
+#include "vsnav/error.hpp"
+#include "vsnav/geometry/se3.hpp"
+#include "vsnav_ros/message_conversions.hpp"
+
+namespace vsnav::ros_adapter {
+
+namespace {
+
+geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child, double stamp,
+                                          const Eigen::Isometry3d& parent_T_child) {
+  geometry_msgs::TransformStamped message;
+  message.header.frame_id = parent;
+  message.header.stamp = ::ros::Time(stamp);
+  message.child_frame_id = child;
+  const Eigen::Vector3d t = parent_T_child.translation();
+  const Eigen::Quaterniond q(parent_T_child.rotation());
+  message.transform.translation.x = t.x();
+  message.transform.translation.y = t.y();
+  message.transform.translation.z = t.z();
+  message.transform.rotation.x = q.x();
+  message.transform.rotation.y = q.y();
+  message.transform.rotation.z = q.z();
+  message.transform.rotation.w = q.w();
+  return message;
+}
+
+Eigen::Isometry3d isometry(const geometry_msgs::Transform& t) {
+  Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
+  result.linear() =
+      Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).normalized().toRotationMatrix();
+  result.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
+  return result;
+}
+
+sensor_msgs::LaserScan scan_message(const laser::LaserScan& scan, const std::string& frame, double stamp) {
+  sensor_msgs::LaserScan message;
+  message.header.frame_id = frame;
+  message.header.stamp = ::ros::Time(stamp);
+  message.angle_min = static_cast<float>(scan.angle_min);
+  message.angle_max = static_cast<float>(scan.angle_max());
+  message.angle_increment = static_cast<float>(scan.angle_increment);
+  message.range_min = static_cast<float>(scan.range_min);
+  message.range_max = static_cast<float>(scan.range_max);
+  message.ranges.assign(scan.ranges.begin(), scan.ranges.end());
+  return message;
+}
+
+void open_bag(rosbag::Bag& bag, const std::filesystem::path& path, rosbag::bagmode::BagMode mode) {
+  try {
+    bag.open(path.string(), mode);
+  } catch (const rosbag::BagException& e) {
+    throw InputError(std::string(mode == rosbag::bagmode::Read ? "cannot read" : "cannot write") + " the bag '" +
+                     path.string() + "' (" + e.what() + ")");
+  }
+}
+
+}  // namespace
+
+struct BagTickWriter::Impl {
+  rosbag::Bag bag;
+  BagTopics topics;
+
+  template <typename Message>
+  void write(const std::string& topic, double stamp, const Message& message) {
+    bag.write(topic, ::ros::Time(stamp), message);
+  }
+};
+
+BagTickWriter::BagTickWriter(const std::filesystem::path& bag, const BagTopics& topics)
+    : path_(bag), impl_(std::make_unique<Impl>()) {
+  impl_->topics = topics;
+  open_bag(impl_->bag, bag, rosbag::bagmode::Write);
+}
+
+BagTickWriter::~BagTickWriter() {
+  if (impl_->bag.isOpen()) {
+    impl_->bag.close();
+  }
+}
+
+void BagTickWriter::write_mission_start(const navigation::MissionTarget& target, double laser_height, double stamp) {
+  Impl& s = *impl_;
+  const BagTopics& topics = s.topics;
+  try {
+    tf2_msgs::TFMessage mounts;
+    mounts.transforms.push_back(transform(topics.base_frame, topics.camera_frame, stamp, target.robot_T_cam));
+    Eigen::Isometry3d robot_T_laser = geometry::to_isometry3(target.robot_T_laser);
+    robot_T_laser.translation().z() = laser_height;
+    mounts.transforms.push_back(transform(topics.base_frame, topics.laser_frame, stamp, robot_T_laser));
+    s.write("/tf_static", stamp, mounts);
+
+    s.write(topics.reference_image, stamp, to_image_message(target.reference_image, topics.camera_frame, stamp));
+    geometry_msgs::PolygonStamped corners;
+    corners.header.frame_id = topics.camera_frame;
+    corners.header.stamp = ::ros::Time(stamp);
+    for (const Eigen::Vector2d& corner : target.reference_corners) {
+      geometry_msgs::Point32 point;
+      point.x = static_cast<float>(corner.x());
+      point.y = static_cast<float>(corner.y());
+      corners.polygon.points.push_back(point);
+    }
+    s.write(topics.reference_corners, stamp, corners);
+  } catch (const rosbag::BagException& e) {
+    throw InputError("cannot write the bag '" + path_.string() + "' (" + e.what() + ")");
+  }
+}
+
+void BagTickWriter::write_tick(const navigation::TickReport& tick, const TickDrawing& drawing,
+                               const std::string& status, const sim::GroundTruth& truth,
+                               const navigation::SensorFrame& frame, const geometry::PinholeCamera& camera,
+                               double epoch) {
+  Impl& s = *impl_;
+  const BagTopics& topics = s.topics;
+  const double stamp = frame.stamp + epoch;
+  try {
+    if (frame.image) {
+      s.write(topics.image, stamp, to_image_message(*frame.image, topics.camera_frame, stamp));
+      s.write(topics.camera_info, stamp, to_camera_info(camera, topics.camera_frame, stamp));
+    }
+    if (frame.scan) {
+      const double scan_stamp = frame.scan->stamp + epoch;
+      s.write(topics.scan, std::max(stamp, scan_stamp), scan_message(*frame.scan, topics.laser_frame, scan_stamp));
+    }
+    if (frame.odom) {
+      navigation::OdometryReading odom = *frame.odom;
+      odom.stamp += epoch;
+      s.write(topics.odom, stamp, to_odometry_message(odom, topics.odom_frame, topics.base_frame));
+      tf2_msgs::TFMessage tf;
+      tf.transforms.push_back(
+          transform(topics.odom_frame, topics.base_frame, odom.stamp, geometry::to_isometry3(odom.odom_T_robot)));
+      // REP-105: map → odom corrects the odometry's drift; the simulator knows it exactly.
+      tf.transforms.push_back(transform(topics.map_frame, topics.odom_frame, stamp,
+                                        geometry::to_isometry3(truth.world_T_robot * odom.odom_T_robot.inverse())));
+      s.write("/tf", stamp, tf);
+    }
+    navigation::OdometryReading true_pose;
+    true_pose.stamp = stamp;
+    true_pose.odom_T_robot = truth.world_T_robot;
+    true_pose.linear = truth.velocity.v;
+    true_pose.angular = truth.velocity.omega;
+    s.write(topics.ground_truth, stamp, to_odometry_message(true_pose, topics.map_frame, topics.base_frame));
+
+    s.write(topics.cmd_vel, stamp, to_twist(tick.command));
+    std_msgs::String status_message;
+    status_message.data = status;
+    s.write(topics.status, stamp, status_message);
+    s.write(topics.markers, stamp, tick_markers(tick, drawing, {topics.base_frame, stamp}));
+  } catch (const rosbag::BagException& e) {
+    throw InputError("cannot write the bag '" + path_.string() + "' (" + e.what() + ")");
+  }
+}
+
+void BagTickWriter::close() {
+  try {
+    impl_->bag.close();
+  } catch (const rosbag::BagException& e) {
+    throw InputError("cannot finish the bag '" + path_.string() + "' (" + e.what() + ")");
+  }
+}
+
+BagContents read_bag_contents(const std::filesystem::path& path, const BagTopics& topics) {
+  rosbag::Bag bag;
+  open_bag(bag, path, rosbag::bagmode::Read);
+  BagContents contents;
+  try {
+    rosbag::View view(bag, rosbag::TopicQuery({topics.camera_info, topics.image, topics.scan, "/tf_static",
+                                               topics.reference_image, topics.reference_corners, topics.cmd_vel}));
+    for (const rosbag::MessageInstance& m : view) {
+      const std::string& topic = m.getTopic();
+      if (topic == topics.camera_info && !contents.camera) {
+        contents.camera = camera_from_info(*m.instantiate<sensor_msgs::CameraInfo>());
+      } else if (topic == topics.image && contents.image_frame.empty()) {
+        contents.image_frame = m.instantiate<sensor_msgs::Image>()->header.frame_id;
+      } else if (topic == topics.scan && contents.scan_frame.empty()) {
+        contents.scan_frame = m.instantiate<sensor_msgs::LaserScan>()->header.frame_id;
+      } else if (topic == "/tf_static") {
+        for (const geometry_msgs::TransformStamped& t : m.instantiate<tf2_msgs::TFMessage>()->transforms) {
+          if (t.header.frame_id == topics.base_frame) {
+            contents.base_T_frame[t.child_frame_id] = isometry(t.transform);
+          }
+        }
+      } else if (topic == topics.reference_image && contents.reference_image.empty()) {
+        contents.reference_image = grey_image(*m.instantiate<sensor_msgs::Image>());
+      } else if (topic == topics.reference_corners && !contents.reference_corners) {
+        const auto polygon = m.instantiate<geometry_msgs::PolygonStamped>();
+        if (polygon && polygon->polygon.points.size() == 4) {
+          vision::Quad corners;
+          for (std::size_t i = 0; i < 4; ++i) {
+            corners[i] = Eigen::Vector2d(polygon->polygon.points[i].x, polygon->polygon.points[i].y);
+          }
+          contents.reference_corners = corners;
+        }
+      } else if (topic == topics.cmd_vel) {
+        const auto twist = m.instantiate<geometry_msgs::Twist>();
+        contents.commands[m.getTime().toSec()] = {twist->linear.x, twist->angular.z};
+      }
+    }
+  } catch (const rosbag::BagException& e) {
+    throw InputError("cannot read the bag '" + path.string() + "' (" + e.what() + ")");
+  }
+  return contents;
+}
+
+void for_each_sensor_message(const std::filesystem::path& path, const BagTopics& topics,
+                             const std::function<bool(const BagSensorMessage&)>& visit) {
+  rosbag::Bag bag;
+  open_bag(bag, path, rosbag::bagmode::Read);
+  try {
+    rosbag::View view(bag, rosbag::TopicQuery({topics.image, topics.scan, topics.odom}));
+    for (const rosbag::MessageInstance& m : view) {
+      BagSensorMessage message;
+      message.bag_time = m.getTime().toSec();
+      const std::string& topic = m.getTopic();
+      try {
+        if (topic == topics.scan) {
+          message.kind = BagSensorMessage::Kind::scan;
+          message.scan = from_message(*m.instantiate<sensor_msgs::LaserScan>());
+        } else if (topic == topics.odom) {
+          message.kind = BagSensorMessage::Kind::odometry;
+          message.odometry = from_message(*m.instantiate<nav_msgs::Odometry>());
+        } else {
+          const auto image = m.instantiate<sensor_msgs::Image>();
+          message.kind = BagSensorMessage::Kind::image;
+          message.image = grey_image(*image);
+          message.image_stamp = image->header.stamp.toSec();
+        }
+      } catch (const InputError& e) {
+        throw InputError("bag '" + path.string() + "', " + topic + " at " + std::to_string(message.bag_time) +
+                         " s: " + e.what());
+      }
+      if (!visit(message)) {
+        return;
+      }
+    }
+  } catch (const rosbag::BagException& e) {
+    throw InputError("cannot read the bag '" + path.string() + "' (" + e.what() + ")");
+  }
+}
+
+}  // namespace vsnav::ros_adapter

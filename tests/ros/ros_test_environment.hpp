@@ -1,0 +1,131 @@
+// A private ROS master for one test: rosmaster on 127.0.0.1 and a free port, ROS_HOME and ROS_LOG_DIR in a
+// temporary folder, and every process a test starts stopped when the test ends (also when it fails: destructors).
+// The ROS tools are Python scripts: they run through /usr/bin/python3, whatever python3 comes first on PATH.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
+
+namespace vsnav::testutil {
+
+inline constexpr const char* kSystemPython = "/usr/bin/python3";
+
+/// A TCP port on 127.0.0.1 that nothing listens on now (the kernel's choice for port 0).
+inline int free_loopback_port() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = 0;
+  socklen_t size = sizeof(address);
+  int port = -1;
+  if (fd >= 0 && ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0 &&
+      ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &size) == 0) {
+    port = ntohs(address.sin_port);
+  }
+  if (fd >= 0) {
+    ::close(fd);
+  }
+  return port;
+}
+
+/// A child process, stopped (SIGINT, then SIGKILL after 5 s) when the object goes.
+class ChildProcess {
+ public:
+  explicit ChildProcess(const std::vector<std::string>& argv) {
+    std::vector<char*> args;
+    for (const std::string& arg : argv) {
+      args.push_back(const_cast<char*>(arg.c_str()));
+    }
+    args.push_back(nullptr);
+    if (::posix_spawn(&pid_, args[0], nullptr, nullptr, args.data(), environ) != 0) {
+      pid_ = -1;
+    }
+  }
+  ~ChildProcess() { stop(); }
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  bool started() const { return pid_ > 0; }
+
+  /// The exit code once the process ended by itself within `timeout`; nothing while it runs.
+  std::optional<int> wait_exit(std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (pid_ > 0 && std::chrono::steady_clock::now() < end) {
+      int status = 0;
+      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+        pid_ = -1;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return std::nullopt;
+  }
+
+  void stop() {
+    if (pid_ <= 0) {
+      return;
+    }
+    ::kill(pid_, SIGINT);  // roscpp and rosmaster shut down cleanly on SIGINT
+    if (!wait_exit(std::chrono::seconds(5))) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+      pid_ = -1;
+    }
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+/// rosmaster on 127.0.0.1:<free port>, with this process's environment pointed at it (ROS_MASTER_URI, ROS_IP,
+/// ROS_HOME, ROS_LOG_DIR), so that roscpp in the test and every node it starts use it and only loopback.
+class PrivateRosMaster {
+ public:
+  PrivateRosMaster() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "vsnav_ros_test_XXXXXX").string();
+    home_ = ::mkdtemp(pattern.data()) != nullptr ? std::filesystem::path(pattern) : std::filesystem::path();
+    std::filesystem::create_directories(home_ / "log");
+    port_ = free_loopback_port();
+    uri_ = "http://127.0.0.1:" + std::to_string(port_) + "/";
+    ::setenv("ROS_MASTER_URI", uri_.c_str(), 1);
+    ::setenv("ROS_IP", "127.0.0.1", 1);
+    ::unsetenv("ROS_HOSTNAME");
+    ::setenv("ROS_HOME", home_.c_str(), 1);
+    ::setenv("ROS_LOG_DIR", (home_ / "log").c_str(), 1);
+    master_.emplace(std::vector<std::string>{kSystemPython, "/usr/bin/rosmaster", "--core", "-p",
+                                             std::to_string(port_), "-w", "2"});
+  }
+  ~PrivateRosMaster() {
+    master_.reset();
+    std::error_code ignored;
+    std::filesystem::remove_all(home_, ignored);
+  }
+
+  bool started() const { return !home_.empty() && port_ > 0 && master_ && master_->started(); }
+  const std::string& uri() const { return uri_; }
+  const std::filesystem::path& home() const { return home_; }
+
+ private:
+  std::filesystem::path home_;
+  int port_ = -1;
+  std::string uri_;
+  std::optional<ChildProcess> master_;
+};
+
+}  // namespace vsnav::testutil
