@@ -1,13 +1,17 @@
 // A private ROS master for one test: rosmaster on 127.0.0.1 and a free port, ROS_HOME and ROS_LOG_DIR in a
-// temporary folder, and every process a test starts stopped when the test ends (also when it fails: destructors).
+// temporary folder, and every process a test starts stopped when the test ends: by the destructors when a test
+// fails, and by the kernel (PR_SET_PDEATHSIG) when the test process itself dies. Children inherit no descriptor
+// beyond stdin, stdout and stderr: a master that held the test's copy of the build lock would block every build.
 // The ROS tools are Python scripts: they run through /usr/bin/python3, whatever python3 comes first on PATH.
 #pragma once
 
 #include <gtest/gtest.h>
 #include <netinet/in.h>
+#include <linux/close_range.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -44,7 +48,7 @@ inline int free_loopback_port() {
   return port;
 }
 
-/// A child process, stopped (SIGINT, then SIGKILL after 5 s) when the object goes.
+/// A child process, stopped (SIGINT, then SIGKILL after 5 s) when the object goes, killed when this process dies.
 class ChildProcess {
  public:
   explicit ChildProcess(const std::vector<std::string>& argv) {
@@ -53,8 +57,16 @@ class ChildProcess {
       args.push_back(const_cast<char*>(arg.c_str()));
     }
     args.push_back(nullptr);
-    if (::posix_spawn(&pid_, args[0], nullptr, nullptr, args.data(), environ) != 0) {
-      pid_ = -1;
+    const pid_t parent = ::getpid();
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (::getppid() != parent) {
+        ::_exit(127);  // the test died between fork and prctl
+      }
+      ::syscall(SYS_close_range, 3U, ~0U, 0U);
+      ::execve(args[0], args.data(), environ);
+      ::_exit(127);
     }
   }
   ~ChildProcess() { stop(); }
