@@ -9,6 +9,7 @@ add_library(vsnav_cli_commands STATIC
   command.cpp
   progress.cpp
   scenario_lookup.cpp
+  corners_option.cpp
   homography_command.cpp
   track_command.cpp
   laser_command.cpp
@@ -16,10 +17,18 @@ add_library(vsnav_cli_commands STATIC
   experiment_command.cpp
   world_command.cpp
   run_command.cpp
+  replay_command.cpp
   batch_command.cpp)
 target_include_directories(vsnav_cli_commands PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(vsnav_cli_commands PUBLIC vsnav::vsnav CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs)
 vsnav_warnings(vsnav_cli_commands)
+# Bags (`vsnav run --bag`, `vsnav replay`): rosbag's API when ROS was found, else a clear error (exit 2).
+target_include_directories(vsnav_cli_commands PRIVATE "${PROJECT_SOURCE_DIR}/ros/include")
+if(VSNAV_ROS_FOUND)
+  target_link_libraries(vsnav_cli_commands PRIVATE vsnav::ros)
+else()
+  target_sources(vsnav_cli_commands PRIVATE bag_files_without_ros.cpp)
+endif()
 # The installed scenarios (see the top-level install rules), for scenario names given on the command line.
 target_compile_definitions(vsnav_cli_commands PRIVATE "VSNAV_INSTALL_DATADIR=\"${CMAKE_INSTALL_FULL_DATADIR}/vsnav\"")
 

@@ -10,6 +10,7 @@ void configure_app(CLI::App& app, Dispatch& dispatch) {
   app.footer("Exit codes: 0 success, 1 mission failed, 2 bad input or usage, 3 internal error.");
   app.require_subcommand(0, 1);
   add_run_command(app, dispatch);
+  add_replay_command(app, dispatch);
   add_batch_command(app, dispatch);
   add_homography_command(app, dispatch);
   add_track_command(app, dispatch);
