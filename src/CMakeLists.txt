@@ -115,6 +115,7 @@ vsnav_add_module(sim
     sim/yaml_fields.cpp
     sim/scenario.cpp
     sim/scenario_writer.cpp
+    sim/faults.cpp
     sim/ground_truth.cpp
     sim/scenario_generator.cpp
     sim/shortest_path.cpp
@@ -157,6 +158,7 @@ vsnav_add_module(experiments
     experiments/batch_summary.cpp
     experiments/setting_overrides.cpp
     experiments/batch_runner.cpp
+    experiments/batch_store.cpp
     experiments/mission_setup.cpp
     experiments/mission_recorder.cpp
     experiments/spherical_simulation.cpp

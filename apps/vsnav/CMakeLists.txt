@@ -6,6 +6,7 @@ add_executable(vsnav_cli
   main.cpp
   command.cpp
   progress.cpp
+  interruption.cpp
   scenario_lookup.cpp
   homography_command.cpp
   track_command.cpp

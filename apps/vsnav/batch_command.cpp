@@ -15,11 +15,13 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "interruption.hpp"
 #include "progress.hpp"
 #include "scenario_lookup.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/experiments/batch_plan.hpp"
 #include "vsnav/experiments/batch_runner.hpp"
+#include "vsnav/experiments/batch_store.hpp"
 #include "vsnav/experiments/batch_summary.hpp"
 #include "vsnav/experiments/mission.hpp"
 #include "vsnav/experiments/mission_recorder.hpp"
@@ -39,6 +41,7 @@ struct BatchOptions {
   std::string shard;
   std::vector<std::string> methods;
   std::vector<std::string> merge;
+  bool resume = false;
   bool quiet = false;
 };
 
@@ -126,15 +129,29 @@ int run_batch_command(const BatchOptions& o) {
     }
   }
   const std::filesystem::path out = o.out;
-  const std::filesystem::path runs_dir = out / "runs";
-  std::error_code error;
-  std::filesystem::create_directories(runs_dir, error);
-  if (error) {
-    throw InputError("--out: cannot create '" + runs_dir.string() + "' (" + error.message() + ")");
+  experiments::BatchStore store(out);
+  std::vector<experiments::BatchRecord> records;
+  std::vector<experiments::BatchRun> to_run;
+  if (o.resume) {
+    experiments::BatchResume resume = experiments::resume_batch(runs, store);
+    records = std::move(resume.done);
+    to_run = std::move(resume.to_run);
+  } else {
+    for (const experiments::BatchRun& run : runs) {
+      store.clear(run);
+    }
+    to_run = runs;
   }
+  const std::string label =
+      o.random ? "--random " + std::to_string(*o.random) : std::filesystem::path(o.suite).string();
   // One thread per mission and none inside it: the results cannot depend on --jobs.
   cv::setNumThreads(1);
+  // Each run's result is on disk the moment it ends, and the summary follows: a SIGINT or SIGTERM lets the
+  // running missions stop at their next tick and starts no new one; --resume goes on from there.
+  const Interruption interruption;
+  const auto stop_requested = [] { return Interruption::requested(); };
   const auto run_one = [&](const experiments::BatchRun& run) {
+    store.start(run);  // a run that takes the process down stays marked: --resume counts it
     const experiments::MissionSetup setup =
         run.random_scenario
             ? experiments::mission_setup_for(sim::generate_scenario(*run.random_scenario), std::nullopt, run.method)
@@ -144,27 +161,52 @@ int run_batch_command(const BatchOptions& o) {
         setup.scenario, run.seed, setup.config,
         [&](const navigation::TickReport& tick, const sim::GroundTruth& truth, const navigation::SensorFrame& frame) {
           recorder.observe(tick, truth, frame);
-        });
-    const report::MissionMetrics metrics = recorder.finish(outcome, run.seed, run.method);
-    report::write_mission_metrics(metrics, runs_dir / (run.id() + ".json"));
-    return metrics;
+        },
+        stop_requested);
+    return recorder.finish(outcome, run.seed, run.method);
+  };
+  const auto interrupted = [](const experiments::BatchRecord& record) {
+    return record.metrics && record.metrics->interrupted;
   };
   Progress progress("batch", !o.quiet);
   progress.note(std::to_string(runs.size()) + " runs" +
                 (o.shard.empty() ? std::string() : " (shard " + o.shard + " of " + std::to_string(plan.size()) + ")") +
+                (o.resume ? ", " + std::to_string(records.size()) + " done before, " + std::to_string(to_run.size()) +
+                                " to run"
+                          : std::string()) +
                 " on " + std::to_string(o.jobs) + " thread(s) → " + out.string() + "/");
-  const auto records =
-      experiments::run_batch(runs, o.jobs, run_one, [&](std::size_t done, std::size_t total, const auto& record) {
+  const std::size_t done_before = records.size();
+  const auto ran = experiments::run_batch(
+      to_run, o.jobs, run_one,
+      [&](std::size_t done, std::size_t total, const experiments::BatchRecord& record) {
+        if (interrupted(record)) {
+          store.abandon(record.run);
+          return;
+        }
+        store.save(record);
+        records.push_back(record);
+        experiments::write_batch_summary(experiments::make_batch_summary(label, plan.size(), records), out);
         const std::string verdict =
             !record.metrics ? "CRASH " + record.crash : (record.metrics->success ? "success" : "failed");
-        progress.count(done, total, record.run.id() + " " + verdict);
-      });
-  const std::string label =
-      o.random ? "--random " + std::to_string(*o.random) : std::filesystem::path(o.suite).string();
+        progress.count(done_before + done, done_before + total, record.run.id() + " " + verdict);
+      },
+      stop_requested);
+  for (const experiments::BatchRun& run : to_run) {
+    if (!store.finished(run)) {
+      store.abandon(run);  // never started, or stopped from outside: to run on --resume, not a crash
+    }
+  }
   const experiments::BatchSummary summary = experiments::make_batch_summary(label, plan.size(), records);
   experiments::write_batch_summary(summary, out);
+  progress.finish();
   print_table(summary);
   std::cout << "vsnav batch: " << records.size() << " runs → " << out.string() << "/summary.json, summary.md, runs/\n";
+  if (Interruption::requested()) {
+    std::cout << "vsnav batch: " << Interruption::signal_name() << ": stopped with " << records.size() << " of "
+              << runs.size() << " runs done; the same command with --resume runs the other "
+              << runs.size() - records.size() << "\n";
+    return Interruption::exit_code();
+  }
   const bool crashed = std::any_of(records.begin(), records.end(), [](const auto& r) { return !r.metrics; });
   return crashed ? kExitInternal : kExitSuccess;
 }
@@ -194,9 +236,15 @@ void add_batch_command(CLI::App& app, Dispatch& dispatch) {
       ->allow_extra_args(false)
       ->take_all();
   batch->add_option("--merge", options->merge, "Merge the summaries of these shard folders into --out");
+  batch->add_flag("--resume", options->resume,
+                  "Go on with a batch that was stopped: keep the results already in --out DIR/runs and run only the "
+                  "others (a run that took the process down twice is recorded as a crash)");
   batch->add_flag("--quiet", options->quiet, "No progress on the console, only the summary");
-  batch->footer("Exit codes: 0 the batch ran (whatever the missions' outcomes), 2 bad suite or option, 3 a run "
-                "crashed (the summary is still written and lists it).");
+  batch->footer("Each run's metrics are written to DIR/runs/ as it ends, and summary.json/summary.md after each "
+                "run. SIGINT or SIGTERM stops the running missions at their next tick and starts no new one; "
+                "--resume then goes on.\n"
+                "Exit codes: 0 the batch ran (whatever the missions' outcomes), 2 bad suite or option, 3 a run "
+                "crashed (the summary is still written and lists it), 130/143 stopped by SIGINT/SIGTERM.");
   on_selected(*batch, dispatch, options, [](const BatchOptions& o) { return run_batch_command(o); });
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "interruption.hpp"
 #include "progress.hpp"
 #include "scenario_lookup.hpp"
 #include "vsnav/experiments/mission.hpp"
@@ -45,7 +46,8 @@ void print_summary(const report::MissionMetrics& m, const experiments::MissionOu
                    navigation::MotionSource motion, const std::filesystem::path& out,
                    const std::vector<std::filesystem::path>& files) {
   std::cout << "vsnav run: " << m.scenario << " (method " << m.method << ", seed " << m.seed << ")\n";
-  std::cout << "  result: " << (m.success ? "SUCCESS" : "FAILED") << " — " << outcome.reason << "\n";
+  std::cout << "  result: " << (m.success ? "SUCCESS" : m.interrupted ? "INTERRUPTED" : "FAILED") << " — "
+            << outcome.reason << "\n";
   std::cout << "  final error: " << format("%.4f", m.final_position_error_m) << " m, "
             << format("%.2f", m.final_heading_error_deg) << " deg\n";
   std::cout << "  duration " << format("%.1f", m.duration_s) << " s, path " << format("%.2f", m.path_length_m) << " m";
@@ -81,7 +83,15 @@ int run_run(const RunOptions& o) {
   const experiments::MissionSetup setup = experiments::load_mission_setup(file, o.settings, config, o.method);
   const std::filesystem::path out = o.out.empty() ? std::filesystem::path("out") / setup.scenario.name : std::filesystem::path(o.out);
 
-  experiments::MissionRecorder recorder(setup.scenario, {out, o.video});
+  // Outputs are written as the run goes: on SIGINT/SIGTERM the mission stops at the next tick and everything is
+  // written as for an ended run, marked interrupted; on an error, trajectory.csv and metrics.json are kept.
+  const Interruption interruption;
+  experiments::MissionOutputOptions output;
+  output.out_dir = out;
+  output.video = o.video;
+  output.seed = o.seed;
+  output.method = setup.method;
+  experiments::MissionRecorder recorder(setup.scenario, output);
   Progress progress("run", !o.quiet);
   progress.note(setup.scenario.name + " (" + file.string() + "), method " + setup.method + ", seed " +
                 std::to_string(o.seed) + " → " + out.string() + "/");
@@ -100,10 +110,27 @@ int run_run(const RunOptions& o) {
     progress.status(1.0 - distance / initial_distance,
                     format("t %6.1f s  ", now.t) + now.behavior + "  " + format("%.2f m to goal", distance));
   };
-  const experiments::MissionOutcome outcome = experiments::run_mission(setup.scenario, o.seed, setup.config, observer);
+  experiments::MissionOutcome outcome;
+  try {
+    outcome = experiments::run_mission(setup.scenario, o.seed, setup.config, observer,
+                                       [] { return Interruption::requested(); });
+  } catch (const std::exception& e) {
+    progress.finish();
+    recorder.abandon(std::string("the mission stopped on an error: ") + e.what());
+    std::cerr << "vsnav run: kept " << recorder.ticks().size() << " tick(s) in " << out.string()
+              << "/trajectory.csv and metrics.json (marked interrupted)\n";
+    throw;
+  }
+  if (outcome.result == experiments::MissionResult::interrupted) {
+    outcome.reason = std::string(Interruption::signal_name()) + " at t = " + format("%.2f", outcome.duration_s) +
+                     " s; the outputs hold the run up to then";
+  }
   const report::MissionMetrics metrics = recorder.finish(outcome, o.seed, setup.method);
   progress.finish();
   print_summary(metrics, outcome, setup.config.motion, out, recorder.files());
+  if (metrics.interrupted) {
+    return Interruption::exit_code();
+  }
   return metrics.success ? kExitSuccess : kExitMissionFailed;
 }
 
@@ -134,8 +161,11 @@ void add_run_command(CLI::App& app, Dispatch& dispatch) {
       ->capture_default_str();
   run->add_flag("--video", options->video, "Also write camera.mp4 (camera view, tracked target green, virtual orange)");
   run->add_flag("--quiet", options->quiet, "No progress on the console, only the summary");
-  run->footer("Exit codes: 0 success, 1 mission failed, 2 bad scenario or option (the message names the key), "
-              "3 internal error.");
+  run->footer("Outputs are written as the run goes: trajectory.csv row by row, metrics.json (marked "
+              "\"interrupted\": true) every simulated second. SIGINT or SIGTERM stops the mission at the next tick and "
+              "writes every output of the run so far, marked interrupted (a second signal ends it at once).\n"
+              "Exit codes: 0 success, 1 mission failed, 2 bad scenario or option (the message names the key), "
+              "3 internal error, 130/143 interrupted by SIGINT/SIGTERM.");
   on_selected(*run, dispatch, options, [](const RunOptions& o) { return run_run(o); });
 }
 

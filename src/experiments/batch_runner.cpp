@@ -12,16 +12,21 @@
 namespace vsnav::experiments {
 
 std::vector<BatchRecord> run_batch(std::span<const BatchRun> runs, int jobs, const MissionRunner& run_mission,
-                                   const BatchProgress& progress) {
+                                   const BatchProgress& progress, const std::function<bool()>& stop_requested) {
   if (jobs < 1) {
     throw InputError("--jobs: the number of parallel missions must be ≥ 1, got " + std::to_string(jobs));
   }
   std::vector<BatchRecord> records(runs.size());
+  std::vector<char> started(runs.size(), 0);  // char, not bool: each thread writes its own elements
   std::atomic<std::size_t> next{0};
   std::mutex report_mutex;
   std::size_t done = 0;
   const auto work = [&] {
     for (std::size_t i = next++; i < runs.size(); i = next++) {
+      if (stop_requested && stop_requested()) {
+        return;
+      }
+      started[i] = 1;
       BatchRecord& record = records[i];
       record.run = runs[i];
       try {
@@ -45,7 +50,13 @@ std::vector<BatchRecord> run_batch(std::span<const BatchRun> runs, int jobs, con
     }
     work();
   }
-  return records;
+  std::vector<BatchRecord> ran;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (started[i] != 0) {
+      ran.push_back(std::move(records[i]));
+    }
+  }
+  return ran;
 }
 
 }  // namespace vsnav::experiments

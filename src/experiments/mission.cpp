@@ -49,6 +49,8 @@ std::string_view to_string(MissionResult result) {
       return "timed-out";
     case MissionResult::failed:
       return "failed";
+    case MissionResult::interrupted:
+      return "interrupted";
   }
   return "unknown";
 }
@@ -90,7 +92,7 @@ navigation::NavigatorConfig navigator_config_for(const sim::Scenario& scenario, 
 }
 
 MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, const navigation::NavigatorConfig& config,
-                           const MissionObserver& observer) {
+                           const MissionObserver& observer, const StopRequest& stop_requested) {
   const auto start = std::chrono::steady_clock::now();
   sim::Simulation simulation(scenario, seed);
   navigation::Navigator navigator(config, mission_target(simulation));
@@ -100,6 +102,11 @@ MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, co
   sim::UnicycleVelocity command;
   double dt = 0.0;  // the first tick reads what every sensor gives at t = 0
   while (true) {
+    if (stop_requested && stop_requested()) {
+      outcome.result = MissionResult::interrupted;
+      outcome.reason = "stopped from outside at t = " + std::to_string(simulation.time()) + " s, before the mission ended";
+      break;
+    }
     const sim::SimulatedReadings readings = simulation.step(command, dt);
     dt = period;
     const navigation::SensorFrame frame = to_frame(readings, simulation.time());
@@ -133,6 +140,14 @@ MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, co
   outcome.final_position_error_m = (truth.world_T_robot.translation() - goal.translation()).norm();
   outcome.final_heading_error_deg =
       std::abs(geometry::rad_to_deg(geometry::angle_difference(truth.world_T_robot.theta, goal.theta)));
+  if (outcome.result == MissionResult::success && outcome.final_position_error_m > scenario.mission.goal_tolerance_m) {
+    // The navigator believes it is there (its estimate went wrong: a slipped odometry, a false match); the
+    // simulator knows it is not.
+    outcome.result = MissionResult::failed;
+    outcome.reason = "false success: the navigator stopped at the goal as it saw it, but the robot is " +
+                     std::to_string(outcome.final_position_error_m) + " m from it (mission.goal_tolerance_m = " +
+                     std::to_string(scenario.mission.goal_tolerance_m) + " m)";
+  }
   outcome.duration_s = simulation.time();
   outcome.stops_for_recognition = navigator.behavior_machine().stops_for_recognition();
   outcome.reacquisitions = navigator.behavior_machine().reacquisitions();

@@ -140,6 +140,9 @@ MissionRecorder::MissionRecorder(const sim::Scenario& scenario, const MissionOut
   if (error || !std::filesystem::is_directory(options_.out_dir)) {
     throw InputError("--out: cannot create the folder '" + options_.out_dir.string() + "' (" + error.message() + ")");
   }
+  if (!(options_.checkpoint_period_s > 0.0)) {
+    throw InputError("MissionRecorder: checkpoint_period_s must be > 0 s");
+  }
   csv_.emplace(options_.out_dir / "trajectory.csv");
   files_.push_back(csv_->path());
   if (options_.video) {
@@ -159,6 +162,16 @@ void MissionRecorder::observe(const navigation::TickReport& tick, const sim::Gro
   }
   if (csv_) {
     csv_->write(recorded);
+    if (last_checkpoint_ < 0.0 || recorded.t - last_checkpoint_ >= options_.checkpoint_period_s) {
+      // Should the process end now (killed, crashed), the folder says how far the run got and that it did not end.
+      report::MissionVerdict unfinished;
+      unfinished.interrupted = true;
+      unfinished.failure_reason = "interrupted: the run had reached t = " + std::to_string(recorded.t) +
+                                  " s when this was written and did not end (killed, or still running)";
+      report::write_mission_metrics(metrics_so_far(unfinished, options_.seed, options_.method),
+                                    options_.out_dir / "metrics.json");
+      last_checkpoint_ = recorded.t;
+    }
   }
   if (video_) {
     // The image the navigator saw, noise, blur and exposure included; a tick without one shows the last
@@ -179,6 +192,29 @@ void MissionRecorder::observe(const navigation::TickReport& tick, const sim::Gro
   }
 }
 
+report::MissionMetrics MissionRecorder::metrics_so_far(const report::MissionVerdict& verdict, std::uint64_t seed,
+                                                       const std::string& method) const {
+  report::MissionMetrics metrics = report::compute_mission_metrics(ticks_, scenario_.mission.goal, verdict);
+  metrics.seed = seed;
+  metrics.method = method;
+  metrics.scenario = scenario_.name;
+  return metrics;
+}
+
+std::optional<report::MissionMetrics> MissionRecorder::abandon(const std::string& reason) {
+  if (ticks_.empty()) {
+    return std::nullopt;
+  }
+  report::MissionVerdict verdict;
+  verdict.interrupted = true;
+  verdict.failure_reason = "interrupted: " + reason;
+  const report::MissionMetrics metrics = metrics_so_far(verdict, options_.seed, options_.method);
+  if (!options_.out_dir.empty()) {
+    report::write_mission_metrics(metrics, options_.out_dir / "metrics.json");
+  }
+  return metrics;
+}
+
 report::MissionMetrics MissionRecorder::finish(const MissionOutcome& outcome, std::uint64_t seed,
                                                const std::string& method) {
   if (ticks_.empty()) {
@@ -187,13 +223,11 @@ report::MissionMetrics MissionRecorder::finish(const MissionOutcome& outcome, st
   report::MissionVerdict verdict;
   verdict.success = outcome.result == MissionResult::success;
   verdict.collided = outcome.result == MissionResult::collided;
+  verdict.interrupted = outcome.result == MissionResult::interrupted;
   verdict.failure_reason = verdict.success ? "" : std::string(to_string(outcome.result)) + ": " + outcome.reason;
   verdict.stops_for_recognition = outcome.stops_for_recognition;
   verdict.stereo_fallbacks = outcome.stereo_fallbacks;
-  report::MissionMetrics metrics = report::compute_mission_metrics(ticks_, scenario_.mission.goal, verdict);
-  metrics.seed = seed;
-  metrics.method = method;
-  metrics.scenario = scenario_.name;
+  report::MissionMetrics metrics = metrics_so_far(verdict, seed, method);
   metrics.real_time_factor = outcome.real_time_factor();
   if (const auto shortest = sim::shortest_free_path(scenario_.world, scenario_.robot.start.translation(),
                                                     scenario_.mission.goal.translation(), scenario_.robot.radius)) {

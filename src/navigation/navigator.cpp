@@ -199,7 +199,9 @@ TickReport Navigator::step(const SensorFrame& frame) {
   report.odom_T_robot = odom_T_robot;
   report.stereo_fallback = motion.fallback;
 
-  if (frame.scan) {
+  // A scan no newer than the last one (a hung driver repeating its message) is not new data: the obstacle model
+  // keeps the scan where it was taken, and the laser's age keeps growing until a fresh one comes.
+  if (frame.scan && (!s.last_scan_stamp || frame.scan->stamp > *s.last_scan_stamp)) {
     s.obstacles.update(*frame.scan);  // validates the scan (InputError)
     // The scan may be older than the tick: the robot where it was then.
     s.odom_T_scan = geometry::unicycle_motion(odom_T_robot, motion.linear, motion.angular,

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <system_error>
 
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
@@ -61,6 +62,7 @@ MissionMetrics compute_mission_metrics(std::span<const MissionTick> ticks, const
   metrics.failure_reason = verdict.failure_reason;
   metrics.stops_for_recognition = verdict.stops_for_recognition;
   metrics.stereo_fallbacks = verdict.stereo_fallbacks;
+  metrics.interrupted = verdict.interrupted;
   metrics.version = std::string(vsnav::version);
   metrics.min_clearance_m = ticks.front().clearance;
   metrics.duration_s = ticks.back().t;
@@ -117,6 +119,7 @@ std::string mission_metrics_json(const MissionMetrics& m) {
       {"shortest_path_m", optional_number(m.shortest_path_m)},
       {"path_length_ratio", optional_number(m.path_length_ratio)},
       {"stereo_fallbacks", m.stereo_fallbacks},
+      {"interrupted", m.interrupted},
   };
   return json.dump(2) + "\n";
 }
@@ -154,17 +157,28 @@ MissionMetrics parse_mission_metrics(const std::string& json_text) {
   m.shortest_path_m = optional_double(json, "shortest_path_m");
   m.path_length_ratio = optional_double(json, "path_length_ratio");
   m.stereo_fallbacks = optional_key<int>(json, "stereo_fallbacks", 0);
+  m.interrupted = optional_key<bool>(json, "interrupted", false);
   return m;
 }
 
 void write_mission_metrics(const MissionMetrics& metrics, const std::filesystem::path& path) {
-  std::ofstream out(path);
-  if (!out) {
-    throw InputError("cannot write '" + path.string() + "' (is the folder there and writable?)");
+  std::filesystem::path partial = path;
+  partial += ".partial";
+  {
+    std::ofstream out(partial);
+    if (!out) {
+      throw InputError("cannot write '" + path.string() + "' (is the folder there and writable?)");
+    }
+    out << mission_metrics_json(metrics);
+    out.flush();
+    if (!out) {
+      throw InputError("cannot write '" + path.string() + "'");
+    }
   }
-  out << mission_metrics_json(metrics);
-  if (!out) {
-    throw InputError("cannot write '" + path.string() + "'");
+  std::error_code error;
+  std::filesystem::rename(partial, path, error);  // atomic on POSIX: the old file or the new one, never half
+  if (error) {
+    throw InputError("cannot write '" + path.string() + "': " + error.message());
   }
 }
 

@@ -13,6 +13,7 @@
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/polyline.hpp"
 #include "vsnav/sim/procedural_texture.hpp"
+#include "fault_fields.hpp"
 #include "yaml_fields.hpp"
 
 namespace vsnav::sim {
@@ -235,11 +236,13 @@ SensorsConfig read_sensors(const std::optional<Field>& field) {
 }
 
 MissionConfig read_mission(const Field& field) {
-  field.expect_map({"landmark", "goal", "timeout_s"});
+  field.expect_map({"landmark", "goal", "timeout_s", "goal_tolerance_m"});
   MissionConfig mission;
   mission.landmark = field.get("landmark").text();
   mission.goal = read_pose(field.get("goal"));
   mission.timeout_s = number_or(field, "timeout_s", mission.timeout_s, {0.0, 1e6, true, false, "s"});
+  mission.goal_tolerance_m =
+      number_or(field, "goal_tolerance_m", mission.goal_tolerance_m, {0.0, 100.0, true, false, "m"});
   return mission;
 }
 
@@ -342,15 +345,18 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
   }
   const Field top(root, "");
   if (!root.IsMap()) {
-    throw ConfigError("(file)", "expected a map with the keys name, world, robot, sensors, mission, navigator");
+    throw ConfigError("(file)", "expected a map with the keys name, world, robot, sensors, mission, navigator, faults");
   }
-  top.expect_map({"name", "world", "robot", "sensors", "mission", "navigator"});
+  top.expect_map({"name", "world", "robot", "sensors", "mission", "navigator", "faults"});
   Scenario scenario;
   scenario.name = top.find("name") ? top.get("name").text() : default_name;
   scenario.world = read_world(top.get("world"), base_directory);
   scenario.robot = read_robot(top.find("robot"));
   scenario.sensors = read_sensors(top.find("sensors"));
   scenario.mission = read_mission(top.get("mission"));
+  if (const std::optional<Field> faults = top.find("faults")) {
+    scenario.faults = detail::read_faults(*faults);
+  }
   if (const std::optional<Field> navigator = top.find("navigator")) {
     if (!navigator->node().IsMap()) {
       throw ConfigError("navigator", "expected a map of navigator parameters (docs/navigation.md)");
@@ -408,6 +414,14 @@ void validate_scenario(const Scenario& scenario) {
   if (const std::string problem = overlap(world, scenario.mission.goal.translation(), radius); !problem.empty()) {
     throw ConfigError("mission.goal", "the robot at the goal " + point_text(scenario.mission.goal.translation()) +
                                           " " + problem);
+  }
+  for (std::size_t i = 0; i < scenario.faults.person.size(); ++i) {
+    const PersonAppears& person = scenario.faults.person[i];
+    if (person.distance <= person.radius + radius) {
+      throw ConfigError("faults.person[" + std::to_string(i) + "].distance",
+                        "must be > radius + robot radius (" + format(person.radius + radius) +
+                            " m): the person would appear on the robot");
+    }
   }
   if (scenario.sensors.camera.mount.z >= world.wall_height) {
     throw ConfigError("sensors.camera.mount.z", "the camera must be below the wall height (" +

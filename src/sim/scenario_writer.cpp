@@ -6,6 +6,7 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
+#include "fault_fields.hpp"
 #include "vsnav/sim/scenario.hpp"
 
 namespace vsnav::sim {
@@ -135,7 +136,12 @@ std::string scenario_to_yaml(const Scenario& scenario) {
   out << YAML::Key << "goal" << YAML::Value;
   pose(out, scenario.mission.goal);
   out << YAML::Key << "timeout_s" << YAML::Value << scenario.mission.timeout_s;
+  out << YAML::Key << "goal_tolerance_m" << YAML::Value << scenario.mission.goal_tolerance_m;
   out << YAML::EndMap;
+  if (!scenario.faults.empty()) {
+    out << YAML::Key << "faults" << YAML::Value;
+    detail::write_faults(out, scenario.faults);
+  }
   if (!scenario.navigator_yaml.empty()) {
     out << YAML::Key << "navigator" << YAML::Value << YAML::Load(scenario.navigator_yaml);
   }

@@ -42,7 +42,11 @@ Simulation::Simulation(Scenario scenario, std::uint64_t seed)
       odometry_(scenario_.sensors.odometry, stream_seed(seed, 0)),
       camera_rng_(stream_seed(seed, 1)),
       laser_rng_(stream_seed(seed, 2)),
-      world_T_robot_(scenario_.robot.start) {
+      world_T_robot_(scenario_.robot.start),
+      static_obstacles_(scenario_.world.obstacles),
+      person_positions_(scenario_.faults.person.size()),
+      person_present_(scenario_.faults.person.size(), false),
+      faults_(scenario_.faults, scenario_.sensors.laser, stream_seed(seed, 3)) {
   scenario_.robot.limits.validate();
   collided_ = robot_clearance(scenario_.world, world_T_robot_.translation(), scenario_.robot.radius) <= 0.0;
 }
@@ -52,6 +56,7 @@ SimulatedReadings Simulation::step(const UnicycleVelocity& command, double dt) {
     throw InputError("Simulation::step: dt must be finite and ≥ 0 s (got " + std::to_string(dt) + ")");
   }
   velocity_ = clamp_velocity(command, scenario_.robot.limits);
+  update_people();
   const SensorsConfig& sensors = scenario_.sensors;
   SimulatedReadings readings;
   const double end = time_ + dt;
@@ -99,7 +104,35 @@ SimulatedReadings Simulation::step(const UnicycleVelocity& command, double dt) {
     }
   }
   time_ = end;
+  faults_.apply(readings);
   return readings;
+}
+
+void Simulation::update_people() {
+  bool changed = false;
+  for (std::size_t i = 0; i < scenario_.faults.person.size(); ++i) {
+    const PersonAppears& person = scenario_.faults.person[i];
+    const bool due = person.at_s <= time_ + kTimeEpsilon && (!person.leave_s || *person.leave_s > time_ + kTimeEpsilon);
+    if (due && !person_positions_[i]) {
+      person_positions_[i] = world_T_robot_ * Eigen::Vector2d(person.distance, 0.0);  // straight ahead
+    }
+    const bool present = due && person_positions_[i].has_value();
+    changed = changed || present != person_present_[i];
+    person_present_[i] = present;
+  }
+  if (!changed) {
+    return;
+  }
+  scenario_.world.obstacles = static_obstacles_;
+  for (std::size_t i = 0; i < person_present_.size(); ++i) {
+    if (person_present_[i]) {
+      const PersonAppears& person = scenario_.faults.person[i];
+      scenario_.world.obstacles.emplace_back(CylinderObstacle{*person_positions_[i], person.radius, person.height});
+    }
+  }
+  // The renderer and the ray caster prepare their world once: build them again for the new one.
+  renderer_ = CameraRenderer(scenario_.world, camera_);
+  laser_ = LaserRayCaster(scenario_.world, scenario_.sensors.laser);
 }
 
 GroundTruth Simulation::ground_truth() const {

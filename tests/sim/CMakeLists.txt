@@ -13,6 +13,7 @@ vsnav_add_test_executable(vsnav_sim_tests
     scenario_test.cpp
     scenario_generator_test.cpp
     simulation_test.cpp
+    faults_test.cpp
     scenario_files_test.cpp
     shortest_path_test.cpp
   LIBS vsnav::sim opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d)

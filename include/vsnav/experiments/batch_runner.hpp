@@ -20,8 +20,11 @@ using MissionRunner = std::function<report::MissionMetrics(const BatchRun&)>;
 using BatchProgress = std::function<void(std::size_t done, std::size_t total, const BatchRecord& finished)>;
 
 /// The record of every run, in the order of `runs`. `jobs` ≥ 1 threads (at most one per run); a run that throws
-/// is recorded with its message in `crash` and the batch goes on. Throws InputError for jobs < 1.
+/// is recorded with its message in `crash` and the batch goes on. Once `stop_requested` says so no further run
+/// starts (those running finish as their runner decides) and only the runs started have a record. Throws
+/// InputError for jobs < 1.
 std::vector<BatchRecord> run_batch(std::span<const BatchRun> runs, int jobs, const MissionRunner& run_mission,
-                                   const BatchProgress& progress = {});
+                                   const BatchProgress& progress = {},
+                                   const std::function<bool()>& stop_requested = {});
 
 }  // namespace vsnav::experiments

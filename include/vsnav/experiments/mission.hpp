@@ -22,10 +22,11 @@ enum class MissionResult {
   success,    //!< the navigator stopped at the goal
   collided,   //!< the robot touched a wall or an obstacle
   timed_out,  //!< the scenario's mission.timeout_s passed first
-  failed,     //!< the navigator gave up (MissionOutcome::reason says why)
+  failed,     //!< the navigator gave up, or stopped away from the true goal (MissionOutcome::reason says why)
+  interrupted,  //!< stopped from outside (a signal) before it ended
 };
 
-/// "success", "collided", "timed-out", "failed".
+/// "success", "collided", "timed-out", "failed", "interrupted".
 std::string_view to_string(MissionResult result);
 
 struct MissionOutcome {
@@ -59,11 +60,17 @@ navigation::MissionTarget mission_target(const sim::Simulation& simulation);
 navigation::NavigatorConfig navigator_config_for(const sim::Scenario& scenario,
                                                  const navigation::NavigatorConfig& base = {});
 
+/// Asked before every tick; true stops the mission as MissionResult::interrupted (a SIGINT, say).
+using StopRequest = std::function<bool()>;
+
 /// Runs the mission of `scenario` with noise streams from `seed` and the navigator configured by `config`
 /// (the scenario's `navigator:` section is NOT applied here: pass navigator_config_for(scenario) for that),
-/// calling `observer` after each tick. Ends when the navigator finishes, the robot collides, or the
-/// scenario's timeout passes. Throws ConfigError/InputError for a bad configuration or scenario.
+/// calling `observer` after each tick; the scenario's `faults:` act between the simulator and the navigator.
+/// Ends when the navigator finishes, the robot collides, the scenario's timeout passes or `stop_requested`
+/// says so. The navigator's stop at the goal is a success only within mission.goal_tolerance_m of the true
+/// goal; farther it is a failure (a false success). Throws ConfigError/InputError for a bad configuration or
+/// scenario.
 MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, const navigation::NavigatorConfig& config,
-                           const MissionObserver& observer = {});
+                           const MissionObserver& observer = {}, const StopRequest& stop_requested = {});
 
 }  // namespace vsnav::experiments

@@ -2,8 +2,10 @@
 
 // A mission's outputs, made as it runs (`vsnav run`): the observer of run_mission turns each tick's
 // TickReport and ground truth into the report module's records, streams trajectory.csv (and camera.mp4),
-// and at the end writes metrics.json, map.png/.svg, timeseries.png and report.html. Without an output folder
-// it only keeps the records, for the metrics (`vsnav batch`).
+// keeps a metrics.json that says the run is unfinished (interrupted) up to date every checkpoint period, and
+// at the end writes the final metrics.json, map.png/.svg, timeseries.png and report.html. Whatever stops the
+// process, the folder holds every tick made and metrics.json says whether the run ended. Without an output
+// folder it only keeps the records, for the metrics (`vsnav batch`).
 
 #include <cstdint>
 #include <filesystem>
@@ -27,6 +29,9 @@ namespace vsnav::experiments {
 struct MissionOutputOptions {
   std::filesystem::path out_dir;  //!< where the files go (created); empty: no files, records only
   bool video = false;             //!< also camera.mp4 (needs out_dir)
+  double checkpoint_period_s = 1.0;  //!< [s] simulated time between two unfinished metrics.json, > 0
+  std::uint64_t seed = 0;         //!< the run's seed, for the unfinished metrics.json
+  std::string method;             //!< the run's method, for the unfinished metrics.json
 };
 
 /// The report module's view of one tick. The visual error is the RMS pixel distance of the tracked (or
@@ -55,6 +60,11 @@ class MissionRecorder {
   /// radius; with an output folder also writes metrics.json, the plots and report.html.
   report::MissionMetrics finish(const MissionOutcome& outcome, std::uint64_t seed, const std::string& method);
 
+  /// For a run that cannot finish (an error in a later step): the metrics of the ticks so far, marked
+  /// interrupted with `reason`, written to metrics.json with an output folder (the plots are not made).
+  /// Nothing when no tick was made.
+  std::optional<report::MissionMetrics> abandon(const std::string& reason);
+
   const std::vector<report::MissionTick>& ticks() const { return ticks_; }
   /// Every file written so far.
   const std::vector<std::filesystem::path>& files() const { return files_; }
@@ -70,6 +80,10 @@ class MissionRecorder {
   std::optional<report::MissionVideoWriter> video_;
   cv::Mat last_image_;  // the last camera image, for the video's ticks without one
   std::vector<std::filesystem::path> files_;
+  double last_checkpoint_ = -1.0;  // [s] tick time of the last unfinished metrics.json; < 0: none yet
+
+  report::MissionMetrics metrics_so_far(const report::MissionVerdict& verdict, std::uint64_t seed,
+                                        const std::string& method) const;
 };
 
 }  // namespace vsnav::experiments

@@ -43,6 +43,9 @@ struct MissionMetrics {
   std::optional<double> shortest_path_m;    //!< [m] shortest collision-free path from start to goal
   std::optional<double> path_length_ratio;  //!< [1] path_length_m / shortest_path_m
   int stereo_fallbacks = 0;             //!< [1] stereo pairs the visual odometry could not measure (wheels instead)
+  /// The run did not end by itself (a signal, an error in a later step, or it is still running): the metrics
+  /// cover its ticks so far and failure_reason says what stopped it.
+  bool interrupted = false;
 };
 
 /// How the run ended, as the mission loop tells it (the ticks alone cannot say it).
@@ -52,6 +55,7 @@ struct MissionVerdict {
   std::string failure_reason;      //!< empty on success
   int stops_for_recognition = 0;   //!< [1]
   int stereo_fallbacks = 0;        //!< [1] ticks on wheel odometry because stereo VO failed (0 without stereo)
+  bool interrupted = false;        //!< the run did not end by itself (failure_reason says what stopped it)
 };
 
 /// The metrics of a run from its ticks (in time order, at least one), the goal, and how it ended. The
@@ -66,7 +70,8 @@ std::string mission_metrics_json(const MissionMetrics& metrics);
 /// The metrics from the text of metrics.json; throws InputError naming the key that is missing or mistyped.
 MissionMetrics parse_mission_metrics(const std::string& json_text);
 
-/// Writes metrics.json; throws InputError when `path` cannot be written.
+/// Writes metrics.json, whole or not at all (a temporary file renamed over it), so that a reader never sees half
+/// of one; throws InputError when `path` cannot be written.
 void write_mission_metrics(const MissionMetrics& metrics, const std::filesystem::path& path);
 
 /// Reads metrics.json; throws InputError (naming the file) when it cannot be read or parsed.

@@ -9,6 +9,7 @@
 
 #include "vsnav/geometry/pose2.hpp"
 #include "vsnav/sim/camera_renderer.hpp"
+#include "vsnav/sim/faults.hpp"
 #include "vsnav/sim/laser_simulator.hpp"
 #include "vsnav/sim/odometry_model.hpp"
 #include "vsnav/sim/unicycle_motion.hpp"
@@ -39,6 +40,9 @@ struct MissionConfig {
   std::string landmark = "goal";  //!< id of the poster whose reference image defines the goal
   geometry::Pose2 goal;           //!< [m, m, rad] robot pose where the reference image is taken
   double timeout_s = 180.0;       //!< [s] the mission fails when it takes longer, > 0
+  /// [m] a stop the navigator calls the goal but farther than this from the true goal is a failure (a false
+  /// success, e.g. after an odometry slip), > 0
+  double goal_tolerance_m = 0.3;
 };
 
 struct Scenario {
@@ -47,6 +51,7 @@ struct Scenario {
   RobotConfig robot;
   SensorsConfig sensors;
   MissionConfig mission;
+  FaultsConfig faults;  //!< sensor faults and people to inject (none by default; docs/reliability.md)
   /// The file's `navigator:` section as YAML text, kept for the navigation layer and opaque to the
   /// simulator (which knows nothing of the robot's software); empty when the file has none.
   std::string navigator_yaml;
@@ -66,7 +71,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
 /// The checks that need the whole scenario, with ConfigError naming the offending key path: every poster
 /// hangs flat on a wall (centre on it, facing perpendicular to it, inside its length and height); the robot at
 /// its start and at the goal overlaps no obstacle and no wall; the mission's landmark exists; poster ids are
-/// unique; the sensors sit below the ceiling.
+/// unique; the sensors sit below the ceiling; a person of the faults appears clear of the robot.
 void validate_scenario(const Scenario& scenario);
 
 /// The scenario as a YAML file that load_scenario reads back into the same scenario (angles in degrees, every

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "vsnav/sim/camera_renderer.hpp"
+#include "vsnav/sim/faults.hpp"
 #include "vsnav/sim/laser_simulator.hpp"
 #include "vsnav/sim/odometry_model.hpp"
 #include "vsnav/sim/scenario.hpp"
@@ -43,13 +44,18 @@ class Simulation {
   Simulation(Scenario scenario, std::uint64_t seed);
 
   /// Executes `command` (clamped to the robot's limits) for `dt` [s] ≥ 0 and returns what the sensors
-  /// produced in [now, now + dt] (a sensor due exactly now fires first). A motion that would overlap a wall
-  /// or obstacle is refused: the robot stays where it touched and `collided` becomes true.
+  /// produced in [now, now + dt] (a sensor due exactly now fires first), changed by the scenario's sensor
+  /// faults. A motion that would overlap a wall or obstacle is refused: the robot stays where it touched and
+  /// `collided` becomes true. A person of the scenario's faults appears (and leaves) at the start of the step
+  /// that begins at or after its time.
   SimulatedReadings step(const UnicycleVelocity& command, double dt);
 
   double time() const { return time_; }
   GroundTruth ground_truth() const;
+  /// The scenario, its world holding the people that stand in it now.
   const Scenario& scenario() const { return scenario_; }
+  /// Where each person of the scenario's faults stood or stands (in order; nothing for one not yet come).
+  const std::vector<std::optional<Eigen::Vector2d>>& person_positions() const { return person_positions_; }
 
   /// The noise-free image the camera would take with the robot at `world_T_robot`, e.g. the reference image
   /// at the mission's goal.
@@ -71,6 +77,12 @@ class Simulation {
   double next_scan_ = 0.0;
   double next_odometry_ = 0.0;
   double last_odometry_ = 0.0;
+  void update_people();
+
+  std::vector<Obstacle> static_obstacles_;  // the scenario's own obstacles, without the people
+  std::vector<std::optional<Eigen::Vector2d>> person_positions_;
+  std::vector<bool> person_present_;
+  SensorFaults faults_;
   cv::Mat image_buffer_;        // the last (left) image, its memory reused once callers let it go
   cv::Mat right_image_buffer_;  // the same for the right camera
 };
