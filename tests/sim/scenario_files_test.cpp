@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -13,10 +15,18 @@
 
 namespace {
 
+// A batch suite (`vsnav batch SUITE.yaml`, e.g. faults.yaml) lists scenarios under a top-level `scenarios:` key.
+bool is_batch_suite(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << "\n" << in.rdbuf();
+  return text.str().find("\nscenarios:") != std::string::npos;
+}
+
 std::vector<std::filesystem::path> scenario_files() {
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(VSNAV_SCENARIOS_DIR)) {
-    if (entry.path().extension() == ".yaml") {
+    if (entry.path().extension() == ".yaml" && !is_batch_suite(entry.path())) {
       files.push_back(entry.path());
     }
   }
@@ -32,7 +42,8 @@ TEST(ScenarioFiles, TheThesisExperimentIsAmongThem) {
 TEST(ScenarioFiles, EveryFileLoadsAndIsAFairTrial) {
   for (const auto& file : scenario_files()) {
     SCOPED_TRACE(file.filename().string());
-    const vsnav::sim::Scenario scenario = vsnav::sim::load_scenario(file);
+    vsnav::sim::Scenario scenario = vsnav::sim::load_scenario(file);
+    scenario.faults = {};  // the world is the trial; the fault files' faults are the fault suite's business
     EXPECT_EQ(scenario.name, file.stem().string());
     // Start and goal free, the poster fully in view from both, an obstacle across the way whose detour
     // loses the poster on either side, a free path for the robot.
