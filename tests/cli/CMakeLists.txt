@@ -37,7 +37,11 @@ vsnav_add_cli_test_executable(vsnav_batch_cli_tests
 vsnav_add_cli_test_executable(vsnav_stereo_cli_tests
   SOURCES stereo_run_cli_test.cpp
   LIBS nlohmann_json::nlohmann_json)
-foreach(target vsnav_run_cli_tests vsnav_batch_cli_tests vsnav_stereo_cli_tests)
+# Nothing lost (issue #10 item 3): vsnav run and vsnav batch stopped by signals, batch --resume.
+vsnav_add_cli_test_executable(vsnav_interruption_cli_tests
+  SOURCES interruption_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+foreach(target vsnav_run_cli_tests vsnav_batch_cli_tests vsnav_stereo_cli_tests vsnav_interruption_cli_tests)
   target_compile_definitions(${target} PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")
 endforeach()
 vsnav_add_cli_test_executable(vsnav_spherical_cli_tests

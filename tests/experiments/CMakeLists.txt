@@ -40,3 +40,8 @@ vsnav_add_test_executable(vsnav_spherical_navigation_tests
   SOURCES spherical_navigation_test.cpp
   LIBS vsnav::experiments)
 target_compile_definitions(vsnav_spherical_navigation_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")
+
+# Issue #10 item 2: short missions under each class of sensor fault, and the stale-laser one-tick rule.
+vsnav_add_test_executable(vsnav_fault_mission_tests
+  SOURCES faults_mission_test.cpp
+  LIBS vsnav::experiments)
