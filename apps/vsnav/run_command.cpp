@@ -86,12 +86,8 @@ int run_run(const RunOptions& o) {
   // Outputs are written as the run goes: on SIGINT/SIGTERM the mission stops at the next tick and everything is
   // written as for an ended run, marked interrupted; on an error, trajectory.csv and metrics.json are kept.
   const Interruption interruption;
-  experiments::MissionOutputOptions output;
-  output.out_dir = out;
-  output.video = o.video;
-  output.seed = o.seed;
-  output.method = setup.method;
-  experiments::MissionRecorder recorder(setup.scenario, output);
+  experiments::MissionRecorder recorder(setup.scenario, {out, o.video});
+  recorder.name_run(o.seed, setup.method);
   Progress progress("run", !o.quiet);
   progress.note(setup.scenario.name + " (" + file.string() + "), method " + setup.method + ", seed " +
                 std::to_string(o.seed) + " → " + out.string() + "/");

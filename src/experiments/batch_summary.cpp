@@ -256,6 +256,22 @@ std::string batch_summary_markdown(const BatchSummary& summary) {
     }
     md << "- " << record.run.id() << ": " << record.crash << "\n";
   }
+  // Every run's outcome, so that a suite of particular cases (scenarios/faults.yaml) reads case by case.
+  md << "\n## Runs\n\n| run | outcome | final position error [m] | min clearance [m] | why |\n"
+        "| --- | --- | ---: | ---: | --- |\n";
+  for (const BatchRecord& record : summary.records) {
+    md << "| " << record.run.id() << " | ";
+    if (!record.metrics) {
+      md << "CRASH | — | — | " << record.crash << " |\n";
+      continue;
+    }
+    const report::MissionMetrics& m = *record.metrics;
+    const std::string& reason = m.failure_reason;
+    const std::string outcome = m.success ? "success" : reason.substr(0, reason.find(':'));
+    char numbers[64];
+    std::snprintf(numbers, sizeof(numbers), "%.4f | %.3f", m.final_position_error_m, m.min_clearance_m);
+    md << outcome << " | " << numbers << " | " << (m.success ? "" : reason) << " |\n";
+  }
   return md.str();
 }
 

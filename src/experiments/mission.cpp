@@ -102,11 +102,6 @@ MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, co
   sim::UnicycleVelocity command;
   double dt = 0.0;  // the first tick reads what every sensor gives at t = 0
   while (true) {
-    if (stop_requested && stop_requested()) {
-      outcome.result = MissionResult::interrupted;
-      outcome.reason = "stopped from outside at t = " + std::to_string(simulation.time()) + " s, before the mission ended";
-      break;
-    }
     const sim::SimulatedReadings readings = simulation.step(command, dt);
     dt = period;
     const navigation::SensorFrame frame = to_frame(readings, simulation.time());
@@ -132,6 +127,12 @@ MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, co
     if (simulation.time() >= scenario.mission.timeout_s) {
       outcome.result = MissionResult::timed_out;
       outcome.reason = "the mission took longer than mission.timeout_s = " + std::to_string(scenario.mission.timeout_s) + " s";
+      break;
+    }
+    // After the tick, so that even a mission stopped at once has one tick to show.
+    if (stop_requested && stop_requested()) {
+      outcome.result = MissionResult::interrupted;
+      outcome.reason = "stopped from outside at t = " + std::to_string(simulation.time()) + " s, before the mission ended";
       break;
     }
   }

@@ -140,9 +140,6 @@ MissionRecorder::MissionRecorder(const sim::Scenario& scenario, const MissionOut
   if (error || !std::filesystem::is_directory(options_.out_dir)) {
     throw InputError("--out: cannot create the folder '" + options_.out_dir.string() + "' (" + error.message() + ")");
   }
-  if (!(options_.checkpoint_period_s > 0.0)) {
-    throw InputError("MissionRecorder: checkpoint_period_s must be > 0 s");
-  }
   csv_.emplace(options_.out_dir / "trajectory.csv");
   files_.push_back(csv_->path());
   if (options_.video) {
@@ -150,6 +147,11 @@ MissionRecorder::MissionRecorder(const sim::Scenario& scenario, const MissionOut
     video_.emplace(options_.out_dir / "camera.mp4", cv::Size(camera.width, camera.height), camera.rate_hz);
     files_.push_back(options_.out_dir / "camera.mp4");
   }
+}
+
+void MissionRecorder::name_run(std::uint64_t seed, const std::string& method) {
+  seed_ = seed;
+  method_ = method;
 }
 
 void MissionRecorder::observe(const navigation::TickReport& tick, const sim::GroundTruth& truth,
@@ -162,13 +164,13 @@ void MissionRecorder::observe(const navigation::TickReport& tick, const sim::Gro
   }
   if (csv_) {
     csv_->write(recorded);
-    if (last_checkpoint_ < 0.0 || recorded.t - last_checkpoint_ >= options_.checkpoint_period_s) {
+    if (last_checkpoint_ < 0.0 || recorded.t - last_checkpoint_ >= kCheckpointPeriod) {
       // Should the process end now (killed, crashed), the folder says how far the run got and that it did not end.
       report::MissionVerdict unfinished;
       unfinished.interrupted = true;
       unfinished.failure_reason = "interrupted: the run had reached t = " + std::to_string(recorded.t) +
                                   " s when this was written and did not end (killed, or still running)";
-      report::write_mission_metrics(metrics_so_far(unfinished, options_.seed, options_.method),
+      report::write_mission_metrics(metrics_so_far(unfinished, seed_, method_),
                                     options_.out_dir / "metrics.json");
       last_checkpoint_ = recorded.t;
     }
@@ -208,7 +210,7 @@ std::optional<report::MissionMetrics> MissionRecorder::abandon(const std::string
   report::MissionVerdict verdict;
   verdict.interrupted = true;
   verdict.failure_reason = "interrupted: " + reason;
-  const report::MissionMetrics metrics = metrics_so_far(verdict, options_.seed, options_.method);
+  const report::MissionMetrics metrics = metrics_so_far(verdict, seed_, method_);
   if (!options_.out_dir.empty()) {
     report::write_mission_metrics(metrics, options_.out_dir / "metrics.json");
   }

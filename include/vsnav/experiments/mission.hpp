@@ -60,7 +60,7 @@ navigation::MissionTarget mission_target(const sim::Simulation& simulation);
 navigation::NavigatorConfig navigator_config_for(const sim::Scenario& scenario,
                                                  const navigation::NavigatorConfig& base = {});
 
-/// Asked before every tick; true stops the mission as MissionResult::interrupted (a SIGINT, say).
+/// Asked after every tick; true stops the mission as MissionResult::interrupted (a SIGINT, say).
 using StopRequest = std::function<bool()>;
 
 /// Runs the mission of `scenario` with noise streams from `seed` and the navigator configured by `config`

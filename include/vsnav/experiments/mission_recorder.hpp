@@ -29,9 +29,6 @@ namespace vsnav::experiments {
 struct MissionOutputOptions {
   std::filesystem::path out_dir;  //!< where the files go (created); empty: no files, records only
   bool video = false;             //!< also camera.mp4 (needs out_dir)
-  double checkpoint_period_s = 1.0;  //!< [s] simulated time between two unfinished metrics.json, > 0
-  std::uint64_t seed = 0;         //!< the run's seed, for the unfinished metrics.json
-  std::string method;             //!< the run's method, for the unfinished metrics.json
 };
 
 /// The report module's view of one tick. The visual error is the RMS pixel distance of the tracked (or
@@ -48,12 +45,19 @@ report::MissionSnapshot mission_snapshot(const navigation::TickReport& tick, con
 
 class MissionRecorder {
  public:
+  /// [s] simulated time between two unfinished metrics.json: what a killed run can lose of its metrics.
+  static constexpr double kCheckpointPeriod = 1.0;
+
   /// Opens trajectory.csv (and camera.mp4) in options.out_dir. `scenario` must outlive the recorder. Throws
   /// InputError when the folder cannot be made or a file written, or when the video cannot be encoded (before the
   /// mission starts).
   MissionRecorder(const sim::Scenario& scenario, const MissionOutputOptions& options);
 
-  /// Records one tick (run_mission's observer); camera.mp4 shows `frame`'s image, the one the navigator saw.
+  /// The seed and method that the unfinished metrics.json written while the run goes carry (0 and "" else).
+  void name_run(std::uint64_t seed, const std::string& method);
+
+  /// Records one tick (run_mission's observer); camera.mp4 shows `frame`'s image, the one the navigator saw;
+  /// every simulated second (kCheckpointPeriod) an unfinished metrics.json.
   void observe(const navigation::TickReport& tick, const sim::GroundTruth& truth, const navigation::SensorFrame& frame);
 
   /// The metrics of the run that ended with `outcome`, with the shortest collision-free path for the robot's
@@ -81,6 +85,8 @@ class MissionRecorder {
   cv::Mat last_image_;  // the last camera image, for the video's ticks without one
   std::vector<std::filesystem::path> files_;
   double last_checkpoint_ = -1.0;  // [s] tick time of the last unfinished metrics.json; < 0: none yet
+  std::uint64_t seed_ = 0;
+  std::string method_;
 
   report::MissionMetrics metrics_so_far(const report::MissionVerdict& verdict, std::uint64_t seed,
                                         const std::string& method) const;
