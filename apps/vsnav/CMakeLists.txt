@@ -8,6 +8,7 @@ add_library(vsnav_cli_commands STATIC
   app.cpp
   command.cpp
   progress.cpp
+  interruption.cpp
   scenario_lookup.cpp
   corners_option.cpp
   homography_command.cpp

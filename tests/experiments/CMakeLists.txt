@@ -46,3 +46,8 @@ vsnav_add_test_executable(vsnav_determinism_tests
   SOURCES determinism_test.cpp
   LIBS vsnav::experiments opencv_core)
 target_compile_definitions(vsnav_determinism_tests PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")
+
+# Issue #10 item 2: short missions under each class of sensor fault, and the stale-laser one-tick rule.
+vsnav_add_test_executable(vsnav_fault_mission_tests
+  SOURCES faults_mission_test.cpp
+  LIBS vsnav::experiments)

@@ -2,8 +2,10 @@
 
 // A mission's outputs, made as it runs (`vsnav run`): the observer of run_mission turns each tick's
 // TickReport and ground truth into the report module's records, streams trajectory.csv (and camera.mp4),
-// and at the end writes metrics.json, map.png/.svg, timeseries.png and report.html. Without an output folder
-// it only keeps the records, for the metrics (`vsnav batch`).
+// keeps a metrics.json that says the run is unfinished (interrupted) up to date every checkpoint period, and
+// at the end writes the final metrics.json, map.png/.svg, timeseries.png and report.html. Whatever stops the
+// process, the folder holds every tick made and metrics.json says whether the run ended. Without an output
+// folder it only keeps the records, for the metrics (`vsnav batch`).
 
 #include <cstdint>
 #include <filesystem>
@@ -43,17 +45,29 @@ report::MissionSnapshot mission_snapshot(const navigation::TickReport& tick, con
 
 class MissionRecorder {
  public:
+  /// [s] simulated time between two unfinished metrics.json: what a killed run can lose of its metrics.
+  static constexpr double kCheckpointPeriod = 1.0;
+
   /// Opens trajectory.csv (and camera.mp4) in options.out_dir. `scenario` must outlive the recorder. Throws
   /// InputError when the folder cannot be made or a file written, or when the video cannot be encoded (before the
   /// mission starts).
   MissionRecorder(const sim::Scenario& scenario, const MissionOutputOptions& options);
 
-  /// Records one tick (run_mission's observer); camera.mp4 shows `frame`'s image, the one the navigator saw.
+  /// The seed and method that the unfinished metrics.json written while the run goes carry (0 and "" else).
+  void name_run(std::uint64_t seed, const std::string& method);
+
+  /// Records one tick (run_mission's observer); camera.mp4 shows `frame`'s image, the one the navigator saw;
+  /// every simulated second (kCheckpointPeriod) an unfinished metrics.json.
   void observe(const navigation::TickReport& tick, const sim::GroundTruth& truth, const navigation::SensorFrame& frame);
 
   /// The metrics of the run that ended with `outcome`, with the shortest collision-free path for the robot's
   /// radius; with an output folder also writes metrics.json, the plots and report.html.
   report::MissionMetrics finish(const MissionOutcome& outcome, std::uint64_t seed, const std::string& method);
+
+  /// For a run that cannot finish (an error in a later step): the metrics of the ticks so far, marked
+  /// interrupted with `reason`, written to metrics.json with an output folder (the plots are not made).
+  /// Nothing when no tick was made.
+  std::optional<report::MissionMetrics> abandon(const std::string& reason);
 
   const std::vector<report::MissionTick>& ticks() const { return ticks_; }
   /// Every file written so far.
@@ -70,6 +84,12 @@ class MissionRecorder {
   std::optional<report::MissionVideoWriter> video_;
   cv::Mat last_image_;  // the last camera image, for the video's ticks without one
   std::vector<std::filesystem::path> files_;
+  double last_checkpoint_ = -1.0;  // [s] tick time of the last unfinished metrics.json; < 0: none yet
+  std::uint64_t seed_ = 0;
+  std::string method_;
+
+  report::MissionMetrics metrics_so_far(const report::MissionVerdict& verdict, std::uint64_t seed,
+                                        const std::string& method) const;
 };
 
 }  // namespace vsnav::experiments
