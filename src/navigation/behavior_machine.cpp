@@ -85,14 +85,16 @@ Behavior BehaviorMachine::decide(const BehaviorInputs& inputs) {
   if (visible && inputs.at_goal && !inputs.avoiding) {
     return Behavior::stop;
   }
-  if (inputs.avoiding) {
-    return visible || !inputs.loss_handling ? Behavior::avoid : Behavior::estimate;
+  if (inputs.avoiding && (visible || inputs.loss_handling)) {
+    return visible ? Behavior::avoid : Behavior::estimate;
   }
   if (visible) {
     return Behavior::goal_driven;
   }
   if (!estimated || !inputs.loss_handling) {
-    // Lost and nothing estimates it: stand still and let the detector look again (the thesis's stop).
+    // Lost and nothing estimates it: stand still and let the detector look again (the thesis's stop), also in
+    // the middle of an avoidance: without a goal task the avoidance has nothing to hand back to, and went round
+    // its obstacle until the lost timeout.
     return Behavior::recognize;
   }
   // Lost and estimated: after an avoidance turn towards the virtual target (re-acquisition) until it is in

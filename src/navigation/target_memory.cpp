@@ -190,27 +190,33 @@ std::optional<Eigen::Isometry3d> TargetMemory::decompose(const Eigen::Matrix3d& 
   return geometry::make_isometry(R, (H - R) * normal_);
 }
 
-void TargetMemory::measure_plane_distance(const Eigen::Isometry3d& current_T_desired_unit,
-                                          const Eigen::Isometry3d& odom_T_cam) {
+void TargetMemory::measure_plane_distance(const Eigen::Vector3d& cam_centre_unit, const Eigen::Isometry3d& odom_T_cam) {
+  // The poster's centre Q is one point of the odometry frame: Q = c_k + d* R_k p_k in every view k (c_k, R_k the
+  // camera's pose from odometry, p_k the centre in the camera in units of d*), so between the anchor view j and
+  // this view k, c_k − c_j = d* (R_j p_j − R_k p_k): d* is the ratio of the camera's travel in metres (odometry)
+  // to the same travel in units of d* (the views) — THESIS §7's d = ‖λ t̂‖ / ‖t_H‖ with λ = 1. The centre, not
+  // the goal camera, is the point compared: the homography puts it to a fraction of a pixel in direction and to
+  // the poster's scale in depth, while the goal camera's position swings by d* times every error of the
+  // decomposed rotation (a 0.5 m poster 8 m away: single views moved it by a metre sideways, and a 0.4 m pair
+  // measured d* = 0.33 m for 2.97 m).
+  const Eigen::Vector3d odom_centre_unit = odom_T_cam.linear() * cam_centre_unit;
   if (!anchor_odom_T_cam_) {
     anchor_odom_T_cam_ = odom_T_cam;
-    anchor_cur_T_desired_unit_ = current_T_desired_unit;
+    anchor_odom_centre_unit_ = odom_centre_unit;
     return;
   }
-  // The camera's travel from the anchor view j to this view k: in metres from odometry, in units of d*
-  // from the two decompositions; d* is their ratio (THESIS §7, d = ‖λ t̂‖ / ‖t_H‖ with λ = 1).
-  const double metric = (odom_T_cam.inverse() * *anchor_odom_T_cam_).translation().norm();
+  const double metric = (odom_T_cam.translation() - anchor_odom_T_cam_->translation()).norm();
   if (metric < params_.min_baseline) {
     return;
   }
   if (metric > params_.max_baseline) {
     anchor_odom_T_cam_ = odom_T_cam;
-    anchor_cur_T_desired_unit_ = current_T_desired_unit;
+    anchor_odom_centre_unit_ = odom_centre_unit;
     return;
   }
-  const double unit = (current_T_desired_unit * anchor_cur_T_desired_unit_.inverse()).translation().norm();
+  const double unit = (anchor_odom_centre_unit_ - odom_centre_unit).norm();
   anchor_odom_T_cam_ = odom_T_cam;
-  anchor_cur_T_desired_unit_ = current_T_desired_unit;
+  anchor_odom_centre_unit_ = odom_centre_unit;
   if (!(unit > 1e-9) || !std::isfinite(unit)) {
     return;
   }
@@ -300,7 +306,10 @@ TargetEstimate TargetMemory::update(const std::optional<vision::LandmarkObservat
       }
     } else if (const auto unit = decompose(cur_H_ref, area_ratio(observation->corners))) {
       if (area_ratio(observation->corners) >= kMinAreaRatio) {
-        measure_plane_distance(*unit, odom_T_cam);
+        // The centre in units of d*: X_cur = H X_ref for the plane's points, X_ref = d* m / (n*ᵀm).
+        const Eigen::Vector3d cam_centre_unit =
+            geometry::normalize_homography(cur_H_ref) * ref_centre_ray_ / normal_.dot(ref_centre_ray_);
+        measure_plane_distance(cam_centre_unit, odom_T_cam);
       } else {
         anchor_odom_T_cam_.reset();  // too small to measure: the next pair starts afresh
       }

@@ -198,13 +198,13 @@ TEST(Mission, GoesRoundTheOtherWayWhenAWallBlocksTheWayRound) {
   EXPECT_TRUE(avoiding_clockwise(true) && avoiding_clockwise(false));
 }
 
-// Disabled on main at the end of the 2026-12-14 session: it passed on its branch, and fails (lost timeout) since the
-// faster ESM, renderer and far-range detector were merged with it; issue #7's note says so, and it is the next
-// session's first item. Run it with --gtest_also_run_disabled_tests.
-TEST(Mission, DISABLED_ReachesTheGoalOfASmallPosterWhoseSingleViewsJitterSideways) {
+TEST(Mission, ReachesTheGoalOfASmallPosterWhoseSingleViewsJitterSideways) {
   // random 13: a 0.5 m poster 2.9 m from the goal; one view's pose jitters by ±15 cm sideways there, and the
   // goal-reaching law on it swung the robot away from the poster at 4 cm from the goal, over and over, until
-  // the timeout. The goal averaged in the odometry frame (memory.goal_filter_gain) docks.
+  // the timeout. The goal averaged in the odometry frame (memory.goal_filter_gain) docks. Its first 0.4 m pair of
+  // views, 8 m from the poster, measured d* = 0.33 m for 2.97 m when d* came from the goal camera's position (it
+  // swings by d* times each view's rotation error); the estimated goal fell on the box and the robot went round
+  // it until the lost timeout. d* is now measured on the poster's centre.
   const MissionRun r = run_scenario(vsnav::sim::generate_scenario(13), 13);
   EXPECT_EQ(r.outcome.result, MissionResult::success) << r.outcome.reason;
   EXPECT_GT(r.min_clearance, 0.0);

@@ -122,6 +122,19 @@ TEST(BehaviorMachine, WithoutLossHandlingALossStopsTheRobotToRecognizeAndIsCount
   EXPECT_EQ(machine.update(at(0.4, TargetState::visible)), Behavior::goal_driven);
 }
 
+TEST(BehaviorMachine, WithoutLossHandlingALossDuringAnAvoidanceAlsoStopsTheRobotToRecognize) {
+  BehaviorMachine machine;
+  machine.update(at(0.0, TargetState::visible));
+  BehaviorInputs avoiding = at(0.1, TargetState::visible);
+  avoiding.avoiding = true;
+  avoiding.loss_handling = false;
+  EXPECT_EQ(machine.update(avoiding), Behavior::avoid);
+  avoiding.stamp = 0.2;
+  avoiding.target = TargetState::absent;
+  EXPECT_EQ(machine.update(avoiding), Behavior::recognize);
+  EXPECT_EQ(machine.stops_for_recognition(), 1);
+}
+
 TEST(BehaviorMachine, RejectsTimeoutsThatAreNotPositive) {
   EXPECT_THROW(BehaviorMachine({.search_timeout = 0.0, .lost_timeout = 1.0}), vsnav::ConfigError);
   EXPECT_THROW(BehaviorMachine({.search_timeout = 1.0, .lost_timeout = -1.0}), vsnav::ConfigError);

@@ -104,7 +104,7 @@ class TargetMemory {
   std::optional<Eigen::Isometry3d> decompose(const Eigen::Matrix3d& cur_H_ref_normalized, double precision);
   double area_ratio(const vision::Quad& corners) const;
   std::optional<Eigen::Isometry3d> pnp(const vision::Quad& corners) const;
-  void measure_plane_distance(const Eigen::Isometry3d& current_T_desired_unit, const Eigen::Isometry3d& odom_T_cam);
+  void measure_plane_distance(const Eigen::Vector3d& cam_centre_unit, const Eigen::Isometry3d& odom_T_cam);
   TargetEstimate estimate_at(TargetState state, const Eigen::Isometry3d& desired_T_current) const;
   Eigen::Isometry3d filter_goal(const Eigen::Isometry3d& current_T_desired, const Eigen::Isometry3d& odom_T_cam);
 
@@ -120,9 +120,10 @@ class TargetMemory {
   double plane_distance_ = 2.0;
   bool plane_distance_measured_ = false;
   std::vector<double> pair_distances_;  // [m] d* = ‖t̂‖ / ‖t/d*‖ of every measured pair of views
-  // The anchor view of the d* measurement: the camera in the odometry frame and in units of d*.
+  // The anchor view of the d* measurement: the camera in the odometry frame, and the poster's centre seen from
+  // it in units of d*, rotated into the odometry frame.
   std::optional<Eigen::Isometry3d> anchor_odom_T_cam_;
-  Eigen::Isometry3d anchor_cur_T_desired_unit_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d anchor_odom_centre_unit_ = Eigen::Vector3d::Zero();
   // At the loss: the camera in the odometry frame and in the goal camera frame (metric), the plane there.
   std::optional<Eigen::Isometry3d> loss_odom_T_cam_;
   Eigen::Isometry3d loss_desired_T_cam_ = Eigen::Isometry3d::Identity();
