@@ -186,6 +186,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
     number("memory.initial_plane_distance", [](NavigatorConfig& c) -> auto& { return c.memory.initial_plane_distance; });
     number("memory.min_baseline", [](NavigatorConfig& c) -> auto& { return c.memory.min_baseline; });
     number("memory.max_baseline", [](NavigatorConfig& c) -> auto& { return c.memory.max_baseline; });
+    integer("memory.plane_distance_pairs", [](NavigatorConfig& c) -> auto& { return c.memory.plane_distance_pairs; });
     number("memory.goal_filter_gain", [](NavigatorConfig& c) -> auto& { return c.memory.goal_filter_gain; });
 
     // Stereo visual odometry (motion: stereo): the vision module's StereoOdometryParams, then the checks.

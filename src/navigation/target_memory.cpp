@@ -59,6 +59,7 @@ std::string_view to_string(TargetModel model) {
 void validate(const TargetMemoryParams& params, const std::string& key_path) {
   require_positive(params.initial_plane_distance, key_path, "initial_plane_distance", "m");
   require_positive(params.min_baseline, key_path, "min_baseline", "m");
+  require_in(params.plane_distance_pairs, 1.0, 1000.0, key_path, "plane_distance_pairs");
   if (!(params.max_baseline > params.min_baseline) || !std::isfinite(params.max_baseline)) {
     throw ConfigError(join_key(key_path, "max_baseline"),
                       "must exceed min_baseline = " + format_number(params.min_baseline) + " m (got " +
@@ -190,34 +191,45 @@ std::optional<Eigen::Isometry3d> TargetMemory::decompose(const Eigen::Matrix3d& 
   return geometry::make_isometry(R, (H - R) * normal_);
 }
 
-void TargetMemory::measure_plane_distance(const Eigen::Isometry3d& current_T_desired_unit,
+void TargetMemory::measure_plane_distance(double relative_plane_distance,
+                                          const Eigen::Isometry3d& current_T_desired_unit,
                                           const Eigen::Isometry3d& odom_T_cam) {
-  if (!anchor_odom_T_cam_) {
-    anchor_odom_T_cam_ = odom_T_cam;
-    anchor_cur_T_desired_unit_ = current_T_desired_unit;
+  const PlaneDistanceAnchor view{odom_T_cam.translation(),
+                                 odom_T_cam.linear() * current_T_desired_unit.linear() * normal_,
+                                 relative_plane_distance};
+  if (!anchor_) {
+    anchor_ = view;
     return;
   }
-  // The camera's travel from the anchor view j to this view k: in metres from odometry, in units of d*
-  // from the two decompositions; d* is their ratio (THESIS §7, d = ‖λ t̂‖ / ‖t_H‖ with λ = 1).
-  const double metric = (odom_T_cam.inverse() * *anchor_odom_T_cam_).translation().norm();
-  if (metric < params_.min_baseline) {
+  // The camera's travel from the anchor view j to this view k towards the poster's plane: in metres from
+  // odometry along the plane's normal (R n* in each view), in units of d* as the change of the camera's
+  // distance to the plane, det H_j − det H_k. d* is their ratio (THESIS §7, d = ‖λ t̂‖ / ‖t_H‖ with λ = 1)
+  // along the one direction in which a poster a few metres away measures the travel well: a sideways shift
+  // and a turn of the camera change its image by well under a pixel, so that each view's (R, t/d*) jitters
+  // by a few degrees and ±0.05 sideways, which put d* 10–20 % off over a 0.4 m pair; the plane's distance,
+  // fixed by the poster's size in the image, stays within 0.5 %.
+  const Eigen::Vector3d travel = view.odom_position - anchor_->odom_position;
+  if (travel.norm() > params_.max_baseline) {
+    anchor_ = view;
     return;
   }
-  if (metric > params_.max_baseline) {
-    anchor_odom_T_cam_ = odom_T_cam;
-    anchor_cur_T_desired_unit_ = current_T_desired_unit;
+  const double metric = (anchor_->odom_normal + view.odom_normal).normalized().dot(travel);  // [m] towards it
+  if (std::abs(metric) < params_.min_baseline) {
     return;
   }
-  const double unit = (current_T_desired_unit * anchor_cur_T_desired_unit_.inverse()).translation().norm();
-  anchor_odom_T_cam_ = odom_T_cam;
-  anchor_cur_T_desired_unit_ = current_T_desired_unit;
-  if (!(unit > 1e-9) || !std::isfinite(unit)) {
-    return;
+  const double unit = anchor_->relative_plane_distance - view.relative_plane_distance;
+  anchor_ = view;
+  const double pair_distance = metric / unit;
+  if (!(pair_distance > 0.0) || !std::isfinite(pair_distance)) {
+    return;  // the views and odometry disagree on whether the camera approached the poster
   }
-  // Each pair gives d* = ‖t̂‖ / ‖t/d*‖; far from the poster the decompositions are noisy (a poster of 30 px
-  // gives t/d* to 10 %) and a pair can be wildly off, so d* is the median over every pair.
-  pair_distances_.push_back(metric / unit);
-  std::vector<double> sorted = pair_distances_;
+  // Far from the poster a pair can still be off (a poster of 30 px gives its distance to a few per cent),
+  // so d* is the median over the latest pairs.
+  pair_distances_.push_back(pair_distance);
+  if (pair_distances_.size() > static_cast<std::size_t>(params_.plane_distance_pairs)) {
+    pair_distances_.pop_front();
+  }
+  std::vector<double> sorted(pair_distances_.begin(), pair_distances_.end());
   const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
   std::nth_element(sorted.begin(), middle, sorted.end());
   plane_distance_ = *middle;
@@ -300,9 +312,10 @@ TargetEstimate TargetMemory::update(const std::optional<vision::LandmarkObservat
       }
     } else if (const auto unit = decompose(cur_H_ref, area_ratio(observation->corners))) {
       if (area_ratio(observation->corners) >= kMinAreaRatio) {
-        measure_plane_distance(*unit, odom_T_cam);
+        // det H = 1 + (R n*)ᵀ t/d* = d/d* for H = R + (t/d*) n*ᵀ scaled to a unit middle singular value.
+        measure_plane_distance(geometry::normalize_homography(cur_H_ref).determinant(), *unit, odom_T_cam);
       } else {
-        anchor_odom_T_cam_.reset();  // too small to measure: the next pair starts afresh
+        anchor_.reset();  // too small to measure: the next pair starts afresh
       }
       current_T_desired = geometry::make_isometry(unit->linear(), unit->translation() * plane_distance_);
     }

@@ -72,10 +72,7 @@ sim::Scenario with_poor_wheels(sim::Scenario scenario) {
   return scenario;
 }
 
-// Disabled on main at the end of the 2026-12-14 session: since the far-range detector accepts a candidate only at
-// ZNCC ≥ detector.far_search.min_zncc, this run's virtual corners are 7 px off at the median and 48 px at worst
-// (wheels: 51 and 185); why is issue #7's next item. Run it with --gtest_also_run_disabled_tests.
-TEST(StereoMission, DISABLED_ReachesTheGoalAndKeepsTheVirtualTargetOnThePosterWhileItIsLost) {
+TEST(StereoMission, ReachesTheGoalAndKeepsTheVirtualTargetOnThePosterWhileItIsLost) {
   const sim::Scenario scenario = with_poor_wheels(
       sim::load_scenario(std::string(VSNAV_SCENARIOS_DIR) + "/thesis_experiment_stereo.yaml"));
   ASSERT_TRUE(scenario.sensors.stereo.has_value());

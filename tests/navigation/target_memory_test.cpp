@@ -71,6 +71,25 @@ TEST(TargetMemory, MeasuresThePlaneDistanceFromOdometryWhileTheTargetIsVisible) 
   EXPECT_NEAR((memory.plane_normal() - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-6);
 }
 
+TEST(TargetMemory, ThePlaneDistanceIsTheMedianOfTheLatestPairs) {
+  // Odometry 10 % long after the first metre: the default window keeps the median on the earlier, right
+  // pairs; a window of two follows the latest pairs, which measure 10 % more.
+  const auto measured_with_window = [](int pairs) {
+    TargetMemoryParams params;
+    params.plane_distance_pairs = pairs;
+    TargetMemory memory(scene::target(), params);
+    const Pose2 start{1.8, 0.0, 0.0};
+    for (const Pose2& pose : drive(start, 0.0, 100)) {  // 3 m straight at the poster
+      const double travelled = pose.x - start.x;
+      const double odometry = travelled < 1.7 ? travelled : 1.7 + 1.1 * (travelled - 1.7);
+      memory.update(scene::exact_observation(pose), odom_T_cam({odometry, 0.0, 0.0}));
+    }
+    return memory.plane_distance();
+  };
+  EXPECT_NEAR(measured_with_window(32), 1.7, 1e-6);
+  EXPECT_NEAR(measured_with_window(2), 1.1 * 1.7, 1e-6);
+}
+
 TEST(TargetMemory, TheVisibleTargetGivesThePoseRelativeToTheGoal) {
   TargetMemoryParams params;
   params.goal_filter_gain = 1.0;  // each view alone: the decomposition itself is under test
