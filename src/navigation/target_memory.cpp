@@ -59,6 +59,7 @@ std::string_view to_string(TargetModel model) {
 void validate(const TargetMemoryParams& params, const std::string& key_path) {
   require_positive(params.initial_plane_distance, key_path, "initial_plane_distance", "m");
   require_positive(params.min_baseline, key_path, "min_baseline", "m");
+  require_in(params.plane_distance_pairs, 1.0, 1000.0, key_path, "plane_distance_pairs");
   if (!(params.max_baseline > params.min_baseline) || !std::isfinite(params.max_baseline)) {
     throw ConfigError(join_key(key_path, "max_baseline"),
                       "must exceed min_baseline = " + format_number(params.min_baseline) + " m (got " +
@@ -220,10 +221,14 @@ void TargetMemory::measure_plane_distance(const Eigen::Vector3d& cam_centre_unit
   if (!(unit > 1e-9) || !std::isfinite(unit)) {
     return;
   }
-  // Each pair gives d* = ‖t̂‖ / ‖t/d*‖; far from the poster the decompositions are noisy (a poster of 30 px
-  // gives t/d* to 10 %) and a pair can be wildly off, so d* is the median over every pair.
-  pair_distances_.push_back(metric / unit);
-  std::vector<double> sorted = pair_distances_;
+  const double pair_distance = metric / unit;
+  // Far from the poster a pair can still be off (a poster of 30 px gives its distance to a few per cent),
+  // so d* is the median over the latest memory.plane_distance_pairs pairs.
+  pair_distances_.push_back(pair_distance);
+  if (pair_distances_.size() > static_cast<std::size_t>(params_.plane_distance_pairs)) {
+    pair_distances_.pop_front();
+  }
+  std::vector<double> sorted(pair_distances_.begin(), pair_distances_.end());
   const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
   std::nth_element(sorted.begin(), middle, sorted.end());
   plane_distance_ = *middle;

@@ -114,14 +114,18 @@ TEST(Mission, EachMethodDoesWhatItIsFor) {
   const std::string yaml = box_on_the_way();
   // Visual servoing alone drives into the box on the straight way.
   EXPECT_EQ(run_method(yaml, "no-avoidance").outcome.result, MissionResult::collided);
-  // Avoidance without loss handling: when the poster leaves the view the robot stops to recognize it.
-  EXPECT_GE(run_method(yaml, "no-loss-handling").outcome.stops_for_recognition, 1);
   // The thesis's other deactivation rule and the potential field go round and reach the goal as `full` does
   // (GoesRoundAnObstacleThatTakesTheTargetOutOfViewAndReacquiresIt).
   for (const std::string method : {"straight-line", "potential-field"}) {
     SCOPED_TRACE(method);
     expect_reached(run_method(yaml, method));
   }
+}
+
+// Without loss handling the servoing stops when the poster leaves the view, also in the middle of an avoidance:
+// the robot stops to recognize it (once it went round the box in `avoid` until the lost timeout).
+TEST(Mission, WithoutLossHandlingTheRobotStopsToRecognizeWhenThePosterLeavesTheView) {
+  EXPECT_GE(run_method(box_on_the_way(), "no-loss-handling").outcome.stops_for_recognition, 1);
 }
 
 TEST(Mission, ATargetHiddenAtTheStartIsSearchedForInPlaceAndTheMissionFailsWithAReason) {
