@@ -22,8 +22,9 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr int kFloorTile = SceneShading::kFloorTile;
 constexpr double kFloorTexel = SceneShading::kFloorTexel;
 // [texel] whole tiles added to floor texel coordinates to keep them positive: the floor is textured up to
-// 12 m deep, ≤ 11.5 × 12 m / kFloorTexel = 6900 texels from the camera along a ray of a 170° camera.
-constexpr double kFloorTileShift = 16.0 * kFloorTile;
+// 12 m deep, ≤ 11.5 × 12 m / kFloorTexel = 6900 texels from the camera along a ray of a 170° camera. The
+// coordinates then stay below 2^14, where a float resolves 1/1000 texel.
+constexpr double kFloorTileShift = 8.0 * kFloorTile;
 
 // Rounded and saturated. min/max rather than std::clamp: they compile to single instructions, std::clamp to
 // jumps that the inner loops mispredict.
@@ -39,20 +40,26 @@ void round_to_grey(const float* values, std::uint8_t* greys, int count) {
   }
 }
 
-// One column of a CV_32F poster level (at least 2 × 2) at texture abscissa s ∈ [0, 1]: bilinear samples at
-// ordinates t ∈ [0, 1], pixel-centre convention, clamped to the border. The horizontal weights are computed
-// once for the column.
+// One column of a CV_32F poster level (at least 2 × 2) at texture abscissa s ∈ [0, 1], sampled at the rows of an
+// image column whose texture ordinate is linear in the row, t(v) = t_at_row0 + v · t_per_row: bilinear,
+// pixel-centre convention, clamped to the border. The horizontal weights are computed once for the column; the
+// vertical position is float arithmetic without branches (level rows < 2^13: float keeps 1e-3 texel).
 class PosterColumn {
  public:
-  PosterColumn(const cv::Mat& level, double s) : level_(level) {
+  PosterColumn(const cv::Mat& level, double s, double t_at_row0, double t_per_row)
+      : level_(level),
+        y_at_row0_(static_cast<float>(t_at_row0 * level.rows - 0.5)),
+        y_per_row_(static_cast<float>(t_per_row * level.rows)),
+        y_last_(static_cast<float>(level.rows - 1)),
+        row_last_(level.rows - 2) {
     const double x = std::clamp(s * level.cols - 0.5, 0.0, level.cols - 1.0);
     x0_ = std::min(static_cast<int>(x), level.cols - 2);
     fx_ = static_cast<float>(x - x0_);
   }
-  float sample(double t) const {
-    const double y = std::min(std::max(t * level_.rows - 0.5, 0.0), level_.rows - 1.0);
-    const int y0 = std::min(static_cast<int>(y), level_.rows - 2);
-    const float fy = static_cast<float>(y - y0);
+  float sample(int v) const {
+    const float y = std::min(std::max(y_at_row0_ + static_cast<float>(v) * y_per_row_, 0.0f), y_last_);
+    const int y0 = std::min(static_cast<int>(y), row_last_);
+    const float fy = y - static_cast<float>(y0);
     const float* row0 = level_.ptr<float>(y0) + x0_;
     const float* row1 = level_.ptr<float>(y0 + 1) + x0_;
     const float top = row0[0] + fx_ * (row0[1] - row0[0]);
@@ -62,6 +69,10 @@ class PosterColumn {
 
  private:
   const cv::Mat& level_;
+  float y_at_row0_;  // [level texel] sample ordinate at row 0, pixel-centre convention
+  float y_per_row_;  // [level texel / px]
+  float y_last_;
+  int row_last_;
   int x0_ = 0;
   float fx_ = 0.0f;
 };
@@ -115,12 +126,15 @@ LevelCameraPose camera_pose_on_robot(const geometry::Pose2& world_T_robot, const
 }
 
 // Per-row values of a frame: the floor's depth [m] and shading (grey = offset + gain · texture), and the
-// ceiling's grey.
+// ceiling's grey. The floor's depth falls with the row below the horizon, so its rows are in three runs: the
+// horizon of an open world (depth 0 stands for infinity), rows beyond the detail depth (gain 0: the mean
+// alone) and, from floor_textured_first on, textured rows.
 struct CameraRenderer::RowTables {
   std::vector<float> floor_depth;
   std::vector<float> floor_gain;
   std::vector<float> floor_offset;
   std::vector<std::uint8_t> ceiling_grey;
+  int floor_textured_first = 0;  // [px] the first row whose floor is textured (gain > 0); all below it are
 };
 
 // What a column needs besides its ray, allocated once per frame: the rows already painted and the obstacles
@@ -186,6 +200,10 @@ void CameraRenderer::render(const LevelCameraPose& pose, cv::Mat& image) const {
     tables.floor_depth[v] = static_cast<float>(depth);
     tables.floor_gain[v] = shade.gain;
     tables.floor_offset[v] = shade.offset;
+  }
+  tables.floor_textured_first = height;
+  while (tables.floor_textured_first > 0 && tables.floor_gain[tables.floor_textured_first - 1] > 0.0f) {
+    --tables.floor_textured_first;
   }
 
   // Rendered column by column into a transposed buffer (each column contiguous), transposed at the end. The
@@ -319,37 +337,45 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     }
   }
   // Floor texel coordinates, shifted by whole tiles (the tile is periodic) so that they stay positive where
-  // the texture is drawn (depth < SceneShading::kFloorDetailDepth): truncation is then the floor, without a call per pixel.
-  const double step_x = ray.direction.x() / kFloorTexel;
-  const double step_y = ray.direction.y() / kFloorTexel;
-  const double origin_x = std::fmod(ray.origin.x() / kFloorTexel, kFloorTile) + kFloorTileShift;
-  const double origin_y = std::fmod(ray.origin.y() / kFloorTexel, kFloorTile) + kFloorTileShift;
-  const auto floor_grey = [&](int v) {
-    const float depth = tables.floor_depth[v];
-    if (!(depth > 0.0f)) {
-      return static_cast<float>(SceneShading::horizon_grey());  // the horizon of an open world: the floor infinitely far
-    }
-    const float gain = tables.floor_gain[v];
-    if (gain == 0.0f) {
-      return tables.floor_offset[v];  // beyond the detail depth: the mean alone
-    }
-    const double texel_x = origin_x + depth * step_x;
-    const double texel_y = origin_y + depth * step_y;
+  // the texture is drawn (depth < SceneShading::kFloorDetailDepth): truncation is then the floor, without a
+  // call per pixel. In float: see kFloorTileShift.
+  const auto step_x = static_cast<float>(ray.direction.x() / kFloorTexel);
+  const auto step_y = static_cast<float>(ray.direction.y() / kFloorTexel);
+  const auto origin_x = static_cast<float>(std::fmod(ray.origin.x() / kFloorTexel, kFloorTile) + kFloorTileShift);
+  const auto origin_y = static_cast<float>(std::fmod(ray.origin.y() / kFloorTexel, kFloorTile) + kFloorTileShift);
+  const float* floor_depth = tables.floor_depth.data();
+  const float* floor_gain = tables.floor_gain.data();
+  const float* floor_offset = tables.floor_offset.data();
+  const std::uint8_t* tile = floor_tile.ptr<std::uint8_t>();
+  const auto tile_stride = static_cast<std::ptrdiff_t>(floor_tile.step[0]);
+  // A textured row (floor_gain[v] > 0): bilinear in the tile.
+  const auto textured_floor_grey = [&](int v) {
+    const float depth = floor_depth[v];
+    const float texel_x = origin_x + depth * step_x;
+    const float texel_y = origin_y + depth * step_y;
     const int ix = static_cast<int>(texel_x);
     const int iy = static_cast<int>(texel_y);
     const int x0 = ix & (kFloorTile - 1);
-    const int y0 = iy & (kFloorTile - 1);
     const int x1 = (x0 + 1) & (kFloorTile - 1);
-    const int y1 = (y0 + 1) & (kFloorTile - 1);
-    const float ax = static_cast<float>(texel_x - ix);
-    const float ay = static_cast<float>(texel_y - iy);
-    const std::uint8_t* r0 = floor_tile.ptr<std::uint8_t>(y0);
-    const std::uint8_t* r1 = floor_tile.ptr<std::uint8_t>(y1);
+    const float ax = texel_x - static_cast<float>(ix);
+    const float ay = texel_y - static_cast<float>(iy);
+    const std::uint8_t* r0 = tile + (iy & (kFloorTile - 1)) * tile_stride;
+    const std::uint8_t* r1 = tile + ((iy + 1) & (kFloorTile - 1)) * tile_stride;
     const float top = r0[x0] + ax * (r0[x1] - r0[x0]);
     const float sample = top + ay * (r1[x0] + ax * (r1[x1] - r1[x0]) - top);
-    return tables.floor_offset[v] + gain * sample;
+    return floor_offset[v] + floor_gain[v] * sample;
   };
-  fill_rows(std::max(0, static_cast<int>(std::floor(wall_bottom)) + 1), rows - 1, floor_grey);
+  // Any row below the horizon.
+  const auto floor_grey = [&](int v) {
+    if (!(floor_depth[v] > 0.0f)) {
+      return static_cast<float>(SceneShading::horizon_grey());  // the horizon of an open world: the floor infinitely far
+    }
+    return floor_gain[v] == 0.0f ? floor_offset[v] : textured_floor_grey(v);  // beyond the detail depth: the mean alone
+  };
+  const int floor_first = std::max(0, static_cast<int>(std::floor(wall_bottom)) + 1);
+  const int textured_first = std::max(floor_first, tables.floor_textured_first);
+  fill_rows(floor_first, textured_first - 1, floor_grey);
+  fill_rows(textured_first, rows - 1, textured_floor_grey);
 
   if (wall == nullptr) {
     return;
@@ -363,12 +389,13 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
   const std::uint8_t* strip1 = wall_strip.ptr<std::uint8_t>(std::min(strip_row + 1, wall_strip.rows - 1));
   const int wall_first = first_row(wall_top);
   const int wall_last = last_row(wall_bottom);
-  // Texel along the height as a linear function of the row: (H − z(v)) / texel.
-  const double texel_at_row0 = (wall_height - camera_height - k.vc * wall_depth / k.fv) / texel_size;
-  const double texel_per_row = wall_depth / (k.fv * texel_size);
-  const int texel_last = wall_strip.cols - 2;
+  // Texel along the height as a linear function of the row: (H − z(v)) / texel, in float (a few thousand texels
+  // at most: float keeps 1e-3 texel, hundredths of a grey level) and clamped without branches.
+  const auto texel_at_row0 = static_cast<float>((wall_height - camera_height - k.vc * wall_depth / k.fv) / texel_size);
+  const auto texel_per_row = static_cast<float>(wall_depth / (k.fv * texel_size));
+  const auto texel_last = static_cast<float>(wall_strip.cols - 2);
   const auto texel_at = [&](int v) {
-    return std::min(std::max(texel_at_row0 + v * texel_per_row, 0.0), static_cast<double>(texel_last));
+    return std::min(std::max(texel_at_row0 + static_cast<float>(v) * texel_per_row, 0.0f), texel_last);
   };
   // The bilinear lookup is separable: the two strip rows are blended (and shaded) once for the texels the
   // column's rows reach, in a loop the compiler vectorizes; each row then interpolates that one column.
@@ -382,9 +409,9 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     blended[i] = shade * (strip0[i] + strip_weight * (strip1[i] - strip0[i]));
   }
   const auto wall_grey = [&](int v) {
-    const double texel = texel_at(v);
+    const float texel = texel_at(v);
     const int i = static_cast<int>(texel);
-    const float f = static_cast<float>(texel - i);
+    const float f = texel - static_cast<float>(i);
     return blended[i] + f * (blended[i + 1] - blended[i]);
   };
   fill_rows(wall_first, wall_last, wall_grey);
@@ -439,24 +466,44 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     const float level_weight = static_cast<float>(level - level0);
     // The column meets the poster at one texture abscissa s: the horizontal half of each bilinear lookup is
     // the same for every row, and the texture ordinate is linear in the row.
-    const PosterColumn column0(poster.mip[level0], s);
-    const PosterColumn column1(poster.mip[level1], s);
     const double t_per_row = depth / (k.fv * (poster.top - poster.bottom));
     const double t_at_row0 = (poster.top - camera_height - k.vc * depth / k.fv) / (poster.top - poster.bottom);
+    const PosterColumn column0(poster.mip[level0], s, t_at_row0, t_per_row);
+    const PosterColumn column1(poster.mip[level1], s, t_at_row0, t_per_row);
+    const auto poster_grey = [&](int v) {
+      const float g0 = column0.sample(v);
+      return level_weight == 0.0f ? g0 : g0 + level_weight * (column1.sample(v) - g0);
+    };
     const int v_first = std::max(0, static_cast<int>(std::ceil(v_top - 0.5)));
     const int v_last = std::min(rows - 1, static_cast<int>(std::floor(v_bottom + 0.5)));
-    for (int v = v_first; v <= v_last; ++v) {
+    // Rows the poster covers entirely, in a column it covers entirely and nothing occludes, replace what the
+    // wall drew: shaded and rounded in runs (fill_rows); only the rows of its edges are blended.
+    int inner_first = 0;
+    int inner_last = -1;
+    if (coverage_u == 1.0 && !occluded) {
+      inner_first = std::max(v_first, static_cast<int>(std::ceil(v_top + 0.5)));
+      inner_last = std::min(v_last, static_cast<int>(std::floor(v_bottom - 0.5)));
+    }
+    if (inner_first <= inner_last) {
+      fill_rows(inner_first, inner_last, poster_grey);
+    } else {  // none: every row is blended
+      inner_first = v_last + 1;
+      inner_last = v_last;
+    }
+    const auto blend_row = [&](int v) {
       if (!is_free(v)) {
-        continue;
+        return;
       }
       const double coverage = coverage_u * std::clamp(std::min(v + 0.5, v_bottom) - std::max(v - 0.5, v_top), 0.0, 1.0);
-      if (coverage <= 0.0) {
-        continue;
+      if (coverage > 0.0) {
+        out[v] = to_grey(out[v] + coverage * (poster_grey(v) - out[v]));
       }
-      const double t = t_at_row0 + v * t_per_row;
-      const float g0 = column0.sample(t);
-      const float grey = level_weight == 0.0f ? g0 : g0 + level_weight * (column1.sample(t) - g0);
-      out[v] = to_grey(out[v] + coverage * (grey - out[v]));
+    };
+    for (int v = v_first; v < inner_first; ++v) {
+      blend_row(v);
+    }
+    for (int v = inner_last + 1; v <= v_last; ++v) {
+      blend_row(v);
     }
   }
 }
