@@ -9,7 +9,9 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <set>
 #include <sstream>
+#include <vector>
 
 #include "vsnav/error.hpp"
 #include "vsnav/parameter_checks.hpp"
@@ -55,6 +57,33 @@ class Text {
       return false;
     }
     throw ConfigError(full_key(key_), "must be true or false (got '" + std::string(value_) + "')");
+  }
+  /// A list of numbers: "a, b, …", optionally in brackets (a YAML sequence arrives joined by commas).
+  std::vector<double> numbers() const {
+    std::string_view list = value_;
+    if (list.size() >= 2 && list.front() == '[' && list.back() == ']') {
+      list = list.substr(1, list.size() - 2);
+    }
+    std::vector<double> result;
+    while (!list.empty()) {
+      const std::size_t comma = list.find(',');
+      std::string_view item = list.substr(0, comma);
+      while (!item.empty() && item.front() == ' ') {
+        item.remove_prefix(1);
+      }
+      while (!item.empty() && item.back() == ' ') {
+        item.remove_suffix(1);
+      }
+      result.push_back(Text(key_, item).number());
+      if (comma == std::string_view::npos) {
+        break;
+      }
+      list.remove_prefix(comma + 1);
+    }
+    if (result.empty()) {
+      throw ConfigError(full_key(key_), "expected a list of numbers, e.g. [1.0, 0.8] (got '" + std::string(value_) + "')");
+    }
+    return result;
   }
   std::string text() const { return std::string(value_); }
   std::string key_path() const { return full_key(key_); }
@@ -172,6 +201,20 @@ const std::map<std::string, Setter, std::less<>>& setters() {
     };
     number("tracker.detector.ransac.inlier_threshold_px", [](NavigatorConfig& c) -> auto& { return c.tracker.detector.ransac.inlier_threshold_px; });
     integer("tracker.detector.ransac.max_iterations", [](NavigatorConfig& c) -> auto& { return c.tracker.detector.ransac.max_iterations; });
+    number("tracker.detector.esm_min_level_size_px", [](NavigatorConfig& c) -> auto& { return c.tracker.detector.esm_min_level_size_px; });
+    boolean("tracker.detector.far_search.enabled", [](NavigatorConfig& c) -> auto& { return c.tracker.detector.far_search.enabled; });
+    number("tracker.detector.far_search.min_width_px", [](NavigatorConfig& c) -> auto& { return c.tracker.detector.far_search.min_width_px; });
+    number("tracker.detector.far_search.max_width_px", [](NavigatorConfig& c) -> auto& { return c.tracker.detector.far_search.max_width_px; });
+    number("tracker.detector.far_search.width_step", [](NavigatorConfig& c) -> auto& { return c.tracker.detector.far_search.width_step; });
+    t["tracker.detector.far_search.compressions"] = [](NavigatorConfig& c, const Text& v) {
+      c.tracker.detector.far_search.compressions = v.numbers();
+    };
+    number("tracker.detector.far_search.min_template_px", [](NavigatorConfig& c) -> auto& { return c.tracker.detector.far_search.min_template_px; });
+    number("tracker.detector.far_search.min_score", [](NavigatorConfig& c) -> auto& { return c.tracker.detector.far_search.min_score; });
+    integer("tracker.detector.far_search.max_candidates", [](NavigatorConfig& c) -> auto& { return c.tracker.detector.far_search.max_candidates; });
+    number("tracker.detector.far_search.min_zncc", [](NavigatorConfig& c) -> auto& { return c.tracker.detector.far_search.min_zncc; });
+    boolean("tracker.esm.match_scale", [](NavigatorConfig& c) -> auto& { return c.tracker.esm.match_scale; });
+    boolean("tracker.predict_motion", [](NavigatorConfig& c) -> auto& { return c.tracker.predict_motion; });
     integer("tracker.esm.pyramid_levels", [](NavigatorConfig& c) -> auto& { return c.tracker.esm.pyramid_levels; });
     integer("tracker.esm.sampling_step", [](NavigatorConfig& c) -> auto& { return c.tracker.esm.sampling_step; });
     integer("tracker.esm.max_iterations", [](NavigatorConfig& c) -> auto& { return c.tracker.esm.max_iterations; });
@@ -269,7 +312,13 @@ std::string known_keys_near(std::string_view key) {
   return "known keys: " + known;
 }
 
-// Nested maps → dotted keys; scalars set, anything else refused.
+// The keys whose value is a list of numbers.
+const std::set<std::string, std::less<>>& list_keys() {
+  static const std::set<std::string, std::less<>> keys{"tracker.detector.far_search.compressions"};
+  return keys;
+}
+
+// Nested maps → dotted keys; scalars and the lists of list_keys() set, anything else refused.
 void apply_node(NavigatorConfig& config, const YAML::Node& node, const std::string& key) {
   if (node.IsMap()) {
     for (const auto& entry : node) {
@@ -288,6 +337,17 @@ void apply_node(NavigatorConfig& config, const YAML::Node& node, const std::stri
       return;
     }
     throw ConfigError(std::string(kRoot), "expected a map of parameters (e.g. avoidance: {d0: 0.6})");
+  }
+  if (node.IsSequence() && list_keys().contains(key)) {
+    std::string joined;
+    for (const auto& item : node) {
+      if (!item.IsScalar()) {
+        throw ConfigError(full_key(key), "expected a list of numbers, e.g. [1.0, 0.8]");
+      }
+      joined += (joined.empty() ? "" : ", ") + item.Scalar();
+    }
+    set_parameter(config, key, joined);
+    return;
   }
   if (!node.IsScalar()) {
     throw ConfigError(full_key(key), "expected a single value, not a list or a map");

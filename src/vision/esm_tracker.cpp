@@ -103,7 +103,34 @@ void require_grey(const cv::Mat& image, const char* what) {
   }
 }
 
+// Every corner of the poster maps in front of the camera (positive homogeneous coordinate), and h33 > 0: the
+// sign convention of a normalized homography.
+bool maps_poster_in_front(const Eigen::Matrix3d& cur_H_ref, const Quad& ref_corners) {
+  if (!(cur_H_ref(2, 2) > 0.0)) {
+    return false;
+  }
+  return std::all_of(ref_corners.begin(), ref_corners.end(),
+                     [&](const Eigen::Vector2d& c) { return (cur_H_ref.row(2).dot(c.homogeneous())) > 0.0; });
+}
+
 }  // namespace
+
+int pyramid_levels_for_poster(const Eigen::Matrix3d& cur_H_ref, const Quad& ref_corners, double min_level_size_px,
+                              int max_levels) {
+  if (!(min_level_size_px > 0.0) || max_levels < 1) {
+    throw InputError("pyramid_levels_for_poster: min_level_size_px must be > 0 and max_levels ≥ 1");
+  }
+  const auto seen = map_quad(cur_H_ref, ref_corners);
+  if (!seen) {
+    return 1;
+  }
+  const double size_px = std::sqrt(std::abs(signed_area(*seen)));
+  const double levels_fitting = 1.0 + std::floor(std::log2(size_px / min_level_size_px));
+  if (!(levels_fitting >= 1.0)) {
+    return 1;
+  }
+  return std::min(static_cast<int>(std::min(levels_fitting, 64.0)), max_levels);
+}
 
 void EsmParams::validate() const {
   if (pyramid_levels < 1 || pyramid_levels > 6) {
@@ -458,9 +485,18 @@ void EsmTracker::reweight(Eigen::Ref<Eigen::Matrix<float, Eigen::Dynamic, 10>> J
 }
 
 EsmResult EsmTracker::track(const cv::Mat& current, const Eigen::Matrix3d& cur_H_ref_guess) {
+  return track(current, cur_H_ref_guess, params_.pyramid_levels);
+}
+
+EsmResult EsmTracker::track(const cv::Mat& current, const Eigen::Matrix3d& cur_H_ref_guess, int image_levels_wanted) {
   require_grey(current, "the current image");
   if (!cur_H_ref_guess.allFinite()) {
     throw InputError("the initial homography has a non-finite entry");
+  }
+  EsmResult result;
+  result.cur_H_ref = cur_H_ref_guess;
+  if (!maps_poster_in_front(cur_H_ref_guess, ref_corners_)) {
+    return result;  // lost: the guess puts the poster behind the camera (or has the sign of one that does)
   }
   // Which template level meets which image level: the poster's scale in the frame (from the guess) picks the
   // template level whose resolution matches the image's, 2^−offset ≈ scale. A template sharper than the image
@@ -475,9 +511,9 @@ EsmResult EsmTracker::track(const cv::Mat& current, const Eigen::Matrix3d& cur_H
     }
   }
   // Passes from the coarsest image level down to full resolution, each while its template level exists.
-  const int image_levels = std::min(params_.pyramid_levels, template_levels - offset);
+  const int image_levels =
+      std::min(std::clamp(image_levels_wanted, 1, params_.pyramid_levels), template_levels - offset);
   cv::buildPyramid(current, pyramid_, image_levels - 1);
-  EsmResult result;
   result.template_level = offset;
   Eigen::Matrix3d cur_H_norm = cur_H_ref_guess * ref_from_norm_;
   const auto image_scale = [](int image_level) { return std::ldexp(1.0, -image_level); };
@@ -503,11 +539,13 @@ EsmResult EsmTracker::track(const cv::Mat& current, const Eigen::Matrix3d& cur_H
                                                  image_scale(l), cur_H_norm, gain, bias);
     result.iterations += outcome.iterations;
     if (!outcome.finite) {
-      result.cur_H_ref = cur_H_ref_guess;
       return result;  // lost: the poster left the image, or the problem degenerated
     }
   }
   Eigen::Matrix3d cur_H_ref = cur_H_norm * norm_from_ref_;
+  if (!maps_poster_in_front(cur_H_ref, ref_corners_)) {
+    return result;  // lost: converged onto a poster behind the camera, which normalizing by h33 would hide
+  }
   cur_H_ref /= cur_H_ref(2, 2);
   result.cur_H_ref = cur_H_ref;
   result.gain = gain;

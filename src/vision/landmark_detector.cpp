@@ -111,11 +111,8 @@ LandmarkDetector::LandmarkDetector(const cv::Mat& reference, const Quad& ref_cor
 }
 
 EsmTracker& LandmarkDetector::refinement_for(const Eigen::Matrix3d& cur_H_ref) {
-  // Level l shows the poster 2^−l times its full-resolution size; keep the levels where it is still
-  // esm_min_level_size_px across.
-  const double size_px = std::sqrt(std::abs(signed_area(*map_quad(cur_H_ref, ref_corners_))));
-  const double levels_fitting = 1.0 + std::floor(std::log2(size_px / params_.esm_min_level_size_px));
-  const int levels = std::clamp(static_cast<int>(levels_fitting), 1, static_cast<int>(esm_by_levels_.size()));
+  const int levels = pyramid_levels_for_poster(cur_H_ref, ref_corners_, params_.esm_min_level_size_px,
+                                               static_cast<int>(esm_by_levels_.size()));
   return esm_by_levels_[static_cast<std::size_t>(levels - 1)];
 }
 

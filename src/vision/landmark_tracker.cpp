@@ -1,5 +1,7 @@
 #include "vsnav/vision/landmark_tracker.hpp"
 
+#include <Eigen/LU>
+
 namespace vsnav::vision {
 namespace {
 
@@ -32,21 +34,44 @@ const char* to_string(LandmarkStatus status) {
 
 LandmarkTracker::LandmarkTracker(const cv::Mat& reference, const Quad& ref_corners, const LandmarkTrackerParams& params,
                                  const std::optional<PlanarCamera>& camera)
-    : detector_(reference, ref_corners, refining_detector(params), camera), esm_(reference, ref_corners, params.esm) {}
+    : params_(params),
+      detector_(reference, ref_corners, refining_detector(params), camera),
+      esm_(reference, ref_corners, params.esm) {}
+
+EsmResult LandmarkTracker::track_from(const cv::Mat& frame, const Eigen::Matrix3d& guess) {
+  const int levels = pyramid_levels_for_poster(guess, esm_.reference_corners(), params_.detector.esm_min_level_size_px,
+                                               params_.esm.pyramid_levels);
+  return esm_.track(frame, guess, levels);
+}
 
 LandmarkObservation LandmarkTracker::update(const cv::Mat& frame) {
   LandmarkObservation observation;
   if (last_cur_H_ref_) {
-    const EsmResult tracked = esm_.track(frame, *last_cur_H_ref_);
+    const Eigen::Matrix3d& last = *last_cur_H_ref_;
+    EsmResult tracked;
+    if (params_.predict_motion && before_last_cur_H_ref_) {
+      // Constant inter-frame motion: the poster moves from the last frame as it moved into it.
+      const Eigen::Matrix3d predicted = last * before_last_cur_H_ref_->inverse() * last;
+      if (predicted.allFinite() && predicted(2, 2) > 0.0) {
+        tracked = track_from(frame, predicted / predicted(2, 2));
+        observation.tracking_iterations += tracked.iterations;
+      }
+    }
+    if (tracked.status != TrackStatus::tracked) {
+      // No prediction yet, or the motion changed beyond what ESM recovers from it: from the last homography.
+      tracked = track_from(frame, last);
+      observation.tracking_iterations += tracked.iterations;
+    }
     observation.zncc = tracked.zncc;
     if (tracked.status == TrackStatus::tracked) {
       observation.status = LandmarkStatus::tracked;
       observation.cur_H_ref = tracked.cur_H_ref;
       observation.corners = *map_quad(tracked.cur_H_ref, esm_.reference_corners());
+      before_last_cur_H_ref_ = last_cur_H_ref_;
       last_cur_H_ref_ = tracked.cur_H_ref;
       return observation;
     }
-    last_cur_H_ref_.reset();
+    reset();
   }
   // Lost, or never found: detect in this same frame; the detector's ESM refines the detection to sub-pixel
   // accuracy and confirms it with its health check.
@@ -59,6 +84,7 @@ LandmarkObservation LandmarkTracker::update(const cv::Mat& frame) {
   observation.status = LandmarkStatus::redetected;
   observation.cur_H_ref = detection->cur_H_ref;
   observation.corners = detection->corners;
+  before_last_cur_H_ref_.reset();  // a detection starts a new track: no motion measured yet
   last_cur_H_ref_ = detection->cur_H_ref;
   return observation;
 }

@@ -104,6 +104,43 @@ TEST(NavigatorConfig, ValuesThatDoNotParseNameTheirPath) {
   expect_config_error([] { parse_navigator_config("avoidance: {d0: 0.7"); }, "navigator", "not valid YAML");
 }
 
+TEST(NavigatorConfig, ReadsTheFarSearchTheRefinementLevelsAndTheScaleMatchingAndNamesTheirPaths) {
+  const NavigatorConfig config = parse_navigator_config(
+      "tracker: {predict_motion: false, esm: {match_scale: false}, detector: {esm_min_level_size_px: 24, far_search: "
+      "{enabled: false, min_width_px: 16, max_width_px: 50, width_step: 1.3, compressions: [1.0, 0.9, 0.7], "
+      "min_template_px: 6, min_score: 0.7, max_candidates: 5, min_zncc: 0.9}}}");
+  const auto& detector = config.tracker.detector;
+  EXPECT_FALSE(config.tracker.predict_motion);
+  EXPECT_FALSE(config.tracker.esm.match_scale);
+  EXPECT_DOUBLE_EQ(detector.esm_min_level_size_px, 24.0);
+  EXPECT_FALSE(detector.far_search.enabled);
+  EXPECT_DOUBLE_EQ(detector.far_search.min_width_px, 16.0);
+  EXPECT_DOUBLE_EQ(detector.far_search.max_width_px, 50.0);
+  EXPECT_DOUBLE_EQ(detector.far_search.width_step, 1.3);
+  EXPECT_EQ(detector.far_search.compressions, (std::vector<double>{1.0, 0.9, 0.7}));
+  EXPECT_DOUBLE_EQ(detector.far_search.min_template_px, 6.0);
+  EXPECT_DOUBLE_EQ(detector.far_search.min_score, 0.7);
+  EXPECT_EQ(detector.far_search.max_candidates, 5);
+  EXPECT_DOUBLE_EQ(detector.far_search.min_zncc, 0.9);
+
+  NavigatorConfig overridden;
+  vsnav::navigation::set_parameter(overridden, "tracker.detector.far_search.compressions", "[1, 0.75]");
+  EXPECT_EQ(overridden.tracker.detector.far_search.compressions, (std::vector<double>{1.0, 0.75}));
+
+  expect_config_error([] { parse_navigator_config("tracker: {detector: {esm_min_level_size_px: 0}}"); },
+                      "navigator.tracker.detector.esm_min_level_size_px", "> 0");
+  expect_config_error([] { parse_navigator_config("tracker: {detector: {far_search: {min_zncc: 1.5}}}"); },
+                      "navigator.tracker.detector.far_search.min_zncc", "");
+  expect_config_error([] { parse_navigator_config("tracker: {detector: {far_search: {compressions: [1, 0]}}}"); },
+                      "navigator.tracker.detector.far_search.compressions", "");
+  expect_config_error([] { parse_navigator_config("tracker: {detector: {far_search: {compressions: [1, wide]}}}"); },
+                      "navigator.tracker.detector.far_search.compressions", "not a number");
+  expect_config_error([] { parse_navigator_config("tracker: {detector: {far_search: {compressions: []}}}"); },
+                      "navigator.tracker.detector.far_search.compressions", "list of numbers");
+  expect_config_error([] { parse_navigator_config("tracker: {esm: {match_scale: maybe}}"); },
+                      "navigator.tracker.esm.match_scale", "true or false");
+}
+
 TEST(NavigatorConfig, ReadsTheStereoOdometrysParametersAndNamesTheirPaths) {
   const NavigatorConfig config = parse_navigator_config(
       "motion: stereo\nstereo: {features: akaze, keyframe_translation: 0.2, ransac: {min_inliers: 20}, seed: 9, "

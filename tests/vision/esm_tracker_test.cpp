@@ -204,6 +204,45 @@ TEST_F(EsmTrackerTest, KeepsTrackingWhenPartOfThePosterLeavesTheImage) {
   EXPECT_LT(result.visible_fraction, 0.7);
 }
 
+// A homography and its negative are the same map of the image, but the tracker's guesses and results follow
+// the convention of a normalized homography (h33 = 1, every poster corner with a positive homogeneous
+// coordinate). A guess breaking it (a sign flipped by some computation, or a reference origin behind the
+// camera, whose normalization would put the poster there) is reported lost at once.
+TEST_F(EsmTrackerTest, ReportsAGuessWithANegativeH33AsLostWithoutIterating) {
+  EsmTracker tracker(reference_, ref_corners_);
+  const Eigen::Matrix3d truth = view_change(0.9, 0.05, 1e-4, 0.0, 5.0, -3.0);
+  const cv::Mat current = view(truth, 1.0);
+  ASSERT_EQ(tracker.track(current, truth).status, TrackStatus::tracked);  // the control
+
+  const EsmResult negated = tracker.track(current, -truth);
+  EXPECT_EQ(negated.status, TrackStatus::lost);
+  EXPECT_EQ(negated.iterations, 0);
+
+  // Projective term 0.004 /px: the reference origin maps behind the camera (h33 = −0.28) while every poster
+  // corner (x ≥ 170 px) maps in front.
+  const Eigen::Matrix3d origin_behind = view_change(1.0, 0.0, 0.004, 0.0, 0.0, 0.0);
+  ASSERT_LT(origin_behind(2, 2), 0.0);
+  for (const Eigen::Vector2d& c : ref_corners_) {
+    ASSERT_GT(origin_behind.row(2).dot(c.homogeneous()), 0.0);
+  }
+  const EsmResult behind = tracker.track(current, origin_behind);
+  EXPECT_EQ(behind.status, TrackStatus::lost);
+  EXPECT_EQ(behind.iterations, 0);
+}
+
+// The reference poster is 300 × 380 px (√area 338 px): level l shows it 338 · 2^−l px across.
+TEST_F(EsmTrackerTest, UsesAsManyPyramidLevelsAsKeepThePosterSixteenPixelsAcross) {
+  EXPECT_EQ(pyramid_levels_for_poster(Eigen::Matrix3d::Identity(), ref_corners_, 16.0, 3), 3);  // 338, 169, 84 px
+  EXPECT_EQ(pyramid_levels_for_poster(Eigen::Matrix3d::Identity(), ref_corners_, 16.0, 6), 5);  // … 42, 21 px
+  const Eigen::Matrix3d tenth = view_change(0.1, 0.0, 0.0, 0.0, 0.0, 0.0);  // 34 px: 34, 17 px
+  EXPECT_EQ(pyramid_levels_for_poster(tenth, ref_corners_, 16.0, 3), 2);
+  const Eigen::Matrix3d twentieth = view_change(0.05, 0.0, 0.0, 0.0, 0.0, 0.0);  // 17 px: one level
+  EXPECT_EQ(pyramid_levels_for_poster(twentieth, ref_corners_, 16.0, 3), 1);
+  EXPECT_EQ(pyramid_levels_for_poster(view_change(0.01, 0.0, 0.0, 0.0, 0.0, 0.0), ref_corners_, 16.0, 3), 1);
+  EXPECT_THROW(pyramid_levels_for_poster(tenth, ref_corners_, 0.0, 3), InputError);
+  EXPECT_THROW(pyramid_levels_for_poster(tenth, ref_corners_, 16.0, 0), InputError);
+}
+
 TEST_F(EsmTrackerTest, ReportsALostTrackWhenThePosterLeavesTheImage) {
   EsmTracker tracker(reference_, ref_corners_);
   const Eigen::Matrix3d truth = view_change(1.0, 0.0, 0.0, 0.0, 420.0, 0.0);  // under 10 % still visible

@@ -79,6 +79,33 @@ TEST(LandmarkTracker, LosesNoFrameOfASwayingApproachSeenOnlyEveryThirtiethFrameB
   EXPECT_GT(track_every_thirtieth_frame(scene, 80.0), 0);  // ESM lost some frames; the detector found them again
 }
 
+// A robot turning steadily: the poster slides 12 px and turns 0.3° per frame, at σ = 2 grey levels. Started from
+// the last frame's motion continued, ESM has less to correct than from the last frame's homography: fewer
+// iterations (measured: 274 against 304 over the 19 tracked frames: each of the 3 pyramid levels still iterates
+// until its own convergence test passes), the same accuracy.
+int track_a_steady_turn(const LandmarkScene& scene, bool predict_motion) {
+  LandmarkTrackerParams params;
+  params.predict_motion = predict_motion;
+  LandmarkTracker tracker(scene.reference, scene.ref_corners, params);
+  int iterations = 0;
+  for (int frame = 0; frame < 20; ++frame) {
+    SCOPED_TRACE(frame);
+    const Eigen::Matrix3d truth = LandmarkScene::view_change(0.7, 0.005 * frame, 5e-5, 0.0, -110.0 + 12.0 * frame, 10.0);
+    const LandmarkObservation seen = tracker.update(scene.view(truth, 2.0, 300 + static_cast<std::uint64_t>(frame)));
+    EXPECT_EQ(seen.status, frame == 0 ? LandmarkStatus::redetected : LandmarkStatus::tracked);
+    EXPECT_LT(scene.corner_error(seen.cur_H_ref, truth), 0.1);
+    iterations += seen.tracking_iterations;
+  }
+  return iterations;
+}
+
+TEST(LandmarkTracker, StartsEsmFromTheLastMotionContinuedAndNeedsFewerIterations) {
+  const LandmarkScene scene;
+  const int predicted = track_a_steady_turn(scene, true);
+  const int from_last = track_a_steady_turn(scene, false);
+  EXPECT_LT(predicted, 0.95 * from_last) << predicted << " vs " << from_last;
+}
+
 TEST(LandmarkTracker, ResetMakesTheNextFrameRunTheDetector) {
   const LandmarkScene scene;
   LandmarkTracker tracker(scene.reference, scene.ref_corners);

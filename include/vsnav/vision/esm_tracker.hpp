@@ -58,6 +58,13 @@ struct EsmResult {
                                   //!< (the poster's scale in the frame picks it, see EsmParams::match_scale)
 };
 
+/// How many pyramid levels, 1 … max_levels, keep the poster of `cur_H_ref` at least `min_level_size_px` across
+/// (√ of its image's area) on the coarsest of them: level l shows it 2^−l times its full-resolution size, and on a
+/// level where it is a blob of a few pixels ESM diverges. Throws InputError unless min_level_size_px > 0 and
+/// max_levels ≥ 1.
+int pyramid_levels_for_poster(const Eigen::Matrix3d& cur_H_ref, const Quad& ref_corners, double min_level_size_px,
+                              int max_levels);
+
 /// State: the template's pyramid and every quantity that depends only on it (sample positions, grey levels,
 /// their gradients), computed once; and the working buffers, sized once, so that tracking allocates nothing per
 /// frame (only the current image's pyramid, when its size changes).
@@ -69,8 +76,15 @@ class EsmTracker {
   EsmTracker(const cv::Mat& reference, const Quad& ref_corners, const EsmParams& params = {});
 
   /// Refines `cur_H_ref_guess` (e.g. the previous frame's homography, or a detection) on `current`
-  /// (8-bit grey, InputError otherwise). Never throws for a bad track: a lost one is a status.
+  /// (8-bit grey, InputError otherwise). Never throws for a bad track: a lost one is a status. The guess, and
+  /// the refined homography, follow the convention of a normalized homography (h33 = 1): every poster corner
+  /// maps with a positive homogeneous coordinate. One with h33 ≤ 0, or putting a corner on or behind the line
+  /// at infinity, is reported lost (without iterating, for the guess).
   EsmResult track(const cv::Mat& current, const Eigen::Matrix3d& cur_H_ref_guess);
+  /// The same on at most `image_levels` levels of the image pyramid (clamped to 1 … params.pyramid_levels):
+  /// the caller leaves out the coarse levels on which the poster would be too small to lock on to
+  /// (pyramid_levels_for_poster).
+  EsmResult track(const cv::Mat& current, const Eigen::Matrix3d& cur_H_ref_guess, int image_levels);
 
   const Quad& reference_corners() const { return ref_corners_; }
   const EsmParams& params() const { return params_; }

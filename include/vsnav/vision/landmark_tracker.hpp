@@ -1,7 +1,11 @@
 #pragma once
 
-// Detection, then tracking (THESIS §3): the detector finds the poster, ESM follows it frame to frame from
-// the previous homography, and when ESM reports the track lost the detector runs again on that same frame.
+// Detection, then tracking (THESIS §3): the detector finds the poster, ESM follows it frame to frame, and
+// when ESM reports the track lost the detector runs again on that same frame. ESM starts from the previous
+// homography moved on by the last inter-frame motion (a robot turns and drives smoothly, so the poster's image
+// moves much as it did one frame earlier), which leaves it fewer iterations; and on as many pyramid levels as
+// keep the poster detector.esm_min_level_size_px across, as the detector's refinement does, so that a far
+// poster is not lost on a level where it is a blob of a few pixels.
 // The detector is fast enough (a multi-scale ORB model of the reference) to run within one frame period,
 // so the robot never has to stop to find its target again (the thesis stops to run SIFT).
 
@@ -18,6 +22,8 @@ struct LandmarkTrackerParams {
   DetectorParams detector;  //!< how the poster is found from scratch (its refine_with_esm and esm are
                             //!< overridden: a redetection is always refined with `esm` below)
   EsmParams esm;            //!< how it is followed, and how a redetection is refined
+  bool predict_motion = true;  //!< start ESM from the previous homography moved on by the last inter-frame
+                               //!< motion (false: from the previous homography itself)
 
   /// Throws ConfigError naming the field.
   void validate() const;
@@ -38,6 +44,8 @@ struct LandmarkObservation {
   Quad corners{};         //!< [px] the poster's corners in the frame, valid unless lost
   double zncc = 0.0;      //!< [1] ESM's health measure for this frame
   bool detector_ran = false;  //!< whether this frame needed the detector
+  int tracking_iterations = 0;  //!< [1] ESM iterations of the frame-to-frame tracking (0 when nothing was tracked;
+                                //!< a redetection's refinement is the detector's)
 };
 
 /// State: the detector's reference model, the ESM template, and whether the poster is being tracked.
@@ -51,13 +59,21 @@ class LandmarkTracker {
   LandmarkObservation update(const cv::Mat& frame);
 
   /// Forgets the track: the next update runs the detector.
-  void reset() { last_cur_H_ref_.reset(); }
+  void reset() {
+    last_cur_H_ref_.reset();
+    before_last_cur_H_ref_.reset();
+  }
   bool is_tracking() const { return last_cur_H_ref_.has_value(); }
 
  private:
+  // ESM from `guess` on the levels that keep the poster large enough.
+  EsmResult track_from(const cv::Mat& frame, const Eigen::Matrix3d& guess);
+
+  LandmarkTrackerParams params_;
   LandmarkDetector detector_;
   EsmTracker esm_;
-  std::optional<Eigen::Matrix3d> last_cur_H_ref_;
+  std::optional<Eigen::Matrix3d> last_cur_H_ref_;         // the poster in the previous frame
+  std::optional<Eigen::Matrix3d> before_last_cur_H_ref_;  // ... and in the frame before it, when both were found
 };
 
 }  // namespace vsnav::vision
