@@ -106,11 +106,11 @@ TEST(NavigatorConfig, ValuesThatDoNotParseNameTheirPath) {
 
 TEST(NavigatorConfig, ReadsTheFarSearchTheRefinementLevelsAndTheScaleMatchingAndNamesTheirPaths) {
   const NavigatorConfig config = parse_navigator_config(
-      "tracker: {predict_motion: false, esm: {match_scale: false}, detector: {esm_min_level_size_px: 24, far_search: "
+      "tracker: {predict_motion: true, esm: {match_scale: false}, detector: {esm_min_level_size_px: 24, far_search: "
       "{enabled: false, min_width_px: 16, max_width_px: 50, width_step: 1.3, compressions: [1.0, 0.9, 0.7], "
       "min_template_px: 6, min_score: 0.7, max_candidates: 5, min_zncc: 0.9}}}");
   const auto& detector = config.tracker.detector;
-  EXPECT_FALSE(config.tracker.predict_motion);
+  EXPECT_TRUE(config.tracker.predict_motion);
   EXPECT_FALSE(config.tracker.esm.match_scale);
   EXPECT_DOUBLE_EQ(detector.esm_min_level_size_px, 24.0);
   EXPECT_FALSE(detector.far_search.enabled);

@@ -1,9 +1,10 @@
 #pragma once
 
 // Detection, then tracking (THESIS §3): the detector finds the poster, ESM follows it frame to frame, and
-// when ESM reports the track lost the detector runs again on that same frame. ESM starts from the previous
-// homography moved on by the last inter-frame motion (a robot turns and drives smoothly, so the poster's image
-// moves much as it did one frame earlier), which leaves it fewer iterations; and on as many pyramid levels as
+// when ESM reports the track lost the detector runs again on that same frame. ESM can start from the previous
+// homography moved on by the last inter-frame motion (predict_motion: a robot turns and drives smoothly, so the
+// poster's image moves much as it did one frame earlier), which leaves it fewer iterations; it runs on as many
+// pyramid levels as
 // keep the poster detector.esm_min_level_size_px across, as the detector's refinement does, so that a far
 // poster is not lost on a level where it is a blob of a few pixels.
 // The detector is fast enough (a multi-scale ORB model of the reference) to run within one frame period,
@@ -22,8 +23,10 @@ struct LandmarkTrackerParams {
   DetectorParams detector;  //!< how the poster is found from scratch (its refine_with_esm and esm are
                             //!< overridden: a redetection is always refined with `esm` below)
   EsmParams esm;            //!< how it is followed, and how a redetection is refined
-  bool predict_motion = true;  //!< start ESM from the previous homography moved on by the last inter-frame
-                               //!< motion (false: from the previous homography itself)
+  bool predict_motion = false;  //!< start ESM from the previous homography moved on by the last inter-frame
+                                //!< motion (false: from the previous homography itself). Off by default: it
+                                //!< changes the closed-loop baseline no-loss-handling (it no longer stops to
+                                //!< recognize in Mission.EachMethodDoesWhatItIsFor), not yet understood
 
   /// Throws ConfigError naming the field.
   void validate() const;
