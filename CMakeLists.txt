@@ -24,6 +24,12 @@ include(VsnavModule)
 if(VSNAV_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's -Wmaybe-uninitialized misfires on sanitizer-instrumented code (it reported a BoxObstacle member with a
+  # default initializer, copied by std::variant in simulation.cpp); the plain builds (ci, dev) keep the warning
+  # as an error, so the same code is still checked for it.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 if(VSNAV_BUILD_FUZZERS)

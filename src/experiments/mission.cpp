@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
@@ -126,7 +127,9 @@ MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, co
     }
     if (simulation.time() >= scenario.mission.timeout_s) {
       outcome.result = MissionResult::timed_out;
-      outcome.reason = "the mission took longer than mission.timeout_s = " + std::to_string(scenario.mission.timeout_s) + " s";
+      std::ostringstream reason;
+      reason << "the mission took longer than mission.timeout_s = " << scenario.mission.timeout_s << " s";
+      outcome.reason = reason.str();
       break;
     }
     // After the tick, so that even a mission stopped at once has one tick to show.
