@@ -25,11 +25,13 @@ asan_tests=(
 )
 
 echo "== asan: build (library, vsnav, ${#asan_tests[@]} test executables)"
-cmake --preset asan
+# Without the ROS adapter: none of these tests uses it, and it would add its C++17 units to the build.
+cmake --preset asan -DVSNAV_ROS=OFF
 cmake --build --preset asan --target vsnav_cli "${asan_tests[@]}"
 echo "== asan: tests"
 # Executables not in the list show up as <name>_NOT_BUILT entries (gtest_discover_tests' PRE_TEST mode).
 ctest --preset asan -E '_NOT_BUILT$'
+echo "== asan: built and tested in $SECONDS s"
 
 if [ "$fuzz_seconds" -gt 0 ]; then
   echo "== fuzz: every harness for $fuzz_seconds s"
@@ -37,3 +39,4 @@ if [ "$fuzz_seconds" -gt 0 ]; then
   cmake --build --preset fuzz
   "$root/scripts/fuzz.sh" all "$fuzz_seconds"
 fi
+echo "== reliability stage: $SECONDS s"

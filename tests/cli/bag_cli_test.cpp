@@ -86,6 +86,9 @@ TEST(RunBagCli, RecordsTheMissionForRosbagAndReplaysItToTheSameCommands) {
   EXPECT_LT(summary.at("max_linear_difference_mps").get<double>(), 1e-3) << replay.output;
   EXPECT_LT(summary.at("max_angular_difference_radps").get<double>(), 1e-3) << replay.output;
   EXPECT_EQ(summary.at("final_state"), "reached");
+  if (!HasFailure()) {
+    fs::remove_all(dir);  // the bag is ~80 MB; a failed run keeps it to look at
+  }
 }
 
 TEST(ReplayCli, ExplainsABagThatIsNotThere) {
@@ -112,6 +115,9 @@ TEST(ReplayCli, NeedsCornersWithAReferenceImage) {
                                                  (dir / "replay").string() + "'");
   EXPECT_EQ(replay.exit_code, 2) << replay.output;
   EXPECT_THAT(replay.output, ::testing::HasSubstr("--reference needs --corners"));
+  if (!HasFailure()) {
+    fs::remove_all(dir);
+  }
 }
 
 TEST(RunBagCli, WithoutRosSaysHowToGetItAndExits2) {
