@@ -32,11 +32,10 @@ cmake --install "build/$preset" --prefix "$prefix"
 "$root/scripts/build-examples.sh" "$prefix" "build/$preset-examples"
 
 # ---- Reliability (issue #10 items 1 and 4): the asan suite, the fuzz harnesses -----------------------------
-# scripts/sanitize-and-fuzz.sh says what it runs. Off by default until its asan part has passed once in full on a
-# 2-core machine (docs/reliability.md, "Sanitizers and determinism"): VSNAV_RELIABILITY=1 runs it, and
-# VSNAV_FUZZ_SECONDS=60 adds every fuzz harness for 60 s (the asan build, ~35 min on 2 cores, and the clang fuzz
-# build, ~15 min, together would bring CI close to its 90-minute limit).
-if [ "$preset" = ci ] && [ "${VSNAV_RELIABILITY:-0}" != 0 ]; then
+# scripts/sanitize-and-fuzz.sh says what it runs; VSNAV_RELIABILITY=0 skips it (a quick local run). Its asan part
+# passed in full on 2 cores in 2 430 s (docs/reliability.md). The fuzzers are off here unless VSNAV_FUZZ_SECONDS is
+# set: their clang build (~15 min) on top would bring CI close to its 90-minute limit; scripts/fuzz.sh runs them.
+if [ "$preset" = ci ] && [ "${VSNAV_RELIABILITY:-1}" != 0 ]; then
   VSNAV_FUZZ_SECONDS=${VSNAV_FUZZ_SECONDS:-0} "$root/scripts/sanitize-and-fuzz.sh"
 fi
 # ---- end of reliability ---------------------------------------------------------------------------------------
