@@ -11,6 +11,7 @@
 #include <string>
 
 #include "support/run_vsnav.hpp"
+#include "support/short_mission_suite.hpp"
 
 namespace {
 
@@ -40,14 +41,7 @@ class BatchCommand : public ::testing::Test {
     std::filesystem::remove_all(directory_);
     std::filesystem::create_directories(directory_);
     // Two seeds of the short mission with a 12 s timeout, two methods: four runs of a few seconds each.
-    std::ifstream in(std::string(VSNAV_TEST_DATA_DIR) + "/short_mission.yaml");
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string scenario = text.str();
-    scenario.replace(scenario.find("timeout_s: 40"), 13, "timeout_s: 12");
-    std::ofstream(directory_ / "short.yaml") << scenario;
-    std::ofstream(directory_ / "suite.yaml") << "scenarios:\n  - file: short.yaml\n    seeds: [0, 1]\n"
-                                                 "methods: [full, no-avoidance]\n";
+    vsnav::testutil::write_short_mission_suite(directory_, VSNAV_TEST_DATA_DIR, "[0, 1]", "[full, no-avoidance]");
   }
   void TearDown() override { std::filesystem::remove_all(directory_); }
 

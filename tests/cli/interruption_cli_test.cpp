@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "support/run_vsnav.hpp"
+#include "support/short_mission_suite.hpp"
 
 extern char** environ;
 
@@ -85,14 +86,7 @@ class Interruption : public ::testing::Test {
                  ("vsnav_interruption_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::remove_all(directory_);
     std::filesystem::create_directories(directory_);
-    std::ifstream in(std::string(VSNAV_TEST_DATA_DIR) + "/short_mission.yaml");
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string scenario = text.str();
-    scenario.replace(scenario.find("timeout_s: 40"), 13, "timeout_s: 12");
-    std::ofstream(directory_ / "short.yaml") << scenario;
-    std::ofstream(directory_ / "suite.yaml") << "scenarios:\n  - file: short.yaml\n    seeds: [0, 1, 2]\n"
-                                                 "methods: [full]\n";
+    vsnav::testutil::write_short_mission_suite(directory_, VSNAV_TEST_DATA_DIR, "[0, 1, 2]", "[full]");
   }
   void TearDown() override { std::filesystem::remove_all(directory_); }
 
