@@ -1,4 +1,5 @@
-// vsnav batch (SUITE.yaml | --random N) --out DIR [--jobs J] [--shard I/N] [--method NAME]... [--quiet]
+// vsnav batch (SUITE.yaml | --random N) --out DIR [--jobs J] [--shard I/N] [--method NAME]... [--resume]
+//             [--run-outputs] [--quiet]
 // vsnav batch --merge DIR... --out DIR
 // The system benchmark (DESIGN.md): many missions, the methods compared on the same ones, summary.json and
 // summary.md with one record per method, every run's metrics in DIR/runs/.
@@ -42,6 +43,7 @@ struct BatchOptions {
   std::vector<std::string> methods;
   std::vector<std::string> merge;
   bool resume = false;
+  bool run_outputs = false;
   bool quiet = false;
 };
 
@@ -67,7 +69,8 @@ void print_table(const experiments::BatchSummary& summary) {
   }
 }
 
-// Copies every run's metrics of the shards into `out`/runs, so that the merged folder holds them all too.
+// Copies every run's metrics (and outputs folder) of the shards into `out`/runs, so that the merged folder holds
+// them all too.
 void copy_runs(const std::vector<std::string>& shards, const std::filesystem::path& out) {
   const std::filesystem::path runs = out / "runs";
   std::filesystem::create_directories(runs);
@@ -77,9 +80,10 @@ void copy_runs(const std::vector<std::string>& shards, const std::filesystem::pa
       continue;
     }
     for (const auto& entry : std::filesystem::directory_iterator(from)) {
-      if (entry.path().extension() == ".json") {
-        std::filesystem::copy_file(entry.path(), runs / entry.path().filename(),
-                                   std::filesystem::copy_options::overwrite_existing);
+      if (entry.path().extension() == ".json" || entry.is_directory()) {
+        std::filesystem::copy(entry.path(), runs / entry.path().filename(),
+                              std::filesystem::copy_options::overwrite_existing |
+                                  std::filesystem::copy_options::recursive);
       }
     }
   }
@@ -156,7 +160,10 @@ int run_batch_command(const BatchOptions& o) {
         run.random_scenario
             ? experiments::mission_setup_for(sim::generate_scenario(*run.random_scenario), std::nullopt, run.method)
             : experiments::load_mission_setup(run.scenario_file, {}, std::nullopt, run.method);
-    experiments::MissionRecorder recorder(setup.scenario, {});
+    experiments::MissionRecorder recorder(
+        setup.scenario, o.run_outputs ? experiments::MissionOutputOptions{store.outputs_dir(run)}
+                                      : experiments::MissionOutputOptions{});
+    recorder.name_run(run.seed, run.method);
     const auto outcome = experiments::run_mission(
         setup.scenario, run.seed, setup.config,
         [&](const navigation::TickReport& tick, const sim::GroundTruth& truth, const navigation::SensorFrame& frame) {
@@ -239,6 +246,9 @@ void add_batch_command(CLI::App& app, Dispatch& dispatch) {
   batch->add_flag("--resume", options->resume,
                   "Go on with a batch that was stopped: keep the results already in --out DIR/runs and run only the "
                   "others (a run that took the process down twice is recorded as a crash)");
+  batch->add_flag("--run-outputs", options->run_outputs,
+                  "Also write each run's outputs as `vsnav run` does (trajectory.csv, metrics.json, map.png/.svg, "
+                  "timeseries.png, report.html) to DIR/runs/ID/");
   batch->add_flag("--quiet", options->quiet, "No progress on the console, only the summary");
   batch->footer("Each run's metrics are written to DIR/runs/ as it ends, and summary.json/summary.md after each "
                 "run. SIGINT or SIGTERM stops the running missions at their next tick and starts no new one; "

@@ -98,6 +98,8 @@ void BatchStore::clear(const BatchRun& run) {
     std::error_code ignored;  // a file that is not there is already cleared
     std::filesystem::remove(file(run, suffix), ignored);
   }
+  std::error_code ignored;
+  std::filesystem::remove_all(outputs_dir(run), ignored);
 }
 
 BatchResume resume_batch(std::span<const BatchRun> runs, const BatchStore& store, int max_attempts) {

@@ -33,8 +33,11 @@ class BatchStore {
   void save(const BatchRecord& record);
   /// Clears the start mark of a run stopped from outside: it is to run again, not a crash.
   void abandon(const BatchRun& run);
-  /// Removes every file of `run` (a new batch in an old folder must not resume from the old results).
+  /// Removes every file of `run`, its outputs folder included (a new batch in an old folder must not resume from
+  /// the old results).
   void clear(const BatchRun& run);
+  /// The folder for `run`'s own outputs, as `vsnav run` writes them (`vsnav batch --run-outputs`): runs/ID/.
+  std::filesystem::path outputs_dir(const BatchRun& run) const { return runs_dir_ / run.id(); }
 
   const std::filesystem::path& runs_dir() const { return runs_dir_; }
 

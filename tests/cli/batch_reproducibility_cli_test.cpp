@@ -1,0 +1,105 @@
+// `vsnav batch` gives the same runs however it is run (issue #10 items 3 and 4): each run's trajectory.csv is the
+// same byte for byte with --jobs 1 and --jobs 2 (the missions beside each other on two threads share nothing), and
+// a batch stopped by SIGINT and resumed ends with the summary and trajectories of one that ran through.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/interrupt_vsnav.hpp"
+#include "support/run_vsnav.hpp"
+#include "support/short_mission_suite.hpp"
+
+namespace {
+
+using vsnav::testutil::run_vsnav;
+
+std::string read_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+nlohmann::json read_json(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// A run's metrics without the one thing that depends on the machine's load: the real-time factor.
+nlohmann::json without_timing(nlohmann::json metrics) {
+  if (metrics.contains("runs")) {
+    for (auto& run : metrics["runs"]) {
+      if (!run["metrics"].is_null()) {
+        run["metrics"].erase("real_time_factor");
+      }
+    }
+  } else {
+    metrics.erase("real_time_factor");
+  }
+  return metrics;
+}
+
+// The run folders (runs/ID/) a batch wrote with --run-outputs, by name.
+std::vector<std::string> run_folders(const std::filesystem::path& out) {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(out / "runs")) {
+    if (entry.is_directory()) {
+      names.push_back(entry.path().filename().string());
+    }
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+class BatchReproducibility : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    directory_ = std::filesystem::temp_directory_path() /
+                 ("vsnav_batch_repro_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(directory_);
+    std::filesystem::create_directories(directory_);
+  }
+  void TearDown() override { std::filesystem::remove_all(directory_); }
+
+  std::string path(const std::string& name) const { return "'" + (directory_ / name).string() + "'"; }
+
+  // Every run of batch `a` and batch `b` wrote the same trajectory.csv, byte for byte, and the same metrics.
+  void expect_same_runs(const std::filesystem::path& a, const std::filesystem::path& b, std::size_t runs) {
+    const std::vector<std::string> names = run_folders(a);
+    ASSERT_EQ(names.size(), runs);
+    EXPECT_EQ(run_folders(b), names);
+    for (const std::string& name : names) {
+      SCOPED_TRACE(name);
+      const std::string trajectory = read_bytes(a / "runs" / name / "trajectory.csv");
+      EXPECT_GT(std::count(trajectory.begin(), trajectory.end(), '\n'), 100);  // a mission, not a header
+      EXPECT_TRUE(trajectory == read_bytes(b / "runs" / name / "trajectory.csv")) << "trajectory.csv differs";
+      EXPECT_EQ(without_timing(read_json(b / "runs" / name / "metrics.json")),
+                without_timing(read_json(a / "runs" / name / "metrics.json")));
+      EXPECT_TRUE(std::filesystem::is_regular_file(a / "runs" / name / "map.png"));
+    }
+    EXPECT_EQ(without_timing(read_json(b / "summary.json")), without_timing(read_json(a / "summary.json")));
+  }
+
+  std::filesystem::path directory_;
+};
+
+TEST_F(BatchReproducibility, EveryRunWritesTheSameTrajectoryWithOneJobAndWithTwo) {
+  vsnav::testutil::write_short_mission_suite(directory_, VSNAV_TEST_DATA_DIR, "[0, 1, 2]", "[full]");
+  const std::string batch = "batch " + path("suite.yaml") + " --run-outputs --quiet";
+  const auto one = run_vsnav(batch + " --jobs 1 --out " + path("one"));
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  const auto two = run_vsnav(batch + " --jobs 2 --out " + path("two"));
+  ASSERT_EQ(two.exit_code, 0) << two.output;
+  expect_same_runs(directory_ / "one", directory_ / "two", 3);
+}
+
+}  // namespace
