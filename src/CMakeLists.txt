@@ -50,6 +50,7 @@ find_package(yaml-cpp 0.6 REQUIRED)
 vsnav_add_module(laser
   SOURCES
     laser/laser_scan.cpp
+    laser/frozen_scan_detector.cpp
     laser/isolated_point_filter.cpp
     laser/segmentation.cpp
     laser/segment_merging.cpp

@@ -129,6 +129,9 @@ MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, co
       outcome.result = MissionResult::timed_out;
       std::ostringstream reason;
       reason << "the mission took longer than mission.timeout_s = " << scenario.mission.timeout_s << " s";
+      if (report.laser_stale && report.behavior == navigation::Behavior::safe_stop) {
+        reason << "; at the end the robot was held in safe-stop (" << navigation::laser_stop_reason(report) << ")";
+      }
       outcome.reason = reason.str();
       break;
     }

@@ -14,6 +14,7 @@
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/path_error.hpp"
 #include "vsnav/geometry/se3.hpp"
+#include "vsnav/laser/frozen_scan_detector.hpp"
 #include "vsnav/laser/obstacle_boundary.hpp"
 
 namespace vsnav::navigation {
@@ -108,7 +109,8 @@ struct Navigator::Impl {
                 ? nullptr
                 : control::make_servo_law(config.servo.law, config.servo.law_params, target.robot_T_cam)),
         footprint(laser::Footprint::disk(config.robot.radius)),
-        guarded_footprint(laser::Footprint::disk(config.robot.radius + config.safety.prediction_margin)) {
+        guarded_footprint(laser::Footprint::disk(config.robot.radius + config.safety.prediction_margin)),
+        frozen_scans(config.safety.frozen_scans) {
     for (std::size_t i = 0; i < 4; ++i) {
       const Eigen::Vector3d ray = target.camera.K_inverse() * target.reference_corners[i].homogeneous();
       desired_points.push_back(ray.head<2>());
@@ -134,6 +136,8 @@ struct Navigator::Impl {
   std::optional<double> last_stamp;
   std::optional<double> last_scan_stamp;
   geometry::Pose2 odom_T_scan;  // the robot when the obstacle model's scan was taken
+  laser::FrozenScanDetector frozen_scans;
+  geometry::Pose2 odom_T_robot_at_last_scan;  // to tell whether the robot moved between two scans
   Command last_command;
 
   // The avoidance under way: its blender (one per avoidance, so that each starts afresh), the obstacle's
@@ -200,15 +204,26 @@ TickReport Navigator::step(const SensorFrame& frame) {
   report.stereo_fallback = motion.fallback;
 
   // A scan no newer than the last one (a hung driver repeating its message) is not new data: the obstacle model
-  // keeps the scan where it was taken, and the laser's age keeps growing until a fresh one comes.
+  // keeps the scan where it was taken, and the laser's age keeps growing until a fresh one comes. Nor is a scan
+  // with the last one's ranges bit for bit under a new stamp (the obstacles stay where they were measured); a few
+  // in a row while the robot moves are a frozen driver, stale however fresh its stamps.
   if (frame.scan && (!s.last_scan_stamp || frame.scan->stamp > *s.last_scan_stamp)) {
-    s.obstacles.update(*frame.scan);  // validates the scan (InputError)
-    // The scan may be older than the tick: the robot where it was then.
-    s.odom_T_scan = geometry::unicycle_motion(odom_T_robot, motion.linear, motion.angular,
-                                              std::min(0.0, frame.scan->stamp - frame.stamp));
+    const bool moved = !(odom_T_robot.x == s.odom_T_robot_at_last_scan.x &&
+                         odom_T_robot.y == s.odom_T_robot_at_last_scan.y &&
+                         odom_T_robot.theta == s.odom_T_robot_at_last_scan.theta);
+    laser::validate(*frame.scan);  // InputError before anything of it is kept
+    if (s.frozen_scans.update(*frame.scan, moved)) {
+      s.obstacles.update(*frame.scan);
+      // The scan may be older than the tick: the robot where it was then.
+      s.odom_T_scan = geometry::unicycle_motion(odom_T_robot, motion.linear, motion.angular,
+                                                std::min(0.0, frame.scan->stamp - frame.stamp));
+    }
     s.last_scan_stamp = frame.scan->stamp;
+    s.odom_T_robot_at_last_scan = odom_T_robot;
   }
-  const bool laser_ok = s.last_scan_stamp && frame.stamp - *s.last_scan_stamp <= config_.safety.laser_timeout;
+  report.laser_frozen = s.frozen_scans.frozen();
+  const bool laser_ok = s.last_scan_stamp && !report.laser_frozen &&
+                        frame.stamp - *s.last_scan_stamp <= config_.safety.laser_timeout;
   report.laser_stale = !laser_ok;
   const geometry::Pose2 scan_T_robot = s.odom_T_scan.inverse() * odom_T_robot;
   const geometry::Pose2 robot_T_scan = scan_T_robot.inverse();

@@ -182,6 +182,7 @@ const std::map<std::string, Setter, std::less<>>& setters() {
     number("avoidance.potential_field.control_point_offset", [](NavigatorConfig& c) -> auto& { return c.avoidance.potential_field.control_point_offset; });
 
     number("safety.laser_timeout", [](NavigatorConfig& c) -> auto& { return c.safety.laser_timeout; });
+    integer("safety.frozen_scans", [](NavigatorConfig& c) -> auto& { return c.safety.frozen_scans; });
     number("safety.prediction_margin", [](NavigatorConfig& c) -> auto& { return c.safety.prediction_margin; });
     number("safety.emergency_time", [](NavigatorConfig& c) -> auto& { return c.safety.emergency_time; });
     number("safety.prediction.horizon", [](NavigatorConfig& c) -> auto& { return c.safety.prediction.horizon; });
@@ -426,6 +427,7 @@ void validate(const NavigatorConfig& config) {
     rethrow_under(error, "laser.", root + ".laser.");
   }
   require_positive(config.safety.laser_timeout, root + ".safety", "laser_timeout", "s");
+  require_in(config.safety.frozen_scans, 2.0, 1000.0, root + ".safety", "frozen_scans");
   require_positive(config.safety.emergency_time, root + ".safety", "emergency_time", "s");
   require_in(config.safety.prediction_margin, 0.0, 1.0, root + ".safety", "prediction_margin");
   try {

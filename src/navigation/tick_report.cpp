@@ -38,4 +38,15 @@ std::string_view to_string(TargetState state) {
   return "unknown";
 }
 
+std::string_view laser_stop_reason(const TickReport& tick) {
+  if (tick.laser_frozen) {
+    return "laser frozen: its last safety.frozen_scans scans had the same ranges bit for bit while the robot moved "
+           "(a hung driver republishing one scan with new stamps)";
+  }
+  if (tick.laser_stale) {
+    return "laser stale: no scan newer than safety.laser_timeout";
+  }
+  return "";
+}
+
 }  // namespace vsnav::navigation

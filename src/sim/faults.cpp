@@ -93,6 +93,7 @@ std::vector<std::string> FaultsConfig::names() const {
   add(!frame_drops.empty(), "frame_drops");
   add(!laser_dropout.empty(), "laser_dropout");
   add(!laser_stale.empty(), "laser_stale");
+  add(!laser_frozen.empty(), "laser_frozen");
   add(!spurious_returns.empty(), "spurious_returns");
   add(!odometry_slip.empty(), "odometry_slip");
   add(!odometry_drift.empty(), "odometry_drift");
@@ -103,8 +104,8 @@ std::vector<std::string> FaultsConfig::names() const {
 namespace detail {
 
 FaultsConfig read_faults(const Field& field) {
-  field.expect_map({"camera_blackout", "frame_drops", "laser_dropout", "laser_stale", "spurious_returns",
-                    "odometry_slip", "odometry_drift", "person"});
+  field.expect_map({"camera_blackout", "frame_drops", "laser_dropout", "laser_stale", "laser_frozen",
+                    "spurious_returns", "odometry_slip", "odometry_drift", "person"});
   FaultsConfig faults;
   faults.camera_blackout = read_list<CameraBlackout>(field, "camera_blackout", {"start_s", "end_s"},
                                                      [](const Field& f, CameraBlackout& x) { x.when = read_interval(f); });
@@ -117,6 +118,8 @@ FaultsConfig read_faults(const Field& field) {
                                                  [](const Field& f, LaserDropout& x) { x.when = read_interval(f); });
   faults.laser_stale = read_list<LaserStale>(field, "laser_stale", {"start_s", "end_s"},
                                              [](const Field& f, LaserStale& x) { x.when = read_interval(f); });
+  faults.laser_frozen = read_list<LaserFrozen>(field, "laser_frozen", {"start_s", "end_s"},
+                                               [](const Field& f, LaserFrozen& x) { x.when = read_interval(f); });
   faults.spurious_returns = read_list<SpuriousReturns>(
       field, "spurious_returns", {"start_s", "end_s", "rate", "max_range"}, [](const Field& f, SpuriousReturns& x) {
         x.when = read_interval(f);
@@ -162,6 +165,7 @@ void write_faults(YAML::Emitter& out, const FaultsConfig& faults) {
   });
   write_list(out, "laser_dropout", faults.laser_dropout, [&](const LaserDropout& x) { write_interval(out, x.when); });
   write_list(out, "laser_stale", faults.laser_stale, [&](const LaserStale& x) { write_interval(out, x.when); });
+  write_list(out, "laser_frozen", faults.laser_frozen, [&](const LaserFrozen& x) { write_interval(out, x.when); });
   write_list(out, "spurious_returns", faults.spurious_returns, [&](const SpuriousReturns& x) {
     write_interval(out, x.when);
     out << YAML::Key << "rate" << YAML::Value << x.rate << YAML::Key << "max_range" << YAML::Value << x.max_range;
@@ -239,6 +243,14 @@ void SensorFaults::apply_to_laser(SimulatedReadings& readings) {
       readings.scan = last_good_scan_;  // the old scan, old stamp and all
     } else {
       readings.scan.reset();  // a driver that never published has nothing to repeat
+    }
+    return;
+  }
+  if (any_active(config_.laser_frozen, t)) {
+    if (last_good_scan_) {
+      readings.scan->ranges = last_good_scan_->ranges;  // the old ranges under the new stamp
+    } else {
+      last_good_scan_ = readings.scan;  // hung on its first scan: the one it repeats
     }
     return;
   }

@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "vsnav/experiments/mission.hpp"
 #include "vsnav/navigation/navigator.hpp"
@@ -36,6 +37,11 @@ struct FaultRun {
   int stale_ticks = 0;
   int stale_ticks_moving = 0;  // stale ticks with a non-zero command: must stay 0
   int late_stops = 0;          // ticks whose newest scan is older than the timeout but not reported stale
+  int frozen_ticks = 0;
+  std::optional<double> first_frozen;  // [s] the first tick that saw the laser frozen
+  std::optional<double> last_frozen;
+  // [s] the tick that received the safety.frozen_scans-th scan in a row with the same ranges
+  std::optional<double> nth_identical_scan;
   double min_clearance = 1e9;
 };
 
@@ -43,15 +49,27 @@ FaultRun run_faulty(const vsnav::sim::Scenario& scenario, std::uint64_t seed = 1
   const vsnav::navigation::NavigatorConfig config = vsnav::experiments::navigator_config_for(scenario);
   FaultRun run;
   std::optional<double> newest_scan;
+  std::optional<std::vector<double>> previous_ranges;
+  int identical = 1;  // scans in a row with the same ranges
   run.outcome = vsnav::experiments::run_mission(
       scenario, seed, config,
       [&](const vsnav::navigation::TickReport& tick, const vsnav::sim::GroundTruth& truth,
           const vsnav::navigation::SensorFrame& frame) {
         if (frame.scan && (!newest_scan || frame.scan->stamp > *newest_scan)) {
           newest_scan = frame.scan->stamp;
+          identical = previous_ranges && frame.scan->ranges == *previous_ranges ? identical + 1 : 1;
+          previous_ranges = frame.scan->ranges;
+          if (identical == config.safety.frozen_scans && !run.nth_identical_scan) {
+            run.nth_identical_scan = tick.stamp;
+          }
         }
         const bool too_old = !newest_scan || frame.stamp - *newest_scan > config.safety.laser_timeout;
         run.late_stops += too_old && !tick.laser_stale ? 1 : 0;
+        if (tick.laser_frozen) {
+          ++run.frozen_ticks;
+          run.first_frozen = run.first_frozen.value_or(tick.stamp);
+          run.last_frozen = tick.stamp;
+        }
         if (tick.laser_stale) {
           ++run.stale_ticks;
           run.stale_ticks_moving += tick.command.linear != 0.0 || tick.command.angular != 0.0 ? 1 : 0;
@@ -88,6 +106,29 @@ TEST(FaultMission, StaleLaserStopsTheRobotLikeMissingData) {
   EXPECT_EQ(run.stale_ticks_moving, 0);
   EXPECT_NEAR(run.stale_ticks, 24, 3);
   EXPECT_EQ(run.outcome.result, MissionResult::success) << run.outcome.reason;
+}
+
+TEST(FaultMission, FrozenLaserUnderFreshStampsStopsTheRobotWithinFrozenScansScansAndTheMissionGoesOn) {
+  const FaultRun run = run_faulty(short_mission("  laser_frozen: {start_s: 2.0, end_s: 4.0}\n"));
+  EXPECT_EQ(run.stale_ticks_moving, 0);
+  // The safety.frozen_scans-th identical scan (4: 0.3 s after the freeze at 10 Hz) stops the robot on the tick it
+  // arrives; the first live scan at 4.0 s ends it.
+  ASSERT_TRUE(run.first_frozen.has_value() && run.nth_identical_scan.has_value());
+  EXPECT_EQ(*run.first_frozen, *run.nth_identical_scan);
+  EXPECT_NEAR(*run.first_frozen, 2.3, 0.11);
+  EXPECT_NEAR(*run.last_frozen, 4.0, 0.1);
+  EXPECT_NEAR(run.frozen_ticks, 27, 3);  // 1.8 s at 15 Hz
+  EXPECT_EQ(run.stale_ticks, run.frozen_ticks);  // the stamps were fresh: only the freeze stopped it
+  EXPECT_EQ(run.outcome.result, MissionResult::success) << run.outcome.reason;
+  expect_safe_ending(run);
+}
+
+TEST(FaultMission, ALaserFrozenForGoodEndsTheMissionStandingWithTheReason) {
+  const FaultRun run = run_faulty(short_mission("  laser_frozen: {start_s: 1.5}\n", 8.0));
+  EXPECT_EQ(run.stale_ticks_moving, 0);
+  EXPECT_EQ(run.outcome.result, MissionResult::timed_out);
+  EXPECT_THAT(run.outcome.reason, ::testing::HasSubstr("laser frozen"));
+  expect_safe_ending(run);
 }
 
 TEST(FaultMission, ALaserThatNeverComesBackEndsTheMissionWithoutMoving) {

@@ -1,6 +1,7 @@
 vsnav_add_test_executable(vsnav_laser_tests
   SOURCES
     laser_scan_test.cpp
+    frozen_scan_detector_test.cpp
     point_groups_test.cpp
     isolated_point_filter_test.cpp
     segmentation_test.cpp

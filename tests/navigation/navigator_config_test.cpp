@@ -79,6 +79,8 @@ TEST(NavigatorConfig, ValuesOutOfRangeNameTheirPathAndRange) {
                       "robot's radius");
   expect_config_error([] { parse_navigator_config("safety: {laser_timeout: 0}"); }, "navigator.safety.laser_timeout",
                       "> 0");
+  expect_config_error([] { parse_navigator_config("safety: {frozen_scans: 1}"); }, "navigator.safety.frozen_scans",
+                      "[2, 1000]");
   expect_config_error([] { parse_navigator_config("avoidance: {release_step: 2}"); },
                       "navigator.avoidance.release_step", "(0, 1]");
   expect_config_error([] { parse_navigator_config("safety: {prediction: {horizon: -1}}"); },

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
+#include <string>
 
 #include "navigation_scene.hpp"
 #include "vsnav/error.hpp"
@@ -102,6 +104,59 @@ TEST(Navigator, StopsWithinOneTickWhenTheLaserGoesQuiet) {
   // When scans come back the search resumes.
   t += period;
   EXPECT_EQ(navigator.step(blank_frame(t, true)).behavior, Behavior::search);
+}
+
+// A scan of a wall 2 m ahead across the whole field of view, each beam with 1 cm of noise from `rng`.
+vsnav::laser::LaserScan noisy_wall_scan(double stamp, std::mt19937_64& rng) {
+  vsnav::laser::LaserScan scan = empty_scan(stamp);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  for (double& range : scan.ranges) {
+    range = 2.0 + noise(rng);
+  }
+  return scan;
+}
+
+TEST(Navigator, AFrozenLaserWithFreshStampsIsASafeStopUntilTheScansChangeAgain) {
+  NavigatorConfig config;
+  Navigator navigator(config, scene::textured_target());
+  std::mt19937_64 rng(4);
+  const double period = 0.1;  // one frame per scan, at the laser's 10 Hz
+  int k = 0;
+  // The robot turns (the odometry says so) and the scans are noisy: a live laser.
+  const auto frame_at = [&](int tick, const vsnav::laser::LaserScan& scan) {
+    SensorFrame frame = blank_frame(tick * period, false);
+    frame.odom->odom_T_robot = {0.0, 0.0, 0.03 * tick};
+    frame.scan = scan;
+    frame.scan->stamp = frame.stamp;
+    return frame;
+  };
+  for (; k < 10; ++k) {
+    const TickReport report = navigator.step(frame_at(k, noisy_wall_scan(0.0, rng)));
+    EXPECT_FALSE(report.laser_stale) << k;
+  }
+  // The driver hangs: the last ranges again and again, under new stamps.
+  const vsnav::laser::LaserScan last = noisy_wall_scan(0.0, rng);
+  navigator.step(frame_at(k++, last));
+  TickReport report;
+  for (int repeat = 1; repeat < config.safety.frozen_scans; ++repeat, ++k) {
+    report = navigator.step(frame_at(k, last));
+    EXPECT_EQ(report.laser_frozen, repeat + 1 == config.safety.frozen_scans) << repeat;
+  }
+  // The frozen_scans-th identical scan: stopped, and the report says why.
+  EXPECT_TRUE(report.laser_stale);
+  EXPECT_EQ(report.behavior, Behavior::safe_stop);
+  EXPECT_EQ(report.command.linear, 0.0);
+  EXPECT_EQ(report.command.angular, 0.0);
+  EXPECT_THAT(std::string(vsnav::navigation::laser_stop_reason(report)), ::testing::HasSubstr("laser frozen"));
+  // It stays stopped for as long as the scans stay the same, fresh stamps or not.
+  for (int repeat = 0; repeat < 10; ++repeat, ++k) {
+    EXPECT_EQ(navigator.step(frame_at(k, last)).behavior, Behavior::safe_stop);
+  }
+  // A scan that differs is a live laser again: the search goes on.
+  report = navigator.step(frame_at(k, noisy_wall_scan(0.0, rng)));
+  EXPECT_FALSE(report.laser_frozen);
+  EXPECT_FALSE(report.laser_stale);
+  EXPECT_EQ(report.behavior, Behavior::search);
 }
 
 TEST(Navigator, NoScanAtAllIsASafeStopFromTheStart) {

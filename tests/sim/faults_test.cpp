@@ -8,7 +8,9 @@
 
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
@@ -62,14 +64,17 @@ TEST(FaultsConfig, ReadsEveryClassAndWritesItBackUnchanged) {
   frame_drops: {rate: 0.3, start_s: 0.5}
   laser_dropout: {start_s: 1.0, end_s: 2.0}
   laser_stale: {start_s: 3.0, end_s: 4.0}
+  laser_frozen: {start_s: 5.0, end_s: 6.0}
   spurious_returns: {rate: 0.1, max_range: 2.0}
   odometry_slip: {at_s: 2.0, x: 0.1, y: -0.05, heading_deg: 3}
   odometry_drift: {start_s: 1.0, end_s: 9.0, yaw_rate_deg_s: 2.0, speed_scale: 0.1}
   person: {at_s: 4.0, leave_s: 8.0, distance: 1.0}
 )");
   const vsnav::sim::FaultsConfig& faults = scenario.faults;
-  EXPECT_THAT(faults.names(), ::testing::ElementsAre("camera_blackout", "frame_drops", "laser_dropout", "laser_stale",
-                                                     "spurious_returns", "odometry_slip", "odometry_drift", "person"));
+  EXPECT_THAT(faults.names(),
+              ::testing::ElementsAre("camera_blackout", "frame_drops", "laser_dropout", "laser_stale", "laser_frozen",
+                                     "spurious_returns", "odometry_slip", "odometry_drift", "person"));
+  EXPECT_DOUBLE_EQ(faults.laser_frozen[0].when.end_s, 6.0);
   ASSERT_EQ(faults.camera_blackout.size(), 2u);
   EXPECT_TRUE(std::isinf(faults.camera_blackout[1].when.end_s));  // no end: to the end of the mission
   EXPECT_DOUBLE_EQ(faults.frame_drops[0].rate, 0.3);
@@ -87,6 +92,7 @@ TEST(FaultsConfig, NamesTheKeyPathOfABadValue) {
   EXPECT_THAT(config_error("  frame_drops: [{rate: 1.5}]\n"), HasSubstr("faults.frame_drops[0].rate"));
   EXPECT_THAT(config_error("  laser_dropout: {start_s: 3.0, end_s: 2.0}\n"),
               HasSubstr("faults.laser_dropout.end_s: must be > start_s"));
+  EXPECT_THAT(config_error("  laser_frozen: {start_s: -1.0}\n"), HasSubstr("faults.laser_frozen.start_s"));
   EXPECT_THAT(config_error("  laser_blackout: {start_s: 3.0}\n"), HasSubstr("faults.laser_blackout: unknown key"));
   EXPECT_THAT(config_error("  odometry_slip: {x: 0.1}\n"), HasSubstr("faults.odometry_slip.at_s: missing"));
   EXPECT_THAT(config_error("  person: {at_s: 1.0, distance: 0.4}\n"),
@@ -107,6 +113,33 @@ TEST(SensorFaults, LaserDropoutLeavesNoScanInItsIntervalOnly) {
   });
   EXPECT_GE(outside, 15);  // 10 Hz outside the 1 s gap of 3 s
   EXPECT_GE(inside, 10);
+}
+
+TEST(SensorFaults, FrozenLaserRepeatsTheLastRangesBitForBitUnderNewStamps) {
+  Simulation simulation(room_with("  laser_frozen: {start_s: 1.0, end_s: 2.0}\n"), 3);
+  std::optional<std::vector<float>> before;  // the last scan before the interval
+  std::optional<std::vector<float>> previous;
+  int frozen = 0;
+  int changed_after = 0;
+  step_until(simulation, 3.0, {0.2, 0.0}, [&](const SimulatedReadings& readings) {
+    if (!readings.scan) {
+      return;
+    }
+    const double t = readings.scan->stamp;
+    EXPECT_NEAR(t, simulation.time(), 0.1);  // the stamps keep advancing
+    if (t < 1.0) {
+      before = readings.scan->ranges;
+    } else if (t < 2.0) {
+      ASSERT_TRUE(before.has_value());
+      EXPECT_TRUE(readings.scan->ranges == *before) << t;  // bit for bit: floats compared exactly
+      ++frozen;
+    } else if (previous && readings.scan->ranges != *previous) {
+      ++changed_after;  // moving, and noisy again
+    }
+    previous = readings.scan->ranges;
+  });
+  EXPECT_GE(frozen, 9);  // 10 Hz for 1 s
+  EXPECT_GE(changed_after, 9);
 }
 
 TEST(SensorFaults, StaleLaserRepeatsTheLastScanWithItsOldStamp) {

@@ -90,6 +90,10 @@ struct AvoidanceParams {
 
 struct SafetyParams {
   double laser_timeout = 0.35;  //!< [s] no scan newer than this → safe stop (3.5 periods of a 10 Hz laser), > 0
+  /// [1] this many scans in a row with the same ranges bit for bit while the robot moves are a frozen driver
+  /// (new stamps on an old scan) → safe stop until a scan differs; 4 is 0.3 s at 10 Hz, within the laser
+  /// timeout, ≥ 2 (laser::FrozenScanDetector)
+  int frozen_scans = 4;
   laser::CollisionPredictionParams prediction;  //!< horizon, control period, contact tolerance
   /// [m] motion prediction grows the footprint by this much: a path that would pass closer than this to an
   /// obstacle is a predicted collision and starts its avoidance, ≥ 0

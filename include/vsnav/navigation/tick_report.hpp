@@ -78,7 +78,10 @@ struct TickReport {
   std::optional<PredictedCollision> predicted_collision;  //!< under the goal task's controller
   /// De Boor control points of every obstacle's boundary B-spline (THESIS §4 step 7) [m], robot frame at the tick.
   std::vector<std::vector<Eigen::Vector2d>> obstacle_boundaries;
-  bool laser_stale = false;      //!< no scan newer than the laser timeout
+  bool laser_stale = false;      //!< no scan newer than the laser timeout, or the laser is frozen
+  /// The last safety.frozen_scans scans had the same ranges bit for bit while the robot moved: a hung driver
+  /// republishing its last scan with new stamps (laser_stale too).
+  bool laser_frozen = false;
 
   geometry::Pose2 odom_T_robot;  //!< the motion estimate used (odometry frame)
   /// Stereo visual odometry could not measure this tick's pair (no estimate, or an implausible one): the
@@ -89,5 +92,9 @@ struct TickReport {
   double plane_distance = 0.0;   //!< [m] d*, the poster plane's distance from the camera at the goal (estimated)
   bool plane_distance_measured = false;  //!< d* comes from odometry (THESIS §7), not the initial guess
 };
+
+/// Why the laser holds the robot on this tick (`laser_stale`), for status lines and failure reasons: the laser
+/// is frozen, or no scan is newer than safety.laser_timeout; "" when the laser is fine.
+std::string_view laser_stop_reason(const TickReport& tick);
 
 }  // namespace vsnav::navigation

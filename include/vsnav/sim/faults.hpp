@@ -50,6 +50,12 @@ struct LaserStale {
   FaultInterval when;
 };
 
+/// The laser driver hangs behind a live wrapper: it keeps publishing the ranges of its last scan taken before the
+/// interval, bit for bit, under new stamps (the navigator must see through the fresh stamps).
+struct LaserFrozen {
+  FaultInterval when;
+};
+
 /// Phantom returns (dust, rain, reflections): each beam reads, with probability `rate`, a range drawn
 /// uniformly in [laser range_min, max_range].
 struct SpuriousReturns {
@@ -88,6 +94,7 @@ struct FaultsConfig {
   std::vector<FrameDrops> frame_drops;
   std::vector<LaserDropout> laser_dropout;
   std::vector<LaserStale> laser_stale;
+  std::vector<LaserFrozen> laser_frozen;
   std::vector<SpuriousReturns> spurious_returns;
   std::vector<OdometrySlip> odometry_slip;
   std::vector<OdometryDrift> odometry_drift;
@@ -118,7 +125,7 @@ class SensorFaults {
   FaultsConfig config_;
   double laser_range_min_;
   std::mt19937_64 rng_;
-  std::optional<SimulatedScan> last_good_scan_;  // what a stale laser repeats
+  std::optional<SimulatedScan> last_good_scan_;  // what a stale or frozen laser repeats
   std::optional<OdometryReading> last_true_odometry_;
   geometry::Pose2 odom_T_robot_reported_;        // the odometry as the faulty wheels integrate it
 };
