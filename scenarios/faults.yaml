@@ -10,6 +10,8 @@ scenarios:
     seeds: [0, 1, 2]
   - file: faults_laser_stale.yaml
     seeds: [0, 1, 2]
+  - file: faults_laser_frozen.yaml
+    seeds: [0, 1, 2]
   - file: faults_spurious_returns.yaml
     seeds: [0, 1, 2]
   - file: faults_odometry_slip.yaml
