@@ -162,6 +162,20 @@ void MissionRecorder::observe(const navigation::TickReport& tick, const sim::Gro
   if (ticks_.size() == 1 || recorded.behavior != ticks_[ticks_.size() - 2].behavior) {
     snapshots_.push_back(mission_snapshot(tick, truth));
   }
+  person_stay_.resize(truth.people.size());
+  for (std::size_t i = 0; i < truth.people.size(); ++i) {
+    if (!truth.people[i]) {
+      person_stay_[i].reset();  // gone: a later stay is a new entry
+    } else if (person_stay_[i]) {
+      people_[*person_stay_[i]].to_s = recorded.t;
+    } else {
+      const double radius = i < scenario_.faults.person.size() ? scenario_.faults.person[i].radius : 0.0;
+      // The simulator places a person at the start of a step: the tick before this one.
+      const double since = ticks_.size() >= 2 ? ticks_[ticks_.size() - 2].t : recorded.t;
+      person_stay_[i] = people_.size();
+      people_.push_back({*truth.people[i], radius, since, recorded.t});
+    }
+  }
   if (csv_) {
     csv_->write(recorded);
     if (last_checkpoint_ < 0.0 || recorded.t - last_checkpoint_ >= kCheckpointPeriod) {
@@ -238,6 +252,11 @@ report::MissionMetrics MissionRecorder::finish(const MissionOutcome& outcome, st
       metrics.path_length_ratio = metrics.path_length_m / shortest->length;
     }
   }
+  for (const std::optional<std::size_t>& stay : person_stay_) {
+    if (stay) {
+      people_[*stay].to_s.reset();  // still there when the run ended
+    }
+  }
   if (options_.out_dir.empty()) {
     return metrics;
   }
@@ -245,8 +264,8 @@ report::MissionMetrics MissionRecorder::finish(const MissionOutcome& outcome, st
   video_.reset();  // finishes camera.mp4
   const std::filesystem::path& dir = options_.out_dir;
   report::write_mission_metrics(metrics, dir / "metrics.json");
-  report::save_mission_map(scenario_, ticks_, snapshots_, dir / "map.png");
-  report::save_mission_map(scenario_, ticks_, snapshots_, dir / "map.svg");
+  report::save_mission_map(scenario_, ticks_, snapshots_, dir / "map.png", people_);
+  report::save_mission_map(scenario_, ticks_, snapshots_, dir / "map.svg", people_);
   report::save_mission_timeseries(ticks_, dir / "timeseries.png");
   report::MissionReportFiles links;
   if (options_.video) {

@@ -15,6 +15,8 @@ namespace vsnav::report {
 namespace {
 
 const Color kEstimate = palette(1);  // orange: what the navigator estimates (as in camera.mp4)
+// Magenta, in no palette slot of the map (the behaviours, the estimates and the goal's red use all ten): a person.
+constexpr Color kPerson{0.85, 0.1, 0.6};
 // tab10 without orange (estimates) and red (the goal's colour on the map).
 constexpr std::array<std::size_t, 8> kBehaviorPalette{0, 2, 4, 5, 6, 8, 9, 7};
 
@@ -44,9 +46,23 @@ Color behavior_color(std::span<const MissionTick> ticks, const std::string& name
   return palette(kBehaviorPalette[index % kBehaviorPalette.size()]);
 }
 
+std::string person_label(const PersonOnMap& person) {
+  char text[64];
+  if (person.to_s) {
+    std::snprintf(text, sizeof(text), "person %.1f–%.1f s", person.from_s, *person.to_s);
+  } else {
+    std::snprintf(text, sizeof(text), "person from %.1f s", person.from_s);
+  }
+  return text;
+}
+
 void draw_mission(Axes& axes, const sim::Scenario& scenario, std::span<const MissionTick> ticks,
-                  std::span<const MissionSnapshot> snapshots) {
+                  std::span<const MissionSnapshot> snapshots, std::span<const PersonOnMap> people) {
   draw_world(axes, scenario);
+  // In red, over the world they are no part of; the legend says when they stood there.
+  for (const PersonOnMap& person : people) {
+    axes.circle(person.center, person.radius, FillStyle{kPerson.with_alpha(0.3), kPerson, 2.0, person_label(person)});
+  }
   std::vector<Eigen::Vector2d> estimate;
   for (const MissionTick& tick : ticks) {
     estimate.push_back(tick.world_T_robot_estimated.translation());
@@ -99,9 +115,10 @@ void draw_mission(Axes& axes, const sim::Scenario& scenario, std::span<const Mis
 }
 
 void save_mission_map(const sim::Scenario& scenario, std::span<const MissionTick> ticks,
-                      std::span<const MissionSnapshot> snapshots, const std::filesystem::path& path) {
+                      std::span<const MissionSnapshot> snapshots, const std::filesystem::path& path,
+                      std::span<const PersonOnMap> people) {
   Figure figure(1, 1, 1100, 800);
-  draw_mission(figure.axes(), scenario, ticks, snapshots);
+  draw_mission(figure.axes(), scenario, ticks, snapshots, people);
   figure.save(path);
 }
 

@@ -142,6 +142,9 @@ GroundTruth Simulation::ground_truth() const {
   truth.velocity = velocity_;
   truth.clearance = robot_clearance(scenario_.world, world_T_robot_.translation(), scenario_.robot.radius);
   truth.collided = collided_;
+  for (std::size_t i = 0; i < person_present_.size(); ++i) {
+    truth.people.push_back(person_present_[i] ? person_positions_[i] : std::nullopt);
+  }
   if (const Poster* landmark = scenario_.world.find_poster(scenario_.mission.landmark)) {
     const LevelCameraPose pose = camera_pose_on_robot(world_T_robot_, scenario_.sensors.camera.mount);
     truth.landmark_corners = poster_corners_in_image(*landmark, pose, camera_);

@@ -131,6 +131,44 @@ TEST(MissionRecorder, ItsMetricsAgreeWithTheMissionLoopsOutcomeAndItsTrajectoryF
   std::filesystem::remove_all(out);
 }
 
+TEST(MissionRecorder, KeepsWhereAndWhenEachPersonStoodInTheWay) {
+  MissionSetup setup = load_mission_setup(std::string(VSNAV_TEST_DATA_DIR) + "/short_mission.yaml");
+  setup.scenario.mission.timeout_s = 5.0;
+  vsnav::sim::PersonAppears leaves;
+  leaves.at_s = 1.0;
+  leaves.leave_s = 2.5;
+  leaves.distance = 0.9;
+  vsnav::sim::PersonAppears stays;
+  stays.at_s = 3.0;
+  stays.distance = 1.5;
+  stays.radius = 0.3;
+  setup.scenario.faults.person = {leaves, stays};
+  MissionRecorder recorder(setup.scenario, {});
+  const MissionOutcome outcome =
+      run_mission(setup.scenario, 3, setup.config, [&](const auto& tick, const auto& truth, const auto& frame) {
+        recorder.observe(tick, truth, frame);
+      });
+  recorder.finish(outcome, 3, setup.method);
+  const auto& people = recorder.people();
+  ASSERT_EQ(people.size(), 2u);
+  const double tick = 1.0 / 15.0;
+  EXPECT_NEAR(people[0].from_s, 1.0, tick);
+  ASSERT_TRUE(people[0].to_s.has_value());
+  EXPECT_NEAR(*people[0].to_s, 2.5, tick);
+  EXPECT_DOUBLE_EQ(people[0].radius, 0.25);
+  EXPECT_NEAR(people[1].from_s, 3.0, tick);
+  EXPECT_FALSE(people[1].to_s.has_value());  // still there at the end
+  EXPECT_DOUBLE_EQ(people[1].radius, 0.3);
+  // Where the simulator put them: `distance` ahead of the robot when they came.
+  for (std::size_t i = 0; i < people.size(); ++i) {
+    const auto at = std::find_if(recorder.ticks().begin(), recorder.ticks().end(),
+                                 [&](const auto& t) { return t.t >= people[i].from_s - 1e-9; });
+    ASSERT_NE(at, recorder.ticks().end());
+    const double distance = i == 0 ? 0.9 : 1.5;
+    EXPECT_NEAR((people[i].center - at->world_T_robot.translation()).norm(), distance, 1e-9) << i;
+  }
+}
+
 // A picture no renderer makes of a world: a horizontal ramp with a vertical one added, 40 grey levels brighter
 // from one tick to the next (three levels in turn).
 cv::Mat sensor_image(int tick) {

@@ -7,7 +7,9 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "mission_trace.hpp"
 
@@ -87,6 +89,19 @@ TEST_F(MissionPlot, TheMapDrawsThePathInTheBehavioursColoursAndTheSnapshotsInOra
   std::stringstream text;
   text << svg.rdbuf();
   EXPECT_THAT(text.str(), HasSubstr("<svg"));
+}
+
+TEST_F(MissionPlot, APersonWhoStoodInTheWayIsACircleLabelledWithWhenTheyStoodThere) {
+  const auto ticks = testtrace::mission_ticks();
+  const std::vector<PersonOnMap> people{{{1.0, -0.8}, 0.25, 20.0, 26.0}};
+  save_mission_map(small_scenario(), ticks, {}, directory_ / "person.png", people);
+  save_mission_map(small_scenario(), ticks, {}, directory_ / "nobody.png");
+  const Color magenta{0.85, 0.1, 0.6};
+  const int with = count_pixels(cv::imread((directory_ / "person.png").string(), cv::IMREAD_COLOR), magenta);
+  EXPECT_GT(with, 200);  // its outline (and its legend entry)
+  EXPECT_EQ(count_pixels(cv::imread((directory_ / "nobody.png").string(), cv::IMREAD_COLOR), magenta), 0);
+  EXPECT_EQ(person_label(people[0]), "person 20.0–26.0 s");
+  EXPECT_EQ(person_label(PersonOnMap{{1.0, -0.8}, 0.25, 12.3, std::nullopt}), "person from 12.3 s");
 }
 
 TEST_F(MissionPlot, TheTimeSeriesIsWritten) {

@@ -3,7 +3,8 @@
 // A mission's outputs, made as it runs (`vsnav run`): the observer of run_mission turns each tick's
 // TickReport and ground truth into the report module's records, streams trajectory.csv (and camera.mp4),
 // keeps a metrics.json that says the run is unfinished (interrupted) up to date every checkpoint period, and
-// at the end writes the final metrics.json, map.png/.svg, timeseries.png and report.html. Whatever stops the
+// at the end writes the final metrics.json, map.png/.svg (with where and when a person stood in the way),
+// timeseries.png and report.html. Whatever stops the
 // process, the folder holds every tick made and metrics.json says whether the run ended. Without an output
 // folder it only keeps the records, for the metrics (`vsnav batch`).
 
@@ -70,6 +71,8 @@ class MissionRecorder {
   std::optional<report::MissionMetrics> abandon(const std::string& reason);
 
   const std::vector<report::MissionTick>& ticks() const { return ticks_; }
+  /// The people of the scenario's `person` faults who stood in the way so far, one entry per stay.
+  const std::vector<report::PersonOnMap>& people() const { return people_; }
   /// Every file written so far.
   const std::vector<std::filesystem::path>& files() const { return files_; }
 
@@ -79,6 +82,8 @@ class MissionRecorder {
   vision::Quad reference_px_{};
   std::vector<report::MissionTick> ticks_;
   std::vector<report::MissionSnapshot> snapshots_;
+  std::vector<report::PersonOnMap> people_;
+  std::vector<std::optional<std::size_t>> person_stay_;  // per person of the faults: their entry in people_ while there
   bool seen_ = false;
   std::optional<report::TrajectoryCsvWriter> csv_;
   std::optional<report::MissionVideoWriter> video_;

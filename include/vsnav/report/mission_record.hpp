@@ -55,4 +55,12 @@ struct MissionSnapshot {
   std::optional<geometry::Pose2> world_T_goal_estimated;  //!< [m, m, rad] the goal as the navigator estimated it
 };
 
+/// A person who stood in the robot's way (a `person` fault): where, how big and when, for the map.
+struct PersonOnMap {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();  //!< [m] world frame
+  double radius = 0.0;                               //!< [m]
+  double from_s = 0.0;                               //!< [s] the first tick they stood there
+  std::optional<double> to_s;                        //!< [s] the last tick they stood there; none: until the end
+};
+
 }  // namespace vsnav::report

@@ -36,6 +36,9 @@ struct GroundTruth {
   bool landmark_fully_visible = false;  //!< all corners in the image and in sight
   double clearance = 0.0;             //!< [m] from the robot's footprint to the nearest surface
   bool collided = false;              //!< the robot touched something at some point (it then stopped there)
+  /// [m] where each person of the scenario's faults stands now (world frame, in the faults' order); nothing for
+  /// one not there (not yet come, or gone)
+  std::vector<std::optional<Eigen::Vector2d>> people;
 };
 
 class Simulation {
