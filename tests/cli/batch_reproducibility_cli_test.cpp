@@ -1,6 +1,6 @@
 // `vsnav batch` gives the same runs however it is run (issue #10 items 3 and 4): each run's trajectory.csv is the
 // same byte for byte with --jobs 1 and --jobs 2 (the missions beside each other on two threads share nothing), and
-// a batch stopped by SIGINT and resumed ends with the summary and trajectories of one that ran through.
+// a fault suite stopped by SIGINT and resumed ends with the summary and trajectories of one that ran through.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "support/interrupt_vsnav.hpp"
@@ -100,6 +101,57 @@ TEST_F(BatchReproducibility, EveryRunWritesTheSameTrajectoryWithOneJobAndWithTwo
   const auto two = run_vsnav(batch + " --jobs 2 --out " + path("two"));
   ASSERT_EQ(two.exit_code, 0) << two.output;
   expect_same_runs(directory_ / "one", directory_ / "two", 3);
+}
+
+// A small fault suite: the short mission under a frozen laser, a person stepping in and a laser dropout.
+void write_fault_suite(const std::filesystem::path& directory) {
+  vsnav::testutil::write_short_mission_suite(directory, VSNAV_TEST_DATA_DIR, "[0]", "[full]");
+  const std::string scenario = read_bytes(directory / "short.yaml");
+  const std::vector<std::pair<std::string, std::string>> faults{
+      {"frozen", "  laser_frozen: {start_s: 2.0, end_s: 3.0}\n"},
+      {"person", "  person: {at_s: 1.5, leave_s: 4.0, distance: 1.0}\n"},
+      {"dropout", "  laser_dropout: {start_s: 1.0, end_s: 2.0}\n"},
+  };
+  std::ofstream suite(directory / "faults.yaml");
+  suite << "scenarios:\n";
+  for (const auto& [name, fault] : faults) {
+    std::ofstream(directory / (name + ".yaml")) << scenario << "faults:\n" << fault;
+    suite << "  - file: " << name << ".yaml\n    seeds: [0]\n";
+  }
+  suite << "methods: [full]\n";
+}
+
+TEST_F(BatchReproducibility, AFaultSuiteStoppedBySigintAndResumedEndsAsOneThatRanThrough) {
+  write_fault_suite(directory_);
+  const std::string suite = (directory_ / "faults.yaml").string();
+  const std::filesystem::path stopped = directory_ / "stopped";
+  const auto one_run_done = [&] {
+    if (!std::filesystem::is_directory(stopped / "runs")) {
+      return false;
+    }
+    for (const auto& entry : std::filesystem::directory_iterator(stopped / "runs")) {
+      if (entry.path().extension() == ".json") {
+        return true;
+      }
+    }
+    return false;
+  };
+  const int exit_code = vsnav::testutil::interrupt_vsnav(
+      {"batch", suite, "--out", stopped.string(), "--jobs", "1", "--run-outputs", "--quiet"}, directory_ / "log.txt",
+      one_run_done, SIGINT);
+  EXPECT_EQ(exit_code, 130);
+  const int done = read_json(stopped / "summary.json")["runs_here"].get<int>();
+  EXPECT_GE(done, 1);
+  EXPECT_LT(done, 3);  // stopped part way
+
+  const auto resumed = run_vsnav("batch '" + suite + "' --out '" + stopped.string() + "' --jobs 1 --run-outputs --resume --quiet");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  const auto through = run_vsnav("batch '" + suite + "' --out " + path("through") + " --jobs 1 --run-outputs --quiet");
+  ASSERT_EQ(through.exit_code, 0) << through.output;
+  expect_same_runs(directory_ / "through", stopped, 3);
+  const nlohmann::json summary = read_json(stopped / "summary.json");
+  EXPECT_EQ(summary["methods"][0]["collisions"].get<int>(), 0);
+  EXPECT_EQ(summary["methods"][0]["crashes"].get<int>(), 0);
 }
 
 }  // namespace
