@@ -133,7 +133,12 @@ std::optional<SessionOutput> NavigatorSession::on_image(const cv::Mat& grey, dou
     s.status = s.navigator->state() == navigation::MissionState::reached ? MissionStatus::reached : MissionStatus::failed;
   }
   output.command = tick.command;
-  output.status = tick_status_json(tick, name(s.status), stale.empty() ? s.navigator->failure_reason() : stale);
+  // Why the command is zero: data too old here, else the navigator's laser check (stale or frozen), else its reason.
+  std::string note = stale;
+  if (note.empty()) {
+    note = tick.laser_stale ? std::string(navigation::laser_stop_reason(tick)) : s.navigator->failure_reason();
+  }
+  output.status = tick_status_json(tick, name(s.status), note);
   output.drawing = tick_drawing(tick, s.drawing);
   return output;
 }

@@ -14,6 +14,7 @@ std::string tick_status_json(const navigation::TickReport& tick, const std::stri
       {"target", navigation::to_string(tick.target)},
       {"visual_error", tick.visual_error},
       {"laser_stale", tick.laser_stale},
+      {"laser_frozen", tick.laser_frozen},
       {"linear", tick.command.linear},
       {"angular", tick.command.angular},
       {"note", note},

@@ -10,8 +10,8 @@
 namespace vsnav::ros_adapter {
 
 /// A tick: stamp, state (the mission's), behavior, lambda (λ), target (visible / estimated / absent),
-/// visual_error, laser_stale, the command sent (linear, angular) and note (why the command is zero, or why the
-/// mission failed; empty otherwise).
+/// visual_error, laser_stale, laser_frozen, the command sent (linear, angular) and note (why the command is zero,
+/// or why the mission failed; empty otherwise).
 std::string tick_status_json(const navigation::TickReport& tick, const std::string& mission_state,
                              const std::string& note);
 
