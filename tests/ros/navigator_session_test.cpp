@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <opencv2/imgcodecs.hpp>
 
 #include "vsnav/error.hpp"
@@ -90,6 +91,26 @@ TEST(NavigatorSession, SearchesForAPosterNeverSeenAndStopsOnStaleOdometry) {
   EXPECT_EQ(stale->command.angular, 0.0);
   EXPECT_EQ(stale->command.linear, 0.0);
   EXPECT_THAT(note(*stale), ::testing::HasSubstr("odometry"));
+}
+
+TEST(NavigatorSession, SaysTheLaserIsFrozenWhenItsScansRepeatWhileTheRobotMoves) {
+  NavigatorSession session(parameters());
+  session.on_camera(kCamera);
+  std::optional<SessionOutput> last;
+  for (int i = 0; i < 10; ++i) {
+    const double t = 10.0 + i / 15.0;
+    session.on_scan(free_scan(t));  // the same ranges every time, fresh stamps: a hung driver behind its node
+    navigation::OdometryReading moving = at_rest(t);
+    moving.odom_T_robot = {0.0, 0.0, 0.02 * i};  // turning on the spot (the search)
+    session.on_odometry(moving);
+    last = session.on_image(kWall, t, t);
+  }
+  ASSERT_TRUE(last && last->tick);
+  EXPECT_TRUE(last->tick->laser_frozen);
+  EXPECT_EQ(last->tick->behavior, navigation::Behavior::safe_stop);
+  EXPECT_EQ(last->command.angular, 0.0);
+  EXPECT_THAT(note(*last), ::testing::HasSubstr("laser frozen"));
+  EXPECT_TRUE(nlohmann::json::parse(last->status).at("laser_frozen").get<bool>());
 }
 
 TEST(NavigatorSession, WatchdogStopsTheRobotWhenImagesStop) {
