@@ -45,5 +45,16 @@ add_executable(vsnav_ros src/node_main.cpp src/navigator_node.cpp)
 set_target_properties(vsnav_ros PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_link_libraries(vsnav_ros PRIVATE vsnav::ros)
 vsnav_warnings(vsnav_ros)
-install(TARGETS vsnav_ros RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
-install(FILES launch/vsnav.launch DESTINATION "${CMAKE_INSTALL_DATADIR}/vsnav/launch")
+
+# The ROS package `vsnav` (component ros: `cmake --install BUILD --component ros` installs only this), laid out
+# as roslaunch looks for it: rospack finds share/vsnav/package.xml on ROS_PACKAGE_PATH, and roslaunch the node
+# type vsnav_ros in lib/vsnav/ of a catkin-style prefix, one on CMAKE_PREFIX_PATH with a .catkin marker file (or
+# /usr, which Debian's catkin always searches). Literal lib/, not CMAKE_INSTALL_LIBDIR (lib/<multiarch> under
+# /usr): that is where catkin_find looks. bin/vsnav_ros is the same node, to run without roslaunch.
+configure_file(package.xml.in "${CMAKE_CURRENT_BINARY_DIR}/package.xml" @ONLY)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/catkin_marker" "")
+install(TARGETS vsnav_ros RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT ros)
+install(TARGETS vsnav_ros RUNTIME DESTINATION lib/vsnav COMPONENT ros)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/package.xml" DESTINATION "${CMAKE_INSTALL_DATADIR}/vsnav" COMPONENT ros)
+install(FILES launch/vsnav.launch DESTINATION "${CMAKE_INSTALL_DATADIR}/vsnav/launch" COMPONENT ros)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/catkin_marker" DESTINATION . RENAME .catkin COMPONENT ros)

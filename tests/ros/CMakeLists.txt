@@ -17,5 +17,8 @@ vsnav_add_test_executable(vsnav_ros_node_tests
   SOURCES navigator_node_test.cpp
   LIBS vsnav_ros_cxx17_usage nlohmann_json::nlohmann_json opencv_imgcodecs)
 set_target_properties(vsnav_ros_unit_tests vsnav_ros_node_tests PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
-target_compile_definitions(vsnav_ros_node_tests PRIVATE "VSNAV_ROS_NODE_EXECUTABLE=\"$<TARGET_FILE:vsnav_ros>\"")
+# The roslaunch test installs the ROS package (cmake --install BUILD --component ros) into a temporary prefix.
+target_compile_definitions(vsnav_ros_node_tests PRIVATE "VSNAV_ROS_NODE_EXECUTABLE=\"$<TARGET_FILE:vsnav_ros>\""
+                                                        "VSNAV_CMAKE_COMMAND=\"${CMAKE_COMMAND}\""
+                                                        "VSNAV_BUILD_DIR=\"${PROJECT_BINARY_DIR}\"")
 add_dependencies(vsnav_ros_node_tests vsnav_ros)

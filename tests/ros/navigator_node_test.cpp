@@ -11,8 +11,11 @@
 #include <std_msgs/String.h>
 #include <std_srvs/Trigger.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -90,6 +93,11 @@ class NavigatorNodeTest : public ::testing::Test {
     argv.insert(argv.end(), extra.begin(), extra.end());
     node_process_.emplace(argv);
     ASSERT_TRUE(node_process_->started());
+    wait_for_node();
+  }
+
+  // Until the node has subscribed to the sensors and advertised its outputs (20 s at most).
+  void wait_for_node() {
     const auto end = std::chrono::steady_clock::now() + 20s;
     while ((image_pub_.getNumSubscribers() == 0 || scan_pub_.getNumSubscribers() == 0 ||
             cmd_sub_.getNumPublishers() == 0 || status_sub_.getNumPublishers() == 0) &&
@@ -234,6 +242,64 @@ TEST_F(NavigatorNodeTest, CancelStopsTheRobotAndStartResumes) {
   publish(1.0, true, true, true);
   ASSERT_FALSE(twists().empty());
   EXPECT_NEAR(twists().back().angular.z, 0.3, 1e-6);
+}
+
+// The processes whose command line names `text` (the install prefix of a test: nothing else has it).
+std::vector<std::string> processes_naming(const std::string& text) {
+  std::vector<std::string> found;
+  for (const std::filesystem::directory_entry& entry : std::filesystem::directory_iterator("/proc")) {
+    std::ifstream file(entry.path() / "cmdline");
+    const std::string cmdline((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    if (cmdline.find(text) != std::string::npos && entry.path().filename() != std::to_string(::getpid())) {
+      found.push_back(entry.path().filename().string());
+    }
+  }
+  return found;
+}
+
+// Until the master knows the node `name` (20 s at most).
+bool wait_for_master_node(const std::string& name) {
+  const auto end = std::chrono::steady_clock::now() + 20s;
+  while (std::chrono::steady_clock::now() < end) {
+    std::vector<std::string> nodes;
+    if (ros::master::getNodes(nodes) && std::find(nodes.begin(), nodes.end(), name) != nodes.end()) {
+      return true;
+    }
+    std::this_thread::sleep_for(50ms);
+  }
+  return false;
+}
+
+TEST_F(NavigatorNodeTest, RoslaunchStartsTheInstalledPackagesNodeAndStopsItWithTheLaunch) {
+  // The ROS package as a user installs it (component ros: package.xml, lib/vsnav/vsnav_ros, the launch file).
+  const std::filesystem::path prefix = master_.home() / "install";
+  {
+    ChildProcess install({VSNAV_CMAKE_COMMAND, "--install", VSNAV_BUILD_DIR, "--prefix", prefix.string(),
+                          "--component", "ros"});
+    ASSERT_EQ(install.wait_exit(60s), 0) << "cmake --install --component ros failed";
+  }
+  ASSERT_TRUE(std::filesystem::is_regular_file(prefix / "share/vsnav/package.xml"));
+  ASSERT_TRUE(std::filesystem::is_regular_file(prefix / "lib/vsnav/vsnav_ros"));
+  ::setenv("ROS_PACKAGE_PATH", (prefix / "share").c_str(), 1);
+  ::setenv("CMAKE_PREFIX_PATH", prefix.c_str(), 1);
+  {
+    // rosout started here, not by roslaunch: roslaunch gives the nodes it starts sessions of their own, out of
+    // reach of the group this test stops. The node itself dies with roslaunch (setpriv --pdeathsig KILL).
+    ChildProcess rosout({"/usr/lib/rosout/rosout"});
+    ASSERT_TRUE(wait_for_master_node("/rosout")) << "rosout did not register";
+    ChildProcess launch({vsnav::testutil::kSystemPython, "/usr/bin/roslaunch", "vsnav", "vsnav.launch",
+                         "reference_image:=" + reference_.string(),
+                         "reference_corners:=160,120,480,120,480,360,160,360", "image:=/camera/image_raw",
+                         "launch_prefix:=setpriv --pdeathsig KILL"});
+    ASSERT_TRUE(launch.started());
+    wait_for_node();
+    publish(1.5, true, true, true);
+    const std::vector<geometry_msgs::Twist> commands = twists();
+    ASSERT_FALSE(commands.empty()) << "no Twist on cmd_vel from the launched node";
+    EXPECT_NEAR(commands.back().angular.z, 0.3, 1e-6);  // the search turn: the poster is not in view
+    EXPECT_FALSE(processes_naming(prefix.string()).empty());
+  }
+  EXPECT_THAT(processes_naming(prefix.string()), ::testing::IsEmpty()) << "the launched node outlived roslaunch";
 }
 
 TEST(NavigatorNodeStartup, ExitsWithAMessageWithoutAReferenceImage) {

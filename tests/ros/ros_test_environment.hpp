@@ -1,7 +1,9 @@
 // A private ROS master for one test: rosmaster on 127.0.0.1 and a free port, ROS_HOME and ROS_LOG_DIR in a
 // temporary folder, and every process a test starts stopped when the test ends: by the destructors when a test
-// fails, and by the kernel (PR_SET_PDEATHSIG) when the test process itself dies. Children inherit no descriptor
-// beyond stdin, stdout and stderr: a master that held the test's copy of the build lock would block every build.
+// fails, and by the kernel (PR_SET_PDEATHSIG) when the test process itself dies. Each child leads a process group
+// of its own, and is stopped with that group, so that what it started without a session of its own goes too.
+// Children inherit no descriptor beyond stdin, stdout and stderr: a master that held the test's copy of the build
+// lock would block every build.
 // The ROS tools are Python scripts: they run through /usr/bin/python3, whatever python3 comes first on PATH.
 #pragma once
 
@@ -48,7 +50,8 @@ inline int free_loopback_port() {
   return port;
 }
 
-/// A child process, stopped (SIGINT, then SIGKILL after 5 s) when the object goes, killed when this process dies.
+/// A child process in a process group of its own, the group stopped (SIGINT, then SIGKILL after 5 s) when the
+/// object goes; the child is killed when this process dies.
 class ChildProcess {
  public:
   explicit ChildProcess(const std::vector<std::string>& argv) {
@@ -64,9 +67,13 @@ class ChildProcess {
       if (::getppid() != parent) {
         ::_exit(127);  // the test died between fork and prctl
       }
+      ::setpgid(0, 0);
       ::syscall(SYS_close_range, 3U, ~0U, 0U);
       ::execve(args[0], args.data(), environ);
       ::_exit(127);
+    }
+    if (pid_ > 0) {
+      ::setpgid(pid_, pid_);  // also here: stop() may signal the group before the child has made it
     }
   }
   ~ChildProcess() { stop(); }
@@ -93,12 +100,14 @@ class ChildProcess {
     if (pid_ <= 0) {
       return;
     }
-    ::kill(pid_, SIGINT);  // roscpp and rosmaster shut down cleanly on SIGINT
+    const pid_t group = pid_;
+    ::kill(-group, SIGINT);  // roscpp, rosmaster and roslaunch shut down cleanly on SIGINT
     if (!wait_exit(std::chrono::seconds(5))) {
-      ::kill(pid_, SIGKILL);
+      ::kill(-group, SIGKILL);
       ::waitpid(pid_, nullptr, 0);
       pid_ = -1;
     }
+    ::kill(-group, SIGKILL);  // whatever of the group outlived its leader
   }
 
  private:
