@@ -18,6 +18,9 @@ option(VSNAV_BUILD_FUZZERS "Build the libFuzzer harnesses of fuzz/ (clang; the c
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
+# Where the package's CMake files go (vsnavConfig.cmake, the targets files of the library and of ros/).
+set(VSNAV_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/vsnav")
+
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(VsnavModule)
 
@@ -75,7 +78,6 @@ install(FILES "${PROJECT_BINARY_DIR}/include/vsnav/version.hpp" DESTINATION "${C
 # The scenario files, so that an installed `vsnav run` finds its default (apps/vsnav/scenario_lookup.cpp).
 install(DIRECTORY scenarios/ DESTINATION "${CMAKE_INSTALL_DATADIR}/vsnav/scenarios")
 
-set(VSNAV_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/vsnav")
 install(EXPORT vsnavTargets NAMESPACE vsnav:: DESTINATION "${VSNAV_INSTALL_CMAKEDIR}")
 configure_package_config_file(cmake/vsnavConfig.cmake.in "${PROJECT_BINARY_DIR}/vsnavConfig.cmake"
   INSTALL_DESTINATION "${VSNAV_INSTALL_CMAKEDIR}")

@@ -8,13 +8,15 @@
 #   vsnav_ros_adapter   C++20  alias vsnav::ros: drawing, sensor cache, the node's session, bag recording, replay
 #   vsnav_ros           C++17  the node's executable: subscriptions, publications, services
 # The C++17 targets take vsnav's include folders and link vsnav's libraries, but not vsnav::vsnav's usage
-# requirements (which ask for C++20). Not installed as a library: users get the node and `vsnav`'s bag commands.
+# requirements (which ask for C++20). vsnav::ros is installed and exported with the package (vsnavRosTargets.cmake,
+# `find_package(vsnav COMPONENTS ros)`, docs/ros.md), for users' own nodes and tools, compiled as C++17.
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 
 add_library(vsnav_ros_cxx17_usage INTERFACE)
 target_include_directories(vsnav_ros_cxx17_usage INTERFACE
-  "${CMAKE_CURRENT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/include" "${PROJECT_BINARY_DIR}/include")
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+  "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(vsnav_ros_cxx17_usage INTERFACE Eigen3::Eigen opencv_core vsnav_ros_dependencies)
 
 add_library(vsnav_ros_messages STATIC
@@ -45,6 +47,18 @@ add_executable(vsnav_ros src/node_main.cpp src/navigator_node.cpp)
 set_target_properties(vsnav_ros PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_link_libraries(vsnav_ros PRIVATE vsnav::ros)
 vsnav_warnings(vsnav_ros)
+
+# vsnav::ros for users (find_package(vsnav COMPONENTS ros)): the libraries, their headers (not the node's class,
+# which is the executable's) and vsnavRosTargets.cmake, which vsnavConfig.cmake includes for the component ros.
+# Installed with the library (the default component), not with the ROS package below.
+set_target_properties(vsnav_ros_adapter PROPERTIES EXPORT_NAME ros)
+set_target_properties(vsnav_ros_messages PROPERTIES EXPORT_NAME ros_messages)
+set_target_properties(vsnav_ros_cxx17_usage PROPERTIES EXPORT_NAME ros_cxx17_usage)
+set_target_properties(vsnav_ros_dependencies PROPERTIES EXPORT_NAME ros_dependencies)
+install(TARGETS vsnav_ros_adapter vsnav_ros_messages vsnav_ros_cxx17_usage vsnav_ros_dependencies
+  EXPORT vsnavRosTargets ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+install(DIRECTORY include/vsnav_ros DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}" PATTERN navigator_node.hpp EXCLUDE)
+install(EXPORT vsnavRosTargets NAMESPACE vsnav:: DESTINATION "${VSNAV_INSTALL_CMAKEDIR}")
 
 # The ROS package `vsnav` (component ros: `cmake --install BUILD --component ros` installs only this), laid out
 # as roslaunch looks for it: rospack finds share/vsnav/package.xml on ROS_PACKAGE_PATH, and roslaunch the node
