@@ -141,6 +141,8 @@ vsnav_add_module(report
     report/mission_plot.cpp
     report/mission_video.cpp
     report/mission_report.cpp
+    report/replay_metrics.cpp
+    report/replay_report.cpp
   DEPENDS laser sim
   PUBLIC_LIBS Eigen3::Eigen opencv_core opencv_videoio
   PRIVATE_LIBS PkgConfig::Cairo opencv_imgproc nlohmann_json::nlohmann_json)

@@ -1,64 +1,20 @@
 #include "vsnav/report/mission_report.hpp"
 
-#include <cstdio>
 #include <fstream>
 #include <string>
 
 #include "vsnav/error.hpp"
+#include "html_text.hpp"
 
 namespace vsnav::report {
 
-namespace {
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-std::string number(double value, const char* format = "%.3f") {
-  char text[64];
-  std::snprintf(text, sizeof(text), format, value);
-  return text;
-}
-
-std::string row(const std::string& name, const std::string& value, const std::string& meaning) {
-  return "<tr><th>" + name + "</th><td>" + value + "</td><td>" + meaning + "</td></tr>\n";
-}
-
-}  // namespace
+using html_text::escape;
+using html_text::number;
+using html_text::row;
 
 std::string mission_report_html(const MissionMetrics& m, const MissionReportFiles& files) {
   const std::string title = "vsnav run: " + escape(m.scenario.empty() ? std::string("mission") : m.scenario);
-  std::string html =
-      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + title +
-      "</title>\n<style>\n"
-      "body { font-family: sans-serif; margin: 2em auto; max-width: 1100px; color: #222; }\n"
-      "table { border-collapse: collapse; margin: 1em 0; }\n"
-      "th, td { border: 1px solid #ccc; padding: 0.3em 0.7em; text-align: left; }\n"
-      "th { background: #f4f4f4; font-weight: normal; font-family: monospace; }\n"
-      ".verdict { font-size: 1.4em; padding: 0.5em 0.8em; border-radius: 4px; }\n"
-      ".success { background: #dff0d8; } .failure { background: #f2dede; }\n"
-      "img, video { max-width: 100%; border: 1px solid #ddd; }\n"
-      "</style>\n</head>\n<body>\n<h1>" +
-      title + "</h1>\n";
+  std::string html = html_text::page_start(title);
   html += std::string("<p class=\"verdict ") + (m.success ? "success\">SUCCESS" : "failure\">FAILED") +
           (m.failure_reason.empty() ? "" : ": " + escape(m.failure_reason)) + "</p>\n";
   html += "<p>method <code>" + escape(m.method) + "</code>, seed " + std::to_string(m.seed) + ", vsnav " +

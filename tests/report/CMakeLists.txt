@@ -22,4 +22,5 @@ vsnav_add_test_executable(vsnav_mission_output_tests
     mission_plot_test.cpp
     mission_video_test.cpp
     mission_report_test.cpp
+    replay_metrics_test.cpp
   LIBS vsnav::report opencv_core opencv_imgcodecs opencv_videoio nlohmann_json::nlohmann_json)
