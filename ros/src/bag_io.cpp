@@ -1,6 +1,7 @@
 #include "vsnav_ros/bag_io.hpp"
 
 #include <geometry_msgs/PolygonStamped.h>
+#include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
@@ -94,7 +95,8 @@ BagTickWriter::~BagTickWriter() {
   }
 }
 
-void BagTickWriter::write_mission_start(const navigation::MissionTarget& target, double laser_height, double stamp) {
+void BagTickWriter::write_mission_start(const navigation::MissionTarget& target, double laser_height,
+                                       const geometry::Pose2& map_T_goal, double stamp) {
   Impl& s = *impl_;
   const BagTopics& topics = s.topics;
   try {
@@ -116,6 +118,17 @@ void BagTickWriter::write_mission_start(const navigation::MissionTarget& target,
       corners.polygon.points.push_back(point);
     }
     s.write(topics.reference_corners, stamp, corners);
+
+    geometry_msgs::PoseStamped goal;
+    goal.header.frame_id = topics.map_frame;
+    goal.header.stamp = ::ros::Time(stamp);
+    const geometry_msgs::TransformStamped goal_transform =
+        transform(topics.map_frame, "goal", stamp, geometry::to_isometry3(map_T_goal));
+    goal.pose.position.x = goal_transform.transform.translation.x;
+    goal.pose.position.y = goal_transform.transform.translation.y;
+    goal.pose.position.z = goal_transform.transform.translation.z;
+    goal.pose.orientation = goal_transform.transform.rotation;
+    s.write(topics.ground_truth_goal, stamp, goal);
   } catch (const rosbag::BagException& e) {
     throw InputError("cannot write the bag '" + path_.string() + "' (" + e.what() + ")");
   }
@@ -180,7 +193,8 @@ BagContents read_bag_contents(const std::filesystem::path& path, const BagTopics
   BagContents contents;
   try {
     rosbag::View view(bag, rosbag::TopicQuery({topics.camera_info, topics.image, topics.scan, "/tf_static",
-                                               topics.reference_image, topics.reference_corners, topics.cmd_vel}));
+                                               topics.reference_image, topics.reference_corners, topics.cmd_vel,
+                                               topics.ground_truth_goal}));
     for (const rosbag::MessageInstance& m : view) {
       const std::string& topic = m.getTopic();
       if (topic == topics.camera_info && !contents.camera) {
@@ -206,6 +220,8 @@ BagContents read_bag_contents(const std::filesystem::path& path, const BagTopics
           }
           contents.reference_corners = corners;
         }
+      } else if (topic == topics.ground_truth_goal && !contents.map_T_goal) {
+        contents.map_T_goal = planar_pose(m.instantiate<geometry_msgs::PoseStamped>()->pose);
       } else if (topic == topics.cmd_vel) {
         const auto twist = m.instantiate<geometry_msgs::Twist>();
         contents.commands[m.getTime().toSec()] = {twist->linear.x, twist->angular.z};
@@ -222,7 +238,7 @@ void for_each_sensor_message(const std::filesystem::path& path, const BagTopics&
   rosbag::Bag bag;
   open_bag(bag, path, rosbag::bagmode::Read);
   try {
-    rosbag::View view(bag, rosbag::TopicQuery({topics.image, topics.scan, topics.odom}));
+    rosbag::View view(bag, rosbag::TopicQuery({topics.image, topics.scan, topics.odom, topics.ground_truth}));
     for (const rosbag::MessageInstance& m : view) {
       BagSensorMessage message;
       message.bag_time = m.getTime().toSec();
@@ -233,6 +249,9 @@ void for_each_sensor_message(const std::filesystem::path& path, const BagTopics&
           message.scan = from_message(*m.instantiate<sensor_msgs::LaserScan>());
         } else if (topic == topics.odom) {
           message.kind = BagSensorMessage::Kind::odometry;
+          message.odometry = from_message(*m.instantiate<nav_msgs::Odometry>());
+        } else if (topic == topics.ground_truth) {
+          message.kind = BagSensorMessage::Kind::ground_truth;
           message.odometry = from_message(*m.instantiate<nav_msgs::Odometry>());
         } else {
           const auto image = m.instantiate<sensor_msgs::Image>();

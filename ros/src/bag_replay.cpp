@@ -3,13 +3,14 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <nlohmann/json.hpp>
 
 #include "vsnav/error.hpp"
 #include "vsnav/experiments/mission_recorder.hpp"
 #include "vsnav/navigation/navigator.hpp"
 #include "vsnav/report/mission_plot.hpp"
+#include "vsnav/report/replay_report.hpp"
 #include "vsnav/report/trajectory_csv.hpp"
+#include "vsnav/sim/ground_truth.hpp"
 #include "vsnav/vision/image_io.hpp"
 #include "vsnav_ros/bag_files.hpp"
 #include "vsnav_ros/sensor_cache.hpp"
@@ -56,30 +57,6 @@ navigation::MissionTarget replay_target(const ReplayOptions& options, const BagC
   return target;
 }
 
-void write_replay_json(const ReplaySummary& summary, const ReplayOptions& options, const std::string& failure_reason,
-                       const std::filesystem::path& path) {
-  nlohmann::json behaviors = nlohmann::json::array();
-  for (const auto& [t, name] : summary.behaviors) {
-    behaviors.push_back({{"t", t}, {"name", name}});
-  }
-  const nlohmann::json result = {
-      {"bag", options.bag.string()},
-      {"ticks", summary.ticks},
-      {"duration_s", summary.duration_s},
-      {"final_state", summary.final_state},
-      {"failure_reason", failure_reason},
-      {"recorded_commands", summary.recorded_commands},
-      {"max_linear_difference_mps", summary.max_linear_difference},
-      {"max_angular_difference_radps", summary.max_angular_difference},
-      {"behaviors", behaviors},
-  };
-  std::ofstream file(path);
-  file << result.dump(2) << "\n";
-  if (!file) {
-    throw InputError("--out: cannot write '" + path.string() + "'");
-  }
-}
-
 }  // namespace
 
 ReplaySummary replay_bag(const ReplayOptions& options) {
@@ -90,20 +67,27 @@ ReplaySummary replay_bag(const ReplayOptions& options) {
   const BagContents contents = read_bag_contents(options.bag, topics);
   const navigation::MissionTarget target = replay_target(options, contents);
   navigation::Navigator navigator(options.config, target);
+  const sim::Scenario* scenario = options.scenario ? &*options.scenario : nullptr;
 
   std::error_code error;
   std::filesystem::create_directories(options.out_dir, error);
   if (error || !std::filesystem::is_directory(options.out_dir)) {
     throw InputError("--out: cannot create the folder '" + options.out_dir.string() + "' (" + error.message() + ")");
   }
-  ReplaySummary summary;
+  report::ReplayFacts facts;
+  facts.bag = options.bag.string();
   report::TrajectoryCsvWriter csv(options.out_dir / "trajectory.csv");
   std::ofstream commands(options.out_dir / "commands.csv");
   commands << "t,v,omega,recorded_v,recorded_omega\n";
 
   SensorCache cache(FreshnessLimits{});  // its staleness limits do not matter: a replay shows what the navigator did
   std::vector<report::MissionTick> ticks;
+  std::vector<report::MissionSnapshot> snapshots;
   std::optional<double> first_stamp;
+  std::optional<navigation::OdometryReading> true_pose;  // the latest ground truth, map → base_link
+  // Where the odometry frame lies in the world: fixed at the first tick, from the ground truth when there is one
+  // (the odometry started where the robot truly was), else at the scenario's start, else the world's origin.
+  std::optional<geometry::Pose2> world_T_odom;
   bool seen = false;
   // One tick per image, on the scans and odometry recorded up to its bag time: an image waits until a message of a
   // later time comes (or the bag ends), since rosbag orders messages of the same time arbitrarily.
@@ -122,36 +106,40 @@ ReplaySummary replay_bag(const ReplayOptions& options) {
       frame->odom->stamp -= *first_stamp;
     }
     const navigation::TickReport tick = navigator.step(*frame);
+    if (!world_T_odom) {
+      world_T_odom = true_pose ? true_pose->odom_T_robot * tick.odom_T_robot.inverse()
+                               : scenario ? scenario->robot.start : geometry::Pose2{};
+    }
 
-    // The bag's odometry is the only pose a replay knows (the robot really went there, whatever the navigator says):
-    // it stands for the true pose, without clearance; the navigator's own frame is the bag's odometry frame.
+    // The true pose where the bag has one; else the odometry's, the only pose a robot knows (it really went there,
+    // whatever the navigator says). The clearance only from a true pose in the scenario's world.
     sim::GroundTruth pose;
     pose.stamp = frame->stamp;
-    pose.world_T_robot = tick.odom_T_robot;
-    pose.clearance = std::numeric_limits<double>::quiet_NaN();
-    const report::MissionTick row = experiments::mission_tick(tick, pose, geometry::Pose2{}, target.reference_corners, seen);
+    pose.world_T_robot = true_pose ? true_pose->odom_T_robot : *world_T_odom * tick.odom_T_robot;
+    pose.clearance = true_pose && scenario ? sim::robot_clearance(scenario->world, pose.world_T_robot.translation(),
+                                                                  scenario->robot.radius)
+                                           : std::numeric_limits<double>::quiet_NaN();
+    const report::MissionTick row = experiments::mission_tick(tick, pose, *world_T_odom, target.reference_corners, seen);
     ticks.push_back(row);
     seen = seen || row.target == report::TargetState::tracked;
     csv.write(row);
-    if (summary.behaviors.empty() || summary.behaviors.back().second != row.behavior) {
-      summary.behaviors.emplace_back(row.t, row.behavior);
+    if (ticks.size() == 1 || row.behavior != ticks[ticks.size() - 2].behavior) {
+      snapshots.push_back(experiments::mission_snapshot(tick, pose));
     }
 
     commands << row.t << "," << tick.command.linear << "," << tick.command.angular;
     const auto recorded = contents.commands.find(message.bag_time);
     if (recorded != contents.commands.end()) {
       commands << "," << recorded->second.linear << "," << recorded->second.angular;
-      ++summary.recorded_commands;
-      summary.max_linear_difference =
-          std::max(summary.max_linear_difference, std::abs(tick.command.linear - recorded->second.linear));
-      summary.max_angular_difference =
-          std::max(summary.max_angular_difference, std::abs(tick.command.angular - recorded->second.angular));
+      ++facts.recorded_commands;
+      facts.max_linear_difference_mps =
+          std::max(facts.max_linear_difference_mps, std::abs(tick.command.linear - recorded->second.linear));
+      facts.max_angular_difference_radps =
+          std::max(facts.max_angular_difference_radps, std::abs(tick.command.angular - recorded->second.angular));
     } else {
       commands << ",,";
     }
     commands << "\n";
-    ++summary.ticks;
-    summary.duration_s = frame->stamp;
     return !navigator.finished();
   };
   std::optional<BagSensorMessage> pending_image;
@@ -171,6 +159,9 @@ ReplaySummary replay_bag(const ReplayOptions& options) {
       case BagSensorMessage::Kind::odometry:
         cache.add_odometry(message.odometry);
         break;
+      case BagSensorMessage::Kind::ground_truth:
+        true_pose = message.odometry;
+        break;
       case BagSensorMessage::Kind::image:
         if (pending_image) {
           running = tick_on(*pending_image);  // two images at one time: both tick, in the bag's order
@@ -187,11 +178,36 @@ ReplaySummary replay_bag(const ReplayOptions& options) {
     throw InputError("replay: '" + options.bag.string() + "' has no image on " + topics.image);
   }
   commands.close();
-  summary.final_state = std::string(navigation::to_string(navigator.state()));
-  report::save_mission_timeseries(ticks, options.out_dir / "timeseries.png");
-  write_replay_json(summary, options, navigator.failure_reason(), options.out_dir / "replay.json");
-  summary.files = {options.out_dir / "trajectory.csv", options.out_dir / "commands.csv",
-                   options.out_dir / "timeseries.png", options.out_dir / "replay.json"};
+  if (!commands) {
+    throw InputError("--out: cannot write '" + (options.out_dir / "commands.csv").string() + "'");
+  }
+
+  facts.final_state = std::string(navigation::to_string(navigator.state()));
+  facts.failure_reason = navigator.failure_reason();
+  facts.stops_for_recognition = navigator.behavior_machine().stops_for_recognition();
+  facts.ground_truth = true_pose.has_value();
+  facts.world_T_goal = scenario ? std::optional<geometry::Pose2>(scenario->mission.goal) : contents.map_T_goal;
+  if (scenario) {
+    facts.scenario = scenario->name;
+    facts.goal_tolerance_m = scenario->mission.goal_tolerance_m;
+    facts.clearance_known = facts.ground_truth;
+  }
+  ReplaySummary summary;
+  summary.metrics = report::compute_replay_metrics(ticks, facts);
+  const std::filesystem::path& dir = options.out_dir;
+  summary.files = {dir / "trajectory.csv", dir / "commands.csv", dir / "metrics.json", dir / "timeseries.png"};
+  report::write_replay_metrics(summary.metrics, dir / "metrics.json");
+  report::save_mission_timeseries(ticks, dir / "timeseries.png");
+  report::ReplayReportFiles links;
+  if (scenario) {
+    report::save_mission_map(*scenario, ticks, snapshots, dir / "map.png");
+    report::save_mission_map(*scenario, ticks, snapshots, dir / "map.svg");
+    summary.files.push_back(dir / "map.png");
+    summary.files.push_back(dir / "map.svg");
+    links.map = "map.svg";
+  }
+  report::write_replay_report(summary.metrics, links, dir / "report.html");
+  summary.files.push_back(dir / "report.html");
   return summary;
 }
 

@@ -10,6 +10,11 @@ namespace vsnav::ros_adapter {
 
 namespace {
 
+// The yaw of an orientation about z (REP-103: z up), in (−π, π].
+double yaw_of(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
 // A ROS stamp; vsnav's stamps are seconds as doubles.
 ::ros::Time ros_time(double stamp) {
   if (!std::isfinite(stamp) || stamp < 0.0) {
@@ -158,10 +163,17 @@ sensor_msgs::CameraInfo to_camera_info(const geometry::PinholeCamera& camera, co
   return info;
 }
 
+geometry::Pose2 planar_pose(const geometry_msgs::Pose& pose) {
+  const double yaw = yaw_of(pose.orientation);
+  if (!std::isfinite(pose.position.x) || !std::isfinite(pose.position.y) || !std::isfinite(yaw)) {
+    throw InputError("pose: not finite");
+  }
+  return {pose.position.x, pose.position.y, yaw};
+}
+
 navigation::OdometryReading from_message(const nav_msgs::Odometry& message) {
   const geometry_msgs::Pose& pose = message.pose.pose;
-  const geometry_msgs::Quaternion& q = pose.orientation;
-  const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  const double yaw = yaw_of(pose.orientation);
   navigation::OdometryReading reading;
   reading.stamp = message.header.stamp.toSec();
   reading.odom_T_robot = {pose.position.x, pose.position.y, yaw};

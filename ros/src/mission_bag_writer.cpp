@@ -13,6 +13,7 @@ struct MissionBagWriter::Impl {
   navigation::MissionTarget target;
   DrawingSettings drawing;
   double laser_height = 0.0;
+  geometry::Pose2 world_T_goal;
   bool started = false;
 
   Impl(const std::filesystem::path& bag, const sim::Scenario& scenario, std::uint64_t seed,
@@ -21,7 +22,8 @@ struct MissionBagWriter::Impl {
         // The target run_mission gives the navigator: the noise-free view at the goal and the poster's corners.
         target(experiments::mission_target(sim::Simulation(scenario, seed))),
         drawing(drawing_settings(config)),
-        laser_height(scenario.sensors.laser.mount.z) {}
+        laser_height(scenario.sensors.laser.mount.z),
+        world_T_goal(scenario.mission.goal) {}
 };
 
 MissionBagWriter::MissionBagWriter(const std::filesystem::path& bag, const sim::Scenario& scenario,
@@ -40,7 +42,7 @@ void MissionBagWriter::observe(const navigation::TickReport& tick, const sim::Gr
                                const navigation::SensorFrame& frame) {
   Impl& s = *impl_;
   if (!s.started) {
-    s.writer.write_mission_start(s.target, s.laser_height, frame.stamp + kSimulationBagEpoch);
+    s.writer.write_mission_start(s.target, s.laser_height, s.world_T_goal, frame.stamp + kSimulationBagEpoch);
     s.started = true;
   }
   s.writer.write_tick(tick, tick_drawing(tick, s.drawing), tick_status_json(tick, "running", ""), truth, frame,

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -44,7 +45,17 @@ int message_count(const std::string& info, const std::string& topic) {
   return std::regex_search(info, match, line) ? std::stoi(match[1]) : -1;
 }
 
-TEST(RunBagCli, RecordsTheMissionForRosbagAndReplaysItToTheSameCommands) {
+nlohmann::json read_json(const fs::path& path) {
+  std::ifstream file(path);
+  return nlohmann::json::parse(file);
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream file(path);
+  return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+}
+
+TEST(RunBagCli, RecordsTheMissionForRosbagAndReplaysItToTheSameCommandsAndMetrics) {
   if (!VSNAV_ROS_BUILT) {
     GTEST_SKIP() << "vsnav was built without ROS (VSNAV_ROS=OFF or ROS not installed)";
   }
@@ -67,6 +78,7 @@ TEST(RunBagCli, RecordsTheMissionForRosbagAndReplaysItToTheSameCommands) {
   EXPECT_NEAR(message_count(info, "/scan"), images * 2 / 3, 2) << info;
   EXPECT_EQ(message_count(info, "/tf_static"), 1) << info;
   EXPECT_EQ(message_count(info, "/vsnav/reference_image"), 1) << info;
+  EXPECT_EQ(message_count(info, "/ground_truth/goal"), 1) << info;
   EXPECT_THAT(info, ::testing::HasSubstr("sensor_msgs/LaserScan"));
   EXPECT_THAT(info, ::testing::HasSubstr("visualization_msgs/MarkerArray"));
 
@@ -74,20 +86,80 @@ TEST(RunBagCli, RecordsTheMissionForRosbagAndReplaysItToTheSameCommands) {
   const auto replay = vsnav::testutil::run_vsnav("replay '" + bag.string() + "' --scenario " + kShortMission +
                                                  " --out '" + replay_dir.string() + "'");
   ASSERT_EQ(replay.exit_code, 0) << replay.output;
-  for (const char* file : {"trajectory.csv", "commands.csv", "timeseries.png", "replay.json"}) {
+  // What vsnav run writes, and the replay's commands beside the recorded ones.
+  for (const char* file : {"metrics.json", "trajectory.csv", "map.png", "map.svg", "timeseries.png", "report.html",
+                           "commands.csv"}) {
     EXPECT_TRUE(fs::is_regular_file(replay_dir / file)) << file;
   }
-  std::ifstream json_file(replay_dir / "replay.json");
-  const nlohmann::json summary = nlohmann::json::parse(json_file);
-  EXPECT_EQ(summary.at("ticks"), images);
-  EXPECT_EQ(summary.at("recorded_commands"), images);
+  const nlohmann::json replayed = read_json(replay_dir / "metrics.json");
+  EXPECT_EQ(replayed.at("ticks"), images);
+  EXPECT_EQ(replayed.at("recorded_commands"), images);
   // The navigator is deterministic and the bag holds what it read (scan ranges as float): the replay commands
   // what the run commanded, to float rounding and what it changes in the laser pipeline.
-  EXPECT_LT(summary.at("max_linear_difference_mps").get<double>(), 1e-3) << replay.output;
-  EXPECT_LT(summary.at("max_angular_difference_radps").get<double>(), 1e-3) << replay.output;
-  EXPECT_EQ(summary.at("final_state"), "reached");
+  EXPECT_LT(replayed.at("max_linear_difference_mps").get<double>(), 1e-3) << replay.output;
+  EXPECT_LT(replayed.at("max_angular_difference_radps").get<double>(), 1e-3) << replay.output;
+  EXPECT_EQ(replayed.at("final_state"), "reached");
+  // So its metrics are the run's: the navigator's from its own ticks, the rest from the bag's ground truth in the
+  // scenario's world.
+  const nlohmann::json recorded = read_json(dir / "run" / "metrics.json");
+  EXPECT_EQ(replayed.at("success"), recorded.at("success"));
+  EXPECT_EQ(replayed.at("collided"), recorded.at("collided"));
+  for (const char* key : {"final_position_error_m", "final_heading_error_deg", "path_length_m", "min_clearance_m",
+                          "target_lost_s", "duration_s"}) {
+    EXPECT_NEAR(replayed.at(key).get<double>(), recorded.at(key).get<double>(), 1e-6) << key;
+  }
+  EXPECT_EQ(replayed.at("stops_for_recognition"), recorded.at("stops_for_recognition"));
+  EXPECT_EQ(replayed.at("reacquisitions"), recorded.at("reacquisitions"));
+  ASSERT_EQ(replayed.at("behaviors").size(), recorded.at("behaviors").size());
+  for (std::size_t i = 0; i < recorded.at("behaviors").size(); ++i) {
+    EXPECT_EQ(replayed.at("behaviors")[i].at("name"), recorded.at("behaviors")[i].at("name")) << i;
+  }
+  EXPECT_THAT(read_text(replay_dir / "report.html"), ::testing::HasSubstr("navigator reached"));
+
+  // Without the scenario: the bag's ground truth and goal still give the path and the final errors, but neither
+  // the clearance nor a verdict (no walls, no tolerance), and no map.
+  const fs::path bare_dir = dir / "replay_without_scenario";
+  ASSERT_EQ(vsnav::testutil::run_vsnav("replay '" + bag.string() + "' --out '" + bare_dir.string() + "'").exit_code, 0);
+  const nlohmann::json bare = read_json(bare_dir / "metrics.json");
+  EXPECT_NEAR(bare.at("final_position_error_m").get<double>(), recorded.at("final_position_error_m").get<double>(),
+              1e-6);
+  EXPECT_TRUE(bare.at("min_clearance_m").is_null());
+  EXPECT_TRUE(bare.at("success").is_null());
+  EXPECT_FALSE(fs::exists(bare_dir / "map.png"));
   if (!HasFailure()) {
     fs::remove_all(dir);  // the bag is ~80 MB; a failed run keeps it to look at
+  }
+}
+
+TEST(ReplayCli, WithoutGroundTruthJudgesOnlyWhatTheNavigatorDid) {
+  if (!VSNAV_ROS_BUILT) {
+    GTEST_SKIP() << "vsnav was built without ROS";
+  }
+  const fs::path dir = fresh_dir("no_ground_truth");
+  const fs::path bag = dir / "mission.bag";
+  ASSERT_EQ(vsnav::testutil::run_vsnav("run " + kShortMission + " --quiet --set mission.timeout_s=1 --out '" +
+                                       (dir / "run").string() + "' --bag '" + bag.string() + "'")
+                .exit_code,
+            1);
+  // A real robot's bag has no ground truth: here, a topic the bag lacks stands for it.
+  const fs::path replay_dir = dir / "replay";
+  const auto replay = vsnav::testutil::run_vsnav("replay '" + bag.string() + "' --ground-truth-topic /mocap/none --out '" +
+                                                 replay_dir.string() + "'");
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  EXPECT_THAT(replay.output, ::testing::HasSubstr("no ground truth on /mocap/none"));
+  const nlohmann::json metrics = read_json(replay_dir / "metrics.json");
+  EXPECT_EQ(metrics.at("ground_truth"), false);
+  EXPECT_EQ(metrics.at("final_state"), "running");  // the bag ends after 1 s, the navigator still on its way
+  EXPECT_GT(metrics.at("ticks").get<int>(), 10);
+  EXPECT_GT(metrics.at("behaviors").size(), 0U);
+  for (const char* key : {"success", "collided", "min_clearance_m", "final_position_error_m", "path_length_m"}) {
+    EXPECT_TRUE(metrics.at(key).is_null()) << key;
+  }
+  EXPECT_THAT(read_text(replay_dir / "report.html"), ::testing::HasSubstr("no ground truth"));
+  EXPECT_TRUE(fs::is_regular_file(replay_dir / "timeseries.png"));
+  EXPECT_FALSE(fs::exists(replay_dir / "map.png")) << "a map needs --scenario";
+  if (!HasFailure()) {
+    fs::remove_all(dir);
   }
 }
 
@@ -122,7 +194,7 @@ TEST(ReplayCli, NeedsCornersWithAReferenceImage) {
 
 TEST(RunBagCli, WithoutRosSaysHowToGetItAndExits2) {
   if (VSNAV_ROS_BUILT) {
-    GTEST_SKIP() << "vsnav was built with ROS: --bag works (RecordsTheMissionForRosbagAndReplaysItToTheSameCommands)";
+    GTEST_SKIP() << "vsnav was built with ROS: --bag works (RecordsTheMissionForRosbagAndReplaysItToTheSameCommandsAndMetrics)";
   }
   const fs::path dir = fresh_dir("no_ros");
   const auto run = vsnav::testutil::run_vsnav("run " + kShortMission + " --quiet --out '" + (dir / "run").string() +

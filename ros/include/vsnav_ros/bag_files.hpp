@@ -16,6 +16,7 @@
 #include "vsnav/navigation/navigator_config.hpp"
 #include "vsnav/navigation/sensor_frame.hpp"
 #include "vsnav/navigation/tick_report.hpp"
+#include "vsnav/report/replay_metrics.hpp"
 #include "vsnav/sim/simulation.hpp"
 #include "vsnav/sim/scenario.hpp"
 #include "vsnav/vision/poster_quad.hpp"
@@ -59,25 +60,23 @@ struct ReplayOptions {
   std::optional<std::filesystem::path> reference_image;  //!< the goal's view; default: the bag's reference_image
   std::optional<vision::Quad> reference_corners;       //!< [px] the poster in it; default: the bag's
   navigation::NavigatorConfig config;                  //!< the navigator's configuration
+  /// The world the bag was recorded in, its map frame the scenario's world frame: the map, the clearance and
+  /// the verdict, and the goal when the bag has none. Without one the odometry frame is the world's.
+  std::optional<sim::Scenario> scenario;
   BagTopics topics;                                    //!< where to read
 };
 
-/// What a replay did, for the console.
+/// What a replay did: its metrics.json (report/replay_metrics.hpp) and the files written.
 struct ReplaySummary {
-  int ticks = 0;                   //!< navigator ticks (one per image)
-  double duration_s = 0.0;         //!< [s] from the first image to the last
-  int recorded_commands = 0;       //!< cmd_vel messages in the bag at a tick's stamp
-  double max_linear_difference = 0.0;   //!< [m/s] largest |υ_replay − υ_recorded| over those
-  double max_angular_difference = 0.0;  //!< [rad/s] largest |ω_replay − ω_recorded| over those
-  std::vector<std::pair<double, std::string>> behaviors;  //!< (t [s], name) at every change
-  std::string final_state;         //!< the navigator's mission state at the end
+  report::ReplayMetrics metrics;
   std::vector<std::filesystem::path> files;  //!< what was written
 };
 
 /// Feeds the bag's images, scans and odometry to a navigator in stamp order (one tick per image, with the latest
 /// scan and odometry before it; open loop: the robot moved as it was recorded, whatever the navigator says) and
-/// writes into out_dir: trajectory.csv (the pose is the bag's odometry, the only pose a robot knows),
-/// timeseries.png, commands.csv (time, replayed υ ω, recorded υ ω) and replay.json. The camera comes from
+/// writes into out_dir what `vsnav run` writes, as far as a replay knows it: trajectory.csv (the true pose when
+/// the bag has a ground truth, else the odometry's), metrics.json, timeseries.png, report.html, map.png and
+/// map.svg with a scenario; and commands.csv (time, replayed υ ω, recorded υ ω). The camera comes from
 /// camera_info, the mounts from tf_static (base_link → the image's and the scan's frames). Throws InputError for a
 /// bag that cannot be read, lacks a topic it needs or a reference, and when this build has no ROS support.
 ReplaySummary replay_bag(const ReplayOptions& options);

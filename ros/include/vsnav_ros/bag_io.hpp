@@ -35,7 +35,8 @@ struct BagTopics {
   std::string markers = "/vsnav/markers";             //!< visualization_msgs/MarkerArray
   std::string reference_image = "/vsnav/reference_image";      //!< sensor_msgs/Image: the view at the goal
   std::string reference_corners = "/vsnav/reference_corners";  //!< geometry_msgs/PolygonStamped [px], its poster
-  std::string ground_truth = "/ground_truth/odom";    //!< nav_msgs/Odometry, map → base_link (simulation only)
+  std::string ground_truth = "/ground_truth/odom";    //!< nav_msgs/Odometry, map → base_link (simulation, mocap)
+  std::string ground_truth_goal = "/ground_truth/goal";  //!< geometry_msgs/PoseStamped in map: the true goal
   std::string base_frame = "base_link";
   std::string odom_frame = "odom";
   std::string map_frame = "map";
@@ -56,8 +57,9 @@ class BagTickWriter {
   BagTickWriter& operator=(const BagTickWriter&) = delete;
 
   /// At `stamp` [bag time]: tf_static (base_link → camera optical frame, base_link → laser at `laser_height` [m]),
-  /// the reference image and its corners.
-  void write_mission_start(const navigation::MissionTarget& target, double laser_height, double stamp);
+  /// the reference image and its corners, and the true goal `map_T_goal`.
+  void write_mission_start(const navigation::MissionTarget& target, double laser_height,
+                           const geometry::Pose2& map_T_goal, double stamp);
 
   /// One tick at simulated time frame.stamp (bag time + `epoch`): image and camera_info, scan, odom, tf (odom →
   /// base_link; map → odom from the ground truth), the ground truth, cmd_vel, `status` and the markers.
@@ -82,6 +84,7 @@ struct BagContents {
   cv::Mat reference_image;                                //!< empty when the bag has none
   std::optional<vision::Quad> reference_corners;          //!< [px]
   std::map<double, navigation::Command> commands;         //!< recorded cmd_vel by bag time [s]
+  std::optional<geometry::Pose2> map_T_goal;              //!< the true goal, when the bag has one
 };
 
 /// Throws InputError when the bag cannot be read.
@@ -89,16 +92,17 @@ BagContents read_bag_contents(const std::filesystem::path& bag, const BagTopics&
 
 /// One sensor message of a bag, in bag-time order.
 struct BagSensorMessage {
-  enum class Kind { scan, odometry, image };
+  enum class Kind { scan, odometry, image, ground_truth };
   Kind kind = Kind::image;
   double bag_time = 0.0;                 //!< [s] when it was recorded
   laser::LaserScan scan;                 //!< kind scan
-  navigation::OdometryReading odometry;  //!< kind odometry
+  navigation::OdometryReading odometry;  //!< kind odometry, and kind ground_truth (the true pose in map)
   cv::Mat image;                         //!< kind image: 8-bit grey
   double image_stamp = 0.0;              //!< [s] kind image: its header stamp
 };
 
-/// Calls `visit` for every scan, odometry and image message in bag-time order until it returns false. Throws
+/// Calls `visit` for every scan, odometry, image and ground-truth message in bag-time order until it returns false.
+/// Throws
 /// InputError for a bag that cannot be read or a message that cannot be converted (naming its topic and time).
 void for_each_sensor_message(const std::filesystem::path& bag, const BagTopics& topics,
                              const std::function<bool(const BagSensorMessage&)>& visit);

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "vsnav/geometry/pinhole_camera.hpp"
+#include "vsnav/geometry/pose2.hpp"
 #include "vsnav/laser/laser_scan.hpp"
 #include "vsnav/navigation/sensor_frame.hpp"
 #include "vsnav/navigation/tick_report.hpp"
@@ -50,6 +51,9 @@ sensor_msgs::CameraInfo to_camera_info(const geometry::PinholeCamera& camera, co
 /// The odometry reading: the pose's yaw in the odometry frame (REP-105 odom → base_link), the forward speed and
 /// the turn rate of the twist (in base_link). Throws InputError for a non-finite pose.
 navigation::OdometryReading from_message(const nav_msgs::Odometry& message);
+
+/// A pose on the floor plane (REP-103, z up): x, y and the yaw of the orientation; InputError when not finite.
+geometry::Pose2 planar_pose(const geometry_msgs::Pose& pose);
 
 nav_msgs::Odometry to_odometry_message(const navigation::OdometryReading& reading, const std::string& odom_frame,
                                        const std::string& base_frame);
