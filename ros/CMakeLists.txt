@@ -21,6 +21,7 @@ target_link_libraries(vsnav_ros_cxx17_usage INTERFACE Eigen3::Eigen opencv_core 
 
 add_library(vsnav_ros_messages STATIC
   src/message_conversions.cpp
+  src/static_transforms.cpp
   src/bag_io.cpp)
 set_target_properties(vsnav_ros_messages PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_link_libraries(vsnav_ros_messages

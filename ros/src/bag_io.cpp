@@ -101,7 +101,12 @@ void BagTickWriter::write_mission_start(const navigation::MissionTarget& target,
   const BagTopics& topics = s.topics;
   try {
     tf2_msgs::TFMessage mounts;
-    mounts.transforms.push_back(transform(topics.base_frame, topics.camera_frame, stamp, target.robot_T_cam));
+    // The camera as a chain of two frames: its body on base_link, its optical frame on the body (REP-103).
+    Eigen::Isometry3d body_T_optical = Eigen::Isometry3d::Identity();
+    body_T_optical.linear() = geometry::robot_R_optical();
+    mounts.transforms.push_back(transform(topics.base_frame, topics.camera_body_frame, stamp,
+                                          target.robot_T_cam * body_T_optical.inverse()));
+    mounts.transforms.push_back(transform(topics.camera_body_frame, topics.camera_frame, stamp, body_T_optical));
     Eigen::Isometry3d robot_T_laser = geometry::to_isometry3(target.robot_T_laser);
     robot_T_laser.translation().z() = laser_height;
     mounts.transforms.push_back(transform(topics.base_frame, topics.laser_frame, stamp, robot_T_laser));
@@ -205,9 +210,7 @@ BagContents read_bag_contents(const std::filesystem::path& path, const BagTopics
         contents.scan_frame = m.instantiate<sensor_msgs::LaserScan>()->header.frame_id;
       } else if (topic == "/tf_static") {
         for (const geometry_msgs::TransformStamped& t : m.instantiate<tf2_msgs::TFMessage>()->transforms) {
-          if (t.header.frame_id == topics.base_frame) {
-            contents.base_T_frame[t.child_frame_id] = isometry(t.transform);
-          }
+          contents.static_transforms.set(t.header.frame_id, t.child_frame_id, isometry(t.transform));
         }
       } else if (topic == topics.reference_image && contents.reference_image.empty()) {
         contents.reference_image = grey_image(*m.instantiate<sensor_msgs::Image>());

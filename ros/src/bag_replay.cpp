@@ -40,13 +40,17 @@ navigation::MissionTarget replay_target(const ReplayOptions& options, const BagC
     target.reference_image = contents.reference_image;
     target.reference_corners = options.reference_corners.value_or(*contents.reference_corners);
   }
+  // The mounts from the bag's /tf_static, through chains of frames (base_link → camera_link → camera_optical).
   const auto mount = [&](const std::string& frame, const char* sensor) {
-    const auto found = contents.base_T_frame.find(frame);
-    if (found == contents.base_T_frame.end()) {
-      throw InputError("replay: '" + bag + "' has no /tf_static transform " + options.topics.base_frame + " → '" +
-                       frame + "' (the " + sensor + "'s mount)");
+    const std::optional<Eigen::Isometry3d> base_T_frame =
+        contents.static_transforms.lookup(options.topics.base_frame, frame);
+    if (!base_T_frame) {
+      throw InputError("replay: '" + bag + "' has no /tf_static transforms from " + options.topics.base_frame +
+                       " to '" + frame + "' (the " + sensor + "'s mount); its tf_static goes " +
+                       (contents.static_transforms.empty() ? std::string("nowhere (none in the bag)")
+                                                           : contents.static_transforms.chain(frame)));
     }
-    return found->second;
+    return *base_T_frame;
   };
   target.robot_T_cam = mount(contents.image_frame, "camera");
   const Eigen::Isometry3d robot_T_laser = mount(contents.scan_frame, "laser");

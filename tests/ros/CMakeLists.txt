@@ -10,7 +10,8 @@ find_package(nlohmann_json 3 REQUIRED CONFIG)
 # C++17 like the ROS code they test (ros/CMakeLists.txt says why).
 # Conversions, the sensor cache and the node's session: no master.
 vsnav_add_test_executable(vsnav_ros_unit_tests
-  SOURCES message_conversions_test.cpp sensor_cache_test.cpp navigator_session_test.cpp
+  SOURCES message_conversions_test.cpp sensor_cache_test.cpp navigator_session_test.cpp static_transforms_test.cpp
+          bag_io_test.cpp
   LIBS vsnav::ros nlohmann_json::nlohmann_json opencv_imgcodecs)
 # The node against a private rosmaster on loopback.
 vsnav_add_test_executable(vsnav_ros_node_tests

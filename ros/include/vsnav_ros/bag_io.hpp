@@ -20,6 +20,7 @@
 #include "vsnav/navigation/tick_report.hpp"
 #include "vsnav/sim/simulation.hpp"
 #include "vsnav/vision/poster_quad.hpp"
+#include "vsnav_ros/static_transforms.hpp"
 #include "vsnav_ros/tick_drawing.hpp"
 
 namespace vsnav::ros_adapter {
@@ -41,7 +42,8 @@ struct BagTopics {
   std::string odom_frame = "odom";
   std::string map_frame = "map";
   std::string laser_frame = "laser";
-  std::string camera_frame = "camera_optical";
+  std::string camera_body_frame = "camera_link";  //!< the camera's body (x forward, z up), on base_link
+  std::string camera_frame = "camera_optical";    //!< its optical frame (z forward, x right, y down), on camera_link
 };
 
 /// [s] bag time of simulated time 0: rosbag refuses messages at time 0, and stamp 0 means "no stamp" in ROS.
@@ -56,7 +58,8 @@ class BagTickWriter {
   BagTickWriter(const BagTickWriter&) = delete;
   BagTickWriter& operator=(const BagTickWriter&) = delete;
 
-  /// At `stamp` [bag time]: tf_static (base_link → camera optical frame, base_link → laser at `laser_height` [m]),
+  /// At `stamp` [bag time]: tf_static (base_link → camera_link → camera optical frame, as a robot's URDF has them,
+  /// and base_link → laser at `laser_height` [m]),
   /// the reference image and its corners, and the true goal `map_T_goal`.
   void write_mission_start(const navigation::MissionTarget& target, double laser_height,
                            const geometry::Pose2& map_T_goal, double stamp);
@@ -80,7 +83,7 @@ struct BagContents {
   std::optional<geometry::PinholeCamera> camera;          //!< the first camera_info's
   std::string image_frame;                                //!< the images' frame_id
   std::string scan_frame;                                 //!< the scans' frame_id
-  std::map<std::string, Eigen::Isometry3d> base_T_frame;  //!< tf_static children of the base frame
+  StaticTransforms static_transforms;                     //!< every /tf_static transform (the mounts)
   cv::Mat reference_image;                                //!< empty when the bag has none
   std::optional<vision::Quad> reference_corners;          //!< [px]
   std::map<double, navigation::Command> commands;         //!< recorded cmd_vel by bag time [s]
