@@ -19,7 +19,8 @@ bool bag_support_built() { return false; }
 struct MissionBagWriter::Impl {};
 
 MissionBagWriter::MissionBagWriter(const std::filesystem::path& bag, const sim::Scenario& /*scenario*/,
-                                   std::uint64_t /*seed*/, const navigation::NavigatorConfig& /*config*/)
+                                   std::uint64_t /*seed*/, const navigation::NavigatorConfig& /*config*/,
+                                   BagCompression /*compression*/)
     : path_(bag) {
   no_ros("--bag");
 }

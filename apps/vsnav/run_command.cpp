@@ -1,5 +1,5 @@
 // vsnav run [SCENARIO] [--out DIR] [--seed N] [--set KEY=VALUE]... [--config FILE] [--method NAME] [--video]
-//           [--quiet] [--bag FILE.bag]
+//           [--quiet] [--bag FILE.bag [--bag-compression lz4|bz2|none]]
 // The main job (DESIGN.md): one mission in the simulator with the real pipeline, and everything a person needs
 // to judge it: metrics.json, trajectory.csv, map.png/.svg, timeseries.png, report.html (and camera.mp4).
 
@@ -36,6 +36,7 @@ struct RunOptions {
   bool video = false;
   bool quiet = false;
   std::string bag;
+  std::string bag_compression = "lz4";
 };
 
 std::string format(const char* pattern, double value) {
@@ -92,7 +93,7 @@ int run_run(const RunOptions& o) {
   recorder.name_run(o.seed, setup.method);
   std::optional<ros_adapter::MissionBagWriter> bag;  // `--bag`: a clear error before the mission without ROS
   if (!o.bag.empty()) {
-    bag.emplace(o.bag, setup.scenario, o.seed, setup.config);
+    bag.emplace(o.bag, setup.scenario, o.seed, setup.config, ros_adapter::bag_compression_named(o.bag_compression));
   }
   Progress progress("run", !o.quiet);
   progress.note(setup.scenario.name + " (" + file.string() + "), method " + setup.method + ", seed " +
@@ -173,6 +174,11 @@ void add_run_command(CLI::App& app, Dispatch& dispatch) {
   run->add_option("--bag", options->bag,
                   "Also record the mission as a ROS bag (image, camera_info, scan, odom, tf, cmd_vel, status, "
                   "markers, ground truth; docs/ros.md); needs vsnav built with ROS");
+  run->add_option("--bag-compression", options->bag_compression,
+                  "How --bag compresses its chunks: lz4 (fast; docs/ros.md has sizes and times), bz2 (smaller, "
+                  "slower) or none")
+      ->check(CLI::IsMember({"lz4", "bz2", "none"}))
+      ->capture_default_str();
   run->footer("Outputs are written as the run goes: trajectory.csv row by row, metrics.json (marked "
               "\"interrupted\": true) every simulated second. SIGINT or SIGTERM stops the mission at the next tick and "
               "writes every output of the run so far, marked interrupted (a second signal ends it at once).\n"

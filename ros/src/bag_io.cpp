@@ -83,10 +83,21 @@ struct BagTickWriter::Impl {
   }
 };
 
-BagTickWriter::BagTickWriter(const std::filesystem::path& bag, const BagTopics& topics)
+BagTickWriter::BagTickWriter(const std::filesystem::path& bag, const BagTopics& topics, BagCompression compression)
     : path_(bag), impl_(std::make_unique<Impl>()) {
   impl_->topics = topics;
   open_bag(impl_->bag, bag, rosbag::bagmode::Write);
+  switch (compression) {
+    case BagCompression::none:
+      impl_->bag.setCompression(rosbag::compression::Uncompressed);
+      break;
+    case BagCompression::lz4:
+      impl_->bag.setCompression(rosbag::compression::LZ4);
+      break;
+    case BagCompression::bz2:
+      impl_->bag.setCompression(rosbag::compression::BZ2);
+      break;
+  }
 }
 
 BagTickWriter::~BagTickWriter() {

@@ -17,8 +17,8 @@ struct MissionBagWriter::Impl {
   bool started = false;
 
   Impl(const std::filesystem::path& bag, const sim::Scenario& scenario, std::uint64_t seed,
-       const navigation::NavigatorConfig& config)
-      : writer(bag, BagTopics{}),
+       const navigation::NavigatorConfig& config, BagCompression compression)
+      : writer(bag, BagTopics{}, compression),
         // The target run_mission gives the navigator: the noise-free view at the goal and the poster's corners.
         target(experiments::mission_target(sim::Simulation(scenario, seed))),
         drawing(drawing_settings(config)),
@@ -27,13 +27,14 @@ struct MissionBagWriter::Impl {
 };
 
 MissionBagWriter::MissionBagWriter(const std::filesystem::path& bag, const sim::Scenario& scenario,
-                                   std::uint64_t seed, const navigation::NavigatorConfig& config)
+                                   std::uint64_t seed, const navigation::NavigatorConfig& config,
+                                   BagCompression compression)
     : path_(bag) {
   if (bag.has_parent_path()) {
     std::error_code ignored;  // a folder that cannot be made shows as a bag that cannot be written
     std::filesystem::create_directories(bag.parent_path(), ignored);
   }
-  impl_ = std::make_unique<Impl>(bag, scenario, seed, config);
+  impl_ = std::make_unique<Impl>(bag, scenario, seed, config, compression);
 }
 
 MissionBagWriter::~MissionBagWriter() = default;

@@ -79,6 +79,7 @@ TEST(RunBagCli, RecordsTheMissionForRosbagAndReplaysItToTheSameCommandsAndMetric
   EXPECT_EQ(message_count(info, "/tf_static"), 1) << info;
   EXPECT_EQ(message_count(info, "/vsnav/reference_image"), 1) << info;
   EXPECT_EQ(message_count(info, "/ground_truth/goal"), 1) << info;
+  EXPECT_THAT(info, ::testing::HasSubstr("compression:  lz4")) << "lz4 is --bag-compression's default";
   EXPECT_THAT(info, ::testing::HasSubstr("sensor_msgs/LaserScan"));
   EXPECT_THAT(info, ::testing::HasSubstr("visualization_msgs/MarkerArray"));
 
@@ -138,9 +139,10 @@ TEST(ReplayCli, WithoutGroundTruthJudgesOnlyWhatTheNavigatorDid) {
   const fs::path dir = fresh_dir("no_ground_truth");
   const fs::path bag = dir / "mission.bag";
   ASSERT_EQ(vsnav::testutil::run_vsnav("run " + kShortMission + " --quiet --set mission.timeout_s=1 --out '" +
-                                       (dir / "run").string() + "' --bag '" + bag.string() + "'")
+                                       (dir / "run").string() + "' --bag '" + bag.string() + "' --bag-compression bz2")
                 .exit_code,
             1);
+  EXPECT_THAT(rosbag_info(bag, dir), ::testing::HasSubstr("compression:  bz2"));
   // A real robot's bag has no ground truth: here, a topic the bag lacks stands for it.
   const fs::path replay_dir = dir / "replay";
   const auto replay = vsnav::testutil::run_vsnav("replay '" + bag.string() + "' --ground-truth-topic /mocap/none --out '" +
@@ -161,6 +163,17 @@ TEST(ReplayCli, WithoutGroundTruthJudgesOnlyWhatTheNavigatorDid) {
   if (!HasFailure()) {
     fs::remove_all(dir);
   }
+}
+
+TEST(RunBagCli, RefusesAnUnknownCompressionNamingTheChoices) {
+  const fs::path dir = fresh_dir("compression");
+  const auto run = vsnav::testutil::run_vsnav("run " + kShortMission + " --quiet --out '" + (dir / "run").string() +
+                                              "' --bag '" + (dir / "m.bag").string() + "' --bag-compression zip");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_THAT(run.output, ::testing::HasSubstr("--bag-compression"));
+  EXPECT_THAT(run.output, ::testing::HasSubstr("lz4,bz2,none"));
+  EXPECT_FALSE(fs::exists(dir / "m.bag"));
+  fs::remove_all(dir);
 }
 
 TEST(ReplayCli, ExplainsABagThatIsNotThere) {

@@ -33,10 +33,10 @@ bool bag_support_built();
 /// time plus kSimulationBagEpoch.
 class MissionBagWriter {
  public:
-  /// Opens `bag` for writing (replacing it). Throws InputError when it cannot be written, or when this build has
-  /// no ROS support.
+  /// Opens `bag` for writing (replacing it), compressed with `compression`. Throws InputError when it cannot be
+  /// written, or when this build has no ROS support.
   MissionBagWriter(const std::filesystem::path& bag, const sim::Scenario& scenario, std::uint64_t seed,
-                   const navigation::NavigatorConfig& config);
+                   const navigation::NavigatorConfig& config, BagCompression compression = BagCompression::lz4);
   ~MissionBagWriter();
   MissionBagWriter(const MissionBagWriter&) = delete;
   MissionBagWriter& operator=(const MissionBagWriter&) = delete;

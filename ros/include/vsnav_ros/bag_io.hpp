@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
 
+#include "vsnav/error.hpp"
 #include "vsnav/geometry/pinhole_camera.hpp"
 #include "vsnav/laser/laser_scan.hpp"
 #include "vsnav/navigation/mission_target.hpp"
@@ -46,14 +47,33 @@ struct BagTopics {
   std::string camera_frame = "camera_optical";    //!< its optical frame (z forward, x right, y down), on camera_link
 };
 
+/// How rosbag compresses a bag's chunks: lz4 is fast and halves a mission bag, bz2 is smaller and slower
+/// (docs/ros.md has the numbers). rosbag, rqt_bag and `vsnav replay` read all three.
+enum class BagCompression { none, lz4, bz2 };
+
+/// The compression of a name: "none", "lz4", "bz2"; InputError for another.
+inline BagCompression bag_compression_named(const std::string& name) {
+  if (name == "none") {
+    return BagCompression::none;
+  }
+  if (name == "lz4") {
+    return BagCompression::lz4;
+  }
+  if (name == "bz2") {
+    return BagCompression::bz2;
+  }
+  throw InputError("--bag-compression: '" + name + "' is none of lz4, bz2, none");
+}
+
 /// [s] bag time of simulated time 0: rosbag refuses messages at time 0, and stamp 0 means "no stamp" in ROS.
 inline constexpr double kSimulationBagEpoch = 1.0;
 
 /// Writes a mission tick by tick.
 class BagTickWriter {
  public:
-  /// Opens `bag` for writing (replacing it); throws InputError when it cannot.
-  BagTickWriter(const std::filesystem::path& bag, const BagTopics& topics);
+  /// Opens `bag` for writing (replacing it), its chunks compressed with `compression`; throws InputError when it
+  /// cannot.
+  BagTickWriter(const std::filesystem::path& bag, const BagTopics& topics, BagCompression compression);
   ~BagTickWriter();
   BagTickWriter(const BagTickWriter&) = delete;
   BagTickWriter& operator=(const BagTickWriter&) = delete;
