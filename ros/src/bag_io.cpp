@@ -1,6 +1,7 @@
 #include "vsnav_ros/bag_io.hpp"
 
 #include <geometry_msgs/PolygonStamped.h>
+#include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
@@ -82,10 +83,21 @@ struct BagTickWriter::Impl {
   }
 };
 
-BagTickWriter::BagTickWriter(const std::filesystem::path& bag, const BagTopics& topics)
+BagTickWriter::BagTickWriter(const std::filesystem::path& bag, const BagTopics& topics, BagCompression compression)
     : path_(bag), impl_(std::make_unique<Impl>()) {
   impl_->topics = topics;
   open_bag(impl_->bag, bag, rosbag::bagmode::Write);
+  switch (compression) {
+    case BagCompression::none:
+      impl_->bag.setCompression(rosbag::compression::Uncompressed);
+      break;
+    case BagCompression::lz4:
+      impl_->bag.setCompression(rosbag::compression::LZ4);
+      break;
+    case BagCompression::bz2:
+      impl_->bag.setCompression(rosbag::compression::BZ2);
+      break;
+  }
 }
 
 BagTickWriter::~BagTickWriter() {
@@ -94,12 +106,18 @@ BagTickWriter::~BagTickWriter() {
   }
 }
 
-void BagTickWriter::write_mission_start(const navigation::MissionTarget& target, double laser_height, double stamp) {
+void BagTickWriter::write_mission_start(const navigation::MissionTarget& target, double laser_height,
+                                       const geometry::Pose2& map_T_goal, double stamp) {
   Impl& s = *impl_;
   const BagTopics& topics = s.topics;
   try {
     tf2_msgs::TFMessage mounts;
-    mounts.transforms.push_back(transform(topics.base_frame, topics.camera_frame, stamp, target.robot_T_cam));
+    // The camera as a chain of two frames: its body on base_link, its optical frame on the body (REP-103).
+    Eigen::Isometry3d body_T_optical = Eigen::Isometry3d::Identity();
+    body_T_optical.linear() = geometry::robot_R_optical();
+    mounts.transforms.push_back(transform(topics.base_frame, topics.camera_body_frame, stamp,
+                                          target.robot_T_cam * body_T_optical.inverse()));
+    mounts.transforms.push_back(transform(topics.camera_body_frame, topics.camera_frame, stamp, body_T_optical));
     Eigen::Isometry3d robot_T_laser = geometry::to_isometry3(target.robot_T_laser);
     robot_T_laser.translation().z() = laser_height;
     mounts.transforms.push_back(transform(topics.base_frame, topics.laser_frame, stamp, robot_T_laser));
@@ -116,6 +134,17 @@ void BagTickWriter::write_mission_start(const navigation::MissionTarget& target,
       corners.polygon.points.push_back(point);
     }
     s.write(topics.reference_corners, stamp, corners);
+
+    geometry_msgs::PoseStamped goal;
+    goal.header.frame_id = topics.map_frame;
+    goal.header.stamp = ::ros::Time(stamp);
+    const geometry_msgs::TransformStamped goal_transform =
+        transform(topics.map_frame, "goal", stamp, geometry::to_isometry3(map_T_goal));
+    goal.pose.position.x = goal_transform.transform.translation.x;
+    goal.pose.position.y = goal_transform.transform.translation.y;
+    goal.pose.position.z = goal_transform.transform.translation.z;
+    goal.pose.orientation = goal_transform.transform.rotation;
+    s.write(topics.ground_truth_goal, stamp, goal);
   } catch (const rosbag::BagException& e) {
     throw InputError("cannot write the bag '" + path_.string() + "' (" + e.what() + ")");
   }
@@ -180,7 +209,8 @@ BagContents read_bag_contents(const std::filesystem::path& path, const BagTopics
   BagContents contents;
   try {
     rosbag::View view(bag, rosbag::TopicQuery({topics.camera_info, topics.image, topics.scan, "/tf_static",
-                                               topics.reference_image, topics.reference_corners, topics.cmd_vel}));
+                                               topics.reference_image, topics.reference_corners, topics.cmd_vel,
+                                               topics.ground_truth_goal}));
     for (const rosbag::MessageInstance& m : view) {
       const std::string& topic = m.getTopic();
       if (topic == topics.camera_info && !contents.camera) {
@@ -191,9 +221,7 @@ BagContents read_bag_contents(const std::filesystem::path& path, const BagTopics
         contents.scan_frame = m.instantiate<sensor_msgs::LaserScan>()->header.frame_id;
       } else if (topic == "/tf_static") {
         for (const geometry_msgs::TransformStamped& t : m.instantiate<tf2_msgs::TFMessage>()->transforms) {
-          if (t.header.frame_id == topics.base_frame) {
-            contents.base_T_frame[t.child_frame_id] = isometry(t.transform);
-          }
+          contents.static_transforms.set(t.header.frame_id, t.child_frame_id, isometry(t.transform));
         }
       } else if (topic == topics.reference_image && contents.reference_image.empty()) {
         contents.reference_image = grey_image(*m.instantiate<sensor_msgs::Image>());
@@ -206,6 +234,8 @@ BagContents read_bag_contents(const std::filesystem::path& path, const BagTopics
           }
           contents.reference_corners = corners;
         }
+      } else if (topic == topics.ground_truth_goal && !contents.map_T_goal) {
+        contents.map_T_goal = planar_pose(m.instantiate<geometry_msgs::PoseStamped>()->pose);
       } else if (topic == topics.cmd_vel) {
         const auto twist = m.instantiate<geometry_msgs::Twist>();
         contents.commands[m.getTime().toSec()] = {twist->linear.x, twist->angular.z};
@@ -222,7 +252,7 @@ void for_each_sensor_message(const std::filesystem::path& path, const BagTopics&
   rosbag::Bag bag;
   open_bag(bag, path, rosbag::bagmode::Read);
   try {
-    rosbag::View view(bag, rosbag::TopicQuery({topics.image, topics.scan, topics.odom}));
+    rosbag::View view(bag, rosbag::TopicQuery({topics.image, topics.scan, topics.odom, topics.ground_truth}));
     for (const rosbag::MessageInstance& m : view) {
       BagSensorMessage message;
       message.bag_time = m.getTime().toSec();
@@ -233,6 +263,9 @@ void for_each_sensor_message(const std::filesystem::path& path, const BagTopics&
           message.scan = from_message(*m.instantiate<sensor_msgs::LaserScan>());
         } else if (topic == topics.odom) {
           message.kind = BagSensorMessage::Kind::odometry;
+          message.odometry = from_message(*m.instantiate<nav_msgs::Odometry>());
+        } else if (topic == topics.ground_truth) {
+          message.kind = BagSensorMessage::Kind::ground_truth;
           message.odometry = from_message(*m.instantiate<nav_msgs::Odometry>());
         } else {
           const auto image = m.instantiate<sensor_msgs::Image>();

@@ -13,25 +13,28 @@ struct MissionBagWriter::Impl {
   navigation::MissionTarget target;
   DrawingSettings drawing;
   double laser_height = 0.0;
+  geometry::Pose2 world_T_goal;
   bool started = false;
 
   Impl(const std::filesystem::path& bag, const sim::Scenario& scenario, std::uint64_t seed,
-       const navigation::NavigatorConfig& config)
-      : writer(bag, BagTopics{}),
+       const navigation::NavigatorConfig& config, BagCompression compression)
+      : writer(bag, BagTopics{}, compression),
         // The target run_mission gives the navigator: the noise-free view at the goal and the poster's corners.
         target(experiments::mission_target(sim::Simulation(scenario, seed))),
         drawing(drawing_settings(config)),
-        laser_height(scenario.sensors.laser.mount.z) {}
+        laser_height(scenario.sensors.laser.mount.z),
+        world_T_goal(scenario.mission.goal) {}
 };
 
 MissionBagWriter::MissionBagWriter(const std::filesystem::path& bag, const sim::Scenario& scenario,
-                                   std::uint64_t seed, const navigation::NavigatorConfig& config)
+                                   std::uint64_t seed, const navigation::NavigatorConfig& config,
+                                   BagCompression compression)
     : path_(bag) {
   if (bag.has_parent_path()) {
     std::error_code ignored;  // a folder that cannot be made shows as a bag that cannot be written
     std::filesystem::create_directories(bag.parent_path(), ignored);
   }
-  impl_ = std::make_unique<Impl>(bag, scenario, seed, config);
+  impl_ = std::make_unique<Impl>(bag, scenario, seed, config, compression);
 }
 
 MissionBagWriter::~MissionBagWriter() = default;
@@ -40,7 +43,7 @@ void MissionBagWriter::observe(const navigation::TickReport& tick, const sim::Gr
                                const navigation::SensorFrame& frame) {
   Impl& s = *impl_;
   if (!s.started) {
-    s.writer.write_mission_start(s.target, s.laser_height, frame.stamp + kSimulationBagEpoch);
+    s.writer.write_mission_start(s.target, s.laser_height, s.world_T_goal, frame.stamp + kSimulationBagEpoch);
     s.started = true;
   }
   s.writer.write_tick(tick, tick_drawing(tick, s.drawing), tick_status_json(tick, "running", ""), truth, frame,

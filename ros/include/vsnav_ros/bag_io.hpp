@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
 
+#include "vsnav/error.hpp"
 #include "vsnav/geometry/pinhole_camera.hpp"
 #include "vsnav/laser/laser_scan.hpp"
 #include "vsnav/navigation/mission_target.hpp"
@@ -20,6 +21,7 @@
 #include "vsnav/navigation/tick_report.hpp"
 #include "vsnav/sim/simulation.hpp"
 #include "vsnav/vision/poster_quad.hpp"
+#include "vsnav_ros/static_transforms.hpp"
 #include "vsnav_ros/tick_drawing.hpp"
 
 namespace vsnav::ros_adapter {
@@ -35,13 +37,33 @@ struct BagTopics {
   std::string markers = "/vsnav/markers";             //!< visualization_msgs/MarkerArray
   std::string reference_image = "/vsnav/reference_image";      //!< sensor_msgs/Image: the view at the goal
   std::string reference_corners = "/vsnav/reference_corners";  //!< geometry_msgs/PolygonStamped [px], its poster
-  std::string ground_truth = "/ground_truth/odom";    //!< nav_msgs/Odometry, map → base_link (simulation only)
+  std::string ground_truth = "/ground_truth/odom";    //!< nav_msgs/Odometry, map → base_link (simulation, mocap)
+  std::string ground_truth_goal = "/ground_truth/goal";  //!< geometry_msgs/PoseStamped in map: the true goal
   std::string base_frame = "base_link";
   std::string odom_frame = "odom";
   std::string map_frame = "map";
   std::string laser_frame = "laser";
-  std::string camera_frame = "camera_optical";
+  std::string camera_body_frame = "camera_link";  //!< the camera's body (x forward, z up), on base_link
+  std::string camera_frame = "camera_optical";    //!< its optical frame (z forward, x right, y down), on camera_link
 };
+
+/// How rosbag compresses a bag's chunks: lz4 is fast and halves a mission bag, bz2 is smaller and slower
+/// (docs/ros.md has the numbers). rosbag, rqt_bag and `vsnav replay` read all three.
+enum class BagCompression { none, lz4, bz2 };
+
+/// The compression of a name: "none", "lz4", "bz2"; InputError for another.
+inline BagCompression bag_compression_named(const std::string& name) {
+  if (name == "none") {
+    return BagCompression::none;
+  }
+  if (name == "lz4") {
+    return BagCompression::lz4;
+  }
+  if (name == "bz2") {
+    return BagCompression::bz2;
+  }
+  throw InputError("--bag-compression: '" + name + "' is none of lz4, bz2, none");
+}
 
 /// [s] bag time of simulated time 0: rosbag refuses messages at time 0, and stamp 0 means "no stamp" in ROS.
 inline constexpr double kSimulationBagEpoch = 1.0;
@@ -49,15 +71,18 @@ inline constexpr double kSimulationBagEpoch = 1.0;
 /// Writes a mission tick by tick.
 class BagTickWriter {
  public:
-  /// Opens `bag` for writing (replacing it); throws InputError when it cannot.
-  BagTickWriter(const std::filesystem::path& bag, const BagTopics& topics);
+  /// Opens `bag` for writing (replacing it), its chunks compressed with `compression`; throws InputError when it
+  /// cannot.
+  BagTickWriter(const std::filesystem::path& bag, const BagTopics& topics, BagCompression compression);
   ~BagTickWriter();
   BagTickWriter(const BagTickWriter&) = delete;
   BagTickWriter& operator=(const BagTickWriter&) = delete;
 
-  /// At `stamp` [bag time]: tf_static (base_link → camera optical frame, base_link → laser at `laser_height` [m]),
-  /// the reference image and its corners.
-  void write_mission_start(const navigation::MissionTarget& target, double laser_height, double stamp);
+  /// At `stamp` [bag time]: tf_static (base_link → camera_link → camera optical frame, as a robot's URDF has them,
+  /// and base_link → laser at `laser_height` [m]),
+  /// the reference image and its corners, and the true goal `map_T_goal`.
+  void write_mission_start(const navigation::MissionTarget& target, double laser_height,
+                           const geometry::Pose2& map_T_goal, double stamp);
 
   /// One tick at simulated time frame.stamp (bag time + `epoch`): image and camera_info, scan, odom, tf (odom →
   /// base_link; map → odom from the ground truth), the ground truth, cmd_vel, `status` and the markers.
@@ -78,10 +103,11 @@ struct BagContents {
   std::optional<geometry::PinholeCamera> camera;          //!< the first camera_info's
   std::string image_frame;                                //!< the images' frame_id
   std::string scan_frame;                                 //!< the scans' frame_id
-  std::map<std::string, Eigen::Isometry3d> base_T_frame;  //!< tf_static children of the base frame
+  StaticTransforms static_transforms;                     //!< every /tf_static transform (the mounts)
   cv::Mat reference_image;                                //!< empty when the bag has none
   std::optional<vision::Quad> reference_corners;          //!< [px]
   std::map<double, navigation::Command> commands;         //!< recorded cmd_vel by bag time [s]
+  std::optional<geometry::Pose2> map_T_goal;              //!< the true goal, when the bag has one
 };
 
 /// Throws InputError when the bag cannot be read.
@@ -89,16 +115,17 @@ BagContents read_bag_contents(const std::filesystem::path& bag, const BagTopics&
 
 /// One sensor message of a bag, in bag-time order.
 struct BagSensorMessage {
-  enum class Kind { scan, odometry, image };
+  enum class Kind { scan, odometry, image, ground_truth };
   Kind kind = Kind::image;
   double bag_time = 0.0;                 //!< [s] when it was recorded
   laser::LaserScan scan;                 //!< kind scan
-  navigation::OdometryReading odometry;  //!< kind odometry
+  navigation::OdometryReading odometry;  //!< kind odometry, and kind ground_truth (the true pose in map)
   cv::Mat image;                         //!< kind image: 8-bit grey
   double image_stamp = 0.0;              //!< [s] kind image: its header stamp
 };
 
-/// Calls `visit` for every scan, odometry and image message in bag-time order until it returns false. Throws
+/// Calls `visit` for every scan, odometry, image and ground-truth message in bag-time order until it returns false.
+/// Throws
 /// InputError for a bag that cannot be read or a message that cannot be converted (naming its topic and time).
 void for_each_sensor_message(const std::filesystem::path& bag, const BagTopics& topics,
                              const std::function<bool(const BagSensorMessage&)>& visit);
