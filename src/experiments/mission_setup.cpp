@@ -11,6 +11,7 @@
 #include "vsnav/experiments/mission.hpp"
 #include "vsnav/experiments/setting_overrides.hpp"
 #include "vsnav/navigation/navigation_method.hpp"
+#include "vsnav/sim/scenario_generator.hpp"
 
 namespace vsnav::experiments {
 
@@ -68,6 +69,33 @@ MissionSetup mission_setup_for(sim::Scenario scenario, const std::optional<std::
   return finish_setup(std::move(scenario), std::move(config), config_file, method);
 }
 
+namespace {
+
+// `text` (a scenario file's contents) with `settings` applied; `source` names it in errors.
+MissionSetup setup_from_text(const std::string& text, const std::filesystem::path& directory,
+                             const std::string& default_name, const std::string& source,
+                             std::span<const std::string> settings,
+                             const std::optional<std::filesystem::path>& config_file, const std::string& method) {
+  std::vector<std::string> routed;
+  for (const std::string& setting : settings) {
+    routed.push_back(with_section(setting));
+  }
+  sim::Scenario scenario;
+  navigation::NavigatorConfig config;
+  try {
+    scenario = sim::parse_scenario(apply_setting_overrides(text, routed), directory, default_name);
+    config = navigator_config_for(scenario);
+  } catch (const ConfigError& e) {
+    // Name the file as load_scenario does, and the --set changes when there were some.
+    const std::string problem = std::string(e.what()).substr(e.key_path().size() + 2);
+    throw ConfigError(e.key_path(), problem + " (in " + source +
+                                        (settings.empty() ? std::string(")") : std::string(" with the --set changes)")));
+  }
+  return finish_setup(std::move(scenario), std::move(config), config_file, method);
+}
+
+}  // namespace
+
 MissionSetup load_mission_setup(const std::filesystem::path& scenario_file, std::span<const std::string> settings,
                                 const std::optional<std::filesystem::path>& config_file, const std::string& method) {
   check_method_name(method);
@@ -77,25 +105,25 @@ MissionSetup load_mission_setup(const std::filesystem::path& scenario_file, std:
   }
   std::stringstream text;
   text << in.rdbuf();
-  std::vector<std::string> routed;
-  for (const std::string& setting : settings) {
-    routed.push_back(with_section(setting));
-  }
   const std::filesystem::path directory =
       scenario_file.has_parent_path() ? scenario_file.parent_path() : std::filesystem::path(".");
-  sim::Scenario scenario;
-  navigation::NavigatorConfig config;
-  try {
-    scenario =
-        sim::parse_scenario(apply_setting_overrides(text.str(), routed), directory, scenario_file.stem().string());
-    config = navigator_config_for(scenario);
-  } catch (const ConfigError& e) {
-    // Name the file as load_scenario does, and the --set changes when there were some.
-    const std::string problem = std::string(e.what()).substr(e.key_path().size() + 2);
-    throw ConfigError(e.key_path(), problem + " (in " + scenario_file.string() +
-                                        (settings.empty() ? std::string(")") : std::string(" with the --set changes)")));
+  return setup_from_text(text.str(), directory, scenario_file.stem().string(), scenario_file.string(), settings,
+                         config_file, method);
+}
+
+MissionSetup batch_run_setup(const BatchRun& run, std::span<const std::string> settings) {
+  if (!run.random_scenario) {
+    return load_mission_setup(run.scenario_file, settings, std::nullopt, run.method);
   }
-  return finish_setup(std::move(scenario), std::move(config), config_file, method);
+  check_method_name(run.method);
+  sim::Scenario scenario = sim::generate_scenario(*run.random_scenario);
+  if (settings.empty()) {
+    return mission_setup_for(std::move(scenario), std::nullopt, run.method);
+  }
+  // The changes apply to the file the scenario saves as (which reads back as this scenario, to the last bit).
+  return setup_from_text(sim::scenario_to_yaml(scenario), ".", scenario.name,
+                         "random scenario " + std::to_string(*run.random_scenario), settings, std::nullopt,
+                         run.method);
 }
 
 }  // namespace vsnav::experiments

@@ -177,18 +177,25 @@ Scenario draft(Rng& rng, const GeneratorOptions& options, std::uint64_t seed) {
     corner = quarter_turns(corner, turns);
   }
   world.walls.push_back(walls);
+  // Every angle is one a scenario file holds exactly (file_angle, at most an ulp or two from the draw), so that
+  // the saved scenario reruns this one's missions to the last bit.
+  const auto file_heading = [](double angle) { return file_angle(geometry::wrap_angle(angle)); };
   const Eigen::Vector2d poster_xy = quarter_turns(poster.center.head<2>(), turns);
   poster.center = {poster_xy.x(), poster_xy.y(), poster.center.z()};
-  poster.facing = geometry::wrap_angle(poster.facing + turn_angle);
+  poster.facing = file_heading(poster.facing + turn_angle);
   world.posters.push_back(poster);
   for (const Obstacle& obstacle : obstacles) {
-    world.obstacles.emplace_back(turned(obstacle, turns));
+    Obstacle placed = turned(obstacle, turns);
+    if (auto* box = std::get_if<BoxObstacle>(&placed)) {
+      box->yaw = file_heading(box->yaw);
+    }
+    world.obstacles.emplace_back(placed);
   }
   const Eigen::Vector2d start_turned = quarter_turns(start, turns);
   const Eigen::Vector2d goal_turned = quarter_turns(goal, turns);
-  scenario.robot.start = {start_turned.x(), start_turned.y(), geometry::wrap_angle(start_heading + turn_angle)};
+  scenario.robot.start = {start_turned.x(), start_turned.y(), file_heading(start_heading + turn_angle)};
   scenario.mission.landmark = poster.id;
-  scenario.mission.goal = {goal_turned.x(), goal_turned.y(), geometry::wrap_angle(goal_heading + turn_angle)};
+  scenario.mission.goal = {goal_turned.x(), goal_turned.y(), file_heading(goal_heading + turn_angle)};
   scenario.mission.timeout_s = 180.0;
   return scenario;
 }

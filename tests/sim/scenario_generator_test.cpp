@@ -9,6 +9,7 @@
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/sim/ground_truth.hpp"
+#include "vsnav/sim/scenario.hpp"
 
 namespace {
 
@@ -60,6 +61,80 @@ TEST(GenerateScenario, SameSeedGivesTheSameScenario) {
   EXPECT_EQ(a.world.walls, b.world.walls);
   EXPECT_EQ(a.world.obstacles.size(), b.world.obstacles.size());
   EXPECT_NE(a.robot.start.x, c.robot.start.x);
+}
+
+// Every number of two scenarios, compared to the last bit (EXPECT_EQ on doubles on purpose: a saved scenario
+// must be the one that was generated, or its missions drift apart from the batch's within seconds).
+void expect_same_bits(const Scenario& copy, const Scenario& original) {
+  EXPECT_EQ(copy.name, original.name);
+  const auto& w = copy.world;
+  const auto& o = original.world;
+  EXPECT_EQ(w.wall_height, o.wall_height);
+  EXPECT_EQ(w.texture_seed, o.texture_seed);
+  EXPECT_EQ(w.walls, o.walls);
+  ASSERT_EQ(w.posters.size(), o.posters.size());
+  for (std::size_t i = 0; i < w.posters.size(); ++i) {
+    EXPECT_EQ(w.posters[i].id, o.posters[i].id);
+    EXPECT_EQ(w.posters[i].image, o.posters[i].image);
+    EXPECT_EQ(w.posters[i].width, o.posters[i].width);
+    EXPECT_EQ(w.posters[i].height, o.posters[i].height);
+    EXPECT_EQ(w.posters[i].center, o.posters[i].center);
+    EXPECT_EQ(w.posters[i].facing, o.posters[i].facing);
+  }
+  ASSERT_EQ(w.obstacles.size(), o.obstacles.size());
+  for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
+    ASSERT_EQ(w.obstacles[i].index(), o.obstacles[i].index());
+    if (const auto* box = std::get_if<vsnav::sim::BoxObstacle>(&w.obstacles[i])) {
+      const auto& other = std::get<vsnav::sim::BoxObstacle>(o.obstacles[i]);
+      EXPECT_EQ(box->center, other.center);
+      EXPECT_EQ(box->size, other.size);
+      EXPECT_EQ(box->yaw, other.yaw);
+      EXPECT_EQ(box->height, other.height);
+    } else {
+      const auto& cylinder = std::get<CylinderObstacle>(w.obstacles[i]);
+      const auto& other = std::get<CylinderObstacle>(o.obstacles[i]);
+      EXPECT_EQ(cylinder.center, other.center);
+      EXPECT_EQ(cylinder.radius, other.radius);
+      EXPECT_EQ(cylinder.height, other.height);
+    }
+  }
+  const auto same_pose = [](const Pose2& a, const Pose2& b) { return a.x == b.x && a.y == b.y && a.theta == b.theta; };
+  EXPECT_TRUE(same_pose(copy.robot.start, original.robot.start));
+  EXPECT_EQ(copy.robot.radius, original.robot.radius);
+  EXPECT_EQ(copy.robot.limits.max_speed, original.robot.limits.max_speed);
+  EXPECT_EQ(copy.robot.limits.max_turn_rate, original.robot.limits.max_turn_rate);
+  const auto& camera = copy.sensors.camera;
+  const auto& camera0 = original.sensors.camera;
+  EXPECT_EQ(camera.hfov, camera0.hfov);
+  EXPECT_EQ(camera.rate_hz, camera0.rate_hz);
+  EXPECT_EQ(camera.mount.x, camera0.mount.x);
+  EXPECT_EQ(camera.mount.z, camera0.mount.z);
+  EXPECT_EQ(camera.noise_sigma, camera0.noise_sigma);
+  EXPECT_EQ(camera.shutter_time, camera0.shutter_time);
+  const auto& laser = copy.sensors.laser;
+  const auto& laser0 = original.sensors.laser;
+  EXPECT_EQ(laser.fov, laser0.fov);
+  EXPECT_EQ(laser.beams, laser0.beams);
+  EXPECT_EQ(laser.range_min, laser0.range_min);
+  EXPECT_EQ(laser.range_max, laser0.range_max);
+  EXPECT_EQ(laser.mount.x, laser0.mount.x);
+  EXPECT_EQ(laser.range_sigma, laser0.range_sigma);
+  EXPECT_EQ(laser.outlier_rate, laser0.outlier_rate);
+  EXPECT_EQ(copy.sensors.odometry.v_sigma, original.sensors.odometry.v_sigma);
+  EXPECT_EQ(copy.sensors.odometry.wheel_radius_error, original.sensors.odometry.wheel_radius_error);
+  EXPECT_EQ(copy.sensors.odometry.track_width_error, original.sensors.odometry.track_width_error);
+  EXPECT_TRUE(same_pose(copy.mission.goal, original.mission.goal));
+  EXPECT_EQ(copy.mission.timeout_s, original.mission.timeout_s);
+  EXPECT_EQ(copy.mission.goal_tolerance_m, original.mission.goal_tolerance_m);
+}
+
+TEST(GenerateScenario, ItsSavedFileReadsBackIntoTheSameScenarioToTheLastBit) {
+  const GeneratorOptions options = checks_only();
+  for (std::uint64_t seed = 0; seed < static_cast<std::uint64_t>(vsnav::testutil::property_cases(100)); ++seed) {
+    SCOPED_TRACE(::testing::Message() << "seed " << seed);
+    const Scenario scenario = vsnav::sim::generate_scenario(seed, options);
+    expect_same_bits(vsnav::sim::parse_scenario(vsnav::sim::scenario_to_yaml(scenario), "."), scenario);
+  }
 }
 
 TEST(GenerateScenario, MakesAProceduralPosterTexture) {

@@ -3,12 +3,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
+#include "support/random.hpp"
 
 namespace {
 
@@ -225,6 +228,41 @@ TEST(ScenarioToYaml, KeepsTheNavigatorSection) {
   const auto original = parse_scenario(kExample + "navigator: {avoidance: {d0: 0.7}}\n", ".");
   const auto copy = parse_scenario(vsnav::sim::scenario_to_yaml(original), ".");
   EXPECT_EQ(copy.navigator_yaml, original.navigator_yaml);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(FileDegrees, GivesTheDegreesAPersonWouldWrite) {
+  // Every value typed with up to one decimal, e.g. 240 (a laser's field of view) or -12.5, comes back as typed.
+  for (int tenths = -3600; tenths <= 3600; ++tenths) {
+    const double degrees = tenths / 10.0;
+    EXPECT_EQ(vsnav::sim::file_degrees(deg_to_rad(degrees)), degrees) << degrees;
+  }
+}
+
+TEST(FileAngle, IsReadBackExactlyIsIdempotentAndStaysWithinAFewUlps) {
+  vsnav::testutil::Rng rng(42);
+  int moved = 0;
+  const int cases = vsnav::testutil::property_cases(20000);
+  for (int i = 0; i < cases; ++i) {
+    const double radians = vsnav::testutil::uniform(rng, -2.0 * vsnav::geometry::pi, 2.0 * vsnav::geometry::pi);
+    const double held = vsnav::sim::file_angle(radians);
+    ASSERT_EQ(deg_to_rad(vsnav::sim::file_degrees(held)), held) << "angle " << radians;
+    ASSERT_EQ(vsnav::sim::file_angle(held), held) << "angle " << radians;
+    ASSERT_LE(std::abs(held - radians), 4.0 * std::numeric_limits<double>::epsilon() * std::abs(radians));
+    moved += held != radians ? 1 : 0;
+  }
+  // About one radian value in ten is deg_to_rad of no double: those are the ones file_angle moves.
+  EXPECT_GT(moved, cases / 50);
+  EXPECT_LT(moved, cases / 4);
+}
+
+TEST(SensorDefaults, AreTheAnglesTheirDegreesReadAs) {
+  EXPECT_EQ(vsnav::sim::LaserConfig{}.fov, deg_to_rad(240.0));
+  EXPECT_EQ(vsnav::sim::CameraConfig{}.hfov, deg_to_rad(60.0));
+  EXPECT_EQ(vsnav::sim::MotionLimits{}.max_turn_rate, deg_to_rad(60.0));
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 
+#include "vsnav/experiments/batch_plan.hpp"
 #include "vsnav/navigation/navigator_config.hpp"
 #include "vsnav/sim/scenario.hpp"
 
@@ -34,6 +35,12 @@ MissionSetup load_mission_setup(const std::filesystem::path& scenario_file, std:
 MissionSetup mission_setup_for(sim::Scenario scenario,
                                const std::optional<std::filesystem::path>& config_file = std::nullopt,
                                const std::string& method = "full");
+
+/// What `vsnav batch` runs for `run`, with the batch's `settings` (as load_mission_setup routes them) on every
+/// run: its scenario file, or generate_scenario(run.random_scenario) — the scenario that `vsnav world --random N
+/// --save-scenario F` saves, so that `vsnav run F --seed S --method M` with the same `--set`s is the same run to
+/// the last bit. Errors as load_mission_setup, naming the file or `random scenario N`.
+MissionSetup batch_run_setup(const BatchRun& run, std::span<const std::string> settings = {});
 
 /// navigation::navigation_method_names() as one line: "full, no-avoidance, ...".
 std::string method_name_list();

@@ -74,10 +74,23 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
 /// unique; the sensors sit below the ceiling; a person of the faults appears clear of the robot.
 void validate_scenario(const Scenario& scenario);
 
-/// The scenario as a YAML file that load_scenario reads back into the same scenario (angles in degrees, every
-/// key written, 15 significant digits). Poster images are written as given (`procedural:SEED` or the path the
-/// scenario was read with, relative to its own file).
+/// The scenario as a YAML file that load_scenario reads back into the same scenario, to the last bit: every key
+/// written, each number as the shortest decimal that reads back to the same double, each angle in degrees as
+/// file_degrees gives it (exact for every angle a file can hold: file_angle). Poster images are written as given
+/// (`procedural:SEED` or the path the scenario was read with, relative to its own file).
 std::string scenario_to_yaml(const Scenario& scenario);
+
+/// [deg] What a scenario file's `_deg` key holds for the angle `radians`: among the doubles nearest
+/// rad_to_deg(radians), the one with the shortest decimal that load_scenario reads back (deg_to_rad) as exactly
+/// `radians`; rad_to_deg(radians) itself when none does (then the file holds the angle to within an ulp or two,
+/// not exactly: see file_angle).
+double file_degrees(double radians);
+
+/// [rad] The angle nearest `radians` that a scenario file holds exactly: what reading file_degrees(radians)
+/// back gives. Degrees are the file's unit, and about one radian value in ten is deg_to_rad of no double at all;
+/// generate_scenario passes its angles through this so that a saved random scenario is the scenario it made.
+/// Idempotent; within a few ulps of `radians`.
+double file_angle(double radians);
 
 /// Writes scenario_to_yaml to `file`; throws InputError when it cannot be written.
 void save_scenario(const Scenario& scenario, const std::filesystem::path& file);
