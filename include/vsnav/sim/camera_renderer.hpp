@@ -19,7 +19,6 @@
 #include <random>
 #include <vector>
 
-#include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/pinhole_camera.hpp"
 #include "vsnav/geometry/pose2.hpp"
 #include "vsnav/sim/scene_shading.hpp"
@@ -32,7 +31,7 @@ namespace vsnav::sim {
 struct CameraConfig {
   int width = 640;                     //!< [px] image width (THESIS §1: 640 × 480), ≥ 16
   int height = 480;                    //!< [px] image height, ≥ 16
-  double hfov = geometry::deg_to_rad(60.0);  //!< [rad] horizontal field of view (60°), in (0, 170°)
+  double hfov = 1.0471975511965976;    //!< [rad] horizontal field of view (60°), in (0, 170°)
   double rate_hz = 15.0;               //!< [Hz] frame rate, > 0
   SensorMount mount{0.1, 0.0, 0.9};    //!< optical centre on the robot; the optical axis looks along robot x
   double noise_sigma = 2.0;            //!< [grey levels] standard deviation of the Gaussian pixel noise, ≥ 0

@@ -9,7 +9,6 @@
 #include <random>
 #include <vector>
 
-#include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/pose2.hpp"
 #include "vsnav/sim/sensor_mount.hpp"
 #include "vsnav/sim/world.hpp"
@@ -18,9 +17,9 @@ namespace vsnav::sim {
 
 /// What the laser sees and how well.
 struct LaserConfig {
-  /// [rad] field of view centred on the sensor's x axis (240°), (0, 2π]; written as deg_to_rad(240) so that the
-  /// default is the value a scenario file's `fov_deg: 240` reads as, to the last bit
-  double fov = geometry::deg_to_rad(240.0);
+  /// [rad] field of view centred on the sensor's x axis (240°), (0, 2π]: deg_to_rad(240) to the last bit, what a
+  /// scenario file's `fov_deg: 240` reads as (a literal: ROS's C++17 adapter includes this header)
+  double fov = 4.1887902047863905;
   int beams = 682;                 //!< [1] number of beams, ≥ 2
   double range_min = 0.02;         //!< [m] closer returns are reported as −inf (REP-117), ≥ 0
   double range_max = 5.0;          //!< [m] no return beyond this range (+inf, REP-117), > range_min
