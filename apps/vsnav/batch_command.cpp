@@ -1,4 +1,5 @@
-// vsnav batch (SUITE.yaml | --random N) --out DIR [--jobs J] [--shard I/N] [--method NAME]... [--quiet]
+// vsnav batch (SUITE.yaml | --random N) --out DIR [--jobs J] [--shard I/N] [--method NAME]... [--set KEY=VALUE]...
+//             [--resume] [--quiet]
 // vsnav batch --merge DIR... --out DIR
 // The system benchmark (DESIGN.md): many missions, the methods compared on the same ones, summary.json and
 // summary.md with one record per method, every run's metrics in DIR/runs/.
@@ -12,6 +13,7 @@
 #include <set>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "commands.hpp"
@@ -27,7 +29,6 @@
 #include "vsnav/experiments/mission_recorder.hpp"
 #include "vsnav/experiments/mission_setup.hpp"
 #include "vsnav/navigation/navigation_method.hpp"
-#include "vsnav/sim/scenario_generator.hpp"
 
 namespace vsnav::cli {
 
@@ -40,6 +41,7 @@ struct BatchOptions {
   int jobs = 1;
   std::string shard;
   std::vector<std::string> methods;
+  std::vector<std::string> settings;
   std::vector<std::string> merge;
   bool resume = false;
   bool quiet = false;
@@ -86,8 +88,8 @@ void copy_runs(const std::vector<std::string>& shards, const std::filesystem::pa
 }
 
 int run_merge(const BatchOptions& o) {
-  if (!o.suite.empty() || o.random || !o.shard.empty() || !o.methods.empty()) {
-    throw InputError("--merge takes only the shards' folders and --out DIR");
+  if (!o.suite.empty() || o.random || !o.shard.empty() || !o.methods.empty() || !o.settings.empty()) {
+    throw InputError("--merge takes only the shards' folders and --out DIR (their --set changes are in them)");
   }
   std::vector<std::filesystem::path> dirs(o.merge.begin(), o.merge.end());
   const experiments::BatchSummary summary = experiments::merge_batch_summaries(dirs);
@@ -121,11 +123,13 @@ int run_batch_command(const BatchOptions& o) {
   const std::vector<experiments::BatchRun> plan = experiments::plan_batch(suite, methods);
   const std::vector<experiments::BatchRun> runs =
       o.shard.empty() ? plan : experiments::select_shard(plan, experiments::parse_shard(o.shard));
-  // Bad input stops the batch before any mission runs: every scenario file is read once here.
+  // Bad input stops the batch before any mission runs: every scenario file is read once here with the --set
+  // changes, and the first random scenario with them.
   std::set<std::filesystem::path> files;
+  bool random_checked = false;
   for (const experiments::BatchRun& run : runs) {
-    if (!run.scenario_file.empty() && files.insert(run.scenario_file).second) {
-      experiments::load_mission_setup(run.scenario_file);
+    if (run.random_scenario ? !std::exchange(random_checked, true) : files.insert(run.scenario_file).second) {
+      experiments::batch_run_setup(run, o.settings);
     }
   }
   const std::filesystem::path out = o.out;
@@ -133,6 +137,11 @@ int run_batch_command(const BatchOptions& o) {
   std::vector<experiments::BatchRecord> records;
   std::vector<experiments::BatchRun> to_run;
   if (o.resume) {
+    if (std::filesystem::exists(out / "summary.json") &&
+        experiments::read_batch_summary(out).settings != o.settings) {
+      throw InputError("--resume: the batch in '" + out.string() +
+                       "' ran with other --set changes (summary.json's \"settings\"); give the same ones");
+    }
     experiments::BatchResume resume = experiments::resume_batch(runs, store);
     records = std::move(resume.done);
     to_run = std::move(resume.to_run);
@@ -152,10 +161,7 @@ int run_batch_command(const BatchOptions& o) {
   const auto stop_requested = [] { return Interruption::requested(); };
   const auto run_one = [&](const experiments::BatchRun& run) {
     store.start(run);  // a run that takes the process down stays marked: --resume counts it
-    const experiments::MissionSetup setup =
-        run.random_scenario
-            ? experiments::mission_setup_for(sim::generate_scenario(*run.random_scenario), std::nullopt, run.method)
-            : experiments::load_mission_setup(run.scenario_file, {}, std::nullopt, run.method);
+    const experiments::MissionSetup setup = experiments::batch_run_setup(run, o.settings);
     experiments::MissionRecorder recorder(setup.scenario, {});
     const auto outcome = experiments::run_mission(
         setup.scenario, run.seed, setup.config,
@@ -185,7 +191,7 @@ int run_batch_command(const BatchOptions& o) {
         }
         store.save(record);
         records.push_back(record);
-        experiments::write_batch_summary(experiments::make_batch_summary(label, plan.size(), records), out);
+        experiments::write_batch_summary(experiments::make_batch_summary(label, plan.size(), records, o.settings), out);
         const std::string verdict =
             !record.metrics ? "CRASH " + record.crash : (record.metrics->success ? "success" : "failed");
         progress.count(done_before + done, done_before + total, record.run.id() + " " + verdict);
@@ -196,7 +202,7 @@ int run_batch_command(const BatchOptions& o) {
       store.abandon(run);  // never started, or stopped from outside: to run on --resume, not a crash
     }
   }
-  const experiments::BatchSummary summary = experiments::make_batch_summary(label, plan.size(), records);
+  const experiments::BatchSummary summary = experiments::make_batch_summary(label, plan.size(), records, o.settings);
   experiments::write_batch_summary(summary, out);
   progress.finish();
   print_table(summary);
@@ -232,6 +238,13 @@ void add_batch_command(CLI::App& app, Dispatch& dispatch) {
   batch->add_option("--method", options->methods,
                     "A method to run (repeatable; default: the suite's methods, else all: " +
                         experiments::method_name_list() + ")")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->take_all();
+  batch->add_option("--set", options->settings,
+                    "Change one entry of every run's scenario, as vsnav run --set does: KEY=VALUE with KEY a key "
+                    "path (mission.timeout_s=60), or a navigator parameter without its section (avoidance.d0=0.7 is "
+                    "navigator.avoidance.d0). Checked before any run starts; recorded in summary.json. Repeatable")
       ->expected(1)
       ->allow_extra_args(false)
       ->take_all();

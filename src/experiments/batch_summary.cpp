@@ -123,6 +123,7 @@ std::vector<MethodSummary> summarize_batch(std::span<const BatchRecord> records)
       }
       const report::MissionMetrics& m = *record->metrics;
       summary.collisions += m.collided ? 1 : 0;
+      summary.stereo_fallbacks += m.stereo_fallbacks;
       errors.push_back(m.final_position_error_m);
       lost.push_back(m.target_lost_s);
       if (m.success) {
@@ -143,11 +144,13 @@ std::vector<MethodSummary> summarize_batch(std::span<const BatchRecord> records)
   return summaries;
 }
 
-BatchSummary make_batch_summary(std::string label, std::size_t batch_runs, std::vector<BatchRecord> records) {
+BatchSummary make_batch_summary(std::string label, std::size_t batch_runs, std::vector<BatchRecord> records,
+                                std::vector<std::string> settings) {
   std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) { return a.run.index < b.run.index; });
   BatchSummary summary;
   summary.label = std::move(label);
   summary.batch_runs = batch_runs;
+  summary.settings = std::move(settings);
   summary.methods = summarize_batch(records);
   summary.records = std::move(records);
   return summary;
@@ -164,7 +167,8 @@ std::string batch_summary_json(const BatchSummary& summary) {
                        {"final_position_error_m", optional_number(m.final_position_error_m)},
                        {"time_to_goal_s", optional_number(m.time_to_goal_s)},
                        {"path_length_ratio", optional_number(m.path_length_ratio)},
-                       {"target_lost_s", optional_number(m.target_lost_s)}});
+                       {"target_lost_s", optional_number(m.target_lost_s)},
+                       {"stereo_fallbacks", m.stereo_fallbacks}});
   }
   Json runs = Json::array();
   for (const BatchRecord& record : summary.records) {
@@ -174,6 +178,7 @@ std::string batch_summary_json(const BatchSummary& summary) {
                      {"version", std::string(vsnav::version)},
                      {"batch_runs", summary.batch_runs},
                      {"runs_here", summary.records.size()},
+                     {"settings", summary.settings},
                      {"medians", "final_position_error_m and target_lost_s over the runs that did not crash; "
                                  "time_to_goal_s and path_length_ratio over the successful ones"},
                      {"methods", methods},
@@ -210,19 +215,28 @@ std::string batch_summary_markdown(const BatchSummary& summary) {
     md << " (one shard, or shards still to merge with `vsnav batch --merge`)";
   }
   md << ", vsnav " << vsnav::version << ".\n\n";
+  if (!summary.settings.empty()) {
+    md << "Every run with";
+    for (const std::string& setting : summary.settings) {
+      md << " `--set " << setting << "`";
+    }
+    md << ".\n\n";
+  }
   md << "| method | runs | success | collisions | crashes | final position error [m] | time to goal [s] | "
-        "path length ratio | target lost [s] |\n";
-  md << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+        "path length ratio | target lost [s] | stereo fallbacks |\n";
+  md << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const MethodSummary& m : summary.methods) {
     char rate[32];
     std::snprintf(rate, sizeof(rate), "%.1f %%", 100.0 * m.success_rate);
     md << "| " << m.method << " | " << m.runs << " | " << rate << " | " << m.collisions << " | " << m.crashes << " | "
        << cell(m.final_position_error_m, "%.4f") << " | " << cell(m.time_to_goal_s, "%.1f") << " | "
-       << cell(m.path_length_ratio, "%.3f") << " | " << cell(m.target_lost_s, "%.1f") << " |\n";
+       << cell(m.path_length_ratio, "%.3f") << " | " << cell(m.target_lost_s, "%.1f") << " | " << m.stereo_fallbacks
+       << " |\n";
   }
   md << "\nMedians: final position error and time without the target over the runs that did not crash; time to "
         "goal and path length ratio (path length / shortest collision-free path for the robot's radius) over the "
-        "successful runs.\n";
+        "successful runs. Stereo fallbacks: ticks on wheel odometry because stereo visual odometry could not "
+        "measure the pair, all runs together (0 without `motion: stereo`).\n";
   if (const auto targets = batch_target_lines(summary); !targets.empty()) {
     md << "\n## Targets\n\n";
     for (const std::string& line : targets) {
@@ -257,21 +271,25 @@ std::string batch_summary_markdown(const BatchSummary& summary) {
     md << "- " << record.run.id() << ": " << record.crash << "\n";
   }
   // Every run's outcome, so that a suite of particular cases (scenarios/faults.yaml) reads case by case.
-  md << "\n## Runs\n\n| run | outcome | final position error [m] | min clearance [m] | why |\n"
-        "| --- | --- | ---: | ---: | --- |\n";
+  md << "\n## Runs\n\n| run | outcome | final position error [m] | min clearance [m] | stereo fallbacks | why |\n"
+        "| --- | --- | ---: | ---: | ---: | --- |\n";
   for (const BatchRecord& record : summary.records) {
     md << "| " << record.run.id() << " | ";
     if (!record.metrics) {
-      md << "CRASH | — | — | " << record.crash << " |\n";
+      md << "CRASH | — | — | — | " << record.crash << " |\n";
       continue;
     }
     const report::MissionMetrics& m = *record.metrics;
     const std::string& reason = m.failure_reason;
     const std::string outcome = m.success ? "success" : reason.substr(0, reason.find(':'));
     char numbers[64];
-    std::snprintf(numbers, sizeof(numbers), "%.4f | %.3f", m.final_position_error_m, m.min_clearance_m);
+    std::snprintf(numbers, sizeof(numbers), "%.4f | %.3f | %d", m.final_position_error_m, m.min_clearance_m,
+                  m.stereo_fallbacks);
     md << outcome << " | " << numbers << " | " << (m.success ? "" : reason) << " |\n";
   }
+  md << "\nTo run one again on its own: `vsnav run FILE --seed S --method M` for a suite's scenario file; for "
+        "`random:N`, `vsnav world --random N --save-scenario F` first (F is that scenario to the last bit)"
+     << (summary.settings.empty() ? std::string() : std::string(", with the same `--set`s")) << ".\n";
   return md.str();
 }
 
@@ -293,8 +311,11 @@ BatchSummary read_batch_summary(const std::filesystem::path& dir) {
     for (const Json& run : json.at("runs")) {
       records.push_back(record_from_json(run));
     }
+    // Summaries written before `--set` came to vsnav batch have no settings.
+    std::vector<std::string> settings =
+        json.contains("settings") ? json.at("settings").get<std::vector<std::string>>() : std::vector<std::string>{};
     return make_batch_summary(json.at("batch").get<std::string>(), json.at("batch_runs").get<std::size_t>(),
-                              std::move(records));
+                              std::move(records), std::move(settings));
   } catch (const Json::exception& e) {
     throw InputError("'" + file.string() + "' is not a vsnav batch summary: " + e.what());
   } catch (const InputError& e) {
@@ -317,6 +338,9 @@ BatchSummary merge_batch_summaries(std::span<const std::filesystem::path> dirs) 
       throw InputError("--merge: '" + dir.string() + "' holds another batch (" + shard.label + ", " +
                        std::to_string(shard.batch_runs) + " runs) than '" + dirs.front().string() + "' (" +
                        first->label + ", " + std::to_string(first->batch_runs) + " runs)");
+    } else if (shard.settings != first->settings) {
+      throw InputError("--merge: '" + dir.string() + "' ran with other --set changes than '" +
+                       dirs.front().string() + "'; merge only the shards of one batch");
     }
     for (BatchRecord& record : shard.records) {
       const auto [where, inserted] = seen.emplace(record.run.index, dir);
@@ -327,7 +351,7 @@ BatchSummary merge_batch_summaries(std::span<const std::filesystem::path> dirs) 
       records.push_back(std::move(record));
     }
   }
-  return make_batch_summary(first->label, first->batch_runs, std::move(records));
+  return make_batch_summary(first->label, first->batch_runs, std::move(records), first->settings);
 }
 
 }  // namespace vsnav::experiments

@@ -41,7 +41,12 @@ vsnav_add_cli_test_executable(vsnav_stereo_cli_tests
 vsnav_add_cli_test_executable(vsnav_interruption_cli_tests
   SOURCES interruption_cli_test.cpp
   LIBS nlohmann_json::nlohmann_json)
-foreach(target vsnav_run_cli_tests vsnav_batch_cli_tests vsnav_stereo_cli_tests vsnav_interruption_cli_tests)
+# vsnav batch --set: every run changed the same way, checked up front, recorded.
+vsnav_add_cli_test_executable(vsnav_batch_settings_cli_tests
+  SOURCES batch_settings_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+foreach(target vsnav_run_cli_tests vsnav_batch_cli_tests vsnav_batch_settings_cli_tests vsnav_stereo_cli_tests
+               vsnav_interruption_cli_tests)
   target_compile_definitions(${target} PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")
 endforeach()
 vsnav_add_cli_test_executable(vsnav_spherical_cli_tests

@@ -122,6 +122,33 @@ TEST(BatchSummary, MarkdownGroupsTheNavigatorsReasonsForGivingUpWhateverTheirNum
   EXPECT_THAT(md, HasSubstr("| full | 2 | failed: the target was lost for more than N s |"));  // 60.5 s and 62.5 s
 }
 
+TEST(BatchSummary, TotalsTheStereoFallbacksPerMethodAndShowsThemPerRun) {
+  auto records = made_up_records();
+  // full: 3 and 4 ticks on wheels in missions 0 and 1; the crashed no-avoidance run (mission 2) has none to add.
+  records[0].metrics->stereo_fallbacks = 3;
+  records[2].metrics->stereo_fallbacks = 4;
+  records[3].metrics->stereo_fallbacks = 5;
+  const BatchSummary summary = make_batch_summary("--random 5", records.size(), records);
+  ASSERT_EQ(summary.methods.size(), 2u);
+  EXPECT_EQ(summary.methods[0].stereo_fallbacks, 7);
+  EXPECT_EQ(summary.methods[1].stereo_fallbacks, 5);
+  const auto json = batch_summary_json(summary);
+  EXPECT_THAT(json, HasSubstr("\"stereo_fallbacks\": 7"));
+  const std::string md = batch_summary_markdown(summary);
+  EXPECT_THAT(md, HasSubstr("| target lost [s] | stereo fallbacks |"));
+  EXPECT_THAT(md, HasSubstr("| 6.0 | 7 |"));  // full's median time without the target, then its total
+  EXPECT_THAT(md, HasSubstr("| 0000_random0_s0_full | success | 0.0100 | 0.000 | 3 |"));
+}
+
+TEST(BatchSummary, RecordsTheSettingsOfEveryRun) {
+  const auto records = made_up_records();
+  const BatchSummary summary =
+      make_batch_summary("--random 5", records.size(), records, {"mission.timeout_s=60", "avoidance.d0=0.7"});
+  EXPECT_THAT(batch_summary_json(summary), HasSubstr("\"settings\": [\n    \"mission.timeout_s=60\",\n    \"avoidance.d0=0.7\"\n  ]"));
+  EXPECT_THAT(batch_summary_markdown(summary),
+              HasSubstr("Every run with `--set mission.timeout_s=60` `--set avoidance.d0=0.7`."));
+}
+
 class BatchMerge : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -132,7 +159,8 @@ class BatchMerge : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(directory_); }
 
   // Writes shard `index` of `count` of the made-up batch to its own folder.
-  std::filesystem::path write_shard(int index, int count, const std::string& label = "--random 5") const {
+  std::filesystem::path write_shard(int index, int count, const std::string& label = "--random 5",
+                                    const std::vector<std::string>& settings = {}) const {
     const auto records = made_up_records();
     std::vector<BatchRun> runs;
     for (const BatchRecord& record : records) {
@@ -143,7 +171,7 @@ class BatchMerge : public ::testing::Test {
       mine.push_back(records[run.index]);
     }
     const auto dir = directory_ / ("shard" + std::to_string(index));
-    write_batch_summary(make_batch_summary(label, records.size(), mine), dir);
+    write_batch_summary(make_batch_summary(label, records.size(), mine, settings), dir);
     return dir;
   }
 
@@ -155,6 +183,21 @@ TEST_F(BatchMerge, MergedShardsGiveTheSummaryOfTheWholeBatch) {
   const std::string whole = batch_summary_json(make_batch_summary("--random 5", records.size(), records));
   const std::vector<std::filesystem::path> shards{write_shard(3, 3), write_shard(1, 3), write_shard(2, 3)};
   EXPECT_EQ(batch_summary_json(merge_batch_summaries(shards)), whole);
+}
+
+TEST_F(BatchMerge, KeepsTheSettingsAndRefusesShardsRunWithOtherOnes) {
+  const std::vector<std::string> settings{"avoidance.d0=0.7"};
+  const std::vector<std::filesystem::path> same{write_shard(1, 2, "--random 5", settings),
+                                                write_shard(2, 2, "--random 5", settings)};
+  EXPECT_EQ(merge_batch_summaries(same).settings, settings);
+  std::filesystem::remove_all(directory_);
+  const std::vector<std::filesystem::path> other{write_shard(1, 2, "--random 5", settings), write_shard(2, 2)};
+  try {
+    merge_batch_summaries(other);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("other --set changes"));
+  }
 }
 
 TEST_F(BatchMerge, AShardGivenTwiceIsAnInputError) {

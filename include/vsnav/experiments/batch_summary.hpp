@@ -36,6 +36,9 @@ struct MethodSummary {
   std::optional<double> time_to_goal_s;          //!< [s] median duration of the successful runs
   std::optional<double> path_length_ratio;       //!< [1] median path length / shortest collision-free path
   std::optional<double> target_lost_s;           //!< [s] median time with the target out of sight
+  /// [1] ticks, over the runs that did not crash, that fell back on wheel odometry because stereo visual
+  /// odometry could not measure the pair (`stereo_fallbacks` of metrics.json; 0 with `motion: odometry`)
+  int stereo_fallbacks = 0;
 };
 
 /// The median of `values` (the mean of the middle two for an even count); nothing when empty.
@@ -48,12 +51,14 @@ std::vector<MethodSummary> summarize_batch(std::span<const BatchRecord> records)
 struct BatchSummary {
   std::string label;                 //!< what was run: the suite file or `--random N`
   std::size_t batch_runs = 0;        //!< [1] runs in the whole batch, every shard together
+  std::vector<std::string> settings;  //!< the batch's `--set KEY=VALUE`s, applied to every run, in order
   std::vector<MethodSummary> methods;
   std::vector<BatchRecord> records;  //!< in index order
 };
 
-/// The summary of `records` (sorted by index here).
-BatchSummary make_batch_summary(std::string label, std::size_t batch_runs, std::vector<BatchRecord> records);
+/// The summary of `records` (sorted by index here), made with `settings`.
+BatchSummary make_batch_summary(std::string label, std::size_t batch_runs, std::vector<BatchRecord> records,
+                                std::vector<std::string> settings = {});
 
 /// summary.json's text.
 std::string batch_summary_json(const BatchSummary& summary);
@@ -69,8 +74,8 @@ void write_batch_summary(const BatchSummary& summary, const std::filesystem::pat
 BatchSummary read_batch_summary(const std::filesystem::path& dir);
 
 /// The summaries of the shards in `dirs` as one: their records together, the methods summarised again.
-/// Throws InputError when a run appears in two of them, when they come from different batches (labels or
-/// sizes differ), or when `dirs` is empty.
+/// Throws InputError when a run appears in two of them, when they come from different batches (labels, sizes
+/// or `--set`s differ), or when `dirs` is empty.
 BatchSummary merge_batch_summaries(std::span<const std::filesystem::path> dirs);
 
 }  // namespace vsnav::experiments
