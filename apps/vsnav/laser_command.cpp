@@ -151,7 +151,8 @@ void add_laser_command(CLI::App& app, Dispatch& dispatch) {
       ->delimiter(',');
   command
       ->add_option("--envelopes", options->envelopes,
-                   "distances d0,d+ [m] of the envelopes drawn round each boundary (THESIS §5; default 0.45,0.7)")
+                   "distances d0,d+ [m] of the envelopes drawn round each boundary (THESIS §5; default 0.6,1.1: "
+                   "the navigator's avoidance.d0, avoidance.d_plus)")
       ->expected(2)
       ->delimiter(',');
   command

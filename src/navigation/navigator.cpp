@@ -20,16 +20,6 @@ namespace vsnav::navigation {
 
 namespace {
 
-control::Circumnavigation to_control(laser::Circumnavigation direction) {
-  return direction == laser::Circumnavigation::clockwise ? control::Circumnavigation::clockwise
-                                                          : control::Circumnavigation::counter_clockwise;
-}
-
-laser::Circumnavigation to_laser(control::Circumnavigation direction) {
-  return direction == control::Circumnavigation::clockwise ? laser::Circumnavigation::clockwise
-                                                            : laser::Circumnavigation::counter_clockwise;
-}
-
 Command to_command(const control::UnicycleCommand& u) { return {u.linear, u.angular}; }
 control::UnicycleCommand to_unicycle(const Command& c) { return {c.linear, c.angular}; }
 
@@ -393,10 +383,10 @@ TickReport Navigator::step(const SensorFrame& frame) {
         direction = control::choose_circumnavigation(projection.tangent_angle, projection.signed_distance,
                                                      goal_direction, scan_T_robot.theta);
       } else {
-        direction = to_control(laser::heading_circumnavigation(boundary, scan_T_robot));
+        direction = laser::heading_circumnavigation(boundary, scan_T_robot);
       }
       const laser::ObstacleBoundaryErrors errors =
-          laser::obstacle_boundary_errors(boundary, scan_T_robot, to_laser(direction), envelopes);
+          laser::obstacle_boundary_errors(boundary, scan_T_robot, direction, envelopes);
       const double v = avoidance.linear_velocity;
       if (avoidance.method == AvoidanceMethod::path_following) {
         avoid_command = {v, control::path_following_omega(v, errors.inner_envelope, avoidance.envelope_gains)};
@@ -409,8 +399,8 @@ TickReport Navigator::step(const SensorFrame& frame) {
             continue;
           }
           const geometry::CubicBSpline& other = s.obstacles.boundary(i);
-          const control::Circumnavigation side = to_control(laser::heading_circumnavigation(other, scan_T_robot));
-          const laser::ObstacleBoundaryErrors e = laser::obstacle_boundary_errors(other, scan_T_robot, to_laser(side), envelopes);
+          const geometry::Circumnavigation side = laser::heading_circumnavigation(other, scan_T_robot);
+          const laser::ObstacleBoundaryErrors e = laser::obstacle_boundary_errors(other, scan_T_robot, side, envelopes);
           if (e.distance > 0.0 && e.distance < avoidance.envelopes.d_plus) {
             near.push_back({e.boundary, side});
           }

@@ -6,9 +6,12 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
+#include "vsnav/control/obstacle_envelope.hpp"
 #include "vsnav/error.hpp"
+#include "vsnav/laser/obstacle_boundary.hpp"
 #include "vsnav/navigation/navigation_method.hpp"
 
 namespace {
@@ -36,6 +39,18 @@ TEST(NavigatorConfig, DefaultsAreValidAndShareOneEnvelopeDistance) {
   EXPECT_DOUBLE_EQ(config.avoidance.envelopes.d0, 0.6);
   EXPECT_DOUBLE_EQ(config.avoidance.envelopes.d_plus, 1.1);
   EXPECT_EQ(config.servo.law, "goal-reaching");
+}
+
+// One enum and one set of envelope defaults for the laser module (errors on ξ₀, ξ₊, the `vsnav laser` plot)
+// and the control module (blending, potential field): both come from geometry/circumnavigation.hpp.
+static_assert(std::is_same_v<vsnav::laser::Circumnavigation, vsnav::control::Circumnavigation>);
+
+TEST(NavigatorConfig, TheLaserAndControlModulesDefaultToTheNavigatorsEnvelopes) {
+  const NavigatorConfig config;
+  EXPECT_EQ(vsnav::laser::EnvelopeDistances{}.inner, config.avoidance.envelopes.d0);
+  EXPECT_EQ(vsnav::laser::EnvelopeDistances{}.outer, config.avoidance.envelopes.d_plus);
+  EXPECT_EQ(vsnav::control::AvoidanceEnvelopes{}.d0, config.avoidance.envelopes.d0);
+  EXPECT_EQ(vsnav::control::AvoidanceEnvelopes{}.d_plus, config.avoidance.envelopes.d_plus);
 }
 
 TEST(NavigatorConfig, NestedYamlMapsSetDottedKeys) {

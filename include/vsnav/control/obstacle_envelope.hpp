@@ -7,20 +7,19 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "vsnav/geometry/circumnavigation.hpp"
 #include "vsnav/geometry/path_error.hpp"
 
 namespace vsnav::control {
 
-/// Which way the robot goes round an obstacle, seen from above.
-enum class Circumnavigation {
-  clockwise,          //!< the obstacle stays on the robot's right
-  counter_clockwise,  //!< the obstacle stays on the robot's left
-};
+/// Which way the robot goes round an obstacle, seen from above (geometry's, shared with the laser module).
+using geometry::Circumnavigation;
 
-/// The distances of the two envelopes from the obstacle boundary.
+/// The distances of the two envelopes from the obstacle boundary; the defaults are geometry's, the same as the
+/// laser module's EnvelopeDistances.
 struct AvoidanceEnvelopes {
-  double d0 = 0.6;      //!< [m] envelope ξ₀ that the robot follows, > 0 (robot radius 0.3 m + 0.3 m margin)
-  double d_plus = 1.1;  //!< [m] envelope ξ₊ where the obstacle becomes dangerous, > d0
+  double d0 = geometry::kDefaultEnvelopeD0;         //!< [m] envelope ξ₀ that the robot follows, > 0
+  double d_plus = geometry::kDefaultEnvelopeDPlus;  //!< [m] envelope ξ₊ where the obstacle becomes dangerous, > d0
 };
 
 /// Throws ConfigError unless 0 < d0 < d_plus (finite); `key_path` prefixes the names.

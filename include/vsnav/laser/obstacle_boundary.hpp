@@ -7,21 +7,24 @@
 #include <cstddef>
 #include <vector>
 
+#include "vsnav/geometry/circumnavigation.hpp"
 #include "vsnav/geometry/cubic_bspline.hpp"
 #include "vsnav/geometry/path_error.hpp"
 #include "vsnav/geometry/pose2.hpp"
 
 namespace vsnav::laser {
 
-/// The sense in which the robot goes round the obstacle: clockwise keeps the obstacle on the robot's right
-/// and runs along the boundary in the direction of increasing spline parameter (a scan's beam order).
-enum class Circumnavigation { clockwise, counter_clockwise };
+/// The sense in which the robot goes round the obstacle (geometry's, shared with the control module):
+/// clockwise keeps the obstacle on the robot's right and runs along the boundary in the direction of
+/// increasing spline parameter (a scan's beam order).
+using geometry::Circumnavigation;
 
 /// The two envelopes of THESIS §5, offset curves on the sensor's side of the boundary with round caps of the
-/// same radius around its end points, so that the robot can go round the ends of the visible part.
+/// same radius around its end points, so that the robot can go round the ends of the visible part. The
+/// defaults are the navigator's (geometry/circumnavigation.hpp).
 struct EnvelopeDistances {
-  double inner = 0.45;  //!< d₀ [m]: ξ₀, the path followed while going round; 0 < d₀ < d₊
-  double outer = 0.7;   //!< d₊ [m]: ξ₊, inside which the obstacle is dangerous (λ > 0)
+  double inner = geometry::kDefaultEnvelopeD0;     //!< d₀ [m]: ξ₀, the path followed while going round; 0 < d₀ < d₊
+  double outer = geometry::kDefaultEnvelopeDPlus;  //!< d₊ [m]: ξ₊, inside which the obstacle is dangerous (λ > 0)
 };
 
 /// Throws ConfigError (`laser.envelopes.inner` / `.outer`) unless 0 < inner < outer, both finite.
