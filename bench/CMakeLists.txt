@@ -18,9 +18,9 @@ target_link_libraries(vsnav_sim_bench PRIVATE vsnav::sim opencv_core opencv_imgp
 vsnav_warnings(vsnav_sim_bench)
 
 # The vision benchmarks reuse the tests' synthetic posters and planted matches (tests/support, tests/vision), and
-# measure the ESM tracker against its previous implementation, the tests' oracle (tests/vision), also on the
-# thesis experiment's frames (a mission flown by vsnav::experiments, scenarios/).
-add_executable(vsnav_vision_bench vision_bench.cpp "${PROJECT_SOURCE_DIR}/tests/vision/previous_esm_tracker.cpp")
+# measure the ESM tracker against the textbook ESM, the tests' oracle (tests/vision/reference_esm_tracker), also
+# on the thesis experiment's frames (a mission flown by vsnav::experiments, scenarios/).
+add_executable(vsnav_vision_bench vision_bench.cpp "${PROJECT_SOURCE_DIR}/tests/vision/reference_esm_tracker.cpp")
 target_include_directories(vsnav_vision_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 target_link_libraries(vsnav_vision_bench PRIVATE vsnav::vision vsnav::experiments opencv_video benchmark::benchmark)
 target_compile_definitions(vsnav_vision_bench PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")

@@ -1,7 +1,7 @@
 // Hot paths of the vision module, each beside a named baseline measured in the same run:
 //   ESM tracking of a poster under approach  vs  cv::findTransformECC (homography), same frames and guesses
-//   ESM (same approach; the thesis           vs  the ESM tracker before issue #7's speed work
-//   experiment's frames, one tracker step)       (tests/vision/previous_esm_tracker), same frames and guesses
+//   ESM (same approach; the thesis           vs  the textbook ESM (Benhimane & Malis 2004, one level,
+//   experiment's frames, one tracker step)       tests/vision/reference_esm_tracker), same frames and guesses
 //   2-point RANSAC at 85 % outliers          vs  cv::findHomography (RANSAC), same matches
 //   4-point RANSAC (ours) at 85 % outliers   (reference: what the 2-point model saves)
 //   ESM (same approach)                      vs  ViSP 3.5 vpTemplateTrackerSSDESM and
@@ -44,7 +44,7 @@
 #include "support/random.hpp"
 #include "vsnav/vision/synthetic_views.hpp"
 #include "vision/planted_matches.hpp"
-#include "vision/previous_esm_tracker.hpp"
+#include "vision/reference_esm_tracker.hpp"
 #include "vsnav/experiments/mission.hpp"
 #include "vsnav/sim/camera_renderer.hpp"
 #include "vsnav/sim/scenario.hpp"
@@ -159,8 +159,8 @@ void BM_EsmTrackFrame_Baseline_OpenCvFindTransformECC(benchmark::State& state) {
 }
 BENCHMARK(BM_EsmTrackFrame_Baseline_OpenCvFindTransformECC)->Unit(benchmark::kMillisecond);
 
-// ---- ESM against its implementation before issue #7's speed work (tests/vision/previous_esm_tracker), on the
-// approach above and on the thesis experiment's own frames.
+// ---- ESM against the textbook ESM (tests/vision/reference_esm_tracker: one level, no robust weights, the image
+// warped by OpenCV), on the approach above and on the thesis experiment's own frames.
 template <typename Tracker>
 void run_approach_benchmark(benchmark::State& state) {
   const ApproachSequence& seq = approach();
@@ -184,10 +184,10 @@ void run_approach_benchmark(benchmark::State& state) {
 
 void BM_EsmTrackApproach(benchmark::State& state) { run_approach_benchmark<EsmTracker>(state); }
 BENCHMARK(BM_EsmTrackApproach)->Unit(benchmark::kMillisecond);
-void BM_EsmTrackApproach_Baseline_PreviousEsm(benchmark::State& state) {
-  run_approach_benchmark<vsnav::testutil::PreviousEsmTracker>(state);
+void BM_EsmTrackApproach_Baseline_TextbookEsm(benchmark::State& state) {
+  run_approach_benchmark<vsnav::testutil::ReferenceEsmTracker>(state);
 }
-BENCHMARK(BM_EsmTrackApproach_Baseline_PreviousEsm)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EsmTrackApproach_Baseline_TextbookEsm)->Unit(benchmark::kMillisecond);
 
 // The thesis experiment (scenarios/thesis_experiment.yaml, seed 1) as `vsnav run` flies it: the true robot
 // poses of the mission, the camera's views from them re-rendered with the scenario's camera effects (noise,
@@ -271,10 +271,10 @@ void run_thesis_benchmark(benchmark::State& state) {
 
 void BM_EsmTrackThesisFrame(benchmark::State& state) { run_thesis_benchmark<EsmTracker>(state); }
 BENCHMARK(BM_EsmTrackThesisFrame)->Unit(benchmark::kMillisecond);
-void BM_EsmTrackThesisFrame_Baseline_PreviousEsm(benchmark::State& state) {
-  run_thesis_benchmark<vsnav::testutil::PreviousEsmTracker>(state);
+void BM_EsmTrackThesisFrame_Baseline_TextbookEsm(benchmark::State& state) {
+  run_thesis_benchmark<vsnav::testutil::ReferenceEsmTracker>(state);
 }
-BENCHMARK(BM_EsmTrackThesisFrame_Baseline_PreviousEsm)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EsmTrackThesisFrame_Baseline_TextbookEsm)->Unit(benchmark::kMillisecond);
 
 #ifdef VSNAV_HAVE_VISP
 // ---- ViSP's template trackers on the same frames, each frame started from the previous frame's truth (as

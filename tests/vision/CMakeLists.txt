@@ -3,7 +3,7 @@ vsnav_add_test_executable(vsnav_vision_tests
     homography_fit_test.cpp
     robust_homography_test.cpp
     esm_tracker_test.cpp
-    previous_esm_tracker.cpp
+    reference_esm_tracker.cpp
     feature_extractor_test.cpp
     brief_test.cpp
     surf_test.cpp

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "support/random.hpp"
-#include "vision/previous_esm_tracker.hpp"
+#include "vision/reference_esm_tracker.hpp"
 #include "vsnav/vision/synthetic_views.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/homography.hpp"
@@ -129,17 +129,16 @@ TEST_F(EsmTrackerTest, TracksANoisyApproachToATenthOfAPixelAtP95) {
   EXPECT_LE(p95, 0.1);  // the issue's target for σ = 2 grey levels
 }
 
-// The tracker before issue #7's speed work is the oracle: on the same noisy approach, from the same guesses,
-// the optimised one converges in fewer iterations, under the issue's 0.1 px, and within twice the previous
-// worst-frame error: matching the template's scale meets a half-size poster with a quarter of the samples
-// (noise-limited error × √4 at most; 0.056 px against 0.035 px here).
-TEST_F(EsmTrackerTest, IsAsAccurateAsThePreviousTrackerInFewerIterations) {
+// The textbook ESM (tests/vision/reference_esm_tracker: one level, every sample, plain least squares) is the
+// oracle: on the same noisy approach, from the same guesses, the optimised tracker stays under the issue's
+// 0.1 px and within twice the textbook's worst-frame error: matching the template's scale meets a half-size
+// poster with a quarter of the samples (noise-limited error × √4 at most). Iterations are not compared: the
+// textbook's are on one level (72 over these 13 frames), ours are counted over every pyramid level (158).
+TEST_F(EsmTrackerTest, IsAsAccurateAsTheTextbookEsm) {
   EsmTracker tracker(reference_, ref_corners_);
-  testutil::PreviousEsmTracker previous(reference_, ref_corners_);
+  const testutil::ReferenceEsmTracker textbook(reference_, ref_corners_);
   double worst = 0.0;
-  double worst_previous = 0.0;
-  int iterations = 0;
-  int iterations_previous = 0;
+  double worst_textbook = 0.0;
   Eigen::Matrix3d last_truth = view_change(0.45, 0.05, 1e-4, 0.0, -30.0, 10.0);
   for (int frame = 0; frame <= 12; ++frame) {
     const double progress = frame / 12.0;
@@ -147,18 +146,15 @@ TEST_F(EsmTrackerTest, IsAsAccurateAsThePreviousTrackerInFewerIterations) {
                                               -30.0 * (1 - progress), 10.0);
     const cv::Mat current = view(truth, 2.0, static_cast<std::uint64_t>(frame) + 40);
     const EsmResult ours = tracker.track(current, last_truth);
-    const EsmResult theirs = previous.track(current, last_truth);
+    const EsmResult reference = textbook.track(current, last_truth);
     ASSERT_EQ(ours.status, TrackStatus::tracked) << "frame " << frame;
-    ASSERT_EQ(theirs.status, TrackStatus::tracked) << "frame " << frame;
+    ASSERT_EQ(reference.status, TrackStatus::tracked) << "frame " << frame;
     worst = std::max(worst, corner_error(ours.cur_H_ref, truth));
-    worst_previous = std::max(worst_previous, corner_error(theirs.cur_H_ref, truth));
-    iterations += ours.iterations;
-    iterations_previous += theirs.iterations;
+    worst_textbook = std::max(worst_textbook, corner_error(reference.cur_H_ref, truth));
     last_truth = truth;
   }
-  EXPECT_LE(worst, 2.0 * worst_previous);
+  EXPECT_LE(worst, 2.0 * worst_textbook);
   EXPECT_LT(worst, 0.1);
-  EXPECT_LT(iterations, 0.8 * iterations_previous);
 }
 
 TEST_F(EsmTrackerTest, APosterSeenAtHalfItsReferenceSizeMeetsTheHalfResolutionTemplate) {
