@@ -17,7 +17,9 @@ namespace vsnav::sim {
 
 /// What the laser sees and how well.
 struct LaserConfig {
-  double fov = 4.18879020478639;   //!< [rad] field of view centred on the sensor's x axis (240°), (0, 2π]
+  /// [rad] field of view centred on the sensor's x axis (240°), (0, 2π]: deg_to_rad(240) to the last bit, what a
+  /// scenario file's `fov_deg: 240` reads as (a literal: ROS's C++17 adapter includes this header)
+  double fov = 4.1887902047863905;
   int beams = 682;                 //!< [1] number of beams, ≥ 2
   double range_min = 0.02;         //!< [m] closer returns are reported as −inf (REP-117), ≥ 0
   double range_max = 5.0;          //!< [m] no return beyond this range (+inf, REP-117), > range_min
