@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -123,7 +124,10 @@ void expect_same_run(const RecordedRun& a, const RecordedRun& b) {
 class RandomRunReproduction : public ::testing::Test {
  protected:
   void SetUp() override {
-    directory_ = std::filesystem::temp_directory_path() / "vsnav_random_run_reproduction_test";
+    // One folder per test and process: ctest -j runs this suite's tests side by side.
+    const std::string test_name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    directory_ = std::filesystem::temp_directory_path() /
+                 ("vsnav_random_run_reproduction_" + test_name + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(directory_);
     std::filesystem::create_directories(directory_);
   }
