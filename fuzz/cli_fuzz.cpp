@@ -2,6 +2,11 @@
 // on arbitrary arguments, NUL-separated in the input. Parsing either selects a command or throws CLI11's
 // ParseError (which main turns into exit 2 with a message); the selected action is not run: running
 // missions is the other harnesses' and the CLI tests' business.
+//
+// The application is built once per process (building its eight subcommands was most of an input's time) and
+// parsed again for every input: CLI11 supports parsing more than once (App::clear forgets every result, and
+// parse clears a parsed app itself), and what parsing decides depends only on the arguments (the validators
+// and option counts; the values bound to the commands' option structs are written, never read, while parsing).
 
 #include <CLI/CLI.hpp>
 #include <string>
@@ -22,9 +27,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (auto& argument : arguments) {
     argv.push_back(argument.data());
   }
-  CLI::App app{vsnav::cli::kAppDescription, "vsnav"};
-  vsnav::cli::Dispatch dispatch;
-  vsnav::cli::configure_app(app, dispatch);
+  static CLI::App app{vsnav::cli::kAppDescription, "vsnav"};
+  static vsnav::cli::Dispatch dispatch;
+  static const bool configured = (vsnav::cli::configure_app(app, dispatch), true);
+  (void)configured;
+  app.clear();
+  dispatch.action = nullptr;
   try {
     app.parse(static_cast<int>(argv.size()), argv.data());
   } catch (const CLI::ParseError&) {

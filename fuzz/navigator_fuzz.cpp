@@ -1,5 +1,5 @@
 // Navigator::step (navigation/navigator.hpp) fed arbitrary sequences of SensorFrames: stamps that jump,
-// stand still or go backwards, NaN and ±inf everywhere, scans with no beams, a million beams or absurd
+// stand still or go backwards, NaN and ±inf everywhere, scans with no beams, 10⁵ beams or absurd
 // headers, images of odd sizes, depths and channel counts (or the reference view itself, so that the
 // tracker and ESM run), odometry that jumps. Each step returns a TickReport whose command is finite, or
 // throws the InputError the header documents; anything else is a crash.
@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <opencv2/core.hpp>
 
@@ -38,15 +39,20 @@ const MissionTarget& target() {
   return instance;
 }
 
-// The default configuration, or one with a lighter detector (two reference scales, no far-range search):
-// building the navigator's reference model is most of an input's time, and the lighter one runs 4× as many.
-vsnav::navigation::NavigatorConfig config(bool default_detector) {
-  vsnav::navigation::NavigatorConfig config;
-  if (!default_detector) {
+// The default configuration, or one with a lighter detector (two reference scales, no far-range search). Each
+// is built once per process and restarted for every input (Navigator::restart: a new mission that behaves as a
+// newly built navigator, keeping the reference model, whose construction was most of an input's time).
+vsnav::navigation::Navigator& navigator(bool default_detector) {
+  static vsnav::navigation::Navigator with_default_detector(vsnav::navigation::NavigatorConfig{}, target());
+  static vsnav::navigation::Navigator with_light_detector = [] {
+    vsnav::navigation::NavigatorConfig config;
     config.tracker.detector.reference_scales = {1.0, 0.5};
     config.tracker.detector.far_search.enabled = false;
-  }
-  return config;
+    return vsnav::navigation::Navigator(config, target());
+  }();
+  auto& chosen = default_detector ? with_default_detector : with_light_detector;
+  chosen.restart();
+  return chosen;
 }
 
 // A number a sensor driver might send: mostly ordinary, often one of the values that break arithmetic.
@@ -83,9 +89,16 @@ cv::Mat any_image(FuzzedDataProvider& input) {
       const int cols = input.ConsumeBool() ? 160 : input.ConsumeIntegralInRange<int>(0, 300);
       cv::Mat image(rows, cols, types[input.ConsumeIntegralInRange<std::size_t>(0, types.size() - 1)]);
       const auto bytes = input.ConsumeBytes<std::uint8_t>(input.ConsumeIntegralInRange<std::size_t>(0, 4096));
+      // The pixels are the bytes repeated, copied in doubling blocks: a byte loop here (instrumented, like all of
+      // the harness) cost more than the navigator's tick.
       const std::size_t total = image.total() * image.elemSize();
-      for (std::size_t i = 0; i < total; ++i) {
-        image.data[i] = bytes.empty() ? 0 : bytes[i % bytes.size()];
+      if (bytes.empty()) {
+        image.setTo(cv::Scalar::all(0));
+      } else if (total > 0) {
+        std::memcpy(image.data, bytes.data(), std::min(total, bytes.size()));
+        for (std::size_t filled = bytes.size(); filled < total; filled *= 2) {
+          std::memcpy(image.data + filled, image.data, std::min(filled, total - filled));
+        }
       }
       return image;
     }
@@ -108,8 +121,9 @@ vsnav::laser::LaserScan any_scan(FuzzedDataProvider& input, double stamp) {
     case 1:
       beams = input.ConsumeIntegralInRange<std::size_t>(1, 2000);
       break;
-    case 2:
-      beams = input.ConsumeBool() ? 1'000'000 : 682;
+    case 2:  // huge: 50× a real scanner's, enough for anything quadratic in the beams to hang (10¹⁰ steps); 10⁶
+             // beams would add nothing but 8 MB of page faults per scan, which were most of an input's time
+      beams = input.ConsumeBool() ? 100'000 : 682;
       break;
     default:
       break;
@@ -126,7 +140,7 @@ vsnav::laser::LaserScan any_scan(FuzzedDataProvider& input, double stamp) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider input(data, size);
-  vsnav::navigation::Navigator navigator(config(input.ConsumeBool()), target());
+  vsnav::navigation::Navigator& navigator = ::navigator(input.ConsumeBool());
   double stamp = 0.0;
   vsnav::geometry::Pose2 odom_T_robot;
   for (int tick = 0; tick < 24 && input.remaining_bytes() > 0; ++tick) {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "vsnav/control/goal_reaching.hpp"
@@ -100,9 +101,14 @@ std::string_view to_string(MissionState state) {
 
 struct Navigator::Impl {
   Impl(const NavigatorConfig& config, const MissionTarget& target)
+      : Impl(config, target,
+             vision::LandmarkTracker(target.reference_image, target.reference_corners, config.tracker,
+                                     vision::PlanarCamera{target.camera.K(), 0.0})) {}
+
+  // Everything of a new mission around a tracker built before (restart: its reference model is kept).
+  Impl(const NavigatorConfig& config, const MissionTarget& target, vision::LandmarkTracker&& landmark_tracker)
       : motion(make_motion_estimator(config.motion, config.stereo, target)),
-        tracker(target.reference_image, target.reference_corners, config.tracker,
-                vision::PlanarCamera{target.camera.K(), 0.0}),
+        tracker(std::move(landmark_tracker)),
         obstacles(config.laser, target.robot_T_laser),
         law(uses_spherical_task(config.servo)
                 ? nullptr
@@ -161,6 +167,17 @@ Navigator::Navigator(const NavigatorConfig& config, const MissionTarget& target)
       impl_(std::make_unique<Impl>(config_, target_)) {}
 
 Navigator::~Navigator() = default;
+
+void Navigator::restart() {
+  // The tracker is the one part whose construction costs (the detector's multi-scale reference features, the
+  // ESM templates); every other part is rebuilt as the constructor builds it, so that nothing of the last
+  // mission (stamps, obstacles, the target's memory, the behaviour, an avoidance) survives.
+  vision::LandmarkTracker tracker = std::move(impl_->tracker);
+  tracker.reset();
+  behavior_ = BehaviorMachine(config_.behavior);
+  memory_ = TargetMemory(target_, config_.memory);
+  impl_ = std::make_unique<Impl>(config_, target_, std::move(tracker));
+}
 
 MissionState Navigator::state() const {
   switch (behavior_.behavior()) {

@@ -3,8 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
+#include <string>
+#include <vector>
 
 #include "navigation_scene.hpp"
 #include "vsnav/error.hpp"
@@ -138,6 +142,96 @@ TEST(Navigator, RefusesStampsThatDoNotAdvanceAndImagesThatAreNotGrey) {
   SensorFrame colour = blank_frame(2.0, true);
   colour.image = cv::Mat(480, 640, CV_8UC3, cv::Scalar(1, 2, 3));
   EXPECT_THROW(navigator.step(colour), vsnav::InputError);
+}
+
+// A mission of `ticks` frames from `start` [s]: the reference view shrunk to 0.6 (the goal farther ahead: the goal
+// task drives forward) and shifted a pixel more each tick, a blank image every fourth tick (the target lost and
+// estimated), a box 0.8 m ahead in the scans from the fifth tick (avoidance), odometry creeping forward.
+std::vector<SensorFrame> eventful_mission(double start, int ticks) {
+  const cv::Mat& reference = scene::textured_target().reference_image;
+  cv::Mat far_view;
+  cv::resize(reference, far_view, cv::Size(), 0.6, 0.6, cv::INTER_AREA);
+  std::vector<SensorFrame> frames;
+  for (int k = 0; k < ticks; ++k) {
+    const double stamp = start + k / 15.0;
+    SensorFrame frame = blank_frame(stamp, true);
+    frame.odom->odom_T_robot = {0.02 * k, 0.0, 0.0};
+    frame.odom->linear = 0.3;
+    if (k % 4 != 3) {
+      cv::Mat view(reference.size(), CV_8UC1, cv::Scalar(128));
+      far_view.copyTo(view(cv::Rect((reference.cols - far_view.cols) / 2 + k, (reference.rows - far_view.rows) / 2,
+                                    far_view.cols, far_view.rows)));
+      frame.image = view;
+    }
+    if (k >= 4) {
+      const auto& scan = *frame.scan;
+      auto& ranges = frame.scan->ranges;
+      for (std::size_t beam = 0; beam < ranges.size(); ++beam) {
+        const double angle = scan.angle_min + static_cast<double>(beam) * scan.angle_increment;
+        if (std::abs(angle) < 0.3) {
+          ranges[beam] = 0.8 / std::cos(angle);
+        }
+      }
+    }
+    frames.push_back(std::move(frame));
+  }
+  return frames;
+}
+
+void expect_same_reports(const TickReport& expected, const TickReport& actual, int tick) {
+  SCOPED_TRACE("tick " + std::to_string(tick));
+  EXPECT_EQ(actual.command.linear, expected.command.linear);
+  EXPECT_EQ(actual.command.angular, expected.command.angular);
+  EXPECT_EQ(actual.behavior, expected.behavior);
+  EXPECT_EQ(actual.lambda, expected.lambda);
+  EXPECT_EQ(actual.target, expected.target);
+  EXPECT_EQ(actual.visual_error, expected.visual_error);
+  EXPECT_EQ(actual.detector_ran, expected.detector_ran);
+  EXPECT_EQ(actual.laser_stale, expected.laser_stale);
+  EXPECT_EQ(actual.obstacle_boundaries.size(), expected.obstacle_boundaries.size());
+  EXPECT_EQ(actual.goal_T_robot.has_value(), expected.goal_T_robot.has_value());
+  if (actual.goal_T_robot && expected.goal_T_robot) {
+    EXPECT_EQ(actual.goal_T_robot->x, expected.goal_T_robot->x);
+    EXPECT_EQ(actual.goal_T_robot->theta, expected.goal_T_robot->theta);
+  }
+  EXPECT_EQ(actual.plane_distance, expected.plane_distance);
+}
+
+TEST(Navigator, ARestartedNavigatorReportsWhatANewOneReports) {
+  const std::vector<SensorFrame> second = eventful_mission(0.0, 24);
+  Navigator fresh(NavigatorConfig{}, scene::textured_target());
+  std::vector<TickReport> expected;
+  for (const SensorFrame& frame : second) {
+    expected.push_back(fresh.step(frame));
+  }
+  // What the test is about happened: tracking, an estimated target, an avoidance.
+  const auto saw = [&](auto predicate) { return std::any_of(expected.begin(), expected.end(), predicate); };
+  EXPECT_TRUE(saw([](const TickReport& r) { return r.target == vsnav::navigation::TargetState::visible; }));
+  EXPECT_TRUE(saw([](const TickReport& r) { return r.target == vsnav::navigation::TargetState::estimated; }));
+  EXPECT_TRUE(saw([](const TickReport& r) { return r.behavior == Behavior::avoid; }));
+
+  // The same navigator after a first mission that ended later than the second one starts (stamps from 0 again).
+  Navigator restarted(NavigatorConfig{}, scene::textured_target());
+  for (const SensorFrame& frame : eventful_mission(10.0, 30)) {
+    restarted.step(frame);
+  }
+  restarted.restart();
+  for (std::size_t k = 0; k < second.size(); ++k) {
+    expect_same_reports(expected[k], restarted.step(second[k]), static_cast<int>(k));
+  }
+}
+
+TEST(Navigator, RunsAgainAfterRestartingAMissionThatFailed) {
+  NavigatorConfig config;
+  config.behavior.search_timeout = 0.5;
+  Navigator navigator(config, scene::textured_target());
+  for (int k = 0; k < 20 && !navigator.finished(); ++k) {
+    navigator.step(blank_frame(k / 15.0, true));
+  }
+  ASSERT_EQ(navigator.state(), vsnav::navigation::MissionState::failed);
+  navigator.restart();
+  EXPECT_EQ(navigator.state(), vsnav::navigation::MissionState::running);
+  EXPECT_EQ(navigator.step(blank_frame(0.0, true)).behavior, Behavior::recognize);
 }
 
 TEST(Navigator, RefusesAnInvalidConfiguration) {

@@ -58,6 +58,12 @@ class Navigator {
   /// normal event reported in the TickReport. After the mission finished, returns a zero command.
   TickReport step(const SensorFrame& frame);
 
+  /// Starts a new mission with the same configuration and target: the navigator behaves from here on exactly
+  /// as a newly constructed one (the same reports for the same frames, any stamp accepted as the first), but
+  /// keeps the reference model its construction spent its time on (the detector's features, the ESM
+  /// templates). After a mission that reached its goal or failed, or a reset of the robot's odometry.
+  void restart();
+
   bool finished() const { return state() != MissionState::running; }
   MissionState state() const;
   const std::string& failure_reason() const { return behavior_.failure_reason(); }
