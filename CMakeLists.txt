@@ -37,7 +37,8 @@ if(VSNAV_BUILD_FUZZERS)
     message(FATAL_ERROR "VSNAV_BUILD_FUZZERS needs clang (libFuzzer); use the fuzz preset")
   endif()
   # Coverage feedback for libFuzzer in every vsnav object; the harnesses link libFuzzer's main (fuzz/).
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_compile_options(-fsanitize=fuzzer-no-link
+                      "-fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/fuzz/coverage_ignorelist.txt")
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -65,7 +66,9 @@ if(VSNAV_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-if(VSNAV_BUILD_FUZZERS)
+# The fuzz harnesses: libFuzzer executables in the fuzz preset; elsewhere, with the tests, each replays its seed
+# corpus as a ctest (fuzz/CMakeLists.txt).
+if(VSNAV_BUILD_FUZZERS OR VSNAV_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()
 

@@ -3,12 +3,15 @@
 // ParseError (which main turns into exit 2 with a message); the selected action is not run: running
 // missions is the other harnesses' and the CLI tests' business.
 //
-// The application is built once per process (building its eight subcommands was most of an input's time) and
+// The application is built once per 10 000 inputs (building its eight subcommands was most of an input's time) and
 // parsed again for every input: CLI11 supports parsing more than once (App::clear forgets every result, and
 // parse clears a parsed app itself), and what parsing decides depends only on the arguments (the validators
 // and option counts; the values bound to the commands' option structs are written, never read, while parsing).
+// The rebuild bounds one thing clear() keeps: CLI11 2.1's record of the parse order (App::parse_order, which
+// nothing reads) grows by every option parsed.
 
 #include <CLI/CLI.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,12 +30,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (auto& argument : arguments) {
     argv.push_back(argument.data());
   }
-  static CLI::App app{vsnav::cli::kAppDescription, "vsnav"};
-  static vsnav::cli::Dispatch dispatch;
-  static const bool configured = (vsnav::cli::configure_app(app, dispatch), true);
-  (void)configured;
+  struct Parser {
+    CLI::App app{vsnav::cli::kAppDescription, "vsnav"};
+    vsnav::cli::Dispatch dispatch;
+    Parser() { vsnav::cli::configure_app(app, dispatch); }
+  };
+  static std::unique_ptr<Parser> parser;
+  static int parses = 0;
+  if (parses++ % 10'000 == 0) {
+    parser = std::make_unique<Parser>();
+  }
+  CLI::App& app = parser->app;
   app.clear();
-  dispatch.action = nullptr;
+  parser->dispatch.action = nullptr;
   try {
     app.parse(static_cast<int>(argv.size()), argv.data());
   } catch (const CLI::ParseError&) {

@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
 # CI's reliability stage (issue #10 items 1 and 4; docs/reliability.md, "Fuzzing" and "Sanitizers and
-# determinism"), run by scripts/test.sh after the plain build and suite:
-#   1. the `asan` preset (gcc, AddressSanitizer + UndefinedBehaviorSanitizer, warnings as errors): the library,
-#      the vsnav binary and the test executables of ASAN_TESTS below, and their tests;
-#   2. the `fuzz` preset (clang, ASan + UBSan): every harness of fuzz/ for VSNAV_FUZZ_SECONDS (default 60)
-#      from the seed corpus in fuzz/corpus.
-# VSNAV_FUZZ_SECONDS=0 skips the fuzzing.
+# determinism"), run by scripts/test.sh after the plain build and suite. One sanitized tree, the `fuzz` preset
+# (clang 14, AddressSanitizer + UndefinedBehaviorSanitizer; the library also carries libFuzzer's coverage
+# instrumentation, -fsanitize=fuzzer-no-link), serves both parts:
+#   1. the asan suite: the library, the vsnav binary and the test executables of asan_tests below, and their tests;
+#   2. every harness of fuzz/ for VSNAV_FUZZ_SECONDS seconds (default 60) from the seed corpus in fuzz/corpus.
+# VSNAV_FUZZ_SECONDS=0 skips the fuzzing. The gcc `asan` preset stays for local runs (VSNAV_PRESET=asan
+# scripts/test.sh); gcc's warnings as errors are checked by the plain ci build. Each stage prints its time.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 fuzz_seconds=${VSNAV_FUZZ_SECONDS:-60}
+if ! [[ "$fuzz_seconds" =~ ^[0-9]+$ ]]; then
+  echo "sanitize-and-fuzz.sh: VSNAV_FUZZ_SECONDS must be a whole number of seconds (got '$fuzz_seconds')" >&2
+  exit 2
+fi
 
 # The suite under ASan + UBSan: the unit tests of every module, the batch and mission-setup / recorder tests,
 # the determinism test, and the command-line tests of the scan files and `vsnav world` (~130 s of the Release
@@ -23,20 +28,35 @@ asan_tests=(
   vsnav_batch_tests vsnav_mission_run_tests vsnav_determinism_tests
   vsnav_laser_cli_tests vsnav_world_cli_tests
 )
+harnesses=()
+while IFS= read -r harness; do
+  harnesses+=("${harness}_fuzz")
+done < <("$root/scripts/fuzz.sh" --list)
 
-echo "== asan: build (library, vsnav, ${#asan_tests[@]} test executables)"
-# Without the ROS adapter: none of these tests uses it, and it would add its C++17 units to the build.
-cmake --preset asan -DVSNAV_ROS=OFF
-cmake --build --preset asan --target vsnav_cli "${asan_tests[@]}"
-echo "== asan: tests"
+stage_start=$SECONDS
+# elapsed LABEL: the time since the last call (or the start), and the total so far.
+elapsed() {
+  echo "== $1 took $((SECONDS - stage_start)) s (reliability stage so far: $SECONDS s)"
+  stage_start=$SECONDS
+}
+
+echo "== sanitized tree (fuzz preset): build the library, vsnav, ${#asan_tests[@]} test executables, ${#harnesses[@]} harnesses"
+cmake --preset fuzz
+targets=(vsnav_cli "${asan_tests[@]}")
+if [ "$fuzz_seconds" -gt 0 ]; then
+  targets+=("${harnesses[@]}")
+fi
+cmake --build --preset fuzz --target "${targets[@]}"
+elapsed "build"
+
+echo "== asan suite"
 # Executables not in the list show up as <name>_NOT_BUILT entries (gtest_discover_tests' PRE_TEST mode).
-ctest --preset asan -E '_NOT_BUILT$'
-echo "== asan: built and tested in $SECONDS s"
+ctest --preset fuzz -E '_NOT_BUILT$'
+elapsed "asan suite"
 
 if [ "$fuzz_seconds" -gt 0 ]; then
   echo "== fuzz: every harness for $fuzz_seconds s"
-  cmake --preset fuzz
-  cmake --build --preset fuzz
-  "$root/scripts/fuzz.sh" all "$fuzz_seconds"
+  VSNAV_FUZZ_BUILD=0 "$root/scripts/fuzz.sh" all "$fuzz_seconds"
+  elapsed "fuzzing"
 fi
 echo "== reliability stage: $SECONDS s"

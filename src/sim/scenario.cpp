@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -59,6 +60,34 @@ SensorMount read_mount(const Field& field, const SensorMount& fallback) {
           number_or(field, "z", fallback.z, {0.0, 10.0, true, false, "m"})};
 }
 
+// The SEED of a `procedural:SEED` image spec, nothing for any other spec (an image file); ConfigError at
+// `key_path` for a procedural spec whose SEED is not a whole number ≥ 0.
+std::optional<std::uint64_t> procedural_seed(const std::string& image, const std::string& key_path) {
+  constexpr std::string_view kProcedural = "procedural:";
+  if (image.rfind(kProcedural, 0) != 0) {
+    return std::nullopt;
+  }
+  const std::string seed_text = image.substr(kProcedural.size());
+  std::uint64_t seed = 0;
+  std::size_t used = 0;
+  try {
+    seed = std::stoull(seed_text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (seed_text.empty() || used != seed_text.size()) {
+    throw ConfigError(key_path, "expected procedural:SEED with a whole number SEED ≥ 0, got '" + image + "'");
+  }
+  return seed;
+}
+
+// The procedural texture of a poster of `width` × `height` [m]: about 1 px per mm, at most 1024 px on a side.
+cv::Mat procedural_texture(std::uint64_t seed, double width, double height) {
+  const double pixels_per_metre = std::min(1000.0, 1024.0 / std::max(width, height));
+  return make_procedural_poster(seed, std::max(16, static_cast<int>(std::lround(width * pixels_per_metre))),
+                                std::max(16, static_cast<int>(std::lround(height * pixels_per_metre))));
+}
+
 Poster read_poster(const Field& field, const std::filesystem::path& base_directory) {
   field.expect_map({"id", "image", "size", "center", "facing_deg"});
   Poster poster;
@@ -76,8 +105,12 @@ Poster read_poster(const Field& field, const std::filesystem::path& base_directo
   poster.facing = geometry::wrap_angle(geometry::deg_to_rad(field.get("facing_deg").number(kAnyAngle)));
   const auto image = field.find("image");
   poster.image = image ? image->text() : "procedural:0";
-  poster.texture = load_poster_texture(poster.image, poster.width, poster.height, base_directory,
-                                       image ? image->path() : field.path() + ".image");
+  const std::string image_path = image ? image->path() : field.path() + ".image";
+  // A procedural texture is generated where the scene is shaded (poster_texture); its spec is checked here. An
+  // image file is read now, so that a missing one is an error of the scenario.
+  if (!procedural_seed(poster.image, image_path)) {
+    poster.texture = load_poster_texture(poster.image, poster.width, poster.height, base_directory, image_path);
+  }
   return poster;
 }
 
@@ -308,22 +341,8 @@ void check_poster_on_wall(const World& world, const Poster& poster, const std::s
 
 cv::Mat load_poster_texture(const std::string& image, double width, double height,
                             const std::filesystem::path& base_directory, const std::string& key_path) {
-  constexpr std::string_view kProcedural = "procedural:";
-  if (image.rfind(kProcedural, 0) == 0) {
-    const std::string seed_text = image.substr(kProcedural.size());
-    std::uint64_t seed = 0;
-    std::size_t used = 0;
-    try {
-      seed = std::stoull(seed_text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (seed_text.empty() || used != seed_text.size()) {
-      throw ConfigError(key_path, "expected procedural:SEED with a whole number SEED ≥ 0, got '" + image + "'");
-    }
-    const double pixels_per_metre = std::min(1000.0, 1024.0 / std::max(width, height));
-    return make_procedural_poster(seed, std::max(16, static_cast<int>(std::lround(width * pixels_per_metre))),
-                                  std::max(16, static_cast<int>(std::lround(height * pixels_per_metre))));
+  if (const auto seed = procedural_seed(image, key_path)) {
+    return procedural_texture(*seed, width, height);
   }
   const std::filesystem::path file = std::filesystem::path(image).is_absolute() ? std::filesystem::path(image)
                                                                                 : base_directory / image;
@@ -333,6 +352,18 @@ cv::Mat load_poster_texture(const std::string& image, double width, double heigh
                                     "' (give a PNG/JPEG path relative to the scenario file, or procedural:SEED)");
   }
   return texture;
+}
+
+cv::Mat poster_texture(const Poster& poster) {
+  if (!poster.texture.empty()) {
+    return poster.texture;
+  }
+  const std::string key_path = "poster '" + poster.id + "'.image";
+  const auto seed = procedural_seed(poster.image, key_path);
+  if (!seed) {
+    throw ConfigError(key_path, "has no texture, and '" + poster.image + "' is not procedural:SEED");
+  }
+  return procedural_texture(*seed, poster.width, poster.height);
 }
 
 Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::path& base_directory,

@@ -10,6 +10,7 @@
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/pose2.hpp"
 #include "vsnav/sim/procedural_texture.hpp"
+#include "vsnav/sim/scenario.hpp"
 
 namespace vsnav::sim {
 
@@ -97,7 +98,8 @@ SceneShading::SceneShading(const World& world, const SceneAppearance& appearance
                                  kFloorAmplitude * contrast);
 
   for (const Poster& poster : world.posters) {
-    if (poster.texture.type() != CV_8UC1 || poster.texture.cols < 2 || poster.texture.rows < 2) {
+    const cv::Mat texture = poster_texture(poster);  // generated here for a procedural:SEED poster
+    if (texture.type() != CV_8UC1 || texture.cols < 2 || texture.rows < 2) {
       throw InputError("camera renderer: poster '" + poster.id + "' needs an 8-bit grey texture of at least 2 x 2 px");
     }
     const auto corners = poster.corners();
@@ -108,7 +110,7 @@ SceneShading::SceneShading(const World& world, const SceneAppearance& appearance
     surface.bottom = corners[3].z();
     surface.top = corners[0].z();
     cv::Mat base;
-    poster.texture.convertTo(base, CV_32F);
+    texture.convertTo(base, CV_32F);
     surface.mip.push_back(base);
     // Each level by area averaging from the base: its texels tile the poster exactly (also for odd sizes, where
     // a pyramid of halvings would shift), so texture coordinates mean the same point on every level.

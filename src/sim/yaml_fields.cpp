@@ -58,7 +58,12 @@ void Field::expect_map(std::initializer_list<std::string_view> allowed) const {
     throw ConfigError(path_, "expected a map of keys, got " + kind_of(node_));
   }
   for (const auto& entry : node_) {
-    const std::string key = entry.first.as<std::string>();
+    // A key YAML allows but no scenario has: empty (`: 1`, `~: 1`, an anchor alone), a list or a map. yaml-cpp
+    // would throw its own exception converting it (found by the scenario fuzz harness).
+    if (!entry.first.IsScalar()) {
+      throw ConfigError(path_.empty() ? "(file)" : path_, "keys must be names, got " + kind_of(entry.first) + " as a key");
+    }
+    const std::string key = entry.first.Scalar();
     bool known = false;
     for (std::string_view name : allowed) {
       known = known || key == name;

@@ -77,9 +77,14 @@ TEST(Scenario, ReadsEveryKeyOfTheIssueExampleInSiUnits) {
   EXPECT_EQ(poster.width, 0.558);
   EXPECT_EQ(poster.height, 0.735);
   EXPECT_NEAR(std::abs(poster.facing), vsnav::geometry::pi, 1e-12);
-  EXPECT_EQ(poster.texture.type(), CV_8UC1);
-  EXPECT_EQ(poster.texture.cols, 558);
-  EXPECT_EQ(poster.texture.rows, 735);
+  // A procedural texture is generated when a scene is shaded, not when the scenario is read.
+  EXPECT_TRUE(poster.texture.empty());
+  const cv::Mat texture = vsnav::sim::poster_texture(poster);
+  EXPECT_EQ(texture.type(), CV_8UC1);
+  EXPECT_EQ(texture.cols, 558);
+  EXPECT_EQ(texture.rows, 735);
+  EXPECT_EQ(cv::norm(texture, vsnav::sim::load_poster_texture(poster.image, 0.558, 0.735, ".", "image"), cv::NORM_INF),
+            0.0);
   ASSERT_EQ(scenario.world.obstacles.size(), 2u);
   const auto& box = std::get<vsnav::sim::BoxObstacle>(scenario.world.obstacles[0]);
   EXPECT_EQ(box.size, Eigen::Vector2d(0.6, 1.0));
@@ -122,6 +127,17 @@ TEST(Scenario, UnknownKeysAreErrorsNamingTheirPath) {
   expect_config_error(replaced(kExample, "yaw_deg: 0,", "yaw: 0,"), "world.obstacles[0].box.yaw", "yaw_deg");
   expect_config_error(replaced(kExample, "stereo: {baseline: 0.12}", "stereo: {base: 0.12}"),
                       "sensors.stereo.base", "unknown key");
+}
+
+TEST(Scenario, KeysThatAreNotNamesAreErrorsNamingTheMap) {
+  // Found by the scenario fuzz harness: `{&center: [4.5, 0.1]}` anchors the list (an anchor's name may hold a
+  // colon) and makes it the key, and converting that key made yaml-cpp throw its own exception.
+  expect_config_error(replaced(kExample, "box: {center: [4.5, 0.1]", "box: {&center: [4.5, 0.1]"),
+                      "world.obstacles[0].box", "keys must be names, got a list as a key");
+  expect_config_error(replaced(kExample, "radius: 0.25\n", "radius: 0.25\n  ~: 2\n"), "robot", "got nothing");
+  expect_config_error(replaced(kExample, "radius: 0.25\n", "radius: 0.25\n  [a, b]: 2\n"), "robot", "got a list");
+  expect_config_error(replaced(kExample, "radius: 0.25\n", "radius: 0.25\n  {a: 1}: 2\n"), "robot", "got a map");
+  expect_config_error("? [a]\n: 1\n", "(file)", "keys must be names");
 }
 
 TEST(Scenario, WrongTypesAndRangesNameTheKey) {
@@ -205,7 +221,9 @@ TEST(ScenarioToYaml, ReadsBackIntoTheSameScenario) {
     EXPECT_NEAR((copy.world.walls[0][i] - original.world.walls[0][i]).norm(), 0.0, 1e-12);
   }
   EXPECT_EQ(copy.world.posters[0].image, "procedural:7");
-  EXPECT_EQ(cv::norm(copy.world.posters[0].texture, original.world.posters[0].texture, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(vsnav::sim::poster_texture(copy.world.posters[0]),
+                     vsnav::sim::poster_texture(original.world.posters[0]), cv::NORM_INF),
+            0.0);
   EXPECT_NEAR(copy.world.posters[0].facing, original.world.posters[0].facing, 1e-12);
   const auto& box = std::get<vsnav::sim::BoxObstacle>(copy.world.obstacles[0]);
   EXPECT_NEAR((box.center - std::get<vsnav::sim::BoxObstacle>(original.world.obstacles[0]).center).norm(), 0.0, 1e-12);

@@ -88,4 +88,8 @@ void save_scenario(const Scenario& scenario, const std::filesystem::path& file);
 cv::Mat load_poster_texture(const std::string& image, double width, double height,
                             const std::filesystem::path& base_directory, const std::string& key_path);
 
+/// `poster.texture` when it has one, else the texture its `procedural:SEED` image generates (as
+/// load_poster_texture does). Throws ConfigError when it has neither.
+cv::Mat poster_texture(const Poster& poster);
+
 }  // namespace vsnav::sim

@@ -25,7 +25,10 @@ struct WallSegment {
 struct Poster {
   std::string id;                                   //!< name the mission refers to
   std::string image = "procedural:0";               //!< where the texture came from (file path or procedural:SEED)
-  cv::Mat texture;                                  //!< 8-bit grey texture, CV_8UC1, not empty
+  /// 8-bit grey texture, CV_8UC1; empty for a `procedural:SEED` poster read from a scenario, whose texture is
+  /// generated where a scene is shaded (poster_texture in scenario.hpp): a scenario can be read, checked and
+  /// written without its posters' megapixels
+  cv::Mat texture;
   double width = 0.558;                             //!< [m] horizontal size (THESIS §1: 55.8 cm)
   double height = 0.735;                            //!< [m] vertical size (THESIS §1: 73.5 cm)
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  //!< [m] x, y on a wall and the height of its centre
