@@ -32,10 +32,11 @@ cmake --install "build/$preset" --prefix "$prefix"
 "$root/scripts/build-examples.sh" "$prefix" "build/$preset-examples"
 
 # ---- Reliability (issue #10 items 1 and 4): the asan suite, the fuzz harnesses -----------------------------
-# scripts/sanitize-and-fuzz.sh says what it runs; VSNAV_RELIABILITY=0 skips it (a quick local run). Its asan part
-# passed in full on 2 cores in 2 430 s (docs/reliability.md). The fuzzers are off here unless VSNAV_FUZZ_SECONDS is
-# set: their clang build (~15 min) on top would bring CI close to its 90-minute limit; scripts/fuzz.sh runs them.
+# scripts/sanitize-and-fuzz.sh says what it runs: one clang tree with ASan + UBSan for the asan suite and every
+# fuzz harness for VSNAV_FUZZ_SECONDS (60 s each unless set; 0 leaves the fuzzers out). VSNAV_RELIABILITY=0 skips
+# the stage (a quick local run). Measured here: ~14 min to build, ~5.5 min of tests, ~7.5 min of fuzzing
+# (docs/reliability.md, "Sanitizers and determinism").
 if [ "$preset" = ci ] && [ "${VSNAV_RELIABILITY:-1}" != 0 ]; then
-  VSNAV_FUZZ_SECONDS=${VSNAV_FUZZ_SECONDS:-0} "$root/scripts/sanitize-and-fuzz.sh"
+  VSNAV_FUZZ_SECONDS=${VSNAV_FUZZ_SECONDS:-60} "$root/scripts/sanitize-and-fuzz.sh"
 fi
 # ---- end of reliability ---------------------------------------------------------------------------------------

@@ -8,6 +8,10 @@ function(vsnav_add_cli_test_executable name)
   vsnav_add_test_executable(${name} SOURCES ${arg_SOURCES} LIBS ${arg_LIBS})
   target_compile_definitions(${name} PRIVATE "VSNAV_EXECUTABLE=\"$<TARGET_FILE:vsnav_cli>\"")
   add_dependencies(${name} vsnav_cli)
+  # At least C++17 (std::filesystem) for a CLI test that links no vsnav module (which would bring C++20): clang 14
+  # defaults to C++14 (the fuzz preset builds these tests with clang), gcc 12 to C++17. Not C++20 here: gcc 12
+  # warns falsely (-Wrestrict) on "literal" + std::string in these files when compiling them as C++20.
+  target_compile_features(${name} PRIVATE cxx_std_17)
 endfunction()
 
 vsnav_add_cli_test_executable(vsnav_cli_tests
