@@ -16,43 +16,23 @@
 namespace {
 
 using ::testing::HasSubstr;
+using vsnav::testutil::read_json;
 using vsnav::testutil::run_vsnav;
+using vsnav::testutil::without_timing;
 
-nlohmann::json read_json(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
-
-// summary.json without the one thing that depends on the machine's load: the real-time factors.
-nlohmann::json without_timing(nlohmann::json summary) {
-  for (auto& run : summary["runs"]) {
-    if (!run["metrics"].is_null()) {
-      run["metrics"].erase("real_time_factor");
-    }
-  }
-  return summary;
-}
-
-class BatchCommand : public ::testing::Test {
+class BatchCommand : public vsnav::testutil::BatchFolderTest {
  protected:
   void SetUp() override {
-    directory_ = std::filesystem::temp_directory_path() /
-                 ("vsnav_batch_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(directory_);
-    std::filesystem::create_directories(directory_);
+    BatchFolderTest::SetUp();
     // Two seeds of the short mission with a 12 s timeout, two methods: four runs of a few seconds each.
     vsnav::testutil::write_short_mission_suite(directory_, VSNAV_TEST_DATA_DIR, "[0, 1]", "[full, no-avoidance]");
   }
-  void TearDown() override { std::filesystem::remove_all(directory_); }
 
-  std::string suite() const { return "'" + (directory_ / "suite.yaml").string() + "'"; }
-  std::string dir(const std::string& name) const { return "'" + (directory_ / name).string() + "'"; }
-
-  std::filesystem::path directory_;
+  std::string suite() const { return path("suite.yaml"); }
 };
 
 TEST_F(BatchCommand, WritesOneRecordPerMethodAndEveryRunsMetrics) {
-  const auto outcome = run_vsnav("batch " + suite() + " --quiet --jobs 2 --out " + dir("all"));
+  const auto outcome = run_vsnav("batch " + suite() + " --quiet --jobs 2 --out " + path("all"));
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   const auto summary = read_json(directory_ / "all" / "summary.json");
   ASSERT_EQ(summary["methods"].size(), 2u);
@@ -74,15 +54,15 @@ TEST_F(BatchCommand, WritesOneRecordPerMethodAndEveryRunsMetrics) {
 }
 
 TEST_F(BatchCommand, TheResultDependsNeitherOnTheJobsNorOnTheShards) {
-  ASSERT_EQ(run_vsnav("batch " + suite() + " --quiet --jobs 1 --out " + dir("one")).exit_code, 0);
-  ASSERT_EQ(run_vsnav("batch " + suite() + " --quiet --jobs 3 --out " + dir("three")).exit_code, 0);
+  ASSERT_EQ(run_vsnav("batch " + suite() + " --quiet --jobs 1 --out " + path("one")).exit_code, 0);
+  ASSERT_EQ(run_vsnav("batch " + suite() + " --quiet --jobs 3 --out " + path("three")).exit_code, 0);
   const auto whole = without_timing(read_json(directory_ / "one" / "summary.json"));
   EXPECT_EQ(without_timing(read_json(directory_ / "three" / "summary.json")), whole);
-  ASSERT_EQ(run_vsnav("batch " + suite() + " --quiet --jobs 2 --shard 1/2 --out " + dir("s1")).exit_code, 0);
-  ASSERT_EQ(run_vsnav("batch " + suite() + " --quiet --jobs 2 --shard 2/2 --out " + dir("s2")).exit_code, 0);
+  ASSERT_EQ(run_vsnav("batch " + suite() + " --quiet --jobs 2 --shard 1/2 --out " + path("s1")).exit_code, 0);
+  ASSERT_EQ(run_vsnav("batch " + suite() + " --quiet --jobs 2 --shard 2/2 --out " + path("s2")).exit_code, 0);
   const auto shard = read_json(directory_ / "s1" / "summary.json");
   EXPECT_EQ(shard["runs"].size(), 2u);  // one (scenario, seed) pair with both methods
-  const auto merged = run_vsnav("batch --merge " + dir("s2") + " " + dir("s1") + " --out " + dir("merged"));
+  const auto merged = run_vsnav("batch --merge " + path("s2") + " " + path("s1") + " --out " + path("merged"));
   ASSERT_EQ(merged.exit_code, 0) << merged.output;
   EXPECT_EQ(without_timing(read_json(directory_ / "merged" / "summary.json")), whole);
   int files = 0;
@@ -96,14 +76,14 @@ TEST_F(BatchCommand, BadInputIsExit2WithAMessage) {
   const auto no_out = run_vsnav("batch " + suite());
   EXPECT_EQ(no_out.exit_code, 2);
   EXPECT_THAT(no_out.output, HasSubstr("--out"));
-  const auto shard = run_vsnav("batch " + suite() + " --shard 3/2 --out " + dir("x"));
+  const auto shard = run_vsnav("batch " + suite() + " --shard 3/2 --out " + path("x"));
   EXPECT_EQ(shard.exit_code, 2);
   EXPECT_THAT(shard.output, HasSubstr("I/N"));
   std::ofstream(directory_ / "bad.yaml") << "scenarios:\n  - file: short.yaml\n    seeds: [0]\n    colour: red\n";
-  const auto bad = run_vsnav("batch '" + (directory_ / "bad.yaml").string() + "' --out " + dir("x"));
+  const auto bad = run_vsnav("batch '" + (directory_ / "bad.yaml").string() + "' --out " + path("x"));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.output, HasSubstr("scenarios[0].colour"));
-  const auto method = run_vsnav("batch --random 2 --method teleport --out " + dir("x"));
+  const auto method = run_vsnav("batch --random 2 --method teleport --out " + path("x"));
   EXPECT_EQ(method.exit_code, 2);
   EXPECT_THAT(method.output, HasSubstr("teleport"));
 }

@@ -21,32 +21,15 @@
 
 namespace {
 
+using vsnav::testutil::read_json;
 using vsnav::testutil::run_vsnav;
+using vsnav::testutil::without_timing;
 
 std::string read_bytes(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream bytes;
   bytes << in.rdbuf();
   return bytes.str();
-}
-
-nlohmann::json read_json(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
-
-// A run's metrics without the one thing that depends on the machine's load: the real-time factor.
-nlohmann::json without_timing(nlohmann::json metrics) {
-  if (metrics.contains("runs")) {
-    for (auto& run : metrics["runs"]) {
-      if (!run["metrics"].is_null()) {
-        run["metrics"].erase("real_time_factor");
-      }
-    }
-  } else {
-    metrics.erase("real_time_factor");
-  }
-  return metrics;
 }
 
 // The run folders (runs/ID/) a batch wrote with --run-outputs, by name.
@@ -61,18 +44,8 @@ std::vector<std::string> run_folders(const std::filesystem::path& out) {
   return names;
 }
 
-class BatchReproducibility : public ::testing::Test {
+class BatchReproducibility : public vsnav::testutil::BatchFolderTest {
  protected:
-  void SetUp() override {
-    directory_ = std::filesystem::temp_directory_path() /
-                 ("vsnav_batch_repro_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(directory_);
-    std::filesystem::create_directories(directory_);
-  }
-  void TearDown() override { std::filesystem::remove_all(directory_); }
-
-  std::string path(const std::string& name) const { return "'" + (directory_ / name).string() + "'"; }
-
   // Every run of batch `a` and batch `b` wrote the same trajectory.csv, byte for byte, and the same metrics.
   void expect_same_runs(const std::filesystem::path& a, const std::filesystem::path& b, std::size_t runs) {
     const std::vector<std::string> names = run_folders(a);
@@ -90,7 +63,6 @@ class BatchReproducibility : public ::testing::Test {
     EXPECT_EQ(without_timing(read_json(b / "summary.json")), without_timing(read_json(a / "summary.json")));
   }
 
-  std::filesystem::path directory_;
 };
 
 TEST_F(BatchReproducibility, EveryRunWritesTheSameTrajectoryWithOneJobAndWithTwo) {

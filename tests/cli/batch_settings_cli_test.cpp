@@ -15,34 +15,23 @@
 namespace {
 
 using ::testing::HasSubstr;
+using vsnav::testutil::read_json;
 using vsnav::testutil::run_vsnav;
 
-nlohmann::json read_json(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
-
-class BatchSettings : public ::testing::Test {
+class BatchSettings : public vsnav::testutil::BatchFolderTest {
  protected:
   void SetUp() override {
-    directory_ = std::filesystem::temp_directory_path() /
-                 ("vsnav_batch_settings_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(directory_);
-    std::filesystem::create_directories(directory_);
+    BatchFolderTest::SetUp();
     vsnav::testutil::write_short_mission_suite(directory_, VSNAV_TEST_DATA_DIR, "[0]", "[full]");
   }
-  void TearDown() override { std::filesystem::remove_all(directory_); }
 
-  std::string suite() const { return "'" + (directory_ / "suite.yaml").string() + "'"; }
-  std::string dir(const std::string& name) const { return "'" + (directory_ / name).string() + "'"; }
-
-  std::filesystem::path directory_;
+  std::string suite() const { return path("suite.yaml"); }
 };
 
 TEST_F(BatchSettings, ApplyToEveryRunAndAreRecordedInTheSummary) {
   // The suite's scenario has a 12 s timeout: 2 s shows the change reached the run, and the navigator's d₀ too.
   const auto outcome = run_vsnav("batch " + suite() + " --set mission.timeout_s=2 --set avoidance.d0=0.65 --quiet --out " +
-                                 dir("out"));
+                                 path("out"));
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   const auto summary = read_json(directory_ / "out" / "summary.json");
   EXPECT_EQ(summary["settings"], nlohmann::json::array({"mission.timeout_s=2", "avoidance.d0=0.65"}));
@@ -57,7 +46,7 @@ TEST_F(BatchSettings, ApplyToEveryRunAndAreRecordedInTheSummary) {
 
 TEST_F(BatchSettings, ApplyToRandomScenariosToo) {
   const auto outcome =
-      run_vsnav("batch --random 1 --method full --set mission.timeout_s=1.5 --quiet --out " + dir("random"));
+      run_vsnav("batch --random 1 --method full --set mission.timeout_s=1.5 --quiet --out " + path("random"));
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   const auto summary = read_json(directory_ / "random" / "summary.json");
   ASSERT_EQ(summary["runs"].size(), 1u);
@@ -65,30 +54,30 @@ TEST_F(BatchSettings, ApplyToRandomScenariosToo) {
 }
 
 TEST_F(BatchSettings, ABadSettingIsExit2WithItsKeyPathBeforeAnyRun) {
-  auto outcome = run_vsnav("batch " + suite() + " --set avoidance.d0=-1 --quiet --out " + dir("bad"));
+  auto outcome = run_vsnav("batch " + suite() + " --set avoidance.d0=-1 --quiet --out " + path("bad"));
   EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
   EXPECT_THAT(outcome.output, HasSubstr("navigator.avoidance.d0"));
   EXPECT_THAT(outcome.output, HasSubstr("with the --set changes"));
   EXPECT_FALSE(std::filesystem::exists(directory_ / "bad" / "summary.json"));
 
-  outcome = run_vsnav("batch --random 3 --set avoidance.no_such_key=1 --quiet --out " + dir("bad_random"));
+  outcome = run_vsnav("batch --random 3 --set avoidance.no_such_key=1 --quiet --out " + path("bad_random"));
   EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
   EXPECT_THAT(outcome.output, HasSubstr("no_such_key"));
   EXPECT_THAT(outcome.output, HasSubstr("random scenario 0"));
   EXPECT_FALSE(std::filesystem::exists(directory_ / "bad_random" / "summary.json"));
 
-  outcome = run_vsnav("batch " + suite() + " --set timeout --quiet --out " + dir("bad_form"));
+  outcome = run_vsnav("batch " + suite() + " --set timeout --quiet --out " + path("bad_form"));
   EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
   EXPECT_THAT(outcome.output, HasSubstr("timeout"));
 }
 
 TEST_F(BatchSettings, ResumeRefusesOtherSettingsAndMergeTakesNone) {
-  auto outcome = run_vsnav("batch " + suite() + " --set mission.timeout_s=1 --quiet --out " + dir("out"));
+  auto outcome = run_vsnav("batch " + suite() + " --set mission.timeout_s=1 --quiet --out " + path("out"));
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
-  outcome = run_vsnav("batch " + suite() + " --set mission.timeout_s=2 --resume --quiet --out " + dir("out"));
+  outcome = run_vsnav("batch " + suite() + " --set mission.timeout_s=2 --resume --quiet --out " + path("out"));
   EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
   EXPECT_THAT(outcome.output, HasSubstr("other --set changes"));
-  outcome = run_vsnav("batch --merge " + dir("out") + " --set mission.timeout_s=1 --out " + dir("merged"));
+  outcome = run_vsnav("batch --merge " + path("out") + " --set mission.timeout_s=1 --out " + path("merged"));
   EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
 }
 
