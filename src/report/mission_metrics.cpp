@@ -10,6 +10,7 @@
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/version.hpp"
+#include "text_file.hpp"
 
 namespace vsnav::report {
 
@@ -162,24 +163,7 @@ MissionMetrics parse_mission_metrics(const std::string& json_text) {
 }
 
 void write_mission_metrics(const MissionMetrics& metrics, const std::filesystem::path& path) {
-  std::filesystem::path partial = path;
-  partial += ".partial";
-  {
-    std::ofstream out(partial);
-    if (!out) {
-      throw InputError("cannot write '" + path.string() + "' (is the folder there and writable?)");
-    }
-    out << mission_metrics_json(metrics);
-    out.flush();
-    if (!out) {
-      throw InputError("cannot write '" + path.string() + "'");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(partial, path, error);  // atomic on POSIX: the old file or the new one, never half
-  if (error) {
-    throw InputError("cannot write '" + path.string() + "': " + error.message());
-  }
+  write_text_file(path, mission_metrics_json(metrics));
 }
 
 MissionMetrics read_mission_metrics(const std::filesystem::path& path) {

@@ -5,6 +5,7 @@
 
 #include "vsnav/error.hpp"
 #include "html_text.hpp"
+#include "text_file.hpp"
 
 namespace vsnav::report {
 
@@ -67,14 +68,7 @@ std::string mission_report_html(const MissionMetrics& m, const MissionReportFile
 
 void write_mission_report(const MissionMetrics& metrics, const MissionReportFiles& files,
                           const std::filesystem::path& path) {
-  std::ofstream out(path);
-  if (!out) {
-    throw InputError("cannot write '" + path.string() + "' (is the folder there and writable?)");
-  }
-  out << mission_report_html(metrics, files);
-  if (!out) {
-    throw InputError("cannot write '" + path.string() + "'");
-  }
+  write_text_file(path, mission_report_html(metrics, files));
 }
 
 }  // namespace vsnav::report

@@ -7,6 +7,7 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/version.hpp"
+#include "text_file.hpp"
 
 namespace vsnav::report {
 
@@ -119,11 +120,7 @@ std::string replay_metrics_json(const ReplayMetrics& m) {
 }
 
 void write_replay_metrics(const ReplayMetrics& metrics, const std::filesystem::path& path) {
-  std::ofstream out(path);
-  out << replay_metrics_json(metrics);
-  if (!out) {
-    throw InputError("cannot write '" + path.string() + "' (is the folder there and writable?)");
-  }
+  write_text_file(path, replay_metrics_json(metrics));
 }
 
 }  // namespace vsnav::report

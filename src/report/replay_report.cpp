@@ -5,6 +5,7 @@
 #include "html_text.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/version.hpp"
+#include "text_file.hpp"
 
 namespace vsnav::report {
 
@@ -94,11 +95,7 @@ std::string replay_report_html(const ReplayMetrics& m, const ReplayReportFiles& 
 
 void write_replay_report(const ReplayMetrics& metrics, const ReplayReportFiles& files,
                          const std::filesystem::path& path) {
-  std::ofstream out(path);
-  out << replay_report_html(metrics, files);
-  if (!out) {
-    throw InputError("cannot write '" + path.string() + "' (is the folder there and writable?)");
-  }
+  write_text_file(path, replay_report_html(metrics, files));
 }
 
 }  // namespace vsnav::report
