@@ -142,7 +142,7 @@ Suite load_suite(const std::filesystem::path& file) {
     return suite;
   } catch (const ConfigError& e) {
     throw ConfigError(e.key_path(),
-                      std::string(e.what()).substr(e.key_path().size() + 2) + " (in " + file.string() + ")");
+                      e.problem() + " (in " + file.string() + ")");
   } catch (const YAML::Exception& e) {
     throw ConfigError("(file)", "unexpected value: " + e.msg + " at line " + std::to_string(e.mark.line + 1) +
                                     " (in " + file.string() + ")");

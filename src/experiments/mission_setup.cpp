@@ -87,7 +87,7 @@ MissionSetup setup_from_text(const std::string& text, const std::filesystem::pat
     config = navigator_config_for(scenario);
   } catch (const ConfigError& e) {
     // Name the file as load_scenario does, and the --set changes when there were some.
-    const std::string problem = std::string(e.what()).substr(e.key_path().size() + 2);
+    const std::string problem = e.problem();
     throw ConfigError(e.key_path(), problem + " (in " + source +
                                         (settings.empty() ? std::string(")") : std::string(" with the --set changes)")));
   }

@@ -65,7 +65,7 @@ void validate(const StereoMotionParams& params, const std::string& prefix) {
     constexpr std::string_view kVisionPrefix = "stereo_odometry.";
     std::string key = error.key_path();
     key = key.starts_with(kVisionPrefix) ? key.substr(kVisionPrefix.size()) : key;
-    throw ConfigError(join_key(prefix, key), std::string(error.what()).substr(error.key_path().size() + 2));
+    throw ConfigError(join_key(prefix, key), error.problem());
   }
   require_positive(params.max_vertical_step, prefix, "max_vertical_step", "m");
   require_positive(params.max_tilt_step, prefix, "max_tilt_step", "rad");

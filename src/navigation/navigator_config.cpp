@@ -290,7 +290,7 @@ const std::vector<std::string>& laser_keys() {
   } else {
     key = to_prefix + key;
   }
-  const std::string message = std::string(error.what()).substr(error.key_path().size() + 2);
+  const std::string message = error.problem();
   throw ConfigError(key, message);
 }
 
@@ -456,7 +456,7 @@ void set_parameter(NavigatorConfig& config, std::string_view key, std::string_vi
     try {
       laser::set_parameter(config.laser, key, value);
     } catch (const ConfigError& error) {
-      const bool unknown = std::string_view(error.what()).find("unknown") != std::string_view::npos;
+      const bool unknown = error.problem().starts_with("unknown");
       if (unknown) {
         throw ConfigError(full_key(key), "unknown parameter (" + known_keys_near(key) + ")");
       }
@@ -504,7 +504,7 @@ NavigatorConfig load_navigator_config(const std::filesystem::path& file, const N
   try {
     return parse_navigator_config(text.str(), base);
   } catch (const ConfigError& e) {
-    throw ConfigError(e.key_path(), std::string(e.what()).substr(e.key_path().size() + 2) + " (in " + file.string() + ")");
+    throw ConfigError(e.key_path(), e.problem() + " (in " + file.string() + ")");
   }
 }
 

@@ -412,7 +412,7 @@ Scenario load_scenario(const std::filesystem::path& file) {
     return parse_scenario(text.str(), directory, file.stem().string());
   } catch (const ConfigError& e) {
     // The message names the file as well as the key path; key_path() stays the bare path.
-    throw ConfigError(e.key_path(), std::string(e.what()).substr(e.key_path().size() + 2) + " (in " +
+    throw ConfigError(e.key_path(), e.problem() + " (in " +
                                         file.string() + ")");
   }
 }

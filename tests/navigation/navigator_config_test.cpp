@@ -88,6 +88,21 @@ TEST(NavigatorConfig, UnknownKeysNameTheirPathAndTheKnownOnes) {
                       "navigator.laser.segmentation.gap", "laser.segmentation.break_distance");
 }
 
+// Found by the navigator_config fuzzer: a NUL in a key ended the C string what() returns, so the message was
+// cut short and re-keying it under `navigator.` read past its end.
+TEST(NavigatorConfig, KeysWithControlBytesAreUnknownAndShownEscapedInFull) {
+  const std::string key_with_nul = std::string("navigator.laser.s\0gap", 21);
+  expect_config_error([] { parse_navigator_config("\"laser.s\\0gap\": 1"); }, key_with_nul, "unknown parameter");
+  try {
+    parse_navigator_config("\"laser.s\\0gap\": 1");
+  } catch (const ConfigError& error) {
+    EXPECT_THAT(error.what(), ::testing::StartsWith("navigator.laser.s\\x00gap: unknown parameter (known keys: "));
+    EXPECT_THAT(error.problem(), ::testing::StartsWith("unknown parameter"));
+  }
+  expect_config_error([] { parse_navigator_config("\"avoidance\\x01\": {d0: 1}"); }, "navigator.avoidance\x01.d0",
+                      "known sections");
+}
+
 TEST(NavigatorConfig, ValuesOutOfRangeNameTheirPathAndRange) {
   expect_config_error([] { parse_navigator_config("avoidance: {d0: 1.5}"); }, "navigator.avoidance.d_plus", "");
   expect_config_error([] { parse_navigator_config("avoidance: {d0: 0.2}"); }, "navigator.avoidance.d0",
