@@ -23,6 +23,18 @@ namespace vsnav::ros_adapter {
 
 namespace {
 
+// The message `m` as an M. MessageInstance::instantiate gives null when the bag holds another type on the topic
+// (a real robot's bag may carry geometry_msgs/TwistStamped on cmd_vel): an InputError naming both types instead.
+template <typename M>
+boost::shared_ptr<M> message_as(const rosbag::MessageInstance& m) {
+  boost::shared_ptr<M> message = m.instantiate<M>();
+  if (!message) {
+    throw InputError("topic " + m.getTopic() + " carries " + m.getDataType() + ", not the " +
+                     ros::message_traits::DataType<M>::value() + " vsnav reads there");
+  }
+  return message;
+}
+
 geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child, double stamp,
                                           const Eigen::Isometry3d& parent_T_child) {
   geometry_msgs::TransformStamped message;
@@ -39,14 +51,6 @@ geometry_msgs::TransformStamped transform(const std::string& parent, const std::
   message.transform.rotation.z = q.z();
   message.transform.rotation.w = q.w();
   return message;
-}
-
-Eigen::Isometry3d isometry(const geometry_msgs::Transform& t) {
-  Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
-  result.linear() =
-      Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).normalized().toRotationMatrix();
-  result.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
-  return result;
 }
 
 sensor_msgs::LaserScan scan_message(const laser::LaserScan& scan, const std::string& frame, double stamp) {
@@ -214,20 +218,23 @@ BagContents read_bag_contents(const std::filesystem::path& path, const BagTopics
     for (const rosbag::MessageInstance& m : view) {
       const std::string& topic = m.getTopic();
       if (topic == topics.camera_info && !contents.camera) {
-        contents.camera = camera_from_info(*m.instantiate<sensor_msgs::CameraInfo>());
+        contents.camera = camera_from_info(*message_as<sensor_msgs::CameraInfo>(m));
       } else if (topic == topics.image && contents.image_frame.empty()) {
-        contents.image_frame = m.instantiate<sensor_msgs::Image>()->header.frame_id;
+        contents.image_frame = message_as<sensor_msgs::Image>(m)->header.frame_id;
       } else if (topic == topics.scan && contents.scan_frame.empty()) {
-        contents.scan_frame = m.instantiate<sensor_msgs::LaserScan>()->header.frame_id;
+        contents.scan_frame = message_as<sensor_msgs::LaserScan>(m)->header.frame_id;
       } else if (topic == "/tf_static") {
-        for (const geometry_msgs::TransformStamped& t : m.instantiate<tf2_msgs::TFMessage>()->transforms) {
-          contents.static_transforms.set(t.header.frame_id, t.child_frame_id, isometry(t.transform));
+        // The message held apart from the loop: a range-for over a member of the temporary shared_ptr would read
+        // the transforms after the pointer released them (ASan, heap-use-after-free).
+        const auto tf_static = message_as<tf2_msgs::TFMessage>(m);
+        for (const geometry_msgs::TransformStamped& t : tf_static->transforms) {
+          contents.static_transforms.set(t.header.frame_id, t.child_frame_id, transform_of(t));
         }
       } else if (topic == topics.reference_image && contents.reference_image.empty()) {
-        contents.reference_image = grey_image(*m.instantiate<sensor_msgs::Image>());
+        contents.reference_image = grey_image(*message_as<sensor_msgs::Image>(m));
       } else if (topic == topics.reference_corners && !contents.reference_corners) {
-        const auto polygon = m.instantiate<geometry_msgs::PolygonStamped>();
-        if (polygon && polygon->polygon.points.size() == 4) {
+        const auto polygon = message_as<geometry_msgs::PolygonStamped>(m);
+        if (polygon->polygon.points.size() == 4) {
           vision::Quad corners;
           for (std::size_t i = 0; i < 4; ++i) {
             corners[i] = Eigen::Vector2d(polygon->polygon.points[i].x, polygon->polygon.points[i].y);
@@ -235,13 +242,15 @@ BagContents read_bag_contents(const std::filesystem::path& path, const BagTopics
           contents.reference_corners = corners;
         }
       } else if (topic == topics.ground_truth_goal && !contents.map_T_goal) {
-        contents.map_T_goal = planar_pose(m.instantiate<geometry_msgs::PoseStamped>()->pose);
+        contents.map_T_goal = planar_pose(message_as<geometry_msgs::PoseStamped>(m)->pose);
       } else if (topic == topics.cmd_vel) {
-        const auto twist = m.instantiate<geometry_msgs::Twist>();
+        const auto twist = message_as<geometry_msgs::Twist>(m);
         contents.commands[m.getTime().toSec()] = {twist->linear.x, twist->angular.z};
       }
     }
-  } catch (const rosbag::BagException& e) {
+  } catch (const InputError& e) {
+    throw InputError("bag '" + path.string() + "': " + e.what());
+  } catch (const ::ros::Exception& e) {  // rosbag's BagException, or a message that does not deserialize
     throw InputError("cannot read the bag '" + path.string() + "' (" + e.what() + ")");
   }
   return contents;
@@ -260,15 +269,15 @@ void for_each_sensor_message(const std::filesystem::path& path, const BagTopics&
       try {
         if (topic == topics.scan) {
           message.kind = BagSensorMessage::Kind::scan;
-          message.scan = from_message(*m.instantiate<sensor_msgs::LaserScan>());
+          message.scan = from_message(*message_as<sensor_msgs::LaserScan>(m));
         } else if (topic == topics.odom) {
           message.kind = BagSensorMessage::Kind::odometry;
-          message.odometry = from_message(*m.instantiate<nav_msgs::Odometry>());
+          message.odometry = from_message(*message_as<nav_msgs::Odometry>(m));
         } else if (topic == topics.ground_truth) {
           message.kind = BagSensorMessage::Kind::ground_truth;
-          message.odometry = from_message(*m.instantiate<nav_msgs::Odometry>());
+          message.odometry = from_message(*message_as<nav_msgs::Odometry>(m));
         } else {
-          const auto image = m.instantiate<sensor_msgs::Image>();
+          const auto image = message_as<sensor_msgs::Image>(m);
           message.kind = BagSensorMessage::Kind::image;
           message.image = grey_image(*image);
           message.image_stamp = image->header.stamp.toSec();
@@ -281,7 +290,7 @@ void for_each_sensor_message(const std::filesystem::path& path, const BagTopics&
         return;
       }
     }
-  } catch (const rosbag::BagException& e) {
+  } catch (const ::ros::Exception& e) {  // rosbag's BagException, or a message that does not deserialize
     throw InputError("cannot read the bag '" + path.string() + "' (" + e.what() + ")");
   }
 }

@@ -186,6 +186,21 @@ navigation::OdometryReading from_message(const nav_msgs::Odometry& message) {
   return reading;
 }
 
+Eigen::Isometry3d transform_of(const geometry_msgs::TransformStamped& transform) {
+  const geometry_msgs::Quaternion& q = transform.transform.rotation;
+  const geometry_msgs::Vector3& t = transform.transform.translation;
+  const Eigen::Quaterniond rotation(q.w, q.x, q.y, q.z);
+  const Eigen::Vector3d translation(t.x, t.y, t.z);
+  if (!translation.allFinite() || !rotation.coeffs().allFinite() || rotation.norm() < 1e-6) {
+    throw InputError("transform " + transform.header.frame_id + " → " + transform.child_frame_id +
+                     ": the translation or the rotation is not finite, or the quaternion has no length");
+  }
+  Eigen::Isometry3d parent_T_child = Eigen::Isometry3d::Identity();
+  parent_T_child.linear() = rotation.normalized().toRotationMatrix();
+  parent_T_child.translation() = translation;
+  return parent_T_child;
+}
+
 nav_msgs::Odometry to_odometry_message(const navigation::OdometryReading& reading, const std::string& odom_frame,
                                        const std::string& base_frame) {
   nav_msgs::Odometry message;

@@ -3,11 +3,16 @@
 #include "vsnav_ros/bag_io.hpp"
 
 #include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/TwistStamped.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <rosbag/bag.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include <cmath>
 #include <filesystem>
+
+#include "vsnav/error.hpp"
 
 namespace vsnav::ros_adapter {
 namespace {
@@ -59,6 +64,38 @@ TEST(BagContents, ResolvesTheCameraMountThroughATwoLinkTfStaticChain) {
   EXPECT_NEAR(std::atan2(-axis.z(), axis.x()), 0.1, 1e-12);
   ASSERT_TRUE(contents.static_transforms.lookup("base_link", "laser"));
   EXPECT_NEAR(contents.static_transforms.lookup("base_link", "laser")->translation().x(), 0.2, 1e-12);
+}
+
+// A real robot's bag may carry another type where vsnav reads one (geometry_msgs/TwistStamped on cmd_vel, as
+// many bases publish): rosbag then instantiates nothing, which was dereferenced.
+TEST(BagContents, AnotherMessageTypeOnATopicIsAnInputErrorNamingBothTypes) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "vsnav_bag_io_test_types.bag";
+  {
+    rosbag::Bag bag(path.string(), rosbag::bagmode::Write);
+    geometry_msgs::TwistStamped command;
+    command.header.stamp = ::ros::Time(2.0);
+    command.twist.linear.x = 0.2;
+    bag.write("/cmd_vel", ::ros::Time(2.0), command);
+  }
+  EXPECT_THAT([&] { read_bag_contents(path, BagTopics{}); },
+              ::testing::ThrowsMessage<InputError>(::testing::AllOf(
+                  ::testing::HasSubstr(path.string()), ::testing::HasSubstr("/cmd_vel carries geometry_msgs/TwistStamped"),
+                  ::testing::HasSubstr("not the geometry_msgs/Twist"))));
+  std::filesystem::remove(path);
+}
+
+TEST(BagContents, ATfStaticTransformThatIsNotFiniteIsAnInputErrorNamingTheBagAndFrames) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "vsnav_bag_io_test_nan.bag";
+  {
+    rosbag::Bag bag(path.string(), rosbag::bagmode::Write);
+    tf2_msgs::TFMessage mounts;
+    mounts.transforms.push_back(mount("base_link", "laser", std::nan(""), 0.3, Eigen::Quaterniond::Identity()));
+    bag.write("/tf_static", ::ros::Time(1.0), mounts);
+  }
+  EXPECT_THAT([&] { read_bag_contents(path, BagTopics{}); },
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::AllOf(::testing::HasSubstr(path.string()), ::testing::HasSubstr("base_link → laser"))));
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "vsnav/error.hpp"
@@ -137,6 +138,36 @@ TEST(OdometryConversion, RoundTripsPoseAndTwistOverHeadings) {
     EXPECT_EQ(back.linear, 0.3);
     EXPECT_EQ(back.angular, -0.2);
   }
+}
+
+TEST(TransformConversion, NormalisesTheQuaternionAndKeepsTheTranslation) {
+  geometry_msgs::TransformStamped t;
+  t.header.frame_id = "base_link";
+  t.child_frame_id = "laser";
+  t.transform.translation.x = 0.2;
+  t.transform.translation.z = 0.3;
+  // A yaw of 0.5 rad, the quaternion scaled by 3 (a hand-written URDF's): tf2 normalises it.
+  t.transform.rotation.z = 3.0 * std::sin(0.25);
+  t.transform.rotation.w = 3.0 * std::cos(0.25);
+  const Eigen::Isometry3d base_T_laser = transform_of(t);
+  EXPECT_NEAR((base_T_laser.translation() - Eigen::Vector3d(0.2, 0.0, 0.3)).norm(), 0.0, 1e-15);
+  const Eigen::Matrix3d expected = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  EXPECT_LT((base_T_laser.linear() - expected).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+TEST(TransformConversion, RejectsNonFiniteValuesAndAQuaternionWithoutLengthNamingTheFrames) {
+  geometry_msgs::TransformStamped t;
+  t.header.frame_id = "base_link";
+  t.child_frame_id = "camera_link";
+  t.transform.rotation.w = 0.0;  // all four zero: no rotation at all, not the identity
+  EXPECT_THAT([&] { transform_of(t); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("base_link → camera_link")));
+  t.transform.rotation.w = 1.0;
+  t.transform.translation.y = std::nan("");
+  EXPECT_THROW(transform_of(t), InputError);
+  t.transform.translation.y = 0.0;
+  t.transform.rotation.x = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(transform_of(t), InputError);
 }
 
 TEST(TwistConversion, PutsUpsilonOnXAndOmegaOnZ) {

@@ -8,6 +8,7 @@
 // std::allocator<T>::rebind, which C++20 removed. This header and its source therefore include only the vsnav
 // headers that are C++17 as well; what needs C++20 code (the B-spline, the envelopes) comes in as a TickDrawing.
 
+#include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -15,6 +16,7 @@
 #include <sensor_msgs/LaserScan.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <Eigen/Geometry>
 #include <opencv2/core/mat.hpp>
 #include <string>
 
@@ -54,6 +56,11 @@ navigation::OdometryReading from_message(const nav_msgs::Odometry& message);
 
 /// A pose on the floor plane (REP-103, z up): x, y and the yaw of the orientation; InputError when not finite.
 geometry::Pose2 planar_pose(const geometry_msgs::Pose& pose);
+
+/// parent_T_child of a tf transform (the child frame's pose in its parent's, as /tf_static carries it), with the
+/// quaternion normalised as tf2 does. Throws InputError naming the child frame for a translation or quaternion that
+/// is not finite, and for a quaternion too short to give a direction (length < 1e-6).
+Eigen::Isometry3d transform_of(const geometry_msgs::TransformStamped& transform);
 
 nav_msgs::Odometry to_odometry_message(const navigation::OdometryReading& reading, const std::string& odom_frame,
                                        const std::string& base_frame);
