@@ -48,3 +48,8 @@ endif()
 if(TARGET vsnav_cli_commands)
   vsnav_add_fuzzer(cli LIBS vsnav_cli_commands)
 endif()
+# The ROS node's messages, where the ROS adapter is built (C++17, as every file with ROS 1 headers).
+if(TARGET vsnav_ros_adapter)
+  vsnav_add_fuzzer(ros_messages LIBS vsnav::ros)
+  set_target_properties(ros_messages_fuzz PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+endif()

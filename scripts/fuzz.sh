@@ -5,6 +5,8 @@
 #   scripts/fuzz.sh all SECONDS                           every harness in turn, SECONDS each
 #   scripts/fuzz.sh --list                                the harnesses
 #
+# ros_messages (the ROS node's messages) exists only where the fuzz tree found ROS (docs/ros.md): elsewhere
+# `all` says it skips it, and naming it is an error.
 # Configures and builds the `fuzz` preset (clang, ASan + UBSan) when needed. Starts from the seed corpus
 # in fuzz/corpus/NAME (never written to) and keeps what it learns in build/fuzz/corpus/NAME, so that the
 # next run continues from there. A crash, leak, UB report or hang stops the run with exit status 1 and
@@ -14,7 +16,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
-harnesses=(scenario navigator_config scan_csv scan_yaml image navigator cli)
+harnesses=(scenario navigator_config scan_csv scan_yaml image navigator cli ros_messages)
 
 usage() {
   sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'
@@ -34,7 +36,7 @@ if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [ "$seconds" -lt 1 ]; then
 fi
 if [ "$name" = all ]; then
   for harness in "${harnesses[@]}"; do
-    "$0" "$harness" "$seconds" "$@"
+    VSNAV_FUZZ_ALL=1 "$0" "$harness" "$seconds" "$@"
   done
   exit 0
 fi
@@ -43,10 +45,15 @@ if ! printf '%s\n' "${harnesses[@]}" | grep -qx "$name"; then
   exit 2
 fi
 
+if [ "${VSNAV_FUZZ_BUILD:-1}" != 0 ] && [ ! -f build/fuzz/build.ninja ]; then
+  cmake --preset fuzz >/dev/null
+fi
+if [ "$name" = ros_messages ] && ! cmake --build build/fuzz --target help 2>/dev/null | grep -qx 'ros_messages_fuzz: phony'; then
+  echo "== ros_messages: skipped, the fuzz tree was configured without ROS (scripts/install-deps.sh --ros, docs/ros.md)"
+  [ "${VSNAV_FUZZ_ALL:-0}" = 1 ] && exit 0
+  exit 2
+fi
 if [ "${VSNAV_FUZZ_BUILD:-1}" != 0 ]; then
-  if [ ! -f build/fuzz/build.ninja ]; then
-    cmake --preset fuzz >/dev/null
-  fi
   cmake --build --preset fuzz --target "${name}_fuzz"
 fi
 

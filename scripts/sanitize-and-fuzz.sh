@@ -28,10 +28,8 @@ asan_tests=(
   vsnav_batch_tests vsnav_mission_run_tests vsnav_determinism_tests
   vsnav_laser_cli_tests vsnav_world_cli_tests
 )
-harnesses=()
-while IFS= read -r harness; do
-  harnesses+=("${harness}_fuzz")
-done < <("$root/scripts/fuzz.sh" --list)
+# The ROS adapter's tests and its harness where the tree found ROS (CI installs it: scripts/test.sh).
+ros_tests=(vsnav_ros_unit_tests vsnav_ros_node_tests)
 
 stage_start=$SECONDS
 # elapsed LABEL: the time since the last call (or the start), and the total so far.
@@ -42,6 +40,19 @@ elapsed() {
 
 echo "== sanitized tree (fuzz preset): build the library, vsnav, ${#asan_tests[@]} test executables, ${#harnesses[@]} harnesses"
 cmake --preset fuzz
+built_targets=$(cmake --build --preset fuzz --target help)
+has_target() { grep -qx "$1: phony" <<<"$built_targets"; }
+for test in "${ros_tests[@]}"; do
+  if has_target "$test"; then
+    asan_tests+=("$test")
+  fi
+done
+harnesses=()
+while IFS= read -r harness; do
+  if has_target "${harness}_fuzz"; then
+    harnesses+=("${harness}_fuzz")
+  fi
+done < <("$root/scripts/fuzz.sh" --list)
 targets=(vsnav_cli "${asan_tests[@]}")
 if [ "$fuzz_seconds" -gt 0 ]; then
   targets+=("${harnesses[@]}")
