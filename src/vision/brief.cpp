@@ -7,7 +7,6 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "feature_input.hpp"
 #include "vsnav/error.hpp"
 
 namespace vsnav::vision {
@@ -43,8 +42,7 @@ class BriefFeatures final : public FeatureExtractor {
   std::string_view name() const override { return "brief"; }
   DescriptorType descriptor_type() const override { return DescriptorType::binary_hamming; }
 
-  Features extract(const cv::Mat& grey, const cv::Mat& mask) override {
-    detail::require_grey_image_and_mask(grey, mask);
+  Features extract_checked(const cv::Mat& grey, const cv::Mat& mask) override {
     Features features;
     features.type = DescriptorType::binary_hamming;
     cv::FAST(grey, features.keypoints, fast_threshold_, true);

@@ -1,9 +1,9 @@
 #include "vsnav/vision/feature_extractor.hpp"
 
+#include <algorithm>
 #include <opencv2/features2d.hpp>
 #include <string>
 
-#include "feature_input.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/vision/brief.hpp"
 #include "vsnav/vision/freak.hpp"
@@ -11,21 +11,23 @@
 
 namespace vsnav::vision {
 
-namespace detail {
-
-void require_grey_image_and_mask(const cv::Mat& image, const cv::Mat& mask) {
-  if (image.empty()) {
+Features FeatureExtractor::extract(const cv::Mat& grey, const cv::Mat& mask) {
+  if (grey.empty()) {
     throw InputError("feature extraction: the image is empty");
   }
-  if (image.type() != CV_8UC1) {
+  if (grey.type() != CV_8UC1) {
     throw InputError("feature extraction: the image must be 8-bit single-channel (grey)");
   }
-  if (!mask.empty() && (mask.size() != image.size() || mask.type() != CV_8UC1)) {
+  if (!mask.empty() && (mask.size() != grey.size() || mask.type() != CV_8UC1)) {
     throw InputError("feature extraction: the mask must be 8-bit and the size of the image");
   }
+  if (std::min(grey.rows, grey.cols) < kSmallestFeatureImageSide) {
+    Features none;
+    none.type = descriptor_type();
+    return none;
+  }
+  return extract_checked(grey, mask);
 }
-
-}  // namespace detail
 
 namespace {
 
@@ -39,8 +41,7 @@ class OpenCvFeatures final : public FeatureExtractor {
   std::string_view name() const override { return name_; }
   DescriptorType descriptor_type() const override { return type_; }
 
-  Features extract(const cv::Mat& grey, const cv::Mat& mask) override {
-    detail::require_grey_image_and_mask(grey, mask);
+  Features extract_checked(const cv::Mat& grey, const cv::Mat& mask) override {
     Features features;
     features.type = type_;
     if (retain_ > 0) {
@@ -69,8 +70,7 @@ class MserSiftFeatures final : public FeatureExtractor {
   std::string_view name() const override { return "mser"; }
   DescriptorType descriptor_type() const override { return DescriptorType::float_l2; }
 
-  Features extract(const cv::Mat& grey, const cv::Mat& mask) override {
-    detail::require_grey_image_and_mask(grey, mask);
+  Features extract_checked(const cv::Mat& grey, const cv::Mat& mask) override {
     Features features;
     features.type = DescriptorType::float_l2;
     mser_->detect(grey, features.keypoints, mask);

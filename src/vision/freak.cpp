@@ -9,7 +9,6 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "feature_input.hpp"
 #include "vsnav/vision/synthetic_views.hpp"
 
 namespace vsnav::vision {
@@ -207,8 +206,7 @@ class FreakFeatures final : public FeatureExtractor {
   std::string_view name() const override { return "freak"; }
   DescriptorType descriptor_type() const override { return DescriptorType::binary_hamming; }
 
-  Features extract(const cv::Mat& grey, const cv::Mat& mask) override {
-    detail::require_grey_image_and_mask(grey, mask);
+  Features extract_checked(const cv::Mat& grey, const cv::Mat& mask) override {
     std::vector<cv::KeyPoint> detected;
     detector_->detect(grey, detected, mask);
     if (max_features_ > 0) {

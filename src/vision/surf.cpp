@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "feature_input.hpp"
 #include "vsnav/error.hpp"
 
 namespace vsnav::vision {
@@ -121,8 +120,7 @@ class SurfFeatures final : public FeatureExtractor {
   std::string_view name() const override { return "surf"; }
   DescriptorType descriptor_type() const override { return DescriptorType::float_l2; }
 
-  Features extract(const cv::Mat& grey, const cv::Mat& mask) override {
-    detail::require_grey_image_and_mask(grey, mask);
+  Features extract_checked(const cv::Mat& grey, const cv::Mat& mask) override {
     const IntegralImage ii(grey);
     Features features;
     features.type = DescriptorType::float_l2;

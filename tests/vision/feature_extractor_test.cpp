@@ -39,6 +39,21 @@ TEST_P(EveryFeature, DescribesEveryKeypointWithTheAdvertisedDescriptorType) {
   EXPECT_EQ(f.descriptors.type(), f.type == DescriptorType::float_l2 ? CV_32F : CV_8U);
 }
 
+// Found by the navigator harness: ORB asserted (a cv::Exception out of Navigator::step) on a frame one pixel
+// wide, whose image pyramid has levels of no pixels. Every method takes frames of any size, down to 1 × 1.
+TEST_P(EveryFeature, TakesFramesOfAnySizeDownToOnePixel) {
+  auto extractor = make_feature_extractor(GetParam());
+  for (const cv::Size size : {cv::Size(1, 1), cv::Size(1, 240), cv::Size(320, 1), cv::Size(2, 2), cv::Size(3, 200),
+                              cv::Size(7, 9), cv::Size(15, 15), cv::Size(16, 16), cv::Size(31, 40), cv::Size(48, 48),
+                              cv::Size(64, 20)}) {
+    cv::Mat frame;
+    cv::resize(poster()(cv::Rect(200, 150, 160, 120)), frame, size, 0.0, 0.0, cv::INTER_AREA);
+    const Features f = extractor->extract(frame);
+    EXPECT_EQ(f.descriptors.rows, static_cast<int>(f.keypoints.size())) << size;
+    EXPECT_EQ(f.type, extractor->descriptor_type());
+  }
+}
+
 TEST_P(EveryFeature, FindsKeypointsOnlyInsideTheMask) {
   auto extractor = make_feature_extractor(GetParam());
   cv::Mat mask = cv::Mat::zeros(poster().size(), CV_8UC1);

@@ -44,8 +44,18 @@ class FeatureExtractor {
   virtual DescriptorType descriptor_type() const = 0;
 
   /// Keypoints and descriptors of an 8-bit grey image, only where `mask` (8-bit, same size) is non-zero
-  /// when one is given. Throws InputError for an empty or non-grey image or a mask of another size.
-  virtual Features extract(const cv::Mat& grey, const cv::Mat& mask = cv::Mat()) = 0;
+  /// when one is given. Throws InputError for an empty or non-grey image or a mask of another size. An image
+  /// with a side shorter than kSmallestFeatureImageSide has no features.
+  Features extract(const cv::Mat& grey, const cv::Mat& mask = cv::Mat());
+
+  /// [px] No method's descriptor window fits an image narrower than this (BRIEF's and ORB's patches are 48 and
+  /// 31 px, SIFT's 16), and OpenCV's ORB, BRISK, AKAZE and MSER assert on images whose scale pyramids run out of
+  /// pixels (1–2 px wide).
+  static constexpr int kSmallestFeatureImageSide = 16;
+
+ private:
+  /// extract() on an input already checked and at least kSmallestFeatureImageSide on each side.
+  virtual Features extract_checked(const cv::Mat& grey, const cv::Mat& mask) = 0;
 };
 
 /// The names make_feature_extractor accepts: "sift", "orb", "brisk", "akaze" (OpenCV's), "mser" (MSER regions
