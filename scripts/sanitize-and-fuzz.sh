@@ -62,11 +62,7 @@ elapsed "build"
 
 echo "== asan suite"
 # Executables not in the list show up as <name>_NOT_BUILT entries (gtest_discover_tests' PRE_TEST mode).
-# One test fails in the clang build only (it passes in the gcc ci build and under gcc's ASan), on numbers that
-# depend on the compiler's floating point: a split-and-merge run that finds 4 corners in one of 50 noisy L-shapes
-# instead of 3. It is left out here until it is looked at (docs/reliability.md).
-clang_only_failures='^LeastSquaresRefinement\.PutsANoisyCornerCloserToTheTrueOne$'
-ctest --preset fuzz -E "_NOT_BUILT\$|$clang_only_failures"
+ctest --preset fuzz -E '_NOT_BUILT$'
 elapsed "asan suite"
 
 if [ "$fuzz_seconds" -gt 0 ]; then

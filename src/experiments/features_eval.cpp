@@ -127,14 +127,20 @@ std::vector<vision::PointMatch> planted(const Eigen::Matrix3d& H, int count, dou
   const int outliers = static_cast<int>(std::lround(outlier_ratio * count));
   std::vector<vision::PointMatch> matches;
   while (static_cast<int>(matches.size()) < count - outliers) {
-    const Eigen::Vector2d ref(x(rng), y(rng));
+    // Draws in statements of their own (here, gcc's order): a call's arguments are evaluated in the compiler's order.
+    const double ref_y = y(rng);
+    const Eigen::Vector2d ref(x(rng), ref_y);
     const auto cur = geometry::transfer(H, ref);
     if (cur && cur->x() >= 0 && cur->y() >= 0 && cur->x() < kWidth && cur->y() < kHeight) {
-      matches.push_back({ref, *cur + Eigen::Vector2d(noise(rng), noise(rng))});
+      const double noise_y = noise(rng);
+      matches.push_back({ref, *cur + Eigen::Vector2d(noise(rng), noise_y)});
     }
   }
   for (int i = 0; i < outliers; ++i) {
-    matches.push_back({Eigen::Vector2d(x(rng), y(rng)), Eigen::Vector2d(ux(rng), uy(rng))});
+    const double ref_y = y(rng);
+    const Eigen::Vector2d ref(x(rng), ref_y);
+    const double cur_y = uy(rng);
+    matches.push_back({ref, Eigen::Vector2d(ux(rng), cur_y)});
   }
   std::shuffle(matches.begin(), matches.end(), rng);
   return matches;

@@ -113,7 +113,8 @@ ServoRun simulate_servo(const std::string& law_name, const ServoStart& start, co
       run.target_visible_throughout = run.target_visible_throughout && scenario.camera.is_visible(p);
       Eigen::Vector2d pixel = scenario.camera.pixel_from_normalized({p.x() / p.z(), p.y() / p.z()});
       if (scenario.pixel_noise > 0.0) {
-        pixel += scenario.pixel_noise * Eigen::Vector2d(noise(rng), noise(rng));
+        const double noise_v = noise(rng);  // drawn apart: arguments are evaluated in the compiler's order
+        pixel += scenario.pixel_noise * Eigen::Vector2d(noise(rng), noise_v);
       }
       input.current_points.push_back(scenario.camera.normalized_from_pixel(pixel));
     }

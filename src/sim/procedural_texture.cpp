@@ -114,7 +114,10 @@ cv::Mat make_procedural_poster(std::uint64_t seed, int width_px, int height_px) 
     const double size = extent / (3.0 * std::pow(1.9, level));
     const int count = 3 + 4 * level * level;
     for (int k = 0; k < count; ++k) {
-      const cv::Point2d center(uniform(rng, 0.0, width_px), uniform(rng, 0.0, height_px));
+      // One draw per statement: a call's arguments are evaluated in the compiler's order, and a seed must give
+      // the same texture from every compiler (this is gcc's order, the last argument first).
+      const double center_y = uniform(rng, 0.0, height_px);
+      const cv::Point2d center(uniform(rng, 0.0, width_px), center_y);
       const double level_grey = uniform(rng, 0.0, 1.0) < 0.5 ? uniform(rng, 0.0, 90.0) : uniform(rng, 165.0, 255.0);
       switch (uniform_int(rng, 0, 4)) {
         case 0:
@@ -125,8 +128,8 @@ cv::Mat make_procedural_poster(std::uint64_t seed, int width_px, int height_px) 
           draw_polygon(poster, rng, center, size, level_grey);
           break;
         case 2: {
-          const cv::Size2f box(static_cast<float>(size * uniform(rng, 0.5, 2.0)),
-                               static_cast<float>(size * uniform(rng, 0.3, 1.0)));
+          const double box_height = size * uniform(rng, 0.3, 1.0);
+          const cv::Size2f box(static_cast<float>(size * uniform(rng, 0.5, 2.0)), static_cast<float>(box_height));
           cv::Point2f corners[4];
           cv::RotatedRect(center, box, static_cast<float>(uniform(rng, 0.0, 180.0))).points(corners);
           std::vector<cv::Point> points(corners, corners + 4);

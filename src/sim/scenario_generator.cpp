@@ -136,8 +136,12 @@ Scenario draft(Rng& rng, const GeneratorOptions& options, std::uint64_t seed) {
   poster.facing = pi;
   poster.image = "procedural:" + std::to_string(seed);
 
-  const Eigen::Vector2d goal(depth - uniform(rng, options.goal_distance_min, options.goal_distance_max),
-                             poster_y + uniform(rng, -0.3, 0.3));
+  // Each draw in a statement of its own, here and below: the order in which a call's arguments (or the operands of
+  // +) are evaluated is the compiler's, and a seed must give the same scenario from every compiler. The order is
+  // the one gcc took (the last argument first), which generated the scenarios before.
+  const double goal_offset = uniform(rng, -0.3, 0.3);
+  const double goal_depth = uniform(rng, options.goal_distance_min, options.goal_distance_max);
+  const Eigen::Vector2d goal(depth - goal_depth, poster_y + goal_offset);
   const double goal_heading = uniform(rng, -deg_to_rad(10.0), deg_to_rad(10.0));
   const double start_distance = uniform(rng, options.start_distance_min, options.start_distance_max);
   const double bearing = pi + uniform(rng, -deg_to_rad(45.0), deg_to_rad(45.0));
@@ -151,11 +155,13 @@ Scenario draft(Rng& rng, const GeneratorOptions& options, std::uint64_t seed) {
   const Eigen::Vector2d way_left = Eigen::Vector2d(-way.y(), way.x()).normalized();
   const double way_angle = std::atan2(way.y(), way.x());
   std::vector<Obstacle> obstacles;
-  obstacles.emplace_back(random_obstacle(
-      rng, start + uniform(rng, 0.35, 0.65) * way + uniform(rng, -0.15, 0.15) * way_left, way_angle));
+  const double across = uniform(rng, -0.15, 0.15);
+  const double along = uniform(rng, 0.35, 0.65);
+  obstacles.emplace_back(random_obstacle(rng, start + along * way + across * way_left, way_angle));
   const int count = std::uniform_int_distribution<int>(options.obstacles_min, options.obstacles_max)(rng);
   for (int tries = 0; static_cast<int>(obstacles.size()) < count && tries < 50; ++tries) {
-    const Eigen::Vector2d center(uniform(rng, 0.5, depth - 0.5), uniform(rng, -half + 0.5, half - 0.5));
+    const double center_y = uniform(rng, -half + 0.5, half - 0.5);
+    const Eigen::Vector2d center(uniform(rng, 0.5, depth - 0.5), center_y);
     Obstacle candidate = random_obstacle(rng, center, uniform(rng, -pi, pi));
     const double reach = footprint_radius(candidate);
     bool apart = (center - start).norm() > reach + options.robot.radius + 0.5 &&

@@ -31,7 +31,12 @@ cv::Mat procedural_poster(int width, int height, std::uint64_t seed) {
   }
   const int shapes = std::max(40, width * height / 900);
   for (int s = 0; s < shapes; ++s) {
-    const cv::Point centre(static_cast<int>(unit(rng) * width), static_cast<int>(unit(rng) * height));
+    // Each draw in a statement of its own: the order in which a call's arguments are evaluated is the compiler's,
+    // and the posters must have the same pixels from every compiler. The order is the one gcc took (last argument
+    // first), in which the posters were drawn before.
+    const double centre_y = unit(rng);
+    const double centre_x = unit(rng);
+    const cv::Point centre(static_cast<int>(centre_x * width), static_cast<int>(centre_y * height));
     const double size = std::pow(2.0, 1.5 + unit(rng) * 4.0);  // 3 … 45 px
     const cv::Scalar grey(std::floor(unit(rng) * 256.0));
     switch (static_cast<int>(unit(rng) * 3.0)) {
@@ -39,8 +44,10 @@ cv::Mat procedural_poster(int width, int height, std::uint64_t seed) {
         cv::circle(poster, centre, static_cast<int>(size / 2), grey, cv::FILLED, cv::LINE_AA);
         break;
       case 1: {
-        const cv::RotatedRect box(centre, cv::Size2f(static_cast<float>(size), static_cast<float>(size * (0.4 + unit(rng)))),
-                                  static_cast<float>(unit(rng) * 180.0));
+        const double angle = unit(rng) * 180.0;  // [deg]
+        const double aspect = 0.4 + unit(rng);
+        const cv::RotatedRect box(centre, cv::Size2f(static_cast<float>(size), static_cast<float>(size * aspect)),
+                                  static_cast<float>(angle));
         std::array<cv::Point2f, 4> p;
         box.points(p.data());
         std::array<cv::Point, 4> q;
@@ -51,8 +58,9 @@ cv::Mat procedural_poster(int width, int height, std::uint64_t seed) {
         break;
       }
       default: {
-        const cv::Point end(centre.x + static_cast<int>((unit(rng) - 0.5) * 4 * size),
-                            centre.y + static_cast<int>((unit(rng) - 0.5) * 4 * size));
+        const double dy = unit(rng) - 0.5;
+        const double dx = unit(rng) - 0.5;
+        const cv::Point end(centre.x + static_cast<int>(dx * 4 * size), centre.y + static_cast<int>(dy * 4 * size));
         cv::line(poster, centre, end, grey, std::max(1, static_cast<int>(size / 8)), cv::LINE_AA);
       }
     }

@@ -84,22 +84,31 @@ TEST(LeastSquaresRefinement, PutsANoisyCornerCloserToTheTrueOne) {
   std::normal_distribution<double> noise(0.0, 0.01);
   double raw_error = 0.0;
   double refined_error = 0.0;
+  int corners = 0;
   for (int trial = 0; trial < 50; ++trial) {
     auto points = sampled({{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}});
     for (Eigen::Vector2d& p : points) {
-      p += Eigen::Vector2d(noise(rng), noise(rng));
+      // Drawn in sequence: the order in which a call's arguments are evaluated is the compiler's.
+      const double dx = noise(rng);
+      const double dy = noise(rng);
+      p += Eigen::Vector2d(dx, dy);
     }
     const PolygonalChain raw = polygonal_chain(points, {0.05, false});
     const PolygonalChain refined = polygonal_chain(points, {0.05, true});
-    ASSERT_EQ(raw.vertices.size(), 3U);
-    ASSERT_EQ(refined.vertices.size(), 3U);
+    ASSERT_EQ(refined.vertices.size(), raw.vertices.size());
+    if (raw.vertices.size() != 3U) {
+      // A sample 5σ off its side (the threshold is 0.05 m) rightly splits the side: no single corner to compare.
+      continue;
+    }
+    ++corners;
     raw_error += (raw.vertices[1] - Eigen::Vector2d(1.0, 0.0)).norm();
     refined_error += (refined.vertices[1] - Eigen::Vector2d(1.0, 0.0)).norm();
   }
+  EXPECT_GE(corners, 45);
   // The raw corner is a noisy sample (≈ 14 mm off on average); lines fitted to 50 points each meet within a
   // few millimetres of the truth.
   EXPECT_LT(refined_error, 0.5 * raw_error);
-  EXPECT_LT(refined_error / 50.0, 0.006);
+  EXPECT_LT(refined_error / corners, 0.006);
 }
 
 TEST(PolygonalChain, RejectsANonPositiveThreshold) {
