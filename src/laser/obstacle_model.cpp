@@ -1,6 +1,9 @@
 #include "vsnav/laser/obstacle_model.hpp"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
+#include <span>
 #include <string>
 
 #include "vsnav/error.hpp"
@@ -27,6 +30,26 @@ void for_each_de_boor_point(const geometry::CubicBSpline& spline, Emit&& emit) {
   }
   const auto& last = segments.back();
   emit(Eigen::Vector2d(2.0 * last[2] - last[1]));
+}
+
+// [m] A cluster narrower than this is one point for the boundary: every return on one spot, from beams that
+// share an angle or from returns at the sensor itself. Far below any laser's resolution (~1 mm).
+constexpr double kPointObstacleSpan = 1e-6;
+// [m] The boundary of a point obstacle: a segment this long across the line of sight, through which a spline
+// passes (it needs two distinct points); the envelopes around it are those of a thin pole.
+constexpr double kPointObstacleWidth = 1e-3;
+
+bool spans_a_length(std::span<const Eigen::Vector2d> points) {
+  return std::any_of(points.begin(), points.end(),
+                     [&](const Eigen::Vector2d& p) { return (p - points.front()).norm() > kPointObstacleSpan; });
+}
+
+// The boundary of the point obstacle at `at`, seen from `from`.
+std::array<Eigen::Vector2d, 2> point_obstacle_boundary(const Eigen::Vector2d& at, const Eigen::Vector2d& from) {
+  const Eigen::Vector2d sight = at - from;
+  const Eigen::Vector2d across =
+      sight.norm() > kPointObstacleSpan ? Eigen::Vector2d(-sight.y(), sight.x()).normalized() : Eigen::Vector2d::UnitY();
+  return {at - 0.5 * kPointObstacleWidth * across, at + 0.5 * kPointObstacleWidth * across};
 }
 
 }  // namespace
@@ -104,22 +127,38 @@ std::size_t ObstacleModel::update(const LaserScan& scan) {
   convex_chains_.clear();
   control_points_.clear();
   const Eigen::Vector2d from = viewpoint();
-  for (std::size_t c = 0; c < clusters_.size(); ++c) {
-    const auto cluster = clusters_[c];
-    polygonal_chain(cluster, params_.polygonal_chain, chain_scratch_);                // step 5
-    chains_.add_group(chain_scratch_.vertices);
-    laser::convex_chain(cluster, from, params_.convex_chain, convex_scratch_);        // step 6
-    for (const std::size_t index : convex_scratch_) {
-      convex_chains_.add_point(cluster[index]);
+  try {
+    for (std::size_t c = 0; c < clusters_.size(); ++c) {
+      const auto cluster = clusters_[c];
+      polygonal_chain(cluster, params_.polygonal_chain, chain_scratch_);              // step 5
+      chains_.add_group(chain_scratch_.vertices);
+      laser::convex_chain(cluster, from, params_.convex_chain, convex_scratch_);      // step 6
+      for (const std::size_t index : convex_scratch_) {
+        convex_chains_.add_point(cluster[index]);
+      }
+      convex_chains_.close_group();
+      std::span<const Eigen::Vector2d> through = convex_chains_[c];
+      std::array<Eigen::Vector2d, 2> point_boundary;
+      if (!spans_a_length(through)) {
+        point_boundary = point_obstacle_boundary(through.front(), from);
+        through = point_boundary;
+      }
+      if (c < splines_.size()) {                                                      // step 7
+        splines_[c].assign(through, params_.spline_method);
+      } else {
+        splines_.emplace_back(through, params_.spline_method);
+      }
+      for_each_de_boor_point(splines_[c], [&](const Eigen::Vector2d& b) { control_points_.add_point(b); });
+      control_points_.close_group();
     }
-    convex_chains_.close_group();
-    if (c < splines_.size()) {                                                        // step 7
-      splines_[c].assign(convex_chains_[c], params_.spline_method);
-    } else {
-      splines_.emplace_back(convex_chains_[c], params_.spline_method);
-    }
-    for_each_de_boor_point(splines_[c], [&](const Eigen::Vector2d& b) { control_points_.add_point(b); });
-    control_points_.close_group();
+  } catch (...) {
+    // Every step's groups must describe the same clusters (obstacle i is cluster i everywhere): a scan that
+    // cannot be modelled leaves no obstacle rather than a model whose steps disagree.
+    clusters_.clear();
+    chains_.clear();
+    convex_chains_.clear();
+    control_points_.clear();
+    throw;
   }
   return clusters_.size();
 }

@@ -140,6 +140,26 @@ TEST(ObstacleModel, AScanWithNoValidReturnHasNoObstacle) {
   EXPECT_TRUE(model.empty());
 }
 
+// Found by the navigator harness: beams that share an angle (an increment of 1e-12 rad) put every return of a
+// cluster on one spot, through which no spline passes; update threw half way and left a model whose steps
+// disagreed (its next reader went past the control points' groups).
+TEST(ObstacleModel, ReturnsThatAllFallOnOneSpotAreAPointObstacleOneMillimetreAcross) {
+  LaserScan scan = testutil::urg04lx_scan_header();
+  scan.angle_min = 0.3;
+  scan.angle_increment = 1e-12;
+  scan.ranges.assign(40, 2.0);
+  ObstacleModel model;
+  ASSERT_EQ(model.update(scan), 1U);
+  const Eigen::Vector2d spot = 2.0 * Eigen::Vector2d(std::cos(0.3), std::sin(0.3));
+  EXPECT_NEAR(model.boundary(0).length(), 1e-3, 1e-9);
+  for (const Eigen::Vector2d& b : model.spline_control_points(0)) {
+    EXPECT_LT((b - spot).norm(), 0.6e-3);
+    // Across the line of sight from the laser.
+    EXPECT_NEAR((b - spot).dot(spot.normalized()), 0.0, 1e-12);
+  }
+  EXPECT_EQ(model.points(0).size(), 40U);  // the returns themselves stay for the collision prediction
+}
+
 TEST(ObstacleModel, AnEmptyScanIsAnInputError) {
   LaserScan scan = testutil::urg04lx_scan_header();
   scan.ranges.clear();
