@@ -33,7 +33,7 @@ if(NOT VSNAV_BUILD_FUZZERS)
     file(CREATE_LINK "${fuzzed_data_provider_header}" "${fuzzed_data_provider_dir}/fuzzer/FuzzedDataProvider.h"
       SYMBOLIC)
   else()
-    message(STATUS "FuzzedDataProvider.h not found (clang-14): no FuzzCorpus.navigator test")
+    message(STATUS "FuzzedDataProvider.h not found (clang-14): no FuzzCorpus.navigator and FuzzCorpus.ros_messages tests")
   endif()
 endif()
 
@@ -48,8 +48,9 @@ endif()
 if(TARGET vsnav_cli_commands)
   vsnav_add_fuzzer(cli LIBS vsnav_cli_commands)
 endif()
-# The ROS node's messages, where the ROS adapter is built (C++17, as every file with ROS 1 headers).
-if(TARGET vsnav_ros_adapter)
+# The ROS node's messages, where the ROS adapter is built (C++17, as every file with ROS 1 headers); it reads its
+# input with FuzzedDataProvider.h too.
+if(TARGET vsnav_ros_adapter AND (VSNAV_BUILD_FUZZERS OR fuzzed_data_provider_header))
   vsnav_add_fuzzer(ros_messages LIBS vsnav::ros)
   set_target_properties(ros_messages_fuzz PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 endif()

@@ -38,7 +38,6 @@ elapsed() {
   stage_start=$SECONDS
 }
 
-echo "== sanitized tree (fuzz preset): build the library, vsnav, ${#asan_tests[@]} test executables, ${#harnesses[@]} harnesses"
 cmake --preset fuzz
 built_targets=$(cmake --build --preset fuzz --target help)
 has_target() { grep -qx "$1: phony" <<<"$built_targets"; }
@@ -53,6 +52,7 @@ while IFS= read -r harness; do
     harnesses+=("${harness}_fuzz")
   fi
 done < <("$root/scripts/fuzz.sh" --list)
+echo "== sanitized tree (fuzz preset): build the library, vsnav, ${#asan_tests[@]} test executables, ${#harnesses[@]} harnesses"
 targets=(vsnav_cli "${asan_tests[@]}")
 if [ "$fuzz_seconds" -gt 0 ]; then
   targets+=("${harnesses[@]}")
