@@ -5,14 +5,22 @@
 # instrumentation, -fsanitize=fuzzer-no-link), serves both parts:
 #   1. the asan suite: the library, the vsnav binary and the test executables of asan_tests below, and their tests;
 #   2. every harness of fuzz/ for VSNAV_FUZZ_SECONDS seconds (default 60) from the seed corpus in fuzz/corpus.
-# VSNAV_FUZZ_SECONDS=0 skips the fuzzing. The gcc `asan` preset stays for local runs (VSNAV_PRESET=asan
-# scripts/test.sh); gcc's warnings as errors are checked by the plain ci build. Each stage prints its time.
+# VSNAV_FUZZ_SECONDS=0 skips the fuzzing. The fuzzers start from libFuzzer's seed VSNAV_FUZZ_SEED (default 1), so
+# that a run tries the inputs of the previous run on the same code, as far as each gets in its time: CI fails on
+# what a change broke, and the search for new inputs belongs to long runs (scripts/fuzz.sh, docs/reliability.md).
+# The gcc `asan` preset stays for local runs (VSNAV_PRESET=asan scripts/test.sh); gcc's warnings as errors are
+# checked by the plain ci build. Each stage prints its time.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 fuzz_seconds=${VSNAV_FUZZ_SECONDS:-60}
+fuzz_seed=${VSNAV_FUZZ_SEED:-1}
 if ! [[ "$fuzz_seconds" =~ ^[0-9]+$ ]]; then
   echo "sanitize-and-fuzz.sh: VSNAV_FUZZ_SECONDS must be a whole number of seconds (got '$fuzz_seconds')" >&2
+  exit 2
+fi
+if ! [[ "$fuzz_seed" =~ ^[0-9]+$ ]]; then
+  echo "sanitize-and-fuzz.sh: VSNAV_FUZZ_SEED must be a whole number (got '$fuzz_seed')" >&2
   exit 2
 fi
 
@@ -67,7 +75,7 @@ elapsed "asan suite"
 
 if [ "$fuzz_seconds" -gt 0 ]; then
   echo "== fuzz: every harness for $fuzz_seconds s"
-  VSNAV_FUZZ_BUILD=0 "$root/scripts/fuzz.sh" all "$fuzz_seconds"
+  VSNAV_FUZZ_BUILD=0 "$root/scripts/fuzz.sh" all "$fuzz_seconds" -seed="$fuzz_seed"
   elapsed "fuzzing"
 fi
 echo "== reliability stage: $SECONDS s"
