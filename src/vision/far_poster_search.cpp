@@ -122,8 +122,11 @@ std::vector<FarCandidate> FarPosterSearch::candidates(const cv::Mat& frame) cons
   std::array<cv::Mat, kLevels> pyramid;
   pyramid[0] = frame;
   for (int l = 1; l < kLevels; ++l) {
-    cv::resize(pyramid[l - 1], pyramid[l], cv::Size(pyramid[l - 1].cols / 2, pyramid[l - 1].rows / 2), 0.0, 0.0,
-               cv::INTER_AREA);
+    const cv::Size half(pyramid[l - 1].cols / 2, pyramid[l - 1].rows / 2);
+    if (half.width == 0 || half.height == 0) {
+      break;  // a frame a few pixels across has no coarser levels (cv::resize asserts on an empty size)
+    }
+    cv::resize(pyramid[l - 1], pyramid[l], half, 0.0, 0.0, cv::INTER_AREA);
   }
   // Each template's own strongest peaks, each at least half the template away from a stronger one.
   struct Peak {

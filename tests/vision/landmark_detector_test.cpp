@@ -87,6 +87,21 @@ TEST(LandmarkDetector, FindsNothingWhereThereIsNoPoster) {
   EXPECT_FALSE(detector.detect(procedural_poster(640, 480, 777)).has_value());
 }
 
+// Found by the navigator harness: the far search's image pyramid asked cv::resize for a level of no pixels on
+// frames a few pixels across (a cv::Exception out of Navigator::step), as the feature extractors did.
+TEST(LandmarkDetector, FindsNothingInFramesOfAFewPixelsAndThrowsNothing) {
+  const LandmarkScene scene;
+  DetectorParams params;
+  params.far_search.enabled = true;
+  LandmarkDetector detector(scene.reference, scene.ref_corners, params);
+  for (const cv::Size size : {cv::Size(1, 1), cv::Size(1, 240), cv::Size(320, 1), cv::Size(2, 2), cv::Size(3, 3),
+                              cv::Size(5, 200), cv::Size(15, 15), cv::Size(17, 9), cv::Size(40, 30)}) {
+    cv::Mat frame;  // texture without the poster, so that the far search reaches its pyramid and finds nothing
+    cv::resize(procedural_poster(640, 480, 777), frame, size, 0.0, 0.0, cv::INTER_AREA);
+    EXPECT_FALSE(detector.detect(frame).has_value()) << size;
+  }
+}
+
 TEST(LandmarkDetector, UsesTheConstrainedModelWhenGivenTheCamera) {
   const LandmarkScene scene;
   DetectorParams params;
