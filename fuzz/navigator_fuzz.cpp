@@ -10,9 +10,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <limits>
 #include <opencv2/core.hpp>
 
+#include "fuzzed_numbers.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/se3.hpp"
 #include "vsnav/navigation/navigator.hpp"
@@ -20,6 +20,7 @@
 
 namespace {
 
+using vsnav::fuzz::any_number;
 using vsnav::navigation::MissionTarget;
 using vsnav::navigation::SensorFrame;
 
@@ -53,22 +54,6 @@ vsnav::navigation::Navigator& navigator(bool default_detector) {
   auto& chosen = default_detector ? with_default_detector : with_light_detector;
   chosen.restart();
   return chosen;
-}
-
-// A number a sensor driver might send: mostly ordinary, often one of the values that break arithmetic.
-double any_number(FuzzedDataProvider& input, double typical) {
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  static const std::array<double, 12> special{0.0,  -0.0, std::nan(""), inf,    -inf, 1e-300,
-                                              1e300, -1.0, std::numeric_limits<double>::denorm_min(),
-                                              std::numeric_limits<double>::max(), 1e9, -1e9};
-  switch (input.ConsumeIntegralInRange<int>(0, 3)) {
-    case 0:
-      return special[input.ConsumeIntegralInRange<std::size_t>(0, special.size() - 1)];
-    case 1:
-      return input.ConsumeFloatingPoint<double>();
-    default:
-      return typical * input.ConsumeFloatingPointInRange<double>(-2.0, 2.0);
-  }
 }
 
 cv::Mat any_image(FuzzedDataProvider& input) {

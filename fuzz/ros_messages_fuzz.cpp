@@ -20,13 +20,14 @@
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <limits>
 #include <string>
 
+#include "fuzzed_numbers.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/laser/laser_scan.hpp"
 #include "vsnav_ros/message_conversions.hpp"
@@ -35,26 +36,12 @@
 
 namespace {
 
+using vsnav::fuzz::any_number;
 using namespace vsnav::ros_adapter;
 
 void require(bool condition) {
   if (!condition) {
     std::abort();
-  }
-}
-
-// A number a driver might send: mostly ordinary, often one of the values that break arithmetic.
-double any_number(FuzzedDataProvider& input, double typical) {
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  static const std::array<double, 10> special{0.0, -0.0, std::nan(""), inf, -inf, 1e-300, 1e300, -1.0,
-                                              std::numeric_limits<double>::denorm_min(), 1e9};
-  switch (input.ConsumeIntegralInRange<int>(0, 3)) {
-    case 0:
-      return special[input.ConsumeIntegralInRange<std::size_t>(0, special.size() - 1)];
-    case 1:
-      return input.ConsumeFloatingPoint<double>();
-    default:
-      return typical * input.ConsumeFloatingPointInRange<double>(-2.0, 2.0);
   }
 }
 
