@@ -42,6 +42,7 @@ class BriefFeatures final : public FeatureExtractor {
   std::string_view name() const override { return "brief"; }
   DescriptorType descriptor_type() const override { return DescriptorType::binary_hamming; }
 
+ private:
   Features extract_checked(const cv::Mat& grey, const cv::Mat& mask) override {
     Features features;
     features.type = DescriptorType::binary_hamming;
@@ -62,7 +63,6 @@ class BriefFeatures final : public FeatureExtractor {
     return features;
   }
 
- private:
   int max_features_;
   int fast_threshold_;
 };

@@ -41,6 +41,7 @@ class OpenCvFeatures final : public FeatureExtractor {
   std::string_view name() const override { return name_; }
   DescriptorType descriptor_type() const override { return type_; }
 
+ private:
   Features extract_checked(const cv::Mat& grey, const cv::Mat& mask) override {
     Features features;
     features.type = type_;
@@ -54,7 +55,6 @@ class OpenCvFeatures final : public FeatureExtractor {
     return features;
   }
 
- private:
   std::string name_;
   cv::Ptr<cv::Feature2D> method_;
   DescriptorType type_;
@@ -70,6 +70,7 @@ class MserSiftFeatures final : public FeatureExtractor {
   std::string_view name() const override { return "mser"; }
   DescriptorType descriptor_type() const override { return DescriptorType::float_l2; }
 
+ private:
   Features extract_checked(const cv::Mat& grey, const cv::Mat& mask) override {
     Features features;
     features.type = DescriptorType::float_l2;
@@ -85,7 +86,6 @@ class MserSiftFeatures final : public FeatureExtractor {
     return features;
   }
 
- private:
   int max_features_;
   cv::Ptr<cv::MSER> mser_ = cv::MSER::create();
   cv::Ptr<cv::SIFT> sift_ = cv::SIFT::create();

@@ -206,6 +206,7 @@ class FreakFeatures final : public FeatureExtractor {
   std::string_view name() const override { return "freak"; }
   DescriptorType descriptor_type() const override { return DescriptorType::binary_hamming; }
 
+ private:
   Features extract_checked(const cv::Mat& grey, const cv::Mat& mask) override {
     std::vector<cv::KeyPoint> detected;
     detector_->detect(grey, detected, mask);
@@ -244,7 +245,6 @@ class FreakFeatures final : public FeatureExtractor {
     return features;
   }
 
- private:
   int max_features_;
   cv::Ptr<cv::BRISK> detector_ = cv::BRISK::create();
 };

@@ -120,6 +120,7 @@ class SurfFeatures final : public FeatureExtractor {
   std::string_view name() const override { return "surf"; }
   DescriptorType descriptor_type() const override { return DescriptorType::float_l2; }
 
+ private:
   Features extract_checked(const cv::Mat& grey, const cv::Mat& mask) override {
     const IntegralImage ii(grey);
     Features features;
@@ -143,7 +144,6 @@ class SurfFeatures final : public FeatureExtractor {
     return features;
   }
 
- private:
   void detect(const IntegralImage& ii, std::vector<cv::KeyPoint>& keypoints) const {
     for (int octave = 0; octave < params_.octaves; ++octave) {
       const int step = 1 << octave;
