@@ -9,23 +9,27 @@
 #                                    template trackers vsnav_vision_bench compares ESM with) and opencv-doc
 #                                    (the Oxford graf images of its real-image homography benchmark); without
 #                                    them those benchmarks are skipped with a message
-#   scripts/install-deps.sh --ros    also ROS 1 (Debian's roscpp 1.15, rosbag, rosmaster and the message packages):
-#                                    the vsnav_ros node, `vsnav run --bag` and `vsnav replay` (docs/ros.md); about
-#                                    a minute. VSNAV_WITH_ROS=1 in the environment does the same
+#   scripts/install-deps.sh --ros    also ROS 1 (Debian's roscpp 1.15, rosbag, rosmaster, rosout, roslaunch and the
+#                                    message packages): the vsnav_ros node and its tests, `vsnav run --bag` and
+#                                    `vsnav replay` (docs/ros.md); about a minute. VSNAV_WITH_ROS=1 does the same
+#   scripts/install-deps.sh --list   prints the packages (one per line, with --bench and --ros as given), installs
+#                                    nothing (the TestPrograms ctest checks the tests' programs against it)
 set -euo pipefail
 
 with_bench=false
 with_ros=${VSNAV_WITH_ROS:-0}
+list_only=false
 for argument in "$@"; do
   case "$argument" in
     --bench) with_bench=true ;;
     --ros) with_ros=1 ;;
+    --list) list_only=true ;;
     -h | --help)
-      sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'
+      sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'
       exit 0
       ;;
     *)
-      echo "install-deps: unknown option '$argument' (expected --bench, --ros or --help)" >&2
+      echo "install-deps: unknown option '$argument' (expected --bench, --ros, --list or --help)" >&2
       exit 2
       ;;
   esac
@@ -43,6 +47,7 @@ packages=(
   libcairo2-dev fonts-dejavu-core  # plots; text needs a font on a minimal machine
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  parallel  # GNU parallel: the sharded-batch recipe (docs/experiments.md) and its test
   # the fuzz preset (fuzz/, scripts/fuzz.sh): clang and its libFuzzer and sanitizer runtimes
   clang-14 libclang-rt-14-dev
 )
@@ -55,8 +60,15 @@ if [ "$with_ros" = 1 ]; then
     libroscpp-dev librosbag-dev librosbag-storage-dev   # roscpp, rosbag's C++ API (pulls pluginlib, class_loader)
     libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev libtf2-msgs-dev
     libstd-msgs-dev libstd-srvs-dev
-    python3-rosmaster python3-rosbag                     # the tests' private master, `rosbag info`
+    # the programs the ROS tests start (tests/CMakeLists.txt, vsnav_test_program): /usr/bin/python3, which runs
+    # the ROS tools, the private master, rosout, roslaunch and `rosbag info`
+    python3-minimal python3-rosmaster rosout python3-roslaunch python3-rosbag
   )
+fi
+
+if [ "$list_only" = true ]; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
 fi
 
 missing=()

@@ -27,7 +27,8 @@ fs::path fresh_dir(const std::string& name) {
 
 // `rosbag info` through the system Python (a pyenv python3 may come first on PATH), with ROS_HOME in `dir`.
 std::string rosbag_info(const fs::path& bag, const fs::path& dir) {
-  const std::string command = "ROS_HOME='" + dir.string() + "' /usr/bin/python3 /usr/bin/rosbag info '" +
+  const std::string command = "ROS_HOME='" + dir.string() + "' " VSNAV_PROGRAM_SYSTEM_PYTHON " " VSNAV_PROGRAM_ROSBAG
+                              " info '" +
                               bag.string() + "' 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   std::string output;

@@ -285,12 +285,12 @@ TEST_F(NavigatorNodeTest, RoslaunchStartsTheInstalledPackagesNodeAndStopsItWithT
   {
     // rosout started here, not by roslaunch: roslaunch gives the nodes it starts sessions of their own, out of
     // reach of the group this test stops. The node itself dies with roslaunch (setpriv --pdeathsig KILL).
-    ChildProcess rosout({"/usr/lib/rosout/rosout"});
+    ChildProcess rosout({VSNAV_PROGRAM_ROSOUT});
     ASSERT_TRUE(wait_for_master_node("/rosout")) << "rosout did not register";
-    ChildProcess launch({vsnav::testutil::kSystemPython, "/usr/bin/roslaunch", "vsnav", "vsnav.launch",
+    ChildProcess launch({vsnav::testutil::kSystemPython, VSNAV_PROGRAM_ROSLAUNCH, "vsnav", "vsnav.launch",
                          "reference_image:=" + reference_.string(),
                          "reference_corners:=160,120,480,120,480,360,160,360", "image:=/camera/image_raw",
-                         "launch_prefix:=setpriv --pdeathsig KILL"});
+                         std::string("launch_prefix:=") + VSNAV_PROGRAM_SETPRIV + " --pdeathsig KILL"});
     ASSERT_TRUE(launch.started());
     wait_for_node();
     publish(1.5, true, true, true);

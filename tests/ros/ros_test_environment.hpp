@@ -4,7 +4,8 @@
 // of its own, and is stopped with that group, so that what it started without a session of its own goes too.
 // Children inherit no descriptor beyond stdin, stdout and stderr: a master that held the test's copy of the build
 // lock would block every build.
-// The ROS tools are Python scripts: they run through /usr/bin/python3, whatever python3 comes first on PATH.
+// The ROS tools are Python scripts: they run through the system's python3, whatever python3 comes first on PATH.
+// The programs' paths are VSNAV_PROGRAM_* (tests/CMakeLists.txt, vsnav_test_program).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -29,7 +30,7 @@ extern char** environ;
 
 namespace vsnav::testutil {
 
-inline constexpr const char* kSystemPython = "/usr/bin/python3";
+inline constexpr const char* kSystemPython = VSNAV_PROGRAM_SYSTEM_PYTHON;
 
 /// A TCP port on 127.0.0.1 that nothing listens on now (the kernel's choice for port 0).
 inline int free_loopback_port() {
@@ -129,7 +130,7 @@ class PrivateRosMaster {
     ::unsetenv("ROS_HOSTNAME");
     ::setenv("ROS_HOME", home_.c_str(), 1);
     ::setenv("ROS_LOG_DIR", (home_ / "log").c_str(), 1);
-    master_.emplace(std::vector<std::string>{kSystemPython, "/usr/bin/rosmaster", "--core", "-p",
+    master_.emplace(std::vector<std::string>{kSystemPython, VSNAV_PROGRAM_ROSMASTER, "--core", "-p",
                                              std::to_string(port_), "-w", "2"});
   }
   ~PrivateRosMaster() {
