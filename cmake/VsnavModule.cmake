@@ -4,6 +4,11 @@ function(vsnav_warnings target)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual -Wcast-align
     -Wimplicit-fallthrough)
+  # A unity build (CMAKE_UNITY_BUILD, the ci and fuzz presets) includes each .cpp into a generated one, so gcc takes
+  # the .cpp for a header and warns (-Wsubobject-linkage) about its classes that use its own anonymous namespace.
+  if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
+  endif()
 endfunction()
 
 include("${CMAKE_CURRENT_LIST_DIR}/VsnavLayers.cmake")

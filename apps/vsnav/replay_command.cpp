@@ -3,7 +3,6 @@
 // A recorded bag (a real robot's, or `vsnav run --bag`'s) through the navigator offline, open loop: what the robot
 // would have commanded and what it perceived, tick by tick (ros/src/bag_replay.cpp does the work).
 
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -13,6 +12,7 @@
 
 #include "commands.hpp"
 #include "corners_option.hpp"
+#include "number_format.hpp"
 #include "scenario_lookup.hpp"
 #include "vsnav/experiments/mission_setup.hpp"
 #include "vsnav_ros/bag_files.hpp"
@@ -31,12 +31,6 @@ struct ReplayCommandOptions {
   std::vector<std::string> settings;
   ros_adapter::BagTopics topics;
 };
-
-std::string format(const char* pattern, double value) {
-  char text[64];
-  std::snprintf(text, sizeof(text), pattern, value);
-  return text;
-}
 
 int run_replay(const ReplayCommandOptions& o) {
   ros_adapter::ReplayOptions options;

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -13,6 +12,7 @@
 
 #include "commands.hpp"
 #include "interruption.hpp"
+#include "number_format.hpp"
 #include "progress.hpp"
 #include "scenario_lookup.hpp"
 #include "vsnav/experiments/mission.hpp"
@@ -38,12 +38,6 @@ struct RunOptions {
   std::string bag;
   std::string bag_compression = "lz4";
 };
-
-std::string format(const char* pattern, double value) {
-  char text[64];
-  std::snprintf(text, sizeof(text), pattern, value);
-  return text;
-}
 
 void print_summary(const report::MissionMetrics& m, const experiments::MissionOutcome& outcome,
                    navigation::MotionSource motion, const std::filesystem::path& out,

@@ -1,13 +1,12 @@
 #include "vsnav/laser/convex_chain.hpp"
 
 #include "chain_split.hpp"
+#include "vsnav/geometry/polyline.hpp"
 #include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
 
 namespace {
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Appends, in order, the convex vertices strictly between first and last.
 void split_convex(std::span<const Eigen::Vector2d> points, const Eigen::Vector2d& viewpoint, std::size_t first,
@@ -23,11 +22,11 @@ void split_convex(std::span<const Eigen::Vector2d> points, const Eigen::Vector2d
   }
   // Eq. 2.4's sign test: the front is the viewpoint's side of the chord (its left for a chord spanning less
   // than half a turn of a counter-clockwise scan, which is also the choice when the viewpoint is on the line).
-  const double front = cross(chord, viewpoint - a) < 0.0 ? -1.0 : 1.0;
+  const double front = geometry::cross(chord, viewpoint - a) < 0.0 ? -1.0 : 1.0;
   std::size_t farthest = first;
   double distance = threshold;
   for (std::size_t k = first + 1; k < last; ++k) {
-    const double d = front * cross(chord, points[k] - a) / length;
+    const double d = front * geometry::cross(chord, points[k] - a) / length;
     if (d > distance) {
       distance = d;
       farthest = k;

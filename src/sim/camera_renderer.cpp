@@ -10,6 +10,7 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
+#include "vsnav/geometry/polyline.hpp"
 #include "vsnav/geometry/se3.hpp"
 #include "vsnav/sim/pixel_noise.hpp"
 #include "vsnav/sim/ray_intersection.hpp"
@@ -18,7 +19,7 @@ namespace vsnav::sim {
 
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();  // a depth or a column with no limit
 constexpr int kFloorTile = SceneShading::kFloorTile;
 constexpr double kFloorTexel = SceneShading::kFloorTexel;
 // [texel] whole tiles added to floor texel coordinates to keep them positive: the floor is textured up to
@@ -77,19 +78,17 @@ class PosterColumn {
   float fx_ = 0.0f;
 };
 
-double cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
-
 // Ray parameter and line position of the ray's crossing with the infinite line a + s (b − a).
 bool intersect_line(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction, const Eigen::Vector2d& a,
                     const Eigen::Vector2d& b, double& t, double& s) {
   const Eigen::Vector2d edge = b - a;
-  const double denominator = cross(direction, edge);
+  const double denominator = geometry::cross(direction, edge);
   if (denominator == 0.0) {
     return false;
   }
   const Eigen::Vector2d to_a = a - origin;
-  t = cross(to_a, edge) / denominator;
-  s = cross(to_a, direction) / denominator;
+  t = geometry::cross(to_a, edge) / denominator;
+  s = geometry::cross(to_a, direction) / denominator;
   return true;
 }
 
@@ -193,7 +192,7 @@ void CameraRenderer::render(const LevelCameraPose& pose, cv::Mat& image) const {
   tables.ceiling_grey.resize(height);
   for (int v = 0; v < height; ++v) {
     const double below = v - k.vc;
-    const double ceiling_depth = below < 0.0 ? k.fv * (wall_height - pose.height) / -below : kInfinity;
+    const double ceiling_depth = below < 0.0 ? k.fv * (wall_height - pose.height) / -below : kUnbounded;
     tables.ceiling_grey[v] = to_grey(SceneShading::ceiling_grey(ceiling_depth));
     const double depth = below > 0.0 ? k.fv * pose.height / below : 0.0;
     const SceneShading::FloorShade shade = SceneShading::floor_shade(depth);
@@ -244,7 +243,7 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
   const auto last_row = [&](double v) { return std::min(rows - 1, static_cast<int>(std::floor(v))); };
 
   // The nearest wall along the column's ray.
-  double wall_depth = kInfinity;
+  double wall_depth = kUnbounded;
   const SceneShading::WallSurface* wall = nullptr;
   double wall_s = 0.0;
   for (const SceneShading::WallSurface& candidate : shading_.walls()) {
@@ -445,8 +444,8 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
       const double end_depth = offset.dot(ray.forward);
       return end_depth <= near ? behind_value : k.uc + k.fu * offset.dot(ray.right) / end_depth;
     };
-    const double u_min = edge_column(poster.left, -kInfinity);
-    const double u_max = edge_column(poster.right, kInfinity);
+    const double u_min = edge_column(poster.left, -kUnbounded);
+    const double u_max = edge_column(poster.right, kUnbounded);
     const double coverage_u = std::clamp(std::min(ray.u + 0.5, u_max) - std::max(ray.u - 0.5, u_min), 0.0, 1.0);
     if (coverage_u <= 0.0) {
       continue;

@@ -13,7 +13,6 @@ namespace vsnav::sim {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 const detail::Range kTime{0.0, 1e6, false, false, "s"};
 const detail::Range kRate{0.0, 1.0, true, false, ""};
 
@@ -264,8 +263,9 @@ void SensorFaults::apply_to_laser(SimulatedReadings& readings) {
       const double position = unit(rng_);
       if (draw < phantoms.rate) {
         // In front of what the beam really hits: a laser sees dust, not through walls.
-        const double far_end = std::min(std::isfinite(range) && range > 0.0 ? static_cast<double>(range) : kInf,
-                                        phantoms.max_range);
+        const double far_end = std::isfinite(range) && range > 0.0
+                                   ? std::min(static_cast<double>(range), phantoms.max_range)
+                                   : phantoms.max_range;
         range = static_cast<float>(laser_range_min_ + position * std::max(0.0, far_end - laser_range_min_));
       }
     }

@@ -15,7 +15,7 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kTwoPi = 2.0 * geometry::pi;
 
-void require(bool condition, const std::string& message) {
+void require_laser_setting(bool condition, const std::string& message) {
   if (!condition) {
     throw InputError("laser configuration: " + message);
   }
@@ -47,14 +47,14 @@ void for_beams_in_arc(double start, double span, double increment, int beams, Vi
 }  // namespace
 
 void LaserConfig::validate() const {
-  require(fov > 0.0 && fov <= kTwoPi, "fov must be in (0, 360] degrees");
-  require(beams >= 2, "beams must be at least 2 (got " + std::to_string(beams) + ")");
-  require(range_min >= 0.0 && std::isfinite(range_min), "range_min must be ≥ 0 m");
-  require(range_max > range_min && std::isfinite(range_max), "range_max must be finite and > range_min");
-  require(rate_hz > 0.0 && std::isfinite(rate_hz), "rate_hz must be > 0");
-  require(range_sigma >= 0.0 && std::isfinite(range_sigma), "range_sigma must be ≥ 0 m");
-  require(outlier_rate >= 0.0 && outlier_rate <= 1.0, "outlier_rate must be in [0, 1]");
-  require(std::isfinite(mount.x) && std::isfinite(mount.y) && std::isfinite(mount.z), "mount must be finite");
+  require_laser_setting(fov > 0.0 && fov <= kTwoPi, "fov must be in (0, 360] degrees");
+  require_laser_setting(beams >= 2, "beams must be at least 2 (got " + std::to_string(beams) + ")");
+  require_laser_setting(range_min >= 0.0 && std::isfinite(range_min), "range_min must be ≥ 0 m");
+  require_laser_setting(range_max > range_min && std::isfinite(range_max), "range_max must be finite and > range_min");
+  require_laser_setting(rate_hz > 0.0 && std::isfinite(rate_hz), "rate_hz must be > 0");
+  require_laser_setting(range_sigma >= 0.0 && std::isfinite(range_sigma), "range_sigma must be ≥ 0 m");
+  require_laser_setting(outlier_rate >= 0.0 && outlier_rate <= 1.0, "outlier_rate must be in [0, 1]");
+  require_laser_setting(std::isfinite(mount.x) && std::isfinite(mount.y) && std::isfinite(mount.z), "mount must be finite");
 }
 
 LaserRayCaster::LaserRayCaster(const World& world, const LaserConfig& config) : config_(config) {

@@ -9,7 +9,7 @@ namespace vsnav::sim {
 
 namespace {
 
-void require(bool condition, const std::string& message) {
+void require_odometry_setting(bool condition, const std::string& message) {
   if (!condition) {
     throw InputError("odometry configuration: " + message);
   }
@@ -18,11 +18,11 @@ void require(bool condition, const std::string& message) {
 }  // namespace
 
 void OdometryConfig::validate() const {
-  require(rate_hz > 0.0 && std::isfinite(rate_hz), "rate_hz must be > 0");
-  require(v_sigma >= 0.0 && std::isfinite(v_sigma), "v_sigma must be ≥ 0 m/s");
-  require(w_sigma >= 0.0 && std::isfinite(w_sigma), "w_sigma must be ≥ 0 rad/s");
-  require(std::abs(wheel_radius_error) < 0.5, "wheel_radius_error must be in (-0.5, 0.5)");
-  require(std::abs(track_width_error) < 0.5, "track_width_error must be in (-0.5, 0.5)");
+  require_odometry_setting(rate_hz > 0.0 && std::isfinite(rate_hz), "rate_hz must be > 0");
+  require_odometry_setting(v_sigma >= 0.0 && std::isfinite(v_sigma), "v_sigma must be ≥ 0 m/s");
+  require_odometry_setting(w_sigma >= 0.0 && std::isfinite(w_sigma), "w_sigma must be ≥ 0 rad/s");
+  require_odometry_setting(std::abs(wheel_radius_error) < 0.5, "wheel_radius_error must be in (-0.5, 0.5)");
+  require_odometry_setting(std::abs(track_width_error) < 0.5, "track_width_error must be in (-0.5, 0.5)");
 }
 
 OdometryModel::OdometryModel(const OdometryConfig& config, std::uint64_t seed) : config_(config), rng_(seed) {

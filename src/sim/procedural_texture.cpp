@@ -8,16 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "random_draws.hpp"
 #include "vsnav/error.hpp"
 
 namespace vsnav::sim {
 
 namespace {
 
-using Rng = std::mt19937_64;
-
-double uniform(Rng& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
-int uniform_int(Rng& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
+using detail::Rng;
+using detail::uniform;
+using detail::uniform_int;
 
 // One octave: a random grid of cell_px-sized cells, upsampled by bicubic interpolation, periodic.
 cv::Mat noise_octave(Rng& rng, int rows, int cols, int cell_px) {

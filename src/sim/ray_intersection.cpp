@@ -4,27 +4,22 @@
 #include <cmath>
 #include <limits>
 
+#include "vsnav/geometry/polyline.hpp"
 #include "vsnav/geometry/pose2.hpp"
 
 namespace vsnav::sim {
-
-namespace {
-
-double cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
-
-}  // namespace
 
 std::optional<SegmentHit> intersect_ray_segment(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
                                                 const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   // origin + t d = a + s (b − a): Cramer's rule on the 2×2 system.
   const Eigen::Vector2d edge = b - a;
-  const double denominator = cross(direction, edge);
+  const double denominator = geometry::cross(direction, edge);
   if (denominator == 0.0) {
     return std::nullopt;
   }
   const Eigen::Vector2d to_a = a - origin;
-  const double t = cross(to_a, edge) / denominator;
-  const double s = cross(to_a, direction) / denominator;
+  const double t = geometry::cross(to_a, edge) / denominator;
+  const double s = geometry::cross(to_a, direction) / denominator;
   if (t < 0.0 || s < 0.0 || s > 1.0) {
     return std::nullopt;
   }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 
+#include "random_draws.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/polyline.hpp"
@@ -20,25 +21,9 @@ namespace {
 using geometry::deg_to_rad;
 using geometry::pi;
 using geometry::Pose2;
-using Rng = std::mt19937_64;
-
-double uniform(Rng& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
-
-// Distance [m] from the segment [a, b] to an obstacle's footprint (0 when they touch or cross).
-double segment_obstacle_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Obstacle& obstacle) {
-  if (segment_crosses_obstacle(a, b, obstacle)) {
-    return 0.0;
-  }
-  if (const auto* cylinder = std::get_if<CylinderObstacle>(&obstacle)) {
-    return std::max(0.0, geometry::point_segment_distance(cylinder->center, a, b) - cylinder->radius);
-  }
-  // Segment and rectangle apart: the closest pair has a corner of one or an end of the other.
-  double distance = std::min(signed_distance_to_obstacle(a, obstacle), signed_distance_to_obstacle(b, obstacle));
-  for (const Eigen::Vector2d& corner : std::get<BoxObstacle>(obstacle).footprint()) {
-    distance = std::min(distance, geometry::point_segment_distance(corner, a, b));
-  }
-  return distance;
-}
+using detail::Rng;
+using detail::uniform;
+using detail::uniform_int;
 
 // The offset contour at `clearance` around an obstacle's footprint, counter-clockwise, sampled `step` apart.
 std::vector<Eigen::Vector2d> offset_contour(const Obstacle& obstacle, double clearance, double step) {
@@ -158,7 +143,7 @@ Scenario draft(Rng& rng, const GeneratorOptions& options, std::uint64_t seed) {
   const double across = uniform(rng, -0.15, 0.15);
   const double along = uniform(rng, 0.35, 0.65);
   obstacles.emplace_back(random_obstacle(rng, start + along * way + across * way_left, way_angle));
-  const int count = std::uniform_int_distribution<int>(options.obstacles_min, options.obstacles_max)(rng);
+  const int count = uniform_int(rng, options.obstacles_min, options.obstacles_max);
   for (int tries = 0; static_cast<int>(obstacles.size()) < count && tries < 50; ++tries) {
     const double center_y = uniform(rng, -half + 0.5, half - 0.5);
     const Eigen::Vector2d center(uniform(rng, 0.5, depth - 0.5), center_y);
@@ -176,7 +161,7 @@ Scenario draft(Rng& rng, const GeneratorOptions& options, std::uint64_t seed) {
     }
   }
 
-  const int turns = std::uniform_int_distribution<int>(0, 3)(rng);
+  const int turns = uniform_int(rng, 0, 3);
   const double turn_angle = turns * 0.5 * pi;
   std::vector<Eigen::Vector2d> walls{{0.0, -half}, {depth, -half}, {depth, half}, {0.0, half}, {0.0, -half}};
   for (auto& corner : walls) {

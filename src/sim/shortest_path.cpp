@@ -39,25 +39,6 @@ double segment_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, cons
                    geometry::point_segment_distance(c, a, b), geometry::point_segment_distance(d, a, b)});
 }
 
-double segment_obstacle_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Obstacle& obstacle) {
-  if (const auto* cylinder = std::get_if<CylinderObstacle>(&obstacle)) {
-    return std::max(0.0, geometry::point_segment_distance(cylinder->center, a, b) - cylinder->radius);
-  }
-  const auto corners = std::get<BoxObstacle>(obstacle).footprint();
-  // Between a segment and a convex polygon that it does not cross, the closest pair has an end of the
-  // segment or a corner of the polygon in it.
-  double nearest = std::max(0.0, std::min(signed_distance_to_obstacle(a, obstacle),
-                                          signed_distance_to_obstacle(b, obstacle)));
-  for (std::size_t i = 0; i < corners.size(); ++i) {
-    const Eigen::Vector2d& corner = corners[i];
-    if (segments_cross(a, b, corner, corners[(i + 1) % corners.size()])) {
-      return 0.0;
-    }
-    nearest = std::min(nearest, geometry::point_segment_distance(corner, a, b));
-  }
-  return nearest;
-}
-
 void check_point(const Eigen::Vector2d& point, const std::string& name) {
   if (!point.allFinite()) {
     throw InputError("shortest_free_path: " + name + " must be finite");

@@ -57,6 +57,21 @@ bool segment_crosses_obstacle(const Eigen::Vector2d& a, const Eigen::Vector2d& b
   return interval && interval->t_enter <= 1.0 && interval->t_exit >= 0.0;
 }
 
+double segment_obstacle_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Obstacle& obstacle) {
+  if (segment_crosses_obstacle(a, b, obstacle)) {
+    return 0.0;
+  }
+  if (const auto* cylinder = std::get_if<CylinderObstacle>(&obstacle)) {
+    return std::max(0.0, geometry::point_segment_distance(cylinder->center, a, b) - cylinder->radius);
+  }
+  // Segment and rectangle apart: the closest pair has a corner of one or an end of the other.
+  double distance = std::min(signed_distance_to_obstacle(a, obstacle), signed_distance_to_obstacle(b, obstacle));
+  for (const Eigen::Vector2d& corner : std::get<BoxObstacle>(obstacle).footprint()) {
+    distance = std::min(distance, geometry::point_segment_distance(corner, a, b));
+  }
+  return distance;
+}
+
 std::vector<WallSegment> World::wall_segments() const {
   std::vector<WallSegment> segments;
   for (const auto& polyline : walls) {

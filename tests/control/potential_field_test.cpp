@@ -15,27 +15,27 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-const AvoidanceEnvelopes kEnvelopes{0.6, 1.1};
+const AvoidanceEnvelopes kFieldEnvelopes{0.6, 1.1};
 const PotentialFieldGains kGains{};
 
 TEST(PotentialField, ForceIsMinusTheDerivativeOfThePotential) {
   for (double distance = 0.1; distance < 1.09; distance += 0.05) {
     SCOPED_TRACE(distance);
     const double h = 1e-6;
-    const double numeric = -(repulsive_potential(distance + h, kEnvelopes.d_plus, kGains) -
-                             repulsive_potential(distance - h, kEnvelopes.d_plus, kGains)) /
+    const double numeric = -(repulsive_potential(distance + h, kFieldEnvelopes.d_plus, kGains) -
+                             repulsive_potential(distance - h, kFieldEnvelopes.d_plus, kGains)) /
                            (2.0 * h);
-    EXPECT_NEAR(repulsive_force(distance, kEnvelopes.d_plus, kGains), numeric, 1e-6 * std::max(1.0, std::abs(numeric)));
+    EXPECT_NEAR(repulsive_force(distance, kFieldEnvelopes.d_plus, kGains), numeric, 1e-6 * std::max(1.0, std::abs(numeric)));
   }
 }
 
 TEST(PotentialField, RepelsOnlyInsideDPlusAndMoreWhenCloser) {
-  EXPECT_EQ(repulsive_force(1.2, kEnvelopes.d_plus, kGains), 0.0);
-  EXPECT_EQ(repulsive_potential(1.2, kEnvelopes.d_plus, kGains), 0.0);
-  EXPECT_NEAR(repulsive_force(kEnvelopes.d_plus, kEnvelopes.d_plus, kGains), 0.0, 1e-15);  // continuous at d+
+  EXPECT_EQ(repulsive_force(1.2, kFieldEnvelopes.d_plus, kGains), 0.0);
+  EXPECT_EQ(repulsive_potential(1.2, kFieldEnvelopes.d_plus, kGains), 0.0);
+  EXPECT_NEAR(repulsive_force(kFieldEnvelopes.d_plus, kFieldEnvelopes.d_plus, kGains), 0.0, 1e-15);  // continuous at d+
   double previous = 0.0;
   for (double distance = 1.05; distance > 0.1; distance -= 0.05) {
-    const double force = repulsive_force(distance, kEnvelopes.d_plus, kGains);
+    const double force = repulsive_force(distance, kFieldEnvelopes.d_plus, kGains);
     EXPECT_GT(force, previous);
     previous = force;
   }
@@ -53,7 +53,7 @@ TEST(PotentialField, PushedDirectionIsAwayAtContactAndAlongTheBoundaryOnD0) {
 TEST(PotentialField, TurnsARobotHeadingAtTheObstacleAwayFromIt) {
   // Counter-clockwise (obstacle on the left), heading 60° towards it, 0.4 m from it.
   const std::array<ObstacleError, 1> one{ObstacleError{{-0.4, 1.05, 0.0}, Circumnavigation::counter_clockwise}};
-  const UnicycleCommand command = potential_field_command(one, kEnvelopes, kGains);
+  const UnicycleCommand command = potential_field_command(one, kFieldEnvelopes, kGains);
   EXPECT_LT(command.angular, 0.0);  // turns right, away
 }
 
@@ -63,8 +63,8 @@ TEST(PotentialField, SeveralObstaclesAddUpAndFarOnesDoNothing) {
   const ObstacleError far{{3.0, 0.0, 0.0}, Circumnavigation::clockwise};
   const std::array<ObstacleError, 1> only_left{left};
   const std::array<ObstacleError, 3> all{left, right, far};
-  const UnicycleCommand single = potential_field_command(only_left, kEnvelopes, kGains);
-  const UnicycleCommand sum = potential_field_command(all, kEnvelopes, kGains);
+  const UnicycleCommand single = potential_field_command(only_left, kFieldEnvelopes, kGains);
+  const UnicycleCommand sum = potential_field_command(all, kFieldEnvelopes, kGains);
   // A corridor: the turns cancel, the forward pushes add.
   EXPECT_NEAR(sum.angular, 0.0, 1e-12);
   EXPECT_NEAR(sum.linear, 2.0 * single.linear, 1e-12);

@@ -21,7 +21,7 @@ using geometry::Pose2;
 
 // A poster (0.558 m × 0.735 m, THESIS §1) on a wall 1 m in front of the goal camera, its centre at the
 // camera's height; the goal is the robot at the origin heading +x.
-struct Scene {
+struct PosterScene {
   Eigen::Isometry3d robot_T_cam = geometry::robot_T_cam(0.2, 0.0, 1.0);
   std::array<Eigen::Vector3d, 4> world_corners{Eigen::Vector3d{1.2, 0.279, 1.3675}, {1.2, -0.279, 1.3675},
                                                {1.2, -0.279, 0.6325}, {1.2, 0.279, 0.6325}};
@@ -53,7 +53,7 @@ struct RunResult {
 // Runs `law` until its own stop criterion or ErrorGrowthStop on `stop_error` (the image error for the
 // image-based laws, the law's error otherwise); first/last error are those of the law.
 RunResult run(const ServoLaw& law, Pose2 pose, bool stop_on_image_error, int max_steps = 1500) {
-  const Scene scene;
+  const PosterScene scene;
   ErrorGrowthStop stop;
   RunResult result;
   for (int step = 0; step < max_steps; ++step) {
@@ -80,7 +80,7 @@ Pose2 random_start(testutil::Rng& rng) {
 
 TEST(ServoLaw, EveryNameMakesTheLawOfThatName) {
   for (const std::string& name : servo_law_names()) {
-    EXPECT_EQ(make_servo_law(name, {}, Scene{}.robot_T_cam)->name(), name);
+    EXPECT_EQ(make_servo_law(name, {}, PosterScene{}.robot_T_cam)->name(), name);
   }
 }
 
@@ -106,8 +106,8 @@ TEST(ServoLaw, BadParametersNameTheField) {
 }
 
 TEST(ServoLaw, MismatchedInputsAreRejected) {
-  const auto law = make_servo_law("ijp", {}, Scene{}.robot_T_cam);
-  ServoInput input = Scene{}.observe({-2.0, 0.0, 0.0});
+  const auto law = make_servo_law("ijp", {}, PosterScene{}.robot_T_cam);
+  ServoInput input = PosterScene{}.observe({-2.0, 0.0, 0.0});
   input.current_depths.pop_back();
   EXPECT_THAT([&] { law->compute(input); }, ThrowsMessage<InputError>(HasSubstr("4 points but 3 current depths")));
 }
@@ -118,7 +118,7 @@ TEST(ServoLaw, ImageBasedLawsShrinkTheImageErrorFromRandomStarts) {
     for (const auto mode : {LinearVelocityMode::constant, LinearVelocityMode::profile}) {
       ServoLawParams params;
       params.linear_velocity_mode = mode;
-      const auto law = make_servo_law(name, params, Scene{}.robot_T_cam);
+      const auto law = make_servo_law(name, params, PosterScene{}.robot_T_cam);
       for (int i = 0; i < testutil::property_cases(10); ++i) {
         SCOPED_TRACE(std::string(name) + " start " + std::to_string(i));
         const Pose2 start = random_start(rng);
@@ -135,7 +135,7 @@ TEST(ServoLaw, ImageBasedLawsShrinkTheImageErrorFromRandomStarts) {
 TEST(ServoLaw, SphericalLawsShrinkTheImageErrorFromRandomStarts) {
   testutil::Rng rng(45);
   for (const char* name : {"sibvs", "sibvs-scaled-error", "sibvs-scaled-velocity"}) {
-    const auto law = make_servo_law(name, {}, Scene{}.robot_T_cam);
+    const auto law = make_servo_law(name, {}, PosterScene{}.robot_T_cam);
     for (int i = 0; i < testutil::property_cases(10); ++i) {
       SCOPED_TRACE(std::string(name) + " start " + std::to_string(i));
       const Pose2 start = random_start(rng);
@@ -149,7 +149,7 @@ TEST(ServoLaw, SphericalLawsShrinkTheImageErrorFromRandomStarts) {
 TEST(ServoLaw, SphericalLawOnTheAxisDrivesStraightToTheGoal) {
   // Started on the goal's axis and facing the poster, the features only move along the sphere's meridians
   // and equator symmetrically: the law must not turn and must stop at the goal, past which the error grows.
-  const auto law = make_servo_law("sibvs", {}, Scene{}.robot_T_cam);
+  const auto law = make_servo_law("sibvs", {}, PosterScene{}.robot_T_cam);
   const RunResult result = run(*law, {-2.0, 0.0, 0.0}, true);
   EXPECT_NEAR(result.final_pose.y, 0.0, 1e-9);
   EXPECT_NEAR(result.final_pose.theta, 0.0, 1e-9);
@@ -162,7 +162,7 @@ TEST(ServoLaw, SphericalLawOnTheAxisDrivesStraightToTheGoal) {
 TEST(ServoLaw, PoseBasedLawsShrinkThePoseError) {
   testutil::Rng rng(42);
   for (const char* name : {"pbvs", "2.5d"}) {
-    const auto law = make_servo_law(name, {}, Scene{}.robot_T_cam);
+    const auto law = make_servo_law(name, {}, PosterScene{}.robot_T_cam);
     for (int i = 0; i < testutil::property_cases(10); ++i) {
       SCOPED_TRACE(std::string(name) + " start " + std::to_string(i));
       const RunResult result = run(*law, random_start(rng), false);
@@ -177,10 +177,10 @@ TEST(ServoLaw, PoseBasedLawsRespectTheirVelocityBounds) {
   params.gain = 2.0;  // strong enough that the raw commands exceed the bounds
   params.goal.distance_gain = 2.0;
   for (const char* name : {"pbvs", "2.5d", "goal-reaching"}) {
-    const auto law = make_servo_law(name, params, Scene{}.robot_T_cam);
+    const auto law = make_servo_law(name, params, PosterScene{}.robot_T_cam);
     for (int i = 0; i < testutil::property_cases(100); ++i) {
       SCOPED_TRACE(std::string(name) + " " + std::to_string(i));
-      const ServoOutput output = law->compute(Scene{}.observe(random_start(rng)));
+      const ServoOutput output = law->compute(PosterScene{}.observe(random_start(rng)));
       EXPECT_LE(std::abs(output.command.linear), params.max_linear_velocity + 1e-12);
       EXPECT_LE(std::abs(output.command.angular), params.max_angular_velocity + 1e-12);
     }
@@ -189,7 +189,7 @@ TEST(ServoLaw, PoseBasedLawsRespectTheirVelocityBounds) {
 
 TEST(GoalReaching, EndsAtTheDesiredPoseFromRandomStarts) {
   testutil::Rng rng(43);
-  const auto law = make_servo_law("goal-reaching", {}, Scene{}.robot_T_cam);
+  const auto law = make_servo_law("goal-reaching", {}, PosterScene{}.robot_T_cam);
   for (int i = 0; i < testutil::property_cases(30); ++i) {
     SCOPED_TRACE(i);
     const RunResult result = run(*law, random_start(rng), false, 3000);

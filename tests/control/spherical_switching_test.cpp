@@ -20,7 +20,7 @@ using geometry::Pose2;
 
 // THESIS Appendix C's target, a 2 m square, hung 2.5 m in front of the goal camera and centred at its height;
 // the goal is the robot at the origin heading +x, its camera 0.2 m ahead of the axle and 1 m high.
-struct Scene {
+struct SquareTargetScene {
   Eigen::Isometry3d robot_T_cam = geometry::robot_T_cam(0.2, 0.0, 1.0);
   std::vector<Eigen::Vector3d> world_points{{2.7, 1.0, 2.0}, {2.7, -1.0, 2.0}, {2.7, -1.0, 0.0}, {2.7, 1.0, 0.0}};
 
@@ -48,7 +48,7 @@ struct SwitchingRun {
   SwitchingStep final_step = SwitchingStep::face_axis;
 };
 
-SwitchingRun run(const Scene& scene, Pose2 pose, int max_steps = 6000) {
+SwitchingRun run(const SquareTargetScene& scene, Pose2 pose, int max_steps = 6000) {
   SphericalSwitchingServo servo({}, scene.robot_T_cam);
   SwitchingRun result;
   for (int k = 0; k < max_steps; ++k) {
@@ -78,7 +78,7 @@ TEST(SphericalSwitching, EndsAtTheDesiredPoseFromTheThesisConfigurations) {
   // Appendix C's planar starts in the goal frame: (0, 8, 0) = 5.5 m behind on the axis; (2, 2.5, 0) = 2 m to
   // the side at the goal's depth, facing the target's plane (pure x translation) or turned 90° (§3.6.3.1);
   // (2, 8, 0) both offsets.
-  const Scene scene;
+  const SquareTargetScene scene;
   for (const Pose2& start : {Pose2{-5.5, 0.0, 0.0}, Pose2{0.0, 2.0, 0.0}, Pose2{0.0, 2.0, -0.5 * geometry::pi},
                              Pose2{-5.5, 2.0, 0.0}}) {
     SCOPED_TRACE(testing::Message() << start.x << ", " << start.y << ", " << start.theta);
@@ -87,7 +87,7 @@ TEST(SphericalSwitching, EndsAtTheDesiredPoseFromTheThesisConfigurations) {
 }
 
 TEST(SphericalSwitching, EndsAtTheDesiredPoseFromRandomStarts) {
-  const Scene scene;
+  const SquareTargetScene scene;
   testutil::Rng rng(2014);
   for (int i = 0; i < testutil::property_cases(30); ++i) {
     const Pose2 start{-testutil::uniform(rng, 0.5, 5.5), testutil::uniform(rng, -2.5, 2.5),
@@ -98,7 +98,7 @@ TEST(SphericalSwitching, EndsAtTheDesiredPoseFromRandomStarts) {
 }
 
 TEST(SphericalSwitching, RunsTheFourStepsInOrderFromAnOffsetStart) {
-  const SwitchingRun result = run(Scene{}, {-4.0, 1.5, 0.3});
+  const SwitchingRun result = run(SquareTargetScene{}, {-4.0, 1.5, 0.3});
   EXPECT_EQ(result.steps, (std::vector<SwitchingStep>{SwitchingStep::face_axis, SwitchingStep::reach_axis,
                                                       SwitchingStep::align_heading, SwitchingStep::approach_goal,
                                                       SwitchingStep::done}));
@@ -106,7 +106,7 @@ TEST(SphericalSwitching, RunsTheFourStepsInOrderFromAnOffsetStart) {
 }
 
 TEST(SphericalSwitching, StartOnTheAxisBehindTheGoalSkipsTheFirstTwoSteps) {
-  const SwitchingRun result = run(Scene{}, {-3.0, 0.0, 0.2});
+  const SwitchingRun result = run(SquareTargetScene{}, {-3.0, 0.0, 0.2});
   EXPECT_EQ(result.steps.front(), SwitchingStep::align_heading);
   expect_at_goal(result);
 }
@@ -114,24 +114,24 @@ TEST(SphericalSwitching, StartOnTheAxisBehindTheGoalSkipsTheFirstTwoSteps) {
 TEST(SphericalSwitching, NonSymmetricTargetIsMadeSymmetricVirtually) {
   // Arbitrary points of the same vertical plane (as in THESIS Fig. 3.22): the virtual symmetric points make the
   // scheme independent of where the real points are.
-  Scene scene;
+  SquareTargetScene scene;
   scene.world_points = {{2.7, -2.0, 0.0}, {2.7, -1.0, 3.0}, {2.7, 2.0, 2.0}, {2.7, 1.0, 0.0}};
   expect_at_goal(run(scene, {-4.0, -1.0, 0.4}));
 }
 
 TEST(SphericalSwitching, TargetBehindTheCameraAtTheStartIsStillServoed) {
   // Heading away from the target: a perspective image has no view of it, the sphere does.
-  expect_at_goal(run(Scene{}, {-3.0, 1.0, 0.9 * geometry::pi}));
+  expect_at_goal(run(SquareTargetScene{}, {-3.0, 1.0, 0.9 * geometry::pi}));
 }
 
 TEST(SphericalSwitching, BadParametersAndMountingsAreConfigErrors) {
   SphericalSwitchingParams params;
   params.skip_cone = 2.0;
-  EXPECT_THAT([&] { SphericalSwitchingServo(params, Scene{}.robot_T_cam); },
+  EXPECT_THAT([&] { SphericalSwitchingServo(params, SquareTargetScene{}.robot_T_cam); },
               ThrowsMessage<ConfigError>(HasSubstr("switching.skip_cone: must be in [0, pi/2)")));
   params = {};
   params.rotation_gain = 0.0;
-  EXPECT_THAT([&] { SphericalSwitchingServo(params, Scene{}.robot_T_cam); },
+  EXPECT_THAT([&] { SphericalSwitchingServo(params, SquareTargetScene{}.robot_T_cam); },
               ThrowsMessage<ConfigError>(HasSubstr("switching.rotation_gain: must be > 0")));
   EXPECT_THAT([] { SphericalSwitchingServo({}, geometry::robot_T_cam(0.2, 0.0, 1.0, 0.3)); },
               ThrowsMessage<ConfigError>(HasSubstr("level camera")));

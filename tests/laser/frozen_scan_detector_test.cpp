@@ -14,7 +14,7 @@ namespace {
 using vsnav::laser::FrozenScanDetector;
 using vsnav::laser::LaserScan;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNoReturn = std::numeric_limits<double>::infinity();  // a beam that hit nothing in range
 
 // A 240° scan of 682 beams with `noise` [m] of Gaussian range noise on a 2 m wall, a few beams without return.
 LaserScan noisy_scan(std::mt19937_64& rng, double stamp, double noise) {
@@ -26,7 +26,7 @@ LaserScan noisy_scan(std::mt19937_64& rng, double stamp, double noise) {
   scan.range_max = 5.0;
   std::normal_distribution<double> gaussian(0.0, noise);
   for (int i = 0; i < 682; ++i) {
-    scan.ranges.push_back(i % 50 == 0 ? kInf : 2.0 + gaussian(rng));
+    scan.ranges.push_back(i % 50 == 0 ? kNoReturn : 2.0 + gaussian(rng));
   }
   return scan;
 }
@@ -74,7 +74,7 @@ TEST(FrozenScanDetector, IdenticalScansOfARobotStandingStillOrOfAnEmptyRoomAreNo
   EXPECT_FALSE(still.frozen());
 
   LaserScan empty = exact;
-  empty.ranges.assign(682, kInf);  // nothing within range_max: the same from everywhere
+  empty.ranges.assign(682, kNoReturn);  // nothing within range_max: the same from everywhere
   FrozenScanDetector open_space(2);
   for (int k = 0; k < 20; ++k) {
     open_space.update(empty, true);

@@ -40,6 +40,9 @@ inline Eigen::Isometry3d world_T_cam(const geometry::Pose2& world_T_robot) {
   return geometry::to_isometry3(world_T_robot) * kRobotTCam;
 }
 
+/// The camera in the odometry frame for an odometry pose (the same mount; the odometry frame starts at the start).
+inline Eigen::Isometry3d odom_T_cam(const geometry::Pose2& odom_T_robot) { return world_T_cam(odom_T_robot); }
+
 /// The poster's corners in the camera frame of a robot at `world_T_robot` [m].
 inline std::array<Eigen::Vector3d, 4> cam_corners(const geometry::Pose2& world_T_robot) {
   const Eigen::Isometry3d cam_T_world = world_T_cam(world_T_robot).inverse();

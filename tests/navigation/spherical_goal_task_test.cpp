@@ -24,8 +24,7 @@ using vsnav::navigation::TargetMemory;
 using vsnav::navigation::TargetState;
 using vsnav::testutil::uniform;
 
-// The camera in the odometry frame for an odometry pose (here the odometry frame is the world: exact odometry).
-Eigen::Isometry3d odom_T_cam(const Pose2& world_T_robot) { return scene::world_T_cam(world_T_robot); }
+using scene::odom_T_cam;  // here the odometry frame is the world: exact odometry
 
 double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));

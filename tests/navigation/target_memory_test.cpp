@@ -20,11 +20,7 @@ using vsnav::navigation::TargetMemory;
 using vsnav::navigation::TargetMemoryParams;
 using vsnav::navigation::TargetModel;
 using vsnav::navigation::TargetState;
-
-// The camera in the odometry frame for an odometry pose (the odometry frame's origin is the start).
-Eigen::Isometry3d odom_T_cam(const Pose2& odom_T_robot) {
-  return vsnav::geometry::to_isometry3(odom_T_robot) * scene::kRobotTCam;
-}
+using scene::odom_T_cam;
 
 double max_corner_error(const vsnav::vision::Quad& a, const vsnav::vision::Quad& b) {
   double error = 0.0;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sim/reference_renderer.hpp"
+#include "sim/test_worlds.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/sim/camera_renderer.hpp"
 #include "vsnav/sim/procedural_texture.hpp"
@@ -27,10 +28,9 @@ using vsnav::geometry::Pose2;
 using vsnav::sim::CameraRenderer;
 using vsnav::sim::LevelCameraPose;
 using vsnav::sim::World;
+using vsnav::sim::testworlds::kCamera;
 using vsnav::testutil::ReferenceRenderer;
 using vsnav::testutil::ReferenceView;
-
-const PinholeCamera kCamera = PinholeCamera::from_horizontal_fov(640, 480, deg_to_rad(60.0));
 
 struct Comparison {
   int off_silhouette = 0;         // pixels whose 3 × 3 neighbourhood sees one surface only

@@ -22,8 +22,7 @@ using vsnav::sim::CameraRenderer;
 using vsnav::sim::LevelCameraPose;
 using vsnav::sim::SceneAppearance;
 using vsnav::sim::World;
-
-const PinholeCamera kCamera = PinholeCamera::from_horizontal_fov(640, 480, vsnav::geometry::deg_to_rad(60.0));
+using vsnav::sim::testworlds::kCamera;
 
 SceneAppearance flat() {
   SceneAppearance appearance;

@@ -4,9 +4,15 @@
 
 #include <opencv2/core.hpp>
 
+#include "vsnav/geometry/angle.hpp"
+#include "vsnav/geometry/pinhole_camera.hpp"
 #include "vsnav/sim/world.hpp"
 
 namespace vsnav::sim::testworlds {
+
+/// The renderer tests' camera: 640 × 480 px, 60° horizontal field of view.
+inline const geometry::PinholeCamera kCamera =
+    geometry::PinholeCamera::from_horizontal_fov(640, 480, geometry::deg_to_rad(60.0));
 
 /// A 10 m × 6 m room, x ∈ [−1, 9], y ∈ [−3, 3], walls 2.5 m high, no poster, no obstacle.
 inline World room() {

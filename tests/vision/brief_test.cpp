@@ -11,16 +11,13 @@
 namespace vsnav::vision {
 namespace {
 
-const cv::Mat& poster() {
-  static const cv::Mat texture = procedural_poster(640, 480, 3);
-  return texture;
-}
+using testutil::feature_test_poster;
 
 TEST(Brief, IsDeterministic) {
   auto a = make_brief_features();
   auto b = make_brief_features();
-  const Features fa = a->extract(poster());
-  const Features fb = b->extract(poster());
+  const Features fa = a->extract(feature_test_poster());
+  const Features fb = b->extract(feature_test_poster());
   ASSERT_EQ(fa.descriptors.size(), fb.descriptors.size());
   EXPECT_EQ(cv::norm(fa.descriptors, fb.descriptors, cv::NORM_HAMMING), 0.0);
 }
@@ -28,13 +25,13 @@ TEST(Brief, IsDeterministic) {
 TEST(Brief, DescriptorsSurviveAMonotonicIlluminationChange) {
   // Intensity comparisons are invariant to a monotonic grey-level change; only near-ties flip (rounding).
   cv::Mat darker;
-  poster().convertTo(darker, CV_8U, 0.7, 20.0);
+  feature_test_poster().convertTo(darker, CV_8U, 0.7, 20.0);
   std::vector<cv::KeyPoint> keypoints;
-  cv::FAST(poster(), keypoints, 20, true);
+  cv::FAST(feature_test_poster(), keypoints, 20, true);
   std::vector<cv::KeyPoint> same = keypoints;
   cv::Mat s1;
   cv::Mat s2;
-  cv::GaussianBlur(poster(), s1, cv::Size(9, 9), 2.0);
+  cv::GaussianBlur(feature_test_poster(), s1, cv::Size(9, 9), 2.0);
   cv::GaussianBlur(darker, s2, cv::Size(9, 9), 2.0);
   const cv::Mat d1 = compute_brief_descriptors(s1, keypoints);
   const cv::Mat d2 = compute_brief_descriptors(s2, same);
@@ -47,7 +44,7 @@ TEST(Brief, DescriptorsSurviveAMonotonicIlluminationChange) {
 TEST(Brief, DropsKeypointsWhosePatchLeavesTheImage) {
   std::vector<cv::KeyPoint> keypoints{cv::KeyPoint(5.0f, 5.0f, 7.0f), cv::KeyPoint(320.0f, 240.0f, 7.0f),
                                       cv::KeyPoint(630.0f, 100.0f, 7.0f)};
-  const cv::Mat descriptors = compute_brief_descriptors(poster(), keypoints);
+  const cv::Mat descriptors = compute_brief_descriptors(feature_test_poster(), keypoints);
   ASSERT_EQ(keypoints.size(), 1U);
   EXPECT_EQ(keypoints[0].pt, cv::Point2f(320.0f, 240.0f));
   EXPECT_EQ(descriptors.rows, 1);
@@ -60,9 +57,9 @@ TEST(Brief, MatchesUnderSmallRotationsAndNotUnderLargeOnes) {
   auto brief = make_brief_features();
   const auto fraction_at = [&](double degrees) {
     const Eigen::Matrix3d H = testutil::similarity_about_centre(0.95, degrees * 3.14159265358979 / 180.0);
-    const cv::Mat view = render_view(poster(), H, 640, 480, 1.0, 9);
+    const cv::Mat view = render_view(feature_test_poster(), H, 640, 480, 1.0, 9);
     int correct = 0;
-    return testutil::correct_match_fraction(*brief, poster(), view, H, &correct);
+    return testutil::correct_match_fraction(*brief, feature_test_poster(), view, H, &correct);
   };
   EXPECT_GT(fraction_at(5.0), 0.7);
   EXPECT_LT(fraction_at(60.0), 0.2);

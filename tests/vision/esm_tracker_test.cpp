@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "support/homographies.hpp"
 #include "support/random.hpp"
 #include "vision/reference_esm_tracker.hpp"
 #include "vsnav/vision/synthetic_views.hpp"
@@ -20,17 +21,11 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 using testutil::Rng;
+using testutil::translation_homography;
 using testutil::uniform;
 
 constexpr int kWidth = 640;
 constexpr int kHeight = 480;
-
-Eigen::Matrix3d translation(double x, double y) {
-  Eigen::Matrix3d T = Eigen::Matrix3d::Identity();
-  T(0, 2) = x;
-  T(1, 2) = y;
-  return T;
-}
 
 // A perspective change about the image centre: scale s, rotation φ [rad], projective terms (p, q) [1/px],
 // then a shift.
@@ -38,14 +33,14 @@ Eigen::Matrix3d view_change(double s, double phi, double p, double q, double dx,
   Eigen::Matrix3d M;
   M << s * std::cos(phi), -s * std::sin(phi), 0.0, s * std::sin(phi), s * std::cos(phi), 0.0, p, q, 1.0;
   const Eigen::Vector2d c(kWidth / 2.0, kHeight / 2.0);
-  return translation(c.x() + dx, c.y() + dy) * M * translation(-c.x(), -c.y());
+  return translation_homography(c.x() + dx, c.y() + dy) * M * translation_homography(-c.x(), -c.y());
 }
 
 class EsmTrackerTest : public ::testing::Test {
  protected:
   void SetUp() override {
     poster_ = procedural_poster(300, 380, 7);
-    ref_H_poster_ = translation(170.0, 50.0);
+    ref_H_poster_ = translation_homography(170.0, 50.0);
     reference_ = render_view(poster_, ref_H_poster_, kWidth, kHeight, 0.0, 1);
     ref_corners_ = poster_corners_in_view(poster_, ref_H_poster_);
   }

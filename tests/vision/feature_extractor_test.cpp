@@ -16,23 +16,18 @@ namespace vsnav::vision {
 namespace {
 
 using testutil::correct_match_fraction;
+using testutil::feature_test_poster;
 using testutil::similarity_about_centre;
 
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-class EveryFeature : public ::testing::TestWithParam<std::string> {
- protected:
-  static const cv::Mat& poster() {
-    static const cv::Mat texture = procedural_poster(640, 480, 3);
-    return texture;
-  }
-};
+class EveryFeature : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryFeature, DescribesEveryKeypointWithTheAdvertisedDescriptorType) {
   auto extractor = make_feature_extractor(GetParam());
   EXPECT_EQ(extractor->name(), GetParam());
-  const Features f = extractor->extract(poster());
+  const Features f = extractor->extract(feature_test_poster());
   EXPECT_GT(f.keypoints.size(), 50U);
   EXPECT_EQ(f.descriptors.rows, static_cast<int>(f.keypoints.size()));
   EXPECT_EQ(f.type, extractor->descriptor_type());
@@ -47,7 +42,7 @@ TEST_P(EveryFeature, TakesFramesOfAnySizeDownToOnePixel) {
                               cv::Size(7, 9), cv::Size(15, 15), cv::Size(16, 16), cv::Size(31, 40), cv::Size(48, 48),
                               cv::Size(64, 20)}) {
     cv::Mat frame;
-    cv::resize(poster()(cv::Rect(200, 150, 160, 120)), frame, size, 0.0, 0.0, cv::INTER_AREA);
+    cv::resize(feature_test_poster()(cv::Rect(200, 150, 160, 120)), frame, size, 0.0, 0.0, cv::INTER_AREA);
     const Features f = extractor->extract(frame);
     EXPECT_EQ(f.descriptors.rows, static_cast<int>(f.keypoints.size())) << size;
     EXPECT_EQ(f.type, extractor->descriptor_type());
@@ -56,9 +51,9 @@ TEST_P(EveryFeature, TakesFramesOfAnySizeDownToOnePixel) {
 
 TEST_P(EveryFeature, FindsKeypointsOnlyInsideTheMask) {
   auto extractor = make_feature_extractor(GetParam());
-  cv::Mat mask = cv::Mat::zeros(poster().size(), CV_8UC1);
+  cv::Mat mask = cv::Mat::zeros(feature_test_poster().size(), CV_8UC1);
   mask(cv::Rect(100, 100, 300, 200)).setTo(255);
-  const Features f = extractor->extract(poster(), mask);
+  const Features f = extractor->extract(feature_test_poster(), mask);
   EXPECT_GT(f.keypoints.size(), 10U);
   for (const cv::KeyPoint& k : f.keypoints) {
     EXPECT_TRUE(cv::Rect2f(99.5f, 99.5f, 301.0f, 201.0f).contains(k.pt)) << k.pt;
@@ -70,9 +65,9 @@ TEST_P(EveryFeature, MatchesMostlyCorrectlyUnderAModerateSimilarity) {
   // MSER + SIFT and BRIEF are upright (no orientation is assigned): a small rotation only.
   const double rotation = (GetParam() == "mser" || GetParam() == "brief") ? 0.03 : 0.5;
   const Eigen::Matrix3d cur_H_ref = similarity_about_centre(0.8, rotation);
-  const cv::Mat cur = render_view(poster(), cur_H_ref, 640, 480, 1.0, 4);
+  const cv::Mat cur = render_view(feature_test_poster(), cur_H_ref, 640, 480, 1.0, 4);
   int correct = 0;
-  const double fraction = correct_match_fraction(*extractor, poster(), cur, cur_H_ref, &correct);
+  const double fraction = correct_match_fraction(*extractor, feature_test_poster(), cur, cur_H_ref, &correct);
   EXPECT_GT(correct, 30);
   EXPECT_GT(fraction, 0.6);  // the ratio test leaves mostly true matches on a textured poster
 }

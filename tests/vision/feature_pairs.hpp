@@ -10,8 +10,15 @@
 
 #include "vsnav/vision/feature_extractor.hpp"
 #include "vsnav/vision/feature_matcher.hpp"
+#include "vsnav/vision/synthetic_views.hpp"
 
 namespace vsnav::testutil {
+
+// The poster the feature tests describe (vision::procedural_poster(640, 480, 3)), made once.
+inline const cv::Mat& feature_test_poster() {
+  static const cv::Mat texture = vision::procedural_poster(640, 480, 3);
+  return texture;
+}
 
 // A similarity about the image centre: scale s, rotation φ [rad].
 inline Eigen::Matrix3d similarity_about_centre(double s, double phi) {

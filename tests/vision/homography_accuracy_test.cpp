@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/core/eigen.hpp>
 
+#include "support/homographies.hpp"
 #include "vsnav/error.hpp"
 
 namespace vsnav::vision {
@@ -15,13 +16,7 @@ namespace {
 
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
-
-Eigen::Matrix3d translation(double dx, double dy) {
-  Eigen::Matrix3d T = Eigen::Matrix3d::Identity();
-  T(0, 2) = dx;
-  T(1, 2) = dy;
-  return T;
-}
+using testutil::translation_homography;
 
 // A file in the test's own temporary directory, removed with it.
 class HomographyFile : public ::testing::Test {
@@ -53,7 +48,7 @@ TEST(HomographyAccuracy, IsZeroForTheTruthItself) {
 
 TEST(HomographyAccuracy, AShiftedEstimateIsWrongByTheShiftEverywhere) {
   const HomographyAccuracy a =
-      homography_accuracy(translation(3.0, 4.0), Eigen::Matrix3d::Identity(), cv::Size(100, 80), cv::Size(100, 80), 1);
+      homography_accuracy(translation_homography(3.0, 4.0), Eigen::Matrix3d::Identity(), cv::Size(100, 80), cv::Size(100, 80), 1);
   EXPECT_NEAR(a.corner_mean_px, 5.0, 1e-9);
   EXPECT_NEAR(a.corner_max_px, 5.0, 1e-9);
   EXPECT_NEAR(a.overlap_mean_px, 5.0, 1e-9);
@@ -64,7 +59,7 @@ TEST(HomographyAccuracy, AShiftedEstimateIsWrongByTheShiftEverywhere) {
 
 TEST(HomographyAccuracy, CountsOnlyTheCornersAndPixelsThatTheTruthMapsIntoCur) {
   // The truth moves REF half a width to the right: its left half stays in CUR, with two corners.
-  const Eigen::Matrix3d truth = translation(50.0, 0.0);
+  const Eigen::Matrix3d truth = translation_homography(50.0, 0.0);
   // An estimate rotated about REF's top-left corner: the error grows with the distance from it.
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   rotation.topLeftCorner<2, 2>() << std::cos(0.01), -std::sin(0.01), std::sin(0.01), std::cos(0.01);

@@ -14,13 +14,10 @@
 namespace vsnav::vision {
 namespace {
 
+using testutil::feature_test_poster;
+
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
-
-const cv::Mat& poster() {
-  static const cv::Mat texture = procedural_poster(640, 480, 3);
-  return texture;
-}
 
 // Repeatability (Mikolajczyk & Schmid): the fraction of reference keypoints, mapped by the truth, that have a
 // keypoint of the other image within 2 px and within 30 % of the expected scale. Only keypoints that the other
@@ -47,7 +44,7 @@ double repeatability(const Features& ref, const Features& cur, const Eigen::Matr
 
 TEST(Surf, DescriptorsAreUnitVectorsOf64Floats) {
   auto surf = make_surf_features();
-  const Features f = surf->extract(poster());
+  const Features f = surf->extract(feature_test_poster());
   ASSERT_GT(f.keypoints.size(), 100U);
   ASSERT_EQ(f.descriptors.cols, 64);
   for (int i = 0; i < f.descriptors.rows; ++i) {
@@ -57,14 +54,14 @@ TEST(Surf, DescriptorsAreUnitVectorsOf64Floats) {
 
 TEST(Surf, DetectsRepeatablyUnderScaleAndRotation) {
   auto surf = make_surf_features();
-  const Features ref = surf->extract(poster());
+  const Features ref = surf->extract(feature_test_poster());
   const double scale = 0.7;
   // The smallest SURF filter (9 px) has s = 1.2, a 20s = 24 px keypoint: reference keypoints that shrink
   // below 1.3 times that cannot be found at their scale in the smaller view.
   const double min_size = 1.3 * 24.0;
   const auto repeatability_at = [&](double rotation) {
     const Eigen::Matrix3d H = testutil::similarity_about_centre(scale, rotation);
-    return repeatability(ref, surf->extract(render_view(poster(), H, 640, 480, 1.0, 8)), H, scale, min_size);
+    return repeatability(ref, surf->extract(render_view(feature_test_poster(), H, 640, 480, 1.0, 8)), H, scale, min_size);
   };
   // The paper reports 50–70 % for moderate scale changes; box filters make it fall off with in-plane
   // rotation (their Dxy is not isotropic), as it also shows.
@@ -74,13 +71,13 @@ TEST(Surf, DetectsRepeatablyUnderScaleAndRotation) {
 
 TEST(Surf, MatchesAreRotationInvariantAndUprightSurfIsNot) {
   const Eigen::Matrix3d H = testutil::similarity_about_centre(0.9, std::numbers::pi / 4);
-  const cv::Mat view = render_view(poster(), H, 640, 480, 1.0, 9);
+  const cv::Mat view = render_view(feature_test_poster(), H, 640, 480, 1.0, 9);
   auto surf = make_surf_features();
   auto upright = make_surf_features(SurfParams{.upright = true});
   int correct = 0;
-  EXPECT_GT(testutil::correct_match_fraction(*surf, poster(), view, H, &correct), 0.6);
+  EXPECT_GT(testutil::correct_match_fraction(*surf, feature_test_poster(), view, H, &correct), 0.6);
   EXPECT_GT(correct, 50);
-  EXPECT_LT(testutil::correct_match_fraction(*upright, poster(), view, H, &correct), 0.3);
+  EXPECT_LT(testutil::correct_match_fraction(*upright, feature_test_poster(), view, H, &correct), 0.3);
 }
 
 TEST(SurfParams, RejectsOutOfRangeValuesNamingTheKey) {

@@ -5,6 +5,10 @@
 
 namespace vsnav::geometry {
 
+/// The 2-D cross product u × v = u_x v_y − u_y v_x: > 0 when v points to the left of u (inline: renderer and
+/// ray caster call it per ray and edge).
+inline double cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); }
+
 /// a = ½ det [[x₀, x₁, x₂], [y₀, y₁, y₂], [1, 1, 1]] [m²] (THESIS §4, step 6): > 0 when p0 → p1 → p2 turns
 /// counter-clockwise, < 0 clockwise, 0 for collinear points.
 double signed_triangle_area(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& p2);

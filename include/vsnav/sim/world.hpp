@@ -71,6 +71,9 @@ double signed_distance_to_obstacle(const Eigen::Vector2d& point, const Obstacle&
 /// Whether the floor segment [a, b] crosses an obstacle's footprint.
 bool segment_crosses_obstacle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Obstacle& obstacle);
 
+/// Distance [m] from the floor segment [a, b] to an obstacle's footprint (0 when they touch or cross).
+double segment_obstacle_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Obstacle& obstacle);
+
 /// Everything the robot's sensors can see.
 struct World {
   double wall_height = 2.5;                           //!< [m] height of every wall (and of the ceiling)
