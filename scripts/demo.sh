@@ -1,18 +1,24 @@
 #!/usr/bin/env bash
-# The main job of the README: installs the dependencies, builds vsnav (release), installs it under
-# build/release-install, runs the examples against the installed package, then runs the main job —
-# `vsnav run` on the thesis experiment (scenarios/thesis_experiment.yaml) in the simulator — writing
-# out/thesis_experiment/: metrics.json, trajectory.csv, map.png + map.svg, timeseries.png, report.html and,
-# when this OpenCV can encode MP4, camera.mp4. Exits with vsnav run's code: 0 success, 1 mission failed.
+# The main job of the README: installs the dependencies, builds what the main job and the examples need (the
+# library and `vsnav`, preset release: no tests, no benchmarks), installs it under build/release-install, runs
+# the main job — `vsnav run` on the thesis experiment (scenarios/thesis_experiment.yaml) in the simulator —
+# writing out/thesis_experiment/: metrics.json, trajectory.csv, map.png + map.svg, timeseries.png, report.html
+# and, when this OpenCV can encode MP4, camera.mp4; then builds and runs the examples against the installed
+# package. Prints each stage's time. Exits with vsnav run's code (0 success, 1 mission failed), or the examples'
+# when the mission succeeded and they failed.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
+source "$root/scripts/stage-times.sh"
 
 "$root/scripts/install-deps.sh"
+stage_done "packages"
+packages_installed=$SECONDS
+
 cmake --preset release
 cmake --build --preset release
 cmake --install build/release --prefix build/release-install
-"$root/scripts/build-examples.sh" "$root/build/release-install" build/release-examples
+stage_done "build and install: the library and vsnav (release)"
 
 vsnav=build/release-install/bin/vsnav
 scenario=scenarios/thesis_experiment.yaml
@@ -26,5 +32,17 @@ if [ "$rc" -eq 2 ]; then
   rc=0
   "$vsnav" run "$scenario" --out "$out" || rc=$?
 fi
+stage_done "the main job"
+if [ -f "$out/report.html" ]; then
+  echo "== report.html written $((SECONDS - packages_installed)) s after the packages were installed"
+fi
+
+echo "== the examples against the installed package"
+examples_rc=0
+"$root/scripts/build-examples.sh" "$root/build/release-install" build/release-examples || examples_rc=$?
+stage_done "examples"
 echo "== done: open $out/report.html (metrics.json, trajectory.csv, map.png/.svg, timeseries.png beside it)"
+if [ "$rc" -eq 0 ]; then
+  rc=$examples_rc
+fi
 exit "$rc"
