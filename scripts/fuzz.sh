@@ -48,10 +48,15 @@ fi
 if [ "${VSNAV_FUZZ_BUILD:-1}" != 0 ] && [ ! -f build/fuzz/build.ninja ]; then
   cmake --preset fuzz >/dev/null
 fi
-if [ "$name" = ros_messages ] && ! cmake --build build/fuzz --target help 2>/dev/null | grep -qx 'ros_messages_fuzz: phony'; then
-  echo "== ros_messages: skipped, the fuzz tree was configured without ROS (scripts/install-deps.sh --ros, docs/ros.md)"
-  [ "${VSNAV_FUZZ_ALL:-0}" = 1 ] && exit 0
-  exit 2
+if [ "$name" = ros_messages ]; then
+  # The whole target list before grep reads it: grep -q stops reading at the first match, cmake then fails to
+  # write the rest, and pipefail took that (now and then) for a tree without the target.
+  built_targets=$(cmake --build build/fuzz --target help 2>/dev/null || true)
+  if ! grep -qx 'ros_messages_fuzz: phony' <<<"$built_targets"; then
+    echo "== ros_messages: skipped, the fuzz tree was configured without ROS (scripts/install-deps.sh --ros, docs/ros.md)"
+    [ "${VSNAV_FUZZ_ALL:-0}" = 1 ] && exit 0
+    exit 2
+  fi
 fi
 if [ "${VSNAV_FUZZ_BUILD:-1}" != 0 ]; then
   cmake --build --preset fuzz --target "${name}_fuzz"

@@ -4,23 +4,30 @@
 # (clang 14, AddressSanitizer + UndefinedBehaviorSanitizer; the library also carries libFuzzer's coverage
 # instrumentation, -fsanitize=fuzzer-no-link), serves both parts:
 #   1. the asan suite: the library, the vsnav binary and the test executables of asan_tests below, and their tests;
-#   2. every harness of fuzz/ for VSNAV_FUZZ_SECONDS seconds (default 60) from the seed corpus in fuzz/corpus.
+#   2. every harness of fuzz/ for VSNAV_FUZZ_SECONDS seconds (default 60) from the seed corpus in fuzz/corpus,
+#      VSNAV_FUZZ_JOBS harnesses at a time (default: one per core), each a process of its own on GNU parallel.
 # VSNAV_FUZZ_SECONDS=0 skips the fuzzing. The fuzzers start from libFuzzer's seed VSNAV_FUZZ_SEED (default 1), so
 # that a run tries the inputs of the previous run on the same code, as far as each gets in its time: CI fails on
 # what a change broke, and the search for new inputs belongs to long runs (scripts/fuzz.sh, docs/reliability.md).
 # The gcc `asan` preset stays for local runs (VSNAV_PRESET=asan scripts/test.sh); gcc's warnings as errors are
-# checked by the plain ci build. Each stage prints its time.
+# checked by the plain ci build. Each stage prints its time (scripts/stage-times.sh).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
+source "$root/scripts/stage-times.sh"
 fuzz_seconds=${VSNAV_FUZZ_SECONDS:-60}
 fuzz_seed=${VSNAV_FUZZ_SEED:-1}
+fuzz_jobs=${VSNAV_FUZZ_JOBS:-$(nproc)}
 if ! [[ "$fuzz_seconds" =~ ^[0-9]+$ ]]; then
   echo "sanitize-and-fuzz.sh: VSNAV_FUZZ_SECONDS must be a whole number of seconds (got '$fuzz_seconds')" >&2
   exit 2
 fi
 if ! [[ "$fuzz_seed" =~ ^[0-9]+$ ]]; then
   echo "sanitize-and-fuzz.sh: VSNAV_FUZZ_SEED must be a whole number (got '$fuzz_seed')" >&2
+  exit 2
+fi
+if ! [[ "$fuzz_jobs" =~ ^[1-9][0-9]*$ ]]; then
+  echo "sanitize-and-fuzz.sh: VSNAV_FUZZ_JOBS must be a whole number ≥ 1 (got '$fuzz_jobs')" >&2
   exit 2
 fi
 
@@ -39,13 +46,6 @@ asan_tests=(
 # The ROS adapter's tests and its harness where the tree found ROS (CI installs it: scripts/test.sh).
 ros_tests=(vsnav_ros_unit_tests vsnav_ros_node_tests)
 
-stage_start=$SECONDS
-# elapsed LABEL: the time since the last call (or the start), and the total so far.
-elapsed() {
-  echo "== $1 took $((SECONDS - stage_start)) s (reliability stage so far: $SECONDS s)"
-  stage_start=$SECONDS
-}
-
 cmake --preset fuzz
 built_targets=$(cmake --build --preset fuzz --target help)
 has_target() { grep -qx "$1: phony" <<<"$built_targets"; }
@@ -57,25 +57,26 @@ done
 harnesses=()
 while IFS= read -r harness; do
   if has_target "${harness}_fuzz"; then
-    harnesses+=("${harness}_fuzz")
+    harnesses+=("$harness")
   fi
 done < <("$root/scripts/fuzz.sh" --list)
 echo "== sanitized tree (fuzz preset): build the library, vsnav, ${#asan_tests[@]} test executables, ${#harnesses[@]} harnesses"
 targets=(vsnav_cli "${asan_tests[@]}")
 if [ "$fuzz_seconds" -gt 0 ]; then
-  targets+=("${harnesses[@]}")
+  targets+=("${harnesses[@]/%/_fuzz}")
 fi
 cmake --build --preset fuzz --target "${targets[@]}"
-elapsed "build"
+stage_done "sanitized build"
 
 echo "== asan suite"
 # Executables not in the list show up as <name>_NOT_BUILT entries (gtest_discover_tests' PRE_TEST mode).
 ctest --preset fuzz -E '_NOT_BUILT$'
-elapsed "asan suite"
+stage_done "asan suite"
 
 if [ "$fuzz_seconds" -gt 0 ]; then
-  echo "== fuzz: every harness for $fuzz_seconds s"
-  VSNAV_FUZZ_BUILD=0 "$root/scripts/fuzz.sh" all "$fuzz_seconds" -seed="$fuzz_seed"
-  elapsed "fuzzing"
+  echo "== fuzz: every harness for $fuzz_seconds s, $fuzz_jobs at a time"
+  # Each harness's output comes whole when it ends; the first that fails stops the others.
+  VSNAV_FUZZ_BUILD=0 parallel --jobs "$fuzz_jobs" --halt now,fail=1 \
+    "$root/scripts/fuzz.sh" {} "$fuzz_seconds" -seed="$fuzz_seed" ::: "${harnesses[@]}"
+  stage_done "fuzzing"
 fi
-echo "== reliability stage: $SECONDS s"
