@@ -17,9 +17,9 @@ struct CliOutcome {
   std::string output;  // stdout and stderr together
 };
 
-// `arguments` is pasted into a shell command line: quote paths that may hold spaces.
-inline CliOutcome run_vsnav(const std::string& arguments) {
-  const std::string command = std::string("'") + VSNAV_EXECUTABLE + "' " + arguments + " 2>&1";
+// A command line run by the shell, with stderr joined to stdout.
+inline CliOutcome run_shell(const std::string& command_line) {
+  const std::string command = command_line + " 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   if (!pipe) {
     ADD_FAILURE() << "could not run " << command;
@@ -32,6 +32,11 @@ inline CliOutcome run_vsnav(const std::string& arguments) {
   }
   const int status = pclose(pipe.release());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+// `arguments` is pasted into a shell command line: quote paths that may hold spaces.
+inline CliOutcome run_vsnav(const std::string& arguments) {
+  return run_shell(std::string("'") + VSNAV_EXECUTABLE + "' " + arguments);
 }
 
 }  // namespace vsnav::testutil
