@@ -31,11 +31,13 @@ if [ "$(id -u)" -ne 0 ]; then
   echo "fresh-machine-check: needs root (debootstrap, chroot, mount)" >&2
   exit 2
 fi
+mkdir -p "$work"
 if ! command -v debootstrap >/dev/null 2>&1; then
   echo "== installing debootstrap"
-  apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends debootstrap
+  { apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends debootstrap; } \
+    >"$work/debootstrap-install.log" 2>&1 ||
+    { echo "fresh-machine-check: could not install debootstrap, see $work/debootstrap-install.log" >&2; exit 1; }
 fi
-mkdir -p "$work"
 
 # minutes LABEL SECONDS: "LABEL 7 min 12 s".
 minutes() { printf '%s %d min %02d s' "$1" $(($2 / 60)) $(($2 % 60)); }
