@@ -42,10 +42,19 @@ fi
 # minutes LABEL SECONDS: "LABEL 7 min 12 s".
 minutes() { printf '%s %d min %02d s' "$1" $(($2 / 60)) $(($2 % 60)); }
 
+# clear_root DIR: removes a root left by an earlier run, first unmounting what is mounted in it (a run stopped by
+# SIGKILL leaves the bind mount of /dev there), and never crossing into another file system.
+clear_root() {
+  local mount_point
+  awk -v root="$(realpath -m "$1")" '$2 == root || index($2, root "/") == 1 { print $2 }' /proc/mounts | sort -r |
+    while read -r mount_point; do umount -l "$mount_point"; done
+  rm -rf --one-file-system "$1"
+}
+
 base=$work/base
 if [ ! -f "$base/.vsnav-base-complete" ]; then
   echo "== debootstrap --variant=minbase bookworm $base ($mirror)"
-  rm -rf "$base"
+  clear_root "$base"
   started=$SECONDS
   debootstrap --variant=minbase bookworm "$base" "$mirror" >"$work/debootstrap.log" 2>&1 ||
     { echo "fresh-machine-check: debootstrap failed, see $work/debootstrap.log" >&2; exit 1; }
@@ -81,7 +90,7 @@ trap unmount_all EXIT
 # run_in_fresh_root NAME: a copy of the base root, a clean clone of HEAD in /root/vsnav, ./scripts/NAME.sh there.
 run_in_fresh_root() {
   local name=$1 root=$work/$1-root log=$work/$1.log
-  rm -rf "$root"
+  clear_root "$root"
   cp -a "$base" "$root"
   git clone -q --no-local "$repo" "$root/root/vsnav"
   # A machine's name and name servers, as a new machine has them (the mirror is reached by name).
