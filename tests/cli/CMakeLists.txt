@@ -34,10 +34,12 @@ vsnav_add_cli_test_executable(vsnav_world_cli_tests
 vsnav_add_cli_test_executable(vsnav_run_cli_tests
   SOURCES run_cli_test.cpp
   LIBS nlohmann_json::nlohmann_json opencv_core opencv_videoio)
-# vsnav batch, and its shards run by GNU parallel (batch_parallel_cli_test.cpp: the recipe of docs/experiments.md).
+# vsnav batch, its shards run by GNU parallel (batch_parallel_cli_test.cpp: the recipe of docs/experiments.md), and
+# scripts/compare-trajectories.sh, which compares two builds' batches (compare_trajectories_cli_test.cpp).
 vsnav_add_cli_test_executable(vsnav_batch_cli_tests
-  SOURCES batch_cli_test.cpp batch_parallel_cli_test.cpp
+  SOURCES batch_cli_test.cpp batch_parallel_cli_test.cpp compare_trajectories_cli_test.cpp
   LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(vsnav_batch_cli_tests PRIVATE "VSNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 # vsnav run with stereo visual odometry (motion: stereo).
 vsnav_add_cli_test_executable(vsnav_stereo_cli_tests
   SOURCES stereo_run_cli_test.cpp
