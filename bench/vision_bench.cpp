@@ -226,7 +226,7 @@ struct ThesisFrames {
       }
       if (truth && last) {
         cv::Mat frame = simulation.render_view(tick.world_T_robot);
-        vsnav::sim::apply_camera_effects(frame, scenario.sensors.camera, tick.velocity.omega, rng);
+        vsnav::sim::apply_camera_effects(frame, scenario.sensors.camera, tick.velocity.angular, rng);
         frames.push_back(frame);
         truths.push_back(*truth);
         previous.push_back(*last);

@@ -44,7 +44,7 @@ int main() {
 
   // Driving straight at 0.2 m/s with a 0.25 m disk footprint: when would the robot touch the post? The
   // default horizon (4 s, 0.8 m) is too short for a post 1.2 m away; look 10 s ahead.
-  const laser::ControlFunction straight = [](const geo::Pose2&, double) { return laser::UnicycleInput{0.2, 0.0}; };
+  const laser::ControlFunction straight = [](const geo::Pose2&, double) { return geo::UnicycleVelocity{0.2, 0.0}; };
   laser::CollisionPredictionParams prediction;
   prediction.horizon = 10.0;
   const auto contact =

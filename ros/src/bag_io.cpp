@@ -185,8 +185,8 @@ void BagTickWriter::write_tick(const navigation::TickReport& tick, const TickDra
     navigation::OdometryReading true_pose;
     true_pose.stamp = stamp;
     true_pose.odom_T_robot = truth.world_T_robot;
-    true_pose.linear = truth.velocity.v;
-    true_pose.angular = truth.velocity.omega;
+    true_pose.linear = truth.velocity.linear;
+    true_pose.angular = truth.velocity.angular;
     s.write(topics.ground_truth, stamp, to_odometry_message(true_pose, topics.map_frame, topics.base_frame));
 
     s.write(topics.cmd_vel, stamp, to_twist(tick.command));

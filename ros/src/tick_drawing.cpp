@@ -59,9 +59,8 @@ TickDrawing tick_drawing(const navigation::TickReport& tick, const DrawingSettin
   }
   geometry::Pose2 tick_T_robot;
   drawing.predicted_path.push_back(tick_T_robot.translation());
-  const control::UnicycleCommand command{tick.command.linear, tick.command.angular};
   for (double t = 0.0; t < settings.horizon - 1e-9; t += settings.period) {
-    tick_T_robot = control::integrate_unicycle(tick_T_robot, command, settings.period);
+    tick_T_robot = control::integrate_unicycle(tick_T_robot, tick.command, settings.period);
     drawing.predicted_path.push_back(tick_T_robot.translation());
   }
   return drawing;

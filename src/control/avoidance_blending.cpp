@@ -19,7 +19,7 @@ SwitchingMode switching_mode_from_name(std::string_view name, const std::string&
 
 std::string_view name_of(SwitchingMode mode) { return mode == SwitchingMode::direct ? "direct" : "smooth"; }
 
-UnicycleCommand blend(const UnicycleCommand& goal, const UnicycleCommand& avoidance, double lambda) {
+geometry::UnicycleVelocity blend(const geometry::UnicycleVelocity& goal, const geometry::UnicycleVelocity& avoidance, double lambda) {
   if (!(lambda >= 0.0 && lambda <= 1.0)) {
     throw InputError("blending weight lambda must be in [0, 1] (got " + format_number(lambda) + ")");
   }

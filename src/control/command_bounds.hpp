@@ -11,7 +11,7 @@ namespace vsnav::control::detail {
 
 /// (υ, ω) scaled by one factor ≤ 1 so that |υ| ≤ max_linear and |ω| ≤ max_angular: the path the robot
 /// follows (its curvature ω/υ) is kept, only the speed along it changes.
-inline UnicycleCommand scale_into_bounds(const UnicycleCommand& command, double max_linear, double max_angular) {
+inline geometry::UnicycleVelocity scale_into_bounds(const geometry::UnicycleVelocity& command, double max_linear, double max_angular) {
   double scale = 1.0;
   if (std::abs(command.linear) > max_linear) {
     scale = std::min(scale, max_linear / std::abs(command.linear));

@@ -24,7 +24,7 @@ ServoOutput goal_reaching_command(const geometry::Pose2& goal_T_robot, const Ser
   if (e < g.stop_distance && std::abs(heading) < g.stop_heading) {
     return {{0.0, 0.0}, error_norm, true};
   }
-  UnicycleCommand command;
+  geometry::UnicycleVelocity command;
   if (e < g.stop_distance) {
     // At the goal position the direction to it is undefined (and, from a noisy pose, random): turn on the
     // spot to the goal heading, the last step of the thesis's switching scheme (§8).

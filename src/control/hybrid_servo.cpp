@@ -42,7 +42,7 @@ ServoOutput HybridServo::compute(const ServoInput& input) const {
   const Eigen::Matrix<double, 6, 2> LJ = L * jacobian_;
   // ė ≈ L J (υ, ω) = −λ e in the least-squares sense.
   const Eigen::Vector2d robot = -params_.gain * (LJ.transpose() * LJ).inverse() * LJ.transpose() * error;
-  const UnicycleCommand bounded =
+  const geometry::UnicycleVelocity bounded =
       detail::scale_into_bounds({robot.x(), robot.y()}, params_.max_linear_velocity, params_.max_angular_velocity);
   return {bounded, error.norm(), false};
 }

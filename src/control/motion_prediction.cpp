@@ -7,7 +7,7 @@
 
 namespace vsnav::control {
 
-double predict_min_distance(const geometry::Pose2& start, const UnicycleCommand& previous,
+double predict_min_distance(const geometry::Pose2& start, const geometry::UnicycleVelocity& previous,
                             const PoseController& controller, const PoseDistance& distance,
                             const VelocityLimits& limits, double dt, int steps) {
   if (!(dt > 0.0)) {
@@ -17,7 +17,7 @@ double predict_min_distance(const geometry::Pose2& start, const UnicycleCommand&
     throw InputError("prediction horizon must be >= 1 step (got " + std::to_string(steps) + ")");
   }
   geometry::Pose2 pose = start;
-  UnicycleCommand applied = previous;
+  geometry::UnicycleVelocity applied = previous;
   double smallest = std::numeric_limits<double>::infinity();
   for (int k = 0; k < steps; ++k) {
     applied = limit_command(controller(pose), applied, limits, dt);

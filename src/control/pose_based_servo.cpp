@@ -24,7 +24,7 @@ ServoOutput PoseBasedServo::compute(const ServoInput& input) const {
   camera_twist << -params_.gain * desired_R_current.transpose() * desired_t_current, -params_.gain * theta_u;
   // The unicycle's nearest twist in the least-squares sense, (υ, ω) = (JᵀJ)⁻¹ Jᵀ v_c.
   const Eigen::Vector2d robot = (jacobian_.transpose() * jacobian_).inverse() * jacobian_.transpose() * camera_twist;
-  const UnicycleCommand bounded =
+  const geometry::UnicycleVelocity bounded =
       detail::scale_into_bounds({robot.x(), robot.y()}, params_.max_linear_velocity, params_.max_angular_velocity);
   return {bounded, error.norm(), false};
 }

@@ -54,11 +54,11 @@ double force_direction(const geometry::PathError& boundary_along, Circumnavigati
                               boundary_along.heading_error);  // eq. 2.18
 }
 
-UnicycleCommand potential_field_command(std::span<const ObstacleError> obstacles, const AvoidanceEnvelopes& envelopes,
+geometry::UnicycleVelocity potential_field_command(std::span<const ObstacleError> obstacles, const AvoidanceEnvelopes& envelopes,
                                         const PotentialFieldGains& gains) {
   validate(envelopes);
   validate(gains);
-  UnicycleCommand command;
+  geometry::UnicycleVelocity command;
   for (const ObstacleError& obstacle : obstacles) {
     const double force = repulsive_force(std::abs(obstacle.boundary_along.lateral_distance), envelopes.d_plus, gains);
     if (force == 0.0) {

@@ -34,7 +34,7 @@ ServoOutput SphericalServo::compute_spherical(const SphericalServoInput& input) 
   const SphericalFeatureError features = spherical_feature_error(input, geometry::SphereFrame::modified);
   const Eigen::VectorXd& error = features.error;
   const Eigen::MatrixXd LJ = features.interaction * jacobian_;
-  UnicycleCommand command;
+  geometry::UnicycleVelocity command;
   if (mode_ == SphericalServoMode::constant_velocity) {
     // (a) as THESIS §6 with the spherical matrix: ω = −L_ω⁺(λ e + L_υ υ).
     const Eigen::VectorXd L_v = LJ.col(0);

@@ -8,7 +8,7 @@
 
 namespace vsnav::control {
 
-geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const UnicycleCommand& u, double dt) {
+geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const geometry::UnicycleVelocity& u, double dt) {
   require_finite_argument(world_T_robot.x, "robot x");
   require_finite_argument(world_T_robot.y, "robot y");
   require_finite_argument(world_T_robot.theta, "robot heading");
@@ -37,7 +37,7 @@ double limit_component(double desired, double previous, double max_speed, double
 
 }  // namespace
 
-UnicycleCommand limit_command(const UnicycleCommand& desired, const UnicycleCommand& previous,
+geometry::UnicycleVelocity limit_command(const geometry::UnicycleVelocity& desired, const geometry::UnicycleVelocity& previous,
                               const VelocityLimits& limits, double dt) {
   validate(limits);
   require_finite_argument(desired.linear, "desired linear velocity");

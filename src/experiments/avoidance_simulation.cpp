@@ -111,7 +111,7 @@ AvoidanceRun simulate_avoidance(const AvoidanceScenario& scenario) {
     return control::envelope_error(along, direction, scenario.envelopes.d0);
   };
   const auto avoidance_command = [&](const geometry::CurveProjection& projection, double heading,
-                                     control::Circumnavigation direction) -> control::UnicycleCommand {
+                                     control::Circumnavigation direction) -> geometry::UnicycleVelocity {
     const double v = scenario.linear_velocity;
     if (scenario.method == AvoidanceMethod::path_following) {
       return {v, control::path_following_omega(v, envelope_error_at(projection, heading, direction),
@@ -132,7 +132,7 @@ AvoidanceRun simulate_avoidance(const AvoidanceScenario& scenario) {
   summary.min_clearance_m = 1e300;
   summary.direction = "none";
   geometry::Pose2 pose = scenario.start;
-  control::UnicycleCommand previous{};
+  geometry::UnicycleVelocity previous{};
   double previous_lambda = 0.0;
   const double v = scenario.linear_velocity;
   const int steps = static_cast<int>(std::ceil(scenario.duration / scenario.sample_time));
@@ -160,7 +160,7 @@ AvoidanceRun simulate_avoidance(const AvoidanceScenario& scenario) {
     bool entry_predicted = false;
     if (scenario.switching == control::SwitchingMode::direct && !blender.direction() &&
         sample.obstacle_distance < scenario.envelopes.d_plus && scenario.prediction_horizon > 0.0) {
-      const control::UnicycleCommand waiting =
+      const geometry::UnicycleVelocity waiting =
           control::limit_command(sample.goal, previous, scenario.limits, scenario.sample_time);
       const geometry::Pose2 next = control::integrate_unicycle(pose, waiting, scenario.sample_time);
       const auto distance = [&](const geometry::Pose2& p) {

@@ -32,8 +32,8 @@ navigation::SensorFrame to_frame(const sim::SimulatedReadings& readings, double 
   }
   if (readings.odometry) {
     const sim::OdometryReading& odometry = *readings.odometry;
-    frame.odom = navigation::OdometryReading{odometry.stamp, odometry.odom_T_robot, odometry.velocity.v,
-                                             odometry.velocity.omega};
+    frame.odom = navigation::OdometryReading{odometry.stamp, odometry.odom_T_robot, odometry.velocity.linear,
+                                             odometry.velocity.angular};
   }
   return frame;
 }
@@ -100,7 +100,7 @@ MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, co
   const double period = 1.0 / scenario.sensors.camera.rate_hz;  // one tick per camera frame
 
   MissionOutcome outcome;
-  sim::UnicycleVelocity command;
+  geometry::UnicycleVelocity command;
   double dt = 0.0;  // the first tick reads what every sensor gives at t = 0
   while (true) {
     const sim::SimulatedReadings readings = simulation.step(command, dt);
@@ -113,7 +113,7 @@ MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, co
     if (observer) {
       observer(report, truth, frame);
     }
-    command = {report.command.linear, report.command.angular};
+    command = report.command;
     if (truth.collided) {
       outcome.result = MissionResult::collided;
       outcome.reason = "the robot touched a wall or an obstacle at t = " + std::to_string(truth.stamp) + " s";

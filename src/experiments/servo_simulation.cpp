@@ -96,7 +96,7 @@ ServoRun simulate_servo(const std::string& law_name, const ServoStart& start, co
   control::ErrorGrowthStop growth(scenario.growth_ticks);
   ServoRun run;
   geometry::Pose2 pose = start.goal_T_robot;
-  control::UnicycleCommand previous{};
+  geometry::UnicycleVelocity previous{};
   const int max_steps = static_cast<int>(std::ceil(scenario.max_duration / scenario.sample_time));
   run.stop_reason = "time out";
   for (int k = 0; k <= max_steps; ++k) {

@@ -202,7 +202,7 @@ SphericalRobotRun simulate_spherical_robot(const std::string& method, const geom
   SphericalRobotRun run;
   run.stop_reason = "time out";
   geometry::Pose2 pose = start;
-  control::UnicycleCommand previous{};
+  geometry::UnicycleVelocity previous{};
   for (int k = 0; k <= max_steps; ++k) {
     const Eigen::Isometry3d world_T_current = geometry::to_isometry3(pose) * scenario.robot_T_cam;
     const control::SphericalServoInput seen = observe(scenario.target_points, world_T_current, world_T_desired);
@@ -210,7 +210,7 @@ SphericalRobotRun simulate_spherical_robot(const std::string& method, const geom
     const control::SphericalFeatureError features =
         control::spherical_feature_error(symmetric, geometry::SphereFrame::modified);
     SphericalRobotSample sample{k * scenario.sample_time, pose, {}, 0, features.error, features.current};
-    control::UnicycleCommand command;
+    geometry::UnicycleVelocity command;
     bool stop = false;
     if (switching) {
       const control::SwitchingOutput output = switching->compute(seen);

@@ -117,7 +117,7 @@ std::optional<PredictedContact> predict_collision(const geometry::Pose2& frame_T
   geometry::Pose2 pose = frame_T_robot;
   double time = 0.0;
   while (time < params.horizon) {
-    const UnicycleInput input = control(pose, time);
+    const geometry::UnicycleVelocity input = control(pose, time);
     if (!std::isfinite(input.linear) || !std::isfinite(input.angular)) {
       throw InputError("collision prediction: the control function returned a non-finite command at t = " +
                        std::to_string(time) + " s");

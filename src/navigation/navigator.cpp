@@ -22,9 +22,6 @@ namespace vsnav::navigation {
 
 namespace {
 
-Command to_command(const control::UnicycleCommand& u) { return {u.linear, u.angular}; }
-control::UnicycleCommand to_unicycle(const Command& c) { return {c.linear, c.angular}; }
-
 // The laws that need only the pose, not the image points (which a virtual target behind the camera lacks).
 bool law_needs_points(const std::string& law) { return law != "goal-reaching" && law != "pbvs"; }
 
@@ -354,7 +351,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
       report.visual_error = control::image_point_error(input);
     }
   }
-  report.goal_command = to_command(goal.command);
+  report.goal_command = goal.command;
 
   // --- Motion prediction and collision detection, every tick (THESIS §4 step 4): the goal task's
   // controller simulated from here against every obstacle of the latest scan.
@@ -367,9 +364,8 @@ TickReport Navigator::step(const SensorFrame& frame) {
       const Eigen::Isometry3d now_T_predicted =
           cam_T_robot * geometry::to_isometry3(robot_T_scan * scan_T_predicted) * target_.robot_T_cam;
       const Eigen::Isometry3d desired_T_predicted = estimate.desired_T_current * now_T_predicted;
-      const control::UnicycleCommand u = predicted_task ? spherical_output(*predicted_task, desired_T_predicted, false).command
-                                                        : goal_output(desired_T_predicted).command;
-      return laser::UnicycleInput{u.linear, u.angular};
+      return predicted_task ? spherical_output(*predicted_task, desired_T_predicted, false).command
+                            : goal_output(desired_T_predicted).command;
     };
     contact = laser::predict_collision(scan_T_robot, goal_controller, s.guarded_footprint, s.obstacles.clusters(),
                                        config_.safety.prediction);
@@ -383,7 +379,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
   const laser::EnvelopeDistances envelopes{avoidance.envelopes.d0, avoidance.envelopes.d_plus};
   double lambda = 0.0;
   bool avoiding = false;
-  control::UnicycleCommand avoid_command;
+  geometry::UnicycleVelocity avoid_command;
   if (guard) {
     // The obstacle: the one being avoided, found again near its last closest point, else the dangerous one.
     std::optional<std::size_t> obstacle;
@@ -503,7 +499,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
     }
   }
   report.lambda = lambda;
-  report.avoidance_command = to_command(avoid_command);
+  report.avoidance_command = avoid_command;
 
   // --- Re-acquisition: the turn towards the estimated target (eqs. 3.27–3.29).
   control::HeadingCommand heading;
@@ -527,13 +523,13 @@ TickReport Navigator::step(const SensorFrame& frame) {
     // The switching scheme planned its steps from where the robot was before the avoidance: plan again.
     s.spherical->restart();
     goal = spherical_output(*s.spherical, estimate.desired_T_current, true);
-    report.goal_command = to_command(goal.command);
+    report.goal_command = goal.command;
   }
   report.stopped_for_recognition = behavior_.stopped_for_recognition_now();
   report.reacquired = behavior_.reacquired_now();
 
   // --- Motion: the command of the behaviour, within the base's limits.
-  control::UnicycleCommand command;
+  geometry::UnicycleVelocity command;
   switch (report.behavior) {
     case Behavior::search:
       command = {0.0, config_.search.turn_rate};
@@ -543,8 +539,8 @@ TickReport Navigator::step(const SensorFrame& frame) {
       break;
     case Behavior::avoid:
     case Behavior::estimate: {
-      const control::UnicycleCommand goal_part =
-          estimate.state == TargetState::visible || config_.memory.loss_handling ? goal.command : control::UnicycleCommand{};
+      const geometry::UnicycleVelocity goal_part =
+          estimate.state == TargetState::visible || config_.memory.loss_handling ? goal.command : geometry::UnicycleVelocity{};
       command = control::blend(goal_part, avoid_command, lambda);
       break;
     }
@@ -559,22 +555,20 @@ TickReport Navigator::step(const SensorFrame& frame) {
       break;
   }
   const bool halt = command.linear == 0.0 && command.angular == 0.0;
-  command = halt ? command : control::limit_command(command, to_unicycle(s.last_command), config_.robot.limits, dt);
+  command = halt ? command : control::limit_command(command, s.last_command, config_.robot.limits, dt);
 
   // Last line of defence: a contact predicted under the command about to be sent, sooner than the
   // emergency time, takes away its forward motion; turning in place cannot touch anything with a disk
   // footprint, so the behaviours can still turn the robot out of it.
   if (guard && laser_ok && command.linear != 0.0) {
-    const laser::ControlFunction hold = [command](const geometry::Pose2&, double) {
-      return laser::UnicycleInput{command.linear, command.angular};
-    };
+    const laser::ControlFunction hold = [command](const geometry::Pose2&, double) { return command; };
     laser::CollisionPredictionParams emergency = config_.safety.prediction;
     emergency.horizon = config_.safety.emergency_time;
     if (laser::predict_collision(scan_T_robot, hold, s.footprint, s.obstacles.clusters(), emergency)) {
       command.linear = 0.0;
     }
   }
-  report.command = to_command(command);
+  report.command = command;
   s.last_command = report.command;
   return report;
 }

@@ -297,8 +297,8 @@ void SensorFaults::apply_to_odometry(OdometryReading& reading) {
   last_true_odometry_ = reading;
   for (const OdometryDrift& drift : config_.odometry_drift) {
     if (drift.when.contains(reading.stamp)) {
-      reading.velocity.v *= 1.0 + drift.speed_scale;
-      reading.velocity.omega += drift.yaw_rate;
+      reading.velocity.linear *= 1.0 + drift.speed_scale;
+      reading.velocity.angular += drift.yaw_rate;
     }
   }
   reading.odom_T_robot = odom_T_robot_reported_;

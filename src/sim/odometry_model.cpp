@@ -29,18 +29,18 @@ OdometryModel::OdometryModel(const OdometryConfig& config, std::uint64_t seed) :
   config_.validate();
 }
 
-UnicycleVelocity OdometryModel::biased(const UnicycleVelocity& true_velocity) const {
+geometry::UnicycleVelocity OdometryModel::biased(const geometry::UnicycleVelocity& true_velocity) const {
   // Wheel speeds are measured as angular rates and turned into metres with the assumed radius r(1 + e_r);
   // ω divides their difference by the assumed track b(1 + e_b).
   const double radius_scale = 1.0 + config_.wheel_radius_error;
-  return {radius_scale * true_velocity.v, radius_scale / (1.0 + config_.track_width_error) * true_velocity.omega};
+  return {radius_scale * true_velocity.linear, radius_scale / (1.0 + config_.track_width_error) * true_velocity.angular};
 }
 
-OdometryReading OdometryModel::measure(const UnicycleVelocity& true_velocity, double dt, double stamp) {
+OdometryReading OdometryModel::measure(const geometry::UnicycleVelocity& true_velocity, double dt, double stamp) {
   std::normal_distribution<double> normal(0.0, 1.0);
-  UnicycleVelocity measured = biased(true_velocity);
-  measured.v += config_.v_sigma * normal(rng_);
-  measured.omega += config_.w_sigma * normal(rng_);
+  geometry::UnicycleVelocity measured = biased(true_velocity);
+  measured.linear += config_.v_sigma * normal(rng_);
+  measured.angular += config_.w_sigma * normal(rng_);
   odom_T_robot_ = integrate_unicycle(odom_T_robot_, measured, dt);
   return {stamp, odom_T_robot_, measured};
 }

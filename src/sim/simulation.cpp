@@ -51,7 +51,7 @@ Simulation::Simulation(Scenario scenario, std::uint64_t seed)
   collided_ = robot_clearance(scenario_.world, world_T_robot_.translation(), scenario_.robot.radius) <= 0.0;
 }
 
-SimulatedReadings Simulation::step(const UnicycleVelocity& command, double dt) {
+SimulatedReadings Simulation::step(const geometry::UnicycleVelocity& command, double dt) {
   if (!(dt >= 0.0 && std::isfinite(dt))) {
     throw InputError("Simulation::step: dt must be finite and ≥ 0 s (got " + std::to_string(dt) + ")");
   }
@@ -78,7 +78,7 @@ SimulatedReadings Simulation::step(const UnicycleVelocity& command, double dt) {
     time_ = std::max(time_, next_event);
     if (next_odometry_ <= time_ + kTimeEpsilon) {
       // Wheels measure what the motors did; while pressed against an obstacle they slip on the spot.
-      const UnicycleVelocity executed = collided_ ? UnicycleVelocity{} : velocity_;
+      const geometry::UnicycleVelocity executed = collided_ ? geometry::UnicycleVelocity{} : velocity_;
       readings.odometry = odometry_.measure(executed, time_ - last_odometry_, time_);
       last_odometry_ = time_;
       next_odometry_ += 1.0 / sensors.odometry.rate_hz;
@@ -91,12 +91,12 @@ SimulatedReadings Simulation::step(const UnicycleVelocity& command, double dt) {
     if (next_image_ <= time_ + kTimeEpsilon) {
       cv::Mat& image = reusable(image_buffer_);
       renderer_.render(camera_pose_on_robot(world_T_robot_, sensors.camera.mount), image);
-      apply_camera_effects(image, sensors.camera, velocity_.omega, camera_rng_);
+      apply_camera_effects(image, sensors.camera, velocity_.angular, camera_rng_);
       readings.image = image;
       if (sensors.stereo) {
         cv::Mat& right = reusable(right_image_buffer_);
         renderer_.render(camera_pose_on_robot(world_T_robot_, sensors.camera.mount, sensors.stereo->baseline), right);
-        apply_camera_effects(right, sensors.camera, velocity_.omega, camera_rng_);
+        apply_camera_effects(right, sensors.camera, velocity_.angular, camera_rng_);
         readings.right_image = right;
       }
       readings.image_stamp = time_;

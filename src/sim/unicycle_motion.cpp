@@ -19,20 +19,20 @@ void MotionLimits::validate() const {
   }
 }
 
-UnicycleVelocity clamp_velocity(const UnicycleVelocity& command, const MotionLimits& limits) {
-  if (!std::isfinite(command.v) || !std::isfinite(command.omega)) {
-    throw InputError("velocity command is not finite (v = " + std::to_string(command.v) +
-                     ", omega = " + std::to_string(command.omega) + ")");
+geometry::UnicycleVelocity clamp_velocity(const geometry::UnicycleVelocity& command, const MotionLimits& limits) {
+  if (!std::isfinite(command.linear) || !std::isfinite(command.angular)) {
+    throw InputError("velocity command is not finite (v = " + std::to_string(command.linear) +
+                     ", omega = " + std::to_string(command.angular) + ")");
   }
-  return {std::clamp(command.v, -limits.max_speed, limits.max_speed),
-          std::clamp(command.omega, -limits.max_turn_rate, limits.max_turn_rate)};
+  return {std::clamp(command.linear, -limits.max_speed, limits.max_speed),
+          std::clamp(command.angular, -limits.max_turn_rate, limits.max_turn_rate)};
 }
 
-geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const UnicycleVelocity& velocity, double dt) {
+geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const geometry::UnicycleVelocity& velocity, double dt) {
   if (!(dt >= 0.0 && std::isfinite(dt))) {
     throw InputError("integrate_unicycle: dt must be finite and ≥ 0 s (got " + std::to_string(dt) + ")");
   }
-  return geometry::unicycle_motion(world_T_robot, velocity.v, velocity.omega, dt);
+  return geometry::unicycle_motion(world_T_robot, velocity.linear, velocity.angular, dt);
 }
 
 }  // namespace vsnav::sim

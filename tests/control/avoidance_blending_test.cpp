@@ -30,7 +30,7 @@ TEST(EscapeCondition, ClockwiseEscapesWhenTheGoalTurnsLeftOfTheAvoidance) {
 }
 
 TEST(Blend, IsTheConvexCombinationOfEquation212) {
-  const UnicycleCommand mixed = blend({0.2, 1.0}, {0.4, -1.0}, 0.25);
+  const geometry::UnicycleVelocity mixed = blend({0.2, 1.0}, {0.4, -1.0}, 0.25);
   EXPECT_DOUBLE_EQ(mixed.linear, 0.25);
   EXPECT_DOUBLE_EQ(mixed.angular, 0.5);
   EXPECT_THAT([] { blend({}, {}, 1.5); }, ThrowsMessage<InputError>(HasSubstr("lambda must be in [0, 1]")));

@@ -17,7 +17,7 @@ using ::testing::ThrowsMessage;
 double to_wall(const geometry::Pose2& p) { return 1.0 - p.y; }
 
 TEST(PredictMinDistance, StraightAtAWallComesAsCloseAsTheHorizonAllows) {
-  const auto straight = [](const geometry::Pose2&) { return UnicycleCommand{0.2, 0.0}; };
+  const auto straight = [](const geometry::Pose2&) { return geometry::UnicycleVelocity{0.2, 0.0}; };
   // 10 steps of 0.1 s at 0.2 m/s (already moving): 0.2 m nearer.
   const double d = predict_min_distance({0.0, 0.0, M_PI / 2}, {0.2, 0.0}, straight, to_wall, VelocityLimits{}, 0.1, 10);
   EXPECT_NEAR(d, 0.8, 1e-9);
@@ -26,7 +26,7 @@ TEST(PredictMinDistance, StraightAtAWallComesAsCloseAsTheHorizonAllows) {
 TEST(PredictMinDistance, HonoursTheAccelerationLimitsOfTheBase) {
   // Turning away from the wall at once is impossible: ω ramps up at 4 rad/s², so a hard turn still gets closer
   // than an instantaneous one would.
-  const auto turn_away = [](const geometry::Pose2&) { return UnicycleCommand{0.2, -2.0}; };
+  const auto turn_away = [](const geometry::Pose2&) { return geometry::UnicycleVelocity{0.2, -2.0}; };
   const double limited =
       predict_min_distance({0.0, 0.0, M_PI / 2}, {0.2, 0.0}, turn_away, to_wall, VelocityLimits{}, 0.1, 30);
   VelocityLimits instant;
@@ -37,7 +37,7 @@ TEST(PredictMinDistance, HonoursTheAccelerationLimitsOfTheBase) {
 }
 
 TEST(PredictMinDistance, RejectsABadStepOrHorizon) {
-  const auto stay = [](const geometry::Pose2&) { return UnicycleCommand{}; };
+  const auto stay = [](const geometry::Pose2&) { return geometry::UnicycleVelocity{}; };
   EXPECT_THAT([&] { predict_min_distance({}, {}, stay, to_wall, VelocityLimits{}, 0.0, 5); },
               ThrowsMessage<InputError>(HasSubstr("dt must be > 0")));
   EXPECT_THAT([&] { predict_min_distance({}, {}, stay, to_wall, VelocityLimits{}, 0.1, 0); },

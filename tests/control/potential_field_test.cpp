@@ -53,7 +53,7 @@ TEST(PotentialField, PushedDirectionIsAwayAtContactAndAlongTheBoundaryOnD0) {
 TEST(PotentialField, TurnsARobotHeadingAtTheObstacleAwayFromIt) {
   // Counter-clockwise (obstacle on the left), heading 60° towards it, 0.4 m from it.
   const std::array<ObstacleError, 1> one{ObstacleError{{-0.4, 1.05, 0.0}, Circumnavigation::counter_clockwise}};
-  const UnicycleCommand command = potential_field_command(one, kFieldEnvelopes, kGains);
+  const geometry::UnicycleVelocity command = potential_field_command(one, kFieldEnvelopes, kGains);
   EXPECT_LT(command.angular, 0.0);  // turns right, away
 }
 
@@ -63,8 +63,8 @@ TEST(PotentialField, SeveralObstaclesAddUpAndFarOnesDoNothing) {
   const ObstacleError far{{3.0, 0.0, 0.0}, Circumnavigation::clockwise};
   const std::array<ObstacleError, 1> only_left{left};
   const std::array<ObstacleError, 3> all{left, right, far};
-  const UnicycleCommand single = potential_field_command(only_left, kFieldEnvelopes, kGains);
-  const UnicycleCommand sum = potential_field_command(all, kFieldEnvelopes, kGains);
+  const geometry::UnicycleVelocity single = potential_field_command(only_left, kFieldEnvelopes, kGains);
+  const geometry::UnicycleVelocity sum = potential_field_command(all, kFieldEnvelopes, kGains);
   // A corridor: the turns cancel, the forward pushes add.
   EXPECT_NEAR(sum.angular, 0.0, 1e-12);
   EXPECT_NEAR(sum.linear, 2.0 * single.linear, 1e-12);

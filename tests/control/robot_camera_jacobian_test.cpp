@@ -11,7 +11,7 @@ namespace {
 
 // The camera twist produced by the robot input (υ, ω), by central differences of the exact unicycle motion:
 // the camera's displacement over ±h, expressed in the camera frame at the start.
-Twist numeric_camera_twist(const Eigen::Isometry3d& robot_T_frame, const UnicycleCommand& u) {
+Twist numeric_camera_twist(const Eigen::Isometry3d& robot_T_frame, const geometry::UnicycleVelocity& u) {
   const double h = 1e-6;
   const geometry::Pose2 start{0.4, -1.2, 0.7};
   const Eigen::Isometry3d world_T_frame = geometry::to_isometry3(start) * robot_T_frame;
@@ -20,7 +20,7 @@ Twist numeric_camera_twist(const Eigen::Isometry3d& robot_T_frame, const Unicycl
   };
   const Eigen::Isometry3d forward = frame_after(h);
   // The same command reversed is the motion over −h.
-  const UnicycleCommand reverse{-u.linear, -u.angular};
+  const geometry::UnicycleVelocity reverse{-u.linear, -u.angular};
   const Eigen::Isometry3d back =
       world_T_frame.inverse() * geometry::to_isometry3(integrate_unicycle(start, reverse, h)) * robot_T_frame;
   Twist twist;

@@ -55,8 +55,8 @@ TEST(SphericalFeatures, RobotJacobianOfEquation338PredictsTheFeatureRatesOfTheUn
     const Eigen::Matrix<double, 2, 2> LJ =
         features.interaction * robot_camera_jacobian(robot_T_sphere(robot_T_cam, geometry::SphereFrame::modified));
     const double h = 1e-6;
-    for (const UnicycleCommand u : {UnicycleCommand{1.0, 0.0}, UnicycleCommand{0.0, 1.0}}) {
-      const UnicycleCommand back{-u.linear, -u.angular};
+    for (const geometry::UnicycleVelocity u : {geometry::UnicycleVelocity{1.0, 0.0}, geometry::UnicycleVelocity{0.0, 1.0}}) {
+      const geometry::UnicycleVelocity back{-u.linear, -u.angular};
       const Eigen::Vector2d numeric = (features_at(integrate_unicycle(pose, u, h), robot_T_cam, point) -
                                        features_at(integrate_unicycle(pose, back, h), robot_T_cam, point)) /
                                       (2.0 * h);

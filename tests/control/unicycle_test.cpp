@@ -16,7 +16,7 @@ using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 using geometry::Pose2;
 
-Pose2 euler_integrate(Pose2 pose, const UnicycleCommand& u, double dt, int substeps) {
+Pose2 euler_integrate(Pose2 pose, const geometry::UnicycleVelocity& u, double dt, int substeps) {
   const double h = dt / substeps;
   for (int i = 0; i < substeps; ++i) {
     // Midpoint rule: second-order, so 20 000 substeps are accurate to ~1e-9 m over one step.
@@ -34,7 +34,7 @@ TEST(Unicycle, ExactStepAgreesWithFineNumericalIntegration) {
   for (int i = 0; i < testutil::property_cases(200); ++i) {
     SCOPED_TRACE(i);
     const Pose2 start{testutil::uniform(rng, -5, 5), testutil::uniform(rng, -5, 5), testutil::uniform(rng, -3, 3)};
-    const UnicycleCommand u{testutil::uniform(rng, -1, 1), testutil::uniform(rng, -3, 3)};
+    const geometry::UnicycleVelocity u{testutil::uniform(rng, -1, 1), testutil::uniform(rng, -3, 3)};
     const double dt = testutil::uniform(rng, 0.0, 1.0);
     const Pose2 exact = integrate_unicycle(start, u, dt);
     const Pose2 numeric = euler_integrate(start, u, dt, 20000);
@@ -75,10 +75,10 @@ TEST(VelocityLimits, BoundsSpeedAndAccelerationFromRandomCommands) {
   const VelocityLimits limits{0.5, 1.0, 0.8, 2.0};
   const double dt = 0.1;
   testutil::Rng rng(5);
-  UnicycleCommand previous{};
+  geometry::UnicycleVelocity previous{};
   for (int i = 0; i < testutil::property_cases(1000); ++i) {
-    const UnicycleCommand desired{testutil::uniform(rng, -2, 2), testutil::uniform(rng, -5, 5)};
-    const UnicycleCommand applied = limit_command(desired, previous, limits, dt);
+    const geometry::UnicycleVelocity desired{testutil::uniform(rng, -2, 2), testutil::uniform(rng, -5, 5)};
+    const geometry::UnicycleVelocity applied = limit_command(desired, previous, limits, dt);
     EXPECT_LE(std::abs(applied.linear), limits.max_linear_speed + 1e-12);
     EXPECT_LE(std::abs(applied.angular), limits.max_angular_speed + 1e-12);
     EXPECT_LE(std::abs(applied.linear - previous.linear), limits.max_linear_acceleration * dt + 1e-12);
@@ -88,7 +88,7 @@ TEST(VelocityLimits, BoundsSpeedAndAccelerationFromRandomCommands) {
 }
 
 TEST(VelocityLimits, ReachableCommandPassesUnchanged) {
-  const UnicycleCommand applied = limit_command({0.2, 0.3}, {0.19, 0.25}, VelocityLimits{}, 0.1);
+  const geometry::UnicycleVelocity applied = limit_command({0.2, 0.3}, {0.19, 0.25}, VelocityLimits{}, 0.1);
   EXPECT_DOUBLE_EQ(applied.linear, 0.2);
   EXPECT_DOUBLE_EQ(applied.angular, 0.3);
 }

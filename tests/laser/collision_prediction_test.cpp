@@ -17,7 +17,7 @@ using ::testing::ThrowsMessage;
 using geometry::pi;
 
 ControlFunction constant(double v, double omega) {
-  return [=](const geometry::Pose2&, double) { return UnicycleInput{v, omega}; };
+  return [=](const geometry::Pose2&, double) { return geometry::UnicycleVelocity{v, omega}; };
 }
 
 PointGroups groups(const std::vector<std::vector<Eigen::Vector2d>>& clusters) {
@@ -87,7 +87,7 @@ TEST(CollisionPrediction, AsksTheControllerAtEveryPeriod) {
   // A controller that stops the robot once it is 0.3 m along: the wall whose contact a constant command
   // predicts at 0.75 m is never reached.
   const ControlFunction turn_after = [](const geometry::Pose2& pose, double) {
-    return pose.x < 0.3 ? UnicycleInput{0.2, 0.0} : UnicycleInput{0.0, 0.0};
+    return pose.x < 0.3 ? geometry::UnicycleVelocity{0.2, 0.0} : geometry::UnicycleVelocity{0.0, 0.0};
   };
   const auto contact = predict_collision({}, turn_after, Footprint::disk(0.25), groups({wall_at(1.0)}));
   EXPECT_FALSE(contact.has_value());

@@ -116,7 +116,7 @@ struct Drive {
 
 // One tick per camera frame under `command`, the frames built as a simulator adapter builds them; `wheels_bias`
 // adds a constant error to every odometry reading's x after the first (a slipping, lying base).
-Drive drive(vsnav::sim::Scenario scenario, const vsnav::sim::UnicycleVelocity& command, double duration,
+Drive drive(vsnav::sim::Scenario scenario, const vsnav::geometry::UnicycleVelocity& command, double duration,
             const StereoMotionParams& params = {}, double wheels_bias = 0.0, bool blank_images = false) {
   vsnav::sim::Simulation simulation(scenario, 3);
   const vsnav::navigation::MissionTarget target = [&] {
@@ -146,7 +146,7 @@ Drive drive(vsnav::sim::Scenario scenario, const vsnav::sim::UnicycleVelocity& c
       const auto& odometry = *readings.odometry;
       Pose2 pose = odometry.odom_T_robot;
       pose.x += result.ticks > 0 ? wheels_bias : 0.0;
-      frame.odom = OdometryReading{odometry.stamp, pose, odometry.velocity.v, odometry.velocity.omega};
+      frame.odom = OdometryReading{odometry.stamp, pose, odometry.velocity.linear, odometry.velocity.angular};
     }
     result.wheels = wheels.update(frame).odom_T_robot;
     const MotionEstimate estimate = estimator.update(frame);

@@ -179,7 +179,7 @@ void expect_virtual_target_after_two_metres(TargetModel model, double tolerance_
   // Seen for 1.5 m while approaching, then lost while the robot swerves 2 m round an imaginary box.
   while (travelled < 3.5) {
     const double omega = travelled < 1.5 ? 0.0 : (travelled < 2.5 ? 0.35 : -0.35);
-    const vsnav::sim::UnicycleVelocity velocity{0.3, omega};
+    const vsnav::geometry::UnicycleVelocity velocity{0.3, omega};
     world_T_robot = vsnav::sim::integrate_unicycle(world_T_robot, velocity, dt);
     const auto reading = odometry.measure(velocity, dt, k * dt);
     travelled += 0.3 * dt;

@@ -24,7 +24,7 @@ using vsnav::ConfigError;
 using vsnav::sim::Scenario;
 using vsnav::sim::SimulatedReadings;
 using vsnav::sim::Simulation;
-using vsnav::sim::UnicycleVelocity;
+using vsnav::geometry::UnicycleVelocity;
 
 // A 5 m × 4 m room, the poster ahead; the robot looks at it from 3.4 m.
 Scenario room_with(const std::string& faults) {

@@ -11,7 +11,7 @@ namespace {
 
 using vsnav::sim::OdometryConfig;
 using vsnav::sim::OdometryModel;
-using vsnav::sim::UnicycleVelocity;
+using vsnav::geometry::UnicycleVelocity;
 
 OdometryConfig noise_free() {
   OdometryConfig config;
@@ -66,8 +66,8 @@ TEST(OdometryModel, MeasurementNoiseHasTheConfiguredStatistics) {
   double sum_v = 0.0, sum_vv = 0.0, sum_w = 0.0, sum_ww = 0.0, sum_vw = 0.0;
   for (int k = 0; k < n; ++k) {
     const auto reading = odometry.measure(truth, 0.02, 0.02 * k);
-    const double ev = reading.velocity.v - expected.v;
-    const double ew = reading.velocity.omega - expected.omega;
+    const double ev = reading.velocity.linear - expected.linear;
+    const double ew = reading.velocity.angular - expected.angular;
     sum_v += ev;
     sum_vv += ev * ev;
     sum_w += ew;
@@ -80,7 +80,7 @@ TEST(OdometryModel, MeasurementNoiseHasTheConfiguredStatistics) {
   EXPECT_NEAR(std::sqrt(sum_vv / n), 0.02, 4.0 * 0.02 / 283.0);
   EXPECT_NEAR(std::sqrt(sum_ww / n), 0.03, 4.0 * 0.03 / 283.0);
   EXPECT_NEAR(sum_vw / n / (0.02 * 0.03), 0.0, 4.0 / 200.0);  // independent
-  EXPECT_NEAR(expected.v, 0.3 * 1.01, 1e-12);                  // the default radius bias
+  EXPECT_NEAR(expected.linear, 0.3 * 1.01, 1e-12);                  // the default radius bias
 }
 
 TEST(OdometryModel, SameSeedGivesBitIdenticalReadings) {

@@ -49,7 +49,7 @@ TEST(Simulation, SameSeedGivesBitIdenticalImagesScansAndOdometry) {
   Simulation first(scenario(true), 5);
   Simulation second(scenario(true), 5);
   for (int k = 0; k < 30; ++k) {
-    const vsnav::sim::UnicycleVelocity command{0.3, 0.4 * std::sin(0.2 * k)};
+    const vsnav::geometry::UnicycleVelocity command{0.3, 0.4 * std::sin(0.2 * k)};
     const auto a = first.step(command, 1.0 / 30.0);
     const auto b = second.step(command, 1.0 / 30.0);
     ASSERT_EQ(a.image.has_value(), b.image.has_value());

@@ -47,7 +47,7 @@ struct DriveResult {
 
 // Drives the scenario's robot under `command(t)` for `duration` [s], one step per camera frame, chains the VO
 // motions from the first frame and compares the end with the true left-camera pose.
-DriveResult drive(const sim::Scenario& scenario, const std::function<sim::UnicycleVelocity(double)>& command,
+DriveResult drive(const sim::Scenario& scenario, const std::function<geometry::UnicycleVelocity(double)>& command,
                   double duration, const StereoOdometryParams& params = {}) {
   sim::Simulation simulation(scenario, 3);
   const geometry::Pose2 world_T_robot_start = simulation.ground_truth().world_T_robot;
@@ -118,7 +118,7 @@ TEST(StereoOdometry, GivesNothingForTheFirstPairAndAfterAReset) {
 TEST(StereoOdometry, DoesNotDriftWhileTheRobotStandsStill) {
   // Only the pixel noise (σ = 2 grey levels) changes between the pairs, all compared with one keyframe: the
   // chained motions stay within the error of a single estimate (measured: 1.4 mm, 0.01°).
-  const DriveResult result = drive(stereo_room(), [](double) { return sim::UnicycleVelocity{}; }, 2.0);
+  const DriveResult result = drive(stereo_room(), [](double) { return geometry::UnicycleVelocity{}; }, 2.0);
   EXPECT_EQ(result.failures, 0);
   EXPECT_LT(result.position_error_m, 0.005);
   EXPECT_LT(result.rotation_error_deg, 0.05);
@@ -127,7 +127,7 @@ TEST(StereoOdometry, DoesNotDriftWhileTheRobotStandsStill) {
 TEST(StereoOdometry, KeyframesBeatChainingConsecutivePairs) {
   // The same drive with a new keyframe at every pair (the thesis's frame-to-frame scheme): the per-frame
   // errors add up.
-  const auto command = [](double t) { return sim::UnicycleVelocity{0.3, 0.2 * std::sin(0.8 * t)}; };
+  const auto command = [](double t) { return geometry::UnicycleVelocity{0.3, 0.2 * std::sin(0.8 * t)}; };
   StereoOdometryParams frame_to_frame;
   frame_to_frame.keyframe_translation = 1e-6;
   const DriveResult keyframes = drive(stereo_room(), command, 4.0);
@@ -142,9 +142,9 @@ TEST(StereoOdometry, KeyframesBeatChainingConsecutivePairs) {
 TEST(StereoOdometry, FollowsARenderedDriveWithSmallDriftPerMetre) {
   const auto command = [](double t) {
     if (t < 8.0) {
-      return sim::UnicycleVelocity{0.3, 0.2 * std::sin(0.8 * t)};
+      return geometry::UnicycleVelocity{0.3, 0.2 * std::sin(0.8 * t)};
     }
-    return sim::UnicycleVelocity{0.0, -0.5};
+    return geometry::UnicycleVelocity{0.0, -0.5};
   };
   const DriveResult result = drive(stereo_room(), command, 8.7);
   const DriveResult furnished = drive(stereo_room(RoomFurniture::posters), command, 8.7);
@@ -180,7 +180,7 @@ TEST(StereoOdometry, MeasuresATurnOnTheSpotBetterThanWheelsWithSystematicErrors)
   scenario.robot.start.theta = geometry::deg_to_rad(15.0);
   scenario.sensors.odometry.wheel_radius_error = 0.03;
   scenario.sensors.odometry.track_width_error = 0.05;
-  const DriveResult turn = drive(scenario, [](double) { return sim::UnicycleVelocity{0.0, -0.5}; }, 1.4);
+  const DriveResult turn = drive(scenario, [](double) { return geometry::UnicycleVelocity{0.0, -0.5}; }, 1.4);
   std::printf("40° turn: stereo VO heading %.3f deg (3-D rotation %.3f deg, position %.4f m), wheel odometry heading "
               "%.3f deg\n",
               turn.heading_error_deg, turn.rotation_error_deg, turn.position_error_m, turn.wheel_heading_error_deg);

@@ -22,7 +22,7 @@ SwitchingMode switching_mode_from_name(std::string_view name, const std::string&
 std::string_view name_of(SwitchingMode mode);
 
 /// q̇ = (1 − λ) q̇_go + λ q̇_co (eq. 2.12). Throws InputError unless λ ∈ [0, 1].
-UnicycleCommand blend(const UnicycleCommand& goal, const UnicycleCommand& avoidance, double lambda);
+geometry::UnicycleVelocity blend(const geometry::UnicycleVelocity& goal, const geometry::UnicycleVelocity& avoidance, double lambda);
 
 /// Eq. 2.15: the goal task no longer pushes the robot into the obstacle. Going round counter-clockwise
 /// (obstacle on the left) the goal task must turn right of the avoidance (ω_go < ω_co); clockwise, left.

@@ -48,7 +48,7 @@ struct ObstacleError {
 
 /// q̇_coll = Σ (k_υ F cos β, (k_ω/D_x) F sin β) over every obstacle within d₊ (eq. 2.19, the potentials of
 /// several obstacles add up). Zero when none is.
-UnicycleCommand potential_field_command(std::span<const ObstacleError> obstacles, const AvoidanceEnvelopes& envelopes,
+geometry::UnicycleVelocity potential_field_command(std::span<const ObstacleError> obstacles, const AvoidanceEnvelopes& envelopes,
                                         const PotentialFieldGains& gains);
 
 }  // namespace vsnav::control

@@ -66,7 +66,7 @@ struct ServoLawParams {
 void validate(const ServoLawParams& params, const std::string& key_path = "servo");
 
 struct ServoOutput {
-  UnicycleCommand command;   //!< the robot command (zero once at_goal)
+  geometry::UnicycleVelocity command;   //!< the robot command (zero once at_goal)
   double error_norm = 0.0;   //!< ‖e‖ of the law's own feature error
   bool at_goal = false;      //!< the law's own stop criterion holds (only the goal-reaching law has one that
                              //!< ends at the desired pose; the others are stopped by ErrorGrowthStop)

@@ -54,7 +54,7 @@ struct SphericalSwitchingParams {
 void validate(const SphericalSwitchingParams& params, const std::string& key_path = "switching");
 
 struct SwitchingOutput {
-  UnicycleCommand command;                    //!< zero once done
+  geometry::UnicycleVelocity command;                    //!< zero once done
   SwitchingStep step = SwitchingStep::face_axis;  //!< the step that produced the command
   double step_error = 0.0;  //!< that step's error: heading [rad] (1, 3), distance to the axis [m] (2), ‖e‖ [rad] (4)
   bool at_goal = false;     //!< step 4 has ended

@@ -6,20 +6,15 @@
 #include <string>
 
 #include "vsnav/geometry/pose2.hpp"
+#include "vsnav/geometry/unicycle_velocity.hpp"
 
 namespace vsnav::control {
-
-/// The robot's input u = (υ, ω).
-struct UnicycleCommand {
-  double linear = 0.0;   //!< υ [m/s], > 0 forward
-  double angular = 0.0;  //!< ω [rad/s], > 0 counter-clockwise
-};
 
 /// The pose reached from `world_T_robot` after `dt` [s] at the constant command `u`: the exact solution of
 /// eq. 2.9 (an arc of radius υ/ω, or a straight segment when ω = 0), not an Euler step, so a simulation's
 /// only approximation is the zero-order hold of the sampled controller. Throws InputError for dt < 0 or a
 /// non-finite value.
-geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const UnicycleCommand& u, double dt);
+geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const geometry::UnicycleVelocity& u, double dt);
 
 /// What the base accepts. Each bound must be > 0; the defaults are those of a small indoor robot
 /// (Pioneer class) and leave the thesis's υ = 0.2 m/s unconstrained.
@@ -37,7 +32,7 @@ void validate(const VelocityLimits& limits, const std::string& key_path = "veloc
 /// component is first bounded in speed, then its change from `previous` is bounded by acceleration·dt.
 /// When the speed bound clips υ and ω by different factors the curvature ω/υ changes; that is what the
 /// base would do, so the controller sees the same thing in simulation. Throws InputError for dt ≤ 0.
-UnicycleCommand limit_command(const UnicycleCommand& desired, const UnicycleCommand& previous,
+geometry::UnicycleVelocity limit_command(const geometry::UnicycleVelocity& desired, const geometry::UnicycleVelocity& previous,
                               const VelocityLimits& limits, double dt);
 
 }  // namespace vsnav::control

@@ -67,9 +67,9 @@ struct AvoidanceSample {
   double clearance = 0.0;          //!< [m] distance from the robot's centre to the closed obstacle outline
   double lambda = 0.0;             //!< [1]
   bool escaped = false;
-  control::UnicycleCommand goal;       //!< q̇_go
-  control::UnicycleCommand avoidance;  //!< q̇_co
-  control::UnicycleCommand applied;    //!< the blended command after the velocity limits
+  geometry::UnicycleVelocity goal;       //!< q̇_go
+  geometry::UnicycleVelocity avoidance;  //!< q̇_co
+  geometry::UnicycleVelocity applied;    //!< the blended command after the velocity limits
 };
 
 struct AvoidanceSummary {

@@ -54,7 +54,7 @@ std::vector<ServoStart> servo_law_starts();
 struct ServoSample {
   double t = 0.0;                    //!< [s]
   geometry::Pose2 pose;              //!< goal_T_robot
-  control::UnicycleCommand command;  //!< applied (after the velocity limits)
+  geometry::UnicycleVelocity command;  //!< applied (after the velocity limits)
   double image_error = 0.0;          //!< ‖s − s*‖ over the corners, normalized units
 };
 

@@ -92,7 +92,7 @@ struct SphericalRobotScenario {
 struct SphericalRobotSample {
   double t = 0.0;                    //!< [s]
   geometry::Pose2 pose;              //!< goal_T_robot
-  control::UnicycleCommand command;  //!< applied (after the velocity limits)
+  geometry::UnicycleVelocity command;  //!< applied (after the velocity limits)
   int step = 0;                      //!< switching step 1–4 (5: done); 0 for the single laws
   Eigen::VectorXd error;             //!< e of the virtual symmetric features (modified frame)
   std::vector<geometry::SphericalPoint> view;  //!< (θ, φ) of the virtual features (modified frame)

@@ -13,15 +13,10 @@
 #include <vector>
 
 #include "vsnav/geometry/pose2.hpp"
+#include "vsnav/geometry/unicycle_velocity.hpp"
 #include "vsnav/laser/point_groups.hpp"
 
 namespace vsnav::laser {
-
-/// The inputs u = (υ, ω) of the unicycle ẋ = υ cos θ, ẏ = υ sin θ, θ̇ = ω (THESIS §5).
-struct UnicycleInput {
-  double linear = 0.0;   //!< υ [m/s]
-  double angular = 0.0;  //!< ω [rad/s], > 0 counter-clockwise
-};
 
 /// The region the robot covers, in the robot frame (x forward, y left; origin between the wheels).
 class Footprint {
@@ -59,7 +54,7 @@ struct CollisionPredictionParams {
 void validate(const CollisionPredictionParams& params);
 
 /// What the controller of the running task would command at a predicted pose and time since the start.
-using ControlFunction = std::function<UnicycleInput(const geometry::Pose2& frame_T_robot, double time)>;
+using ControlFunction = std::function<geometry::UnicycleVelocity(const geometry::Pose2& frame_T_robot, double time)>;
 
 /// The first predicted contact.
 struct PredictedContact {

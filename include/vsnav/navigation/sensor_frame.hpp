@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "vsnav/geometry/pose2.hpp"
+#include "vsnav/geometry/unicycle_velocity.hpp"
 #include "vsnav/laser/laser_scan.hpp"
 
 namespace vsnav::navigation {
@@ -30,9 +31,6 @@ struct SensorFrame {
 };
 
 /// The velocity command of the differential-drive base.
-struct Command {
-  double linear = 0.0;   //!< υ [m/s], > 0 forward
-  double angular = 0.0;  //!< ω [rad/s], > 0 counter-clockwise
-};
+using Command = geometry::UnicycleVelocity;
 
 }  // namespace vsnav::navigation

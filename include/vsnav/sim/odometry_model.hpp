@@ -27,7 +27,7 @@ struct OdometryConfig {
 struct OdometryReading {
   double stamp = 0.0;               //!< [s] simulation time
   geometry::Pose2 odom_T_robot;     //!< pose in the odometry frame (the start pose is its origin)
-  UnicycleVelocity velocity;        //!< measured (υ, ω)
+  geometry::UnicycleVelocity velocity;        //!< measured (υ, ω)
 };
 
 /// The odometry of one robot: state is the integrated pose and the random stream.
@@ -37,10 +37,10 @@ class OdometryModel {
   OdometryModel(const OdometryConfig& config, std::uint64_t seed);
 
   /// The reading after the robot moved at `true_velocity` for `dt` [s] ≥ 0, ending at time `stamp` [s].
-  OdometryReading measure(const UnicycleVelocity& true_velocity, double dt, double stamp);
+  OdometryReading measure(const geometry::UnicycleVelocity& true_velocity, double dt, double stamp);
 
   /// The systematic part of the measurement: what the wheels report for `true_velocity`, before noise.
-  UnicycleVelocity biased(const UnicycleVelocity& true_velocity) const;
+  geometry::UnicycleVelocity biased(const geometry::UnicycleVelocity& true_velocity) const;
 
   const geometry::Pose2& odom_T_robot() const { return odom_T_robot_; }
   const OdometryConfig& config() const { return config_; }

@@ -31,7 +31,7 @@ struct SimulatedReadings {
 struct GroundTruth {
   double stamp = 0.0;                 //!< [s]
   geometry::Pose2 world_T_robot;      //!< true pose
-  UnicycleVelocity velocity;          //!< the velocity the motors executed
+  geometry::UnicycleVelocity velocity;          //!< the velocity the motors executed
   std::array<std::optional<Eigen::Vector2d>, 4> landmark_corners;  //!< [px] true corners in the camera image
   bool landmark_fully_visible = false;  //!< all corners in the image and in sight
   double clearance = 0.0;             //!< [m] from the robot's footprint to the nearest surface
@@ -51,7 +51,7 @@ class Simulation {
   /// faults. A motion that would overlap a wall or obstacle is refused: the robot stays where it touched and
   /// `collided` becomes true. A person of the scenario's faults appears (and leaves) at the start of the step
   /// that begins at or after its time.
-  SimulatedReadings step(const UnicycleVelocity& command, double dt);
+  SimulatedReadings step(const geometry::UnicycleVelocity& command, double dt);
 
   double time() const { return time_; }
   GroundTruth ground_truth() const;
@@ -74,7 +74,7 @@ class Simulation {
   std::mt19937_64 laser_rng_;
   double time_ = 0.0;
   geometry::Pose2 world_T_robot_;
-  UnicycleVelocity velocity_;
+  geometry::UnicycleVelocity velocity_;
   bool collided_ = false;
   double next_image_ = 0.0;
   double next_scan_ = 0.0;

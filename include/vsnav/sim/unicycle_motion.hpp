@@ -4,6 +4,7 @@
 // clamped to what its motors can do.
 
 #include "vsnav/geometry/pose2.hpp"
+#include "vsnav/geometry/unicycle_velocity.hpp"
 
 namespace vsnav::sim {
 
@@ -16,17 +17,11 @@ struct MotionLimits {
   void validate() const;
 };
 
-/// A velocity command or a measured velocity of the unicycle.
-struct UnicycleVelocity {
-  double v = 0.0;      //!< [m/s] forward speed υ
-  double omega = 0.0;  //!< [rad/s] turn rate ω, > 0 counter-clockwise
-};
-
 /// The command the motors execute: each component clamped to its limit. Non-finite commands throw InputError.
-UnicycleVelocity clamp_velocity(const UnicycleVelocity& command, const MotionLimits& limits);
+geometry::UnicycleVelocity clamp_velocity(const geometry::UnicycleVelocity& command, const MotionLimits& limits);
 
 /// The pose after moving at constant (υ, ω) for `dt` [s] ≥ 0, integrated exactly (an arc of a circle, a
 /// straight line when ω = 0).
-geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const UnicycleVelocity& velocity, double dt);
+geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const geometry::UnicycleVelocity& velocity, double dt);
 
 }  // namespace vsnav::sim
