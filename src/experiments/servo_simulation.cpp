@@ -31,8 +31,6 @@ std::string start_label(double distance, double lateral, double heading_deg) {
   return buffer.data();
 }
 
-bool is_image_based(const std::string& law) { return law.rfind("ij", 0) == 0; }
-
 }  // namespace
 
 std::vector<ServoStart> servo_law_starts() {
@@ -146,8 +144,8 @@ ServoRun simulate_servo(const std::string& law_name, const ServoStart& start, co
     } else {
       output.command = previous;  // no pose this tick: hold the last command for one period
     }
-    const double stop_error = is_image_based(law_name) ? sample.image_error : output.error_norm;
-    const bool grew = !output.at_goal && law_name != "goal-reaching" && growth.update(stop_error);
+    const double stop_error = law->stops_on_point_error() ? sample.image_error : output.error_norm;
+    const bool grew = !output.at_goal && !law->has_own_stop() && growth.update(stop_error);
     if (output.at_goal || grew) {
       run.stop_reason = output.at_goal ? "goal reached" : "error grew";
       run.samples.push_back(sample);

@@ -22,9 +22,6 @@ namespace vsnav::navigation {
 
 namespace {
 
-// The laws that need only the pose, not the image points (which a virtual target behind the camera lacks).
-bool law_needs_points(const std::string& law) { return law != "goal-reaching" && law != "pbvs"; }
-
 // The laws that run as a SphericalGoalTask: every law on spherical features, and the switching scheme (on
 // perspective points lifted to the sphere, for the perspective model).
 bool uses_spherical_task(const ServoParams& servo) {
@@ -293,7 +290,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
   // The goal task's command for the camera at `desired_T_camera` (a real or predicted pose).
   const auto goal_output = [&](const Eigen::Isometry3d& desired_T_camera) -> control::ServoOutput {
     const std::array<Eigen::Vector3d, 4> corners = memory_.corners_in(desired_T_camera);
-    if (law_needs_points(config_.servo.law) && !all_in_front(corners)) {
+    if (s.law->needs_image_points() && !all_in_front(corners)) {
       return {};
     }
     return s.law->compute(servo_input(desired_T_camera, corners));
@@ -319,7 +316,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
     report.goal_T_robot = control::goal_T_robot_from_camera(estimate.desired_T_current, target_.robot_T_cam);
     goal = s.spherical ? spherical_output(*s.spherical, estimate.desired_T_current, true)
                        : goal_output(estimate.desired_T_current);
-    if (config_.servo.law == "goal-reaching") {
+    if (s.law && s.law->has_own_stop()) {
       // Final approach (docking): within a few centimetres the direction to the goal is the position
       // estimate's noise, and the law, which steers along it, swings the robot round. Inside
       // kDockingRadius·stop_distance (latched until twice that) the robot instead drives along its heading
@@ -333,7 +330,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
       if (s.docking) {
         goal = docking_command(pose, config_.servo.law_params);
       }
-    } else if (config_.servo.law != kSwitchingLawName && estimate.state == TargetState::visible) {
+    } else if (!(s.spherical && s.spherical->has_own_stop()) && estimate.state == TargetState::visible) {
       // The laws without a stop of their own stop when the visual error has grown after decreasing (THESIS §6);
       // on spherical features the error is the law's own ‖e‖ of (θ, φ).
       goal.at_goal = s.growth_stop.update(

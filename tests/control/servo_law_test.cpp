@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <set>
 
 #include "support/random.hpp"
 #include "vsnav/control/goal_reaching.hpp"
@@ -81,6 +82,19 @@ Pose2 random_start(testutil::Rng& rng) {
 TEST(ServoLaw, EveryNameMakesTheLawOfThatName) {
   for (const std::string& name : servo_law_names()) {
     EXPECT_EQ(make_servo_law(name, {}, PosterScene{}.robot_T_cam)->name(), name);
+  }
+}
+
+TEST(ServoLaw, EachLawSaysWhatItNeedsAndHowItStops) {
+  const std::set<std::string> pose_only{"pbvs", "goal-reaching"};
+  const std::set<std::string> own_stop{"goal-reaching"};
+  const std::set<std::string> point_error_stop{"ijp", "ijpu", "ijc", "ijcu"};
+  for (const std::string& name : servo_law_names()) {
+    SCOPED_TRACE(name);
+    const auto law = make_servo_law(name, {}, PosterScene{}.robot_T_cam);
+    EXPECT_EQ(law->needs_image_points(), !pose_only.contains(name));
+    EXPECT_EQ(law->has_own_stop(), own_stop.contains(name));
+    EXPECT_EQ(law->stops_on_point_error(), point_error_stop.contains(name));
   }
 }
 

@@ -219,6 +219,13 @@ TEST(SphericalGoalTask, RefusesALawThatIsNotOnSpherePoints) {
   }
 }
 
+TEST(SphericalGoalTask, OnlyTheSwitchingSchemeStopsOnItsOwn) {
+  EXPECT_TRUE(switching_task().has_own_stop());
+  for (const char* law : {"sibvs", "sibvs-scaled-error", "sibvs-scaled-velocity"}) {
+    EXPECT_FALSE(SphericalGoalTask(law, {}, {}, scene::kRobotTCam).has_own_stop()) << law;
+  }
+}
+
 TEST(SphericalGoalTask, TheConstantVelocityLawDrivesAtItsSpeedTowardsATargetBehindTheCamera) {
   SphericalGoalTask task("sibvs", {}, {}, scene::kRobotTCam);
   // The robot 3 m behind the goal facing away from the poster: every corner is behind the camera.

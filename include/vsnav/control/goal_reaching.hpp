@@ -34,6 +34,8 @@ class GoalReachingServo final : public ServoLaw {
   GoalReachingServo(const ServoLawParams& params, const Eigen::Isometry3d& robot_T_cam);
   std::string_view name() const override { return "goal-reaching"; }
   ServoOutput compute(const ServoInput& input) const override;
+  bool needs_image_points() const override { return false; }
+  bool has_own_stop() const override { return true; }
 
  private:
   ServoLawParams params_;

@@ -22,6 +22,7 @@ class ImageBasedServo final : public ServoLaw {
   ImageBasedServo(ImageFeatureKind kind, const ServoLawParams& params, const Eigen::Isometry3d& robot_T_cam);
   std::string_view name() const override;
   ServoOutput compute(const ServoInput& input) const override;
+  bool stops_on_point_error() const override { return true; }
 
  private:
   ImageFeatureKind kind_;

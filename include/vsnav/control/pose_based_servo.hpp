@@ -15,6 +15,7 @@ class PoseBasedServo final : public ServoLaw {
   PoseBasedServo(const ServoLawParams& params, const Eigen::Isometry3d& robot_T_cam);
   std::string_view name() const override { return "pbvs"; }
   ServoOutput compute(const ServoInput& input) const override;
+  bool needs_image_points() const override { return false; }
 
  private:
   ServoLawParams params_;

@@ -79,6 +79,16 @@ class ServoLaw {
   virtual ~ServoLaw() = default;
   virtual std::string_view name() const = 0;
   virtual ServoOutput compute(const ServoInput& input) const = 0;
+
+  /// Whether `compute` reads the target's points in the image; a law that needs only `desired_T_current` can
+  /// servo on a virtual target behind the camera.
+  virtual bool needs_image_points() const { return true; }
+  /// Whether `at_goal` is a stop of the law's own at the desired pose; the other laws are stopped by
+  /// ErrorGrowthStop.
+  virtual bool has_own_stop() const { return false; }
+  /// Whether the error-growth stop of THESIS §6 watches image_point_error (every point) rather than the law's
+  /// own ‖e‖.
+  virtual bool stops_on_point_error() const { return false; }
 };
 
 /// The laws by name: "ijp", "ijpu", "ijc", "ijcu" (image-based, image_based_servo.hpp), "pbvs"

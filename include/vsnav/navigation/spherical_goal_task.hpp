@@ -95,6 +95,10 @@ class SphericalGoalTask {
   /// The switching scheme's step (nothing for the other laws).
   std::optional<control::SwitchingStep> switching_step() const;
 
+  /// Whether at_goal is a stop of the task's own at the desired pose (the switching scheme); the laws (a)–(c)
+  /// are stopped by ErrorGrowthStop.
+  bool has_own_stop() const { return switching_.has_value(); }
+
  private:
   control::SphericalSwitchingParams switching_params_;
   Eigen::Isometry3d robot_T_cam_;
