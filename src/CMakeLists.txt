@@ -97,6 +97,15 @@ vsnav_add_module(navigation
     navigation/navigator_config.cpp
     navigation/navigation_method.cpp
     navigation/spherical_goal_task.cpp
+    navigation/sensor_frame.cpp
+    navigation/laser_watchdog.cpp
+    navigation/obstacle_sensing.cpp
+    navigation/target_sensing.cpp
+    navigation/goal_task.cpp
+    navigation/straight_line_rule.cpp
+    navigation/avoidance_task.cpp
+    navigation/behavior_command.cpp
+    navigation/safety_guard.cpp
     navigation/navigator.cpp
   DEPENDS geometry vision laser control
   PRIVATE_LIBS yaml-cpp)

@@ -6,4 +6,10 @@ vsnav_add_test_executable(vsnav_navigation_tests
     target_memory_test.cpp
     navigator_test.cpp
     spherical_goal_task_test.cpp
+    laser_watchdog_test.cpp
+    goal_task_test.cpp
+    straight_line_rule_test.cpp
+    avoidance_task_test.cpp
+    behavior_command_test.cpp
+    safety_guard_test.cpp
   LIBS vsnav::navigation vsnav::sim)

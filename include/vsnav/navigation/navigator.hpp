@@ -3,19 +3,18 @@
 // The navigator (DESIGN.md's data flow): one SensorFrame in, one Command out, and a TickReport of
 // everything it used. It knows nothing about where frames come from (simulator, ROS node, log replay).
 //
-// One tick:
-//   perception   motion estimate (wheel or stereo visual odometry) · obstacle model of the latest scan
-//                (THESIS §4) · the poster tracked by the landmark tracker (detector → ESM), which runs while
-//                the target is visible or estimated inside the image, and while it was never seen
-//   estimation   the target memory: the tracked target, or the virtual one while lost (THESIS §7)
-//   prediction   the goal task's controller is simulated over the horizon against every obstacle (THESIS §4
+// One tick is a sequence of stages (THESIS §7's diagram), each owning its state:
+//   sense        motion estimate (wheel or stereo visual odometry) · obstacles of the latest scan with new data
+//                and the laser's health (ObstacleSensing, LaserWatchdog) · the target, tracked by the landmark
+//                tracker or estimated by the target memory while lost (TargetSensing)
+//   goal task    visual servoing on the tracked or virtual target (GoalTask: a point law, the spherical task,
+//                the final approach, the error-growth stop)
+//   prediction   the goal task's controller simulated over the horizon against every obstacle (THESIS §4
 //                step 4), every tick whatever the behaviour; the obstacle touched first is the dangerous one
+//   avoidance    going round the dangerous obstacle, blended by λ (AvoidanceTask), and the re-acquisition turn
 //   behaviour    the behaviour machine decides (recognize, search, goal-driven, avoid, estimate, re-acquire,
-//                stop, failed, safe-stop)
-//   motion       the servo law (on image points, or on bearings with servo.features = spherical:
-//                spherical_goal_task.hpp), the avoidance (envelope following or potential field) blended by λ
-//                (eq. 2.12), the heading controller, the search turn; a last prediction on the command about
-//                to be sent takes away its forward speed if it would touch something within the emergency time.
+//                stop, failed, safe-stop), and its command is chosen (behavior_command)
+//   safety       the base's limits, and the emergency prediction on the command about to be sent (SafetyGuard)
 
 #include <memory>
 #include <optional>
@@ -66,17 +65,15 @@ class Navigator {
 
   bool finished() const { return state() != MissionState::running; }
   MissionState state() const;
-  const std::string& failure_reason() const { return behavior_.failure_reason(); }
-  const BehaviorMachine& behavior_machine() const { return behavior_; }
-  const TargetMemory& target_memory() const { return memory_; }
+  const std::string& failure_reason() const { return behavior_machine().failure_reason(); }
+  const BehaviorMachine& behavior_machine() const;
+  const TargetMemory& target_memory() const;
   const NavigatorConfig& config() const { return config_; }
 
  private:
   struct Impl;
   NavigatorConfig config_;
   MissionTarget target_;
-  BehaviorMachine behavior_;
-  TargetMemory memory_;
   std::unique_ptr<Impl> impl_;
 };
 

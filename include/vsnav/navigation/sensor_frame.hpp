@@ -33,4 +33,8 @@ struct SensorFrame {
 /// The velocity command of the differential-drive base.
 using Command = geometry::UnicycleVelocity;
 
+/// Throws InputError for a frame the navigator cannot take: a stamp that is not finite or not after
+/// `previous_stamp`, an image that is not 8-bit grey.
+void check_frame(const SensorFrame& frame, const std::optional<double>& previous_stamp);
+
 }  // namespace vsnav::navigation

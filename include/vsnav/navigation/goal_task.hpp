@@ -1,0 +1,71 @@
+#pragma once
+
+// The goal task (THESIS §6, §8): visual servoing on the tracked or virtual target, computed once per tick. It
+// owns its law (a point law of vsnav::control, or a SphericalGoalTask for servo.features = spherical and the
+// switching scheme), the reference points s*, the final approach of the goal-reaching law and the error-growth
+// stop of the laws that have no stop of their own. Motion prediction asks it for its controller at predicted
+// poses without advancing it.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "vsnav/control/servo_law.hpp"
+#include "vsnav/geometry/pose2.hpp"
+#include "vsnav/laser/collision_prediction.hpp"
+#include "vsnav/navigation/mission_target.hpp"
+#include "vsnav/navigation/navigator_config.hpp"
+#include "vsnav/navigation/sensor_frame.hpp"
+#include "vsnav/navigation/spherical_goal_task.hpp"
+#include "vsnav/navigation/target_memory.hpp"
+
+namespace vsnav::navigation {
+
+struct GoalOutput {
+  Command command;       //!< q̇_go (zero without a target, or at the goal)
+  bool at_goal = false;  //!< the task's stop holds: its own (goal-reaching, switching) or the error-growth stop
+  /// The robot relative to the goal as the estimate puts it (goal frame); absent without a target.
+  std::optional<geometry::Pose2> goal_T_robot;
+  double visual_error = 0.0;  //!< [1] ‖s − s*‖ over the four corners, normalized (0 when a corner is behind)
+};
+
+class GoalTask {
+ public:
+  /// Throws ConfigError for an unknown law or invalid parameters.
+  GoalTask(const ServoParams& params, const MissionTarget& target);
+
+  /// This tick's command on the target estimate; advances the switching step, the final approach's latch and
+  /// the error-growth stop.
+  GoalOutput compute(const TargetEstimate& estimate, const TargetMemory& memory);
+
+  /// The task's controller at predicted poses of the robot (frame of the obstacle model's scan, the robot now at
+  /// `scan_T_robot`), for motion prediction (THESIS §4 step 4): the law alone, on the target as the memory puts it
+  /// from there, with a copy of the switching scheme. `estimate` and `memory` must outlive the function.
+  laser::ControlFunction predicted_controller(const TargetEstimate& estimate, const TargetMemory& memory,
+                                              const geometry::Pose2& scan_T_robot) const;
+
+  /// After an avoidance moved the robot off the path the switching scheme planned: the spherical task plans
+  /// again from its first step, and this is its command now; nothing for the point laws.
+  std::optional<Command> replan(const TargetEstimate& estimate, const TargetMemory& memory);
+
+ private:
+  control::ServoInput servo_input(const Eigen::Isometry3d& desired_T_camera, const std::array<Eigen::Vector3d, 4>& cam_corners,
+                                  const TargetMemory& memory) const;
+  control::ServoOutput point_law_output(const Eigen::Isometry3d& desired_T_camera, const TargetMemory& memory) const;
+  control::ServoOutput spherical_output(SphericalGoalTask& task, const Eigen::Isometry3d& desired_T_camera,
+                                        const TargetMemory& memory,
+                                        const std::optional<std::array<Eigen::Vector3d, 4>>& measured_bearings) const;
+  double visual_error(const TargetEstimate& estimate, const TargetMemory& memory) const;
+
+  ServoParams params_;
+  Eigen::Isometry3d robot_T_cam_;
+  geometry::PinholeCamera camera_;
+  std::vector<Eigen::Vector2d> desired_points_;  // s*: the reference corners, normalized
+  std::unique_ptr<control::ServoLaw> law_;        // the point law, unless the task runs on the sphere
+  std::optional<SphericalGoalTask> spherical_;    // the task on sphere points (spherical_goal_task.hpp)
+  bool docking_ = false;                          // the goal-reaching law's final approach is under way
+  control::ErrorGrowthStop growth_stop_;          // the stop of the laws that have none of their own
+};
+
+}  // namespace vsnav::navigation

@@ -1,0 +1,35 @@
+#pragma once
+
+// The last stage of a tick: the command the behaviour wants, within the base's limits, and the last line of
+// defence. A contact predicted under the command about to be sent, sooner than safety.emergency_time, takes away
+// its forward motion; turning in place cannot touch anything with a disk footprint, so the behaviours can still
+// turn the robot out of it. The laser's health is the behaviour machine's (safe-stop); the guard checks only
+// while the laser is fine.
+
+#include "vsnav/laser/collision_prediction.hpp"
+#include "vsnav/navigation/navigator_config.hpp"
+#include "vsnav/navigation/obstacle_sensing.hpp"
+#include "vsnav/navigation/sensor_frame.hpp"
+
+namespace vsnav::navigation {
+
+class SafetyGuard {
+ public:
+  /// The robot's footprint and limits, the safety parameters, and whether avoidance (and so the guard) is on.
+  explicit SafetyGuard(const NavigatorConfig& config);
+
+  /// The command to send `dt` [s] after the previous one.
+  Command command_to_send(const Command& wanted, double dt, const ObstacleView& view);
+
+  /// The command sent on the previous tick (zero before the first).
+  const Command& last_command() const { return last_command_; }
+
+ private:
+  bool enabled_;
+  control::VelocityLimits limits_;
+  laser::Footprint footprint_;  // the robot's body, without the prediction margin
+  laser::CollisionPredictionParams emergency_;
+  Command last_command_;
+};
+
+}  // namespace vsnav::navigation

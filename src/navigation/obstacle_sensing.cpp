@@ -1,0 +1,46 @@
+#include "vsnav/navigation/obstacle_sensing.hpp"
+
+#include <algorithm>
+#include <utility>
+
+#include "vsnav/geometry/pose2.hpp"
+
+namespace vsnav::navigation {
+
+std::vector<std::vector<Eigen::Vector2d>> ObstacleView::boundaries_in_robot_frame() const {
+  std::vector<std::vector<Eigen::Vector2d>> boundaries;
+  if (!obstacles) {
+    return boundaries;
+  }
+  const geometry::Pose2 robot_T_scan = scan_T_robot.inverse();
+  for (std::size_t i = 0; i < obstacles->size(); ++i) {
+    std::vector<Eigen::Vector2d> points;
+    for (const Eigen::Vector2d& p : obstacles->spline_control_points(i)) {
+      points.push_back(robot_T_scan * p);
+    }
+    boundaries.push_back(std::move(points));
+  }
+  return boundaries;
+}
+
+ObstacleSensing::ObstacleSensing(const laser::ObstacleModelParams& laser, const geometry::Pose2& robot_T_laser,
+                                 const SafetyParams& safety)
+    : obstacles_(laser, robot_T_laser), watchdog_(safety.laser_timeout, safety.frozen_scans) {}
+
+ObstacleView ObstacleSensing::update(const std::optional<laser::LaserScan>& scan, double stamp,
+                                     const MotionEstimate& motion) {
+  if (scan && watchdog_.admit(*scan, motion.odom_T_robot)) {
+    obstacles_.update(*scan);
+    // The scan may be older than the tick: the robot where it was then.
+    odom_T_scan_ =
+        geometry::unicycle_motion(motion.odom_T_robot, motion.linear, motion.angular, std::min(0.0, scan->stamp - stamp));
+  }
+  ObstacleView view;
+  view.obstacles = watchdog_.has_scan() ? &obstacles_ : nullptr;
+  view.odom_T_scan = odom_T_scan_;
+  view.scan_T_robot = odom_T_scan_.inverse() * motion.odom_T_robot;
+  view.laser = watchdog_.health(stamp);
+  return view;
+}
+
+}  // namespace vsnav::navigation

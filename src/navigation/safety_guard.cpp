@@ -1,0 +1,36 @@
+#include "vsnav/navigation/safety_guard.hpp"
+
+#include "vsnav/control/unicycle.hpp"
+
+namespace vsnav::navigation {
+
+namespace {
+
+laser::CollisionPredictionParams emergency_prediction(const SafetyParams& safety) {
+  laser::CollisionPredictionParams emergency = safety.prediction;
+  emergency.horizon = safety.emergency_time;
+  return emergency;
+}
+
+}  // namespace
+
+SafetyGuard::SafetyGuard(const NavigatorConfig& config)
+    : enabled_(config.avoidance.enabled),
+      limits_(config.robot.limits),
+      footprint_(laser::Footprint::disk(config.robot.radius)),
+      emergency_(emergency_prediction(config.safety)) {}
+
+Command SafetyGuard::command_to_send(const Command& wanted, double dt, const ObstacleView& view) {
+  const bool halt = wanted.linear == 0.0 && wanted.angular == 0.0;
+  Command command = halt ? wanted : control::limit_command(wanted, last_command_, limits_, dt);
+  if (enabled_ && view.obstacles && view.laser.ok && command.linear != 0.0) {
+    const laser::ControlFunction hold = [command](const geometry::Pose2&, double) { return command; };
+    if (laser::predict_collision(view.scan_T_robot, hold, footprint_, view.obstacles->clusters(), emergency_)) {
+      command.linear = 0.0;
+    }
+  }
+  last_command_ = command;
+  return command;
+}
+
+}  // namespace vsnav::navigation

@@ -1,0 +1,50 @@
+#include "vsnav/navigation/target_sensing.hpp"
+
+#include <utility>
+
+namespace vsnav::navigation {
+
+namespace {
+
+// The observation of an image the tracker was not run on: the target is not in it, as far as anyone knows.
+vision::LandmarkObservation not_looked_for() {
+  vision::LandmarkObservation observation;
+  observation.status = vision::LandmarkStatus::lost;
+  observation.corners.fill(Eigen::Vector2d::Zero());
+  return observation;
+}
+
+}  // namespace
+
+TargetSensing::TargetSensing(const MissionTarget& target, const TargetMemoryParams& memory,
+                             vision::LandmarkTracker&& tracker)
+    : tracker_(std::move(tracker)), memory_(target, memory), camera_(target.camera), loss_handling_(memory.loss_handling) {}
+
+bool TargetSensing::worth_looking() const {
+  const TargetEstimate& previous = memory_.estimate();
+  return !memory_.has_seen() || previous.state == TargetState::visible || !loss_handling_ ||
+         camera_.is_visible(previous.cam_centre);
+}
+
+TargetSighting TargetSensing::update(const std::optional<cv::Mat>& image, const Eigen::Isometry3d& odom_T_cam) {
+  TargetSighting sighting;
+  std::optional<vision::LandmarkObservation> observation;
+  if (image) {
+    if (worth_looking()) {
+      observation = tracker_.update(*image);
+      sighting.detector_ran = observation->detector_ran;
+    } else {
+      observation = not_looked_for();
+      tracker_.reset();
+    }
+  }
+  sighting.estimate = memory_.update(observation, odom_T_cam);
+  return sighting;
+}
+
+vision::LandmarkTracker TargetSensing::take_tracker() && {
+  tracker_.reset();
+  return std::move(tracker_);
+}
+
+}  // namespace vsnav::navigation

@@ -1,0 +1,174 @@
+#include "vsnav/navigation/avoidance_task.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "vsnav/control/avoidance_blending.hpp"
+#include "vsnav/geometry/angle.hpp"
+#include "vsnav/laser/collision_prediction.hpp"
+#include "vsnav/navigation/obstacle_sensing.hpp"
+#include "vsnav/sim/laser_simulator.hpp"
+#include "vsnav/sim/world.hpp"
+
+namespace {
+
+using vsnav::geometry::Pose2;
+using vsnav::navigation::AvoidanceInputs;
+using vsnav::navigation::AvoidanceOutput;
+using vsnav::navigation::AvoidanceTask;
+using vsnav::navigation::Command;
+using vsnav::navigation::MotionEstimate;
+using vsnav::navigation::NavigatorConfig;
+using vsnav::navigation::ObstacleSensing;
+using vsnav::navigation::ObstacleView;
+
+const Pose2 kRobotTLaser{0.15, 0.0, 0.0};
+
+// A room without walls and one cylinder of 0.3 m radius at (2, 0): the obstacle on the robot's way to the goal.
+vsnav::sim::World cylinder_world() {
+  vsnav::sim::World world;
+  world.obstacles.push_back(vsnav::sim::CylinderObstacle{Eigen::Vector2d(2.0, 0.0), 0.3, 1.0});
+  return world;
+}
+
+// The scan the simulator's laser takes from `world_T_robot` at `stamp`, without noise.
+vsnav::laser::LaserScan scan_from(const vsnav::sim::LaserRayCaster& laser, const Pose2& world_T_robot, double stamp) {
+  const vsnav::sim::LaserConfig& config = laser.config();
+  vsnav::laser::LaserScan scan;
+  scan.stamp = stamp;
+  scan.angle_min = -config.fov / 2.0;
+  scan.angle_increment = config.angle_increment();
+  scan.range_min = config.range_min;
+  scan.range_max = config.range_max;
+  scan.ranges = laser.cast(world_T_robot * kRobotTLaser);
+  return scan;
+}
+
+// The goal task of these tests: towards the goal point at 0.2 m/s, turning to face it.
+Command towards(const Pose2& goal, const Pose2& world_T_robot) {
+  const Eigen::Vector2d to_goal = goal.translation() - world_T_robot.translation();
+  const double bearing = vsnav::geometry::wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - world_T_robot.theta);
+  return {0.2, std::clamp(1.0 * bearing, -1.0, 1.0)};
+}
+
+// One tick of the sense stage and the avoidance, the robot's odometry exact, the dangerous obstacle the first one
+// the goal task's motion (held) would touch with the footprint grown by the prediction margin.
+struct AvoidanceLoop {
+  explicit AvoidanceLoop(const NavigatorConfig& navigator)
+      : config(navigator),
+        world(cylinder_world()),
+        laser(world, vsnav::sim::LaserConfig{}),
+        sensing(navigator.laser, kRobotTLaser, navigator.safety),
+        task(navigator.avoidance) {}
+
+  AvoidanceOutput tick(double stamp, const Pose2& world_T_robot, const Pose2& goal, const Command& goal_command) {
+    MotionEstimate motion;
+    motion.stamp = stamp;
+    motion.odom_T_robot = world_T_robot;
+    motion.valid = true;
+    const ObstacleView view = sensing.update(scan_from(laser, world_T_robot, stamp), stamp, motion);
+    const vsnav::laser::ControlFunction hold = [goal_command](const Pose2&, double) { return goal_command; };
+    const std::optional<vsnav::laser::PredictedContact> contact = vsnav::laser::predict_collision(
+        view.scan_T_robot, hold, vsnav::laser::Footprint::disk(config.robot.radius + config.safety.prediction_margin),
+        view.obstacles->clusters(), config.safety.prediction);
+    AvoidanceInputs inputs;
+    inputs.stamp = stamp;
+    inputs.odom_T_robot = world_T_robot;
+    if (contact) {
+      inputs.dangerous_obstacle = contact->obstacle;
+    }
+    inputs.goal_T_robot = goal.inverse() * world_T_robot;
+    inputs.goal_angular = goal_command.angular;
+    return task.update(view, inputs);
+  }
+
+  NavigatorConfig config;
+  vsnav::sim::World world;
+  vsnav::sim::LaserRayCaster laser;
+  ObstacleSensing sensing;
+  AvoidanceTask task;
+};
+
+double clearance(const vsnav::sim::World& world, const Pose2& world_T_robot) {
+  return vsnav::sim::signed_distance_to_obstacle(world_T_robot.translation(), world.obstacles.front());
+}
+
+TEST(AvoidanceTask, GoesRoundTheObstacleOnTheGoalsSideAlongItsEnvelopeAndHandsBackToTheGoal) {
+  const NavigatorConfig config;
+  AvoidanceLoop loop(config);
+  // The straight way to the goal passes 0.2 m from the cylinder, on its left: round it clockwise (the obstacle on
+  // the robot's right).
+  const Pose2 goal{4.5, 1.0, 0.0};
+  Pose2 pose{0.0, 0.0, 0.0};
+  double max_lambda = 0.0;
+  double min_clearance = std::numeric_limits<double>::infinity();
+  std::optional<double> y_abreast;
+  AvoidanceOutput last;
+  for (int k = 0; k < 400 && (pose.translation() - goal.translation()).norm() > 0.1; ++k) {
+    const Command goal_command = towards(goal, pose);
+    last = loop.tick(0.1 * k, pose, goal, goal_command);
+    max_lambda = std::max(max_lambda, last.lambda);
+    if (last.avoiding) {
+      EXPECT_TRUE(last.clockwise) << k;
+      EXPECT_EQ(last.obstacle, std::optional<std::size_t>(0)) << k;
+    }
+    const Command command = vsnav::control::blend(goal_command, last.command, last.lambda);
+    const Pose2 next = vsnav::geometry::unicycle_motion(pose, command.linear, command.angular, 0.1);
+    if (pose.x < 2.0 && next.x >= 2.0) {
+      y_abreast = next.y;
+    }
+    pose = next;
+    min_clearance = std::min(min_clearance, clearance(loop.world, pose));
+  }
+  EXPECT_GT(max_lambda, 0.9);
+  ASSERT_TRUE(y_abreast.has_value());
+  EXPECT_GT(*y_abreast, 0.3 + config.avoidance.envelopes.d0 - 0.15);  // on ξ₀ (d₀ = 0.6 m) within 0.15 m
+  EXPECT_GT(min_clearance, config.avoidance.envelopes.d0 - 0.15);
+  EXPECT_LT((pose.translation() - goal.translation()).norm(), 0.1);
+  EXPECT_FALSE(last.avoiding);
+  EXPECT_EQ(last.lambda, 0.0);
+}
+
+TEST(AvoidanceTask, AnAvoidanceThatMakesNoProgressGoesRoundTheOtherWayAfterTheBlockedTimeout) {
+  const NavigatorConfig config;
+  AvoidanceLoop loop(config);
+  const Pose2 goal{4.5, 1.0, 0.0};
+  const Pose2 held{1.2, 0.0, 0.2};  // 0.5 m from the cylinder, heading past it: something holds the robot there
+  const Command goal_command = towards(goal, held);
+  const AvoidanceOutput first = loop.tick(0.0, held, goal, goal_command);
+  ASSERT_TRUE(first.avoiding);
+  EXPECT_TRUE(first.clockwise);
+  double stamp = 0.0;
+  AvoidanceOutput output = first;
+  while (output.clockwise == first.clockwise && stamp < 10.0) {
+    stamp += 0.1;
+    output = loop.tick(stamp, held, goal, goal_command);
+  }
+  EXPECT_FALSE(output.clockwise);
+  EXPECT_GT(stamp, config.avoidance.blocked_timeout);
+  EXPECT_LT(stamp, config.avoidance.blocked_timeout + 0.5);
+  // The reversed avoidance goes on, on the same obstacle.
+  output = loop.tick(stamp + 0.1, held, goal, goal_command);
+  EXPECT_TRUE(output.avoiding);
+  EXPECT_FALSE(output.clockwise);
+  EXPECT_EQ(output.obstacle, std::optional<std::size_t>(0));
+}
+
+TEST(AvoidanceTask, NothingDangerousIsNoAvoidance) {
+  const NavigatorConfig config;
+  AvoidanceLoop loop(config);
+  const Pose2 goal{0.0, 4.0, 1.5707963267948966};
+  const Pose2 pose{0.0, 0.0, 1.5707963267948966};  // heading away from the cylinder
+  const AvoidanceOutput output = loop.tick(0.0, pose, goal, towards(goal, pose));
+  EXPECT_FALSE(output.avoiding);
+  EXPECT_EQ(output.lambda, 0.0);
+  EXPECT_EQ(output.command.linear, 0.0);
+  EXPECT_EQ(output.command.angular, 0.0);
+}
+
+}  // namespace

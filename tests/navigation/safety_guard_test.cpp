@@ -1,0 +1,111 @@
+#include "vsnav/navigation/safety_guard.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "vsnav/navigation/obstacle_sensing.hpp"
+
+namespace {
+
+using vsnav::geometry::Pose2;
+using vsnav::navigation::Command;
+using vsnav::navigation::MotionEstimate;
+using vsnav::navigation::NavigatorConfig;
+using vsnav::navigation::ObstacleSensing;
+using vsnav::navigation::ObstacleView;
+using vsnav::navigation::SafetyGuard;
+
+// A 240° scan, noise-free, of a wall across the laser's x axis `distance` [m] ahead (nothing beyond range).
+vsnav::laser::LaserScan wall_scan(double stamp, double distance) {
+  vsnav::laser::LaserScan scan;
+  scan.stamp = stamp;
+  scan.angle_min = -2.0943951023931953;
+  scan.angle_increment = 4.1887902047863905 / 681.0;
+  scan.range_min = 0.02;
+  scan.range_max = 5.0;
+  for (int i = 0; i < 682; ++i) {
+    const double c = std::cos(scan.beam_angle(static_cast<std::size_t>(i)));
+    scan.ranges.push_back(c > 1e-3 ? distance / c : std::numeric_limits<double>::infinity());
+  }
+  return scan;
+}
+
+// What the sense stage makes of `scan` for the robot at rest at the origin, its laser 0.15 m ahead of its axis,
+// `age` [s] after the scan was taken.
+struct SensedScan {
+  SensedScan(const NavigatorConfig& config, const vsnav::laser::LaserScan& scan, double age = 0.0)
+      : sensing(config.laser, Pose2{0.15, 0.0, 0.0}, config.safety),
+        view(sensing.update(scan, scan.stamp + age, at_rest(scan.stamp + age))) {}
+
+  static MotionEstimate at_rest(double stamp) {
+    MotionEstimate motion;
+    motion.stamp = stamp;
+    motion.valid = true;
+    return motion;
+  }
+
+  ObstacleSensing sensing;
+  ObstacleView view;
+};
+
+TEST(SafetyGuard, LimitsTheCommandToTheBasesAccelerations) {
+  const NavigatorConfig config;
+  SafetyGuard guard(config);
+  const SensedScan nothing_near(config, wall_scan(0.0, 4.9));
+  const Command first = guard.command_to_send({0.4, 1.0}, 0.1, nothing_near.view);
+  EXPECT_NEAR(first.linear, config.robot.limits.max_linear_acceleration * 0.1, 1e-12);
+  EXPECT_NEAR(first.angular, config.robot.limits.max_angular_acceleration * 0.1, 1e-12);
+  EXPECT_EQ(guard.last_command().linear, first.linear);
+  // A stop is sent as it is: the base brakes as hard as it can.
+  const Command stop = guard.command_to_send({}, 0.1, nothing_near.view);
+  EXPECT_EQ(stop.linear, 0.0);
+  EXPECT_EQ(stop.angular, 0.0);
+}
+
+TEST(SafetyGuard, TakesAwayForwardMotionTowardsAWallWithinTheEmergencyTimeAndKeepsTheTurn) {
+  const NavigatorConfig config;
+  SafetyGuard guard(config);
+  // The robot's front is 0.15 + 0.15 − 0.25 = 0.05 m from the wall: 0.5 s at the 0.1 m/s its acceleration
+  // allows from rest, within the 0.8 s of the emergency time.
+  const SensedScan wall(config, wall_scan(0.0, 0.15));
+  for (int tick = 0; tick < 10; ++tick) {
+    const Command command = guard.command_to_send({0.4, 0.5}, 0.1, wall.view);
+    EXPECT_EQ(command.linear, 0.0) << tick;
+    EXPECT_GT(command.angular, 0.0) << tick;
+  }
+  // Backing away from it is allowed.
+  EXPECT_LT(guard.command_to_send({-0.1, 0.0}, 0.1, wall.view).linear, 0.0);
+}
+
+TEST(SafetyGuard, LetsTheRobotDriveTowardsAWallFurtherThanTheEmergencyTime) {
+  const NavigatorConfig config;
+  SafetyGuard guard(config);
+  const SensedScan wall(config, wall_scan(0.0, 1.5));
+  Command command;
+  for (int tick = 0; tick < 10; ++tick) {
+    command = guard.command_to_send({0.4, 0.0}, 0.1, wall.view);
+  }
+  EXPECT_NEAR(command.linear, 0.4, 1e-12);
+}
+
+TEST(SafetyGuard, DoesNotJudgeAStaleLaser) {
+  // Nothing is known of a stale laser's surroundings: the behaviour machine holds the robot in safe-stop, and the
+  // guard does not stop a command on data that old.
+  const NavigatorConfig config;
+  SafetyGuard guard(config);
+  const SensedScan stale(config, wall_scan(0.0, 0.15), 1.0);
+  ASSERT_FALSE(stale.view.laser.ok);
+  EXPECT_GT(guard.command_to_send({0.4, 0.0}, 0.1, stale.view).linear, 0.0);
+}
+
+TEST(SafetyGuard, IsOffWithTheAvoidance) {
+  NavigatorConfig config;
+  config.avoidance.enabled = false;
+  SafetyGuard guard(config);
+  const SensedScan wall(config, wall_scan(0.0, 0.15));
+  EXPECT_GT(guard.command_to_send({0.4, 0.0}, 0.1, wall.view).linear, 0.0);
+}
+
+}  // namespace
