@@ -8,6 +8,7 @@ vsnav_add_module(geometry
   SOURCES
     geometry/angle.cpp
     geometry/pose2.cpp
+    geometry/unicycle_velocity.cpp
     geometry/se3.cpp
     geometry/pinhole_camera.cpp
     geometry/spherical_camera.cpp

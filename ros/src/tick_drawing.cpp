@@ -60,7 +60,7 @@ TickDrawing tick_drawing(const navigation::TickReport& tick, const DrawingSettin
   geometry::Pose2 tick_T_robot;
   drawing.predicted_path.push_back(tick_T_robot.translation());
   for (double t = 0.0; t < settings.horizon - 1e-9; t += settings.period) {
-    tick_T_robot = control::integrate_unicycle(tick_T_robot, tick.command, settings.period);
+    tick_T_robot = geometry::integrate_unicycle(tick_T_robot, tick.command, settings.period);
     drawing.predicted_path.push_back(tick_T_robot.translation());
   }
   return drawing;

@@ -1,6 +1,7 @@
 #include "vsnav/control/hybrid_servo.hpp"
 
 #include <Eigen/LU>
+#include <utility>
 #include <cmath>
 
 #include "command_bounds.hpp"
@@ -17,21 +18,24 @@ HybridServo::HybridServo(const ServoLawParams& params, const Eigen::Isometry3d& 
 
 namespace {
 
-// The 3-D centroid of points seen at normalized coordinates with depths.
-Eigen::Vector3d centroid(const std::vector<Eigen::Vector2d>& points, const std::vector<double>& depths) {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    sum += depths[i] * Eigen::Vector3d(points[i].x(), points[i].y(), 1.0);
+// The 3-D centroids of the points in the current and the desired view, from their normalized coordinates and
+// depths.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> centroids(const std::vector<ServoPoint>& points) {
+  Eigen::Vector3d current = Eigen::Vector3d::Zero();
+  Eigen::Vector3d desired = Eigen::Vector3d::Zero();
+  for (const ServoPoint& p : points) {
+    current += *p.current_depth * Eigen::Vector3d(p.current.x(), p.current.y(), 1.0);
+    desired += *p.desired_depth * Eigen::Vector3d(p.desired.x(), p.desired.y(), 1.0);
   }
-  return sum / static_cast<double>(points.size());
+  const double n = static_cast<double>(points.size());
+  return {current / n, desired / n};
 }
 
 }  // namespace
 
 ServoOutput HybridServo::compute(const ServoInput& input) const {
   detail::require_points(input, 1, true, true, name());
-  const Eigen::Vector3d current = centroid(input.current_points, input.current_depths);
-  const Eigen::Vector3d desired = centroid(input.desired_points, input.desired_depths);
+  const auto [current, desired] = centroids(input.points);
   const Eigen::Vector2d x(current.x() / current.z(), current.y() / current.z());
   const Eigen::Vector2d x_star(desired.x() / desired.z(), desired.y() / desired.z());
   const double rho = current.z() / desired.z();

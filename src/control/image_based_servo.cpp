@@ -31,8 +31,8 @@ ServoOutput ImageBasedServo::compute(const ServoInput& input) const {
   const bool uniform = kind_ == ImageFeatureKind::points_uniform || kind_ == ImageFeatureKind::centroid_uniform;
   const bool centroid = kind_ == ImageFeatureKind::centroid || kind_ == ImageFeatureKind::centroid_uniform;
   detail::require_points(input, 1, !uniform, false, name());
-  const std::size_t n = input.current_points.size();
-  const auto depth_of = [&](std::size_t i) { return uniform ? params_.uniform_depth : input.current_depths[i]; };
+  const std::size_t n = input.points.size();
+  const auto depth_of = [&](const ServoPoint& p) { return uniform ? params_.uniform_depth : *p.current_depth; };
 
   Eigen::VectorXd error;
   Eigen::MatrixXd L;
@@ -41,10 +41,10 @@ ServoOutput ImageBasedServo::compute(const ServoInput& input) const {
     Eigen::Vector2d s = Eigen::Vector2d::Zero();
     Eigen::Vector2d s_star = Eigen::Vector2d::Zero();
     PointInteractionMatrix L_mean = PointInteractionMatrix::Zero();
-    for (std::size_t i = 0; i < n; ++i) {
-      s += input.current_points[i];
-      s_star += input.desired_points[i];
-      L_mean += point_interaction_matrix(input.current_points[i], depth_of(i));
+    for (const ServoPoint& p : input.points) {
+      s += p.current;
+      s_star += p.desired;
+      L_mean += point_interaction_matrix(p.current, depth_of(p));
     }
     const double inverse_n = 1.0 / static_cast<double>(n);
     error = (s - s_star) * inverse_n;
@@ -54,8 +54,9 @@ ServoOutput ImageBasedServo::compute(const ServoInput& input) const {
     L.resize(static_cast<Eigen::Index>(2 * n), 6);
     for (std::size_t i = 0; i < n; ++i) {
       const auto row = static_cast<Eigen::Index>(2 * i);
-      error.segment<2>(row) = input.current_points[i] - input.desired_points[i];
-      L.middleRows<2>(row) = point_interaction_matrix(input.current_points[i], depth_of(i));
+      const ServoPoint& p = input.points[i];
+      error.segment<2>(row) = p.current - p.desired;
+      L.middleRows<2>(row) = point_interaction_matrix(p.current, depth_of(p));
     }
   }
   const double error_norm = error.norm();

@@ -21,7 +21,7 @@ double predict_min_distance(const geometry::Pose2& start, const geometry::Unicyc
   double smallest = std::numeric_limits<double>::infinity();
   for (int k = 0; k < steps; ++k) {
     applied = limit_command(controller(pose), applied, limits, dt);
-    pose = integrate_unicycle(pose, applied, dt);
+    pose = geometry::integrate_unicycle(pose, applied, dt);
     smallest = std::min(smallest, distance(pose));
   }
   return smallest;

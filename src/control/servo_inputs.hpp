@@ -9,33 +9,29 @@
 
 namespace vsnav::control::detail {
 
-/// At least `minimum` current points, as many desired ones, and (when `need_depths`) one depth > 0 per point.
+/// At least `minimum` points and, where a law needs them, each point's current (desired) depth, > 0.
 inline void require_points(const ServoInput& input, std::size_t minimum, bool need_current_depths,
                            bool need_desired_depths, std::string_view law) {
-  const std::size_t n = input.current_points.size();
+  const std::size_t n = input.points.size();
   const std::string prefix = std::string(law) + ": ";
   if (n < minimum) {
     throw InputError(prefix + "needs at least " + std::to_string(minimum) + " points (got " + std::to_string(n) + ")");
   }
-  if (input.desired_points.size() != n) {
-    throw InputError(prefix + std::to_string(n) + " current points but " +
-                     std::to_string(input.desired_points.size()) + " desired points");
-  }
-  const auto check_depths = [&](const std::vector<double>& depths, const char* which) {
-    if (depths.size() != n) {
-      throw InputError(prefix + std::to_string(n) + " points but " + std::to_string(depths.size()) + " " + which);
+  const auto check_depth = [&](const std::optional<double>& depth, std::size_t point, const char* which) {
+    if (!depth) {
+      throw InputError(prefix + "point " + std::to_string(point) + " has no " + which);
     }
-    for (const double z : depths) {
-      if (!(z > 0.0) || !std::isfinite(z)) {
-        throw InputError(prefix + which + " must be > 0 (got " + format_number(z) + ")");
-      }
+    if (!(*depth > 0.0) || !std::isfinite(*depth)) {
+      throw InputError(prefix + which + " must be > 0 (got " + format_number(*depth) + ")");
     }
   };
-  if (need_current_depths) {
-    check_depths(input.current_depths, "current depths");
-  }
-  if (need_desired_depths) {
-    check_depths(input.desired_depths, "desired depths");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (need_current_depths) {
+      check_depth(input.points[i].current_depth, i, "current depth");
+    }
+    if (need_desired_depths) {
+      check_depth(input.points[i].desired_depth, i, "desired depth");
+    }
   }
 }
 

@@ -78,13 +78,9 @@ std::unique_ptr<ServoLaw> make_servo_law(std::string_view name, const ServoLawPa
 }
 
 double image_point_error(const ServoInput& input) {
-  if (input.current_points.size() != input.desired_points.size()) {
-    throw InputError("image error: " + std::to_string(input.current_points.size()) + " current points but " +
-                     std::to_string(input.desired_points.size()) + " desired points");
-  }
   double squared = 0.0;
-  for (std::size_t i = 0; i < input.current_points.size(); ++i) {
-    squared += (input.current_points[i] - input.desired_points[i]).squaredNorm();
+  for (const ServoPoint& p : input.points) {
+    squared += (p.current - p.desired).squaredNorm();
   }
   return std::sqrt(squared);
 }

@@ -1,5 +1,6 @@
 #include "vsnav/control/spherical_features.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -30,16 +31,18 @@ void require_distances(const std::vector<double>& distances, std::size_t n, cons
 
 SphericalServoInput spherical_input(const ServoInput& input) {
   // The desired depths are optional: only the laws that rebuild the target plane need R*.
-  detail::require_points(input, 1, true, !input.desired_depths.empty(), "spherical features");
+  const bool desired_depths = std::any_of(input.points.begin(), input.points.end(),
+                                          [](const ServoPoint& p) { return p.desired_depth.has_value(); });
+  detail::require_points(input, 1, true, desired_depths, "spherical features");
   SphericalServoInput sphere;
-  for (std::size_t i = 0; i < input.current_points.size(); ++i) {
-    const Eigen::Vector3d current = input.current_points[i].homogeneous();
-    const Eigen::Vector3d desired = input.desired_points[i].homogeneous();
+  for (const ServoPoint& p : input.points) {
+    const Eigen::Vector3d current = p.current.homogeneous();
+    const Eigen::Vector3d desired = p.desired.homogeneous();
     sphere.current_bearings.push_back(current.normalized());
     sphere.desired_bearings.push_back(desired.normalized());
-    sphere.current_distances.push_back(input.current_depths[i] * current.norm());
-    if (!input.desired_depths.empty()) {
-      sphere.desired_distances.push_back(input.desired_depths[i] * desired.norm());
+    sphere.current_distances.push_back(*p.current_depth * current.norm());
+    if (desired_depths) {
+      sphere.desired_distances.push_back(*p.desired_depth * desired.norm());
     }
   }
   sphere.desired_T_current = input.desired_T_current;

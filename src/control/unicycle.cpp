@@ -8,19 +8,6 @@
 
 namespace vsnav::control {
 
-geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const geometry::UnicycleVelocity& u, double dt) {
-  require_finite_argument(world_T_robot.x, "robot x");
-  require_finite_argument(world_T_robot.y, "robot y");
-  require_finite_argument(world_T_robot.theta, "robot heading");
-  require_finite_argument(u.linear, "linear velocity");
-  require_finite_argument(u.angular, "angular velocity");
-  require_finite_argument(dt, "time step");
-  if (dt < 0.0) {
-    throw InputError("time step must be >= 0 (got " + format_number(dt) + " s)");
-  }
-  return geometry::unicycle_motion(world_T_robot, u.linear, u.angular, dt);
-}
-
 void validate(const VelocityLimits& limits, const std::string& key_path) {
   require_positive(limits.max_linear_speed, key_path, "max_linear_speed");
   require_positive(limits.max_angular_speed, key_path, "max_angular_speed");

@@ -162,7 +162,7 @@ AvoidanceRun simulate_avoidance(const AvoidanceScenario& scenario) {
         sample.obstacle_distance < scenario.envelopes.d_plus && scenario.prediction_horizon > 0.0) {
       const geometry::UnicycleVelocity waiting =
           control::limit_command(sample.goal, previous, scenario.limits, scenario.sample_time);
-      const geometry::Pose2 next = control::integrate_unicycle(pose, waiting, scenario.sample_time);
+      const geometry::Pose2 next = geometry::integrate_unicycle(pose, waiting, scenario.sample_time);
       const auto distance = [&](const geometry::Pose2& p) {
         return std::abs(boundary.project(p.translation()).signed_distance);
       };
@@ -195,7 +195,7 @@ AvoidanceRun simulate_avoidance(const AvoidanceScenario& scenario) {
     previous_lambda = sample.lambda;
     previous = sample.applied;
     run.samples.push_back(sample);
-    pose = control::integrate_unicycle(pose, sample.applied, scenario.sample_time);
+    pose = geometry::integrate_unicycle(pose, sample.applied, scenario.sample_time);
   }
   const AvoidanceSample& last = run.samples.back();
   summary.final_lateral_error_m = std::abs(last.line.lateral_distance);

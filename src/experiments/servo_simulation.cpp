@@ -100,7 +100,7 @@ ServoRun simulate_servo(const std::string& law_name, const ServoStart& start, co
   for (int k = 0; k <= max_steps; ++k) {
     const Eigen::Isometry3d world_T_current = geometry::to_isometry3(pose) * scenario.robot_T_cam;
     control::ServoInput input;
-    input.desired_points = desired_points;
+    std::vector<Eigen::Vector2d> current_points;
     bool in_front = true;
     for (const Eigen::Vector3d& corner : corners) {
       const Eigen::Vector3d p = world_T_current.inverse() * corner;
@@ -114,7 +114,11 @@ ServoRun simulate_servo(const std::string& law_name, const ServoStart& start, co
         const double noise_v = noise(rng);  // drawn apart: arguments are evaluated in the compiler's order
         pixel += scenario.pixel_noise * Eigen::Vector2d(noise(rng), noise_v);
       }
-      input.current_points.push_back(scenario.camera.normalized_from_pixel(pixel));
+      current_points.push_back(scenario.camera.normalized_from_pixel(pixel));
+    }
+    for (std::size_t i = 0; i < current_points.size(); ++i) {
+      input.points.push_back(
+          {.current = current_points[i], .desired = desired_points[i], .current_depth = {}, .desired_depth = {}});
     }
     ServoSample sample{k * scenario.sample_time, pose, {}, 0.0};
     if (!in_front) {
@@ -124,20 +128,21 @@ ServoRun simulate_servo(const std::string& law_name, const ServoStart& start, co
     }
     sample.image_error = control::image_point_error(input);
     const std::optional<Eigen::Isometry3d> desired_T_current =
-        desired_T_current_from_corners(desired_points, input.current_points, scenario.goal_distance);
+        desired_T_current_from_corners(desired_points, current_points, scenario.goal_distance);
     if (desired_T_current) {
       input.desired_T_current = *desired_T_current;
       const Eigen::Isometry3d current_T_desired = desired_T_current->inverse();
-      for (const Eigen::Vector2d& m : desired_points) {
+      for (control::ServoPoint& point : input.points) {
         // The desired depth from the poster's plane z = goal_distance of the reference view.
-        const Eigen::Vector3d desired_point = scenario.goal_distance * Eigen::Vector3d(m.x(), m.y(), 1.0);
-        input.desired_depths.push_back(desired_point.z());
-        input.current_depths.push_back((current_T_desired * desired_point).z());
+        const Eigen::Vector3d desired_point =
+            scenario.goal_distance * Eigen::Vector3d(point.desired.x(), point.desired.y(), 1.0);
+        point.desired_depth = desired_point.z();
+        point.current_depth = (current_T_desired * desired_point).z();
       }
     }
     const bool depths_usable = desired_T_current.has_value() &&
-                               std::all_of(input.current_depths.begin(), input.current_depths.end(),
-                                           [](double z) { return z > 0.0; });
+                               std::all_of(input.points.begin(), input.points.end(),
+                                           [](const control::ServoPoint& p) { return *p.current_depth > 0.0; });
     control::ServoOutput output;
     if (depths_usable) {
       output = law->compute(input);
@@ -154,7 +159,7 @@ ServoRun simulate_servo(const std::string& law_name, const ServoStart& start, co
     sample.command = control::limit_command(output.command, previous, scenario.limits, scenario.sample_time);
     previous = sample.command;
     run.samples.push_back(sample);
-    pose = control::integrate_unicycle(pose, sample.command, scenario.sample_time);
+    pose = geometry::integrate_unicycle(pose, sample.command, scenario.sample_time);
   }
   const geometry::Pose2& final_pose = run.samples.back().pose;
   run.final_position_error_m = std::hypot(final_pose.x, final_pose.y);

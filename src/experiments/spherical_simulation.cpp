@@ -235,7 +235,7 @@ SphericalRobotRun simulate_spherical_robot(const std::string& method, const geom
     sample.command = control::limit_command(command, previous, scenario.limits, scenario.sample_time);
     previous = sample.command;
     run.samples.push_back(sample);
-    pose = control::integrate_unicycle(pose, sample.command, scenario.sample_time);
+    pose = geometry::integrate_unicycle(pose, sample.command, scenario.sample_time);
   }
   const geometry::Pose2& final_pose = run.samples.back().pose;
   run.final_position_error_m = std::hypot(final_pose.x, final_pose.y);

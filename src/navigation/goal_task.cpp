@@ -61,14 +61,14 @@ control::ServoInput GoalTask::servo_input(const Eigen::Isometry3d& desired_T_cam
                                           const std::array<Eigen::Vector3d, 4>& cam_corners,
                                           const TargetMemory& memory) const {
   control::ServoInput input;
-  input.desired_points = desired_points_;
   input.desired_T_current = desired_T_camera;
   const std::array<Eigen::Vector3d, 4> desired_corners = memory.corners_in(Eigen::Isometry3d::Identity());
   for (std::size_t i = 0; i < 4; ++i) {
     const Eigen::Vector3d& p = cam_corners[i];
-    input.current_points.emplace_back(p.x() / p.z(), p.y() / p.z());
-    input.current_depths.push_back(p.z());
-    input.desired_depths.push_back(desired_corners[i].z());
+    input.points.push_back({.current = {p.x() / p.z(), p.y() / p.z()},
+                            .desired = desired_points_[i],
+                            .current_depth = p.z(),
+                            .desired_depth = desired_corners[i].z()});
   }
   return input;
 }
@@ -142,7 +142,7 @@ double GoalTask::visual_error(const TargetEstimate& estimate, const TargetMemory
   control::ServoInput input = servo_input(estimate.desired_T_current, estimate.cam_corners, memory);
   if (estimate.state == TargetState::visible && estimate.corners) {
     for (std::size_t i = 0; i < 4; ++i) {
-      input.current_points[i] = (camera_.K_inverse() * (*estimate.corners)[i].homogeneous()).head<2>();
+      input.points[i].current = (camera_.K_inverse() * (*estimate.corners)[i].homogeneous()).head<2>();
     }
   }
   return control::image_point_error(input);

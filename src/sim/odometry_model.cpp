@@ -41,7 +41,7 @@ OdometryReading OdometryModel::measure(const geometry::UnicycleVelocity& true_ve
   geometry::UnicycleVelocity measured = biased(true_velocity);
   measured.linear += config_.v_sigma * normal(rng_);
   measured.angular += config_.w_sigma * normal(rng_);
-  odom_T_robot_ = integrate_unicycle(odom_T_robot_, measured, dt);
+  odom_T_robot_ = geometry::integrate_unicycle(odom_T_robot_, measured, dt);
   return {stamp, odom_T_robot_, measured};
 }
 

@@ -64,7 +64,7 @@ SimulatedReadings Simulation::step(const geometry::UnicycleVelocity& command, do
     const double next_event = std::min({next_image_, next_scan_, next_odometry_});
     const double until = std::min(next_event, end);
     if (until > time_) {
-      const geometry::Pose2 moved = integrate_unicycle(world_T_robot_, velocity_, until - time_);
+      const geometry::Pose2 moved = geometry::integrate_unicycle(world_T_robot_, velocity_, until - time_);
       if (robot_clearance(scenario_.world, moved.translation(), scenario_.robot.radius) > 0.0) {
         world_T_robot_ = moved;
       } else {

@@ -28,11 +28,4 @@ geometry::UnicycleVelocity clamp_velocity(const geometry::UnicycleVelocity& comm
           std::clamp(command.angular, -limits.max_turn_rate, limits.max_turn_rate)};
 }
 
-geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const geometry::UnicycleVelocity& velocity, double dt) {
-  if (!(dt >= 0.0 && std::isfinite(dt))) {
-    throw InputError("integrate_unicycle: dt must be finite and ≥ 0 s (got " + std::to_string(dt) + ")");
-  }
-  return geometry::unicycle_motion(world_T_robot, velocity.linear, velocity.angular, dt);
-}
-
 }  // namespace vsnav::sim

@@ -34,10 +34,10 @@ struct PosterScene {
     for (const Eigen::Vector3d& corner : world_corners) {
       const Eigen::Vector3d current = world_T_current.inverse() * corner;
       const Eigen::Vector3d desired = world_T_desired.inverse() * corner;
-      input.current_points.emplace_back(current.x() / current.z(), current.y() / current.z());
-      input.current_depths.push_back(current.z());
-      input.desired_points.emplace_back(desired.x() / desired.z(), desired.y() / desired.z());
-      input.desired_depths.push_back(desired.z());
+      input.points.push_back({.current = (current / current.z()).head<2>(),
+                              .desired = (desired / desired.z()).head<2>(),
+                              .current_depth = current.z(),
+                              .desired_depth = desired.z()});
     }
     input.desired_T_current = world_T_desired.inverse() * world_T_current;
     return input;
@@ -119,11 +119,20 @@ TEST(ServoLaw, BadParametersNameTheField) {
               ThrowsMessage<ConfigError>(HasSubstr("servo.goal.stop_distance: must be > 0")));
 }
 
-TEST(ServoLaw, MismatchedInputsAreRejected) {
+TEST(ServoLaw, APointWithoutTheDepthALawNeedsIsRejected) {
   const auto law = make_servo_law("ijp", {}, PosterScene{}.robot_T_cam);
   ServoInput input = PosterScene{}.observe({-2.0, 0.0, 0.0});
-  input.current_depths.pop_back();
-  EXPECT_THAT([&] { law->compute(input); }, ThrowsMessage<InputError>(HasSubstr("4 points but 3 current depths")));
+  input.points[3].current_depth.reset();
+  EXPECT_THAT([&] { law->compute(input); }, ThrowsMessage<InputError>(HasSubstr("ijp: point 3 has no current depth")));
+  input.points[3].current_depth = -1.0;
+  EXPECT_THAT([&] { law->compute(input); }, ThrowsMessage<InputError>(HasSubstr("current depth must be > 0")));
+  // IJPU assumes one depth for every point, and 2½-D needs the desired ones too.
+  input.points[3].current_depth.reset();
+  EXPECT_NO_THROW(make_servo_law("ijpu", {}, PosterScene{}.robot_T_cam)->compute(input));
+  input = PosterScene{}.observe({-2.0, 0.0, 0.0});
+  input.points[0].desired_depth.reset();
+  EXPECT_THAT([&] { make_servo_law("2.5d", {}, PosterScene{}.robot_T_cam)->compute(input); },
+              ThrowsMessage<InputError>(HasSubstr("point 0 has no desired depth")));
 }
 
 TEST(ServoLaw, ImageBasedLawsShrinkTheImageErrorFromRandomStarts) {

@@ -74,10 +74,7 @@ TEST(SphericalFeatures, ModifiedSphereFrameOfALevelCameraHasTheRobotsAxes) {
 
 TEST(SphericalFeatures, PerspectiveInputLandsOnTheSphereAtTheTrueDistance) {
   ServoInput input;
-  input.current_points = {{0.5, -0.25}};
-  input.desired_points = {{0.0, 0.0}};
-  input.current_depths = {2.0};
-  input.desired_depths = {3.0};
+  input.points = {{.current = {0.5, -0.25}, .desired = {0.0, 0.0}, .current_depth = 2.0, .desired_depth = 3.0}};
   const SphericalServoInput sphere = spherical_input(input);
   const Eigen::Vector3d point = 2.0 * Eigen::Vector3d(0.5, -0.25, 1.0);
   EXPECT_LT((sphere.current_bearings[0] - point.normalized()).norm(), 1e-15);

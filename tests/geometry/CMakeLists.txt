@@ -13,4 +13,5 @@ vsnav_add_test_executable(vsnav_geometry_tests
     cubic_bspline_test.cpp
     path_error_test.cpp
     polyline_test.cpp
+    unicycle_velocity_test.cpp
   LIBS vsnav::geometry opencv_core opencv_calib3d)

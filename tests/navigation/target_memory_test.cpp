@@ -180,7 +180,7 @@ void expect_virtual_target_after_two_metres(TargetModel model, double tolerance_
   while (travelled < 3.5) {
     const double omega = travelled < 1.5 ? 0.0 : (travelled < 2.5 ? 0.35 : -0.35);
     const vsnav::geometry::UnicycleVelocity velocity{0.3, omega};
-    world_T_robot = vsnav::sim::integrate_unicycle(world_T_robot, velocity, dt);
+    world_T_robot = vsnav::geometry::integrate_unicycle(world_T_robot, velocity, dt);
     const auto reading = odometry.measure(velocity, dt, k * dt);
     travelled += 0.3 * dt;
     ++k;

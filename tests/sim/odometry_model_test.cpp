@@ -27,7 +27,7 @@ TEST(OdometryModel, WithoutErrorsIntegratesTheTrueMotion) {
   vsnav::geometry::Pose2 truth;
   for (int k = 0; k < 500; ++k) {
     const UnicycleVelocity velocity{0.3, 0.4 * std::sin(0.01 * k)};
-    truth = vsnav::sim::integrate_unicycle(truth, velocity, 0.02);
+    truth = vsnav::geometry::integrate_unicycle(truth, velocity, 0.02);
     odometry.measure(velocity, 0.02, 0.02 * (k + 1));
   }
   EXPECT_NEAR(odometry.odom_T_robot().x, truth.x, 1e-9);

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,13 +15,18 @@
 
 namespace vsnav::control {
 
+/// One target point as the laws see it.
+struct ServoPoint {
+  Eigen::Vector2d current = Eigen::Vector2d::Zero();  //!< s: normalized image coordinates in the current view
+  Eigen::Vector2d desired = Eigen::Vector2d::Zero();  //!< s*: the same point in the reference image
+  std::optional<double> current_depth;  //!< [m] estimated depth Z in the current view (IJP, IJC, 2½-D, spherical)
+  std::optional<double> desired_depth;  //!< [m] depth Z* in the reference view (2½-D; spherical: the target plane)
+};
+
 /// What a law is given at one tick: image features as values, and the metric relative pose where a law
 /// needs it (decomposed from the homography and scaled by the plane distance, whoever computed it).
 struct ServoInput {
-  std::vector<Eigen::Vector2d> current_points;  //!< normalized image coordinates s of the target points
-  std::vector<Eigen::Vector2d> desired_points;  //!< s*, the same points in the reference image
-  std::vector<double> current_depths;           //!< [m] estimated depth Z of each current point (IJP, IJC, 2½-D)
-  std::vector<double> desired_depths;           //!< [m] depth Z* of each point in the reference view (2½-D)
+  std::vector<ServoPoint> points;
   /// Pose of the current camera frame in the desired (reference) camera frame [m] (PBVS, 2½-D, goal-reaching).
   Eigen::Isometry3d desired_T_current = Eigen::Isometry3d::Identity();
 };
@@ -73,7 +79,7 @@ struct ServoOutput {
 };
 
 /// One visual servo law. Implementations are stateless; `compute` throws InputError for inputs that do not
-/// fit the law (too few points, sizes that differ, non-positive depths).
+/// fit the law (too few points, a depth it needs missing or not positive).
 class ServoLaw {
  public:
   virtual ~ServoLaw() = default;
@@ -103,7 +109,7 @@ std::unique_ptr<ServoLaw> make_servo_law(std::string_view name, const ServoLawPa
 const std::vector<std::string>& servo_law_names();
 
 /// ‖s − s*‖ over every point of the input (normalized image units): the visual error that tells how far the
-/// view is from the reference, whichever features a law uses. Throws InputError when the counts differ.
+/// view is from the reference, whichever features a law uses.
 double image_point_error(const ServoInput& input);
 
 /// The thesis's stop for laws that cannot end at the desired pose with a constant υ: stop once the error

@@ -10,12 +10,6 @@
 
 namespace vsnav::control {
 
-/// The pose reached from `world_T_robot` after `dt` [s] at the constant command `u`: the exact solution of
-/// eq. 2.9 (an arc of radius υ/ω, or a straight segment when ω = 0), not an Euler step, so a simulation's
-/// only approximation is the zero-order hold of the sampled controller. Throws InputError for dt < 0 or a
-/// non-finite value.
-geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const geometry::UnicycleVelocity& u, double dt);
-
 /// What the base accepts. Each bound must be > 0; the defaults are those of a small indoor robot
 /// (Pioneer class) and leave the thesis's υ = 0.2 m/s unconstrained.
 struct VelocityLimits {

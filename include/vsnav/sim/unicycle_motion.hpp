@@ -20,8 +20,4 @@ struct MotionLimits {
 /// The command the motors execute: each component clamped to its limit. Non-finite commands throw InputError.
 geometry::UnicycleVelocity clamp_velocity(const geometry::UnicycleVelocity& command, const MotionLimits& limits);
 
-/// The pose after moving at constant (υ, ω) for `dt` [s] ≥ 0, integrated exactly (an arc of a circle, a
-/// straight line when ω = 0).
-geometry::Pose2 integrate_unicycle(const geometry::Pose2& world_T_robot, const geometry::UnicycleVelocity& velocity, double dt);
-
 }  // namespace vsnav::sim
