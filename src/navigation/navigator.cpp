@@ -176,9 +176,11 @@ TickReport Navigator::step(const SensorFrame& frame) {
                                        config_.safety.prediction)
               : std::nullopt;
 
-  // The avoidance of the dangerous obstacle, and the turn towards the estimated target after it.
+  // The avoidance of the dangerous obstacle (on a copy, kept unless the tick ends in a safe stop), and the turn
+  // towards the estimated target after it.
+  AvoidanceTask avoidance_task = s.avoidance;
   const AvoidanceOutput avoidance =
-      guarded ? s.avoidance.update(obstacles, {.stamp = frame.stamp,
+      guarded ? avoidance_task.update(obstacles, {.stamp = frame.stamp,
                                                .odom_T_robot = motion.odom_T_robot,
                                                .dangerous_obstacle = dangerous_obstacle(contact),
                                                .goal_T_robot = goal.goal_T_robot,
@@ -199,6 +201,11 @@ TickReport Navigator::step(const SensorFrame& frame) {
   inputs.moving = s.guard.last_command().linear != 0.0 || s.guard.last_command().angular != 0.0;
   const Behavior previous_behavior = s.behavior.behavior();
   const Behavior behavior = s.behavior.update(inputs);
+  if (behavior == Behavior::safe_stop) {
+    s.avoidance.pause(dt);
+  } else {
+    s.avoidance = std::move(avoidance_task);
+  }
   if (behavior == Behavior::goal_driven && after_detour(previous_behavior)) {
     goal.command = s.goal.replan(estimate, s.target_sensing.memory()).value_or(goal.command);
   }

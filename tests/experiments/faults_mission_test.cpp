@@ -100,6 +100,44 @@ TEST(FaultMission, LaserDropoutStopsTheRobotOnTheFirstTickPastTheTimeoutAndTheMi
   expect_safe_ending(run);
 }
 
+// The fault suite's box (scenarios/faults_laser_dropout.yaml) and a dropout of 6 s, longer than the 4 s after
+// which an avoidance without progress goes round the other way, starting while the robot goes round the box.
+TEST(FaultMission, ALaserDropoutLongerThanTheBlockedTimeoutDoesNotTurnAnAvoidanceRound) {
+  const vsnav::sim::Scenario scenario = vsnav::sim::parse_scenario(R"(
+name: long_dropout_beside_the_box
+world:
+  walls: [[[7.0, 1.9], [7.0, 3.5], [0.0, 3.5], [0.0, -2.5], [7.0, -2.5], [7.0, 1.9]]]
+  posters: [{id: goal, image: procedural:7, size: [0.558, 0.735], center: [7.0, 0.3, 1.2], facing_deg: 180}]
+  obstacles: [{box: {center: [3.6, 0.1], size: [0.5, 0.8], yaw_deg: 0, height: 0.5}}]
+robot: {start: {x: 2.0, y: -0.1, heading_deg: 4}}
+mission: {landmark: goal, goal: {x: 5.2, y: 0.3, heading_deg: 0}, timeout_s: 120}
+faults:
+  laser_dropout: {start_s: 1.5, end_s: 7.5}
+)",
+                                                                   ".");
+  const vsnav::navigation::NavigatorConfig config = vsnav::experiments::navigator_config_for(scenario);
+  std::optional<bool> clockwise_before;
+  std::optional<bool> clockwise_after;
+  double min_clearance = 1e9;
+  const MissionOutcome outcome = vsnav::experiments::run_mission(
+      scenario, 1, config,
+      [&](const vsnav::navigation::TickReport& tick, const vsnav::sim::GroundTruth& truth,
+          const vsnav::navigation::SensorFrame&) {
+        // The way round on the last avoiding tick before the dropout and the first after it.
+        if (tick.lambda > 0.0 && tick.stamp < 1.5) {
+          clockwise_before = tick.clockwise;
+        } else if (tick.lambda > 0.0 && tick.stamp > 7.5 && !clockwise_after) {
+          clockwise_after = tick.clockwise;
+        }
+        min_clearance = std::min(min_clearance, truth.clearance);
+      });
+  ASSERT_TRUE(clockwise_before.has_value()) << "the avoidance had not started before the dropout";
+  ASSERT_TRUE(clockwise_after.has_value());
+  EXPECT_EQ(*clockwise_after, *clockwise_before);
+  EXPECT_EQ(outcome.result, MissionResult::success) << outcome.reason;
+  EXPECT_GT(min_clearance, 0.0);
+}
+
 TEST(FaultMission, StaleLaserStopsTheRobotLikeMissingData) {
   const FaultRun run = run_faulty(short_mission("  laser_stale: {start_s: 2.0, end_s: 4.0}\n"));
   EXPECT_EQ(run.late_stops, 0);

@@ -3,7 +3,9 @@
 // The avoidance task (THESIS §5): going round the dangerous obstacle, blended with the goal task by λ (eq. 2.12).
 // It owns everything of the avoidance under way: the blender (one per avoidance, so that each starts afresh), the
 // obstacle's closest boundary point (to find it again in the next scans), the way round, the straight-line rule,
-// and the reversal of an avoidance that makes no progress (a wall or another obstacle across its envelope).
+// and the reversal of an avoidance that makes no progress (a wall or another obstacle across its envelope). The
+// navigator updates a copy and keeps it unless the tick ends in a safe stop: on stale obstacles nothing of the
+// avoidance is decided.
 
 #include <Eigen/Core>
 #include <optional>
@@ -47,6 +49,10 @@ class AvoidanceTask {
 
   /// One tick of the avoidance against the obstacles of `view` (which has a model).
   AvoidanceOutput update(const ObstacleView& view, const AvoidanceInputs& inputs);
+
+  /// The robot was held for `duration` [s] (a safe stop): that time does not count as an avoidance without
+  /// progress.
+  void pause(double duration) { progress_stamp_ += duration; }
 
  private:
   std::optional<std::size_t> obstacle_to_avoid(const ObstacleView& view,
