@@ -23,6 +23,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc features2d flann calib3d 
 vsnav_add_module(vision
   SOURCES
     vision/homography_fit.cpp
+    vision/vision_parameters.cpp
     vision/robust_homography.cpp
     vision/poster_quad.cpp
     vision/esm_tracker.cpp
@@ -57,6 +58,7 @@ vsnav_add_module(laser
     laser/segment_merging.cpp
     laser/polygonal_chain.cpp
     laser/convex_chain.cpp
+    laser/laser_parameters.cpp
     laser/obstacle_model.cpp
     laser/obstacle_boundary.cpp
     laser/collision_prediction.cpp
@@ -84,6 +86,7 @@ vsnav_add_module(control
     control/spherical_servo.cpp
     control/spherical_switching.cpp
     control/goal_reaching.cpp
+    control/control_parameters.cpp
   DEPENDS geometry)
 
 # The robot's brain: perception, estimation, behaviours and motion joined (THESIS §7). yaml-cpp reads the
@@ -96,6 +99,7 @@ vsnav_add_module(navigation
     navigation/target_memory.cpp
     navigation/behavior_machine.cpp
     navigation/navigator_config.cpp
+    navigation/navigation_parameters.cpp
     navigation/navigation_method.cpp
     navigation/spherical_goal_task.cpp
     navigation/sensor_frame.cpp

@@ -14,6 +14,7 @@ add_library(vsnav_cli_commands STATIC
   homography_command.cpp
   track_command.cpp
   laser_command.cpp
+  config_command.cpp
   features_eval_command.cpp
   experiment_command.cpp
   world_command.cpp

@@ -2,13 +2,13 @@
 
 #include <cmath>
 
+#include "vsnav/control/control_parameters.hpp"
 #include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 
 void validate(const HeadingControllerParams& params, const std::string& key_path) {
-  require_positive(params.gain, key_path, "gain");
-  require_positive(params.termination_threshold, key_path, "termination_threshold");
+  heading_controller_parameters().validate(params, key_path);
 }
 
 HeadingCommand heading_command(const Eigen::Vector3d& cam_target_centre, const HeadingControllerParams& params) {

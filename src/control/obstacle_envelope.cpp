@@ -3,17 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vsnav/control/control_parameters.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 
 void validate(const AvoidanceEnvelopes& envelopes, const std::string& key_path) {
-  require_positive(envelopes.d0, key_path, "d0");
-  if (!std::isfinite(envelopes.d_plus) || envelopes.d_plus <= envelopes.d0) {
-    throw ConfigError(join_key(key_path, "d_plus"), "must be > d0 = " + format_number(envelopes.d0) +
-                                                           " m (got " + format_number(envelopes.d_plus) + ")");
-  }
+  avoidance_envelope_parameters().validate(envelopes, key_path);
 }
 
 geometry::PathError reversed(const geometry::PathError& error) {

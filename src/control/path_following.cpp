@@ -2,12 +2,13 @@
 
 #include <cmath>
 
+#include "vsnav/control/control_parameters.hpp"
 #include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 
 void validate(const PathFollowingGains& gains, const std::string& key_path) {
-  require_positive(gains.k, key_path, "k");
+  path_following_parameters().validate(gains, key_path);
 }
 
 double path_following_omega(double linear_velocity, const geometry::PathError& error, const PathFollowingGains& gains) {

@@ -2,17 +2,14 @@
 
 #include <cmath>
 
+#include "vsnav/control/control_parameters.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 
 void validate(const PotentialFieldGains& gains, const std::string& key_path) {
-  require_positive(gains.k1, key_path, "k1");
-  require_positive(gains.k2, key_path, "k2");
-  require_positive(gains.k_linear, key_path, "k_linear");
-  require_positive(gains.k_angular, key_path, "k_angular");
-  require_positive(gains.control_point_offset, key_path, "control_point_offset");
+  potential_field_parameters().validate(gains, key_path);
 }
 
 namespace {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "vsnav/control/control_parameters.hpp"
 #include "vsnav/control/goal_reaching.hpp"
 #include "vsnav/control/hybrid_servo.hpp"
 #include "vsnav/control/image_based_servo.hpp"
@@ -12,23 +13,7 @@
 namespace vsnav::control {
 
 void validate(const ServoLawParams& params, const std::string& key_path) {
-  require_positive(params.gain, key_path, "gain");
-  require_positive(params.linear_velocity, key_path, "linear_velocity");
-  require_positive(params.profile_error_scale, key_path, "profile_error_scale");
-  require_positive(params.uniform_depth, key_path, "uniform_depth");
-  require_positive(params.max_linear_velocity, key_path, "max_linear_velocity");
-  require_positive(params.max_angular_velocity, key_path, "max_angular_velocity");
-  const std::string goal = join_key(key_path, "goal");
-  require_positive(params.goal.distance_gain, goal, "distance_gain");
-  require_positive(params.goal.bearing_gain, goal, "bearing_gain");
-  require_positive(params.goal.heading_weight, goal, "heading_weight");
-  require_positive(params.goal.stop_distance, goal, "stop_distance");
-  require_positive(params.goal.stop_heading, goal, "stop_heading");
-  const std::string spherical = join_key(key_path, "spherical");
-  require_positive(params.spherical.lambda_theta, spherical, "lambda_theta");
-  require_positive(params.spherical.lambda_phi, spherical, "lambda_phi");
-  require_positive(params.spherical.lambda_linear, spherical, "lambda_linear");
-  require_positive(params.spherical.lambda_angular, spherical, "lambda_angular");
+  servo_law_parameters().validate(params, key_path);
 }
 
 const std::vector<std::string>& servo_law_names() {

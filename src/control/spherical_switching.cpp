@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "command_bounds.hpp"
+#include "vsnav/control/control_parameters.hpp"
 #include "vsnav/control/robot_camera_jacobian.hpp"
 #include "vsnav/control/symmetric_features.hpp"
 #include "vsnav/geometry/angle.hpp"
@@ -53,17 +54,7 @@ std::string_view switching_step_name(SwitchingStep step) {
 int switching_step_number(SwitchingStep step) { return static_cast<int>(step) + 1; }
 
 void validate(const SphericalSwitchingParams& params, const std::string& key_path) {
-  require_positive(params.rotation_gain, key_path, "rotation_gain");
-  require_positive(params.translation_gain, key_path, "translation_gain");
-  if (!std::isfinite(params.skip_cone) || params.skip_cone < 0.0 || params.skip_cone >= 0.5 * geometry::pi) {
-    throw ConfigError(join_key(key_path, "skip_cone"),
-                      "must be in [0, pi/2) (got " + format_number(params.skip_cone) + ")");
-  }
-  require_positive(params.heading_tolerance, key_path, "heading_tolerance");
-  require_positive(params.axis_tolerance, key_path, "axis_tolerance");
-  require_positive(params.goal_tolerance, key_path, "goal_tolerance");
-  require_positive(params.max_linear_velocity, key_path, "max_linear_velocity");
-  require_positive(params.max_angular_velocity, key_path, "max_angular_velocity");
+  spherical_switching_parameters().validate(params, key_path);
 }
 
 SphericalSwitchingServo::SphericalSwitchingServo(const SphericalSwitchingParams& params,

@@ -3,16 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vsnav/control/control_parameters.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 
 void validate(const VelocityLimits& limits, const std::string& key_path) {
-  require_positive(limits.max_linear_speed, key_path, "max_linear_speed");
-  require_positive(limits.max_angular_speed, key_path, "max_angular_speed");
-  require_positive(limits.max_linear_acceleration, key_path, "max_linear_acceleration");
-  require_positive(limits.max_angular_acceleration, key_path, "max_angular_acceleration");
+  velocity_limits_parameters().validate(limits, key_path);
 }
 
 namespace {

@@ -9,6 +9,7 @@
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/polyline.hpp"
+#include "vsnav/laser/laser_parameters.hpp"
 #include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
@@ -100,10 +101,8 @@ double Footprint::clearance(const Eigen::Vector2d& robot_point) const {
   return clearance;
 }
 
-void validate(const CollisionPredictionParams& params) {
-  require_positive(params.horizon, "laser.collision", "horizon", "s");
-  require_positive(params.control_period, "laser.collision", "control_period", "s");
-  require_positive(params.contact_tolerance, "laser.collision", "contact_tolerance", "m");
+void validate(const CollisionPredictionParams& params, std::string_view key_path) {
+  collision_prediction_parameters().validate(params, key_path);
 }
 
 std::optional<PredictedContact> predict_collision(const geometry::Pose2& frame_T_robot, const ControlFunction& control,

@@ -2,6 +2,7 @@
 
 #include "chain_split.hpp"
 #include "vsnav/geometry/polyline.hpp"
+#include "vsnav/laser/laser_parameters.hpp"
 #include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
@@ -43,7 +44,7 @@ void split_convex(std::span<const Eigen::Vector2d> points, const Eigen::Vector2d
 }  // namespace
 
 void validate(const ConvexChainParams& params) {
-  require_positive(params.split_threshold, "laser.convex_chain", "split_threshold", "m");
+  convex_chain_parameters().validate(params, "laser.convex_chain");
 }
 
 void convex_chain(std::span<const Eigen::Vector2d> points, const Eigen::Vector2d& viewpoint,

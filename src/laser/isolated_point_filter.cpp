@@ -1,11 +1,12 @@
 #include "vsnav/laser/isolated_point_filter.hpp"
 
+#include "vsnav/laser/laser_parameters.hpp"
 #include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
 
 void validate(const IsolatedPointFilterParams& params) {
-  require_positive(params.isolated_point_threshold, "laser.filter", "isolated_point_threshold", "m");
+  isolated_point_filter_parameters().validate(params, "laser.filter");
 }
 
 void remove_isolated_points(std::span<const ScanPoint> points, const IsolatedPointFilterParams& params,

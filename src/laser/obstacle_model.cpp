@@ -2,24 +2,15 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <span>
 #include <string>
 
 #include "vsnav/error.hpp"
+#include "vsnav/laser/laser_parameters.hpp"
 
 namespace vsnav::laser {
 
 namespace {
-
-double parse_double(std::string_view key, std::string_view value) {
-  double result = 0.0;
-  const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), result);
-  if (error != std::errc() || end != value.data() + value.size()) {
-    throw ConfigError("laser." + std::string(key), "'" + std::string(value) + "' is not a number");
-  }
-  return result;
-}
 
 // Calls `emit` with B₀ … B_n of `spline` (see de_boor_points).
 template <typename Emit>
@@ -54,61 +45,14 @@ std::array<Eigen::Vector2d, 2> point_obstacle_boundary(const Eigen::Vector2d& at
 
 }  // namespace
 
-void validate(const ObstacleModelParams& params) {
-  validate(params.filter);
-  validate(params.segmentation);
-  validate(params.merge);
-  validate(params.polygonal_chain);
-  validate(params.convex_chain);
-}
+void validate(const ObstacleModelParams& params) { obstacle_model_parameters().validate(params, "laser"); }
 
 void set_parameter(ObstacleModelParams& params, std::string_view key, std::string_view value) {
   if (key.starts_with("laser.")) {
     key.remove_prefix(6);
   }
   ObstacleModelParams updated = params;
-  const auto number = [&] { return parse_double(key, value); };
-  if (key == "filter.isolated_point_threshold") {
-    updated.filter.isolated_point_threshold = number();
-  } else if (key == "segmentation.break_distance") {
-    updated.segmentation.break_distance = number();
-  } else if (key == "segmentation.min_points") {
-    const double count = number();
-    if (!(count >= 1.0 && count <= 1e6) || count != static_cast<double>(static_cast<std::size_t>(count))) {
-      throw ConfigError("laser.segmentation.min_points", "must be a whole number ≥ 1 (got " + std::string(value) + ")");
-    }
-    updated.segmentation.min_points = static_cast<std::size_t>(count);
-  } else if (key == "merge.small_gap_max_angle") {
-    updated.merge.small_gap_max_angle = number();
-  } else if (key == "merge.small_gap_distance") {
-    updated.merge.small_gap_distance = number();
-  } else if (key == "merge.large_gap_distance") {
-    updated.merge.large_gap_distance = number();
-  } else if (key == "polygonal_chain.split_threshold") {
-    updated.polygonal_chain.split_threshold = number();
-  } else if (key == "polygonal_chain.least_squares_refinement") {
-    if (value != "true" && value != "false") {
-      throw ConfigError("laser.polygonal_chain.least_squares_refinement", "must be true or false (got '" +
-                                                                            std::string(value) + "')");
-    }
-    updated.polygonal_chain.least_squares_refinement = value == "true";
-  } else if (key == "convex_chain.split_threshold") {
-    updated.convex_chain.split_threshold = number();
-  } else if (key == "spline_method") {
-    if (value == "de_boor_points") {
-      updated.spline_method = geometry::SplineMethod::de_boor_points;
-    } else if (value == "tangents") {
-      updated.spline_method = geometry::SplineMethod::tangents;
-    } else {
-      throw ConfigError("laser.spline_method", "must be de_boor_points or tangents (got '" + std::string(value) + "')");
-    }
-  } else {
-    throw ConfigError("laser." + std::string(key),
-                      "unknown parameter; known: filter.isolated_point_threshold, segmentation.break_distance, "
-                      "segmentation.min_points, merge.small_gap_max_angle, merge.small_gap_distance, "
-                      "merge.large_gap_distance, polygonal_chain.split_threshold, "
-                      "polygonal_chain.least_squares_refinement, convex_chain.split_threshold, spline_method");
-  }
+  obstacle_model_parameters().set(updated, key, value, "laser");
   validate(updated);
   params = updated;
 }

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "chain_split.hpp"
+#include "vsnav/laser/laser_parameters.hpp"
 #include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
@@ -96,7 +97,7 @@ Eigen::Vector2d intersect(const Line& a, const Line& b, const Eigen::Vector2d& o
 }  // namespace
 
 void validate(const PolygonalChainParams& params) {
-  require_positive(params.split_threshold, "laser.polygonal_chain", "split_threshold", "m");
+  polygonal_chain_parameters().validate(params, "laser.polygonal_chain");
 }
 
 void split_and_merge(std::span<const Eigen::Vector2d> points, double split_threshold,

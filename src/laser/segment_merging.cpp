@@ -1,14 +1,13 @@
 #include "vsnav/laser/segment_merging.hpp"
 
 #include "vsnav/geometry/angle.hpp"
+#include "vsnav/laser/laser_parameters.hpp"
 #include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
 
 void validate(const MergeParams& params) {
-  require_positive(params.small_gap_max_angle, "laser.merge", "small_gap_max_angle", "rad");
-  require_positive(params.small_gap_distance, "laser.merge", "small_gap_distance", "m");
-  require_positive(params.large_gap_distance, "laser.merge", "large_gap_distance", "m");
+  merge_parameters().validate(params, "laser.merge");
 }
 
 void merge_segments(std::span<const ScanPoint> points, std::span<const IndexRange> segments,

@@ -2,16 +2,13 @@
 
 #include <string>
 
+#include "vsnav/laser/laser_parameters.hpp"
 #include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
 
 void validate(const SegmentationParams& params) {
-  require_positive(params.break_distance, "laser.segmentation", "break_distance", "m");
-  if (params.min_points < 1) {
-    throw ConfigError("laser.segmentation.min_points", "must be ≥ 1 point (got " +
-                                                           std::to_string(params.min_points) + ")");
-  }
+  segmentation_parameters().validate(params, "laser.segmentation");
 }
 
 void segment_scan(std::span<const ScanPoint> points, const SegmentationParams& params,

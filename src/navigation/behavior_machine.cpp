@@ -2,13 +2,13 @@
 
 #include <utility>
 
+#include "vsnav/navigation/navigation_parameters.hpp"
 #include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::navigation {
 
 void validate(const BehaviorParams& params, const std::string& key_path) {
-  require_positive(params.search_timeout, key_path, "search_timeout", "s");
-  require_positive(params.lost_timeout, key_path, "lost_timeout", "s");
+  behavior_parameters().validate(params, key_path);
 }
 
 BehaviorMachine::BehaviorMachine(const BehaviorParams& params) : params_(params) { validate(params_); }

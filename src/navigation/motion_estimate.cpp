@@ -5,6 +5,7 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
+#include "vsnav/navigation/navigation_parameters.hpp"
 #include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::navigation {
@@ -58,19 +59,7 @@ MotionEstimate WheelOdometry::update(const SensorFrame& frame) {
 }
 
 void validate(const StereoMotionParams& params, const std::string& prefix) {
-  try {
-    params.odometry.validate();
-  } catch (const ConfigError& error) {
-    // The visual odometry names its fields `stereo_odometry.<field>`: here they live under `prefix`.
-    constexpr std::string_view kVisionPrefix = "stereo_odometry.";
-    std::string key = error.key_path();
-    key = key.starts_with(kVisionPrefix) ? key.substr(kVisionPrefix.size()) : key;
-    throw ConfigError(join_key(prefix, key), error.problem());
-  }
-  require_positive(params.max_vertical_step, prefix, "max_vertical_step", "m");
-  require_positive(params.max_tilt_step, prefix, "max_tilt_step", "rad");
-  require_positive(params.max_wheel_disagreement, prefix, "max_wheel_disagreement", "m");
-  require_positive(params.max_wheel_disagreement_angle, prefix, "max_wheel_disagreement_angle", "rad");
+  stereo_motion_parameters().validate(params, prefix);
 }
 
 PlanarMotion planar_motion(const Eigen::Isometry3d& a_T_b) {

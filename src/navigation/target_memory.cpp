@@ -1,15 +1,16 @@
 #include "vsnav/navigation/target_memory.hpp"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
-#include <algorithm>
 #include <vector>
 
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/homography.hpp"
 #include "vsnav/geometry/se3.hpp"
+#include "vsnav/navigation/navigation_parameters.hpp"
 #include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::navigation {
@@ -57,15 +58,7 @@ std::string_view to_string(TargetModel model) {
 }
 
 void validate(const TargetMemoryParams& params, const std::string& key_path) {
-  require_positive(params.initial_plane_distance, key_path, "initial_plane_distance", "m");
-  require_positive(params.min_baseline, key_path, "min_baseline", "m");
-  require_in(params.plane_distance_pairs, 1.0, 1000.0, key_path, "plane_distance_pairs");
-  if (!(params.max_baseline > params.min_baseline) || !std::isfinite(params.max_baseline)) {
-    throw ConfigError(join_key(key_path, "max_baseline"),
-                      "must exceed min_baseline = " + format_number(params.min_baseline) + " m (got " +
-                          format_number(params.max_baseline) + ")");
-  }
-  require_in(params.goal_filter_gain, 0.0, 1.0, key_path, "goal_filter_gain", true);
+  target_memory_parameters().validate(params, key_path);
 }
 
 TargetMemory::TargetMemory(const MissionTarget& target, const TargetMemoryParams& params)

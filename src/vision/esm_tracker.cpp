@@ -1,18 +1,19 @@
 #include "vsnav/vision/esm_tracker.hpp"
 
-#include <Eigen/Geometry>
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <optional>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "vsnav/error.hpp"
 #include "vsnav/vision/poster_quad.hpp"
+#include "vsnav/vision/vision_parameters.hpp"
 
 namespace vsnav::vision {
 namespace {
@@ -133,29 +134,7 @@ int pyramid_levels_for_poster(const Eigen::Matrix3d& cur_H_ref, const Quad& ref_
 }
 
 void EsmParams::validate() const {
-  if (pyramid_levels < 1 || pyramid_levels > 6) {
-    throw ConfigError("esm.pyramid_levels", "must lie in 1 … 6 (got " + std::to_string(pyramid_levels) + ")");
-  }
-  if (sampling_step < 1 || sampling_step > 16) {
-    throw ConfigError("esm.sampling_step", "must lie in 1 … 16 px (got " + std::to_string(sampling_step) + ")");
-  }
-  if (max_iterations < 1) {
-    throw ConfigError("esm.max_iterations", "must be ≥ 1 (got " + std::to_string(max_iterations) + ")");
-  }
-  if (!(convergence_px > 0.0) || !std::isfinite(convergence_px)) {
-    throw ConfigError("esm.convergence_px", "must be a finite value > 0 px (got " + std::to_string(convergence_px) + ")");
-  }
-  if (!(min_zncc >= -1.0 && min_zncc <= 1.0)) {
-    throw ConfigError("esm.min_zncc", "must lie in [−1, 1] (got " + std::to_string(min_zncc) + ")");
-  }
-  if (!(robust_cutoff == 0.0 || (robust_cutoff >= 1.0 && std::isfinite(robust_cutoff)))) {
-    throw ConfigError("esm.robust_cutoff", "must be 0 (least squares) or a finite value ≥ 1 robust standard deviation (got " +
-                                               std::to_string(robust_cutoff) + ")");
-  }
-  if (!(min_visible_fraction > 0.0 && min_visible_fraction <= 1.0)) {
-    throw ConfigError("esm.min_visible_fraction",
-                      "must lie in (0, 1] (got " + std::to_string(min_visible_fraction) + ")");
-  }
+  esm_parameters().validate(*this, "esm");
 }
 
 EsmTracker::EsmTracker(const cv::Mat& reference, const Quad& ref_corners,

@@ -8,6 +8,7 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/parameter_checks.hpp"
+#include "vsnav/vision/vision_parameters.hpp"
 
 namespace vsnav::vision {
 namespace {
@@ -53,21 +54,7 @@ cv::Rect inner_box(const Quad& corners) {
 }  // namespace
 
 void FarSearchParams::validate() const {
-  require_in(min_width_px, 8.0, 4096.0, kPrefix, "min_width_px");
-  require_in(max_width_px, min_width_px, 4096.0, kPrefix, "max_width_px");
-  require_in(width_step, 1.0, 2.0, kPrefix, "width_step", /*lo_open=*/true);
-  if (compressions.empty()) {
-    throw ConfigError(join_key(kPrefix, "compressions"), "must list at least one compression in (0, 1]");
-  }
-  for (const double c : compressions) {
-    require_in(c, 0.0, 1.0, kPrefix, "compressions", /*lo_open=*/true);
-  }
-  require_in(min_template_px, 4.0, 64.0, kPrefix, "min_template_px");
-  require_open_interval(min_score, 0.0, 1.0, kPrefix, "min_score");
-  require_open_interval(min_zncc, 0.0, 1.0, kPrefix, "min_zncc");
-  if (max_candidates < 1) {
-    throw ConfigError(join_key(kPrefix, "max_candidates"), "must be >= 1 (got " + std::to_string(max_candidates) + ")");
-  }
+  far_search_parameters().validate(*this, kPrefix);
 }
 
 FarPosterSearch::FarPosterSearch(const cv::Mat& reference, const Quad& ref_corners, const FarSearchParams& params)

@@ -8,6 +8,7 @@
 #include "vsnav/vision/brief.hpp"
 #include "vsnav/vision/freak.hpp"
 #include "vsnav/vision/surf.hpp"
+#include "vsnav/vision/vision_parameters.hpp"
 
 namespace vsnav::vision {
 
@@ -94,10 +95,7 @@ class MserSiftFeatures final : public FeatureExtractor {
 }  // namespace
 
 void FeatureParams::validate() const {
-  if (max_features < 0) {
-    throw ConfigError("features.max_features", "must be ≥ 0 (0: the method's default; got " +
-                                                   std::to_string(max_features) + ")");
-  }
+  feature_parameters().validate(*this, "features");
 }
 
 std::vector<std::string> feature_names() { return {"sift", "orb", "brisk", "akaze", "mser", "brief", "surf", "freak"}; }

@@ -10,6 +10,7 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/parameter_checks.hpp"
+#include "vsnav/vision/vision_parameters.hpp"
 
 namespace vsnav::vision {
 namespace {
@@ -125,7 +126,7 @@ MatcherKind matcher_kind_from_string(std::string_view name) {
 }
 
 void MatchParams::validate() const {
-  require_in(ratio, 0.0, 1.0, "matching", "ratio", /*lo_open=*/true);
+  match_parameters().validate(*this, "matching");
 }
 
 namespace {

@@ -9,6 +9,7 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/parameter_checks.hpp"
+#include "vsnav/vision/vision_parameters.hpp"
 
 namespace vsnav::vision {
 namespace {
@@ -28,25 +29,7 @@ cv::Mat poster_mask(cv::Size size, const Quad& corners, double scale) {
 }  // namespace
 
 void DetectorParams::validate() const {
-  feature_params.validate();
-  matching.validate();
-  ransac.validate();
-  esm.validate();
-  if (reference_scales.empty()) {
-    throw ConfigError("detector.reference_scales", "must list at least one scale in (0, 1]");
-  }
-  for (const double s : reference_scales) {
-    require_in(s, 0.0, 1.0, "detector", "reference_scales", /*lo_open=*/true);
-  }
-  require_positive(esm_min_level_size_px, "detector", "esm_min_level_size_px", "px");
-  far_search.validate();
-  if (reference_features_per_scale < 10) {
-    throw ConfigError("detector.reference_features_per_scale",
-                      "must be ≥ 10 (got " + std::to_string(reference_features_per_scale) + ")");
-  }
-  if (min_inliers < 4) {
-    throw ConfigError("detector.min_inliers", "must be ≥ 4 (got " + std::to_string(min_inliers) + ")");
-  }
+  detector_parameters().validate(*this, "detector");
 }
 
 LandmarkDetector::LandmarkDetector(const cv::Mat& reference, const Quad& ref_corners, const DetectorParams& params,

@@ -2,6 +2,8 @@
 
 #include <Eigen/LU>
 
+#include "vsnav/vision/vision_parameters.hpp"
+
 namespace vsnav::vision {
 namespace {
 
@@ -16,8 +18,7 @@ DetectorParams refining_detector(const LandmarkTrackerParams& params) {
 }  // namespace
 
 void LandmarkTrackerParams::validate() const {
-  detector.validate();
-  esm.validate();
+  landmark_tracker_parameters().validate(*this, "tracker");
 }
 
 const char* to_string(LandmarkStatus status) {

@@ -9,6 +9,7 @@
 #include "vsnav/geometry/se3.hpp"
 #include "vsnav/parameter_checks.hpp"
 #include "vsnav/vision/homography_fit.hpp"
+#include "vsnav/vision/vision_parameters.hpp"
 
 namespace vsnav::vision {
 namespace {
@@ -120,19 +121,7 @@ HomographyModel homography_model_from_string(std::string_view name) {
 }
 
 void RansacParams::validate() const {
-  require_positive(inlier_threshold_px, "ransac", "inlier_threshold_px", "px");
-  require_open_interval(confidence, 0.0, 1.0, "ransac", "confidence");
-  if (max_iterations < 1) {
-    throw ConfigError("ransac.max_iterations", "must be ≥ 1 (got " + std::to_string(max_iterations) + ")");
-  }
-  if (local_optimization_rounds < 0) {
-    throw ConfigError("ransac.local_optimization_rounds",
-                      "must be ≥ 0 (got " + std::to_string(local_optimization_rounds) + ")");
-  }
-  if (refinement_iterations < 0) {
-    throw ConfigError("ransac.refinement_iterations",
-                      "must be ≥ 0 (got " + std::to_string(refinement_iterations) + ")");
-  }
+  ransac_parameters().validate(*this, "ransac");
 }
 
 int ransac_iterations_needed(double inlier_ratio, int sample_size, double confidence, int cap) {

@@ -9,6 +9,7 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/parameter_checks.hpp"
+#include "vsnav/vision/vision_parameters.hpp"
 
 namespace vsnav::vision {
 
@@ -43,17 +44,7 @@ double descriptor_distance(const Features& a, int i, const Features& b, int j) {
 }  // namespace
 
 void StereoMatchParams::validate() const {
-  constexpr std::string_view prefix = "stereo_odometry.matching";  // no allocation unless a value is wrong
-  require_in(ratio, 0.0, 1.0, prefix, "ratio", true);
-  require_positive(min_disparity_px, prefix, "min_disparity_px", "px");
-  require_positive(max_disparity_px, prefix, "max_disparity_px", "px");
-  if (max_disparity_px <= min_disparity_px) {
-    throw ConfigError(join_key(prefix, "max_disparity_px"), "must be > min_disparity_px = " +
-                                                                format_number(min_disparity_px) + " px (got " +
-                                                                format_number(max_disparity_px) + ")");
-  }
-  require_non_negative(row_tolerance_px, prefix, "row_tolerance_px");
-  require_positive(max_flow_px, prefix, "max_flow_px", "px");
+  stereo_match_parameters().validate(*this, "stereo_odometry.matching");
 }
 
 StereoMatcher::StereoMatcher(const StereoMatchParams& params) : params_(params) { params_.validate(); }

@@ -9,9 +9,10 @@
 #include <string_view>
 
 #include "vsnav/error.hpp"
-#include "vsnav/parameter_checks.hpp"
 #include "vsnav/geometry/se3.hpp"
+#include "vsnav/parameter_checks.hpp"
 #include "vsnav/vision/robust_homography.hpp"
+#include "vsnav/vision/vision_parameters.hpp"
 
 namespace vsnav::vision {
 
@@ -152,20 +153,7 @@ double rms_reprojection_error(const StereoRig& rig, const Motion& motion,
 }  // namespace
 
 void StereoRansacParams::validate() const {
-  constexpr std::string_view prefix = "stereo_odometry.ransac";  // no allocation unless a value is wrong
-  require_positive(inlier_threshold_px, prefix, "inlier_threshold_px", "px");
-  require_open_interval(confidence, 0.0, 1.0, prefix, "confidence");
-  if (max_iterations < 1) {
-    throw ConfigError(join_key(prefix, "max_iterations"), "must be ≥ 1 (got " + std::to_string(max_iterations) + ")");
-  }
-  if (gauss_newton_iterations < 1) {
-    throw ConfigError(join_key(prefix, "gauss_newton_iterations"),
-                      "must be ≥ 1 (got " + std::to_string(gauss_newton_iterations) + ")");
-  }
-  if (min_inliers < 3) {
-    throw ConfigError(join_key(prefix, "min_inliers"),
-                      "must be ≥ 3, the minimal sample (got " + std::to_string(min_inliers) + ")");
-  }
+  stereo_ransac_parameters().validate(*this, "stereo_odometry.ransac");
 }
 
 std::optional<StereoMotion> estimate_stereo_motion(std::span<const StereoCorrespondence> correspondences,

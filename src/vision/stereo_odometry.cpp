@@ -8,32 +8,12 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/parameter_checks.hpp"
+#include "vsnav/vision/vision_parameters.hpp"
 
 namespace vsnav::vision {
 
 void StereoOdometryParams::validate() const {
-  const std::vector<std::string> names = feature_names();
-  if (std::find(names.begin(), names.end(), features) == names.end()) {
-    std::string available;
-    for (const std::string& name : names) {
-      available += (available.empty() ? "" : ", ") + name;
-    }
-    throw ConfigError("stereo_odometry.features", "unknown features '" + features + "' (available: " + available + ")");
-  }
-  if (max_features < 0) {
-    throw ConfigError("stereo_odometry.max_features",
-                      "must be ≥ 0 (0: the method's default; got " + std::to_string(max_features) + ")");
-  }
-  require_positive(keyframe_translation, "stereo_odometry", "keyframe_translation", "m");
-  require_positive(keyframe_rotation, "stereo_odometry", "keyframe_rotation", "rad");
-  if (keyframe_min_inliers < ransac.min_inliers) {
-    throw ConfigError("stereo_odometry.keyframe_min_inliers",
-                      "must be ≥ ransac.min_inliers = " + std::to_string(ransac.min_inliers) + " (got " +
-                          std::to_string(keyframe_min_inliers) + ")");
-  }
-  matching.validate();
-  subpixel.validate();
-  ransac.validate();
+  stereo_odometry_parameters().validate(*this, "stereo_odometry");
 }
 
 StereoOdometry::StereoOdometry(const StereoRig& rig, const StereoOdometryParams& params)

@@ -2,20 +2,21 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
 #include "vsnav/error.hpp"
 #include "vsnav/parameter_checks.hpp"
+#include "vsnav/vision/vision_parameters.hpp"
 
 namespace vsnav::vision {
 
 namespace {
 
-constexpr int kMaxHalfWindow = 15;
-constexpr int kMaxSearch = 10;
+constexpr int kMaxHalfWindow = kMaxSubpixelHalfWindow;
+constexpr int kMaxSearch = kMaxSubpixelSearch;
 constexpr int kMaxPatch = (2 * kMaxHalfWindow + 1) * (2 * kMaxHalfWindow + 1);
 constexpr int kMaxRegion = (2 * (kMaxHalfWindow + kMaxSearch) + 1) * (2 * (kMaxHalfWindow + kMaxSearch) + 1);
 constexpr int kMaxShifts = (2 * kMaxSearch + 1) * (2 * kMaxSearch + 1);
@@ -66,8 +67,7 @@ bool zero_mean_patch(const cv::Mat& image, const Eigen::Vector2d& centre, int ha
 
 void SubpixelParams::validate() const {
   // Called for every refined match: the checks allocate nothing unless a value is wrong.
-  require_in(half_window, 1, kMaxHalfWindow, "stereo_odometry.subpixel", "half_window");
-  require_in(search_px, 1, kMaxSearch, "stereo_odometry.subpixel", "search_px");
+  subpixel_parameters().validate(*this, "stereo_odometry.subpixel");
 }
 
 std::optional<Eigen::Vector2d> refine_match(const cv::Mat& from, const Eigen::Vector2d& from_point, const cv::Mat& to,

@@ -40,6 +40,10 @@ vsnav_add_cli_test_executable(vsnav_batch_cli_tests
   SOURCES batch_cli_test.cpp batch_parallel_cli_test.cpp compare_trajectories_cli_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(vsnav_batch_cli_tests PRIVATE "VSNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+# vsnav config, and the docs' parameter tables it generates.
+vsnav_add_cli_test_executable(vsnav_config_cli_tests
+  SOURCES config_cli_test.cpp)
+target_compile_definitions(vsnav_config_cli_tests PRIVATE "VSNAV_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 # vsnav run with stereo visual odometry (motion: stereo).
 vsnav_add_cli_test_executable(vsnav_stereo_cli_tests
   SOURCES stereo_run_cli_test.cpp

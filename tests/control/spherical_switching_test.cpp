@@ -128,7 +128,7 @@ TEST(SphericalSwitching, BadParametersAndMountingsAreConfigErrors) {
   SphericalSwitchingParams params;
   params.skip_cone = 2.0;
   EXPECT_THAT([&] { SphericalSwitchingServo(params, SquareTargetScene{}.robot_T_cam); },
-              ThrowsMessage<ConfigError>(HasSubstr("switching.skip_cone: must be in [0, pi/2)")));
+              ThrowsMessage<ConfigError>(HasSubstr("switching.skip_cone: must be in [0, 1.5708) rad (got 2)")));
   params = {};
   params.rotation_gain = 0.0;
   EXPECT_THAT([&] { SphericalSwitchingServo(params, SquareTargetScene{}.robot_T_cam); },

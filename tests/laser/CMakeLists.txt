@@ -12,5 +12,6 @@ vsnav_add_test_executable(vsnav_laser_tests
     obstacle_boundary_test.cpp
     collision_prediction_test.cpp
     scan_file_test.cpp
+    laser_parameters_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   LIBS vsnav::laser)

@@ -235,7 +235,7 @@ TEST(SetParameter, SetsEachKeyWithOrWithoutTheLaserPrefix) {
 TEST(SetParameter, RejectsUnknownKeysBadTextAndValuesOutOfRangeLeavingTheParamsAlone) {
   ObstacleModelParams params;
   EXPECT_THAT([&] { set_parameter(params, "merge.gap", "1"); },
-              ThrowsMessage<ConfigError>(AllOf(HasSubstr("laser.merge.gap"), HasSubstr("known: filter."))));
+              ThrowsMessage<ConfigError>(AllOf(HasSubstr("laser.merge.gap"), HasSubstr("known keys: merge.small_gap_max_angle"))));
   EXPECT_THAT([&] { set_parameter(params, "merge.small_gap_distance", "far"); },
               ThrowsMessage<ConfigError>(HasSubstr("'far' is not a number")));
   EXPECT_THAT([&] { set_parameter(params, "convex_chain.split_threshold", "-0.1"); },

@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <limits>
 #include <random>
 
+#include "test_scans.hpp"
 #include "vsnav/error.hpp"
 
 namespace {
@@ -14,15 +14,10 @@ using vsnav::navigation::LaserWatchdog;
 
 // A 240° scan of a wall 2 m ahead, each beam with 1 cm of noise from `rng`: what a live laser gives.
 vsnav::laser::LaserScan live_scan(double stamp, std::mt19937_64& rng) {
-  vsnav::laser::LaserScan scan;
-  scan.stamp = stamp;
-  scan.angle_min = -2.0943951023931953;
-  scan.angle_increment = 4.1887902047863905 / 681.0;
-  scan.range_min = 0.02;
-  scan.range_max = 5.0;
+  vsnav::laser::LaserScan scan = vsnav::navigation::testscans::urg_scan(stamp);
   std::normal_distribution<double> noise(0.0, 0.01);
-  for (int i = 0; i < 682; ++i) {
-    scan.ranges.push_back(2.0 + noise(rng));
+  for (double& range : scan.ranges) {
+    range = 2.0 + noise(rng);
   }
   return scan;
 }

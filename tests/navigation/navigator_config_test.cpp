@@ -116,7 +116,7 @@ TEST(NavigatorConfig, ValuesOutOfRangeNameTheirPathAndRange) {
   expect_config_error([] { parse_navigator_config("safety: {prediction: {horizon: -1}}"); },
                       "navigator.safety.prediction.horizon", "");
   expect_config_error([] { parse_navigator_config("tracker: {esm: {pyramid_levels: 9}}"); },
-                      "navigator.tracker.esm.pyramid_levels", "1 … 6");
+                      "navigator.tracker.esm.pyramid_levels", "must be in [1, 6] (got 9)");
   expect_config_error([] { parse_navigator_config("laser: {segmentation: {break_distance: -1}}"); },
                       "navigator.laser.segmentation.break_distance", "");
   expect_config_error([] { parse_navigator_config("servo: {law: magic}"); }, "navigator.servo.law", "goal-reaching");
@@ -193,7 +193,7 @@ TEST(NavigatorConfig, ReadsTheStereoOdometrysParametersAndNamesTheirPaths) {
                       "navigator.stereo.matching.max_flow_px", "> 0");
   expect_config_error([] { parse_navigator_config("stereo: {max_vertical_step: 0}"); },
                       "navigator.stereo.max_vertical_step", "> 0");
-  expect_config_error([] { parse_navigator_config("stereo: {seed: -3}"); }, "navigator.stereo.seed", ">= 0");
+  expect_config_error([] { parse_navigator_config("stereo: {seed: -3}"); }, "navigator.stereo.seed", "must be a whole number");
   expect_config_error([] { parse_navigator_config("stereo: {baseline: 0.1}"); }, "navigator.stereo.baseline",
                       "unknown parameter");
 }

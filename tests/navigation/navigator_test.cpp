@@ -5,13 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "navigation_scene.hpp"
+#include "test_scans.hpp"
 #include "vsnav/error.hpp"
 
 namespace {
@@ -24,16 +24,7 @@ using vsnav::navigation::SensorFrame;
 using vsnav::navigation::TickReport;
 
 // A 240° scan with nothing in range.
-vsnav::laser::LaserScan empty_scan(double stamp) {
-  vsnav::laser::LaserScan scan;
-  scan.stamp = stamp;
-  scan.angle_min = -2.0943951023931953;
-  scan.angle_increment = 4.1887902047863905 / 681.0;
-  scan.range_min = 0.02;
-  scan.range_max = 5.0;
-  scan.ranges.assign(682, std::numeric_limits<double>::infinity());
-  return scan;
-}
+vsnav::laser::LaserScan empty_scan(double stamp) { return vsnav::navigation::testscans::urg_scan(stamp); }
 
 // A frame at `stamp` with a blank image (no poster in it), odometry at rest, and a scan when `with_scan`.
 SensorFrame blank_frame(double stamp, bool with_scan) {

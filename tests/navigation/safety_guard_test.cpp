@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 
+#include "test_scans.hpp"
 #include "vsnav/navigation/obstacle_sensing.hpp"
 
 namespace {
@@ -19,15 +19,12 @@ using vsnav::navigation::SafetyGuard;
 
 // A 240° scan, noise-free, of a wall across the laser's x axis `distance` [m] ahead (nothing beyond range).
 vsnav::laser::LaserScan wall_scan(double stamp, double distance) {
-  vsnav::laser::LaserScan scan;
-  scan.stamp = stamp;
-  scan.angle_min = -2.0943951023931953;
-  scan.angle_increment = 4.1887902047863905 / 681.0;
-  scan.range_min = 0.02;
-  scan.range_max = 5.0;
-  for (int i = 0; i < 682; ++i) {
-    const double c = std::cos(scan.beam_angle(static_cast<std::size_t>(i)));
-    scan.ranges.push_back(c > 1e-3 ? distance / c : std::numeric_limits<double>::infinity());
+  vsnav::laser::LaserScan scan = vsnav::navigation::testscans::urg_scan(stamp);
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double c = std::cos(scan.beam_angle(i));
+    if (c > 1e-3) {
+      scan.ranges[i] = distance / c;
+    }
   }
   return scan;
 }

@@ -300,7 +300,7 @@ TEST_F(EsmTrackerTest, RejectsCornersOutsideTheImageOrTooCloseTogether) {
 TEST(EsmParams, RejectsOutOfRangeValuesNamingTheKey) {
   EsmParams params;
   params.pyramid_levels = 0;
-  EXPECT_THAT([&] { params.validate(); }, ThrowsMessage<ConfigError>(HasSubstr("esm.pyramid_levels: must lie in 1 … 6")));
+  EXPECT_THAT([&] { params.validate(); }, ThrowsMessage<ConfigError>(HasSubstr("esm.pyramid_levels: must be in [1, 6] (got 0)")));
   params = EsmParams{};
   params.min_visible_fraction = 0.0;
   EXPECT_THAT([&] { params.validate(); }, ThrowsMessage<ConfigError>(HasSubstr("esm.min_visible_fraction")));

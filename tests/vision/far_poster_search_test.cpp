@@ -74,7 +74,7 @@ TEST(FarSearchParams, NamesTheOffendingKeyAndItsRange) {
     EXPECT_THAT([&] { params.validate(); }, ThrowsMessage<ConfigError>(HasSubstr(message)));
   };
   rejects({.min_width_px = 4.0}, "detector.far_search.min_width_px: must be in [8, 4096]");
-  rejects({.max_width_px = 10.0}, "detector.far_search.max_width_px: must be in [18, 4096]");
+  rejects({.max_width_px = 10.0}, "detector.far_search.max_width_px: must be >= min_width_px = 18 px (got 10)");
   rejects({.width_step = 1.0}, "detector.far_search.width_step: must be in (1, 2]");
   rejects({.compressions = {}}, "detector.far_search.compressions");
   rejects({.compressions = {1.2}}, "detector.far_search.compressions: must be in (0, 1]");

@@ -50,8 +50,8 @@ struct CollisionPredictionParams {
   double contact_tolerance = 1e-3;  //!< [m] a clearance below this is contact, > 0
 };
 
-/// Throws ConfigError (key `laser.collision.<name>`) for a value out of its range.
-void validate(const CollisionPredictionParams& params);
+/// Throws ConfigError (key `<key_path>.<name>`) for a value out of its range.
+void validate(const CollisionPredictionParams& params, std::string_view key_path = "laser.collision");
 
 /// What the controller of the running task would command at a predicted pose and time since the start.
 using ControlFunction = std::function<geometry::UnicycleVelocity(const geometry::Pose2& frame_T_robot, double time)>;

@@ -14,6 +14,10 @@
 
 namespace vsnav::vision {
 
+/// The largest SubpixelParams the refinement's fixed buffers hold [px].
+inline constexpr int kMaxSubpixelHalfWindow = 15;
+inline constexpr int kMaxSubpixelSearch = 10;
+
 struct SubpixelParams {
   int half_window = 4;  //!< [px] the patch is (2·half_window + 1)² pixels, in [1, 15]
   int search_px = 2;    //!< [px] integer shifts of the guess tried along each searched axis, in [1, 10]

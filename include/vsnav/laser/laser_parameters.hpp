@@ -1,0 +1,22 @@
+#pragma once
+
+// The laser module's parameters, bound once (vsnav/parameter_table.hpp): the obstacle model's THESIS §4
+// thresholds (`laser.*` of the navigator's configuration and of `vsnav laser --set`) and the collision
+// prediction's (the navigator's `safety.prediction.*`).
+
+#include "vsnav/laser/collision_prediction.hpp"
+#include "vsnav/laser/obstacle_model.hpp"
+#include "vsnav/parameter_table.hpp"
+
+namespace vsnav::laser {
+
+const ParameterTable<IsolatedPointFilterParams>& isolated_point_filter_parameters();
+const ParameterTable<SegmentationParams>& segmentation_parameters();
+const ParameterTable<MergeParams>& merge_parameters();
+const ParameterTable<PolygonalChainParams>& polygonal_chain_parameters();
+const ParameterTable<ConvexChainParams>& convex_chain_parameters();
+/// Every table above under its section (`filter`, `segmentation`, …) and `spline_method`.
+const ParameterTable<ObstacleModelParams>& obstacle_model_parameters();
+const ParameterTable<CollisionPredictionParams>& collision_prediction_parameters();
+
+}  // namespace vsnav::laser
