@@ -179,6 +179,10 @@ vsnav_add_module(experiments
     experiments/mission_setup.cpp
     experiments/mission_recorder.cpp
     experiments/spherical_simulation.cpp
-    experiments/spherical_experiment.cpp
+    experiments/spherical_measures.cpp
+    experiments/spherical_case_report.cpp
+    experiments/spherical_appendix_c_experiment.cpp
+    experiments/spherical_laws_experiment.cpp
+    experiments/spherical_switching_experiment.cpp
   DEPENDS geometry vision laser control navigation sim report
   PRIVATE_LIBS nlohmann_json::nlohmann_json yaml-cpp)
