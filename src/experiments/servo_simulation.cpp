@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <random>
 
+#include "servo_run_steps.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/homography.hpp"
@@ -156,15 +157,9 @@ ServoRun simulate_servo(const std::string& law_name, const ServoStart& start, co
       run.samples.push_back(sample);
       break;
     }
-    sample.command = control::limit_command(output.command, previous, scenario.limits, scenario.sample_time);
-    previous = sample.command;
-    run.samples.push_back(sample);
-    pose = geometry::integrate_unicycle(pose, sample.command, scenario.sample_time);
+    pose = detail::drive_one_period(sample, output.command, previous, scenario.limits, scenario.sample_time, run.samples);
   }
-  const geometry::Pose2& final_pose = run.samples.back().pose;
-  run.final_position_error_m = std::hypot(final_pose.x, final_pose.y);
-  run.final_heading_error_deg = std::abs(geometry::rad_to_deg(geometry::wrap_angle(final_pose.theta)));
-  run.duration_s = run.samples.back().t;
+  detail::record_final_errors(run);
   return run;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "servo_run_steps.hpp"
 #include "vsnav/control/interaction_matrix.hpp"
 #include "vsnav/control/spherical_features.hpp"
 #include "vsnav/control/spherical_servo.hpp"
@@ -232,15 +233,9 @@ SphericalRobotRun simulate_spherical_robot(const std::string& method, const geom
       run.samples.push_back(sample);
       break;
     }
-    sample.command = control::limit_command(command, previous, scenario.limits, scenario.sample_time);
-    previous = sample.command;
-    run.samples.push_back(sample);
-    pose = geometry::integrate_unicycle(pose, sample.command, scenario.sample_time);
+    pose = detail::drive_one_period(sample, command, previous, scenario.limits, scenario.sample_time, run.samples);
   }
-  const geometry::Pose2& final_pose = run.samples.back().pose;
-  run.final_position_error_m = std::hypot(final_pose.x, final_pose.y);
-  run.final_heading_error_deg = std::abs(geometry::rad_to_deg(geometry::wrap_angle(final_pose.theta)));
-  run.duration_s = run.samples.back().t;
+  detail::record_final_errors(run);
   return run;
 }
 
