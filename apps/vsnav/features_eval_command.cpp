@@ -60,10 +60,11 @@ void add_features_eval_command(CLI::App& app, Dispatch& dispatch) {
   auto options = std::make_shared<FeaturesEvalOptions>();
   CLI::App* command = app.add_subcommand(
       "features-eval",
-      "Reproduce THESIS Chapter 1: time per frame, time per keypoint, number and percent of true matches of "
-      "every feature method on scale, viewpoint and blur sequences with ground-truth homographies (Figs "
-      "1.9–1.11), and the rate of correct models and time of 2-point vs 4-point RANSAC against the outlier "
-      "ratio (Figs 1.12–1.13). Writes features.md/.csv, ransac.md/.csv and PNG plots.");
+      "THESIS Chapter 1's comparison of local features: time per frame, time per keypoint, number and percent "
+      "of true matches of every feature method on scale, viewpoint and blur sequences with ground-truth "
+      "homographies (Figs 1.9–1.11); then the rate of correct models and the time of 2-point vs 4-point RANSAC "
+      "on planted matches as the outlier ratio grows (the thesis shows the 2-point model on one image, Figs "
+      "1.12–1.13; this measures it). Writes features.md/.csv, ransac.md/.csv and PNG plots.");
   command->add_option("--images", options->images,
                       "directory of poster images to build the sequences from (default: a built-in procedural poster)");
   command->add_option("--out", options->out, "output directory")->capture_default_str();

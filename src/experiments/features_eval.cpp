@@ -410,7 +410,7 @@ std::vector<std::filesystem::path> write_features_eval(const FeaturesEvalResult&
   }
   {
     auto md = open("ransac.md");
-    md << "# 2-point (constrained) vs 4-point RANSAC (THESIS Figs 1.12–1.13)\n\n"
+    md << "# 2-point (constrained) vs 4-point RANSAC on planted matches (THESIS Figs 1.12–1.13 show one image)\n\n"
           "Planted planar-motion scenes (level camera, vertical poster), 0.5 px inlier noise, 3 px threshold; a model "
           "is correct when the poster's corners lie within 2 px of the truth.\n\n"
           "| model | outliers [%] | correct [%] | time [ms] | iterations |\n| --- | --- | --- | --- | --- |\n";
@@ -439,7 +439,7 @@ std::vector<std::filesystem::path> write_features_eval(const FeaturesEvalResult&
   plot("percent_true.png", [&](const auto& p) {
     bar_chart(result, "Percent of true matches (Fig. 1.11)", "%", [](const FeatureMeasurement& m) { return m.percent_true; }, p);
   });
-  plot("ransac_correct.png", [&](const auto& p) { ransac_plot(result, "Rate of correct models (Fig. 1.12)", "%", false, p); });
+  plot("ransac_correct.png", [&](const auto& p) { ransac_plot(result, "Rate of correct models", "%", false, p); });
   plot("ransac_time.png", [&](const auto& p) { ransac_plot(result, "RANSAC time (Fig. 1.13)", "ms", true, p); });
   return written;
 }

@@ -191,8 +191,7 @@ void TargetMemory::measure_plane_distance(const Eigen::Vector3d& cam_centre_unit
   // to the same travel in units of d* (the views) — THESIS §7's d = ‖λ t̂‖ / ‖t_H‖ with λ = 1. The centre, not
   // the goal camera, is the point compared: the homography puts it to a fraction of a pixel in direction and to
   // the poster's scale in depth, while the goal camera's position swings by d* times every error of the
-  // decomposed rotation (a 0.5 m poster 8 m away: single views moved it by a metre sideways, and a 0.4 m pair
-  // measured d* = 0.33 m for 2.97 m).
+  // decomposed rotation (a metre sideways for a 0.5 m poster 8 m away).
   const Eigen::Vector3d odom_centre_unit = odom_T_cam.linear() * cam_centre_unit;
   if (!anchor_odom_T_cam_) {
     anchor_odom_T_cam_ = odom_T_cam;

@@ -34,15 +34,13 @@ bool escape_condition(Circumnavigation direction, double goal_omega, double avoi
 ///
 /// Escape is only looked for once the avoidance has taken control (λ ≥ 0.9 once: the robot is at ξ₀, which it
 /// follows at λ ≈ 0.999 with smooth switching): at the edge of ξ₊ both angular velocities are near zero and
-/// eq. 2.15 would otherwise "escape" on noise before the avoidance has done anything (the potential-field
-/// experiment with d₊ = 1.3 m drove into the obstacle that way). A robot that only grazes the ramp zone is
-/// released by the distance alone.
+/// eq. 2.15 would otherwise "escape" on noise before the avoidance has done anything. A robot that only grazes
+/// the ramp zone is released by the distance alone.
 ///
 /// Re-arming (a project choice): after escape, if the robot is closer to the obstacle than it was at escape
 /// (|δ_obs| < d_e) and the goal task pushes into it again (eq. 2.15 no longer holds), the escape is cancelled
-/// and λ follows eq. 2.13/2.14 as before escape — a jump back to λ = 1 inside ξ₀, safety before smoothness.
-/// Without it, direct switching leaves the robot to a goal task that drives it into the obstacle (the
-/// potential-field experiment with stronger gains did).
+/// and λ follows eq. 2.13/2.14 as before escape — a jump back to λ = 1 inside ξ₀, safety before smoothness:
+/// otherwise direct switching leaves the robot to a goal task that drives it into the obstacle.
 ///
 /// d_e: the thesis defines it as |δ_obs| when escape becomes true, which keeps λ continuous when that
 /// happens inside ξ₀ (λ = 1). Escape may also happen between ξ₀ and ξ₊; there d_e is chosen so that λ is
@@ -52,8 +50,7 @@ bool escape_condition(Circumnavigation direction, double goal_omega, double avoi
 ///
 /// Release after escape (smooth switching; a project choice, docs/control.md): eq. 2.14 alone lowers λ only
 /// as the robot moves away from the obstacle, but with λ near 1 the envelope controller keeps it on ξ₀, so
-/// the robot can go on circling an obstacle it has escaped (the avoidance-path-following experiment shows
-/// it). After escape λ is therefore also bounded by a ramp, λ_k ≤ λ_{k−1} − `release_step`, which hands the
+/// the robot can go on circling an obstacle it has escaped. After escape λ is therefore also bounded by a ramp, λ_k ≤ λ_{k−1} − `release_step`, which hands the
 /// robot back to the goal task within 1/release_step updates and never faster than that.
 class AvoidanceBlender {
  public:

@@ -4,7 +4,7 @@
 // homographies — scale change, viewpoint change, image blur; the first image of each is the reference —
 // by time per frame, time per keypoint, number of true matches and percent of true matches (Figs 1.9–1.11);
 // and the constrained 2-point RANSAC against the 4-point one by rate of correct models and time as the
-// outlier ratio grows (Figs 1.12–1.13).
+// outlier ratio of planted matches grows (the thesis shows the two models on one image, Figs 1.12–1.13).
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -24,9 +24,8 @@ struct LandmarkTrackerParams {
                             //!< overridden: a redetection is always refined with `esm` below)
   EsmParams esm;            //!< how it is followed, and how a redetection is refined
   bool predict_motion = false;  //!< start ESM from the previous homography moved on by the last inter-frame
-                                //!< motion (false: from the previous homography itself). Off by default: it
-                                //!< changes the closed-loop baseline no-loss-handling (it no longer stops to
-                                //!< recognize in Mission.EachMethodDoesWhatItIsFor), not yet understood
+                                //!< motion (false: from the previous homography itself); off by default, see
+                                //!< docs/vision.md
 
   /// Throws ConfigError naming the field.
   void validate() const;
