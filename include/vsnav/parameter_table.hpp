@@ -231,7 +231,8 @@ class ParameterTable {
                 [field](Params& p, const ParameterText& v) {
                   using Value = std::remove_reference_t<decltype(field(p))>;
                   const double lowest = std::numeric_limits<Value>::lowest();
-                  const double highest = std::min(static_cast<double>(std::numeric_limits<Value>::max()), 9007199254740992.0);
+                  const double highest =
+                      std::min(static_cast<double>(std::numeric_limits<Value>::max()), 9007199254740992.0);  // 2⁵³
                   field(p) = static_cast<Value>(v.whole(lowest, highest));
                 },
                 [field](const Params& p) { return std::to_string(field(p)); },

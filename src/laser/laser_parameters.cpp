@@ -32,32 +32,39 @@ const ParameterTable<IsolatedPointFilterParams>& isolated_point_filter_parameter
 const ParameterTable<SegmentationParams>& segmentation_parameters() {
   static const auto table =
       ParameterTable<SegmentationParams>()
-          .number("break_distance", [](auto& p) -> auto& { return p.break_distance; }, Range::positive(), "m",
-                  "SEF: a new segment starts where adjacent points are farther apart (§4 step 2)")
-          .whole("min_points", [](auto& p) -> auto& { return p.min_points; }, Range::at_least(1),
-                 "segments with fewer points are dropped");
+          .number(
+              "break_distance", [](auto& p) -> auto& { return p.break_distance; }, Range::positive(), "m",
+              "SEF: a new segment starts where adjacent points are farther apart (§4 step 2)")
+          .whole(
+              "min_points", [](auto& p) -> auto& { return p.min_points; }, Range::at_least(1),
+              "segments with fewer points are dropped");
   return table;
 }
 
 const ParameterTable<MergeParams>& merge_parameters() {
   static const auto table =
       ParameterTable<MergeParams>()
-          .number("small_gap_max_angle", [](auto& p) -> auto& { return p.small_gap_max_angle; }, Range::positive(),
-                  "rad", "angular gaps up to this (≈ 2.9°, 8 URG-04LX beams) are small (§4 step 3; the thesis gives no value)")
-          .number("small_gap_distance", [](auto& p) -> auto& { return p.small_gap_distance; }, Range::positive(), "m",
-                  "merge distance across a small gap (Fig. 2.5)")
-          .number("large_gap_distance", [](auto& p) -> auto& { return p.large_gap_distance; }, Range::positive(), "m",
-                  "merge distance across a large gap (Fig. 2.5)");
+          .number(
+              "small_gap_max_angle", [](auto& p) -> auto& { return p.small_gap_max_angle; }, Range::positive(), "rad",
+              "angular gaps up to this (≈ 2.9°, 8 URG-04LX beams) are small (§4 step 3; the thesis gives no value)")
+          .number(
+              "small_gap_distance", [](auto& p) -> auto& { return p.small_gap_distance; }, Range::positive(), "m",
+              "merge distance across a small gap (Fig. 2.5)")
+          .number(
+              "large_gap_distance", [](auto& p) -> auto& { return p.large_gap_distance; }, Range::positive(), "m",
+              "merge distance across a large gap (Fig. 2.5)");
   return table;
 }
 
 const ParameterTable<PolygonalChainParams>& polygonal_chain_parameters() {
   static const auto table =
       ParameterTable<PolygonalChainParams>()
-          .number("split_threshold", [](auto& p) -> auto& { return p.split_threshold; }, Range::positive(), "m",
-                  "thr_p of split-and-merge: above the range noise out to 3 m (§4 step 5)")
-          .flag("least_squares_refinement", [](auto& p) -> auto& { return p.least_squares_refinement; },
-                "refine each segment by total least squares");
+          .number(
+              "split_threshold", [](auto& p) -> auto& { return p.split_threshold; }, Range::positive(), "m",
+              "thr_p of split-and-merge: above the range noise out to 3 m (§4 step 5)")
+          .flag(
+              "least_squares_refinement", [](auto& p) -> auto& { return p.least_squares_refinement; },
+              "refine each segment by total least squares");
   return table;
 }
 
@@ -71,25 +78,35 @@ const ParameterTable<ConvexChainParams>& convex_chain_parameters() {
 const ParameterTable<ObstacleModelParams>& obstacle_model_parameters() {
   static const auto table =
       ParameterTable<ObstacleModelParams>()
-          .include("filter", [](auto& p) -> auto& { return p.filter; }, isolated_point_filter_parameters())
-          .include("segmentation", [](auto& p) -> auto& { return p.segmentation; }, segmentation_parameters())
-          .include("merge", [](auto& p) -> auto& { return p.merge; }, merge_parameters())
-          .include("polygonal_chain", [](auto& p) -> auto& { return p.polygonal_chain; }, polygonal_chain_parameters())
-          .include("convex_chain", [](auto& p) -> auto& { return p.convex_chain; }, convex_chain_parameters())
-          .choice("spline_method", [](auto& p) -> auto& { return p.spline_method; }, spline_method_from_name, to_name,
-                  "de_boor_points or tangents", "construction of the boundary B-spline, the same curve (§4 step 7, App. A)");
+          .include(
+              "filter", [](auto& p) -> auto& { return p.filter; }, isolated_point_filter_parameters())
+          .include(
+              "segmentation", [](auto& p) -> auto& { return p.segmentation; }, segmentation_parameters())
+          .include(
+              "merge", [](auto& p) -> auto& { return p.merge; }, merge_parameters())
+          .include(
+              "polygonal_chain", [](auto& p) -> auto& { return p.polygonal_chain; }, polygonal_chain_parameters())
+          .include(
+              "convex_chain", [](auto& p) -> auto& { return p.convex_chain; }, convex_chain_parameters())
+          .choice(
+              "spline_method", [](auto& p) -> auto& { return p.spline_method; }, spline_method_from_name, to_name,
+              "de_boor_points or tangents",
+              "construction of the boundary B-spline, the same curve (§4 step 7, App. A)");
   return table;
 }
 
 const ParameterTable<CollisionPredictionParams>& collision_prediction_parameters() {
   static const auto table =
       ParameterTable<CollisionPredictionParams>()
-          .number("horizon", [](auto& p) -> auto& { return p.horizon; }, Range::positive(), "s",
-                  "how far ahead the motion is predicted: 0.8 m at 0.2 m/s, beyond d₊ (§4 step 4)")
-          .number("control_period", [](auto& p) -> auto& { return p.control_period; }, Range::positive(), "s",
-                  "the controller is evaluated every period and held between (T_s)")
-          .number("contact_tolerance", [](auto& p) -> auto& { return p.contact_tolerance; }, Range::positive(), "m",
-                  "a clearance below this is contact");
+          .number(
+              "horizon", [](auto& p) -> auto& { return p.horizon; }, Range::positive(), "s",
+              "how far ahead the motion is predicted: 0.8 m at 0.2 m/s, beyond d₊ (§4 step 4)")
+          .number(
+              "control_period", [](auto& p) -> auto& { return p.control_period; }, Range::positive(), "s",
+              "the controller is evaluated every period and held between (T_s)")
+          .number(
+              "contact_tolerance", [](auto& p) -> auto& { return p.contact_tolerance; }, Range::positive(), "m",
+              "a clearance below this is contact");
   return table;
 }
 

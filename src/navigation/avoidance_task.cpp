@@ -32,8 +32,8 @@ AvoidanceTask::AvoidanceTask(const AvoidanceParams& params)
       straight_line_(params.line_gains, params.linear_velocity, params.release_step) {}
 
 // The one being avoided, found again near its last closest point, else the dangerous one.
-std::optional<std::size_t> AvoidanceTask::obstacle_to_avoid(const ObstacleView& view,
-                                                            const std::optional<std::size_t>& dangerous_obstacle) const {
+std::optional<std::size_t> AvoidanceTask::obstacle_to_avoid(
+    const ObstacleView& view, const std::optional<std::size_t>& dangerous_obstacle) const {
   if (!((blender_ || reversed_direction_) && avoided_point_odom_)) {
     return dangerous_obstacle;
   }
@@ -103,9 +103,9 @@ void AvoidanceTask::start(const AvoidanceInputs& inputs) {
   reversed_direction_.reset();
   progress_point_ = inputs.odom_T_robot.translation();
   progress_stamp_ = inputs.stamp;
-  straight_line_.start(inputs.odom_T_robot, inputs.goal_T_robot
-                                                ? std::optional<Eigen::Vector2d>(inputs.goal_T_robot->inverse().translation())
-                                                : std::nullopt);
+  straight_line_.start(inputs.odom_T_robot, inputs.goal_T_robot ? std::optional<Eigen::Vector2d>(
+                                                                      inputs.goal_T_robot->inverse().translation())
+                                                                : std::nullopt);
 }
 
 void AvoidanceTask::end() {

@@ -34,7 +34,8 @@ control::ServoOutput docking_command(const geometry::Pose2& goal_T_robot, const 
   output.error_norm = std::hypot(goal_T_robot.x, goal_T_robot.y);
   output.at_goal = std::abs(ahead) < gains.stop_distance && std::abs(heading) < gains.stop_heading;
   if (!output.at_goal) {
-    output.command.linear = std::clamp(gains.distance_gain * ahead, -params.max_linear_velocity, params.max_linear_velocity);
+    output.command.linear =
+        std::clamp(gains.distance_gain * ahead, -params.max_linear_velocity, params.max_linear_velocity);
     output.command.angular =
         std::clamp(-gains.bearing_gain * heading, -params.max_angular_velocity, params.max_angular_velocity);
   }
@@ -47,7 +48,8 @@ GoalTask::GoalTask(const ServoParams& params, const MissionTarget& target)
     : params_(params),
       robot_T_cam_(target.robot_T_cam),
       camera_(target.camera),
-      law_(runs_on_sphere(params) ? nullptr : control::make_servo_law(params.law, params.law_params, target.robot_T_cam)) {
+      law_(runs_on_sphere(params) ? nullptr
+                                  : control::make_servo_law(params.law, params.law_params, target.robot_T_cam)) {
   for (const Eigen::Vector2d& corner : target.reference_corners) {
     desired_points_.push_back((camera_.K_inverse() * corner.homogeneous()).head<2>());
   }
@@ -96,8 +98,8 @@ control::ServoOutput GoalTask::spherical_output(
     }
     return task.compute(control::spherical_input(servo_input(desired_T_camera, corners, memory)));
   }
-  return task.compute(spherical_target_view(corners, memory.corners_in(Eigen::Isometry3d::Identity()),
-                                            desired_T_camera, measured_bearings));
+  return task.compute(spherical_target_view(corners, memory.corners_in(Eigen::Isometry3d::Identity()), desired_T_camera,
+                                            measured_bearings));
 }
 
 GoalOutput GoalTask::compute(const TargetEstimate& estimate, const TargetMemory& memory) {
@@ -107,8 +109,9 @@ GoalOutput GoalTask::compute(const TargetEstimate& estimate, const TargetMemory&
   }
   const geometry::Pose2 goal_T_robot = control::goal_T_robot_from_camera(estimate.desired_T_current, robot_T_cam_);
   output.goal_T_robot = goal_T_robot;
-  control::ServoOutput servo = spherical_ ? spherical_output(*spherical_, estimate.desired_T_current, memory, estimate.bearings)
-                                          : point_law_output(estimate.desired_T_current, memory);
+  control::ServoOutput servo =
+      spherical_ ? spherical_output(*spherical_, estimate.desired_T_current, memory, estimate.bearings)
+                 : point_law_output(estimate.desired_T_current, memory);
   if (law_ && law_->has_own_stop()) {
     // Final approach (docking): within a few centimetres the direction to the goal is the position estimate's
     // noise, and the law, which steers along it, swings the robot round. Inside kDockingRadius·stop_distance

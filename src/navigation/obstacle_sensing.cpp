@@ -32,8 +32,8 @@ ObstacleView ObstacleSensing::update(const std::optional<laser::LaserScan>& scan
   if (scan && watchdog_.admit(*scan, motion.odom_T_robot)) {
     obstacles_.update(*scan);
     // The scan may be older than the tick: the robot where it was then.
-    odom_T_scan_ =
-        geometry::unicycle_motion(motion.odom_T_robot, motion.linear, motion.angular, std::min(0.0, scan->stamp - stamp));
+    odom_T_scan_ = geometry::unicycle_motion(motion.odom_T_robot, motion.linear, motion.angular,
+                                             std::min(0.0, scan->stamp - stamp));
   }
   ObstacleView view;
   view.obstacles = watchdog_.has_scan() ? &obstacles_ : nullptr;

@@ -7,7 +7,8 @@
 
 namespace vsnav::navigation {
 
-StraightLineRule::StraightLineRule(const control::PathFollowingGains& gains, double linear_velocity, double release_step)
+StraightLineRule::StraightLineRule(const control::PathFollowingGains& gains, double linear_velocity,
+                                   double release_step)
     : gains_(gains), linear_velocity_(linear_velocity), release_step_(release_step) {}
 
 void StraightLineRule::start(const geometry::Pose2& odom_T_robot, const std::optional<Eigen::Vector2d>& goal_in_robot) {

@@ -18,7 +18,10 @@ vision::LandmarkObservation not_looked_for() {
 
 TargetSensing::TargetSensing(const MissionTarget& target, const TargetMemoryParams& memory,
                              vision::LandmarkTracker&& tracker)
-    : tracker_(std::move(tracker)), memory_(target, memory), camera_(target.camera), loss_handling_(memory.loss_handling) {}
+    : tracker_(std::move(tracker)),
+      memory_(target, memory),
+      camera_(target.camera),
+      loss_handling_(memory.loss_handling) {}
 
 bool TargetSensing::worth_looking() const {
   const TargetEstimate& previous = memory_.estimate();

@@ -128,9 +128,8 @@ TEST(ConfigCli, TheDocsParameterTablesAreTheGeneratedOnes) {
   for (const DocsTable& table : tables) {
     const auto generated = run_vsnav("config " + table.section + " --markdown");
     ASSERT_EQ(generated.exit_code, 0) << table.doc << ": " << generated.output;
-    EXPECT_EQ(table.table, generated.output)
-        << "docs/" << table.doc << ", the table of '" << table.section
-        << "' is not the generated one: run scripts/update-parameter-tables.sh";
+    EXPECT_EQ(table.table, generated.output) << "docs/" << table.doc << ", the table of '" << table.section
+                                             << "' is not the generated one: run scripts/update-parameter-tables.sh";
     const auto keys = lines_of(run_vsnav("config " + table.section + " --keys").output);
     documented.insert(documented.end(), keys.begin(), keys.end());
   }

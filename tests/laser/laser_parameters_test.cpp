@@ -11,8 +11,8 @@ using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 using vsnav::ConfigError;
 using vsnav::laser::collision_prediction_parameters;
-using vsnav::laser::ObstacleModelParams;
 using vsnav::laser::obstacle_model_parameters;
+using vsnav::laser::ObstacleModelParams;
 
 TEST(LaserParameters, EveryKeyTakesBackTheValueItShows) {
   const ObstacleModelParams defaults;
@@ -42,8 +42,9 @@ TEST(LaserParameters, SetsTheFieldOfItsKey) {
 TEST(LaserParameters, AValueOutOfItsRangeNamesItsKeyPathAndTheRange) {
   ObstacleModelParams params;
   params.merge.small_gap_distance = -1.0;
-  EXPECT_THAT([&] { obstacle_model_parameters().validate(params, "navigator.laser"); },
-              ThrowsMessage<ConfigError>(HasSubstr("navigator.laser.merge.small_gap_distance: must be > 0 m (got -1)")));
+  EXPECT_THAT(
+      [&] { obstacle_model_parameters().validate(params, "navigator.laser"); },
+      ThrowsMessage<ConfigError>(HasSubstr("navigator.laser.merge.small_gap_distance: must be > 0 m (got -1)")));
   params = {};
   params.segmentation.min_points = 0;
   EXPECT_THAT([&] { obstacle_model_parameters().validate(params, "laser"); },
@@ -68,10 +69,11 @@ TEST(LaserParameters, TextThatIsNotAValueOfTheKeyIsRefusedNamingIt) {
 TEST(LaserParameters, AnUnknownKeyListsTheKnownOnesOfItsSectionOrTheSections) {
   ObstacleModelParams params;
   const auto& table = obstacle_model_parameters();
-  EXPECT_THAT([&] { table.set(params, "merge.gap", "1", "laser"); },
-              ThrowsMessage<ConfigError>(HasSubstr(
-                  "laser.merge.gap: unknown parameter (known keys: merge.small_gap_max_angle, merge.small_gap_distance, "
-                  "merge.large_gap_distance)")));
+  EXPECT_THAT(
+      [&] { table.set(params, "merge.gap", "1", "laser"); },
+      ThrowsMessage<ConfigError>(HasSubstr(
+          "laser.merge.gap: unknown parameter (known keys: merge.small_gap_max_angle, merge.small_gap_distance, "
+          "merge.large_gap_distance)")));
   EXPECT_THAT([&] { table.set(params, "clustering.gap", "1", "laser"); },
               ThrowsMessage<ConfigError>(HasSubstr("known sections: convex_chain, filter, merge, polygonal_chain, "
                                                    "segmentation, spline_method")));
@@ -80,7 +82,8 @@ TEST(LaserParameters, AnUnknownKeyListsTheKnownOnesOfItsSectionOrTheSections) {
 TEST(LaserParameters, TheDocsTableHasARowPerKeyWithItsDefaultUnitAndRange) {
   const std::string table = obstacle_model_parameters().markdown("laser", "merge");
   EXPECT_THAT(table, HasSubstr("| key | default | unit | range | meaning |"));
-  EXPECT_THAT(table, HasSubstr("| `laser.merge.small_gap_distance` | 0.6 | m | > 0 | merge distance across a small gap"));
+  EXPECT_THAT(table,
+              HasSubstr("| `laser.merge.small_gap_distance` | 0.6 | m | > 0 | merge distance across a small gap"));
   EXPECT_THAT(table, ::testing::Not(HasSubstr("segmentation")));
   const std::string all = obstacle_model_parameters().markdown("laser");
   EXPECT_THAT(all, HasSubstr("| `laser.segmentation.min_points` | 3 | 1 | whole, >= 1 |"));
@@ -99,8 +102,9 @@ TEST(LaserParameters, ATableIncludedUnderAPrefixComposesItsKeyPaths) {
   table.set(safety, "prediction.horizon", "2.5", "navigator.safety");
   EXPECT_EQ(safety.prediction.horizon, 2.5);
   safety.prediction.control_period = 0.0;
-  EXPECT_THAT([&] { table.validate(safety, "navigator.safety"); },
-              ThrowsMessage<ConfigError>(HasSubstr("navigator.safety.prediction.control_period: must be > 0 s (got 0)")));
+  EXPECT_THAT(
+      [&] { table.validate(safety, "navigator.safety"); },
+      ThrowsMessage<ConfigError>(HasSubstr("navigator.safety.prediction.control_period: must be > 0 s (got 0)")));
 }
 
 }  // namespace

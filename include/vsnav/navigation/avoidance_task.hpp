@@ -67,7 +67,7 @@ class AvoidanceTask {
 
   AvoidanceParams params_;
   laser::EnvelopeDistances envelopes_;
-  std::optional<control::AvoidanceBlender> blender_;  // present while an avoidance is under way
+  std::optional<control::AvoidanceBlender> blender_;   // present while an avoidance is under way
   std::optional<Eigen::Vector2d> avoided_point_odom_;  // the obstacle's closest boundary point, odometry frame
   StraightLineRule straight_line_;
   // A blocked avoidance goes round the other way: the way round of the next blender, and where and when the robot

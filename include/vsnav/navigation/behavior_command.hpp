@@ -11,10 +11,10 @@ namespace vsnav::navigation {
 
 /// The tasks' commands on this tick.
 struct TaskCommands {
-  Command goal;              //!< q̇_go
-  Command avoidance;         //!< q̇_co
-  double lambda = 0.0;       //!< [1] λ
-  double reacquire = 0.0;    //!< ω_h [rad/s] of the turn towards the estimated target (eqs. 3.27–3.29)
+  Command goal;            //!< q̇_go
+  Command avoidance;       //!< q̇_co
+  double lambda = 0.0;     //!< [1] λ
+  double reacquire = 0.0;  //!< ω_h [rad/s] of the turn towards the estimated target (eqs. 3.27–3.29)
   /// The goal task takes part in the blend: the target is visible, or the virtual one may be servoed on (the
   /// no-loss-handling method goes round on the avoidance alone).
   bool goal_in_blend = true;

@@ -50,8 +50,8 @@ class GoalTask {
   std::optional<Command> replan(const TargetEstimate& estimate, const TargetMemory& memory);
 
  private:
-  control::ServoInput servo_input(const Eigen::Isometry3d& desired_T_camera, const std::array<Eigen::Vector3d, 4>& cam_corners,
-                                  const TargetMemory& memory) const;
+  control::ServoInput servo_input(const Eigen::Isometry3d& desired_T_camera,
+                                  const std::array<Eigen::Vector3d, 4>& cam_corners, const TargetMemory& memory) const;
   control::ServoOutput point_law_output(const Eigen::Isometry3d& desired_T_camera, const TargetMemory& memory) const;
   control::ServoOutput spherical_output(SphericalGoalTask& task, const Eigen::Isometry3d& desired_T_camera,
                                         const TargetMemory& memory,
@@ -62,10 +62,10 @@ class GoalTask {
   Eigen::Isometry3d robot_T_cam_;
   geometry::PinholeCamera camera_;
   std::vector<Eigen::Vector2d> desired_points_;  // s*: the reference corners, normalized
-  std::unique_ptr<control::ServoLaw> law_;        // the point law, unless the task runs on the sphere
-  std::optional<SphericalGoalTask> spherical_;    // the task on sphere points (spherical_goal_task.hpp)
-  bool docking_ = false;                          // the goal-reaching law's final approach is under way
-  control::ErrorGrowthStop growth_stop_;          // the stop of the laws that have none of their own
+  std::unique_ptr<control::ServoLaw> law_;       // the point law, unless the task runs on the sphere
+  std::optional<SphericalGoalTask> spherical_;   // the task on sphere points (spherical_goal_task.hpp)
+  bool docking_ = false;                         // the goal-reaching law's final approach is under way
+  control::ErrorGrowthStop growth_stop_;         // the stop of the laws that have none of their own
 };
 
 }  // namespace vsnav::navigation

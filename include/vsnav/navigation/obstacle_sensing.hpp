@@ -19,8 +19,8 @@ namespace vsnav::navigation {
 /// What the rest of the tick knows of the obstacles.
 struct ObstacleView {
   const laser::ObstacleModel* obstacles = nullptr;  //!< in the scan's frame; null until a scan has come
-  geometry::Pose2 odom_T_scan;   //!< the robot when the model's scan was taken
-  geometry::Pose2 scan_T_robot;  //!< the robot now, in that frame
+  geometry::Pose2 odom_T_scan;                      //!< the robot when the model's scan was taken
+  geometry::Pose2 scan_T_robot;                     //!< the robot now, in that frame
   LaserHealth laser;
 
   /// De Boor control points of every obstacle's boundary [m], in the robot frame now (TickReport).
