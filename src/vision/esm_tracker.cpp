@@ -9,8 +9,9 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <string>
-#include <unsupported/Eigen/MatrixFunctions>
 
+#include "esm_ssd_cost.hpp"
+#include "sl3_warp.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/vision/poster_quad.hpp"
 #include "vsnav/vision/vision_parameters.hpp"
@@ -22,7 +23,6 @@ constexpr float kOutside = std::numeric_limits<float>::quiet_NaN();
 constexpr int kMinSamplesFinest = 64;   // below this the 10 unknowns are poorly constrained
 constexpr int kMinSamplesCoarse = 100;  // a coarser level with fewer samples is dropped
 constexpr int kScaleLevels = 3;         // template levels beyond the image pyramid: posters down to 1/8 of their reference size
-constexpr Eigen::Index kBlockRows = 1024;  // Jacobian rows summed in float before the sum moves to double
 
 // Bilinear grey level of an 8-bit image at (x, y) [px], NaN outside [0, w−1) × [0, h−1).
 inline float sample_bilinear(const cv::Mat& image, double x, double y) {
@@ -86,13 +86,6 @@ Eigen::Matrix3d level_from_full(double scale) {
   S(0, 0) = scale;
   S(1, 1) = scale;
   return S;
-}
-
-// The sl(3) generators of THESIS §3 (8 parameters): translations, rotation/shear, scalings, projective terms.
-Eigen::Matrix3d sl3_matrix(const Eigen::Matrix<double, 8, 1>& x) {
-  Eigen::Matrix3d A;
-  A << x(4), x(2), x(0), x(3), -x(4) - x(5), x(1), x(6), x(7), x(5);
-  return A;
 }
 
 void require_grey(const cv::Mat& image, const char* what) {
@@ -339,8 +332,8 @@ void EsmTracker::sample_current(const Level& level, const cv::Mat& image, const 
   }
 }
 
-EsmTracker::LevelOutcome EsmTracker::refine_on_level(const Level& level, const cv::Mat& image, double image_scale,
-                                                      Eigen::Matrix3d& cur_H_norm, double& gain, double& bias) {
+EsmTracker::LevelRefinement EsmTracker::refine_on_level(const Level& level, const cv::Mat& image, double image_scale,
+                                                         const EsmState& start) {
   const Eigen::Matrix3d S = level_from_full(image_scale);
   const auto n = static_cast<Eigen::Index>(level.size());
   const int unknowns = params_.estimate_gain_bias ? 10 : 8;
@@ -351,21 +344,20 @@ EsmTracker::LevelOutcome EsmTracker::refine_on_level(const Level& level, const c
   }
   auto J = jacobian_.topRows(n);
   auto r = residual_.head(n);
-  const auto& u = level.u;
-  const auto& v = level.v;
-  LevelOutcome outcome;
+  LevelRefinement refinement{start, 0, true};
+  EsmState& state = refinement.state;
   for (int iteration = 0; iteration < params_.max_iterations; ++iteration) {
-    ++outcome.iterations;
-    const Eigen::Matrix3d H = S * cur_H_norm;  // normalized template coordinates → level pixels
+    ++refinement.iterations;
+    const Eigen::Matrix3d H = S * state.cur_H_norm;  // normalized template coordinates → level pixels
     sample_current(level, image, H);
     const auto mask = mask_.head(n);
     const auto valid = static_cast<int>(mask.sum());
     if (valid < 2 * unknowns) {
-      outcome.finite = false;
-      return outcome;
+      refinement.finite = false;
+      return refinement;
     }
-    const float a = static_cast<float>(gain);
-    const float b = static_cast<float>(bias);
+    const float a = static_cast<float>(state.gain);
+    const float b = static_cast<float>(state.bias);
     const Eigen::Matrix3f Hf = H.cast<float>();
     const auto x = x_.head(n);
     const auto y = y_.head(n);
@@ -378,89 +370,38 @@ EsmTracker::LevelOutcome EsmTracker::refine_on_level(const Level& level, const c
     auto gy = gy_.head(n);
     gx = 0.5f * mask * (inv_z * (Ix * (Hf(0, 0) - x * Hf(2, 0)) + Iy * (Hf(1, 0) - y * Hf(2, 0))) + a * level.grad_u);
     gy = 0.5f * mask * (inv_z * (Ix * (Hf(0, 1) - x * Hf(2, 1)) + Iy * (Hf(1, 1) - y * Hf(2, 1))) + a * level.grad_v);
-    // ∇ · ∂π(exp(A) p)/∂x at x = 0, one column per generator of sl3_matrix; then gain and bias.
-    J.col(0).array() = gx;
-    J.col(1).array() = gy;
-    J.col(2).array() = gx * v;
-    J.col(3).array() = gy * u;
-    J.col(4).array() = gx * u - gy * v;
-    J.col(5).array() = -gx * u - 2.0f * gy * v;
-    J.col(6).array() = -u * (gx * u + gy * v);
-    J.col(7).array() = -v * (gx * u + gy * v);
-    if (params_.estimate_gain_bias) {
-      J.col(8).array() = -mask * level.value;
-      J.col(9).array() = -mask;
-    } else {
-      J.rightCols<2>().setZero();
-    }
+    detail::write_sl3_jacobian(J, gx, gy, level.u, level.v);
+    detail::write_gain_bias_columns(J, mask, level.value, params_.estimate_gain_bias);
     r.array() = mask * (value_.head(n) - (a * level.value + b));
     if (params_.robust_cutoff > 0.0) {
-      reweight(J, r);
+      detail::tukey_reweight(J, r, mask_, params_.robust_cutoff, abs_residuals_);
     }
-    // The normal equations, a float product per block of rows (vectorized by Eigen) summed in double, so that
-    // tens of thousands of samples lose no precision the convergence test (thousandths of a pixel) notices.
-    Eigen::Matrix<double, 10, 10> JtJ = Eigen::Matrix<double, 10, 10>::Zero();
-    Eigen::Matrix<double, 10, 1> Jtr = Eigen::Matrix<double, 10, 1>::Zero();
-    for (Eigen::Index first = 0; first < n; first += kBlockRows) {
-      const Eigen::Index rows = std::min(kBlockRows, n - first);
-      const auto block = J.middleRows(first, rows);
-      Eigen::Matrix<float, 10, 10> block_JtJ = Eigen::Matrix<float, 10, 10>::Zero();
-      block_JtJ.selfadjointView<Eigen::Lower>().rankUpdate(block.transpose());
-      JtJ += block_JtJ.cast<double>();
-      Jtr += (block.transpose() * r.segment(first, rows)).cast<double>();
-    }
-    JtJ = JtJ.selfadjointView<Eigen::Lower>();
+    const detail::NormalEquations equations = detail::normal_equations(J, r);
     Eigen::Matrix<double, 10, 1> step = Eigen::Matrix<double, 10, 1>::Zero();
-    step.head(unknowns) = -JtJ.topLeftCorner(unknowns, unknowns).ldlt().solve(Jtr.head(unknowns));
+    step.head(unknowns) = -equations.JtJ.topLeftCorner(unknowns, unknowns).ldlt().solve(equations.Jtr.head(unknowns));
     if (!step.allFinite()) {
-      outcome.finite = false;
-      return outcome;
+      refinement.finite = false;
+      return refinement;
     }
-    const Eigen::Matrix3d updated = cur_H_norm * sl3_matrix(step.head<8>()).exp();
+    const Eigen::Matrix3d updated = detail::sl3_update(state.cur_H_norm, step.head<8>());
     double largest_move = 0.0;
     for (const Eigen::Vector3d& c : corners_norm) {
       const Eigen::Vector2d before = (H * c).hnormalized();
       const Eigen::Vector2d after = (S * updated * c).hnormalized();
       largest_move = std::max(largest_move, (after - before).norm());
     }
-    cur_H_norm = updated;
-    gain += step(8);
-    bias += step(9);
+    state.cur_H_norm = updated;
+    state.gain += step(8);
+    state.bias += step(9);
     if (!std::isfinite(largest_move)) {
-      outcome.finite = false;
-      return outcome;
+      refinement.finite = false;
+      return refinement;
     }
     if (largest_move < params_.convergence_px) {
       break;
     }
   }
-  return outcome;
-}
-
-void EsmTracker::reweight(Eigen::Ref<Eigen::Matrix<float, Eigen::Dynamic, 10>> J, Eigen::Ref<Eigen::VectorXf> r) {
-  // Robust scale: σ = 1.4826 · median |r| over the valid samples (masked samples have zero rows, which any
-  // weight keeps zero).
-  abs_residuals_.clear();
-  for (Eigen::Index s = 0; s < r.size(); ++s) {
-    if (mask_(s) > 0.0f) {
-      abs_residuals_.push_back(std::abs(r(s)));
-    }
-  }
-  if (abs_residuals_.empty()) {
-    return;
-  }
-  const auto middle = abs_residuals_.begin() + static_cast<std::ptrdiff_t>(abs_residuals_.size() / 2);
-  std::nth_element(abs_residuals_.begin(), middle, abs_residuals_.end());
-  // A floor of one grey level: a perfect fit must not turn sensor noise into outliers.
-  const float cutoff = static_cast<float>(params_.robust_cutoff) * std::max(1.4826f * *middle, 1.0f);
-  const float inv_cutoff_sq = 1.0f / (cutoff * cutoff);
-  // Tukey's biweight w = (1 − (r/c)²)² for |r| < c, else 0; IRLS scales each row by √w = 1 − (r/c)².
-  for (Eigen::Index s = 0; s < r.size(); ++s) {
-    const float t = r(s) * r(s) * inv_cutoff_sq;
-    const float root_weight = t < 1.0f ? 1.0f - t : 0.0f;
-    J.row(s) *= root_weight;
-    r(s) *= root_weight;
-  }
+  return refinement;
 }
 
 EsmResult EsmTracker::track(const cv::Mat& current, const Eigen::Matrix3d& cur_H_ref_guess) {
@@ -514,12 +455,15 @@ EsmResult EsmTracker::track(const cv::Mat& current, const Eigen::Matrix3d& cur_H
     }
   }
   for (int l = coarsest; l >= 0; --l) {
-    const LevelOutcome outcome = refine_on_level(template_level(l), pyramid_[static_cast<std::size_t>(l)],
-                                                 image_scale(l), cur_H_norm, gain, bias);
-    result.iterations += outcome.iterations;
-    if (!outcome.finite) {
+    const LevelRefinement refined = refine_on_level(template_level(l), pyramid_[static_cast<std::size_t>(l)],
+                                                    image_scale(l), {cur_H_norm, gain, bias});
+    result.iterations += refined.iterations;
+    if (!refined.finite) {
       return result;  // lost: the poster left the image, or the problem degenerated
     }
+    cur_H_norm = refined.state.cur_H_norm;
+    gain = refined.state.gain;
+    bias = refined.state.bias;
   }
   Eigen::Matrix3d cur_H_ref = cur_H_norm * norm_from_ref_;
   if (!maps_poster_in_front(cur_H_ref, ref_corners_)) {

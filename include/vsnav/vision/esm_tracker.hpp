@@ -11,7 +11,8 @@
 // cross-correlation, visible fraction) reports a lost track instead of returning a wrong homography.
 // Optionally the SSD is replaced by Tukey's biweight (iteratively reweighted least squares, the scale from
 // the residuals' median absolute deviation), so that template pixels the homography cannot explain (an
-// object in front of the plane, a reflection) stop pulling the estimate.
+// object in front of the plane, a reflection) stop pulling the estimate. The warp (src/vision/sl3_warp.hpp) and
+// the cost (src/vision/esm_ssd_cost.hpp) are apart, as ViSP separates its warps from its SSD-ESM cost.
 
 #include <Eigen/Core>
 #include <array>
@@ -102,9 +103,18 @@ class EsmTracker {
     std::size_t size() const { return static_cast<std::size_t>(value.size()); }
   };
 
-  struct LevelOutcome {
+  // What ESM estimates: the homography (normalized template coordinates → full-resolution pixels) and the
+  // illumination a T + b.
+  struct EsmState {
+    Eigen::Matrix3d cur_H_norm = Eigen::Matrix3d::Identity();
+    double gain = 1.0;
+    double bias = 0.0;
+  };
+
+  struct LevelRefinement {
+    EsmState state;
     int iterations = 0;
-    bool finite = true;
+    bool finite = true;  // false: lost (the poster left the image, or the problem degenerated)
   };
 
   struct Statistics {
@@ -114,13 +124,11 @@ class EsmTracker {
 
   // ESM iterations of one pass: the samples of the template level `level` on the image level `image` (image_scale:
   // its pixels per full-resolution pixel).
-  LevelOutcome refine_on_level(const Level& level, const cv::Mat& image, double image_scale, Eigen::Matrix3d& cur_H_norm,
-                               double& gain, double& bias);
+  LevelRefinement refine_on_level(const Level& level, const cv::Mat& image, double image_scale,
+                                  const EsmState& start);
   // The warp of every sample of `level` (x_, y_, inv_z_) and the image's grey level and gradient there
   // (value_, image_dx_, image_dy_; mask_ 0 where masked).
   void sample_current(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& level_H_norm);
-  // Tukey IRLS: scales the rows of J and r by the square root of each sample's weight.
-  void reweight(Eigen::Ref<Eigen::Matrix<float, Eigen::Dynamic, 10>> J, Eigen::Ref<Eigen::VectorXf> r);
   // Ĩ at every sample of `level` (NaN outside the image), into warped_: the health check's bilinear values.
   void warp_values(const Level& level, const cv::Mat& image, const Eigen::Matrix3d& level_H_norm);
   Statistics statistics(const Level& level, const cv::Mat& image, double image_scale, const Eigen::Matrix3d& cur_H_norm);
