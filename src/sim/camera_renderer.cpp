@@ -78,20 +78,6 @@ class PosterColumn {
   float fx_ = 0.0f;
 };
 
-// Ray parameter and line position of the ray's crossing with the infinite line a + s (b − a).
-bool intersect_line(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction, const Eigen::Vector2d& a,
-                    const Eigen::Vector2d& b, double& t, double& s) {
-  const Eigen::Vector2d edge = b - a;
-  const double denominator = geometry::cross(direction, edge);
-  if (denominator == 0.0) {
-    return false;
-  }
-  const Eigen::Vector2d to_a = a - origin;
-  t = geometry::cross(to_a, edge) / denominator;
-  s = geometry::cross(to_a, direction) / denominator;
-  return true;
-}
-
 }  // namespace
 
 void CameraConfig::validate() const {
@@ -432,12 +418,11 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     if (poster.normal.dot(ray.origin - poster.left) <= 0.0) {
       continue;  // seen from behind
     }
-    double depth = 0.0;
-    double s = 0.0;
-    if (!intersect_line(ray.origin, ray.direction, poster.left, poster.right, depth, s) || depth <= near ||
-        depth > wall_depth * (1.0 + 1e-9) + 1e-3) {
+    const std::optional<SegmentHit> crossing = intersect_lines(ray.origin, ray.direction, poster.left, poster.right);
+    if (!crossing || crossing->t <= near || crossing->t > wall_depth * (1.0 + 1e-9) + 1e-3) {
       continue;
     }
+    const double depth = crossing->t;
     // Horizontal coverage from the image columns of its vertical edges (a level camera keeps them vertical).
     const auto edge_column = [&](const Eigen::Vector2d& end, double behind_value) {
       const Eigen::Vector2d offset = end - ray.origin;
@@ -450,11 +435,11 @@ void CameraRenderer::render_column(const LevelCameraPose& pose, const ColumnRay&
     if (coverage_u <= 0.0) {
       continue;
     }
-    s = std::clamp(s, 0.0, 1.0);
+    const double s = std::clamp(crossing->s, 0.0, 1.0);
     // Mip level from the texels per pixel, the larger of the horizontal and the vertical rates.
-    double next_depth = 0.0;
-    double next_s = 0.0;
-    intersect_line(ray.origin, ray.direction + ray.right / k.fu, poster.left, poster.right, next_depth, next_s);
+    const std::optional<SegmentHit> next =
+        intersect_lines(ray.origin, ray.direction + ray.right / k.fu, poster.left, poster.right);
+    const double next_s = next ? next->s : 0.0;
     const double v_top = row_at(depth, poster.top);
     const double v_bottom = row_at(depth, poster.bottom);
     const cv::Mat& base = poster.mip.front();

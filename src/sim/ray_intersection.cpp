@@ -9,8 +9,8 @@
 
 namespace vsnav::sim {
 
-std::optional<SegmentHit> intersect_ray_segment(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
-                                                const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+std::optional<SegmentHit> intersect_lines(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                                          const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   // origin + t d = a + s (b − a): Cramer's rule on the 2×2 system.
   const Eigen::Vector2d edge = b - a;
   const double denominator = geometry::cross(direction, edge);
@@ -18,12 +18,16 @@ std::optional<SegmentHit> intersect_ray_segment(const Eigen::Vector2d& origin, c
     return std::nullopt;
   }
   const Eigen::Vector2d to_a = a - origin;
-  const double t = geometry::cross(to_a, edge) / denominator;
-  const double s = geometry::cross(to_a, direction) / denominator;
-  if (t < 0.0 || s < 0.0 || s > 1.0) {
+  return SegmentHit{geometry::cross(to_a, edge) / denominator, geometry::cross(to_a, direction) / denominator};
+}
+
+std::optional<SegmentHit> intersect_ray_segment(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                                                const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const std::optional<SegmentHit> hit = intersect_lines(origin, direction, a, b);
+  if (!hit || hit->t < 0.0 || hit->s < 0.0 || hit->s > 1.0) {
     return std::nullopt;
   }
-  return SegmentHit{t, s};
+  return hit;
 }
 
 std::optional<RayInterval> intersect_ray_box(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,

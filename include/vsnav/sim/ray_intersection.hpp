@@ -28,6 +28,11 @@ struct SegmentHit {
 std::optional<SegmentHit> intersect_ray_segment(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
                                                 const Eigen::Vector2d& a, const Eigen::Vector2d& b);
 
+/// The same for the ray's whole line and the whole line through a and b: t and s of any sign; nothing when the
+/// lines are parallel.
+std::optional<SegmentHit> intersect_lines(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                                          const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+
 /// The stretch of the ray's line inside a box footprint (slab method), or nothing when the line misses it
 /// or the box lies entirely behind the origin (t_exit < 0).
 std::optional<RayInterval> intersect_ray_box(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
