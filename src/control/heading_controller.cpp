@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "vsnav/control/control_parameters.hpp"
-#include "vsnav/parameter_checks.hpp"
+#include "vsnav/error.hpp"
 
 namespace vsnav::control {
 

@@ -5,7 +5,6 @@
 
 #include "vsnav/control/control_parameters.hpp"
 #include "vsnav/geometry/angle.hpp"
-#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "vsnav/control/control_parameters.hpp"
-#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 

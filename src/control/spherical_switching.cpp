@@ -7,8 +7,8 @@
 #include "vsnav/control/control_parameters.hpp"
 #include "vsnav/control/robot_camera_jacobian.hpp"
 #include "vsnav/control/symmetric_features.hpp"
+#include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
-#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::control {
 

@@ -3,7 +3,6 @@
 #include "chain_split.hpp"
 #include "vsnav/geometry/polyline.hpp"
 #include "vsnav/laser/laser_parameters.hpp"
-#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
 

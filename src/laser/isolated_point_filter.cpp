@@ -1,7 +1,6 @@
 #include "vsnav/laser/isolated_point_filter.hpp"
 
 #include "vsnav/laser/laser_parameters.hpp"
-#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
 

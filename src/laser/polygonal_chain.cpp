@@ -5,7 +5,6 @@
 
 #include "chain_split.hpp"
 #include "vsnav/laser/laser_parameters.hpp"
-#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
 

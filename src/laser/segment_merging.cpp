@@ -2,7 +2,6 @@
 
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/laser/laser_parameters.hpp"
-#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
 

@@ -3,7 +3,6 @@
 #include <string>
 
 #include "vsnav/laser/laser_parameters.hpp"
-#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::laser {
 

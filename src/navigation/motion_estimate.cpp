@@ -6,7 +6,6 @@
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/navigation/navigation_parameters.hpp"
-#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::navigation {
 

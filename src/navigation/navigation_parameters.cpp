@@ -202,7 +202,7 @@ const ParameterTable<NavigatorConfig>& navigator_parameters() {
                                     "), or following the envelope ξ₀ would touch the obstacle");
             }
             require_known_law(c.servo.law, root);
-            validate_spherical_servo(c.servo.law, c.servo.features, c.servo.switching, join_key(root, "servo"));
+            validate_spherical_servo(c.servo.law, c.servo.features, join_key(root, "servo"));
           });
   return table;
 }

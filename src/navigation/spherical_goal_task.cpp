@@ -59,13 +59,11 @@ bool is_spherical_law(std::string_view law) {
   return std::find(names.begin(), names.end(), law) != names.end();
 }
 
-void validate_spherical_servo(std::string_view law, FeatureModel features,
-                              const control::SphericalSwitchingParams& switching, const std::string& key_path) {
+void validate_spherical_servo(std::string_view law, FeatureModel features, const std::string& key_path) {
   if (features == FeatureModel::spherical && !is_spherical_law(law)) {
     throw ConfigError(key_path + ".features", "spherical needs a law on sphere points (servo.law one of " +
                                                   joined(spherical_law_names()) + "; got '" + std::string(law) + "')");
   }
-  control::validate(switching, key_path + ".switching");
 }
 
 std::array<Eigen::Vector3d, 4> lift_to_sphere(const vision::Quad& pixels, const geometry::PinholeCamera& camera) {

@@ -11,7 +11,6 @@
 #include "vsnav/geometry/homography.hpp"
 #include "vsnav/geometry/se3.hpp"
 #include "vsnav/navigation/navigation_parameters.hpp"
-#include "vsnav/parameter_checks.hpp"
 
 namespace vsnav::navigation {
 

@@ -7,7 +7,6 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/se3.hpp"
-#include "vsnav/parameter_checks.hpp"
 #include "vsnav/vision/homography_fit.hpp"
 #include "vsnav/vision/vision_parameters.hpp"
 

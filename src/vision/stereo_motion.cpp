@@ -10,7 +10,6 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/se3.hpp"
-#include "vsnav/parameter_checks.hpp"
 #include "vsnav/vision/robust_homography.hpp"
 #include "vsnav/vision/vision_parameters.hpp"
 

@@ -7,7 +7,6 @@
 #include <utility>
 
 #include "vsnav/error.hpp"
-#include "vsnav/parameter_checks.hpp"
 #include "vsnav/vision/vision_parameters.hpp"
 
 namespace vsnav::vision {

@@ -8,7 +8,6 @@
 #include <string>
 
 #include "vsnav/error.hpp"
-#include "vsnav/parameter_checks.hpp"
 #include "vsnav/vision/vision_parameters.hpp"
 
 namespace vsnav::vision {

@@ -46,9 +46,8 @@ const std::vector<std::string>& spherical_law_names();
 bool is_spherical_law(std::string_view law);
 
 /// Throws ConfigError for the spherical features with a law that is not spherical (`<key_path>.features`,
-/// naming the spherical laws) and for switching parameters out of range (`<key_path>.switching.<field>`).
-void validate_spherical_servo(std::string_view law, FeatureModel features,
-                              const control::SphericalSwitchingParams& switching, const std::string& key_path);
+/// naming the spherical laws). The switching parameters' ranges are their table's (control_parameters.hpp).
+void validate_spherical_servo(std::string_view law, FeatureModel features, const std::string& key_path);
 
 /// The corners' pixels lifted onto the unit sphere: K⁻¹ (u, v, 1) normalized, in the optical frame (z forward,
 /// x right, y down).
