@@ -96,6 +96,7 @@ vsnav_add_module(navigation
     navigation/tick_report.cpp
     navigation/mission_target.cpp
     navigation/motion_estimate.cpp
+    navigation/plane_distance_estimator.cpp
     navigation/target_memory.cpp
     navigation/behavior_machine.cpp
     navigation/navigator_config.cpp

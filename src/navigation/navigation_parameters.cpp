@@ -44,7 +44,7 @@ const ParameterTable<TargetMemoryParams>& target_memory_parameters() {
               "m", "d* until odometry has measured it")
           .number(
               "min_baseline", [](auto& p) -> auto& { return p.min_baseline; }, Range::positive(), "m",
-              "camera travel along the poster's normal between two views that measure d*")
+              "camera travel between the two views of a pair that measures d*")
           .number(
               "max_baseline", [](auto& p) -> auto& { return p.max_baseline; }, Range::positive(), "m",
               "> min_baseline: a longer pair restarts from the newer view (odometry drift)")

@@ -1,7 +1,6 @@
 #include "vsnav/navigation/target_memory.hpp"
 
 #include <Eigen/SVD>
-#include <algorithm>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 #include <vector>
@@ -61,7 +60,9 @@ void validate(const TargetMemoryParams& params, const std::string& key_path) {
 }
 
 TargetMemory::TargetMemory(const MissionTarget& target, const TargetMemoryParams& params)
-    : target_(target), params_(params) {
+    : target_(target),
+      params_(params),
+      plane_distance_estimator_(params.min_baseline, params.max_baseline, params.plane_distance_pairs) {
   validate(target_);
   validate(params_);
   K_ = target_.camera.K();
@@ -183,49 +184,6 @@ std::optional<Eigen::Isometry3d> TargetMemory::decompose(const Eigen::Matrix3d& 
   return geometry::make_isometry(R, (H - R) * normal_);
 }
 
-void TargetMemory::measure_plane_distance(const Eigen::Vector3d& cam_centre_unit, const Eigen::Isometry3d& odom_T_cam) {
-  // The poster's centre Q is one point of the odometry frame: Q = c_k + d* R_k p_k in every view k (c_k, R_k the
-  // camera's pose from odometry, p_k the centre in the camera in units of d*), so between the anchor view j and
-  // this view k, c_k − c_j = d* (R_j p_j − R_k p_k): d* is the ratio of the camera's travel in metres (odometry)
-  // to the same travel in units of d* (the views) — THESIS §7's d = ‖λ t̂‖ / ‖t_H‖ with λ = 1. The centre, not
-  // the goal camera, is the point compared: the homography puts it to a fraction of a pixel in direction and to
-  // the poster's scale in depth, while the goal camera's position swings by d* times every error of the
-  // decomposed rotation (a metre sideways for a 0.5 m poster 8 m away).
-  const Eigen::Vector3d odom_centre_unit = odom_T_cam.linear() * cam_centre_unit;
-  if (!anchor_odom_T_cam_) {
-    anchor_odom_T_cam_ = odom_T_cam;
-    anchor_odom_centre_unit_ = odom_centre_unit;
-    return;
-  }
-  const double metric = (odom_T_cam.translation() - anchor_odom_T_cam_->translation()).norm();
-  if (metric < params_.min_baseline) {
-    return;
-  }
-  if (metric > params_.max_baseline) {
-    anchor_odom_T_cam_ = odom_T_cam;
-    anchor_odom_centre_unit_ = odom_centre_unit;
-    return;
-  }
-  const double unit = (anchor_odom_centre_unit_ - odom_centre_unit).norm();
-  anchor_odom_T_cam_ = odom_T_cam;
-  anchor_odom_centre_unit_ = odom_centre_unit;
-  if (!(unit > 1e-9) || !std::isfinite(unit)) {
-    return;
-  }
-  const double pair_distance = metric / unit;
-  // Far from the poster a pair can still be off (a poster of 30 px gives its distance to a few per cent),
-  // so d* is the median over the latest memory.plane_distance_pairs pairs.
-  pair_distances_.push_back(pair_distance);
-  if (pair_distances_.size() > static_cast<std::size_t>(params_.plane_distance_pairs)) {
-    pair_distances_.pop_front();
-  }
-  std::vector<double> sorted(pair_distances_.begin(), pair_distances_.end());
-  const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
-  std::nth_element(sorted.begin(), middle, sorted.end());
-  plane_distance_ = *middle;
-  plane_distance_measured_ = true;
-}
-
 std::array<Eigen::Vector3d, 4> TargetMemory::corners_in(const Eigen::Isometry3d& desired_T_camera) const {
   const Eigen::Isometry3d camera_T_desired = desired_T_camera.inverse();
   std::array<Eigen::Vector3d, 4> corners;
@@ -305,9 +263,12 @@ TargetEstimate TargetMemory::update(const std::optional<vision::LandmarkObservat
         // The centre in units of d*: X_cur = H X_ref for the plane's points, X_ref = d* m / (n*ᵀm).
         const Eigen::Vector3d cam_centre_unit =
             geometry::normalize_homography(cur_H_ref) * ref_centre_ray_ / normal_.dot(ref_centre_ray_);
-        measure_plane_distance(cam_centre_unit, odom_T_cam);
+        if (const std::optional<double> measured = plane_distance_estimator_.add_view(cam_centre_unit, odom_T_cam)) {
+          plane_distance_ = *measured;
+          plane_distance_measured_ = true;
+        }
       } else {
-        anchor_odom_T_cam_.reset();  // too small to measure: the next pair starts afresh
+        plane_distance_estimator_.restart_pair();  // too small to measure
       }
       current_T_desired = geometry::make_isometry(unit->linear(), unit->translation() * plane_distance_);
     }

@@ -4,6 +4,7 @@ vsnav_add_test_executable(vsnav_navigation_tests
     behavior_machine_test.cpp
     motion_estimate_test.cpp
     target_memory_test.cpp
+    plane_distance_estimator_test.cpp
     navigator_test.cpp
     spherical_goal_task_test.cpp
     laser_watchdog_test.cpp

@@ -1,6 +1,6 @@
 #pragma once
 
-// The navigation methods that `vsnav batch --method` compares (issue #7): the full system and the baselines
+// The navigation methods that `vsnav batch --method` compares: the full system and the baselines
 // obtained by switching parts of it off or exchanging them.
 
 #include <string>

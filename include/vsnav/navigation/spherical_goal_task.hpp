@@ -1,6 +1,6 @@
 #pragma once
 
-// The navigator's goal task on spherical features (THESIS §8, issue #8 item 3): the poster's corners as
+// The navigator's goal task on spherical features (THESIS §8): the poster's corners as
 // bearings on the camera's unit sphere instead of normalized image points. A perspective point x = X/Z is
 // undefined for a corner behind the image plane (Z ≤ 0) and unbounded near it, so a virtual target that a
 // detour or a turn puts beside or behind the camera cannot be servoed on; a bearing P/‖P‖ is defined for every

@@ -4,13 +4,11 @@
 //
 // Unknown planar target (the thesis method): while the poster is tracked, the homography cur_H_ref is
 // decomposed into (R, t/d*, n*) — d* the poster plane's distance from the camera at the goal, n* its normal
-// there. d* itself is measured from odometry: between two views j and k the homographies give the camera's
-// travel in units of d*, odometry gives it in metres, and d* is their ratio (the thesis's d = ‖λ t̂‖ / ‖t_H‖
-// with λ = 1 for metric odometry), taken along the plane's normal — the camera's distance to the plane in
-// units of d* is det H (H = R + t n*ᵀ/d*), which the poster's size in the image fixes, whereas the travel
-// beside the plane trades off against a turn — and the median over the pairs of views at least
-// `min_baseline` apart along the normal (the latest `plane_distance_pairs`). When the poster is lost, the plane in the camera frame at the loss, (n_rem, d_rem),
-// is remembered; with the camera motion since the loss from odometry (R̂_lost, t̂_lost)
+// there. d* itself is measured from odometry (PlaneDistanceEstimator): between two views the poster's centre
+// gives the camera's travel in units of d*, odometry gives it in metres, and d* is their ratio (the thesis's
+// d = ‖λ t̂‖ / ‖t_H‖ with λ = 1 for metric odometry), the median over the latest `plane_distance_pairs` pairs
+// of views `min_baseline` to `max_baseline` apart. When the poster is lost, the plane in the camera frame at
+// the loss, (n_rem, d_rem), is remembered; with the camera motion since the loss from odometry (R̂_lost, t̂_lost)
 //     H_lost = R̂_lost + t̂_lost n_remᵀ / d_rem
 // maps the poster as last seen into the current view: the virtual target, whose corners may fall outside
 // the image (or behind the camera).
@@ -21,7 +19,6 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
-#include <deque>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -29,6 +26,7 @@
 
 #include "vsnav/geometry/pose2.hpp"
 #include "vsnav/navigation/mission_target.hpp"
+#include "vsnav/navigation/plane_distance_estimator.hpp"
 #include "vsnav/navigation/tick_report.hpp"
 #include "vsnav/vision/landmark_tracker.hpp"
 
@@ -47,9 +45,9 @@ struct TargetMemoryParams {
   bool loss_handling = true;  //!< estimate the target while it is lost (false: the no-loss-handling method)
   TargetModel model = TargetModel::unknown_plane;
   double initial_plane_distance = 2.0;  //!< [m] d* assumed until odometry has measured it (unknown plane), > 0
-  double min_baseline = 0.4;  //!< [m] camera travel towards (or away from) the poster's plane between two views that measure d*, > 0
-  /// [1] d* is the median of the latest this many pairs, in [1, 1000]: one pair per 0.4 m towards the poster
-  /// is a dozen in a mission; the window bounds the memory of a long one and forgets the far, coarse pairs.
+  double min_baseline = 0.4;  //!< [m] camera travel between the two views of a pair that measures d*, > 0
+  /// [1] d* is the median of the latest this many pairs, in [1, 1000]: one pair per 0.4 m of travel is a
+  /// dozen in a mission; the window bounds the memory of a long one and forgets the far, coarse pairs.
   int plane_distance_pairs = 32;
   double max_baseline = 2.0;  //!< [m] a pair whose camera travel is longer than this restarts from the newer view (odometry drift), > min_baseline
   /// [1] weight of each tracked view in the goal's position in the odometry frame, (0, 1]; 1: every view
@@ -110,7 +108,6 @@ class TargetMemory {
   std::optional<Eigen::Isometry3d> decompose(const Eigen::Matrix3d& cur_H_ref_normalized, double precision);
   double area_ratio(const vision::Quad& corners) const;
   std::optional<Eigen::Isometry3d> pnp(const vision::Quad& corners) const;
-  void measure_plane_distance(const Eigen::Vector3d& cam_centre_unit, const Eigen::Isometry3d& odom_T_cam);
   TargetEstimate estimate_at(TargetState state, const Eigen::Isometry3d& desired_T_current) const;
   Eigen::Isometry3d filter_goal(const Eigen::Isometry3d& current_T_desired, const Eigen::Isometry3d& odom_T_cam);
 
@@ -125,11 +122,7 @@ class TargetMemory {
   Eigen::Vector3d normal_sum_ = Eigen::Vector3d::Zero();  // Σ ‖t/d‖² n over the views that observe n
   double plane_distance_ = 2.0;
   bool plane_distance_measured_ = false;
-  std::deque<double> pair_distances_;  // [m] d* of the latest measured pairs of views, oldest first
-  // The anchor view of the d* measurement: the camera in the odometry frame, and the poster's centre seen from
-  // it in units of d*, rotated into the odometry frame.
-  std::optional<Eigen::Isometry3d> anchor_odom_T_cam_;
-  Eigen::Vector3d anchor_odom_centre_unit_ = Eigen::Vector3d::Zero();
+  PlaneDistanceEstimator plane_distance_estimator_;
   // At the loss: the camera in the odometry frame and in the goal camera frame (metric), the plane there.
   std::optional<Eigen::Isometry3d> loss_odom_T_cam_;
   Eigen::Isometry3d loss_desired_T_cam_ = Eigen::Isometry3d::Identity();
