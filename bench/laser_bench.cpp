@@ -1,7 +1,8 @@
 // The laser pipeline of THESIS §4 (steps 1–3, 5–7) on a room with three obstacles, as the targets
 // state it: ≤ 20 µs per 682-beam URG-04LX scan and ≤ 30 µs per 1081-beam UTM-30LX scan on one core, no heap
 // allocation per scan after warm-up (the `allocs/scan` counter), and the split-and-merge step against
-// cv::approxPolyDP (OpenCV's Douglas–Peucker) on the same clusters.
+// cv::approxPolyDP (OpenCV's Douglas–Peucker) on the same clusters; and the sense stage with the local obstacle
+// memory against the obstacle model alone (target: at most twice its time, a ratio ≥ 0.5).
 // Run: build/<preset>/bench/vsnav_laser_bench; the ratios follow the table.
 
 #include <benchmark/benchmark.h>
@@ -14,6 +15,7 @@
 #include "ratio_reporter.hpp"
 #include "support/allocation_counter.hpp"
 #include "vsnav/geometry/angle.hpp"
+#include "vsnav/laser/local_obstacle_memory.hpp"
 #include "vsnav/laser/obstacle_model.hpp"
 #include "vsnav/laser/polygonal_chain.hpp"
 
@@ -72,6 +74,66 @@ void BM_ObstaclePipeline_Utm30lx1081Beams(benchmark::State& state) {
   run_pipeline(state, testutil::cast_scan(room_with_three_obstacles(), utm30lx_header()));
 }
 BENCHMARK(BM_ObstaclePipeline_Utm30lx1081Beams)->Unit(benchmark::kMicrosecond);
+
+// The room as the laser sees it from 40 poses of a drive along it and a turn on the spot, in the odometry frame.
+struct Drive {
+  std::vector<laser::LaserScan> scans;
+  std::vector<geometry::Pose2> odom_T_laser;
+};
+
+Drive drive_through_room() {
+  const testutil::Scene room = room_with_three_obstacles();
+  Drive drive;
+  for (int k = 0; k < 40; ++k) {
+    const geometry::Pose2 pose{0.02 * k, 0.01 * k, 0.1 * k};
+    testutil::Scene local;
+    for (const auto& segment : room.segments) {
+      local.segments.push_back({pose.inverse() * segment.a, pose.inverse() * segment.b});
+    }
+    for (const auto& circle : room.circles) {
+      local.circles.push_back({pose.inverse() * circle.centre, circle.radius});
+    }
+    drive.scans.push_back(testutil::cast_scan(local));
+    drive.scans.back().stamp = 0.1 * k;
+    drive.odom_T_laser.push_back(pose);
+  }
+  return drive;
+}
+
+// The navigator's sense stage per scan: the obstacle model, and with `remember` the local obstacle memory fed
+// with the model's points (laser::LocalObstacleMemory; the navigator's ObstacleSensing does the same).
+void run_drive(benchmark::State& state, bool remember) {
+  const Drive drive = drive_through_room();
+  laser::ObstacleModel model;
+  laser::LocalObstacleMemory memory;
+  std::vector<Eigen::Vector2d> odom_points;
+  std::size_t k = 0;
+  double stamp_offset = 0.0;
+  for (auto _ : state) {
+    laser::LaserScan scan = drive.scans[k];
+    scan.stamp += stamp_offset;
+    model.update(scan);
+    if (remember) {
+      const Eigen::Matrix2d odom_R_laser = drive.odom_T_laser[k].rotation();
+      odom_points.clear();
+      for (const Eigen::Vector2d& point : model.clusters().all_points()) {
+        odom_points.push_back(odom_R_laser * point + drive.odom_T_laser[k].translation());
+      }
+      memory.update(scan, drive.odom_T_laser[k], odom_points);
+    }
+    benchmark::DoNotOptimize(memory.points().data());
+    if (++k == drive.scans.size()) {
+      k = 0;
+      stamp_offset += 4.0;
+    }
+  }
+  state.counters["remembered"] = static_cast<double>(memory.points().size());
+}
+
+void BM_SenseScanWithMemory_Urg04lx682Beams(benchmark::State& state) { run_drive(state, true); }
+BENCHMARK(BM_SenseScanWithMemory_Urg04lx682Beams)->Unit(benchmark::kMicrosecond);
+void BM_SenseScanWithMemory_Urg04lx682Beams_Baseline_ModelOnly(benchmark::State& state) { run_drive(state, false); }
+BENCHMARK(BM_SenseScanWithMemory_Urg04lx682Beams_Baseline_ModelOnly)->Unit(benchmark::kMicrosecond);
 
 // The clusters of the 682-beam room, as Eigen points for split_and_merge and as cv::Point2f for OpenCV.
 struct Clusters {

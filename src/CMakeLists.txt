@@ -62,6 +62,7 @@ vsnav_add_module(laser
     laser/obstacle_model.cpp
     laser/obstacle_boundary.cpp
     laser/collision_prediction.cpp
+    laser/local_obstacle_memory.cpp
     laser/scan_file.cpp
   DEPENDS geometry
   PRIVATE_LIBS yaml-cpp)

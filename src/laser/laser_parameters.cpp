@@ -110,4 +110,32 @@ const ParameterTable<CollisionPredictionParams>& collision_prediction_parameters
   return table;
 }
 
+const ParameterTable<LocalObstacleMemoryParams>& local_obstacle_memory_parameters() {
+  static const auto table =
+      ParameterTable<LocalObstacleMemoryParams>()
+          .number(
+              "max_age", [](auto& p) -> auto& { return p.max_age; }, Range::positive(), "s",
+              "a remembered obstacle point older than this is forgotten")
+          .number(
+              "max_distance", [](auto& p) -> auto& { return p.max_distance; }, Range::positive(), "m",
+              "a remembered point farther than this from the laser is forgotten")
+          .number(
+              "cell_size", [](auto& p) -> auto& { return p.cell_size; }, Range::positive(), "m",
+              "one older point is kept per square cell of this side")
+          .number(
+              "see_through_margin", [](auto& p) -> auto& { return p.see_through_margin; }, Range::positive(), "m",
+              "a newer return this far beyond a remembered point shows it is gone")
+          .whole(
+              "max_points", [](auto& p) -> auto& { return p.max_points; }, Range::closed(1, 1000000),
+              "the oldest points beyond this many are forgotten")
+          .rule([](const LocalObstacleMemoryParams& p, std::string_view root) {
+            if (!(p.cell_size * 500.0 >= p.max_distance)) {
+              throw ConfigError(join_key(root, "cell_size"), "must be at least max_distance / 500 = " +
+                                                                 format_number(p.max_distance / 500.0) + " m (got " +
+                                                                 format_number(p.cell_size) + ")");
+            }
+          });
+  return table;
+}
+
 }  // namespace vsnav::laser

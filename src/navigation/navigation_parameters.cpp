@@ -184,6 +184,9 @@ const ParameterTable<NavigatorConfig>& navigator_parameters() {
               "safety.emergency_time", [](auto& c) -> auto& { return c.safety.emergency_time; }, Range::positive(), "s",
               "a contact predicted sooner under the command about to be sent takes away its forward speed")
           .include(
+              "safety.memory", [](auto& c) -> auto& { return c.safety.memory; },
+              laser::local_obstacle_memory_parameters())
+          .include(
               "tracker", [](auto& c) -> auto& { return c.tracker; }, vision::landmark_tracker_parameters())
           .include(
               "memory", [](auto& c) -> auto& { return c.memory; }, target_memory_parameters())

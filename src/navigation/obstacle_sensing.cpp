@@ -25,7 +25,25 @@ std::vector<std::vector<Eigen::Vector2d>> ObstacleView::boundaries_in_robot_fram
 
 ObstacleSensing::ObstacleSensing(const laser::ObstacleModelParams& laser, const geometry::Pose2& robot_T_laser,
                                  const SafetyParams& safety)
-    : obstacles_(laser, robot_T_laser), watchdog_(safety.laser_timeout, safety.frozen_scans) {}
+    : obstacles_(laser, robot_T_laser), memory_(safety.memory), watchdog_(safety.laser_timeout, safety.frozen_scans) {}
+
+void ObstacleSensing::remember(const laser::LaserScan& scan) {
+  // Rotations computed once: Pose2's product with a point takes a sincos.
+  const Eigen::Matrix2d odom_R_scan = odom_T_scan_.rotation();
+  odom_points_.clear();
+  for (const Eigen::Vector2d& point : obstacles_.clusters().all_points()) {
+    odom_points_.push_back(odom_R_scan * point + odom_T_scan_.translation());
+  }
+  memory_.update(scan, odom_T_scan_ * obstacles_.robot_T_laser(), odom_points_);
+  const Eigen::Matrix2d scan_R_odom = odom_R_scan.transpose();
+  remembered_.clear();
+  for (const laser::RememberedPoint& point : memory_.points()) {
+    if (point.stamp < memory_.latest_stamp()) {
+      remembered_.add_point(scan_R_odom * (point.position - odom_T_scan_.translation()));
+    }
+  }
+  remembered_.close_group();
+}
 
 ObstacleView ObstacleSensing::update(const std::optional<laser::LaserScan>& scan, double stamp,
                                      const MotionEstimate& motion) {
@@ -34,9 +52,11 @@ ObstacleView ObstacleSensing::update(const std::optional<laser::LaserScan>& scan
     // The scan may be older than the tick: the robot where it was then.
     odom_T_scan_ = geometry::unicycle_motion(motion.odom_T_robot, motion.linear, motion.angular,
                                              std::min(0.0, scan->stamp - stamp));
+    remember(*scan);
   }
   ObstacleView view;
   view.obstacles = watchdog_.has_scan() ? &obstacles_ : nullptr;
+  view.remembered = watchdog_.has_scan() ? &remembered_ : nullptr;
   view.odom_T_scan = odom_T_scan_;
   view.scan_T_robot = odom_T_scan_.inverse() * motion.odom_T_robot;
   view.laser = watchdog_.health(stamp);

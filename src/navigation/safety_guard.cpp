@@ -25,7 +25,10 @@ Command SafetyGuard::command_to_send(const Command& wanted, double dt, const Obs
   Command command = halt ? wanted : control::limit_command(wanted, last_command_, limits_, dt);
   if (enabled_ && view.obstacles && view.laser.ok && command.linear != 0.0) {
     const laser::ControlFunction hold = [command](const geometry::Pose2&, double) { return command; };
-    if (laser::predict_collision(view.scan_T_robot, hold, footprint_, view.obstacles->clusters(), emergency_)) {
+    const auto contact_with = [&](const laser::PointGroups& points) {
+      return laser::predict_collision(view.scan_T_robot, hold, footprint_, points, emergency_).has_value();
+    };
+    if (contact_with(view.obstacles->clusters()) || (view.remembered && contact_with(*view.remembered))) {
       command.linear = 0.0;
     }
   }

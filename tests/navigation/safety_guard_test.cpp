@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "test_scans.hpp"
 #include "vsnav/navigation/obstacle_sensing.hpp"
@@ -74,6 +75,33 @@ TEST(SafetyGuard, TakesAwayForwardMotionTowardsAWallWithinTheEmergencyTimeAndKee
   }
   // Backing away from it is allowed.
   EXPECT_LT(guard.command_to_send({-0.1, 0.0}, 0.1, wall.view).linear, 0.0);
+}
+
+// The robot at `odom_T_robot`, at rest, at `stamp`.
+MotionEstimate at_rest_at(const Pose2& odom_T_robot, double stamp) {
+  MotionEstimate motion = SensedScan::at_rest(stamp);
+  motion.odom_T_robot = odom_T_robot;
+  return motion;
+}
+
+TEST(SafetyGuard, RefusesBackingUpTowardsAWallSeenOnlyInAnEarlierScan) {
+  const NavigatorConfig config;
+  ObstacleSensing sensing(config.laser, Pose2{0.15, 0.0, 0.0}, config.safety);
+  sensing.update(wall_scan(0.0, 0.15), 0.0, at_rest_at(Pose2{}, 0.0));
+  // Turned round on the spot: the wall is 0.05 m behind the robot's back, in the laser's blind sector, and the
+  // new scan sees nothing at all.
+  const ObstacleView turned =
+      sensing.update(vsnav::navigation::testscans::urg_scan(1.0), 1.0, at_rest_at(Pose2{0.0, 0.0, std::numbers::pi}, 1.0));
+  ASSERT_EQ(turned.obstacles->size(), 0u);
+  SafetyGuard guard(config);
+  for (int tick = 0; tick < 5; ++tick) {
+    EXPECT_EQ(guard.command_to_send({-0.2, 0.3}, 0.1, turned).linear, 0.0) << tick;
+  }
+  EXPECT_GT(guard.command_to_send({0.2, 0.0}, 0.1, turned).linear, 0.0);  // away from it is free
+  // Without the earlier scan, nothing stops the same command.
+  SafetyGuard unaware(config);
+  const SensedScan only_latest(config, vsnav::navigation::testscans::urg_scan(1.0));
+  EXPECT_LT(unaware.command_to_send({-0.2, 0.3}, 0.1, only_latest.view).linear, 0.0);
 }
 
 TEST(SafetyGuard, LetsTheRobotDriveTowardsAWallFurtherThanTheEmergencyTime) {

@@ -2,9 +2,10 @@
 
 // The laser module's parameters, bound once (vsnav/parameter_table.hpp): the obstacle model's THESIS §4
 // thresholds (`laser.*` of the navigator's configuration and of `vsnav laser --set`) and the collision
-// prediction's (the navigator's `safety.prediction.*`).
+// prediction's (the navigator's `safety.prediction.*`) and the local obstacle memory's (`safety.memory.*`).
 
 #include "vsnav/laser/collision_prediction.hpp"
+#include "vsnav/laser/local_obstacle_memory.hpp"
 #include "vsnav/laser/obstacle_model.hpp"
 #include "vsnav/parameter_table.hpp"
 
@@ -18,5 +19,6 @@ const ParameterTable<ConvexChainParams>& convex_chain_parameters();
 /// Every table above under its section (`filter`, `segmentation`, …) and `spline_method`.
 const ParameterTable<ObstacleModelParams>& obstacle_model_parameters();
 const ParameterTable<CollisionPredictionParams>& collision_prediction_parameters();
+const ParameterTable<LocalObstacleMemoryParams>& local_obstacle_memory_parameters();
 
 }  // namespace vsnav::laser

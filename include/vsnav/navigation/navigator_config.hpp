@@ -20,6 +20,7 @@
 #include "vsnav/control/spherical_switching.hpp"
 #include "vsnav/control/unicycle.hpp"
 #include "vsnav/laser/collision_prediction.hpp"
+#include "vsnav/laser/local_obstacle_memory.hpp"
 #include "vsnav/laser/obstacle_model.hpp"
 #include "vsnav/navigation/behavior_machine.hpp"
 #include "vsnav/navigation/motion_estimate.hpp"
@@ -101,6 +102,8 @@ struct SafetyParams {
   /// [s] a contact predicted sooner than this under the command about to be sent takes away its forward
   /// speed (turning in place cannot hit anything with a disk footprint), > 0
   double emergency_time = 0.8;
+  /// Obstacle points of recent scans, for the emergency check where the latest scan cannot see (behind the robot)
+  laser::LocalObstacleMemoryParams memory;
 };
 
 /// How the robot searches when it has never seen its target.

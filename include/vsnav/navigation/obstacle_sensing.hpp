@@ -1,7 +1,8 @@
 #pragma once
 
 // The sense stage's obstacles (THESIS §4): the obstacle model of the latest scan that holds new data, kept in the
-// frame of the robot when that scan was taken, and the laser's health (LaserWatchdog).
+// frame of the robot when that scan was taken; the points of earlier scans that it cannot see (LocalObstacleMemory);
+// and the laser's health (LaserWatchdog).
 
 #include <Eigen/Core>
 #include <optional>
@@ -9,6 +10,7 @@
 
 #include "vsnav/geometry/pose2.hpp"
 #include "vsnav/laser/laser_scan.hpp"
+#include "vsnav/laser/local_obstacle_memory.hpp"
 #include "vsnav/laser/obstacle_model.hpp"
 #include "vsnav/navigation/laser_watchdog.hpp"
 #include "vsnav/navigation/motion_estimate.hpp"
@@ -19,6 +21,9 @@ namespace vsnav::navigation {
 /// What the rest of the tick knows of the obstacles.
 struct ObstacleView {
   const laser::ObstacleModel* obstacles = nullptr;  //!< in the scan's frame; null until a scan has come
+  /// Obstacle points of earlier scans that the model's scan did not see again, in its frame, as one group (the
+  /// robot's blind sector, the shadow of a nearer obstacle); null until a scan has come
+  const laser::PointGroups* remembered = nullptr;
   geometry::Pose2 odom_T_scan;                      //!< the robot when the model's scan was taken
   geometry::Pose2 scan_T_robot;                     //!< the robot now, in that frame
   LaserHealth laser;
@@ -37,7 +42,12 @@ class ObstacleSensing {
   ObstacleView update(const std::optional<laser::LaserScan>& scan, double stamp, const MotionEstimate& motion);
 
  private:
+  void remember(const laser::LaserScan& scan);
+
   laser::ObstacleModel obstacles_;
+  laser::LocalObstacleMemory memory_;
+  std::vector<Eigen::Vector2d> odom_points_;  // reused: the model's points in the odometry frame
+  laser::PointGroups remembered_;             // the memory's older points in the frame of the model's scan
   LaserWatchdog watchdog_;
   geometry::Pose2 odom_T_scan_;
 };

@@ -1,8 +1,8 @@
 #pragma once
 
 // The last stage of a tick: the command the behaviour wants, within the base's limits, and the last line of
-// defence. A contact predicted under the command about to be sent, sooner than safety.emergency_time, takes away
-// its forward motion; turning in place cannot touch anything with a disk footprint, so the behaviours can still
+// defence. A contact predicted under the command about to be sent, sooner than safety.emergency_time, with what the
+// latest scan sees or what earlier scans saw where it cannot (behind the robot), takes away its forward motion; turning in place cannot touch anything with a disk footprint, so the behaviours can still
 // turn the robot out of it. The laser's health is the behaviour machine's (safe-stop); the guard checks only
 // while the laser is fine.
 
