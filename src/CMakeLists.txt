@@ -63,6 +63,7 @@ vsnav_add_module(laser
     laser/obstacle_boundary.cpp
     laser/collision_prediction.cpp
     laser/local_obstacle_memory.cpp
+    laser/seen_space.cpp
     laser/scan_file.cpp
   DEPENDS geometry
   PRIVATE_LIBS yaml-cpp)
@@ -112,6 +113,7 @@ vsnav_add_module(navigation
     navigation/straight_line_rule.cpp
     navigation/avoidance_task.cpp
     navigation/behavior_command.cpp
+    navigation/seen_motion.cpp
     navigation/safety_guard.cpp
     navigation/navigator.cpp
   DEPENDS geometry vision laser control

@@ -53,7 +53,8 @@ void print_summary(const report::MissionMetrics& m, const experiments::MissionOu
               << format("%.3f", *m.path_length_ratio) << ")";
   }
   std::cout << ", min clearance " << format("%.3f", m.min_clearance_m) << " m, "
-            << (m.collided ? "COLLIDED" : "no collision") << "\n";
+            << (m.collided ? "COLLIDED" : "no collision") << ", blind motion " << format("%.3f", m.blind_motion_m)
+            << " m\n";
   std::cout << "  target out of sight " << format("%.1f", m.target_lost_s) << " s, re-acquired " << m.reacquisitions
             << " time(s), stops for recognition " << m.stops_for_recognition << "\n";
   if (motion == navigation::MotionSource::stereo) {

@@ -124,6 +124,8 @@ std::vector<MethodSummary> summarize_batch(std::span<const BatchRecord> records)
       const report::MissionMetrics& m = *record->metrics;
       summary.collisions += m.collided ? 1 : 0;
       summary.stereo_fallbacks += m.stereo_fallbacks;
+      summary.least_clearance_m = std::min(summary.least_clearance_m.value_or(m.min_clearance_m), m.min_clearance_m);
+      summary.blind_motion_m = std::max(summary.blind_motion_m, m.blind_motion_m);
       errors.push_back(m.final_position_error_m);
       lost.push_back(m.target_lost_s);
       if (m.success) {
@@ -168,7 +170,9 @@ std::string batch_summary_json(const BatchSummary& summary) {
                        {"time_to_goal_s", optional_number(m.time_to_goal_s)},
                        {"path_length_ratio", optional_number(m.path_length_ratio)},
                        {"target_lost_s", optional_number(m.target_lost_s)},
-                       {"stereo_fallbacks", m.stereo_fallbacks}});
+                       {"stereo_fallbacks", m.stereo_fallbacks},
+                       {"least_clearance_m", optional_number(m.least_clearance_m)},
+                       {"blind_motion_m", m.blind_motion_m}});
   }
   Json runs = Json::array();
   for (const BatchRecord& record : summary.records) {
@@ -223,20 +227,23 @@ std::string batch_summary_markdown(const BatchSummary& summary) {
     md << ".\n\n";
   }
   md << "| method | runs | success | collisions | crashes | final position error [m] | time to goal [s] | "
-        "path length ratio | target lost [s] | stereo fallbacks |\n";
-  md << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+        "path length ratio | target lost [s] | stereo fallbacks | least clearance [m] | blind motion [m] |\n";
+  md << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
   for (const MethodSummary& m : summary.methods) {
     char rate[32];
     std::snprintf(rate, sizeof(rate), "%.1f %%", 100.0 * m.success_rate);
     md << "| " << m.method << " | " << m.runs << " | " << rate << " | " << m.collisions << " | " << m.crashes << " | "
        << cell(m.final_position_error_m, "%.4f") << " | " << cell(m.time_to_goal_s, "%.1f") << " | "
        << cell(m.path_length_ratio, "%.3f") << " | " << cell(m.target_lost_s, "%.1f") << " | " << m.stereo_fallbacks
+       << " | " << cell(m.least_clearance_m, "%.3f") << " | " << cell(std::optional<double>(m.blind_motion_m), "%.3f")
        << " |\n";
   }
   md << "\nMedians: final position error and time without the target over the runs that did not crash; time to "
         "goal and path length ratio (path length / shortest collision-free path for the robot's radius) over the "
         "successful runs. Stereo fallbacks: ticks on wheel odometry because stereo visual odometry could not "
-        "measure the pair, all runs together (0 without `motion: stereo`).\n";
+        "measure the pair, all runs together (0 without `motion: stereo`). Least clearance: the smallest gap between the "
+        "robot and a surface in any run; blind motion: the most any run drove with its leading edge where the laser "
+        "had not looked.\n";
   if (const auto targets = batch_target_lines(summary); !targets.empty()) {
     md << "\n## Targets\n\n";
     for (const std::string& line : targets) {

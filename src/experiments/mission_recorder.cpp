@@ -97,6 +97,7 @@ report::MissionTick mission_tick(const navigation::TickReport& tick, const sim::
     out.visual_error_px = rms_distance(*corners, reference_px);
   }
   out.clearance = truth.clearance;
+  out.leading_edge_unseen = tick.leading_edge_unseen;
   return out;
 }
 

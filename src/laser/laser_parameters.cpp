@@ -138,4 +138,22 @@ const ParameterTable<LocalObstacleMemoryParams>& local_obstacle_memory_parameter
   return table;
 }
 
+const ParameterTable<SeenSpaceParams>& seen_space_parameters() {
+  static const auto table =
+      ParameterTable<SeenSpaceParams>()
+          .number(
+              "max_age", [](auto& p) -> auto& { return p.max_age; }, Range::positive(), "s",
+              "a view of the laser older than this no longer counts as seen space")
+          .number(
+              "view_spacing", [](auto& p) -> auto& { return p.view_spacing; }, Range::positive(), "m",
+              "a scan is kept as a view once the laser has moved this far from the last kept one")
+          .number(
+              "view_turn", [](auto& p) -> auto& { return p.view_turn; }, Range::positive(), "rad",
+              "… or turned this much")
+          .whole(
+              "max_views", [](auto& p) -> auto& { return p.max_views; }, Range::closed(1, 10000),
+              "the oldest views beyond this many are forgotten");
+  return table;
+}
+
 }  // namespace vsnav::laser

@@ -187,6 +187,9 @@ const ParameterTable<NavigatorConfig>& navigator_parameters() {
               "safety.memory", [](auto& c) -> auto& { return c.safety.memory; },
               laser::local_obstacle_memory_parameters())
           .include(
+              "safety.seen_space", [](auto& c) -> auto& { return c.safety.seen_space; },
+              laser::seen_space_parameters())
+          .include(
               "tracker", [](auto& c) -> auto& { return c.tracker; }, vision::landmark_tracker_parameters())
           .include(
               "memory", [](auto& c) -> auto& { return c.memory; }, target_memory_parameters())

@@ -9,6 +9,7 @@
 #include "vsnav/navigation/behavior_command.hpp"
 #include "vsnav/navigation/goal_task.hpp"
 #include "vsnav/navigation/obstacle_sensing.hpp"
+#include "vsnav/navigation/seen_motion.hpp"
 #include "vsnav/navigation/safety_guard.hpp"
 #include "vsnav/navigation/target_sensing.hpp"
 
@@ -163,6 +164,11 @@ TickReport Navigator::step(const SensorFrame& frame) {
   // Sense: the robot's motion, the obstacles, the target (tracked, or estimated while lost).
   const MotionEstimate motion = s.motion->update(frame);
   const ObstacleView obstacles = s.obstacles.update(frame.scan, frame.stamp, motion);
+  // The base is still executing the last command: where its leading edge is going (the measured speed's sign is
+  // noise at rest).
+  report.leading_edge_unseen =
+      obstacles.seen_space && leading_edge_unseen(s.guard.last_command().linear, config_.robot.radius,
+                                                  motion.odom_T_robot, *obstacles.seen_space);
   const TargetSighting sighting =
       s.target_sensing.update(frame.image, geometry::to_isometry3(motion.odom_T_robot) * target_.robot_T_cam);
   const TargetEstimate& estimate = sighting.estimate;

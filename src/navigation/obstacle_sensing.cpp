@@ -25,7 +25,9 @@ std::vector<std::vector<Eigen::Vector2d>> ObstacleView::boundaries_in_robot_fram
 
 ObstacleSensing::ObstacleSensing(const laser::ObstacleModelParams& laser, const geometry::Pose2& robot_T_laser,
                                  const SafetyParams& safety)
-    : obstacles_(laser, robot_T_laser), memory_(safety.memory), watchdog_(safety.laser_timeout, safety.frozen_scans) {}
+    : obstacles_(laser, robot_T_laser), memory_(safety.memory),
+      seen_space_(safety.seen_space),
+      watchdog_(safety.laser_timeout, safety.frozen_scans) {}
 
 void ObstacleSensing::remember(const laser::LaserScan& scan) {
   // Rotations computed once: Pose2's product with a point takes a sincos.
@@ -34,7 +36,9 @@ void ObstacleSensing::remember(const laser::LaserScan& scan) {
   for (const Eigen::Vector2d& point : obstacles_.clusters().all_points()) {
     odom_points_.push_back(odom_R_scan * point + odom_T_scan_.translation());
   }
-  memory_.update(scan, odom_T_scan_ * obstacles_.robot_T_laser(), odom_points_);
+  const geometry::Pose2 odom_T_laser = odom_T_scan_ * obstacles_.robot_T_laser();
+  memory_.update(scan, odom_T_laser, odom_points_);
+  seen_space_.update(scan, odom_T_laser);
   const Eigen::Matrix2d scan_R_odom = odom_R_scan.transpose();
   remembered_.clear();
   for (const laser::RememberedPoint& point : memory_.points()) {
@@ -57,6 +61,7 @@ ObstacleView ObstacleSensing::update(const std::optional<laser::LaserScan>& scan
   ObstacleView view;
   view.obstacles = watchdog_.has_scan() ? &obstacles_ : nullptr;
   view.remembered = watchdog_.has_scan() ? &remembered_ : nullptr;
+  view.seen_space = watchdog_.has_scan() ? &seen_space_ : nullptr;
   view.odom_T_scan = odom_T_scan_;
   view.scan_T_robot = odom_T_scan_.inverse() * motion.odom_T_robot;
   view.laser = watchdog_.health(stamp);

@@ -1,6 +1,7 @@
 #include "vsnav/navigation/safety_guard.hpp"
 
 #include "vsnav/control/unicycle.hpp"
+#include "vsnav/navigation/seen_motion.hpp"
 
 namespace vsnav::navigation {
 
@@ -17,6 +18,7 @@ laser::CollisionPredictionParams emergency_prediction(const SafetyParams& safety
 SafetyGuard::SafetyGuard(const NavigatorConfig& config)
     : enabled_(config.avoidance.enabled),
       limits_(config.robot.limits),
+      radius_(config.robot.radius),
       footprint_(laser::Footprint::disk(config.robot.radius)),
       emergency_(emergency_prediction(config.safety)) {}
 
@@ -28,7 +30,11 @@ Command SafetyGuard::command_to_send(const Command& wanted, double dt, const Obs
     const auto contact_with = [&](const laser::PointGroups& points) {
       return laser::predict_collision(view.scan_T_robot, hold, footprint_, points, emergency_).has_value();
     };
-    if (contact_with(view.obstacles->clusters()) || (view.remembered && contact_with(*view.remembered))) {
+    const bool into_unseen =
+        view.seen_space && sweeps_unseen_space(command, radius_, view.odom_T_scan * view.scan_T_robot,
+                                               *view.seen_space, emergency_.horizon);
+    if (contact_with(view.obstacles->clusters()) || (view.remembered && contact_with(*view.remembered)) ||
+        into_unseen) {
       command.linear = 0.0;
     }
   }

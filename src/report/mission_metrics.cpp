@@ -76,7 +76,11 @@ MissionMetrics compute_mission_metrics(std::span<const MissionTick> ticks, const
     }
     if (i > 0) {
       const MissionTick& previous = ticks[i - 1];
-      metrics.path_length_m += (tick.world_T_robot.translation() - previous.world_T_robot.translation()).norm();
+      const double step = (tick.world_T_robot.translation() - previous.world_T_robot.translation()).norm();
+      metrics.path_length_m += step;
+      if (previous.leading_edge_unseen) {
+        metrics.blind_motion_m += step;
+      }
       // A state holds from its tick to the next one.
       if (seen && out_of_sight(previous.target)) {
         metrics.target_lost_s += tick.t - previous.t;
@@ -120,6 +124,7 @@ std::string mission_metrics_json(const MissionMetrics& m) {
       {"shortest_path_m", optional_number(m.shortest_path_m)},
       {"path_length_ratio", optional_number(m.path_length_ratio)},
       {"stereo_fallbacks", m.stereo_fallbacks},
+      {"blind_motion_m", m.blind_motion_m},
       {"interrupted", m.interrupted},
   };
   return json.dump(2) + "\n";
@@ -158,6 +163,7 @@ MissionMetrics parse_mission_metrics(const std::string& json_text) {
   m.shortest_path_m = optional_double(json, "shortest_path_m");
   m.path_length_ratio = optional_double(json, "path_length_ratio");
   m.stereo_fallbacks = optional_key<int>(json, "stereo_fallbacks", 0);
+  m.blind_motion_m = optional_key<double>(json, "blind_motion_m", 0.0);
   m.interrupted = optional_key<bool>(json, "interrupted", false);
   return m;
 }

@@ -38,6 +38,8 @@ std::string mission_report_html(const MissionMetrics& m, const MissionReportFile
               "times the robot stopped to recognise the target");
   html += row("stereo_fallbacks", std::to_string(m.stereo_fallbacks),
               "stereo pairs the visual odometry could not measure (wheel odometry instead)");
+  html += row("blind_motion_m", number(m.blind_motion_m),
+              "distance driven with the robot's leading edge where the laser had not looked [m]");
   html += row("real_time_factor", number(m.real_time_factor, "%.1f"), "simulated time / wall-clock time");
   html += "</table>\n<h2>Behaviours</h2>\n<table>\n<tr><th>t [s]</th><td>behaviour</td></tr>\n";
   for (const BehaviorChange& change : m.behaviors) {

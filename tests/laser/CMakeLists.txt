@@ -12,6 +12,7 @@ vsnav_add_test_executable(vsnav_laser_tests
     obstacle_boundary_test.cpp
     collision_prediction_test.cpp
     local_obstacle_memory_test.cpp
+    seen_space_test.cpp
     scan_file_test.cpp
     laser_parameters_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp

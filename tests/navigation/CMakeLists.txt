@@ -13,4 +13,5 @@ vsnav_add_test_executable(vsnav_navigation_tests
     avoidance_task_test.cpp
     behavior_command_test.cpp
     safety_guard_test.cpp
+    seen_motion_test.cpp
   LIBS vsnav::navigation vsnav::sim)

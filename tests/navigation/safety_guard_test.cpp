@@ -73,8 +73,6 @@ TEST(SafetyGuard, TakesAwayForwardMotionTowardsAWallWithinTheEmergencyTimeAndKee
     EXPECT_EQ(command.linear, 0.0) << tick;
     EXPECT_GT(command.angular, 0.0) << tick;
   }
-  // Backing away from it is allowed.
-  EXPECT_LT(guard.command_to_send({-0.1, 0.0}, 0.1, wall.view).linear, 0.0);
 }
 
 // The robot at `odom_T_robot`, at rest, at `stamp`.
@@ -82,6 +80,25 @@ MotionEstimate at_rest_at(const Pose2& odom_T_robot, double stamp) {
   MotionEstimate motion = SensedScan::at_rest(stamp);
   motion.odom_T_robot = odom_T_robot;
   return motion;
+}
+
+TEST(SafetyGuard, LetsTheRobotBackAwayFromAWallIntoSpaceItHasSeen) {
+  const NavigatorConfig config;
+  ObstacleSensing sensing(config.laser, Pose2{0.15, 0.0, 0.0}, config.safety);
+  const Pose2 facing_back{0.0, 0.0, std::numbers::pi};
+  sensing.update(vsnav::navigation::testscans::urg_scan(0.0), 0.0, at_rest_at(facing_back, 0.0));  // free behind
+  const ObstacleView wall = sensing.update(wall_scan(1.0, 0.15), 1.0, at_rest_at(Pose2{}, 1.0));
+  SafetyGuard guard(config);
+  EXPECT_EQ(guard.command_to_send({0.1, 0.0}, 0.1, wall).linear, 0.0);  // into the wall
+  EXPECT_LT(guard.command_to_send({-0.1, 0.0}, 0.1, wall).linear, 0.0);  // away from it
+}
+
+TEST(SafetyGuard, RefusesBackingUpWhereTheLaserHasNeverLooked) {
+  const NavigatorConfig config;
+  SafetyGuard guard(config);
+  const SensedScan open_space(config, vsnav::navigation::testscans::urg_scan(0.0));  // nothing within 5 m ahead
+  EXPECT_EQ(guard.command_to_send({-0.1, 0.2}, 0.1, open_space.view).linear, 0.0);
+  EXPECT_GT(guard.command_to_send({0.1, 0.2}, 0.1, open_space.view).linear, 0.0);
 }
 
 TEST(SafetyGuard, RefusesBackingUpTowardsAWallSeenOnlyInAnEarlierScan) {
@@ -98,10 +115,13 @@ TEST(SafetyGuard, RefusesBackingUpTowardsAWallSeenOnlyInAnEarlierScan) {
     EXPECT_EQ(guard.command_to_send({-0.2, 0.3}, 0.1, turned).linear, 0.0) << tick;
   }
   EXPECT_GT(guard.command_to_send({0.2, 0.0}, 0.1, turned).linear, 0.0);  // away from it is free
-  // Without the earlier scan, nothing stops the same command.
-  SafetyGuard unaware(config);
-  const SensedScan only_latest(config, vsnav::navigation::testscans::urg_scan(1.0));
-  EXPECT_LT(unaware.command_to_send({-0.2, 0.3}, 0.1, only_latest.view).linear, 0.0);
+  // The same turn with no wall: the space behind was seen free, and the same command goes.
+  ObstacleSensing open_sensing(config.laser, Pose2{0.15, 0.0, 0.0}, config.safety);
+  open_sensing.update(vsnav::navigation::testscans::urg_scan(0.0), 0.0, at_rest_at(Pose2{}, 0.0));
+  const ObstacleView turned_in_the_open = open_sensing.update(vsnav::navigation::testscans::urg_scan(1.0), 1.0,
+                                                              at_rest_at(Pose2{0.0, 0.0, std::numbers::pi}, 1.0));
+  SafetyGuard free_behind(config);
+  EXPECT_LT(free_behind.command_to_send({-0.2, 0.3}, 0.1, turned_in_the_open).linear, 0.0);
 }
 
 TEST(SafetyGuard, LetsTheRobotDriveTowardsAWallFurtherThanTheEmergencyTime) {

@@ -97,6 +97,7 @@ TEST(MissionMetrics, ReadBackWhatWasWritten) {
   m.shortest_path_m = 1.25;
   m.path_length_ratio = 1.12;
   m.real_time_factor = 23.5;
+  m.blind_motion_m = 0.125;
   const auto file = std::filesystem::temp_directory_path() / "vsnav_mission_metrics_test.json";
   write_mission_metrics(m, file);
   const MissionMetrics back = read_mission_metrics(file);
@@ -114,6 +115,22 @@ TEST(MissionMetrics, CountTheStereoFallbacksTheMissionLoopReports) {
   EXPECT_EQ(json["stereo_fallbacks"], 7);
   json.erase("stereo_fallbacks");  // a metrics.json written before stereo odometry existed
   EXPECT_EQ(parse_mission_metrics(json.dump()).stereo_fallbacks, 0);
+}
+
+TEST(MissionMetrics, AddUpTheDistanceDrivenWithTheLeadingEdgeUnseen) {
+  std::vector<MissionTick> ticks(4);
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    ticks[i].t = 0.1 * static_cast<double>(i);
+    ticks[i].world_T_robot = {-0.02 * static_cast<double>(i), 0.0, 0.0};  // backing up 2 cm per tick
+  }
+  ticks[1].leading_edge_unseen = true;  // the step from tick 1 to tick 2 went where the laser had not looked
+  ticks[3].leading_edge_unseen = true;  // the last tick: no step after it
+  const MissionMetrics m = compute_mission_metrics(ticks, {}, {});
+  EXPECT_NEAR(m.blind_motion_m, 0.02, 1e-12);
+  auto json = nlohmann::json::parse(mission_metrics_json(m));
+  EXPECT_NEAR(json["blind_motion_m"].get<double>(), 0.02, 1e-12);
+  json.erase("blind_motion_m");  // a metrics.json written before the seen space existed
+  EXPECT_EQ(parse_mission_metrics(json.dump()).blind_motion_m, 0.0);
 }
 
 TEST(MissionMetrics, ReadingNamesAMissingKey) {

@@ -39,6 +39,8 @@ struct MethodSummary {
   /// [1] ticks, over the runs that did not crash, that fell back on wheel odometry because stereo visual
   /// odometry could not measure the pair (`stereo_fallbacks` of metrics.json; 0 with `motion: odometry`)
   int stereo_fallbacks = 0;
+  std::optional<double> least_clearance_m;  //!< [m] the smallest min_clearance_m of the runs that did not crash
+  double blind_motion_m = 0.0;              //!< [m] the largest blind_motion_m of a run
 };
 
 /// The median of `values` (the mean of the middle two for an even count); nothing when empty.

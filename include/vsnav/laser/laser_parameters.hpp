@@ -2,11 +2,12 @@
 
 // The laser module's parameters, bound once (vsnav/parameter_table.hpp): the obstacle model's THESIS §4
 // thresholds (`laser.*` of the navigator's configuration and of `vsnav laser --set`) and the collision
-// prediction's (the navigator's `safety.prediction.*`) and the local obstacle memory's (`safety.memory.*`).
+// prediction's (the navigator's `safety.prediction.*`) the local obstacle memory's (`safety.memory.*`) and the seen space's (`safety.seen_space.*`).
 
 #include "vsnav/laser/collision_prediction.hpp"
 #include "vsnav/laser/local_obstacle_memory.hpp"
 #include "vsnav/laser/obstacle_model.hpp"
+#include "vsnav/laser/seen_space.hpp"
 #include "vsnav/parameter_table.hpp"
 
 namespace vsnav::laser {
@@ -20,5 +21,6 @@ const ParameterTable<ConvexChainParams>& convex_chain_parameters();
 const ParameterTable<ObstacleModelParams>& obstacle_model_parameters();
 const ParameterTable<CollisionPredictionParams>& collision_prediction_parameters();
 const ParameterTable<LocalObstacleMemoryParams>& local_obstacle_memory_parameters();
+const ParameterTable<SeenSpaceParams>& seen_space_parameters();
 
 }  // namespace vsnav::laser

@@ -21,6 +21,7 @@
 #include "vsnav/control/unicycle.hpp"
 #include "vsnav/laser/collision_prediction.hpp"
 #include "vsnav/laser/local_obstacle_memory.hpp"
+#include "vsnav/laser/seen_space.hpp"
 #include "vsnav/laser/obstacle_model.hpp"
 #include "vsnav/navigation/behavior_machine.hpp"
 #include "vsnav/navigation/motion_estimate.hpp"
@@ -104,6 +105,9 @@ struct SafetyParams {
   double emergency_time = 0.8;
   /// Obstacle points of recent scans, for the emergency check where the latest scan cannot see (behind the robot)
   laser::LocalObstacleMemoryParams memory;
+  /// Where the laser has looked recently: a command that would move the robot's leading edge elsewhere within
+  /// emergency_time loses its linear speed (backing up into the blind sector)
+  laser::SeenSpaceParams seen_space;
 };
 
 /// How the robot searches when it has never seen its target.

@@ -2,7 +2,7 @@
 
 // The sense stage's obstacles (THESIS §4): the obstacle model of the latest scan that holds new data, kept in the
 // frame of the robot when that scan was taken; the points of earlier scans that it cannot see (LocalObstacleMemory);
-// and the laser's health (LaserWatchdog).
+// where the laser has looked (SeenSpace); and the laser's health (LaserWatchdog).
 
 #include <Eigen/Core>
 #include <optional>
@@ -11,6 +11,7 @@
 #include "vsnav/geometry/pose2.hpp"
 #include "vsnav/laser/laser_scan.hpp"
 #include "vsnav/laser/local_obstacle_memory.hpp"
+#include "vsnav/laser/seen_space.hpp"
 #include "vsnav/laser/obstacle_model.hpp"
 #include "vsnav/navigation/laser_watchdog.hpp"
 #include "vsnav/navigation/motion_estimate.hpp"
@@ -24,6 +25,7 @@ struct ObstacleView {
   /// Obstacle points of earlier scans that the model's scan did not see again, in its frame, as one group (the
   /// robot's blind sector, the shadow of a nearer obstacle); null until a scan has come
   const laser::PointGroups* remembered = nullptr;
+  const laser::SeenSpace* seen_space = nullptr;  //!< where the laser has looked; null until a scan has come
   geometry::Pose2 odom_T_scan;                      //!< the robot when the model's scan was taken
   geometry::Pose2 scan_T_robot;                     //!< the robot now, in that frame
   LaserHealth laser;
@@ -46,6 +48,7 @@ class ObstacleSensing {
 
   laser::ObstacleModel obstacles_;
   laser::LocalObstacleMemory memory_;
+  laser::SeenSpace seen_space_;
   std::vector<Eigen::Vector2d> odom_points_;  // reused: the model's points in the odometry frame
   laser::PointGroups remembered_;             // the memory's older points in the frame of the model's scan
   LaserWatchdog watchdog_;

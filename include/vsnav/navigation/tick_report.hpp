@@ -82,6 +82,9 @@ struct TickReport {
   /// The last safety.frozen_scans scans had the same ranges bit for bit while the robot moved: a hung driver
   /// republishing its last scan with new stamps (laser_stale too).
   bool laser_frozen = false;
+  /// The robot's leading edge, in the direction of the command it is executing, is where the laser has not looked
+  /// (SeenSpace): metrics.json's `blind_motion_m` adds up the distance driven so.
+  bool leading_edge_unseen = false;
 
   geometry::Pose2 odom_T_robot;  //!< the motion estimate used (odometry frame)
   /// Stereo visual odometry could not measure this tick's pair (no estimate, or an implausible one): the

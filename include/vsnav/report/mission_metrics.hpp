@@ -43,6 +43,8 @@ struct MissionMetrics {
   std::optional<double> shortest_path_m;    //!< [m] shortest collision-free path from start to goal
   std::optional<double> path_length_ratio;  //!< [1] path_length_m / shortest_path_m
   int stereo_fallbacks = 0;             //!< [1] stereo pairs the visual odometry could not measure (wheels instead)
+  /// [m] true distance driven while the navigator found its leading edge where the laser had not looked
+  double blind_motion_m = 0.0;
   /// The run did not end by itself (a signal, an error in a later step, or it is still running): the metrics
   /// cover its ticks so far and failure_reason says what stopped it.
   bool interrupted = false;

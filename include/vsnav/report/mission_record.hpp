@@ -42,6 +42,9 @@ struct MissionTick {
                                                                       //!< corners to the reference's; NaN: none
   TargetState target = TargetState::unseen;      //!< what is known of the target
   double clearance = 0.0;                        //!< [m] true gap from the robot's footprint to the nearest surface
+  /// The navigator found its leading edge, in the direction it moves, where the laser had not looked
+  /// (TickReport::leading_edge_unseen; not in trajectory.csv)
+  bool leading_edge_unseen = false;
 };
 
 /// What the map shows of the navigator's mind at a key instant (a change of behaviour), put in the world frame
