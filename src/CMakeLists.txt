@@ -111,9 +111,11 @@ vsnav_add_module(navigation
     navigation/target_sensing.cpp
     navigation/goal_task.cpp
     navigation/straight_line_rule.cpp
+    navigation/narrow_passage.cpp
     navigation/avoidance_task.cpp
     navigation/behavior_command.cpp
     navigation/seen_motion.cpp
+    navigation/clearance_margin.cpp
     navigation/safety_guard.cpp
     navigation/navigator.cpp
   DEPENDS geometry vision laser control

@@ -59,6 +59,10 @@ void require_finite_pose(const geometry::Pose2& pose, const char* what) {
 
 }  // namespace
 
+double least_clearance(const geometry::Pose2& frame_T_robot, const Footprint& footprint, const PointGroups& obstacles) {
+  return nearest_point(frame_T_robot, footprint, obstacles).clearance;
+}
+
 Footprint Footprint::disk(double radius) {
   require_positive(radius, "laser.collision.footprint", "radius", "m");
   return Footprint(radius, {}, radius);

@@ -6,6 +6,7 @@
 #include "vsnav/control/obstacle_envelope.hpp"
 #include "vsnav/control/path_following.hpp"
 #include "vsnav/control/potential_field.hpp"
+#include "vsnav/navigation/narrow_passage.hpp"
 
 namespace vsnav::navigation {
 
@@ -98,6 +99,21 @@ Command AvoidanceTask::avoidance_command(const ObstacleView& view, std::size_t o
   return control::potential_field_command(near, params_.envelopes, params_.potential_field);
 }
 
+// The errors on ξ₀, or on the middle of the passage when the obstacle stands closer than 2 d₀ to something else.
+laser::ObstacleBoundaryErrors AvoidanceTask::boundary_errors(const ObstacleView& view, std::size_t obstacle,
+                                                             control::Circumnavigation direction) const {
+  const geometry::CubicBSpline& boundary = view.obstacles->boundary(obstacle);
+  const laser::ObstacleBoundaryErrors errors =
+      laser::obstacle_boundary_errors(boundary, view.scan_T_robot, direction, envelopes_);
+  const std::optional<double> half_width =
+      passage_half_width(view.scan_T_robot.translation(), errors.closest_point, view.obstacles->clusters(), obstacle,
+                         view.remembered, envelopes_.inner);
+  if (!half_width) {
+    return errors;
+  }
+  return laser::obstacle_boundary_errors(boundary, view.scan_T_robot, direction, {*half_width, envelopes_.outer});
+}
+
 void AvoidanceTask::start(const AvoidanceInputs& inputs) {
   blender_.emplace(params_.envelopes, params_.switching, params_.release_step);
   reversed_direction_.reset();
@@ -134,8 +150,7 @@ AvoidanceOutput AvoidanceTask::update(const ObstacleView& view, const AvoidanceI
   if (obstacle) {
     const geometry::CubicBSpline& boundary = view.obstacles->boundary(*obstacle);
     const control::Circumnavigation direction = way_round(boundary, view.scan_T_robot, inputs.goal_T_robot);
-    const laser::ObstacleBoundaryErrors errors =
-        laser::obstacle_boundary_errors(boundary, view.scan_T_robot, direction, envelopes_);
+    const laser::ObstacleBoundaryErrors errors = boundary_errors(view, *obstacle, direction);
     output.command = avoidance_command(view, *obstacle, errors, direction);
     if (!blender_) {
       start(inputs);

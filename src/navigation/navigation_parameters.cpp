@@ -183,6 +183,13 @@ const ParameterTable<NavigatorConfig>& navigator_parameters() {
           .number(
               "safety.emergency_time", [](auto& c) -> auto& { return c.safety.emergency_time; }, Range::positive(), "s",
               "a contact predicted sooner under the command about to be sent takes away its forward speed")
+          .number(
+              "safety.min_clearance", [](auto& c) -> auto& { return c.safety.margin.min_clearance; },
+              Range::closed(0.0, 1.0), "m", "the gap kept between the robot's body and every obstacle point")
+          .number(
+              "safety.slowdown_time", [](auto& c) -> auto& { return c.safety.margin.slowdown_time; },
+              Range::positive(), "s",
+              "the linear speed falls in proportion from this long before the margin is reached to 0 at it")
           .include(
               "safety.memory", [](auto& c) -> auto& { return c.safety.memory; },
               laser::local_obstacle_memory_parameters())
@@ -201,6 +208,12 @@ const ParameterTable<NavigatorConfig>& navigator_parameters() {
           .include(
               "stereo", [](auto& c) -> auto& { return c.stereo; }, stereo_motion_parameters())
           .rule([](const NavigatorConfig& c, std::string_view root) {
+            if (c.safety.seen_space.max_age > c.safety.memory.max_age) {
+              throw ConfigError(join_key(root, "safety.seen_space.max_age"),
+                                "must not exceed safety.memory.max_age = " + format_number(c.safety.memory.max_age) +
+                                    " s: space looked at whose obstacles are forgotten would count as free (got " +
+                                    format_number(c.safety.seen_space.max_age) + ")");
+            }
             if (c.robot.radius >= c.avoidance.envelopes.d0) {
               throw ConfigError(join_key(root, "avoidance.d0"),
                                 "must exceed the robot's radius " + format_number(c.robot.radius) + " m (got " +

@@ -1,6 +1,7 @@
 #include "vsnav/navigation/safety_guard.hpp"
 
 #include "vsnav/control/unicycle.hpp"
+#include "vsnav/navigation/clearance_margin.hpp"
 #include "vsnav/navigation/seen_motion.hpp"
 
 namespace vsnav::navigation {
@@ -20,7 +21,8 @@ SafetyGuard::SafetyGuard(const NavigatorConfig& config)
       limits_(config.robot.limits),
       radius_(config.robot.radius),
       footprint_(laser::Footprint::disk(config.robot.radius)),
-      emergency_(emergency_prediction(config.safety)) {}
+      emergency_(emergency_prediction(config.safety)),
+      margin_(config.safety.margin) {}
 
 Command SafetyGuard::command_to_send(const Command& wanted, double dt, const ObstacleView& view) {
   const bool halt = wanted.linear == 0.0 && wanted.angular == 0.0;
@@ -36,6 +38,11 @@ Command SafetyGuard::command_to_send(const Command& wanted, double dt, const Obs
     if (contact_with(view.obstacles->clusters()) || (view.remembered && contact_with(*view.remembered)) ||
         into_unseen) {
       command.linear = 0.0;
+    }
+    command = keep_clearance_margin(command, view.scan_T_robot, radius_, view.obstacles->clusters(), margin_,
+                                    emergency_);
+    if (view.remembered) {
+      command = keep_clearance_margin(command, view.scan_T_robot, radius_, *view.remembered, margin_, emergency_);
     }
   }
   last_command_ = command;

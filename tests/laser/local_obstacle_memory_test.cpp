@@ -103,11 +103,11 @@ TEST(LocalObstacleMemory, KeepsWhatANewerScanCannotSeeBecauseSomethingIsInFront)
 }
 
 TEST(LocalObstacleMemory, ForgetsPointsOlderThanTheMaximumAge) {
-  LocalObstacleMemory memory;  // max_age 10 s
+  LocalObstacleMemory memory;  // max_age 30 s
   observe(memory, wall_ahead(), Pose2{}, 0.0);
-  observe(memory, wall_ahead(), kTurnedRound, 9.9);
+  observe(memory, wall_ahead(), kTurnedRound, 29.9);
   EXPECT_GT(points_near(memory, {1.0, 0.0}, 1.0), 0u);
-  observe(memory, wall_ahead(), kTurnedRound, 10.1);
+  observe(memory, wall_ahead(), kTurnedRound, 30.1);
   EXPECT_EQ(points_near(memory, {1.0, 0.0}, 1.0), 0u);
 }
 

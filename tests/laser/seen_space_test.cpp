@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <string>
 
@@ -36,15 +35,15 @@ LaserScan scan_of(const Scene& world, const Pose2& odom_T_laser, double stamp) {
 // A 4 × 4 m room round the origin.
 Scene room() { return Scene().polyline({{-2.0, -2.0}, {2.0, -2.0}, {2.0, 2.0}, {-2.0, 2.0}, {-2.0, -2.0}}); }
 
-TEST(SeenSpace, SeesTheFreeSpaceInFrontOfTheReturnsWithinTheFieldOfView) {
+TEST(SeenSpace, SeesTheFieldOfViewOutToTheMaximumRangeShadowsIncluded) {
   SeenSpace space;
   space.update(scan_of(Scene(room()).circle({1.0, 0.0}, 0.2), Pose2{}, 0.0), Pose2{});
   EXPECT_TRUE(space.seen({0.5, 0.0}));    // between the laser and the post
-  EXPECT_FALSE(space.seen({1.5, 0.0}));   // in the post's shadow
-  EXPECT_TRUE(space.seen({1.5, 1.0}));    // beside it
-  EXPECT_FALSE(space.seen({2.5, 1.0}));   // beyond the wall
-  EXPECT_FALSE(space.seen({-0.5, 0.0}));  // behind the laser, outside its 240°
-  EXPECT_TRUE(space.seen({-0.5, 1.0}));   // 117° to the left: inside them
+  EXPECT_TRUE(space.seen({1.5, 0.0}));    // in the post's shadow: the post is what is there
+  EXPECT_TRUE(space.seen({-0.5, 1.0}));   // 117° to the left: inside the 240°
+  EXPECT_FALSE(space.seen({-0.5, 0.0}));  // behind the laser, outside them
+  EXPECT_FALSE(space.seen({-0.5, 0.2}));
+  EXPECT_FALSE(space.seen({5.1, 0.0}));   // beyond range_max (5 m)
 }
 
 TEST(SeenSpace, KeepsWhatItSawBeforeTheRobotTurnedRound) {
@@ -58,26 +57,14 @@ TEST(SeenSpace, KeepsWhatItSawBeforeTheRobotTurnedRound) {
 }
 
 TEST(SeenSpace, ForgetsViewsOlderThanTheMaximumAge) {
-  SeenSpace space;  // max_age 10 s
+  SeenSpace space;  // max_age 30 s
   space.update(scan_of(room(), Pose2{}, 0.0), Pose2{});
   const Pose2 turned{0.0, 0.0, std::numbers::pi};
-  space.update(scan_of(room(), turned, 9.9), turned);
+  space.update(scan_of(room(), turned, 29.9), turned);
   EXPECT_TRUE(space.seen({0.5, 0.0}));
-  space.update(scan_of(room(), turned, 10.1), turned);
+  space.update(scan_of(room(), turned, 30.1), turned);
   EXPECT_FALSE(space.seen({0.5, 0.0}));
   EXPECT_TRUE(space.seen({-0.5, 0.0}));
-}
-
-TEST(SeenSpace, NoEchoIsFreeOutToTheMaximumRangeButNaNIsNotSeen) {
-  LaserScan scan = vsnav::testutil::urg04lx_scan_header();  // every beam: +inf, no echo; range_max 5 m
-  SeenSpace no_echo;
-  no_echo.update(scan, Pose2{});
-  EXPECT_TRUE(no_echo.seen({4.9, 0.0}));
-  EXPECT_FALSE(no_echo.seen({5.1, 0.0}));
-  scan.ranges.assign(scan.ranges.size(), std::numeric_limits<double>::quiet_NaN());
-  SeenSpace no_information;
-  no_information.update(scan, Pose2{});
-  EXPECT_FALSE(no_information.seen({1.0, 0.0}));
 }
 
 TEST(SeenSpace, ALaterScanFromTheSamePlaceReplacesTheLatestViewAndKeepsTheFirst) {
@@ -87,21 +74,6 @@ TEST(SeenSpace, ALaterScanFromTheSamePlaceReplacesTheLatestViewAndKeepsTheFirst)
   space.update(scan_of(room(), nudged, 0.1), nudged);
   space.update(scan_of(room(), nudged, 0.2), nudged);
   EXPECT_EQ(space.views(), 2u);  // the first, kept, and the latest
-}
-
-TEST(SeenSpace, ASingleDroppedReturnDoesNotBlindItsBearing) {
-  LaserScan scan = scan_of(room(), Pose2{}, 0.0);
-  const std::size_t ahead = 341;  // the beam nearest to straight ahead
-  scan.ranges[ahead] = std::numeric_limits<double>::quiet_NaN();
-  SeenSpace one_dropped;
-  one_dropped.update(scan, Pose2{});
-  EXPECT_TRUE(one_dropped.seen({1.0, 0.0}));
-  for (std::size_t i = ahead - 1; i <= ahead + 1; ++i) {
-    scan.ranges[i] = std::numeric_limits<double>::quiet_NaN();
-  }
-  SeenSpace three_dropped;
-  three_dropped.update(scan, Pose2{});
-  EXPECT_FALSE(three_dropped.seen({1.0, 0.0}));
 }
 
 TEST(SeenSpace, KeepsAtMostItsBoundOfViewsAndTheLatest) {

@@ -14,4 +14,6 @@ vsnav_add_test_executable(vsnav_navigation_tests
     behavior_command_test.cpp
     safety_guard_test.cpp
     seen_motion_test.cpp
+    clearance_margin_test.cpp
+    narrow_passage_test.cpp
   LIBS vsnav::navigation vsnav::sim)

@@ -88,6 +88,12 @@ TEST(NavigatorConfig, UnknownKeysNameTheirPathAndTheKnownOnes) {
                       "navigator.laser.segmentation.gap", "laser.segmentation.break_distance");
 }
 
+TEST(NavigatorConfig, SpaceLookedAtIsNotRememberedLongerThanItsObstacles) {
+  expect_config_error([] { parse_navigator_config("safety: {seen_space: {max_age: 40}, memory: {max_age: 30}}"); },
+                      "navigator.safety.seen_space.max_age", "safety.memory.max_age");
+  EXPECT_NO_THROW(parse_navigator_config("safety: {seen_space: {max_age: 30}, memory: {max_age: 30}}"));
+}
+
 // Found by the navigator_config fuzzer: a NUL in a key ended the C string what() returns, so the message was
 // cut short and re-keying it under `navigator.` read past its end.
 TEST(NavigatorConfig, KeysWithControlBytesAreUnknownAndShownEscapedInFull) {

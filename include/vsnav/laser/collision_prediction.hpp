@@ -64,6 +64,10 @@ struct PredictedContact {
   geometry::Pose2 frame_T_robot;                       //!< the robot's pose at contact
 };
 
+/// [m] the least clearance of `footprint` at `frame_T_robot` to the points of `obstacles` (same frame); +inf
+/// without points.
+double least_clearance(const geometry::Pose2& frame_T_robot, const Footprint& footprint, const PointGroups& obstacles);
+
 /// Simulates the robot from `frame_T_robot` under `control` (zero-order hold over each control period,
 /// exact unicycle motion within it) up to the horizon, and returns the first contact of `footprint` with a
 /// point of `obstacles` (cluster points in the same frame), or nothing. The motion is advanced

@@ -20,7 +20,7 @@
 namespace vsnav::laser {
 
 struct LocalObstacleMemoryParams {
-  double max_age = 10.0;  //!< [s] a point older than this is forgotten (odometry drift, things that move), > 0
+  double max_age = 30.0;  //!< [s] a point older than this is forgotten (odometry drift, things that move), > 0
   double max_distance = 3.0;  //!< [m] a point farther than this from the laser is forgotten, > 0
   /// [m] one older point is kept per square cell of this side, > 0, ≥ max_distance / 500 (the cells within
   /// max_distance are a grid of at most 1003² in memory)

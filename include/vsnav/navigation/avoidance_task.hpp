@@ -64,6 +64,8 @@ class AvoidanceTask {
   void start(const AvoidanceInputs& inputs);
   void end();
   void watch_progress(const AvoidanceInputs& inputs);
+  laser::ObstacleBoundaryErrors boundary_errors(const ObstacleView& view, std::size_t obstacle,
+                                                control::Circumnavigation direction) const;
 
   AvoidanceParams params_;
   laser::EnvelopeDistances envelopes_;

@@ -22,6 +22,7 @@
 #include "vsnav/laser/collision_prediction.hpp"
 #include "vsnav/laser/local_obstacle_memory.hpp"
 #include "vsnav/laser/seen_space.hpp"
+#include "vsnav/navigation/clearance_margin.hpp"
 #include "vsnav/laser/obstacle_model.hpp"
 #include "vsnav/navigation/behavior_machine.hpp"
 #include "vsnav/navigation/motion_estimate.hpp"
@@ -108,6 +109,8 @@ struct SafetyParams {
   /// Where the laser has looked recently: a command that would move the robot's leading edge elsewhere within
   /// emergency_time loses its linear speed (backing up into the blind sector)
   laser::SeenSpaceParams seen_space;
+  /// `safety.min_clearance`, `safety.slowdown_time`: the gap kept to every obstacle point, slowing down before it
+  ClearanceMarginParams margin;
 };
 
 /// How the robot searches when it has never seen its target.

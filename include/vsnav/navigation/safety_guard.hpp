@@ -3,9 +3,10 @@
 // The last stage of a tick: the command the behaviour wants, within the base's limits, and the last line of
 // defence. The command about to be sent loses its linear speed when, within safety.emergency_time, it would touch
 // what the latest scan sees or what earlier scans saw where it cannot (behind the robot), or move the robot's leading
-// edge where the laser has not looked (SeenSpace). Turning in place cannot touch anything with a disk footprint, so
-// the behaviours can still turn the robot out of it. The laser's health is the behaviour machine's (safe-stop); the
-// guard checks only while the laser is fine.
+// edge where the laser has not looked (SeenSpace); and its linear speed falls as its path closes on an obstacle, to
+// 0 at safety.min_clearance from it (keep_clearance_margin). Turning in place cannot touch anything with a disk
+// footprint, so the behaviours can still turn the robot out of it. The laser's health is the behaviour machine's
+// (safe-stop); the guard checks only while the laser is fine.
 
 #include "vsnav/laser/collision_prediction.hpp"
 #include "vsnav/navigation/navigator_config.hpp"
@@ -31,6 +32,7 @@ class SafetyGuard {
   double radius_;               // [m] the robot's disk
   laser::Footprint footprint_;  // the robot's body, without the prediction margin
   laser::CollisionPredictionParams emergency_;
+  ClearanceMarginParams margin_;
   Command last_command_;
 };
 

@@ -1,0 +1,29 @@
+#pragma once
+
+// A margin that holds: the robot slows down as its path closes on an obstacle and stops `min_clearance` short of it,
+// as Nav2's collision monitor slows in its slow-down zone and the regulated pure pursuit regulates by proximity.
+// With the robot's disk grown by the margin, a contact predicted t_c seconds ahead under the command (held) scales its
+// linear speed by t_c / slowdown_time, so the speed falls with the distance left and is 0 at the margin. A robot
+// already inside the margin (pushed there, or an obstacle that came to it) may only move so that its clearance does
+// not shrink: away from the obstacle or along it.
+
+#include "vsnav/geometry/pose2.hpp"
+#include "vsnav/laser/collision_prediction.hpp"
+#include "vsnav/laser/point_groups.hpp"
+#include "vsnav/navigation/sensor_frame.hpp"
+
+namespace vsnav::navigation {
+
+struct ClearanceMarginParams {
+  double min_clearance = 0.10;  //!< [m] the gap kept between the robot's body and any obstacle point, ≥ 0
+  double slowdown_time = 1.5;   //!< [s] the linear speed is scaled down from this long before the margin, > 0
+};
+
+/// `command` with its linear speed scaled for the margin to the points of `obstacles` (frame of `frame_T_robot`),
+/// for a disk robot of `radius` [m]; `prediction` gives the control period and the contact tolerance. The angular
+/// speed is kept.
+Command keep_clearance_margin(const Command& command, const geometry::Pose2& frame_T_robot, double radius,
+                              const laser::PointGroups& obstacles, const ClearanceMarginParams& params,
+                              const laser::CollisionPredictionParams& prediction);
+
+}  // namespace vsnav::navigation
