@@ -139,6 +139,7 @@ vsnav_add_module(sim
     sim/faults.cpp
     sim/ground_truth.cpp
     sim/scenario_generator.cpp
+    sim/indoor_scenarios.cpp
     sim/shortest_path.cpp
     sim/simulation.cpp
   DEPENDS geometry

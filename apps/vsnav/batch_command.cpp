@@ -1,4 +1,4 @@
-// vsnav batch (SUITE.yaml | --random N) --out DIR [--jobs J] [--shard I/N] [--method NAME]... [--set KEY=VALUE]...
+// vsnav batch (SUITE.yaml | --random N [--layout L]) --out DIR [--jobs J] [--shard I/N] [--method NAME]... [--set KEY=VALUE]...
 //             [--resume] [--run-outputs] [--quiet]
 // vsnav batch --merge DIR... --out DIR
 // The system benchmark (DESIGN.md): many missions, the methods compared on the same ones, summary.json and
@@ -37,6 +37,7 @@ namespace {
 struct BatchOptions {
   std::string suite;
   std::optional<int> random;
+  std::string layout;
   std::string out;
   int jobs = 1;
   std::string shard;
@@ -91,7 +92,8 @@ void copy_runs(const std::vector<std::string>& shards, const std::filesystem::pa
 }
 
 int run_merge(const BatchOptions& o) {
-  if (!o.suite.empty() || o.random || !o.shard.empty() || !o.methods.empty() || !o.settings.empty()) {
+  if (!o.suite.empty() || o.random || !o.layout.empty() || !o.shard.empty() || !o.methods.empty() ||
+      !o.settings.empty()) {
     throw InputError("--merge takes only the shards' folders and --out DIR (their --set changes are in them)");
   }
   std::vector<std::filesystem::path> dirs(o.merge.begin(), o.merge.end());
@@ -114,7 +116,10 @@ int run_batch_command(const BatchOptions& o) {
   if (o.suite.empty() == !o.random.has_value()) {
     throw InputError("give either a SUITE.yaml file or --random N (run 'vsnav batch --help')");
   }
-  const experiments::Suite suite = o.random ? experiments::random_suite(*o.random)
+  if (!o.layout.empty() && !o.random) {
+    throw InputError("--layout: only with --random N (a suite gives each random entry its own layout)");
+  }
+  const experiments::Suite suite = o.random ? experiments::random_suite(*o.random, o.layout.empty() ? "room" : o.layout)
                                             : experiments::load_suite(o.suite);
   std::vector<std::string> methods = o.methods;
   if (methods.empty()) {
@@ -155,7 +160,8 @@ int run_batch_command(const BatchOptions& o) {
     to_run = runs;
   }
   const std::string label =
-      o.random ? "--random " + std::to_string(*o.random) : std::filesystem::path(o.suite).string();
+      o.random ? "--random " + std::to_string(*o.random) + (o.layout.empty() ? "" : " --layout " + o.layout)
+               : std::filesystem::path(o.suite).string();
   // One thread per mission and none inside it: the results cannot depend on --jobs.
   cv::setNumThreads(1);
   // Each run's result is on disk the moment it ends, and the summary follows: a SIGINT or SIGTERM lets the
@@ -236,6 +242,9 @@ void add_batch_command(CLI::App& app, Dispatch& dispatch) {
                     "Suite file (YAML: scenarios with seeds, methods; docs/experiments.md)");
   batch->add_option("--random", options->random,
                     "Instead of a suite: N random scenarios (generate_scenario with seeds 0 … N−1)");
+  batch->add_option("--layout", options->layout,
+                    "With --random: room (default: obstacles in the way in one room), corridor, doorway or office "
+                    "(docs/sim.md, \"Indoor scenarios\")");
   batch->add_option("--out", options->out, "Output folder (required)");
   batch->add_option("--jobs", options->jobs, "Missions run in parallel (threads)")->capture_default_str();
   batch->add_option("--shard", options->shard,

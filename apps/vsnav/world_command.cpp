@@ -1,4 +1,4 @@
-// vsnav world (SCENARIO.yaml | --random SEED) [--out FILE] [--camera-at POSE | --scan-at POSE]
+// vsnav world (SCENARIO.yaml | --random SEED [--layout L]) [--out FILE] [--camera-at POSE | --scan-at POSE]
 //             [--sensor-noise [--seed N]] [--save-scenario FILE]
 // Checks a scenario by eye: its map, the camera's view or a laser scan from a robot pose.
 
@@ -14,6 +14,7 @@
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/report/world_plot.hpp"
 #include "vsnav/sim/camera_renderer.hpp"
+#include "vsnav/sim/indoor_scenarios.hpp"
 #include "vsnav/sim/laser_simulator.hpp"
 #include "vsnav/sim/scenario.hpp"
 #include "vsnav/sim/scenario_generator.hpp"
@@ -30,6 +31,7 @@ struct WorldOptions {
   std::uint64_t seed = 0;
   bool sensor_noise = false;
   std::optional<std::uint64_t> random;
+  std::string layout;
   std::string save_scenario;
 };
 
@@ -58,8 +60,12 @@ int run_world(const WorldOptions& options) {
   if (options.scenario.empty() == !options.random.has_value()) {
     throw InputError("give either a SCENARIO file or --random SEED (run 'vsnav world --help')");
   }
+  if (!options.layout.empty() && !options.random) {
+    throw InputError("--layout: only with --random SEED");
+  }
   const sim::Scenario scenario =
-      options.random ? sim::generate_scenario(*options.random) : sim::load_scenario(options.scenario);
+      options.random ? sim::generate_random_scenario(*options.random, options.layout.empty() ? "room" : options.layout)
+                     : sim::load_scenario(options.scenario);
   if (!options.save_scenario.empty()) {
     sim::save_scenario(scenario, options.save_scenario);
     std::cout << "wrote " << options.save_scenario << " (scenario " << scenario.name << ")\n";
@@ -109,6 +115,9 @@ void add_world_command(CLI::App& app, Dispatch& dispatch) {
   world->add_option("scenario", options->scenario, "Scenario file (YAML, see docs/sim.md)");
   world->add_option("--random", options->random,
                     "Instead of a file: the random scenario of this seed (generate_scenario, docs/sim.md)");
+  world->add_option("--layout", options->layout,
+                    "With --random: room (default: obstacles in the way in one room), corridor, doorway or office "
+                    "(docs/sim.md, \"Indoor scenarios\")");
   world->add_option("--save-scenario", options->save_scenario,
                     "Also write the scenario as a YAML file (e.g. to keep a --random one)");
   world->add_option("--out", options->out,

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "vsnav/error.hpp"
+#include "vsnav/sim/indoor_scenarios.hpp"
 
 namespace vsnav::experiments {
 
@@ -76,13 +77,18 @@ std::vector<std::uint64_t> read_seeds(const YAML::Node& node, const std::string&
 }  // namespace
 
 std::string BatchRun::scenario_label() const {
-  return random_scenario ? "random:" + std::to_string(*random_scenario) : scenario_file.stem().string();
+  if (!random_scenario) {
+    return scenario_file.stem().string();
+  }
+  return (random_layout == "room" ? std::string("random") : random_layout) + ":" + std::to_string(*random_scenario);
 }
 
 std::string BatchRun::id() const {
   char number[32];
   std::snprintf(number, sizeof(number), "%04zu", index);
-  std::string label = random_scenario ? "random" + std::to_string(*random_scenario) : scenario_file.stem().string();
+  const std::string label =
+      random_scenario ? (random_layout == "room" ? std::string("random") : random_layout) + std::to_string(*random_scenario)
+                      : scenario_file.stem().string();
   return std::string(number) + "_" + label + "_s" + std::to_string(seed) + "_" + method;
 }
 
@@ -110,14 +116,24 @@ Suite load_suite(const std::filesystem::path& file) {
     for (std::size_t i = 0; i < scenarios.size(); ++i) {
       const std::string path = "scenarios[" + std::to_string(i) + "]";
       const YAML::Node entry = scenarios[i];
-      expect_keys(entry, path, {"file", "seeds", "random"});
+      expect_keys(entry, path, {"file", "seeds", "random", "layout"});
       Suite::Entry item;
       if (entry["random"]) {
         if (entry["file"] || entry["seeds"]) {
           throw ConfigError(path, "an entry is either {random: SEEDS} or {file: F, seeds: SEEDS}, not both");
         }
         item.seeds = read_seeds(entry["random"], path + ".random");
+        if (const YAML::Node layout = entry["layout"]) {
+          item.layout = layout.as<std::string>();
+          const std::vector<std::string> known = sim::random_layout_names();
+          if (std::find(known.begin(), known.end(), item.layout) == known.end()) {
+            throw ConfigError(path + ".layout", "must be room, corridor, doorway or office (got '" + item.layout + "')");
+          }
+        }
       } else {
+        if (entry["layout"]) {
+          throw ConfigError(path + ".layout", "only a random entry has a layout");
+        }
         if (!entry["file"]) {
           throw ConfigError(path + ".file", "missing: the scenario file (or use random: {first: 0, count: N})");
         }
@@ -149,12 +165,17 @@ Suite load_suite(const std::filesystem::path& file) {
   }
 }
 
-Suite random_suite(int count) {
+Suite random_suite(int count, const std::string& layout) {
   if (count < 1) {
     throw InputError("--random: the number of random scenarios must be ≥ 1, got " + std::to_string(count));
   }
+  const std::vector<std::string> known = sim::random_layout_names();
+  if (std::find(known.begin(), known.end(), layout) == known.end()) {
+    throw InputError("--layout: must be room, corridor, doorway or office (got '" + layout + "')");
+  }
   Suite suite;
   Suite::Entry entry;
+  entry.layout = layout;
   for (int seed = 0; seed < count; ++seed) {
     entry.seeds.push_back(static_cast<std::uint64_t>(seed));
   }
@@ -183,6 +204,7 @@ std::vector<BatchRun> plan_batch(const Suite& suite, std::span<const std::string
         run.scenario_file = entry.file;
         if (entry.file.empty()) {
           run.random_scenario = seed;
+          run.random_layout = entry.layout;
         }
         run.seed = seed;
         run.method = method;

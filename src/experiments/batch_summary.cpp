@@ -41,6 +41,7 @@ Json record_json(const BatchRecord& record) {
           {"scenario", run.scenario_label()},
           {"scenario_file", run.scenario_file.empty() ? Json(nullptr) : Json(run.scenario_file.string())},
           {"random_scenario", run.random_scenario ? Json(*run.random_scenario) : Json(nullptr)},
+          {"random_layout", run.random_scenario ? Json(run.random_layout) : Json(nullptr)},
           {"seed", run.seed},
           {"method", run.method},
           {"crash", record.crash.empty() ? Json(nullptr) : Json(record.crash)},
@@ -56,6 +57,10 @@ BatchRecord record_from_json(const Json& json) {
   }
   if (!json.at("random_scenario").is_null()) {
     record.run.random_scenario = json.at("random_scenario").get<std::uint64_t>();
+    // Summaries written before the indoor layouts have only the room.
+    if (json.contains("random_layout") && !json.at("random_layout").is_null()) {
+      record.run.random_layout = json.at("random_layout").get<std::string>();
+    }
   }
   record.run.seed = json.at("seed").get<std::uint64_t>();
   record.run.method = json.at("method").get<std::string>();

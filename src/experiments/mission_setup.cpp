@@ -11,6 +11,7 @@
 #include "vsnav/experiments/mission.hpp"
 #include "vsnav/experiments/setting_overrides.hpp"
 #include "vsnav/navigation/navigation_method.hpp"
+#include "vsnav/sim/indoor_scenarios.hpp"
 #include "vsnav/sim/scenario_generator.hpp"
 
 namespace vsnav::experiments {
@@ -116,13 +117,15 @@ MissionSetup batch_run_setup(const BatchRun& run, std::span<const std::string> s
     return load_mission_setup(run.scenario_file, settings, std::nullopt, run.method);
   }
   check_method_name(run.method);
-  sim::Scenario scenario = sim::generate_scenario(*run.random_scenario);
+  sim::Scenario scenario = sim::generate_random_scenario(*run.random_scenario, run.random_layout);
   if (settings.empty()) {
     return mission_setup_for(std::move(scenario), std::nullopt, run.method);
   }
   // The changes apply to the file the scenario saves as (which reads back as this scenario, to the last bit).
   return setup_from_text(sim::scenario_to_yaml(scenario), ".", scenario.name,
-                         "random scenario " + std::to_string(*run.random_scenario), settings, std::nullopt,
+                         (run.random_layout == "room" ? std::string("random") : run.random_layout) + " scenario " +
+                             std::to_string(*run.random_scenario),
+                         settings, std::nullopt,
                          run.method);
 }
 

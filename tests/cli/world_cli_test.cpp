@@ -107,6 +107,20 @@ TEST_F(WorldCommand, SavesARandomScenarioThatLoadsAgain) {
   EXPECT_EQ(run_vsnav("world").exit_code, 2);  // neither a file nor --random
 }
 
+TEST_F(WorldCommand, SavesAnIndoorScenarioOfTheLayoutAsked) {
+  const auto outcome = run_vsnav("world --random 3 --layout doorway --save-scenario '" + path("door.yaml") +
+                                 "' --out '" + path("door.png") + "'");
+  EXPECT_EQ(outcome.exit_code, 0) << outcome.output;
+  EXPECT_NE(outcome.output.find("doorway_3"), std::string::npos) << outcome.output;
+  EXPECT_TRUE(std::filesystem::exists(path("door.png")));
+  const auto again = run_vsnav("world '" + path("door.yaml") + "' --out '" + path("again.png") + "'");
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  const auto unknown = run_vsnav("world --random 3 --layout hallway --out '" + path("x.png") + "'");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.output.find("corridor, doorway, office"), std::string::npos) << unknown.output;
+  EXPECT_EQ(run_vsnav("world '" + path("door.yaml") + "' --layout office").exit_code, 2);  // --layout needs --random
+}
+
 TEST_F(WorldCommand, HelpExplainsTheModes) {
   const auto outcome = run_vsnav("world --help");
   EXPECT_EQ(outcome.exit_code, 0);

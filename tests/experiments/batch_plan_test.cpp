@@ -91,6 +91,26 @@ TEST_F(BatchPlan, NumbersEveryScenarioSeedAndMethodInAFixedOrder) {
   EXPECT_EQ(runs[4].random_scenario, std::optional<std::uint64_t>(7));
 }
 
+TEST_F(BatchPlan, ARandomEntryTakesALayoutThatNamesItsRuns) {
+  const Suite suite = load_suite(write_suite(R"(scenarios:
+  - random: {first: 4, count: 1}
+    layout: doorway
+  - random: {first: 4, count: 1}
+)"));
+  ASSERT_EQ(suite.entries.size(), 2u);
+  EXPECT_EQ(suite.entries[0].layout, "doorway");
+  EXPECT_EQ(suite.entries[1].layout, "room");
+  const std::vector<std::string> methods{"full"};
+  const auto runs = plan_batch(suite, methods);
+  EXPECT_EQ(runs[0].scenario_label(), "doorway:4");
+  EXPECT_EQ(runs[0].id(), "0000_doorway4_s4_full");
+  EXPECT_EQ(runs[1].scenario_label(), "random:4");
+  EXPECT_EQ(config_error_path("scenarios:\n  - random: {count: 1}\n    layout: hallway\n"), "scenarios[0].layout");
+  EXPECT_EQ(config_error_path("scenarios:\n  - file: scenarios/a.yaml\n    layout: office\n"), "scenarios[0].layout");
+  EXPECT_EQ(random_suite(3, "office").entries[0].layout, "office");
+  EXPECT_THROW(random_suite(3, "hallway"), InputError);
+}
+
 TEST_F(BatchPlan, NeedsDistinctMethodsAndAtLeastOne) {
   const Suite suite = random_suite(2);
   EXPECT_THROW(plan_batch(suite, {}), InputError);

@@ -12,6 +12,7 @@ vsnav_add_test_executable(vsnav_sim_tests
     odometry_model_test.cpp
     scenario_test.cpp
     scenario_generator_test.cpp
+    indoor_scenarios_test.cpp
     simulation_test.cpp
     faults_test.cpp
     scenario_files_test.cpp

@@ -10,6 +10,7 @@
 //     - file: ../scenarios/thesis_experiment.yaml   # relative to the suite file
 //       seeds: [0, 1, 2]                            # or {first: 0, count: 10}; default [0]
 //     - random: {first: 0, count: 50}               # generate_scenario(seed); the run's seed is the same
+//       layout: corridor                            # optional: room (default), corridor, doorway, office
 //   methods: [full, straight-line]                  # optional; --method on the command line replaces it
 
 #include <cstddef>
@@ -27,13 +28,14 @@ struct BatchRun {
   std::size_t index = 0;              //!< position in the whole batch (the same in every shard)
   std::size_t mission = 0;            //!< position of its (scenario, seed) pair; the pair's methods share it
   std::filesystem::path scenario_file;  //!< the scenario file; empty for a random scenario
-  std::optional<std::uint64_t> random_scenario;  //!< generate_scenario's seed, for a random scenario
+  std::optional<std::uint64_t> random_scenario;  //!< generate_random_scenario's seed, for a random scenario
+  std::string random_layout = "room";            //!< … and its layout (sim::random_layout_names)
   std::uint64_t seed = 0;             //!< seed of the run's sensor noise
   std::string method;                 //!< navigation method
 
   /// A name for the run's files, unique in its batch: `0007_thesis_experiment_s3_full`.
   std::string id() const;
-  /// The scenario as a person names it: the file's stem or `random:SEED`.
+  /// The scenario as a person names it: the file's stem, `random:SEED` (the room layout) or `LAYOUT:SEED`.
   std::string scenario_label() const;
 };
 
@@ -42,6 +44,7 @@ struct Suite {
   struct Entry {
     std::filesystem::path file;                 //!< empty for random scenarios
     std::vector<std::uint64_t> seeds;           //!< run seeds (for random ones: the scenario seeds)
+    std::string layout = "room";                //!< random ones: sim::generate_random_scenario's layout
   };
   std::vector<Entry> entries;
   std::vector<std::string> methods;             //!< empty: the caller's default
@@ -51,8 +54,9 @@ struct Suite {
 /// value or a scenario file that does not exist; InputError when the file cannot be read.
 Suite load_suite(const std::filesystem::path& file);
 
-/// `--random N`: generate_scenario with the seeds 0 … N − 1 (N ≥ 1, else InputError).
-Suite random_suite(int count);
+/// `--random N [--layout L]`: generate_random_scenario with the seeds 0 … N − 1 (N ≥ 1, a known layout, else
+/// InputError).
+Suite random_suite(int count, const std::string& layout = "room");
 
 /// Every run of the suite with each of `methods` (not empty, no repeats, else InputError): for each entry, for
 /// each seed, for each method, numbered from 0.
