@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "random_draws.hpp"
+#include "scenario_draft_checks.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/sim/camera_renderer.hpp"
@@ -56,6 +57,25 @@ BoxObstacle against_side_wall(double x, double half_width, int side, double leng
   return box;
 }
 
+// `count` boxes against the side walls y = ±`half_width`, their sizes and places drawn in the ranges given (the
+// height too unless `height.lo` = `height.hi`): furniture, shelves.
+struct SizeRange {
+  double lo;
+  double hi;
+};
+
+void add_wall_furniture(Rng& rng, World& world, int count, double half_width, SizeRange length, SizeRange depth,
+                        SizeRange height, SizeRange x) {
+  for (int i = 0; i < count; ++i) {
+    const double box_length = uniform(rng, length.lo, length.hi);
+    const double box_depth = uniform(rng, depth.lo, depth.hi);
+    const double box_height = height.lo == height.hi ? height.lo : uniform(rng, height.lo, height.hi);
+    const int side = uniform_int(rng, 0, 1) == 0 ? -1 : 1;
+    const double box_x = uniform(rng, x.lo, x.hi);
+    world.obstacles.emplace_back(against_side_wall(box_x, half_width, side, box_length, box_depth, box_height));
+  }
+}
+
 std::vector<Eigen::Vector2d> rectangle(double x0, double y0, double x1, double y1) {
   return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}};
 }
@@ -91,14 +111,7 @@ Scenario corridor_draft(Rng& rng, const IndoorOptions& options, std::uint64_t se
     scenario.world.obstacles.emplace_back(post);
   }
   const int furniture = uniform_int(rng, 0, 3);
-  for (int i = 0; i < furniture; ++i) {
-    const double box_length = uniform(rng, 0.6, 1.5);
-    const double depth = uniform(rng, 0.3, 0.5);
-    const double height = uniform(rng, 0.5, 1.2);
-    const int side = uniform_int(rng, 0, 1) == 0 ? -1 : 1;
-    const double x = uniform(rng, first, last);
-    scenario.world.obstacles.emplace_back(against_side_wall(x, half, side, box_length, depth, height));
-  }
+  add_wall_furniture(rng, scenario.world, furniture, half, {0.6, 1.5}, {0.3, 0.5}, {0.5, 1.2}, {first, last});
   scenario.world.posters.push_back(target.poster);
   scenario.mission.goal = target.goal;
   return scenario;
@@ -142,14 +155,7 @@ Scenario doorway_draft(Rng& rng, std::uint64_t seed) {
         CylinderObstacle{{first_depth + behind, door_y + side * aside}, obstacle_radius, 0.8});
   }
   const int furniture = uniform_int(rng, 0, 3);
-  for (int i = 0; i < furniture; ++i) {
-    const double box_length = uniform(rng, 0.6, 1.5);
-    const double depth = uniform(rng, 0.3, 0.6);
-    const double height = uniform(rng, 0.5, 1.2);
-    const int side = uniform_int(rng, 0, 1) == 0 ? -1 : 1;
-    const double x = uniform(rng, 0.6, far_wall - 0.6);
-    scenario.world.obstacles.emplace_back(against_side_wall(x, half, side, box_length, depth, height));
-  }
+  add_wall_furniture(rng, scenario.world, furniture, half, {0.6, 1.5}, {0.3, 0.6}, {0.5, 1.2}, {0.6, far_wall - 0.6});
   scenario.world.posters.push_back(target.poster);
   scenario.mission.goal = target.goal;
   return scenario;
@@ -185,13 +191,7 @@ Scenario office_draft(Rng& rng, std::uint64_t seed) {
     scenario.world.obstacles.emplace_back(desk);
   }
   const int shelves = uniform_int(rng, 1, 4);
-  for (int i = 0; i < shelves; ++i) {
-    const double shelf_length = uniform(rng, 0.8, 2.0);
-    const double shelf_depth = uniform(rng, 0.3, 0.5);
-    const int side = uniform_int(rng, 0, 1) == 0 ? -1 : 1;
-    const double x = uniform(rng, 1.0, depth - 1.0);
-    scenario.world.obstacles.emplace_back(against_side_wall(x, half, side, shelf_length, shelf_depth, 1.8));
-  }
+  add_wall_furniture(rng, scenario.world, shelves, half, {0.8, 2.0}, {0.3, 0.5}, {1.8, 1.8}, {1.0, depth - 1.0});
   const int posts = uniform_int(rng, 0, 2);
   for (int i = 0; i < posts; ++i) {
     const double post_radius = uniform(rng, 0.08, 0.15);
@@ -282,18 +282,8 @@ std::vector<std::string> indoor_scenario_checks(const Scenario& scenario, double
   if (robot_clearance(world, goal, scenario.robot.radius) < min_clearance) {
     problems.push_back("the goal is closer than the margin to something");
   }
-  const Poster* poster = world.find_poster(scenario.mission.landmark);
-  if (poster == nullptr) {
-    problems.push_back("the landmark '" + scenario.mission.landmark + "' is not a poster of the world");
+  if (!detail::landmark_in_view(scenario, problems)) {
     return problems;
-  }
-  const geometry::PinholeCamera camera = scenario.sensors.camera.pinhole();
-  const SensorMount& mount = scenario.sensors.camera.mount;
-  if (!poster_fully_visible(world, *poster, camera_pose_on_robot(scenario.mission.goal, mount), camera, 2.0)) {
-    problems.push_back("the landmark is not fully visible from the goal");
-  }
-  if (!poster_fully_visible(world, *poster, camera_pose_on_robot(scenario.robot.start, mount), camera, 2.0)) {
-    problems.push_back("the landmark is not fully visible from the start");
   }
   if (!has_free_path(world, start, goal, body, 0.05)) {
     problems.push_back("no way from start to goal for the robot with its margin");
@@ -306,20 +296,12 @@ Scenario generate_indoor_scenario(std::uint64_t seed, IndoorLayout layout, const
   Rng rng(seed);
   for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
     Scenario scenario = draft(rng, layout, options, seed);
-    try {
-      validate_scenario(scenario);
-    } catch (const ConfigError&) {
-      continue;  // a draft that breaks a file rule is simply redrawn
-    }
-    if (!indoor_scenario_checks(scenario, options.min_clearance).empty()) {
-      continue;
-    }
-    if (options.make_textures) {
-      for (Poster& poster : scenario.world.posters) {
-        poster.texture = load_poster_texture(poster.image, poster.width, poster.height, ".", "generated poster");
+    if (detail::passes(scenario, [&] { return indoor_scenario_checks(scenario, options.min_clearance); })) {
+      if (options.make_textures) {
+        detail::make_poster_textures(scenario);
       }
+      return scenario;
     }
-    return scenario;
   }
   throw Error("generate_indoor_scenario: no valid " + std::string(to_string(layout)) + " scenario for seed " +
               std::to_string(seed) + " in " + std::to_string(options.max_attempts) + " attempts");

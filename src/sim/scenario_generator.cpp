@@ -7,6 +7,7 @@
 #include <random>
 
 #include "random_draws.hpp"
+#include "scenario_draft_checks.hpp"
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/polyline.hpp"
@@ -322,19 +323,12 @@ std::vector<std::string> scenario_checks(const Scenario& scenario, double detour
   if (robot_clearance(world, goal, radius) <= 0.0) {
     problems.push_back("the goal is not free");
   }
-  const Poster* poster = world.find_poster(scenario.mission.landmark);
-  if (poster == nullptr) {
-    problems.push_back("the landmark '" + scenario.mission.landmark + "' is not a poster of the world");
+  if (!detail::landmark_in_view(scenario, problems)) {
     return problems;
   }
+  const Poster* poster = world.find_poster(scenario.mission.landmark);
   const geometry::PinholeCamera camera = scenario.sensors.camera.pinhole();
   const SensorMount& mount = scenario.sensors.camera.mount;
-  if (!poster_fully_visible(world, *poster, camera_pose_on_robot(scenario.mission.goal, mount), camera, 2.0)) {
-    problems.push_back("the landmark is not fully visible from the goal");
-  }
-  if (!poster_fully_visible(world, *poster, camera_pose_on_robot(scenario.robot.start, mount), camera, 2.0)) {
-    problems.push_back("the landmark is not fully visible from the start");
-  }
   // The first obstacle the robot would hit going straight.
   const Obstacle* blocking = nullptr;
   double blocking_along = std::numeric_limits<double>::infinity();
@@ -374,20 +368,12 @@ Scenario generate_scenario(std::uint64_t seed, const GeneratorOptions& options) 
   Rng rng(seed);
   for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
     Scenario scenario = draft(rng, options, seed);
-    try {
-      validate_scenario(scenario);
-    } catch (const ConfigError&) {
-      continue;  // a draft that breaks a file rule (e.g. a start against a wall) is simply redrawn
-    }
-    if (!scenario_checks(scenario, options.detour_clearance).empty()) {
-      continue;
-    }
-    if (options.make_textures) {
-      for (Poster& poster : scenario.world.posters) {
-        poster.texture = load_poster_texture(poster.image, poster.width, poster.height, ".", "generated poster");
+    if (detail::passes(scenario, [&] { return scenario_checks(scenario, options.detour_clearance); })) {
+      if (options.make_textures) {
+        detail::make_poster_textures(scenario);
       }
+      return scenario;
     }
-    return scenario;
   }
   throw Error("generate_scenario: no valid scenario for seed " + std::to_string(seed) + " in " +
               std::to_string(options.max_attempts) + " attempts; widen the generator options");
