@@ -86,14 +86,7 @@ Drive drive_through_room() {
   Drive drive;
   for (int k = 0; k < 40; ++k) {
     const geometry::Pose2 pose{0.02 * k, 0.01 * k, 0.1 * k};
-    testutil::Scene local;
-    for (const auto& segment : room.segments) {
-      local.segments.push_back({pose.inverse() * segment.a, pose.inverse() * segment.b});
-    }
-    for (const auto& circle : room.circles) {
-      local.circles.push_back({pose.inverse() * circle.centre, circle.radius});
-    }
-    drive.scans.push_back(testutil::cast_scan(local));
+    drive.scans.push_back(testutil::cast_scan(testutil::seen_from(room, pose)));
     drive.scans.back().stamp = 0.1 * k;
     drive.odom_T_laser.push_back(pose);
   }

@@ -21,22 +21,9 @@ using vsnav::laser::LocalObstacleMemory;
 using vsnav::laser::LocalObstacleMemoryParams;
 using vsnav::testutil::Scene;
 
-// `world` (odometry frame) as the laser at `odom_T_laser` sees it.
-Scene seen_from(const Scene& world, const Pose2& odom_T_laser) {
-  const Pose2 laser_T_odom = odom_T_laser.inverse();
-  Scene local;
-  for (const auto& segment : world.segments) {
-    local.segments.push_back({laser_T_odom * segment.a, laser_T_odom * segment.b});
-  }
-  for (const auto& circle : world.circles) {
-    local.circles.push_back({laser_T_odom * circle.centre, circle.radius});
-  }
-  return local;
-}
-
 // One scan of `world` from `odom_T_laser` at `stamp`, given to `memory` with its points.
 void observe(LocalObstacleMemory& memory, const Scene& world, const Pose2& odom_T_laser, double stamp) {
-  LaserScan scan = vsnav::testutil::cast_scan(seen_from(world, odom_T_laser));
+  LaserScan scan = vsnav::testutil::cast_scan(vsnav::testutil::seen_from(world, odom_T_laser));
   scan.stamp = stamp;
   std::vector<Eigen::Vector2d> points;
   for (const auto& point : vsnav::laser::valid_points(scan, odom_T_laser)) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "vsnav/geometry/angle.hpp"
+#include "vsnav/geometry/pose2.hpp"
 #include "vsnav/laser/laser_scan.hpp"
 
 namespace vsnav::testutil {
@@ -49,6 +50,19 @@ struct Scene {
     return *this;
   }
 };
+
+/// `world` (in frame W) as a laser at `world_T_laser` sees it: the same scene in the laser frame.
+inline Scene seen_from(const Scene& world, const geometry::Pose2& world_T_laser) {
+  const geometry::Pose2 laser_T_world = world_T_laser.inverse();
+  Scene local;
+  for (const Segment& segment : world.segments) {
+    local.segments.push_back({laser_T_world * segment.a, laser_T_world * segment.b});
+  }
+  for (const Circle& circle : world.circles) {
+    local.circles.push_back({laser_T_world * circle.centre, circle.radius});
+  }
+  return local;
+}
 
 /// The URG-04LX of the thesis: 682 beams over 240°, 5 m.
 inline laser::LaserScan urg04lx_scan_header(std::size_t beams = 682) {

@@ -19,15 +19,7 @@ using vsnav::testutil::Scene;
 
 // `world` (odometry frame) as the laser at `odom_T_laser` sees it, at `stamp`.
 LaserScan scan_of(const Scene& world, const Pose2& odom_T_laser, double stamp) {
-  const Pose2 laser_T_odom = odom_T_laser.inverse();
-  Scene local;
-  for (const auto& segment : world.segments) {
-    local.segments.push_back({laser_T_odom * segment.a, laser_T_odom * segment.b});
-  }
-  for (const auto& circle : world.circles) {
-    local.circles.push_back({laser_T_odom * circle.centre, circle.radius});
-  }
-  LaserScan scan = vsnav::testutil::cast_scan(local);
+  LaserScan scan = vsnav::testutil::cast_scan(vsnav::testutil::seen_from(world, odom_T_laser));
   scan.stamp = stamp;
   return scan;
 }
