@@ -25,7 +25,8 @@ std::vector<std::vector<Eigen::Vector2d>> ObstacleView::boundaries_in_robot_fram
 
 ObstacleSensing::ObstacleSensing(const laser::ObstacleModelParams& laser, const geometry::Pose2& robot_T_laser,
                                  const SafetyParams& safety)
-    : obstacles_(laser, robot_T_laser), memory_(safety.memory),
+    : obstacles_(laser, robot_T_laser),
+      memory_(safety.memory),
       seen_space_(safety.seen_space),
       watchdog_(safety.laser_timeout, safety.frozen_scans) {}
 

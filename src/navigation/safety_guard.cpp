@@ -32,11 +32,12 @@ Command SafetyGuard::command_to_send(const Command& wanted, double dt, const Obs
     const auto contact_with = [&](const laser::PointGroups& points) {
       return laser::predict_collision(view.scan_T_robot, hold, footprint_, points, emergency_).has_value();
     };
-    const bool into_unseen =
-        view.seen_space && sweeps_unseen_space(command, radius_, view.odom_T_scan * view.scan_T_robot,
-                                               *view.seen_space, emergency_.horizon);
+    const auto into_unseen = [&] {
+      return view.seen_space && sweeps_unseen_space(command, radius_, view.odom_T_scan * view.scan_T_robot,
+                                                    *view.seen_space, emergency_.horizon);
+    };
     if (contact_with(view.obstacles->clusters()) || (view.remembered && contact_with(*view.remembered)) ||
-        into_unseen) {
+        into_unseen()) {
       command.linear = 0.0;
     }
     command = keep_clearance_margin(command, view.scan_T_robot, radius_, view.obstacles->clusters(), margin_,
