@@ -45,15 +45,19 @@ bool LocalObstacleMemory::seen_through(const LaserScan& scan, const Eigen::Vecto
   return false;
 }
 
-Eigen::Vector2i LocalObstacleMemory::cell_of(const Eigen::Vector2d& point) const {
-  return {static_cast<int>(std::floor(point.x() / params_.cell_size)),
-          static_cast<int>(std::floor(point.y() / params_.cell_size))};
-}
-
-bool LocalObstacleMemory::claim_cell(const Eigen::Vector2d& point, const Eigen::Vector2i& centre_cell) {
-  const Eigen::Vector2i offset = cell_of(point) - centre_cell + Eigen::Vector2i::Constant(grid_half_);
-  std::uint32_t& claimed = claimed_by_[static_cast<std::size_t>(offset.x()) * static_cast<std::size_t>(grid_side_) +
-                                       static_cast<std::size_t>(offset.y())];
+bool LocalObstacleMemory::claim_cell(const Eigen::Vector2d& point, const Eigen::Vector2d& laser_position) {
+  // Cells of the odometry frame, counted from the laser's in double: a point within max_distance is inside the grid
+  // wherever the odometry has drifted, and no cell number has to fit an int.
+  const auto cells_from_laser = [&](double coordinate, double laser) {
+    return std::floor(coordinate / params_.cell_size) - std::floor(laser / params_.cell_size);
+  };
+  const double dx = cells_from_laser(point.x(), laser_position.x());
+  const double dy = cells_from_laser(point.y(), laser_position.y());
+  if (!(std::abs(dx) <= grid_half_ && std::abs(dy) <= grid_half_)) {
+    return true;  // coordinates too large for a cell to be told apart (beyond 1e15 m): kept without merging
+  }
+  std::uint32_t& claimed = claimed_by_[static_cast<std::size_t>(dx + grid_half_) * static_cast<std::size_t>(grid_side_) +
+                                       static_cast<std::size_t>(dy + grid_half_)];
   if (claimed == update_count_) {
     return false;
   }
@@ -71,7 +75,6 @@ void LocalObstacleMemory::update(const LaserScan& scan, const geometry::Pose2& o
   const auto near = [&](const Eigen::Vector2d& point) {
     return (point - laser_position).norm() <= params_.max_distance;
   };
-  const Eigen::Vector2i centre_cell = cell_of(laser_position);
   if (++update_count_ == 0) {  // wrapped: no cell may look claimed by this update
     std::fill(claimed_by_.begin(), claimed_by_.end(), 0);
     update_count_ = 1;
@@ -80,7 +83,7 @@ void LocalObstacleMemory::update(const LaserScan& scan, const geometry::Pose2& o
   for (const RememberedPoint& remembered : points_) {
     const bool forgotten = scan.stamp - remembered.stamp > params_.max_age || !near(remembered.position) ||
                            seen_through(scan, laser_R_odom * remembered.position + laser_t_odom);
-    if (!forgotten && claim_cell(remembered.position, centre_cell)) {
+    if (!forgotten && claim_cell(remembered.position, laser_position)) {
       older_.push_back(remembered);
     }
   }

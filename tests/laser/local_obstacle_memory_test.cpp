@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <set>
@@ -133,6 +134,24 @@ TEST(LocalObstacleMemory, StaysWithinItsBoundWithOneOlderPointPerCell) {
     }
   }
   EXPECT_TRUE(bound_reached);
+}
+
+// Found by the navigator fuzzer: a cell number of a pose far away (or infinite) overflowed an int, which is
+// undefined behaviour; cells are counted from the laser's.
+TEST(LocalObstacleMemory, TakesAnyPoseTheOdometryGives) {
+  LocalObstacleMemory memory;
+  const Pose2 far_away{1e12, -1e12, 0.3};
+  observe(memory, Scene(), far_away, 0.0);  // nothing to see there
+  LaserScan scan = vsnav::testutil::cast_scan(wall_ahead());
+  scan.stamp = 1.0;
+  const std::vector<Eigen::Vector2d> points{{1e12 + 1.0, -1e12}};
+  memory.update(scan, far_away, points);
+  memory.update(scan, far_away, points);
+  EXPECT_EQ(memory.points().size(), 2u);  // this scan's point and the one before, 1 m from the laser
+  const Pose2 lost{std::numeric_limits<double>::infinity(), 0.0, 0.0};
+  scan.stamp = 2.0;
+  memory.update(scan, lost, points);
+  EXPECT_TRUE(memory.points().empty());  // nothing is within reach of a laser nowhere
 }
 
 TEST(LocalObstacleMemory, RejectsParametersOutOfRangeNamingTheKey) {

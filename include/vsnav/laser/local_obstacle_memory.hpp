@@ -59,9 +59,8 @@ class LocalObstacleMemory {
  private:
   // Whether a beam of `scan` returns from beyond `laser_point` (in the laser frame of the scan).
   bool seen_through(const LaserScan& scan, const Eigen::Vector2d& laser_point) const;
-  // Whether the grid cell of `point` (within max_distance of `centre_cell`) was free on this update; marks it.
-  bool claim_cell(const Eigen::Vector2d& point, const Eigen::Vector2i& centre_cell);
-  Eigen::Vector2i cell_of(const Eigen::Vector2d& point) const;
+  // Whether the grid cell of `point` (within max_distance of `laser_position`) was free on this update; marks it.
+  bool claim_cell(const Eigen::Vector2d& point, const Eigen::Vector2d& laser_position);
 
   LocalObstacleMemoryParams params_;
   std::vector<RememberedPoint> points_;
