@@ -123,8 +123,8 @@ const ParameterTable<LocalObstacleMemoryParams>& local_obstacle_memory_parameter
               "cell_size", [](auto& p) -> auto& { return p.cell_size; }, Range::positive(), "m",
               "one older point is kept per square cell of this side")
           .number(
-              "see_through_margin", [](auto& p) -> auto& { return p.see_through_margin; }, Range::positive(), "m",
-              "a newer return this far beyond a remembered point shows it is gone")
+              "occlusion_margin", [](auto& p) -> auto& { return p.occlusion_margin; }, Range::positive(), "m",
+              "a remembered point is kept only where a newer beam towards it returns from this much nearer")
           .whole(
               "max_points", [](auto& p) -> auto& { return p.max_points; }, Range::closed(1, 1000000),
               "the oldest points beyond this many are forgotten")

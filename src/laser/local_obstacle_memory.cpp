@@ -26,7 +26,7 @@ void LocalObstacleMemory::clear() {
   latest_stamp_ = 0.0;
 }
 
-bool LocalObstacleMemory::seen_through(const LaserScan& scan, const Eigen::Vector2d& local) const {
+bool LocalObstacleMemory::looked_at(const LaserScan& scan, const Eigen::Vector2d& local) const {
   const double range = local.norm();
   const double beams_from_first = (geometry::fast_atan2(local.y(), local.x()) - scan.angle_min) / scan.angle_increment;
   // The bearing may be reached by going round once more (a sweep that starts below −π).
@@ -38,7 +38,7 @@ bool LocalObstacleMemory::seen_through(const LaserScan& scan, const Eigen::Vecto
     }
     const double measured = scan.ranges[static_cast<std::size_t>(beam + 0.5)];  // the nearest beam
     // Only a return is evidence (no echo may be a dark or shiny surface, not free space); NaN fails every test.
-    if (measured > range + params_.see_through_margin && measured >= scan.range_min && measured < scan.range_max) {
+    if (measured > range - params_.occlusion_margin && measured >= scan.range_min && measured < scan.range_max) {
       return true;
     }
   }
@@ -82,7 +82,7 @@ void LocalObstacleMemory::update(const LaserScan& scan, const geometry::Pose2& o
   older_.clear();
   for (const RememberedPoint& remembered : points_) {
     const bool forgotten = scan.stamp - remembered.stamp > params_.max_age || !near(remembered.position) ||
-                           seen_through(scan, laser_R_odom * remembered.position + laser_t_odom);
+                           looked_at(scan, laser_R_odom * remembered.position + laser_t_odom);
     if (!forgotten && claim_cell(remembered.position, laser_position)) {
       older_.push_back(remembered);
     }

@@ -82,6 +82,21 @@ TEST(LocalObstacleMemory, ForgetsWhatANewerScanSeesThrough) {
   EXPECT_EQ(points_near(memory, {1.0, 0.0}, 0.2), 0u);
 }
 
+TEST(LocalObstacleMemory, GivesWayToANewerScanThatLooksAtTheSamePlace) {
+  LocalObstacleMemory memory;
+  observe(memory, wall_ahead(), Pose2{}, 0.0);
+  // The wall 3 cm nearer, as one noisy scan had it: the next scan puts it back where it is.
+  observe(memory, Scene().polyline({{0.97, -1.0}, {0.97, 1.0}}), Pose2{}, 0.1);
+  observe(memory, wall_ahead(), Pose2{}, 0.2);
+  ASSERT_TRUE(covers(memory, {1.0, -0.8}, {1.0, 0.8}, 0.1));
+  for (const auto& point : memory.points()) {
+    if (std::abs(point.position.y()) < 0.8) {  // where the laser, 1 m away, has a beam at every 6 mm
+      EXPECT_NEAR(point.position.x(), 1.0, 1e-9) << point.position.y();
+      EXPECT_DOUBLE_EQ(point.stamp, 0.2);
+    }
+  }
+}
+
 TEST(LocalObstacleMemory, KeepsWhatANewerScanCannotSeeBecauseSomethingIsInFront) {
   LocalObstacleMemory memory;
   const Scene far_wall = Scene().polyline({{2.0, -2.0}, {2.0, 2.0}});
@@ -110,7 +125,7 @@ TEST(LocalObstacleMemory, ForgetsPointsFartherThanTheMaximumDistance) {
 
 TEST(LocalObstacleMemory, StaysWithinItsBoundWithOneOlderPointPerCell) {
   LocalObstacleMemoryParams params;
-  params.max_points = 200;
+  params.max_points = 120;
   LocalObstacleMemory memory(params);
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> coordinate(-2.0, 2.0);
@@ -122,8 +137,8 @@ TEST(LocalObstacleMemory, StaysWithinItsBoundWithOneOlderPointPerCell) {
   bool bound_reached = false;
   for (int k = 0; k < 100; ++k) {
     observe(memory, room, Pose2{0.3 * coordinate(rng), 0.3 * coordinate(rng), heading(rng)}, 0.1 * k);
-    ASSERT_LE(memory.points().size(), 200u);
-    bound_reached = bound_reached || memory.points().size() == 200u;
+    ASSERT_LE(memory.points().size(), 120u);
+    bound_reached = bound_reached || memory.points().size() == 120u;
     std::set<std::pair<long, long>> cells;
     for (const auto& point : memory.points()) {
       if (point.stamp < memory.latest_stamp()) {
@@ -142,7 +157,7 @@ TEST(LocalObstacleMemory, TakesAnyPoseTheOdometryGives) {
   LocalObstacleMemory memory;
   const Pose2 far_away{1e12, -1e12, 0.3};
   observe(memory, Scene(), far_away, 0.0);  // nothing to see there
-  LaserScan scan = vsnav::testutil::cast_scan(wall_ahead());
+  LaserScan scan = vsnav::testutil::cast_scan(Scene());  // no return: the older point is not looked at again
   scan.stamp = 1.0;
   const std::vector<Eigen::Vector2d> points{{1e12 + 1.0, -1e12}};
   memory.update(scan, far_away, points);

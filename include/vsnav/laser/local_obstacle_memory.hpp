@@ -3,9 +3,10 @@
 // A short-term memory of obstacle points in the odometry frame: what the robot saw in recent scans, for the
 // places the latest scan cannot see (the laser's blind sector behind the robot, or behind another obstacle). A
 // point is forgotten when it is older than `max_age`, farther than `max_distance` from the laser, or when a beam of
-// a newer scan returns from beyond it (the beam passed where it was: a person who walked on, a door opened). One
-// older point is kept per `cell_size` cell and at most `max_points` in all, so the memory is bounded whatever the
-// robot does.
+// a newer scan towards it returns from the point or beyond: the newer scan looks there, and shows what is there now
+// (the beam passed where a person stood, or the same wall without the range noise of the older scan; keeping the
+// nearest of many noisy returns would bring every wall closer). One older point is kept per `cell_size` cell and at
+// most `max_points` in all, so the memory is bounded whatever the robot does.
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -25,8 +26,9 @@ struct LocalObstacleMemoryParams {
   /// [m] one older point is kept per square cell of this side, > 0, ≥ max_distance / 500 (the cells within
   /// max_distance are a grid of at most 1003² in memory)
   double cell_size = 0.05;
-  /// [m] a point is seen through when a newer beam towards it returns from more than this beyond it, > 0
-  double see_through_margin = 0.1;
+  /// [m] a point is hidden from a newer scan (and kept) when the beam towards it returns from more than this short
+  /// of it; a return from nearer the point, or beyond it, forgets it, > 0
+  double occlusion_margin = 0.1;
   int max_points = 5000;  //!< [1] the oldest points beyond this many are forgotten, ≥ 1
 };
 
@@ -57,8 +59,8 @@ class LocalObstacleMemory {
   void clear();
 
  private:
-  // Whether a beam of `scan` returns from beyond `laser_point` (in the laser frame of the scan).
-  bool seen_through(const LaserScan& scan, const Eigen::Vector2d& laser_point) const;
+  // Whether a beam of `scan` towards `laser_point` (in the laser frame of the scan) returns from it or beyond.
+  bool looked_at(const LaserScan& scan, const Eigen::Vector2d& laser_point) const;
   // Whether the grid cell of `point` (within max_distance of `laser_position`) was free on this update; marks it.
   bool claim_cell(const Eigen::Vector2d& point, const Eigen::Vector2d& laser_position);
 
