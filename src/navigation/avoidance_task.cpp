@@ -1,6 +1,9 @@
 #include "vsnav/navigation/avoidance_task.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <vector>
 
 #include "vsnav/control/obstacle_envelope.hpp"
@@ -20,22 +23,51 @@ constexpr double kReassociationRadius = 0.5;
 // [m] an avoidance that has not moved the robot this far within avoidance.blocked_timeout is blocked.
 constexpr double kProgressDistance = 0.15;
 
+// [m] two measurements of a passage's middle this close are the same passage (a door's middle moves by a few
+// centimetres with the robot's point of view; two doors are more than this apart).
+constexpr double kSamePassageDistance = 0.5;
+
+// [m] to the millimetre, for a message.
+std::string millimetres(double metres) {
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(3) << metres;
+  return text.str();
+}
+
+// The unit direction of travel round `boundary` in `direction` from the robot at `scan_T_robot`.
+Eigen::Vector2d way_round_heading(const geometry::CubicBSpline& boundary, const geometry::Pose2& scan_T_robot,
+                                  control::Circumnavigation direction, const laser::EnvelopeDistances& envelopes) {
+  const laser::ObstacleBoundaryErrors errors =
+      laser::obstacle_boundary_errors(boundary, scan_T_robot, direction, envelopes);
+  const double angle = scan_T_robot.theta - errors.inner_envelope.heading_error;
+  return {std::cos(angle), std::sin(angle)};
+}
+
 control::Circumnavigation opposite(control::Circumnavigation direction) {
   return direction == control::Circumnavigation::clockwise ? control::Circumnavigation::counter_clockwise
                                                            : control::Circumnavigation::clockwise;
 }
 
+// The way round `boundary` from the robot at `scan_T_robot` that leaves along `away`.
+control::Circumnavigation leaving_along(const Eigen::Vector2d& away, const geometry::CubicBSpline& boundary,
+                                        const geometry::Pose2& scan_T_robot, const laser::EnvelopeDistances& envelopes) {
+  const control::Circumnavigation clockwise = control::Circumnavigation::clockwise;
+  return way_round_heading(boundary, scan_T_robot, clockwise, envelopes).dot(away) > 0.0 ? clockwise
+                                                                                         : opposite(clockwise);
+}
+
 }  // namespace
 
-AvoidanceTask::AvoidanceTask(const AvoidanceParams& params)
+AvoidanceTask::AvoidanceTask(const AvoidanceParams& params, double min_passage_width)
     : params_(params),
       envelopes_{params.envelopes.d0, params.envelopes.d_plus},
-      straight_line_(params.line_gains, params.linear_velocity, params.release_step) {}
+      straight_line_(params.line_gains, params.linear_velocity, params.release_step),
+      min_passage_width_(min_passage_width) {}
 
 // The one being avoided, found again near its last closest point, else the dangerous one.
 std::optional<std::size_t> AvoidanceTask::obstacle_to_avoid(
     const ObstacleView& view, const std::optional<std::size_t>& dangerous_obstacle) const {
-  if (!((blender_ || reversed_direction_) && avoided_point_odom_)) {
+  if (!((blender_ || next_direction_) && avoided_point_odom_)) {
     return dangerous_obstacle;
   }
   const Eigen::Vector2d scan_point = view.odom_T_scan.inverse() * *avoided_point_odom_;
@@ -59,8 +91,8 @@ control::Circumnavigation AvoidanceTask::way_round(const geometry::CubicBSpline&
   if (blender_ && blender_->direction()) {
     return *blender_->direction();
   }
-  if (reversed_direction_) {
-    return *reversed_direction_;
+  if (next_direction_) {
+    return *next_direction_;
   }
   if (goal_T_robot) {
     const geometry::CurveProjection projection = boundary.project(scan_T_robot.translation());
@@ -99,24 +131,114 @@ Command AvoidanceTask::avoidance_command(const ObstacleView& view, std::size_t o
   return control::potential_field_command(near, params_.envelopes, params_.potential_field);
 }
 
-// The errors on ξ₀, or on the middle of the passage when the obstacle stands closer than 2 d₀ to something else.
+// The errors on ξ₀, or on the middle of the passage when the obstacle stands closer than 2 d₀ to something else
+// and the way round goes through it. `too_narrow` is set to a passage ahead on the way round that the robot does
+// not fit through with its margin (its middle is not followed).
 laser::ObstacleBoundaryErrors AvoidanceTask::boundary_errors(const ObstacleView& view, std::size_t obstacle,
-                                                             control::Circumnavigation direction) const {
+                                                             control::Circumnavigation direction,
+                                                             std::optional<NarrowPassage>& too_narrow) const {
   const geometry::CubicBSpline& boundary = view.obstacles->boundary(obstacle);
-  const laser::ObstacleBoundaryErrors errors =
+  laser::ObstacleBoundaryErrors errors =
       laser::obstacle_boundary_errors(boundary, view.scan_T_robot, direction, envelopes_);
-  const std::optional<double> half_width =
-      passage_half_width(view.scan_T_robot.translation(), errors.closest_point, view.obstacles->clusters(), obstacle,
-                         view.remembered, envelopes_.inner);
-  if (!half_width) {
+  const std::optional<NarrowPassage> passage =
+      find_narrow_passage(view.scan_T_robot.translation(), view.obstacles->clusters(), obstacle, view.remembered,
+                          envelopes_.inner);
+  if (!passage) {
     return errors;
   }
-  return laser::obstacle_boundary_errors(boundary, view.scan_T_robot, direction, {*half_width, envelopes_.outer});
+  const double way_round_angle = view.scan_T_robot.theta - errors.inner_envelope.heading_error;
+  const Eigen::Vector2d way_round(std::cos(way_round_angle), std::sin(way_round_angle));
+  const double ahead = (0.5 * (passage->avoided_point + passage->across_point) - view.scan_T_robot.translation())
+                           .dot(way_round);  // [m] of the passage's middle along the way round
+  if (passage->width < min_passage_width_) {
+    if (ahead > 0.0) {
+      too_narrow = passage;
+    }
+    return errors;
+  }
+  // Behind by more than half its width: a passage the robot has come out of, not one it is in or going to.
+  if (ahead > -0.5 * passage->width) {
+    errors.inner_envelope = passage_middle_error(view.scan_T_robot, *passage, way_round_angle);
+  }
+  return errors;
+}
+
+// The sides of `passage` (the avoided obstacle, and the one across unless it is a remembered point), each with the
+// way round it that leaves the passage, in the order to try them: on the first refusal the one heading more towards
+// the goal, on the second the one farther from the side gone round first.
+std::vector<AvoidanceTask::PassageSide> AvoidanceTask::passage_sides(const ObstacleView& view,
+                                                                    const NarrowPassage& passage, std::size_t avoided,
+                                                                    const AvoidanceInputs& inputs) const {
+  const Eigen::Vector2d from_avoided = passage.across_point - passage.avoided_point;
+  const auto side = [&](std::size_t obstacle, const Eigen::Vector2d& point, const Eigen::Vector2d& away) {
+    return PassageSide{obstacle, point,
+                       leaving_along(away, view.obstacles->boundary(obstacle), view.scan_T_robot, envelopes_)};
+  };
+  std::vector<PassageSide> sides{side(avoided, passage.avoided_point, -from_avoided)};
+  if (passage.across_obstacle) {
+    sides.push_back(side(*passage.across_obstacle, passage.across_point, from_avoided));
+  }
+  if (refused_passage_->refusals == 1 && inputs.goal_T_robot) {
+    const Eigen::Vector2d to_goal = view.scan_T_robot.rotation() * inputs.goal_T_robot->inverse().translation();
+    const auto towards_goal = [&](const PassageSide& s) {
+      return way_round_heading(view.obstacles->boundary(s.obstacle), view.scan_T_robot, s.direction, envelopes_)
+          .dot(to_goal);
+    };
+    std::sort(sides.begin(), sides.end(),
+              [&](const PassageSide& a, const PassageSide& b) { return towards_goal(a) > towards_goal(b); });
+  } else if (refused_passage_->refusals == 2) {
+    const auto from_first = [&](const PassageSide& s) {
+      return (view.odom_T_scan * s.point - refused_passage_->first_side_odom).norm();
+    };
+    std::sort(sides.begin(), sides.end(),
+              [&](const PassageSide& a, const PassageSide& b) { return from_first(a) > from_first(b); });
+  }
+  return sides;
+}
+
+// A passage too narrow on this way round. The avoidance goes round one of its sides on the far side, away from the
+// passage (passage_sides), then, coming back to the passage, round the other; coming back once more, or with no
+// other side to go round (a remembered point across), there is no way through (what it returns).
+std::optional<std::string> AvoidanceTask::refuse(const ObstacleView& view, const NarrowPassage& passage,
+                                                 std::size_t avoided, const AvoidanceInputs& inputs) {
+  const Eigen::Vector2d middle = view.odom_T_scan * (0.5 * (passage.avoided_point + passage.across_point));
+  if (refused_passage_ && (middle - refused_passage_->middle_odom).norm() < kSamePassageDistance) {
+    ++refused_passage_->refusals;
+  } else {
+    refused_passage_ = RefusedPassage{middle, Eigen::Vector2d::Zero(), 1};
+  }
+  const std::vector<PassageSide> sides = passage_sides(view, passage, avoided, inputs);
+  if (refused_passage_->refusals > 2 || (refused_passage_->refusals == 2 && sides.size() < 2)) {
+    return "no way through: the only way found is a passage " + millimetres(passage.width) +
+           " m wide, under 2·(robot.radius + safety.min_clearance) = " + millimetres(min_passage_width_) + " m";
+  }
+  const PassageSide& side = sides.front();
+  if (refused_passage_->refusals == 1) {
+    refused_passage_->first_side_odom = view.odom_T_scan * side.point;
+  }
+  avoided_point_odom_ = view.odom_T_scan * side.point;
+  next_direction_ = side.direction;
+  blender_.reset();
+  progress_point_ = inputs.odom_T_robot.translation();
+  progress_stamp_ = inputs.stamp;
+  return std::nullopt;
+}
+
+// Whether going round `boundary` in `direction` heads for the refused passage, within d₊ of the robot.
+bool AvoidanceTask::leads_into_refused(const ObstacleView& view, const geometry::CubicBSpline& boundary,
+                                       control::Circumnavigation direction) const {
+  if (!refused_passage_) {
+    return false;
+  }
+  const Eigen::Vector2d to_middle =
+      view.odom_T_scan.inverse() * refused_passage_->middle_odom - view.scan_T_robot.translation();
+  return to_middle.norm() < envelopes_.outer &&
+         to_middle.dot(way_round_heading(boundary, view.scan_T_robot, direction, envelopes_)) > 0.0;
 }
 
 void AvoidanceTask::start(const AvoidanceInputs& inputs) {
   blender_.emplace(params_.envelopes, params_.switching, params_.release_step);
-  reversed_direction_.reset();
+  next_direction_.reset();
   progress_point_ = inputs.odom_T_robot.translation();
   progress_stamp_ = inputs.stamp;
   straight_line_.start(inputs.odom_T_robot, inputs.goal_T_robot ? std::optional<Eigen::Vector2d>(
@@ -127,7 +249,7 @@ void AvoidanceTask::start(const AvoidanceInputs& inputs) {
 void AvoidanceTask::end() {
   blender_.reset();
   avoided_point_odom_.reset();
-  reversed_direction_.reset();
+  next_direction_.reset();
 }
 
 // No progress round the obstacle: something (a wall, another obstacle closer than 2 d₊, against the thesis's
@@ -137,11 +259,16 @@ void AvoidanceTask::watch_progress(const AvoidanceInputs& inputs) {
     progress_point_ = inputs.odom_T_robot.translation();
     progress_stamp_ = inputs.stamp;
   } else if (inputs.stamp - progress_stamp_ > params_.blocked_timeout && blender_->direction()) {
-    reversed_direction_ = opposite(*blender_->direction());
-    blender_.reset();
-    progress_point_ = inputs.odom_T_robot.translation();
-    progress_stamp_ = inputs.stamp;
+    turn_round(*blender_->direction(), inputs);
   }
+}
+
+// The next tick starts an avoidance of the same obstacle the other way round from `direction`.
+void AvoidanceTask::turn_round(control::Circumnavigation direction, const AvoidanceInputs& inputs) {
+  next_direction_ = opposite(direction);
+  blender_.reset();
+  progress_point_ = inputs.odom_T_robot.translation();
+  progress_stamp_ = inputs.stamp;
 }
 
 AvoidanceOutput AvoidanceTask::update(const ObstacleView& view, const AvoidanceInputs& inputs) {
@@ -149,8 +276,18 @@ AvoidanceOutput AvoidanceTask::update(const ObstacleView& view, const AvoidanceI
   const std::optional<std::size_t> obstacle = obstacle_to_avoid(view, inputs.dangerous_obstacle);
   if (obstacle) {
     const geometry::CubicBSpline& boundary = view.obstacles->boundary(*obstacle);
-    const control::Circumnavigation direction = way_round(boundary, view.scan_T_robot, inputs.goal_T_robot);
-    const laser::ObstacleBoundaryErrors errors = boundary_errors(view, *obstacle, direction);
+    control::Circumnavigation direction = way_round(boundary, view.scan_T_robot, inputs.goal_T_robot);
+    if (!blender_ && !next_direction_ && leads_into_refused(view, boundary, direction)) {
+      direction = opposite(direction);  // a new avoidance, by a passage refused before: not that way again
+    }
+    std::optional<NarrowPassage> too_narrow;
+    const laser::ObstacleBoundaryErrors errors = boundary_errors(view, *obstacle, direction, too_narrow);
+    if (too_narrow) {
+      output.no_way_through = refuse(view, *too_narrow, *obstacle, inputs);
+      output.lambda = 1.0;  // held for this tick: the next one goes round another way
+      output.avoiding = !output.no_way_through;
+      return output;
+    }
     output.command = avoidance_command(view, *obstacle, errors, direction);
     if (!blender_) {
       start(inputs);

@@ -41,6 +41,9 @@ Behavior BehaviorMachine::update(const BehaviorInputs& inputs) {
     lost_since_ = inputs.stamp;
   }
 
+  if (inputs.no_way_through) {
+    return fail(*inputs.no_way_through);
+  }
   if (lost_ && inputs.stamp - lost_since_ > params_.lost_timeout) {
     return fail("the target was lost for more than " + format_number(params_.lost_timeout) +
                 " s (behavior.lost_timeout)");

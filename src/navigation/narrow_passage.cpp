@@ -2,55 +2,143 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <optional>
 #include <span>
+#include <vector>
+
+#include "vsnav/geometry/angle.hpp"
 
 namespace vsnav::navigation {
 
 namespace {
 
-// cos 30°: the cone round the outward normal in which the other side of the passage is looked for.
-constexpr double kAcrossCosine = 0.8660254037844387;
+// cos 60°: the cone round the direction from the avoided obstacle's nearest point to the robot in which the other
+// side of the passage is looked for. It takes in a door's other jamb from 0.85 m before a door 1 m wide, and leaves out what is
+// beside the obstacle rather than across from it.
+constexpr double kAcrossCosine = 0.5;
 
-// [m] the nearest of `points` to `robot` within the cone round `normal`; +inf when none.
-double nearest_across(const Eigen::Vector2d& robot, const Eigen::Vector2d& normal,
-                      std::span<const Eigen::Vector2d> points) {
-  double nearest = std::numeric_limits<double>::infinity();
+// [m] a candidate across from the avoided point is another side only if it is this far from every point of the
+// avoided obstacle (a remembered one: of every obstacle the scan shows), and with free space between them
+// (kFreeWidth). Else it is the avoided obstacle's own surface, remembered from an earlier scan a few centimetres off
+// (odometry drift, range noise) or seen as another cluster past a corner.
+constexpr double kOwnSurfaceDistance = 0.1;
+
+// [m] free space between two sides: no obstacle point this close to the middle of the segment joining them.
+constexpr double kFreeWidth = 0.05;
+
+// The nearest candidates tried for the other side (the ones before are the avoided obstacle's own).
+constexpr std::size_t kCandidatesTried = 16;
+
+struct Candidate {
+  double distance = 0.0;
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();
+  std::optional<std::size_t> cluster;  // nothing: a remembered point
+};
+
+// The points of `points` within `reach` of `from` and within the cone round `normal`.
+void add_candidates(const Eigen::Vector2d& from, const Eigen::Vector2d& normal, double reach,
+                    std::span<const Eigen::Vector2d> points, std::optional<std::size_t> cluster,
+                    std::vector<Candidate>& candidates) {
   for (const Eigen::Vector2d& point : points) {
-    const Eigen::Vector2d offset = point - robot;
+    const Eigen::Vector2d offset = point - from;
     const double distance = offset.norm();
-    if (distance < nearest && offset.dot(normal) >= kAcrossCosine * distance) {
-      nearest = distance;
+    if (distance < reach && offset.dot(normal) >= kAcrossCosine * distance) {
+      candidates.push_back({distance, point, cluster});
     }
   }
-  return nearest;
+}
+
+// Whether `robot` lies between the sides a and b: its projection on the line through them falls between them (a
+// chord across a round obstacle, between a point seen now and one of its far side remembered, does not have the
+// robot beside it).
+bool between(const Eigen::Vector2d& robot, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d along = b - a;
+  const double t = (robot - a).dot(along) / along.squaredNorm();
+  return t > 0.0 && t < 1.0;
+}
+
+// Whether no point of `points` lies within kOwnSurfaceDistance of `point`.
+bool apart_from(const Eigen::Vector2d& point, std::span<const Eigen::Vector2d> points) {
+  return std::none_of(points.begin(), points.end(), [&](const Eigen::Vector2d& other) {
+    return (other - point).squaredNorm() < kOwnSurfaceDistance * kOwnSurfaceDistance;
+  });
+}
+
+// Whether no point of `points` lies within kFreeWidth of the middle three fifths of the segment a–b.
+bool free_between(const Eigen::Vector2d& a, const Eigen::Vector2d& b, std::span<const Eigen::Vector2d> points) {
+  const Eigen::Vector2d along = b - a;
+  const double length_squared = along.squaredNorm();
+  for (const Eigen::Vector2d& point : points) {
+    const double t = (point - a).dot(along) / length_squared;
+    if (t > 0.2 && t < 0.8 && (a + t * along - point).squaredNorm() < kFreeWidth * kFreeWidth) {
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace
 
-std::optional<double> passage_half_width(const Eigen::Vector2d& robot, const Eigen::Vector2d& closest_point,
-                                         const laser::PointGroups& clusters, std::size_t avoided,
-                                         const laser::PointGroups* remembered, double d0) {
+std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, const laser::PointGroups& clusters,
+                                                 std::size_t avoided, const laser::PointGroups* remembered,
+                                                 double d0) {
+  const std::span<const Eigen::Vector2d> avoided_points = clusters[avoided];
+  if (avoided_points.empty()) {
+    return std::nullopt;
+  }
+  // The avoided obstacle's measured point nearest the robot: its boundary's B-spline may cut a corner.
+  const Eigen::Vector2d closest_point = *std::min_element(
+      avoided_points.begin(), avoided_points.end(), [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+        return (a - robot).squaredNorm() < (b - robot).squaredNorm();
+      });
   const Eigen::Vector2d from_boundary = robot - closest_point;
   const double to_boundary = from_boundary.norm();
   if (!(to_boundary > 1e-9)) {
     return std::nullopt;  // on the boundary: no normal
   }
   const Eigen::Vector2d normal = from_boundary / to_boundary;
-  double across = std::numeric_limits<double>::infinity();
+  std::vector<Candidate> candidates;
   for (std::size_t group = 0; group < clusters.size(); ++group) {
     if (group != avoided) {
-      across = std::min(across, nearest_across(robot, normal, clusters[group]));
+      add_candidates(closest_point, normal, 2.0 * d0, clusters[group], group, candidates);
     }
   }
   if (remembered) {
-    across = std::min(across, nearest_across(robot, normal, remembered->all_points()));
+    add_candidates(closest_point, normal, 2.0 * d0, remembered->all_points(), std::nullopt, candidates);
   }
-  const double width = to_boundary + across;
-  if (!(width < 2.0 * d0)) {
-    return std::nullopt;
+  const std::size_t tried = std::min(candidates.size(), kCandidatesTried);
+  std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(tried), candidates.end(),
+                    [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
+  for (std::size_t i = 0; i < tried; ++i) {
+    const Eigen::Vector2d& across = candidates[i].point;
+    // A remembered point counts where the scan does not show a surface already (what it shows is newer).
+    const bool other_side = between(robot, closest_point, across) && apart_from(across, candidates[i].cluster ? avoided_points : clusters.all_points()) &&
+                            free_between(closest_point, across, clusters.all_points()) &&
+                            (!remembered || free_between(closest_point, across, remembered->all_points()));
+    if (other_side) {
+      return NarrowPassage{closest_point, across, candidates[i].distance, candidates[i].cluster};
+    }
   }
-  return 0.5 * width;
+  return std::nullopt;
+}
+
+geometry::PathError passage_middle_error(const geometry::Pose2& frame_T_robot, const NarrowPassage& passage,
+                                         double way_round_angle) {
+  const Eigen::Vector2d robot = frame_T_robot.translation();
+  const Eigen::Vector2d from_avoided = robot - passage.avoided_point;
+  const Eigen::Vector2d from_across = robot - passage.across_point;
+  // f = d_A − d_B is 0 on the middle and grows along ∇f = n_A − n_B, whose norm is ≥ 2 cos 15° inside the cone.
+  const double excess = from_avoided.norm() - from_across.norm();
+  const Eigen::Vector2d gradient = from_avoided.normalized() - from_across.normalized();
+  Eigen::Vector2d tangent = Eigen::Vector2d(-gradient.y(), gradient.x()).normalized();
+  if (tangent.dot(Eigen::Vector2d(std::cos(way_round_angle), std::sin(way_round_angle))) < 0.0) {
+    tangent = -tangent;
+  }
+  const Eigen::Vector2d left(-tangent.y(), tangent.x());
+  geometry::PathError error;
+  error.lateral_distance = excess * gradient.dot(left) / gradient.squaredNorm();
+  error.heading_error = geometry::angle_difference(frame_T_robot.theta, std::atan2(tangent.y(), tangent.x()));
+  return error;
 }
 
 }  // namespace vsnav::navigation

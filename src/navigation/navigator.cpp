@@ -105,7 +105,7 @@ struct Navigator::Impl {
         target_sensing(target, config.memory, std::move(tracker)),
         goal(config.servo, target),
         predicted_footprint(laser::Footprint::disk(config.robot.radius + config.safety.prediction_margin)),
-        avoidance(config.avoidance),
+        avoidance(config.avoidance, 2.0 * (config.robot.radius + config.safety.margin.min_clearance)),
         behavior(config.behavior),
         guard(config) {}
 
@@ -205,6 +205,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
   inputs.at_goal = goal.at_goal;
   inputs.loss_handling = config_.memory.loss_handling;
   inputs.moving = s.guard.last_command().linear != 0.0 || s.guard.last_command().angular != 0.0;
+  inputs.no_way_through = avoidance.no_way_through;
   const Behavior previous_behavior = s.behavior.behavior();
   const Behavior behavior = s.behavior.update(inputs);
   if (behavior == Behavior::safe_stop) {

@@ -1,11 +1,13 @@
 #include "vsnav/navigation/avoidance_task.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "vsnav/control/avoidance_blending.hpp"
@@ -59,12 +61,12 @@ Command towards(const Pose2& goal, const Pose2& world_T_robot) {
 // One tick of the sense stage and the avoidance, the robot's odometry exact, the dangerous obstacle the first one
 // the goal task's motion (held) would touch with the footprint grown by the prediction margin.
 struct AvoidanceLoop {
-  explicit AvoidanceLoop(const NavigatorConfig& navigator)
+  explicit AvoidanceLoop(const NavigatorConfig& navigator, vsnav::sim::World scene = cylinder_world())
       : config(navigator),
-        world(cylinder_world()),
+        world(std::move(scene)),
         laser(world, vsnav::sim::LaserConfig{}),
         sensing(navigator.laser, kRobotTLaser, navigator.safety),
-        task(navigator.avoidance) {}
+        task(navigator.avoidance, 2.0 * (navigator.robot.radius + navigator.safety.margin.min_clearance)) {}
 
   AvoidanceOutput tick(double stamp, const Pose2& world_T_robot, const Pose2& goal, const Command& goal_command) {
     MotionEstimate motion;
@@ -169,6 +171,59 @@ TEST(AvoidanceTask, NothingDangerousIsNoAvoidance) {
   EXPECT_EQ(output.lambda, 0.0);
   EXPECT_EQ(output.command.linear, 0.0);
   EXPECT_EQ(output.command.angular, 0.0);
+}
+
+// The cylinder at (2, 0) and another at (2, 1.2): between them 0.6 m, under the 0.7 m the robot needs (its
+// 0.5 m and the margin of 0.1 m on each side).
+vsnav::sim::World two_cylinders_0_6_m_apart() {
+  vsnav::sim::World world = cylinder_world();
+  world.obstacles.push_back(vsnav::sim::CylinderObstacle{Eigen::Vector2d(2.0, 1.2), 0.3, 1.0});
+  return world;
+}
+
+TEST(AvoidanceTask, APassageTooNarrowIsNotEnteredTheAvoidanceGoesRoundTheObstacleAcrossOnItsFarSide) {
+  const NavigatorConfig config;
+  AvoidanceLoop loop(config, two_cylinders_0_6_m_apart());
+  const Pose2 goal{4.5, 1.0, 0.0};
+  const Pose2 at_the_gap{1.75, 0.6, 0.0};  // the margin holds the robot there: 0.1 m from both
+  const Command goal_command = towards(goal, at_the_gap);
+  const AvoidanceOutput refused = loop.tick(0.0, at_the_gap, goal, goal_command);
+  EXPECT_TRUE(refused.avoiding);
+  EXPECT_FALSE(refused.no_way_through.has_value());
+  EXPECT_EQ(refused.command.linear, 0.0);
+  const AvoidanceOutput far_side = loop.tick(0.1, at_the_gap, goal, goal_command);
+  EXPECT_TRUE(far_side.avoiding);
+  EXPECT_FALSE(far_side.no_way_through.has_value());
+  EXPECT_EQ(far_side.obstacle, std::optional<std::size_t>(1));  // the upper cylinder, the later in beam order
+  EXPECT_TRUE(far_side.clockwise);  // up its left side, away from the gap
+  EXPECT_GT(far_side.command.linear, 0.0);
+}
+
+TEST(AvoidanceTask, ComingBackToAPassageFromBothSidesIsNoWayThroughWithTheWidthsInTheReason) {
+  const NavigatorConfig config;
+  AvoidanceLoop loop(config, two_cylinders_0_6_m_apart());
+  const Pose2 goal{4.5, 1.0, 0.0};
+  const Pose2 at_the_gap{1.75, 0.6, 0.0};
+  const Command goal_command = towards(goal, at_the_gap);
+  // Held at the gap: each way round is blocked and reverses after the blocked timeout, back towards the gap.
+  AvoidanceOutput output;
+  std::vector<std::size_t> gone_round;
+  double stamp = 0.0;
+  while (!output.no_way_through && stamp < 20.0) {
+    output = loop.tick(stamp, at_the_gap, goal, goal_command);
+    if (output.obstacle && (gone_round.empty() || gone_round.back() != *output.obstacle)) {
+      gone_round.push_back(*output.obstacle);
+    }
+    stamp += 0.1;
+  }
+  ASSERT_TRUE(output.no_way_through.has_value());
+  EXPECT_EQ(gone_round, (std::vector<std::size_t>{1, 0}));  // the obstacle across, then the other side
+  EXPECT_GT(stamp, 2.0 * config.avoidance.blocked_timeout);
+  EXPECT_FALSE(output.avoiding);
+  EXPECT_THAT(*output.no_way_through, testing::HasSubstr("no way through"));
+  // From the first cylinder's measured point nearest the robot; the narrowest is 0.6 m.
+  EXPECT_THAT(*output.no_way_through, testing::HasSubstr("0.63"));
+  EXPECT_THAT(*output.no_way_through, testing::HasSubstr("= 0.700 m"));
 }
 
 }  // namespace

@@ -6,8 +6,12 @@
 
 namespace {
 
+using vsnav::geometry::PathError;
+using vsnav::geometry::Pose2;
 using vsnav::laser::PointGroups;
-using vsnav::navigation::passage_half_width;
+using vsnav::navigation::find_narrow_passage;
+using vsnav::navigation::NarrowPassage;
+using vsnav::navigation::passage_middle_error;
 
 constexpr double kD0 = 0.6;
 
@@ -23,28 +27,29 @@ PointGroups post_and_wall(double wall_y) {
   return groups;
 }
 
-TEST(NarrowPassage, TheMiddleIsHalfTheWidthWhereverTheRobotStandsInIt) {
+TEST(NarrowPassage, TheWidthIsTheSameWhereverTheRobotStandsInIt) {
   const PointGroups groups = post_and_wall(0.875);
   for (const double y : {0.3, 0.4375, 0.55}) {
-    const auto half = passage_half_width({0.0, y}, {0.0, 0.0}, groups, 0, nullptr, kD0);
-    ASSERT_TRUE(half.has_value()) << y;
-    EXPECT_NEAR(*half, 0.4375, 1e-9) << y;
+    const auto passage = find_narrow_passage({0.0, y}, groups, 0, nullptr, kD0);
+    ASSERT_TRUE(passage.has_value()) << y;
+    EXPECT_NEAR(passage->width, 0.875, 1e-9) << y;
+    EXPECT_NEAR(passage->across_point.y(), 0.875, 1e-12) << y;
   }
 }
 
 TEST(NarrowPassage, APassageWiderThanTwoEnvelopesIsNone) {
-  EXPECT_FALSE(passage_half_width({0.0, 0.5}, {0.0, 0.0}, post_and_wall(1.21), 0, nullptr, kD0).has_value());
-  EXPECT_TRUE(passage_half_width({0.0, 0.5}, {0.0, 0.0}, post_and_wall(1.19), 0, nullptr, kD0).has_value());
+  EXPECT_FALSE(find_narrow_passage({0.0, 0.5}, post_and_wall(1.21), 0, nullptr, kD0).has_value());
+  EXPECT_TRUE(find_narrow_passage({0.0, 0.5}, post_and_wall(1.19), 0, nullptr, kD0).has_value());
 }
 
 TEST(NarrowPassage, OnlyWhatIsAcrossCountsNotTheAvoidedObstacleOrWhatIsBeside) {
   PointGroups groups;
   groups.add_point({0.0, 0.0});
-  groups.add_point({0.05, 0.6});  // the avoided obstacle's own point, across from the robot: not the other side
+  groups.add_point({0.05, 0.9});  // the avoided obstacle's own point, across from the robot: not the other side
   groups.close_group();
-  groups.add_point({0.5, 0.45});  // beside the robot, 84° off the normal
+  groups.add_point({0.47, 0.17});  // beside the obstacle, 70° off its normal through the robot
   groups.close_group();
-  EXPECT_FALSE(passage_half_width({0.0, 0.4}, {0.0, 0.0}, groups, 0, nullptr, kD0).has_value());
+  EXPECT_FALSE(find_narrow_passage({0.0, 0.4}, groups, 0, nullptr, kD0).has_value());
 }
 
 TEST(NarrowPassage, RememberedPointsCloseAPassageToo) {
@@ -54,9 +59,86 @@ TEST(NarrowPassage, RememberedPointsCloseAPassageToo) {
   PointGroups remembered;
   remembered.add_point({0.1, 0.9});  // 6° off the normal through the robot
   remembered.close_group();
-  const auto half = passage_half_width({0.0, 0.4}, {0.0, 0.0}, post, 0, &remembered, kD0);
-  ASSERT_TRUE(half.has_value());
-  EXPECT_NEAR(*half, 0.5 * (0.4 + std::hypot(0.1, 0.5)), 1e-9);
+  const auto passage = find_narrow_passage({0.0, 0.4}, post, 0, &remembered, kD0);
+  ASSERT_TRUE(passage.has_value());
+  EXPECT_NEAR(passage->width, std::hypot(0.1, 0.9), 1e-9);
+}
+
+TEST(NarrowPassage, BetweenParallelSidesTheMiddleLineRunsAlongThemHalfWayAcross) {
+  const NarrowPassage passage{{0.0, 0.0}, {0.0, 1.0}, 1.0, std::nullopt};
+  for (const double y : {0.2, 0.5, 0.9}) {
+    for (const double heading : {-0.4, 0.0, 0.3}) {
+      const PathError ahead = passage_middle_error({0.0, y, heading}, passage, 0.1);
+      EXPECT_NEAR(ahead.lateral_distance, y - 0.5, 1e-12) << y;  // > 0: left of a path going +x
+      EXPECT_NEAR(ahead.heading_error, heading, 1e-12);
+      EXPECT_EQ(ahead.curvature, 0.0);
+      const PathError back = passage_middle_error({0.0, y, heading}, passage, 3.0);
+      EXPECT_NEAR(back.lateral_distance, 0.5 - y, 1e-12) << y;
+    }
+  }
+}
+
+// Between a post's point at the origin and the wall y = −1, the middle is the parabola y = (x² − 1) / 2.
+TEST(NarrowPassage, BesideAPostTheMiddleLineIsTheParabolasTangentAndItsDistanceToFirstOrder) {
+  for (const double x : {-0.8, -0.4, 0.0, 0.3, 0.7}) {
+    const double middle_y = 0.5 * (x * x - 1.0);
+    const double slope_angle = std::atan(x);  // dy/dx = x
+    const Eigen::Vector2d across(x, -1.0);
+    const PathError on = passage_middle_error({x, middle_y, 0.0}, {{0.0, 0.0}, across, 1.0, std::nullopt}, 0.0);
+    EXPECT_NEAR(on.lateral_distance, 0.0, 1e-12) << x;
+    EXPECT_NEAR(on.heading_error, -slope_angle, 1e-12) << x;
+    const double normal_step = 0.01;  // off the middle, towards the post
+    const Eigen::Vector2d off =
+        Eigen::Vector2d(x, middle_y) + normal_step * Eigen::Vector2d(-std::sin(slope_angle), std::cos(slope_angle));
+    const Eigen::Vector2d off_across(off.x(), -1.0);
+    const PathError near = passage_middle_error({off.x(), off.y(), 0.0}, {{0.0, 0.0}, off_across, 1.0, std::nullopt}, 0.0);
+    EXPECT_NEAR(near.lateral_distance, normal_step, 1e-3) << x;
+  }
+}
+
+// A door 1 m wide in the wall x = 0, its jambs at y = ±0.5: the upper wall is avoided, the lower one is across.
+PointGroups door_in_a_wall() {
+  PointGroups groups;
+  for (int i = 0; i <= 200; ++i) {
+    groups.add_point({0.0, 0.5 + 0.01 * i});
+  }
+  groups.close_group();
+  for (int i = 0; i <= 200; ++i) {
+    groups.add_point({0.0, -0.5 - 0.01 * i});
+  }
+  groups.close_group();
+  return groups;
+}
+
+TEST(NarrowPassage, ADoorIsCrossedAlongItsMiddleFromJustBeforeIt) {
+  const PointGroups door = door_in_a_wall();
+  const auto passage = find_narrow_passage({-0.5, 0.1}, door, 0, nullptr, kD0);  // the jamb 51° off
+  ASSERT_TRUE(passage.has_value());
+  EXPECT_NEAR(passage->width, 1.0, 1e-9);
+  const PathError error = passage_middle_error({-0.5, 0.1, 0.0}, *passage, 0.3);
+  EXPECT_NEAR(error.lateral_distance, 0.1, 0.005);  // left of the door's middle line y = 0
+  EXPECT_NEAR(error.heading_error, 0.0, 0.15);  // through the door: linearised 0.5 m before it, within 6°
+  EXPECT_FALSE(find_narrow_passage({-1.0, 0.1}, door, 0, nullptr, kD0).has_value());  // 68° off the normal
+}
+
+TEST(NarrowPassage, TheAvoidedObstaclesOwnPointsRememberedOffByDriftAreNotTheOtherSide) {
+  PointGroups wall;  // the avoided wall y = 0 up to its end at the origin
+  for (int i = 0; i <= 100; ++i) {
+    wall.add_point({-0.01 * i, 0.0});
+  }
+  wall.close_group();
+  PointGroups remembered;  // the same wall seen 3 cm nearer from an odometry that has drifted, one point per cell
+  for (int i = 0; i <= 20; ++i) {
+    remembered.add_point({-0.05 * i, 0.03});
+  }
+  remembered.close_group();
+  const Eigen::Vector2d robot(-0.2, 0.5);
+  EXPECT_FALSE(find_narrow_passage(robot, wall, 0, &remembered, kD0).has_value());
+  remembered.add_point({-0.3, 0.8});  // something across
+  remembered.close_group();
+  const auto passage = find_narrow_passage(robot, wall, 0, &remembered, kD0);
+  ASSERT_TRUE(passage.has_value());
+  EXPECT_NEAR(passage->width, std::hypot(0.1, 0.8), 1e-9);  // from the wall's point nearest the robot
 }
 
 }  // namespace

@@ -3,17 +3,23 @@
 // The avoidance task (THESIS §5): going round the dangerous obstacle, blended with the goal task by λ (eq. 2.12).
 // It owns everything of the avoidance under way: the blender (one per avoidance, so that each starts afresh), the
 // obstacle's closest boundary point (to find it again in the next scans), the way round, the straight-line rule,
-// and the reversal of an avoidance that makes no progress (a wall or another obstacle across its envelope). The
+// the reversal of an avoidance that makes no progress (a wall or another obstacle across its envelope), and the
+// refusal of a passage too narrow for the robot and its margin: the avoidance goes round one side of the passage on
+// its far side, then round the other, and when these ways too come back to the same passage there is no way
+// through (the mission fails with that reason). The
 // navigator updates a copy and keeps it unless the tick ends in a safe stop: on stale obstacles nothing of the
 // avoidance is decided.
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "vsnav/control/avoidance_blending.hpp"
 #include "vsnav/geometry/path_error.hpp"
 #include "vsnav/geometry/pose2.hpp"
 #include "vsnav/laser/obstacle_boundary.hpp"
+#include "vsnav/navigation/narrow_passage.hpp"
 #include "vsnav/navigation/navigator_config.hpp"
 #include "vsnav/navigation/obstacle_sensing.hpp"
 #include "vsnav/navigation/sensor_frame.hpp"
@@ -41,11 +47,14 @@ struct AvoidanceOutput {
   std::optional<double> obstacle_distance;
   std::optional<std::size_t> obstacle;
   bool clockwise = false;
+  /// Why there is no way through, when both ways round lead to a passage too narrow for the robot.
+  std::optional<std::string> no_way_through;
 };
 
 class AvoidanceTask {
  public:
-  explicit AvoidanceTask(const AvoidanceParams& params);
+  /// `min_passage_width` [m]: a passage narrower than this is not entered: 2·(robot radius + safety.min_clearance).
+  AvoidanceTask(const AvoidanceParams& params, double min_passage_width);
 
   /// One tick of the avoidance against the obstacles of `view` (which has a model).
   AvoidanceOutput update(const ObstacleView& view, const AvoidanceInputs& inputs);
@@ -65,18 +74,41 @@ class AvoidanceTask {
   void end();
   void watch_progress(const AvoidanceInputs& inputs);
   laser::ObstacleBoundaryErrors boundary_errors(const ObstacleView& view, std::size_t obstacle,
-                                                control::Circumnavigation direction) const;
+                                                control::Circumnavigation direction,
+                                                std::optional<NarrowPassage>& too_narrow) const;
+  // A side of a refused passage: the obstacle, its point on the passage (scan frame), the way round leaving it.
+  struct PassageSide {
+    std::size_t obstacle;
+    Eigen::Vector2d point;
+    control::Circumnavigation direction;
+  };
+  std::vector<PassageSide> passage_sides(const ObstacleView& view, const NarrowPassage& passage, std::size_t avoided,
+                                         const AvoidanceInputs& inputs) const;
+  std::optional<std::string> refuse(const ObstacleView& view, const NarrowPassage& passage, std::size_t avoided,
+                                    const AvoidanceInputs& inputs);
+  void turn_round(control::Circumnavigation direction, const AvoidanceInputs& inputs);
+  bool leads_into_refused(const ObstacleView& view, const geometry::CubicBSpline& boundary,
+                          control::Circumnavigation direction) const;
 
   AvoidanceParams params_;
   laser::EnvelopeDistances envelopes_;
   std::optional<control::AvoidanceBlender> blender_;   // present while an avoidance is under way
   std::optional<Eigen::Vector2d> avoided_point_odom_;  // the obstacle's closest boundary point, odometry frame
   StraightLineRule straight_line_;
-  // A blocked avoidance goes round the other way: the way round of the next blender, and where and when the robot
-  // last made progress.
-  std::optional<control::Circumnavigation> reversed_direction_;
+  // The way round of the next blender (a blocked avoidance, or one refused a passage, goes round another way), and
+  // where and when the robot last made progress.
+  std::optional<control::Circumnavigation> next_direction_;
   Eigen::Vector2d progress_point_ = Eigen::Vector2d::Zero();
   double progress_stamp_ = 0.0;
+  double min_passage_width_;
+  // The last passage refused: its middle and the side gone round first (odometry frame), and how many times the
+  // robot came to it.
+  struct RefusedPassage {
+    Eigen::Vector2d middle_odom;
+    Eigen::Vector2d first_side_odom;
+    int refusals = 0;
+  };
+  std::optional<RefusedPassage> refused_passage_;
 };
 
 }  // namespace vsnav::navigation

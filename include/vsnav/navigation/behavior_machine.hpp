@@ -7,6 +7,7 @@
 // timeout, stop safely when the laser goes quiet. Motion prediction and collision detection run every tick
 // whatever the behaviour (the Navigator does them); this machine only decides.
 
+#include <optional>
 #include <string>
 
 #include "vsnav/navigation/tick_report.hpp"
@@ -31,6 +32,7 @@ struct BehaviorInputs {
   bool at_goal = false;          //!< the goal task's stop criterion holds on the tracked target
   bool loss_handling = true;     //!< the target may be estimated while lost (off: the no-loss-handling method)
   bool moving = false;           //!< the robot was commanded to move in the previous tick
+  std::optional<std::string> no_way_through;  //!< the avoidance found no way the robot fits through: why
 };
 
 /// State is real here: the behaviour under way, the one to resume after a safe stop, when the target was

@@ -2,23 +2,40 @@
 
 // Going round an obstacle through a passage narrower than its envelope (a post in a corridor, a box near a wall):
 // following ξ₀ at d₀ from the obstacle would put the robot against the other side, so the robot follows the middle
-// of the passage instead. The passage is measured along the avoided boundary's outward normal through the robot:
-// from the boundary, past the robot, to the nearest point of anything else within ±30° of that normal.
+// of the passage instead. The passage is measured from the avoided obstacle's point nearest the robot to the
+// nearest point of anything else within ±60° of the direction from that point to the robot: the other side of
+// a corridor beside a post, or a door's other jamb as the robot comes to the door. Its middle is the line of points
+// as far from one side as from the other, linearised at the robot: a circle of radius width / 2 round a post would
+// run into the wall beside it, and round a jamb would cross the door askew; the middle line does neither.
 
 #include <Eigen/Core>
 #include <cstddef>
 #include <optional>
 
+#include "vsnav/geometry/path_error.hpp"
+#include "vsnav/geometry/pose2.hpp"
 #include "vsnav/laser/point_groups.hpp"
 
 namespace vsnav::navigation {
 
-/// [m] Half the width of the passage between the avoided obstacle and what is across from it, when that width is
-/// under 2·`d0`; nothing when the passage is wider (ξ₀ keeps d₀ to both sides) or nothing is across. `robot` and
-/// `closest_point` (the avoided boundary's point nearest to the robot) in the frame of `clusters` (the scan's
-/// obstacles, `avoided` the index of the avoided one) and of `remembered` (points of earlier scans, may be null).
-std::optional<double> passage_half_width(const Eigen::Vector2d& robot, const Eigen::Vector2d& closest_point,
-                                         const laser::PointGroups& clusters, std::size_t avoided,
-                                         const laser::PointGroups* remembered, double d0);
+/// A passage between the avoided obstacle and what is across from it, in the frame of the scan's points.
+struct NarrowPassage {
+  Eigen::Vector2d avoided_point = Eigen::Vector2d::Zero();  //!< [m] the avoided obstacle's point nearest the robot
+  Eigen::Vector2d across_point = Eigen::Vector2d::Zero();   //!< [m] the other side's point nearest the robot
+  double width = 0.0;  //!< [m] from one point to the other
+  std::optional<std::size_t> across_obstacle;  //!< the cluster of across_point; nothing for a remembered point
+};
+
+/// The passage at `robot` when it is narrower than 2·`d0`; nothing when it is wider (ξ₀ keeps d₀ to both sides) or
+/// nothing is across. `robot` in the frame of `clusters` (the scan's obstacles, `avoided` the index of the avoided
+/// one) and of `remembered` (points of earlier scans, may be null).
+std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, const laser::PointGroups& clusters,
+                                                 std::size_t avoided, const laser::PointGroups* remembered,
+                                                 double d0);
+
+/// (δ, α, χ = 0) of the robot at `frame_T_robot` on the middle line of `passage`, travelled in the direction
+/// closest to `way_round_angle` [rad] (the avoided boundary's tangent in the sense it is gone round).
+geometry::PathError passage_middle_error(const geometry::Pose2& frame_T_robot, const NarrowPassage& passage,
+                                         double way_round_angle);
 
 }  // namespace vsnav::navigation
