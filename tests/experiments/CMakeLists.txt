@@ -34,6 +34,12 @@ vsnav_add_test_executable(vsnav_mission_run_tests
 target_compile_definitions(vsnav_mission_run_tests PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")
 target_compile_definitions(vsnav_experiments_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")
 
+# Issue #21: the narrow corridor and the doorway, closed loop with three noise seeds each (six missions).
+vsnav_add_test_executable(vsnav_indoor_mission_tests
+  SOURCES indoor_mission_test.cpp
+  LIBS vsnav::experiments)
+target_compile_definitions(vsnav_indoor_mission_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")
+
 # Issue #8 item 3: the navigator on perspective and on spherical features where the virtual target passes
 # behind the camera (scenarios/target_behind_camera.yaml, two closed-loop missions).
 vsnav_add_test_executable(vsnav_spherical_navigation_tests
