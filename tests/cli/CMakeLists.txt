@@ -72,6 +72,7 @@ vsnav_add_cli_test_executable(vsnav_bag_cli_tests
   SOURCES bag_cli_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(vsnav_bag_cli_tests PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\""
+                                                       "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\""
                                                        "VSNAV_ROS_BUILT=$<BOOL:${VSNAV_ROS_FOUND}>")
 # Reproducible batches (issue #10): every run's trajectory.csv with --jobs 1 and 2, after an interruption and --resume.
 vsnav_add_cli_test_executable(vsnav_batch_reproducibility_cli_tests

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -130,6 +131,40 @@ TEST(RunBagCli, RecordsTheMissionForRosbagAndReplaysItToTheSameCommandsAndMetric
   EXPECT_FALSE(fs::exists(bare_dir / "map.png"));
   if (!HasFailure()) {
     fs::remove_all(dir);  // the bag is ~80 MB; a failed run keeps it to look at
+  }
+}
+
+// Issue #21: the node runs the same navigator, its obstacle memory and narrow-passage following included. Past the
+// post of scenarios/narrow_corridor.yaml the replay of the mission's bag commands what the mission did, tick by tick.
+TEST(RunBagCli, ReplaysTheNarrowCorridorPastThePostToTheSameCommands) {
+  if (!VSNAV_ROS_BUILT) {
+    GTEST_SKIP() << "vsnav was built without ROS";
+  }
+  const fs::path dir = fresh_dir("narrow_corridor");
+  const fs::path bag = dir / "mission.bag";
+  const std::string scenario = std::string("'") + VSNAV_SCENARIOS_DIR + "/narrow_corridor.yaml'";
+  const auto run = vsnav::testutil::run_vsnav("run " + scenario + " --seed 1 --quiet --out '" +
+                                              (dir / "run").string() + "' --bag '" + bag.string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json recorded = read_json(dir / "run" / "metrics.json");
+  const auto& behaviors = recorded.at("behaviors");
+  ASSERT_TRUE(std::any_of(behaviors.begin(), behaviors.end(), [](const auto& b) { return b.at("name") == "avoid"; }));
+
+  const fs::path replay_dir = dir / "replay";
+  const auto replay = vsnav::testutil::run_vsnav("replay '" + bag.string() + "' --scenario " + scenario + " --out '" +
+                                                 replay_dir.string() + "'");
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  const nlohmann::json replayed = read_json(replay_dir / "metrics.json");
+  EXPECT_EQ(replayed.at("recorded_commands"), replayed.at("ticks"));
+  EXPECT_LT(replayed.at("max_linear_difference_mps").get<double>(), 1e-3) << replay.output;
+  EXPECT_LT(replayed.at("max_angular_difference_radps").get<double>(), 1e-3) << replay.output;
+  EXPECT_EQ(replayed.at("final_state"), "reached");
+  ASSERT_EQ(replayed.at("behaviors").size(), behaviors.size());
+  for (std::size_t i = 0; i < behaviors.size(); ++i) {
+    EXPECT_EQ(replayed.at("behaviors")[i].at("name"), behaviors[i].at("name")) << i;
+  }
+  if (!HasFailure()) {
+    fs::remove_all(dir);  // the bag is ~190 MB
   }
 }
 
