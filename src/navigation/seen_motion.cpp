@@ -41,8 +41,10 @@ bool leading_edge_unseen(double linear, double radius, const geometry::Pose2& od
 
 bool sweeps_unseen_space(const geometry::UnicycleVelocity& command, double radius, const geometry::Pose2& odom_T_robot,
                          const laser::SeenSpace& seen, double horizon, double step) {
-  if (command.linear == 0.0) {
-    return false;
+  // The leading edge already outside seen space: the least motion that way is blind (the sampled edge points
+  // further on may lie just inside a view's sweep while the edge straddles its border).
+  if (leading_edge_unseen(command.linear, radius, odom_T_robot, seen)) {
+    return true;
   }
   const Eigen::Vector2d here = odom_T_robot.translation();
   for (double t = step; t <= horizon + 1e-9; t += step) {

@@ -44,6 +44,19 @@ TEST(SeenMotion, BackingIntoSpaceSeenBeforeTheTurnIsAllowed) {
   EXPECT_FALSE(leading_edge_unseen(-0.1, kRadius, turned, seen));
 }
 
+// Found in random 35 of the room batch: at its goal the robot crept back 0.3 mm with its rear edge on the border
+// of seen space, the sampled edge points further on just inside a view. Here a laser 5.001 m behind the robot's
+// rear edge, looking at it: the edge is beyond its range now, and well inside it after 0.8 s of backing.
+TEST(SeenMotion, ALeadingEdgeOutsideSeenSpaceNowIsBlindWhateverLiesFurtherOn) {
+  SeenSpace seen;
+  const Pose2 laser{kRadius + 5.001, 0.0, std::numbers::pi};  // range_max 5 m, facing −x
+  seen.update(vsnav::navigation::testscans::urg_scan(0.0), laser);
+  const Pose2 robot{0.0, 0.0, std::numbers::pi};  // facing −x: backing goes towards the laser
+  ASSERT_TRUE(leading_edge_unseen(-0.4, kRadius, robot, seen));
+  ASSERT_FALSE(leading_edge_unseen(-0.4, kRadius, Pose2{0.32, 0.0, std::numbers::pi}, seen));
+  EXPECT_TRUE(sweeps_unseen_space({-0.4, 0.0}, kRadius, robot, seen, 0.8, 0.8));
+}
+
 TEST(SeenMotion, ForwardPastAnObstacleIntoItsShadowIsNotUnseen) {
   // A wall 0.3 m ahead: the space beyond it is its shadow, looked at; the emergency check is what stops the robot.
   SeenSpace seen;

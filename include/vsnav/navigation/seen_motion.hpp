@@ -16,7 +16,8 @@ bool leading_edge_unseen(double linear, double radius, const geometry::Pose2& od
                          const laser::SeenSpace& seen);
 
 /// Whether holding `command` for `horizon` [s] from `odom_T_robot` moves the leading edge of the disk outside seen
-/// space, at any of the poses every `step` [s] (points inside the footprint now are the robot's own place).
+/// space: it is outside now, or at any of the poses every `step` [s] (points inside the footprint now are the
+/// robot's own place).
 bool sweeps_unseen_space(const geometry::UnicycleVelocity& command, double radius, const geometry::Pose2& odom_T_robot,
                          const laser::SeenSpace& seen, double horizon, double step = 0.1);
 
