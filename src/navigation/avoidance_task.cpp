@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "vsnav/control/obstacle_envelope.hpp"
@@ -48,12 +49,17 @@ control::Circumnavigation opposite(control::Circumnavigation direction) {
                                                            : control::Circumnavigation::clockwise;
 }
 
-// The way round `boundary` from the robot at `scan_T_robot` that leaves along `away`.
-control::Circumnavigation leaving_along(const Eigen::Vector2d& away, const geometry::CubicBSpline& boundary,
-                                        const geometry::Pose2& scan_T_robot, const laser::EnvelopeDistances& envelopes) {
-  const control::Circumnavigation clockwise = control::Circumnavigation::clockwise;
-  return way_round_heading(boundary, scan_T_robot, clockwise, envelopes).dot(away) > 0.0 ? clockwise
-                                                                                         : opposite(clockwise);
+// The way round an obstacle whose point near the robot is `point` that leaves along `away`, and the heading it
+// sets off in from `robot` (at right angles to the obstacle's direction).
+std::pair<control::Circumnavigation, Eigen::Vector2d> leaving_along(const Eigen::Vector2d& away,
+                                                                    const Eigen::Vector2d& point,
+                                                                    const Eigen::Vector2d& robot) {
+  const Eigen::Vector2d from_obstacle = (robot - point).normalized();
+  const Eigen::Vector2d clockwise(from_obstacle.y(), -from_obstacle.x());  // the obstacle on the right
+  if (clockwise.dot(away) > 0.0) {
+    return {control::Circumnavigation::clockwise, clockwise};
+  }
+  return {control::Circumnavigation::counter_clockwise, -clockwise};
 }
 
 }  // namespace
@@ -163,56 +169,50 @@ laser::ObstacleBoundaryErrors AvoidanceTask::boundary_errors(const ObstacleView&
   return errors;
 }
 
-// The sides of `passage` (the avoided obstacle, and the one across unless it is a remembered point), each with the
-// way round it that leaves the passage, in the order to try them: on the first refusal the one heading more towards
-// the goal, on the second the one farther from the side gone round first.
+// The two sides of `passage`, each with the way round it that leaves the passage, in the order to try them: on the
+// first refusal the one heading more towards the goal, on the second the one farther from the side gone round first.
 std::vector<AvoidanceTask::PassageSide> AvoidanceTask::passage_sides(const ObstacleView& view,
-                                                                    const NarrowPassage& passage, std::size_t avoided,
+                                                                    const NarrowPassage& passage,
                                                                     const AvoidanceInputs& inputs) const {
+  const Eigen::Vector2d robot = view.scan_T_robot.translation();
   const Eigen::Vector2d from_avoided = passage.across_point - passage.avoided_point;
-  const auto side = [&](std::size_t obstacle, const Eigen::Vector2d& point, const Eigen::Vector2d& away) {
-    return PassageSide{obstacle, point,
-                       leaving_along(away, view.obstacles->boundary(obstacle), view.scan_T_robot, envelopes_)};
-  };
-  std::vector<PassageSide> sides{side(avoided, passage.avoided_point, -from_avoided)};
-  if (passage.across_obstacle) {
-    sides.push_back(side(*passage.across_obstacle, passage.across_point, from_avoided));
-  }
+  const auto [avoided_way, avoided_heading] = leaving_along(-from_avoided, passage.avoided_point, robot);
+  const auto [across_way, across_heading] = leaving_along(from_avoided, passage.across_point, robot);
+  std::vector<PassageSide> sides{{passage.avoided_point, avoided_way, avoided_heading},
+                                 {passage.across_point, across_way, across_heading}};
   if (refused_passage_->refusals == 1 && inputs.goal_T_robot) {
     const Eigen::Vector2d to_goal = view.scan_T_robot.rotation() * inputs.goal_T_robot->inverse().translation();
-    const auto towards_goal = [&](const PassageSide& s) {
-      return way_round_heading(view.obstacles->boundary(s.obstacle), view.scan_T_robot, s.direction, envelopes_)
-          .dot(to_goal);
-    };
-    std::sort(sides.begin(), sides.end(),
-              [&](const PassageSide& a, const PassageSide& b) { return towards_goal(a) > towards_goal(b); });
+    if (sides[1].heading.dot(to_goal) > sides[0].heading.dot(to_goal)) {
+      std::swap(sides[0], sides[1]);
+    }
   } else if (refused_passage_->refusals == 2) {
-    const auto from_first = [&](const PassageSide& s) {
-      return (view.odom_T_scan * s.point - refused_passage_->first_side_odom).norm();
+    const auto from_first = [&](const PassageSide& side) {
+      return (view.odom_T_scan * side.point - refused_passage_->first_side_odom).norm();
     };
-    std::sort(sides.begin(), sides.end(),
-              [&](const PassageSide& a, const PassageSide& b) { return from_first(a) > from_first(b); });
+    if (from_first(sides[1]) > from_first(sides[0])) {
+      std::swap(sides[0], sides[1]);
+    }
   }
   return sides;
 }
 
 // A passage too narrow on this way round. The avoidance goes round one of its sides on the far side, away from the
-// passage (passage_sides), then, coming back to the passage, round the other; coming back once more, or with no
-// other side to go round (a remembered point across), there is no way through (what it returns).
+// passage (passage_sides), then, coming back to the passage, round the other (a remembered point across is gone
+// round once the scan shows it again); coming back once more, or blocked on that second way, there is no way
+// through (what it returns).
 std::optional<std::string> AvoidanceTask::refuse(const ObstacleView& view, const NarrowPassage& passage,
-                                                 std::size_t avoided, const AvoidanceInputs& inputs) {
+                                                 const AvoidanceInputs& inputs) {
   const Eigen::Vector2d middle = view.odom_T_scan * (0.5 * (passage.avoided_point + passage.across_point));
   if (refused_passage_ && (middle - refused_passage_->middle_odom).norm() < kSamePassageDistance) {
     ++refused_passage_->refusals;
   } else {
     refused_passage_ = RefusedPassage{middle, Eigen::Vector2d::Zero(), 1};
   }
-  const std::vector<PassageSide> sides = passage_sides(view, passage, avoided, inputs);
-  if (refused_passage_->refusals > 2 || (refused_passage_->refusals == 2 && sides.size() < 2)) {
-    return "no way through: the only way found is a passage " + millimetres(passage.width) +
-           " m wide, under 2·(robot.radius + safety.min_clearance) = " + millimetres(min_passage_width_) + " m";
+  refused_passage_->width = passage.width;
+  if (refused_passage_->refusals > 2) {
+    return no_way_through();
   }
-  const PassageSide& side = sides.front();
+  const PassageSide side = passage_sides(view, passage, inputs).front();
   if (refused_passage_->refusals == 1) {
     refused_passage_->first_side_odom = view.odom_T_scan * side.point;
   }
@@ -254,13 +254,23 @@ void AvoidanceTask::end() {
 
 // No progress round the obstacle: something (a wall, another obstacle closer than 2 d₊, against the thesis's
 // assumption) blocks this way round. The next tick starts an avoidance of the same obstacle the other way.
-void AvoidanceTask::watch_progress(const AvoidanceInputs& inputs) {
+// Returns no way through when the blocked way is the second round a refused passage.
+std::optional<std::string> AvoidanceTask::watch_progress(const AvoidanceInputs& inputs) {
   if ((inputs.odom_T_robot.translation() - progress_point_).norm() > kProgressDistance) {
     progress_point_ = inputs.odom_T_robot.translation();
     progress_stamp_ = inputs.stamp;
   } else if (inputs.stamp - progress_stamp_ > params_.blocked_timeout && blender_->direction()) {
+    if (refused_passage_ && refused_passage_->refusals == 2) {
+      return no_way_through();
+    }
     turn_round(*blender_->direction(), inputs);
   }
+  return std::nullopt;
+}
+
+std::string AvoidanceTask::no_way_through() const {
+  return "no way through: the only way found is a passage " + millimetres(refused_passage_->width) +
+         " m wide, under 2·(robot.radius + safety.min_clearance) = " + millimetres(min_passage_width_) + " m";
 }
 
 // The next tick starts an avoidance of the same obstacle the other way round from `direction`.
@@ -283,7 +293,7 @@ AvoidanceOutput AvoidanceTask::update(const ObstacleView& view, const AvoidanceI
     std::optional<NarrowPassage> too_narrow;
     const laser::ObstacleBoundaryErrors errors = boundary_errors(view, *obstacle, direction, too_narrow);
     if (too_narrow) {
-      output.no_way_through = refuse(view, *too_narrow, *obstacle, inputs);
+      output.no_way_through = refuse(view, *too_narrow, inputs);
       output.lambda = 1.0;  // held for this tick: the next one goes round another way
       output.avoiding = !output.no_way_through;
       return output;
@@ -309,12 +319,14 @@ AvoidanceOutput AvoidanceTask::update(const ObstacleView& view, const AvoidanceI
     output.clockwise = direction == control::Circumnavigation::clockwise;
     avoided_point_odom_ = view.odom_T_scan * errors.closest_point;
   }
+  if (output.avoiding) {
+    output.no_way_through = watch_progress(inputs);
+    output.avoiding = !output.no_way_through;
+  }
   if (!output.avoiding) {
     end();
     output.lambda = 0.0;
     output.command = {};
-  } else {
-    watch_progress(inputs);
   }
   return output;
 }

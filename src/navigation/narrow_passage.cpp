@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <span>
 #include <vector>
 
@@ -32,18 +31,17 @@ constexpr std::size_t kCandidatesTried = 16;
 struct Candidate {
   double distance = 0.0;
   Eigen::Vector2d point = Eigen::Vector2d::Zero();
-  std::optional<std::size_t> cluster;  // nothing: a remembered point
+  bool remembered = false;
 };
 
 // The points of `points` within `reach` of `from` and within the cone round `normal`.
 void add_candidates(const Eigen::Vector2d& from, const Eigen::Vector2d& normal, double reach,
-                    std::span<const Eigen::Vector2d> points, std::optional<std::size_t> cluster,
-                    std::vector<Candidate>& candidates) {
+                    std::span<const Eigen::Vector2d> points, bool remembered, std::vector<Candidate>& candidates) {
   for (const Eigen::Vector2d& point : points) {
     const Eigen::Vector2d offset = point - from;
     const double distance = offset.norm();
     if (distance < reach && offset.dot(normal) >= kAcrossCosine * distance) {
-      candidates.push_back({distance, point, cluster});
+      candidates.push_back({distance, point, remembered});
     }
   }
 }
@@ -100,11 +98,11 @@ std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, c
   std::vector<Candidate> candidates;
   for (std::size_t group = 0; group < clusters.size(); ++group) {
     if (group != avoided) {
-      add_candidates(closest_point, normal, 2.0 * d0, clusters[group], group, candidates);
+      add_candidates(closest_point, normal, 2.0 * d0, clusters[group], false, candidates);
     }
   }
   if (remembered) {
-    add_candidates(closest_point, normal, 2.0 * d0, remembered->all_points(), std::nullopt, candidates);
+    add_candidates(closest_point, normal, 2.0 * d0, remembered->all_points(), true, candidates);
   }
   const std::size_t tried = std::min(candidates.size(), kCandidatesTried);
   std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(tried), candidates.end(),
@@ -112,11 +110,11 @@ std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, c
   for (std::size_t i = 0; i < tried; ++i) {
     const Eigen::Vector2d& across = candidates[i].point;
     // A remembered point counts where the scan does not show a surface already (what it shows is newer).
-    const bool other_side = between(robot, closest_point, across) && apart_from(across, candidates[i].cluster ? avoided_points : clusters.all_points()) &&
+    const bool other_side = between(robot, closest_point, across) && apart_from(across, candidates[i].remembered ? clusters.all_points() : avoided_points) &&
                             free_between(closest_point, across, clusters.all_points()) &&
                             (!remembered || free_between(closest_point, across, remembered->all_points()));
     if (other_side) {
-      return NarrowPassage{closest_point, across, candidates[i].distance, candidates[i].cluster};
+      return NarrowPassage{closest_point, across, candidates[i].distance};
     }
   }
   return std::nullopt;

@@ -65,7 +65,7 @@ TEST(NarrowPassage, RememberedPointsCloseAPassageToo) {
 }
 
 TEST(NarrowPassage, BetweenParallelSidesTheMiddleLineRunsAlongThemHalfWayAcross) {
-  const NarrowPassage passage{{0.0, 0.0}, {0.0, 1.0}, 1.0, std::nullopt};
+  const NarrowPassage passage{{0.0, 0.0}, {0.0, 1.0}, 1.0};
   for (const double y : {0.2, 0.5, 0.9}) {
     for (const double heading : {-0.4, 0.0, 0.3}) {
       const PathError ahead = passage_middle_error({0.0, y, heading}, passage, 0.1);
@@ -84,14 +84,14 @@ TEST(NarrowPassage, BesideAPostTheMiddleLineIsTheParabolasTangentAndItsDistanceT
     const double middle_y = 0.5 * (x * x - 1.0);
     const double slope_angle = std::atan(x);  // dy/dx = x
     const Eigen::Vector2d across(x, -1.0);
-    const PathError on = passage_middle_error({x, middle_y, 0.0}, {{0.0, 0.0}, across, 1.0, std::nullopt}, 0.0);
+    const PathError on = passage_middle_error({x, middle_y, 0.0}, {{0.0, 0.0}, across, 1.0}, 0.0);
     EXPECT_NEAR(on.lateral_distance, 0.0, 1e-12) << x;
     EXPECT_NEAR(on.heading_error, -slope_angle, 1e-12) << x;
     const double normal_step = 0.01;  // off the middle, towards the post
     const Eigen::Vector2d off =
         Eigen::Vector2d(x, middle_y) + normal_step * Eigen::Vector2d(-std::sin(slope_angle), std::cos(slope_angle));
     const Eigen::Vector2d off_across(off.x(), -1.0);
-    const PathError near = passage_middle_error({off.x(), off.y(), 0.0}, {{0.0, 0.0}, off_across, 1.0, std::nullopt}, 0.0);
+    const PathError near = passage_middle_error({off.x(), off.y(), 0.0}, {{0.0, 0.0}, off_across, 1.0}, 0.0);
     EXPECT_NEAR(near.lateral_distance, normal_step, 1e-3) << x;
   }
 }

@@ -5,8 +5,8 @@
 // obstacle's closest boundary point (to find it again in the next scans), the way round, the straight-line rule,
 // the reversal of an avoidance that makes no progress (a wall or another obstacle across its envelope), and the
 // refusal of a passage too narrow for the robot and its margin: the avoidance goes round one side of the passage on
-// its far side, then round the other, and when these ways too come back to the same passage there is no way
-// through (the mission fails with that reason). The
+// its far side, then round the other, and when that way too is blocked or comes back to the same passage there is
+// no way through (the mission fails with that reason). The
 // navigator updates a copy and keeps it unless the tick ends in a safe stop: on stale obstacles nothing of the
 // avoidance is decided.
 
@@ -72,19 +72,21 @@ class AvoidanceTask {
                             control::Circumnavigation direction) const;
   void start(const AvoidanceInputs& inputs);
   void end();
-  void watch_progress(const AvoidanceInputs& inputs);
+  std::optional<std::string> watch_progress(const AvoidanceInputs& inputs);
+  std::string no_way_through() const;
   laser::ObstacleBoundaryErrors boundary_errors(const ObstacleView& view, std::size_t obstacle,
                                                 control::Circumnavigation direction,
                                                 std::optional<NarrowPassage>& too_narrow) const;
-  // A side of a refused passage: the obstacle, its point on the passage (scan frame), the way round leaving it.
+  // A side of a refused passage: its point on the passage (scan frame), the way round it leaving the passage and
+  // the heading that sets off in.
   struct PassageSide {
-    std::size_t obstacle;
     Eigen::Vector2d point;
     control::Circumnavigation direction;
+    Eigen::Vector2d heading;
   };
-  std::vector<PassageSide> passage_sides(const ObstacleView& view, const NarrowPassage& passage, std::size_t avoided,
+  std::vector<PassageSide> passage_sides(const ObstacleView& view, const NarrowPassage& passage,
                                          const AvoidanceInputs& inputs) const;
-  std::optional<std::string> refuse(const ObstacleView& view, const NarrowPassage& passage, std::size_t avoided,
+  std::optional<std::string> refuse(const ObstacleView& view, const NarrowPassage& passage,
                                     const AvoidanceInputs& inputs);
   void turn_round(control::Circumnavigation direction, const AvoidanceInputs& inputs);
   bool leads_into_refused(const ObstacleView& view, const geometry::CubicBSpline& boundary,
@@ -101,12 +103,13 @@ class AvoidanceTask {
   Eigen::Vector2d progress_point_ = Eigen::Vector2d::Zero();
   double progress_stamp_ = 0.0;
   double min_passage_width_;
-  // The last passage refused: its middle and the side gone round first (odometry frame), and how many times the
-  // robot came to it.
+  // The last passage refused: its middle and the side gone round first (odometry frame), how many times the robot
+  // came to it, and its width [m] as last measured.
   struct RefusedPassage {
     Eigen::Vector2d middle_odom;
     Eigen::Vector2d first_side_odom;
     int refusals = 0;
+    double width = 0.0;
   };
   std::optional<RefusedPassage> refused_passage_;
 };

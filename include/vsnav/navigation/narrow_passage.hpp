@@ -23,7 +23,6 @@ struct NarrowPassage {
   Eigen::Vector2d avoided_point = Eigen::Vector2d::Zero();  //!< [m] the avoided obstacle's point nearest the robot
   Eigen::Vector2d across_point = Eigen::Vector2d::Zero();   //!< [m] the other side's point nearest the robot
   double width = 0.0;  //!< [m] from one point to the other
-  std::optional<std::size_t> across_obstacle;  //!< the cluster of across_point; nothing for a remembered point
 };
 
 /// The passage at `robot` when it is narrower than 2·`d0`; nothing when it is wider (ξ₀ keeps d₀ to both sides) or
