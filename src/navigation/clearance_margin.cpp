@@ -1,7 +1,11 @@
 #include "vsnav/navigation/clearance_margin.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
+#include <span>
 
+#include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/unicycle_velocity.hpp"
 
 namespace vsnav::navigation {
@@ -34,6 +38,32 @@ Command keep_clearance_margin(const Command& command, const geometry::Pose2& fra
     regulated.linear = 0.0;
   }
   return regulated;
+}
+
+std::optional<double> turn_along_margin(const Command& command, const geometry::Pose2& frame_T_robot, double radius,
+                                        const laser::PointGroups& obstacles, const ClearanceMarginParams& params) {
+  const std::span<const Eigen::Vector2d> points = obstacles.all_points();
+  if (command.linear == 0.0 || points.empty()) {
+    return std::nullopt;
+  }
+  const Eigen::Vector2d robot = frame_T_robot.translation();
+  const Eigen::Vector2d nearest = *std::min_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
+    return (a - robot).squaredNorm() < (b - robot).squaredNorm();
+  });
+  const Eigen::Vector2d from_nearest = robot - nearest;
+  if (!(from_nearest.norm() - radius < params.min_clearance) || from_nearest.norm() < 1e-9) {
+    return std::nullopt;
+  }
+  const double travel = command.linear > 0.0 ? frame_T_robot.theta : frame_T_robot.theta + geometry::pi;
+  const Eigen::Vector2d heading(std::cos(travel), std::sin(travel));
+  if (heading.dot(from_nearest) >= 0.0) {
+    return std::nullopt;  // moving away already
+  }
+  Eigen::Vector2d along(-from_nearest.y(), from_nearest.x());
+  if (along.dot(heading) < 0.0) {
+    along = -along;
+  }
+  return geometry::angle_difference(std::atan2(along.y(), along.x()), travel);
 }
 
 }  // namespace vsnav::navigation

@@ -1,5 +1,8 @@
 #include "vsnav/navigation/safety_guard.hpp"
 
+#include <cmath>
+#include <optional>
+
 #include "vsnav/control/unicycle.hpp"
 #include "vsnav/navigation/clearance_margin.hpp"
 #include "vsnav/navigation/seen_motion.hpp"
@@ -7,6 +10,9 @@
 namespace vsnav::navigation {
 
 namespace {
+
+// [1/s] the turn rate out of the margin per radian of heading to turn.
+constexpr double kMarginTurnGain = 2.0;
 
 laser::CollisionPredictionParams emergency_prediction(const SafetyParams& safety) {
   laser::CollisionPredictionParams emergency = safety.prediction;
@@ -24,6 +30,25 @@ SafetyGuard::SafetyGuard(const NavigatorConfig& config)
       emergency_(emergency_prediction(config.safety)),
       margin_(config.safety.margin) {}
 
+// Held inside the margin, the behaviour's own turn may keep the robot facing into it (its law regulates on the
+// path, not on the margin): turn in place towards the direction along the nearest point, at
+// kMarginTurnGain per radian, within the base's limits.
+std::optional<double> SafetyGuard::turn_out_of_margin(const Command& wanted, double dt, const ObstacleView& view) const {
+  std::optional<double> turn = turn_along_margin(wanted, view.scan_T_robot, radius_, view.obstacles->clusters(), margin_);
+  if (view.remembered) {
+    const std::optional<double> remembered_turn =
+        turn_along_margin(wanted, view.scan_T_robot, radius_, *view.remembered, margin_);
+    if (remembered_turn && (!turn || std::abs(*remembered_turn) > std::abs(*turn))) {
+      turn = remembered_turn;
+    }
+  }
+  if (!turn) {
+    return std::nullopt;
+  }
+  const Command turning{0.0, kMarginTurnGain * *turn};
+  return control::limit_command(turning, last_command_, limits_, dt).angular;
+}
+
 Command SafetyGuard::command_to_send(const Command& wanted, double dt, const ObstacleView& view) {
   const bool halt = wanted.linear == 0.0 && wanted.angular == 0.0;
   Command command = halt ? wanted : control::limit_command(wanted, last_command_, limits_, dt);
@@ -40,10 +65,14 @@ Command SafetyGuard::command_to_send(const Command& wanted, double dt, const Obs
         into_unseen()) {
       command.linear = 0.0;
     }
+    const Command limited = command;
     command = keep_clearance_margin(command, view.scan_T_robot, radius_, view.obstacles->clusters(), margin_,
                                     emergency_);
     if (view.remembered) {
       command = keep_clearance_margin(command, view.scan_T_robot, radius_, *view.remembered, margin_, emergency_);
+    }
+    if (command.linear == 0.0) {
+      command.angular = turn_out_of_margin(limited, dt, view).value_or(command.angular);
     }
   }
   last_command_ = command;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 namespace {
@@ -11,6 +12,7 @@ using vsnav::laser::PointGroups;
 using vsnav::navigation::ClearanceMarginParams;
 using vsnav::navigation::Command;
 using vsnav::navigation::keep_clearance_margin;
+using vsnav::navigation::turn_along_margin;
 
 constexpr double kMarginTestRadius = 0.25;
 
@@ -55,6 +57,29 @@ TEST(ClearanceMargin, KeepsTheTurnAndAnythingFarAway) {
   EXPECT_LT(command.linear, 0.3);
   EXPECT_EQ(command.angular, 0.4);
   EXPECT_EQ(keep_clearance_margin({0.3, 0.0}, Pose2{}, kMarginTestRadius, PointGroups{}, {}, {}).linear, 0.3);
+}
+
+TEST(ClearanceMargin, InsideTheMarginTheTurnIsToTheNearerWayAlongTheNearestPoint) {
+  const PointGroups wall = wall_at(0.33);  // 0.08 m from the body: inside the 0.10 m margin
+  const ClearanceMarginParams params;
+  for (const double heading : {-0.6, -0.2, 0.3, 1.2}) {
+    const auto turn = turn_along_margin({0.2, 0.0}, Pose2{0.0, 0.0, heading}, kMarginTestRadius, wall, params);
+    ASSERT_TRUE(turn.has_value()) << heading;
+    // Along the wall (±π/2), on the side the robot is heading to.
+    EXPECT_NEAR(heading + *turn, heading > 0.0 ? M_PI / 2.0 : -M_PI / 2.0, 1e-2) << heading;
+  }
+  // Backing towards it: the direction of travel is the rear.
+  const auto back = turn_along_margin({-0.2, 0.0}, Pose2{0.0, 0.0, M_PI - 0.3}, kMarginTestRadius, wall, params);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_NEAR(*back, 0.3 - M_PI / 2.0, 1e-2);
+}
+
+TEST(ClearanceMargin, NoTurnOutsideTheMarginMovingAwayOrAtRest) {
+  const ClearanceMarginParams params;
+  EXPECT_FALSE(turn_along_margin({0.2, 0.0}, Pose2{}, kMarginTestRadius, wall_at(0.4), params).has_value());
+  EXPECT_FALSE(turn_along_margin({-0.2, 0.0}, Pose2{}, kMarginTestRadius, wall_at(0.33), params).has_value());
+  EXPECT_FALSE(turn_along_margin({0.0, 0.5}, Pose2{}, kMarginTestRadius, wall_at(0.33), params).has_value());
+  EXPECT_FALSE(turn_along_margin({0.2, 0.0}, Pose2{}, kMarginTestRadius, PointGroups{}, params).has_value());
 }
 
 }  // namespace

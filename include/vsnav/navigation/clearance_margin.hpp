@@ -7,6 +7,8 @@
 // already inside the margin (pushed there, or an obstacle that came to it) may only move so that its clearance does
 // not shrink: away from the obstacle or along it.
 
+#include <optional>
+
 #include "vsnav/geometry/pose2.hpp"
 #include "vsnav/laser/collision_prediction.hpp"
 #include "vsnav/laser/point_groups.hpp"
@@ -25,5 +27,12 @@ struct ClearanceMarginParams {
 Command keep_clearance_margin(const Command& command, const geometry::Pose2& frame_T_robot, double radius,
                               const laser::PointGroups& obstacles, const ClearanceMarginParams& params,
                               const laser::CollisionPredictionParams& prediction);
+
+/// [rad] For a robot inside the margin whose `command` would bring it closer to the nearest point of `obstacles`
+/// (frame of `frame_T_robot`): the turn from its direction of travel to the nearer of the two directions along that
+/// point (at right angles to it), which it can drive without closing in. Nothing when the robot is outside the
+/// margin, the command has no linear speed, or nothing is near.
+std::optional<double> turn_along_margin(const Command& command, const geometry::Pose2& frame_T_robot, double radius,
+                                        const laser::PointGroups& obstacles, const ClearanceMarginParams& params);
 
 }  // namespace vsnav::navigation

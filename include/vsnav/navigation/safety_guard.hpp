@@ -5,8 +5,11 @@
 // what the latest scan sees or what earlier scans saw where it cannot (behind the robot), or move the robot's leading
 // edge where the laser has not looked (SeenSpace); and its linear speed falls as its path closes on an obstacle, to
 // 0 at safety.min_clearance from it (keep_clearance_margin). Turning in place cannot touch anything with a disk
-// footprint, so the behaviours can still turn the robot out of it. The laser's health is the behaviour machine's
+// footprint; a robot held inside the margin is turned in place towards the direction along the nearest obstacle
+// point (turn_along_margin), which the behaviour's law, regulating on its path, would not do. The laser's health is the behaviour machine's
 // (safe-stop); the guard checks only while the laser is fine.
+
+#include <optional>
 
 #include "vsnav/laser/collision_prediction.hpp"
 #include "vsnav/navigation/navigator_config.hpp"
@@ -27,6 +30,8 @@ class SafetyGuard {
   const Command& last_command() const { return last_command_; }
 
  private:
+  std::optional<double> turn_out_of_margin(const Command& wanted, double dt, const ObstacleView& view) const;
+
   bool enabled_;
   control::VelocityLimits limits_;
   double radius_;               // [m] the robot's disk
