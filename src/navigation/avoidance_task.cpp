@@ -254,15 +254,19 @@ void AvoidanceTask::end() {
 
 // No progress round the obstacle: something (a wall, another obstacle closer than 2 d₊, against the thesis's
 // assumption) blocks this way round. The next tick starts an avoidance of the same obstacle the other way.
-// Returns no way through when the blocked way is the second round a refused passage.
+// The second way round a refused passage is the last: it is not turned round (that leads back into the passage),
+// and blocked for twice the timeout (time to turn the robot round at its start) it is no way through.
 std::optional<std::string> AvoidanceTask::watch_progress(const AvoidanceInputs& inputs) {
   if ((inputs.odom_T_robot.translation() - progress_point_).norm() > kProgressDistance) {
     progress_point_ = inputs.odom_T_robot.translation();
     progress_stamp_ = inputs.stamp;
-  } else if (inputs.stamp - progress_stamp_ > params_.blocked_timeout && blender_->direction()) {
-    if (refused_passage_ && refused_passage_->refusals == 2) {
-      return no_way_through();
-    }
+    return std::nullopt;
+  }
+  const double blocked_for = inputs.stamp - progress_stamp_;
+  if (refused_passage_ && refused_passage_->refusals == 2) {
+    return blocked_for > 2.0 * params_.blocked_timeout ? std::optional(no_way_through()) : std::nullopt;
+  }
+  if (blocked_for > params_.blocked_timeout && blender_->direction()) {
     turn_round(*blender_->direction(), inputs);
   }
   return std::nullopt;
