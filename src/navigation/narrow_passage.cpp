@@ -12,8 +12,8 @@ namespace vsnav::navigation {
 namespace {
 
 // cos 60°: the cone round the direction from the avoided obstacle's nearest point to the robot in which the other
-// side of the passage is looked for. It takes in a door's other jamb from 0.85 m before a door 1 m wide, and leaves out what is
-// beside the obstacle rather than across from it.
+// side of the passage is looked for. It takes in a door's other jamb from 0.85 m before a door 1 m wide, and leaves
+// out what is beside the obstacle rather than across from it.
 constexpr double kAcrossCosine = 0.5;
 
 // [m] a candidate across from the avoided point is another side only if it is this far from every point of the
@@ -110,9 +110,11 @@ std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, c
   for (std::size_t i = 0; i < tried; ++i) {
     const Eigen::Vector2d& across = candidates[i].point;
     // A remembered point counts where the scan does not show a surface already (what it shows is newer).
-    const bool other_side = between(robot, closest_point, across) && apart_from(across, candidates[i].remembered ? clusters.all_points() : avoided_points) &&
-                            free_between(closest_point, across, clusters.all_points()) &&
-                            (!remembered || free_between(closest_point, across, remembered->all_points()));
+    const bool other_side =
+        between(robot, closest_point, across) &&
+        apart_from(across, candidates[i].remembered ? clusters.all_points() : avoided_points) &&
+        free_between(closest_point, across, clusters.all_points()) &&
+        (!remembered || free_between(closest_point, across, remembered->all_points()));
     if (other_side) {
       return NarrowPassage{closest_point, across, candidates[i].distance};
     }
@@ -125,9 +127,13 @@ geometry::PathError passage_middle_error(const geometry::Pose2& frame_T_robot, c
   const Eigen::Vector2d robot = frame_T_robot.translation();
   const Eigen::Vector2d from_avoided = robot - passage.avoided_point;
   const Eigen::Vector2d from_across = robot - passage.across_point;
-  // f = d_A − d_B is 0 on the middle and grows along ∇f = n_A − n_B, whose norm is ≥ 2 cos 15° inside the cone.
+  // f = d_A − d_B is 0 on the middle and grows along ∇f = n_A − n_B, which vanishes only on the line through the
+  // sides beyond their ends (find_narrow_passage keeps the robot between them).
   const double excess = from_avoided.norm() - from_across.norm();
   const Eigen::Vector2d gradient = from_avoided.normalized() - from_across.normalized();
+  if (!(gradient.norm() > 1e-9)) {
+    return {0.0, geometry::angle_difference(frame_T_robot.theta, way_round_angle), 0.0};
+  }
   Eigen::Vector2d tangent = Eigen::Vector2d(-gradient.y(), gradient.x()).normalized();
   if (tangent.dot(Eigen::Vector2d(std::cos(way_round_angle), std::sin(way_round_angle))) < 0.0) {
     tangent = -tangent;

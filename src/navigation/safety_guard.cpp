@@ -1,6 +1,5 @@
 #include "vsnav/navigation/safety_guard.hpp"
 
-#include <cmath>
 #include <optional>
 
 #include "vsnav/control/unicycle.hpp"
@@ -31,17 +30,16 @@ SafetyGuard::SafetyGuard(const NavigatorConfig& config)
       margin_(config.safety.margin) {}
 
 // Held inside the margin, the behaviour's own turn may keep the robot facing into it (its law regulates on the
-// path, not on the margin): turn in place towards the direction along the nearest point, at
+// path, not on the margin): turn in place towards the direction along the nearest point, seen now or remembered, at
 // kMarginTurnGain per radian, within the base's limits.
-std::optional<double> SafetyGuard::turn_out_of_margin(const Command& wanted, double dt, const ObstacleView& view) const {
-  std::optional<double> turn = turn_along_margin(wanted, view.scan_T_robot, radius_, view.obstacles->clusters(), margin_);
-  if (view.remembered) {
-    const std::optional<double> remembered_turn =
-        turn_along_margin(wanted, view.scan_T_robot, radius_, *view.remembered, margin_);
-    if (remembered_turn && (!turn || std::abs(*remembered_turn) > std::abs(*turn))) {
-      turn = remembered_turn;
-    }
+std::optional<double> SafetyGuard::turn_out_of_margin(const Command& wanted, double dt,
+                                                      const ObstacleView& view) const {
+  const laser::PointGroups* nearest = &view.obstacles->clusters();
+  if (view.remembered && laser::least_clearance(view.scan_T_robot, footprint_, *view.remembered) <
+                             laser::least_clearance(view.scan_T_robot, footprint_, *nearest)) {
+    nearest = view.remembered;
   }
+  const std::optional<double> turn = turn_along_margin(wanted, view.scan_T_robot, radius_, *nearest, margin_);
   if (!turn) {
     return std::nullopt;
   }

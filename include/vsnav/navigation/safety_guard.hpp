@@ -6,8 +6,8 @@
 // edge where the laser has not looked (SeenSpace); and its linear speed falls as its path closes on an obstacle, to
 // 0 at safety.min_clearance from it (keep_clearance_margin). Turning in place cannot touch anything with a disk
 // footprint; a robot held inside the margin is turned in place towards the direction along the nearest obstacle
-// point (turn_along_margin), which the behaviour's law, regulating on its path, would not do. The laser's health is the behaviour machine's
-// (safe-stop); the guard checks only while the laser is fine.
+// point (turn_along_margin), which the behaviour's law, regulating on its path, would not do. The laser's health
+// is the behaviour machine's (safe-stop); the guard checks only while the laser is fine.
 
 #include <optional>
 
