@@ -208,6 +208,7 @@ void GeneratorOptions::validate() const {
   require(obstacles_min >= 1 && obstacles_max >= obstacles_min && obstacles_max <= 20,
           "obstacle counts must satisfy 1 ≤ obstacles_min ≤ obstacles_max ≤ 20");
   require(detour_clearance > 0.0, "detour_clearance must be > 0 m");
+  require(min_clearance >= 0.0 && min_clearance <= 1.0, "min_clearance must be in [0, 1] m");
   require(max_attempts >= 1, "max_attempts must be ≥ 1");
   require(robot.radius > 0.0, "robot.radius must be > 0 m");
 }
@@ -368,7 +369,16 @@ Scenario generate_scenario(std::uint64_t seed, const GeneratorOptions& options) 
   Rng rng(seed);
   for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
     Scenario scenario = draft(rng, options, seed);
-    if (detail::passes(scenario, [&] { return scenario_checks(scenario, options.detour_clearance); })) {
+    const auto checks = [&] {
+      std::vector<std::string> problems = scenario_checks(scenario, options.detour_clearance);
+      const double radius = scenario.robot.radius;
+      if (robot_clearance(scenario.world, scenario.robot.start.translation(), radius) < options.min_clearance ||
+          robot_clearance(scenario.world, scenario.mission.goal.translation(), radius) < options.min_clearance) {
+        problems.push_back("the start or the goal is closer than the margin to something");
+      }
+      return problems;
+    };
+    if (detail::passes(scenario, checks)) {
       if (options.make_textures) {
         detail::make_poster_textures(scenario);
       }

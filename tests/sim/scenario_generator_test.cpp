@@ -35,8 +35,8 @@ TEST(GenerateScenario, GivesValidWorldsForAThousandSeeds) {
     ASSERT_NO_THROW(vsnav::sim::validate_scenario(scenario));
     const auto& world = scenario.world;
     const double radius = scenario.robot.radius;
-    EXPECT_GT(vsnav::sim::robot_clearance(world, scenario.robot.start.translation(), radius), 0.0);
-    EXPECT_GT(vsnav::sim::robot_clearance(world, scenario.mission.goal.translation(), radius), 0.0);
+    EXPECT_GE(vsnav::sim::robot_clearance(world, scenario.robot.start.translation(), radius), options.min_clearance);
+    EXPECT_GE(vsnav::sim::robot_clearance(world, scenario.mission.goal.translation(), radius), options.min_clearance);
     const double distance = (scenario.robot.start.translation() - scenario.mission.goal.translation()).norm();
     EXPECT_GE(distance, 3.0);
     EXPECT_LE(distance, 8.0);
@@ -146,6 +146,9 @@ TEST(GenerateScenario, MakesAProceduralPosterTexture) {
 TEST(GenerateScenario, RejectsBadOptions) {
   GeneratorOptions options;
   options.obstacles_min = 0;
+  EXPECT_THROW(vsnav::sim::generate_scenario(1, options), vsnav::InputError);
+  options = GeneratorOptions{};
+  options.min_clearance = -0.1;
   EXPECT_THROW(vsnav::sim::generate_scenario(1, options), vsnav::InputError);
 }
 

@@ -23,6 +23,8 @@ struct GeneratorOptions {
   int obstacles_min = 1;              //!< [1] ≥ 1 (the first one blocks the straight way)
   int obstacles_max = 3;              //!< [1] ≥ obstacles_min
   double detour_clearance = 0.25;     //!< [m] gap between robot and obstacle when going round it (the check's d₀)
+  /// [m] start and goal at least this far from every surface: the navigator's safety.min_clearance, in [0, 1]
+  double min_clearance = 0.10;
   int max_attempts = 500;             //!< [1] rejected drafts before giving up (throws Error)
   bool make_textures = true;          //!< false: leave poster textures empty (checks only, much faster)
   RobotConfig robot;                  //!< radius and limits; start is chosen by the generator
