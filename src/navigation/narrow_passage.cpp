@@ -28,6 +28,21 @@ constexpr double kFreeWidth = 0.05;
 // The nearest candidates tried for the other side (the ones before are the avoided obstacle's own).
 constexpr std::size_t kCandidatesTried = 16;
 
+// [m] a side's surface is located by the returns of the scan within this of its nearest one. The nearest of many
+// returns lies about 2.5 σ of the range noise in front of the surface on each side: 5 cm across a passage at
+// σ = 1 cm, enough to refuse a desk's gap 0.75 m wide.
+constexpr double kSurfaceRadius = 0.05;
+
+// A return is on a surface with kSupport other returns within kSupportRadius [m] (2 σ of the range noise); else it
+// is an outlier, short of what its beam hit, or one of the noise's extremes.
+constexpr std::size_t kSupport = 2;
+constexpr double kSupportRadius = 0.02;
+
+// The quantile of the returns' depths behind the nearest one that is the surface: their median would be on a face
+// across the passage, but past a corner seen edge-on the returns recede and the median with them; the lower quartile
+// is 0.7 σ in front of a face and about a quarter of kSurfaceRadius behind a wall's end seen along it.
+constexpr double kSurfaceQuantile = 0.25;
+
 struct Candidate {
   double distance = 0.0;
   Eigen::Vector2d point = Eigen::Vector2d::Zero();
@@ -75,6 +90,30 @@ bool free_between(const Eigen::Vector2d& a, const Eigen::Vector2d& b, std::span<
   return true;
 }
 
+// Whether `point` has kSupport other returns of `points` within kSupportRadius.
+bool supported(const Eigen::Vector2d& point, std::span<const Eigen::Vector2d> points) {
+  const auto near = std::count_if(points.begin(), points.end(), [&](const Eigen::Vector2d& other) {
+    return (other - point).squaredNorm() <= kSupportRadius * kSupportRadius;
+  });
+  return static_cast<std::size_t>(near) > kSupport;  // `point` itself is among them
+}
+
+// [m] how far the surface of the returns of `points` round `point` lies behind it, away from the passage that
+// `into_passage` (a unit vector) points into: the kSurfaceQuantile of the neighbours' depths, negative when the
+// nearest return is behind most of them.
+double surface_depth(const Eigen::Vector2d& point, const Eigen::Vector2d& into_passage,
+                     std::span<const Eigen::Vector2d> points) {
+  std::vector<double> depths;
+  for (const Eigen::Vector2d& other : points) {
+    if ((other - point).squaredNorm() <= kSurfaceRadius * kSurfaceRadius) {
+      depths.push_back((point - other).dot(into_passage));
+    }
+  }
+  const auto quantile = depths.begin() + static_cast<std::ptrdiff_t>(kSurfaceQuantile * (depths.size() - 1));
+  std::nth_element(depths.begin(), quantile, depths.end());
+  return *quantile;
+}
+
 }  // namespace
 
 std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, const laser::PointGroups& clusters,
@@ -85,10 +124,17 @@ std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, c
     return std::nullopt;
   }
   // The avoided obstacle's measured point nearest the robot: its boundary's B-spline may cut a corner.
-  const Eigen::Vector2d closest_point = *std::min_element(
-      avoided_points.begin(), avoided_points.end(), [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-        return (a - robot).squaredNorm() < (b - robot).squaredNorm();
-      });
+  const Eigen::Vector2d* nearest = nullptr;
+  for (const Eigen::Vector2d& point : avoided_points) {
+    if ((!nearest || (point - robot).squaredNorm() < (*nearest - robot).squaredNorm()) &&
+        supported(point, avoided_points)) {
+      nearest = &point;
+    }
+  }
+  if (!nearest) {
+    return std::nullopt;
+  }
+  const Eigen::Vector2d closest_point = *nearest;
   const Eigen::Vector2d from_boundary = robot - closest_point;
   const double to_boundary = from_boundary.norm();
   if (!(to_boundary > 1e-9)) {
@@ -109,14 +155,21 @@ std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, c
                     [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
   for (std::size_t i = 0; i < tried; ++i) {
     const Eigen::Vector2d& across = candidates[i].point;
-    // A remembered point counts where the scan does not show a surface already (what it shows is newer).
+    // A remembered point counts where the scan does not show a surface already (what it shows is newer). The
+    // memory keeps one return per cell, too few to locate a surface by: its points are taken as they are.
     const bool other_side =
+        (candidates[i].remembered || supported(across, clusters.all_points())) &&
         between(robot, closest_point, across) &&
         apart_from(across, candidates[i].remembered ? clusters.all_points() : avoided_points) &&
         free_between(closest_point, across, clusters.all_points()) &&
         (!remembered || free_between(closest_point, across, remembered->all_points()));
     if (other_side) {
-      return NarrowPassage{closest_point, across, candidates[i].distance};
+      const Eigen::Vector2d into_passage = (across - closest_point) / candidates[i].distance;
+      const double avoided_depth = surface_depth(closest_point, into_passage, avoided_points);
+      const double across_depth =
+          candidates[i].remembered ? 0.0 : surface_depth(across, -into_passage, clusters.all_points());
+      return NarrowPassage{closest_point - avoided_depth * into_passage, across + across_depth * into_passage,
+                           candidates[i].distance + avoided_depth + across_depth};
     }
   }
   return std::nullopt;

@@ -221,8 +221,9 @@ TEST(AvoidanceTask, ComingBackToAPassageFromBothSidesIsNoWayThroughWithTheWidths
   EXPECT_GT(stamp, 2.0 * config.avoidance.blocked_timeout);
   EXPECT_FALSE(output.avoiding);
   EXPECT_THAT(*output.no_way_through, testing::HasSubstr("no way through"));
-  // From the first cylinder's measured point nearest the robot; the narrowest is 0.6 m.
-  EXPECT_THAT(*output.no_way_through, testing::HasSubstr("0.63"));
+  // From the first cylinder's surface nearest the robot, its returns round it towards the second: the narrowest is
+  // 0.6 m, from the point nearest the robot 0.63 m.
+  EXPECT_THAT(*output.no_way_through, testing::ContainsRegex("passage 0\\.6[0-2][0-9] m wide"));
   EXPECT_THAT(*output.no_way_through, testing::HasSubstr("= 0.700 m"));
 }
 

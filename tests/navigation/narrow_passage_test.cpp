@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace {
 
@@ -15,14 +16,19 @@ using vsnav::navigation::passage_middle_error;
 
 constexpr double kD0 = 0.6;
 
-// Group 0: a post's boundary point at the origin (the avoided obstacle); group 1: a wall along y = `wall_y`.
+// Returns every `step` [m] along y = `y` from x = `from` to `to`, added to the group being built.
+void add_face(PointGroups& groups, double y, double from, double to, double step) {
+  for (double x = from; x <= to + 1e-9; x += step) {
+    groups.add_point({x, y});
+  }
+}
+
+// Group 0: the face y = 0 of a square post 0.2 m wide (the avoided obstacle); group 1: a wall along y = `wall_y`.
 PointGroups post_and_wall(double wall_y) {
   PointGroups groups;
-  groups.add_point({0.0, 0.0});
+  add_face(groups, 0.0, -0.1, 0.1, 0.01);
   groups.close_group();
-  for (int i = -200; i <= 200; ++i) {
-    groups.add_point({0.01 * i, wall_y});
-  }
+  add_face(groups, wall_y, -2.0, 2.0, 0.01);
   groups.close_group();
   return groups;
 }
@@ -44,24 +50,26 @@ TEST(NarrowPassage, APassageWiderThanTwoEnvelopesIsNone) {
 
 TEST(NarrowPassage, OnlyWhatIsAcrossCountsNotTheAvoidedObstacleOrWhatIsBeside) {
   PointGroups groups;
-  groups.add_point({0.0, 0.0});
-  groups.add_point({0.05, 0.9});  // the avoided obstacle's own point, across from the robot: not the other side
+  add_face(groups, 0.0, -0.1, 0.1, 0.01);
+  add_face(groups, 0.9, 0.0, 0.1, 0.01);  // the avoided obstacle's own face, across from the robot: not the other side
   groups.close_group();
-  groups.add_point({0.47, 0.17});  // beside the obstacle, 70° off its normal through the robot
+  add_face(groups, 0.17, 0.47, 0.52, 0.01);  // beside the obstacle, 70° off its normal through the robot
   groups.close_group();
   EXPECT_FALSE(find_narrow_passage({0.0, 0.4}, groups, 0, nullptr, kD0).has_value());
 }
 
 TEST(NarrowPassage, RememberedPointsCloseAPassageToo) {
   PointGroups post;
-  post.add_point({0.0, 0.0});
+  add_face(post, 0.0, -0.1, 0.1, 0.01);
   post.close_group();
   PointGroups remembered;
   remembered.add_point({0.1, 0.9});  // 6° off the normal through the robot
   remembered.close_group();
   const auto passage = find_narrow_passage({0.0, 0.4}, post, 0, &remembered, kD0);
   ASSERT_TRUE(passage.has_value());
-  EXPECT_NEAR(passage->width, std::hypot(0.1, 0.9), 1e-9);
+  // From the post's face, between its point nearest the robot and its point nearest the remembered one.
+  EXPECT_GT(passage->width, 0.9);
+  EXPECT_LT(passage->width, std::hypot(0.1, 0.9));
 }
 
 TEST(NarrowPassage, BetweenParallelSidesTheMiddleLineRunsAlongThemHalfWayAcross) {
@@ -114,7 +122,8 @@ TEST(NarrowPassage, ADoorIsCrossedAlongItsMiddleFromJustBeforeIt) {
   const PointGroups door = door_in_a_wall();
   const auto passage = find_narrow_passage({-0.5, 0.1}, door, 0, nullptr, kD0);  // the jamb 51° off
   ASSERT_TRUE(passage.has_value());
-  EXPECT_NEAR(passage->width, 1.0, 1e-9);
+  // Each jamb is a wall's end seen along the wall: the lower quartile of the returns within 5 cm is 1 cm behind it.
+  EXPECT_NEAR(passage->width, 1.02, 1e-9);
   const PathError error = passage_middle_error({-0.5, 0.1, 0.0}, *passage, 0.3);
   EXPECT_NEAR(error.lateral_distance, 0.1, 0.005);  // left of the door's middle line y = 0
   EXPECT_NEAR(error.heading_error, 0.0, 0.15);  // through the door: linearised 0.5 m before it, within 6°
@@ -138,7 +147,54 @@ TEST(NarrowPassage, TheAvoidedObstaclesOwnPointsRememberedOffByDriftAreNotTheOth
   remembered.close_group();
   const auto passage = find_narrow_passage(robot, wall, 0, &remembered, kD0);
   ASSERT_TRUE(passage.has_value());
-  EXPECT_NEAR(passage->width, std::hypot(0.1, 0.8), 1e-9);  // from the wall's point nearest the robot
+  EXPECT_NEAR(passage->width, std::hypot(0.1, 0.8), 0.005);  // from the wall's point nearest the robot
+}
+
+// Two faces 0.74 m apart, each return σ = 1 cm off its face (a laser's range noise, along the normal here).
+PointGroups noisy_faces(unsigned seed) {
+  std::mt19937 random(seed);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  PointGroups groups;
+  for (double x = -0.5; x <= 0.5; x += 0.005) {
+    groups.add_point({x, noise(random)});
+  }
+  groups.close_group();
+  for (double x = -0.5; x <= 0.5; x += 0.005) {
+    groups.add_point({x, 0.74 + noise(random)});
+  }
+  groups.close_group();
+  return groups;
+}
+
+TEST(NarrowPassage, NoisyReturnsLocateEachSideNotTheirNearestExtreme) {
+  double sum = 0.0;
+  constexpr int kSeeds = 100;
+  for (unsigned seed = 0; seed < kSeeds; ++seed) {
+    const PointGroups groups = noisy_faces(seed);
+    const auto passage = find_narrow_passage({0.0, 0.37}, groups, 0, nullptr, kD0);
+    ASSERT_TRUE(passage.has_value()) << seed;
+    // The nearest returns across are about 5 cm nearer than the faces: a gap the robot fits through with its
+    // 0.70 m refused. The lower quartile is about 0.7 σ in front of each face.
+    EXPECT_GT(passage->width, 0.70) << seed;
+    EXPECT_LT(passage->width, 0.745) << seed;
+    sum += passage->width;
+  }
+  EXPECT_NEAR(sum / kSeeds, 0.74 - 2 * 0.67 * 0.01, 0.005);
+}
+
+TEST(NarrowPassage, AnOutlierReturnIsNotASide) {
+  PointGroups groups;
+  add_face(groups, 0.0, -0.5, 0.5, 0.005);
+  groups.add_point({0.0, 0.1});  // the avoided side's outlier, nearest the robot
+  groups.close_group();
+  add_face(groups, 0.74, -0.5, 0.5, 0.005);
+  groups.add_point({0.02, 0.66});  // an outlier 8 cm short of the wall across
+  groups.close_group();
+  const auto passage = find_narrow_passage({0.0, 0.37}, groups, 0, nullptr, kD0);
+  ASSERT_TRUE(passage.has_value());
+  EXPECT_NEAR(passage->width, 0.74, 1e-9);
+  EXPECT_NEAR(passage->avoided_point.y(), 0.0, 1e-12);
+  EXPECT_NEAR(passage->across_point.y(), 0.74, 1e-12);
 }
 
 }  // namespace

@@ -4,7 +4,9 @@
 // following ξ₀ at d₀ from the obstacle would put the robot against the other side, so the robot follows the middle
 // of the passage instead. The passage is measured from the avoided obstacle's point nearest the robot to the
 // nearest point of anything else within ±60° of the direction from that point to the robot: the other side of
-// a corridor beside a post, or a door's other jamb as the robot comes to the door. Its middle is the line of points
+// a corridor beside a post, or a door's other jamb as the robot comes to the door. Each side is located by the
+// returns round its nearest one, not by that one alone (the nearest of many noisy returns is short of the surface,
+// and an outlier return is not a surface). Its middle is the line of points
 // as far from one side as from the other, linearised at the robot: a circle of radius width / 2 round a post would
 // run into the wall beside it, and round a jamb would cross the door askew; the middle line does neither.
 
@@ -20,8 +22,8 @@ namespace vsnav::navigation {
 
 /// A passage between the avoided obstacle and what is across from it, in the frame of the scan's points.
 struct NarrowPassage {
-  Eigen::Vector2d avoided_point = Eigen::Vector2d::Zero();  //!< [m] the avoided obstacle's point nearest the robot
-  Eigen::Vector2d across_point = Eigen::Vector2d::Zero();   //!< [m] the other side's point nearest the robot
+  Eigen::Vector2d avoided_point = Eigen::Vector2d::Zero();  //!< [m] the avoided obstacle's surface nearest the robot
+  Eigen::Vector2d across_point = Eigen::Vector2d::Zero();   //!< [m] the other side's surface across from it
   double width = 0.0;  //!< [m] from one point to the other
 };
 
