@@ -108,6 +108,7 @@ vsnav_add_module(navigation
     navigation/sensor_frame.cpp
     navigation/laser_watchdog.cpp
     navigation/obstacle_sensing.cpp
+    navigation/contact_prediction.cpp
     navigation/target_sensing.cpp
     navigation/goal_task.cpp
     navigation/straight_line_rule.cpp

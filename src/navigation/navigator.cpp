@@ -7,6 +7,7 @@
 #include "vsnav/geometry/se3.hpp"
 #include "vsnav/navigation/avoidance_task.hpp"
 #include "vsnav/navigation/behavior_command.hpp"
+#include "vsnav/navigation/contact_prediction.hpp"
 #include "vsnav/navigation/goal_task.hpp"
 #include "vsnav/navigation/obstacle_sensing.hpp"
 #include "vsnav/navigation/seen_motion.hpp"
@@ -28,16 +29,18 @@ vision::LandmarkTracker make_tracker(const NavigatorConfig& config, const Missio
 }
 
 // Motion prediction (THESIS §4 step 4): the goal task's controller simulated from here against every obstacle of
-// the model, with the footprint grown by the prediction margin; the obstacle touched first is the dangerous one.
+// the model and the memory, with the footprint grown by the prediction margin; the obstacle touched first is the
+// dangerous one.
 std::optional<laser::PredictedContact> predict_goal_collision(const GoalTask& goal, const TargetSighting& sighting,
                                                               const TargetMemory& memory, const ObstacleView& view,
                                                               const laser::Footprint& footprint,
-                                                              const laser::CollisionPredictionParams& params) {
+                                                              const laser::CollisionPredictionParams& params,
+                                                              laser::PointGroups& buffer) {
   if (sighting.estimate.state == TargetState::absent) {
     return std::nullopt;
   }
-  return laser::predict_collision(view.scan_T_robot, goal.predicted_controller(sighting.estimate, memory, view.scan_T_robot),
-                                  footprint, view.obstacles->clusters(), params);
+  return predict_contact(view, goal.predicted_controller(sighting.estimate, memory, view.scan_T_robot), footprint,
+                         params, buffer);
 }
 
 std::optional<std::size_t> dangerous_obstacle(const std::optional<laser::PredictedContact>& contact) {
@@ -114,6 +117,7 @@ struct Navigator::Impl {
   TargetSensing target_sensing;
   GoalTask goal;
   laser::Footprint predicted_footprint;  // the robot's body grown by the prediction margin
+  laser::PointGroups predicted_obstacles;  // the clusters and the memory's points, what motion prediction meets
   AvoidanceTask avoidance;
   BehaviorMachine behavior;
   SafetyGuard guard;
@@ -179,7 +183,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
   const bool guarded = config_.avoidance.enabled && obstacles.obstacles;
   const std::optional<laser::PredictedContact> contact =
       guarded ? predict_goal_collision(s.goal, sighting, s.target_sensing.memory(), obstacles, s.predicted_footprint,
-                                       config_.safety.prediction)
+                                       config_.safety.prediction, s.predicted_obstacles)
               : std::nullopt;
 
   // The avoidance of the dangerous obstacle (on a copy, kept unless the tick ends in a safe stop), and the turn

@@ -16,4 +16,5 @@ vsnav_add_test_executable(vsnav_navigation_tests
     seen_motion_test.cpp
     clearance_margin_test.cpp
     narrow_passage_test.cpp
+    contact_prediction_test.cpp
   LIBS vsnav::navigation vsnav::sim)

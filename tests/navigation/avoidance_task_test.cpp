@@ -13,6 +13,7 @@
 #include "vsnav/control/avoidance_blending.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/laser/collision_prediction.hpp"
+#include "vsnav/navigation/contact_prediction.hpp"
 #include "vsnav/navigation/obstacle_sensing.hpp"
 #include "vsnav/sim/laser_simulator.hpp"
 #include "vsnav/sim/world.hpp"
@@ -59,7 +60,7 @@ Command towards(const Pose2& goal, const Pose2& world_T_robot) {
 }
 
 // One tick of the sense stage and the avoidance, the robot's odometry exact, the dangerous obstacle the first one
-// the goal task's motion (held) would touch with the footprint grown by the prediction margin.
+// the goal task's motion (held) would touch with the footprint grown by the prediction margin, as the navigator's.
 struct AvoidanceLoop {
   explicit AvoidanceLoop(const NavigatorConfig& navigator, vsnav::sim::World scene = cylinder_world())
       : config(navigator),
@@ -75,9 +76,9 @@ struct AvoidanceLoop {
     motion.valid = true;
     const ObstacleView view = sensing.update(scan_from(laser, world_T_robot, stamp), stamp, motion);
     const vsnav::laser::ControlFunction hold = [goal_command](const Pose2&, double) { return goal_command; };
-    const std::optional<vsnav::laser::PredictedContact> contact = vsnav::laser::predict_collision(
-        view.scan_T_robot, hold, vsnav::laser::Footprint::disk(config.robot.radius + config.safety.prediction_margin),
-        view.obstacles->clusters(), config.safety.prediction);
+    const std::optional<vsnav::laser::PredictedContact> contact = vsnav::navigation::predict_contact(
+        view, hold, vsnav::laser::Footprint::disk(config.robot.radius + config.safety.prediction_margin),
+        config.safety.prediction, prediction_buffer);
     AvoidanceInputs inputs;
     inputs.stamp = stamp;
     inputs.odom_T_robot = world_T_robot;
@@ -94,6 +95,7 @@ struct AvoidanceLoop {
   vsnav::sim::LaserRayCaster laser;
   ObstacleSensing sensing;
   AvoidanceTask task;
+  vsnav::laser::PointGroups prediction_buffer;
 };
 
 double clearance(const vsnav::sim::World& world, const Pose2& world_T_robot) {

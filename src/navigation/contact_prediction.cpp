@@ -1,0 +1,54 @@
+#include "vsnav/navigation/contact_prediction.hpp"
+
+#include <cstddef>
+
+namespace vsnav::navigation {
+
+namespace {
+
+// [m] a remembered point this close to a cluster of the scan is of the same obstacle (the avoidance's
+// reassociation radius: an obstacle's boundary moves less between scans, two obstacles are further apart).
+constexpr double kSameObstacleDistance = 0.5;
+
+// The cluster of `clusters` with a point nearest `point`, within kSameObstacleDistance.
+std::optional<std::size_t> cluster_near(const laser::PointGroups& clusters, const Eigen::Vector2d& point) {
+  std::optional<std::size_t> nearest;
+  double best = kSameObstacleDistance * kSameObstacleDistance;
+  for (std::size_t i = 0; i < clusters.size(); ++i) {
+    for (const Eigen::Vector2d& other : clusters[i]) {
+      if ((other - point).squaredNorm() < best) {
+        best = (other - point).squaredNorm();
+        nearest = i;
+      }
+    }
+  }
+  return nearest;
+}
+
+}  // namespace
+
+std::optional<laser::PredictedContact> predict_contact(const ObstacleView& view, const laser::ControlFunction& control,
+                                                       const laser::Footprint& footprint,
+                                                       const laser::CollisionPredictionParams& params,
+                                                       laser::PointGroups& buffer) {
+  const laser::PointGroups& clusters = view.obstacles->clusters();
+  if (view.remembered && !view.remembered->empty()) {
+    buffer.clear();
+    for (std::size_t i = 0; i < clusters.size(); ++i) {
+      buffer.add_group(clusters[i]);
+    }
+    buffer.add_group(view.remembered->all_points());
+    std::optional<laser::PredictedContact> contact =
+        laser::predict_collision(view.scan_T_robot, control, footprint, buffer, params);
+    if (!contact || contact->obstacle < clusters.size()) {
+      return contact;
+    }
+    if (const std::optional<std::size_t> obstacle = cluster_near(clusters, contact->point)) {
+      contact->obstacle = *obstacle;
+      return contact;
+    }
+  }
+  return laser::predict_collision(view.scan_T_robot, control, footprint, clusters, params);
+}
+
+}  // namespace vsnav::navigation
