@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "vsnav/geometry/angle.hpp"
@@ -98,6 +99,22 @@ bool supported(const Eigen::Vector2d& point, std::span<const Eigen::Vector2d> po
   return static_cast<std::size_t>(near) > kSupport;  // `point` itself is among them
 }
 
+// The point of `points` nearest `robot` that is supported(), or null.
+const Eigen::Vector2d* nearest_supported(const Eigen::Vector2d& robot, std::span<const Eigen::Vector2d> points) {
+  std::vector<std::pair<double, const Eigen::Vector2d*>> by_distance;
+  by_distance.reserve(points.size());
+  for (const Eigen::Vector2d& point : points) {
+    by_distance.emplace_back((point - robot).squaredNorm(), &point);
+  }
+  std::sort(by_distance.begin(), by_distance.end());
+  for (const auto& [distance, point] : by_distance) {
+    if (supported(*point, points)) {
+      return point;
+    }
+  }
+  return nullptr;
+}
+
 // [m] how far the surface of the returns of `points` round `point` lies behind it, away from the passage that
 // `into_passage` (a unit vector) points into: the kSurfaceQuantile of the neighbours' depths, negative when the
 // nearest return is behind most of them.
@@ -124,13 +141,7 @@ std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, c
     return std::nullopt;
   }
   // The avoided obstacle's measured point nearest the robot: its boundary's B-spline may cut a corner.
-  const Eigen::Vector2d* nearest = nullptr;
-  for (const Eigen::Vector2d& point : avoided_points) {
-    if ((!nearest || (point - robot).squaredNorm() < (*nearest - robot).squaredNorm()) &&
-        supported(point, avoided_points)) {
-      nearest = &point;
-    }
-  }
+  const Eigen::Vector2d* nearest = nearest_supported(robot, avoided_points);
   if (!nearest) {
     return std::nullopt;
   }
