@@ -17,6 +17,7 @@
 #include "vsnav/navigation/obstacle_sensing.hpp"
 #include "vsnav/sim/laser_simulator.hpp"
 #include "vsnav/sim/world.hpp"
+#include "test_scans.hpp"
 
 namespace {
 
@@ -37,19 +38,6 @@ vsnav::sim::World cylinder_world() {
   vsnav::sim::World world;
   world.obstacles.push_back(vsnav::sim::CylinderObstacle{Eigen::Vector2d(2.0, 0.0), 0.3, 1.0});
   return world;
-}
-
-// The scan the simulator's laser takes from `world_T_robot` at `stamp`, without noise.
-vsnav::laser::LaserScan scan_from(const vsnav::sim::LaserRayCaster& laser, const Pose2& world_T_robot, double stamp) {
-  const vsnav::sim::LaserConfig& config = laser.config();
-  vsnav::laser::LaserScan scan;
-  scan.stamp = stamp;
-  scan.angle_min = -config.fov / 2.0;
-  scan.angle_increment = config.angle_increment();
-  scan.range_min = config.range_min;
-  scan.range_max = config.range_max;
-  scan.ranges = laser.cast(world_T_robot * kRobotTLaser);
-  return scan;
 }
 
 // The goal task of these tests: towards the goal point at 0.2 m/s, turning to face it.
@@ -74,7 +62,7 @@ struct AvoidanceLoop {
     motion.stamp = stamp;
     motion.odom_T_robot = world_T_robot;
     motion.valid = true;
-    const ObstacleView view = sensing.update(scan_from(laser, world_T_robot, stamp), stamp, motion);
+    const ObstacleView view = sensing.update(vsnav::navigation::testscans::simulated_scan(laser, world_T_robot * kRobotTLaser, stamp), stamp, motion);
     const vsnav::laser::ControlFunction hold = [goal_command](const Pose2&, double) { return goal_command; };
     const std::optional<vsnav::laser::PredictedContact> contact = vsnav::navigation::predict_contact(
         view, hold, vsnav::laser::Footprint::disk(config.robot.radius + config.safety.prediction_margin),

@@ -10,6 +10,7 @@
 #include "vsnav/navigation/navigator_config.hpp"
 #include "vsnav/sim/laser_simulator.hpp"
 #include "vsnav/sim/world.hpp"
+#include "test_scans.hpp"
 
 namespace {
 
@@ -42,14 +43,8 @@ struct Sensing {
     ObstacleView view;
     double stamp = 0.0;
     for (const Pose2& world_T_robot : poses) {
-      const vsnav::sim::LaserConfig& laser_config = laser.config();
-      vsnav::laser::LaserScan scan;
-      scan.stamp = stamp;
-      scan.angle_min = -laser_config.fov / 2.0;
-      scan.angle_increment = laser_config.angle_increment();
-      scan.range_min = laser_config.range_min;
-      scan.range_max = laser_config.range_max;
-      scan.ranges = laser.cast(world_T_robot * kRobotTLaser);
+      const vsnav::laser::LaserScan scan =
+          vsnav::navigation::testscans::simulated_scan(laser, world_T_robot * kRobotTLaser, stamp);
       MotionEstimate motion;
       motion.stamp = stamp;
       motion.odom_T_robot = world_T_robot;
