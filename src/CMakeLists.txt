@@ -97,6 +97,8 @@ vsnav_add_module(navigation
   SOURCES
     navigation/tick_report.cpp
     navigation/mission_target.cpp
+    navigation/route.cpp
+    navigation/route_folder.cpp
     navigation/motion_estimate.cpp
     navigation/plane_distance_estimator.cpp
     navigation/target_memory.cpp

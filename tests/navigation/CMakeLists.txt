@@ -17,4 +17,5 @@ vsnav_add_test_executable(vsnav_navigation_tests
     clearance_margin_test.cpp
     narrow_passage_test.cpp
     contact_prediction_test.cpp
+    route_test.cpp
   LIBS vsnav::navigation vsnav::sim)
