@@ -56,31 +56,82 @@ std::string_view to_string(MissionResult result) {
   return "unknown";
 }
 
+namespace {
+
+// The noise-free view from `goal` as a reference, and the true corners of the poster `landmark` in it; `key` is
+// the scenario's key path of the two, for errors.
+struct ReferenceView {
+  cv::Mat image;
+  vision::Quad corners{};
+  const sim::Poster* poster = nullptr;
+};
+
+ReferenceView reference_view(const sim::Simulation& simulation, const std::string& landmark,
+                             const geometry::Pose2& goal, const std::string& key) {
+  const sim::Scenario& scenario = simulation.scenario();
+  ReferenceView view;
+  view.poster = scenario.world.find_poster(landmark);
+  if (view.poster == nullptr) {
+    throw ConfigError(key + ".landmark", "no poster has the id '" + landmark + "'");
+  }
+  const sim::CameraConfig& camera = scenario.sensors.camera;
+  const geometry::PinholeCamera pinhole = camera.pinhole();
+  view.image = simulation.render_view(goal);
+  const auto corners = sim::poster_corners_in_image(*view.poster, sim::camera_pose_on_robot(goal, camera.mount), pinhole);
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!corners[i] || !pinhole.in_image(*corners[i])) {
+      throw ConfigError(key + ".goal", "the landmark '" + landmark + "' is not wholly in view from there");
+    }
+    view.corners[i] = *corners[i];
+  }
+  return view;
+}
+
+}  // namespace
+
 navigation::MissionTarget mission_target(const sim::Simulation& simulation) {
   const sim::Scenario& scenario = simulation.scenario();
-  const sim::Poster* poster = scenario.world.find_poster(scenario.mission.landmark);
-  if (poster == nullptr) {
-    throw ConfigError("mission.landmark", "no poster has the id '" + scenario.mission.landmark + "'");
-  }
+  const ReferenceView view = reference_view(simulation, scenario.mission.landmark, scenario.mission.goal, "mission");
   const sim::CameraConfig& camera = scenario.sensors.camera;
   navigation::MissionTarget target;
   target.camera = camera.pinhole();
-  target.reference_image = simulation.render_view(scenario.mission.goal);
-  const auto corners = sim::poster_corners_in_image(
-      *poster, sim::camera_pose_on_robot(scenario.mission.goal, camera.mount), target.camera);
-  for (std::size_t i = 0; i < 4; ++i) {
-    if (!corners[i] || !target.camera.in_image(*corners[i])) {
-      throw ConfigError("mission.goal", "the landmark '" + poster->id + "' is not wholly in view from the goal");
-    }
-    target.reference_corners[i] = *corners[i];
-  }
+  target.reference_image = view.image;
+  target.reference_corners = view.corners;
   target.robot_T_cam = geometry::robot_T_cam(camera.mount.x, camera.mount.y, camera.mount.z);
   target.robot_T_laser = scenario.sensors.laser.mount.robot_T_sensor();
-  target.poster_size = Eigen::Vector2d(poster->width, poster->height);
+  target.poster_size = Eigen::Vector2d(view.poster->width, view.poster->height);
   if (scenario.sensors.stereo) {
     target.stereo_baseline = scenario.sensors.stereo->baseline;
   }
   return target;
+}
+
+navigation::Route mission_route(const sim::Simulation& simulation) {
+  const sim::Scenario& scenario = simulation.scenario();
+  navigation::Route route;
+  geometry::Pose2 world_T_previous = scenario.robot.start;
+  for (std::size_t i = 0; i < scenario.mission.route.size(); ++i) {
+    const sim::RouteKeyView& key = scenario.mission.route[i];
+    const ReferenceView view =
+        reference_view(simulation, key.landmark, key.goal, "mission.route[" + std::to_string(i) + "]");
+    navigation::KeyView key_view;
+    key_view.landmark = key.landmark;
+    key_view.reference_image = view.image;
+    key_view.reference_corners = view.corners;
+    key_view.landmark_size = Eigen::Vector2d(view.poster->width, view.poster->height);
+    key_view.previous_T_key = geometry::between(world_T_previous, key.goal);
+    route.key_views.push_back(std::move(key_view));
+    world_T_previous = key.goal;
+  }
+  return route;
+}
+
+void check_single_goal(const sim::Scenario& scenario) {
+  if (!scenario.mission.route.empty()) {
+    throw ConfigError("mission.route", "this vsnav cannot drive a route yet: it reads and checks mission.route and "
+                                       "draws its key views (vsnav world); give mission.landmark and mission.goal to "
+                                       "drive to one goal");
+  }
 }
 
 navigation::NavigatorConfig navigator_config_for(const sim::Scenario& scenario, const navigation::NavigatorConfig& base) {
@@ -95,6 +146,7 @@ navigation::NavigatorConfig navigator_config_for(const sim::Scenario& scenario, 
 MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, const navigation::NavigatorConfig& config,
                            const MissionObserver& observer, const StopRequest& stop_requested) {
   const auto start = std::chrono::steady_clock::now();
+  check_single_goal(scenario);
   sim::Simulation simulation(scenario, seed);
   navigation::Navigator navigator(config, mission_target(simulation));
   const double period = 1.0 / scenario.sensors.camera.rate_hz;  // one tick per camera frame

@@ -108,8 +108,10 @@ MissionSetup load_mission_setup(const std::filesystem::path& scenario_file, std:
   text << in.rdbuf();
   const std::filesystem::path directory =
       scenario_file.has_parent_path() ? scenario_file.parent_path() : std::filesystem::path(".");
-  return setup_from_text(text.str(), directory, scenario_file.stem().string(), scenario_file.string(), settings,
-                         config_file, method);
+  MissionSetup setup = setup_from_text(text.str(), directory, scenario_file.stem().string(), scenario_file.string(),
+                                       settings, config_file, method);
+  check_single_goal(setup.scenario);
+  return setup;
 }
 
 MissionSetup batch_run_setup(const BatchRun& run, std::span<const std::string> settings) {

@@ -268,11 +268,39 @@ SensorsConfig read_sensors(const std::optional<Field>& field) {
   return sensors;
 }
 
+// mission.route: two key views or more, the last one the goal.
+std::vector<RouteKeyView> read_route(const Field& field) {
+  std::vector<RouteKeyView> route;
+  const std::vector<Field> entries = field.items();
+  if (entries.size() < 2) {
+    throw ConfigError(field.path(), "a route needs two key views or more (for one, give mission.landmark and "
+                                    "mission.goal instead)");
+  }
+  for (const Field& entry : entries) {
+    entry.expect_map({"landmark", "goal"});
+    route.push_back({entry.get("landmark").text(), read_pose(entry.get("goal"))});
+  }
+  return route;
+}
+
 MissionConfig read_mission(const Field& field) {
-  field.expect_map({"landmark", "goal", "timeout_s", "goal_tolerance_m"});
+  field.expect_map({"landmark", "goal", "route", "timeout_s", "goal_tolerance_m"});
   MissionConfig mission;
-  mission.landmark = field.get("landmark").text();
-  mission.goal = read_pose(field.get("goal"));
+  if (const auto route = field.find("route")) {
+    for (const std::string_view key : {"landmark", "goal"}) {
+      if (field.find(key)) {
+        throw ConfigError(field.path() + "." + std::string(key),
+                          "a route's last key view is the goal: give mission.route or mission.landmark and "
+                          "mission.goal, not both");
+      }
+    }
+    mission.route = read_route(*route);
+    mission.landmark = mission.route.back().landmark;
+    mission.goal = mission.route.back().goal;
+  } else {
+    mission.landmark = field.get("landmark").text();
+    mission.goal = read_pose(field.get("goal"));
+  }
   mission.timeout_s = number_or(field, "timeout_s", mission.timeout_s, {0.0, 1e6, true, false, "s"});
   mission.goal_tolerance_m =
       number_or(field, "goal_tolerance_m", mission.goal_tolerance_m, {0.0, 100.0, true, false, "m"});
@@ -430,21 +458,29 @@ void validate_scenario(const Scenario& scenario) {
     }
     check_poster_on_wall(world, world.posters[i], key);
   }
-  if (world.find_poster(scenario.mission.landmark) == nullptr) {
-    std::string known;
-    for (const Poster& poster : world.posters) {
-      known += (known.empty() ? "" : ", ") + poster.id;
-    }
-    throw ConfigError("mission.landmark", "no poster has the id '" + scenario.mission.landmark + "' (posters: " +
-                                              (known.empty() ? std::string("none") : known) + ")");
-  }
   const double radius = scenario.robot.radius;
   if (const std::string problem = overlap(world, scenario.robot.start.translation(), radius); !problem.empty()) {
     throw ConfigError("robot.start", "the robot at " + point_text(scenario.robot.start.translation()) + " " + problem);
   }
-  if (const std::string problem = overlap(world, scenario.mission.goal.translation(), radius); !problem.empty()) {
-    throw ConfigError("mission.goal", "the robot at the goal " + point_text(scenario.mission.goal.translation()) +
-                                          " " + problem);
+  const auto check_goal = [&](const std::string& landmark, const geometry::Pose2& goal, const std::string& key) {
+    if (world.find_poster(landmark) == nullptr) {
+      std::string known;
+      for (const Poster& poster : world.posters) {
+        known += (known.empty() ? "" : ", ") + poster.id;
+      }
+      throw ConfigError(key + ".landmark", "no poster has the id '" + landmark + "' (posters: " +
+                                               (known.empty() ? std::string("none") : known) + ")");
+    }
+    if (const std::string problem = overlap(world, goal.translation(), radius); !problem.empty()) {
+      throw ConfigError(key + ".goal", "the robot at the goal " + point_text(goal.translation()) + " " + problem);
+    }
+  };
+  if (scenario.mission.route.empty()) {
+    check_goal(scenario.mission.landmark, scenario.mission.goal, "mission");
+  }
+  for (std::size_t i = 0; i < scenario.mission.route.size(); ++i) {
+    const RouteKeyView& key = scenario.mission.route[i];
+    check_goal(key.landmark, key.goal, "mission.route[" + std::to_string(i) + "]");
   }
   for (std::size_t i = 0; i < scenario.faults.person.size(); ++i) {
     const PersonAppears& person = scenario.faults.person[i];

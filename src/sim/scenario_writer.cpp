@@ -196,9 +196,20 @@ std::string scenario_to_yaml(const Scenario& scenario) {
   out << YAML::EndMap;
 
   out << YAML::Key << "mission" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "landmark" << YAML::Value << scenario.mission.landmark;
-  out << YAML::Key << "goal" << YAML::Value;
-  pose(out, scenario.mission.goal);
+  if (scenario.mission.route.empty()) {
+    out << YAML::Key << "landmark" << YAML::Value << scenario.mission.landmark;
+    out << YAML::Key << "goal" << YAML::Value;
+    pose(out, scenario.mission.goal);
+  } else {
+    out << YAML::Key << "route" << YAML::Value << YAML::BeginSeq;
+    for (const RouteKeyView& key : scenario.mission.route) {
+      out << YAML::BeginMap << YAML::Key << "landmark" << YAML::Value << key.landmark << YAML::Key << "goal"
+          << YAML::Value;
+      pose(out, key.goal);
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
   out << YAML::Key << "timeout_s" << YAML::Value << Decimal{scenario.mission.timeout_s};
   out << YAML::Key << "goal_tolerance_m" << YAML::Value << Decimal{scenario.mission.goal_tolerance_m};
   out << YAML::EndMap;

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 
@@ -50,6 +51,35 @@ TEST_F(WorldCommand, DrawsTheMapOfAScenario) {
   EXPECT_EQ(outcome.exit_code, 0) << outcome.output;
   const cv::Mat map = cv::imread(path("map.png"));
   EXPECT_FALSE(map.empty());
+}
+
+// kScenario as a route: a key view past the box on its left, then the goal.
+std::string route_scenario() {
+  std::string text = kScenario;
+  const std::string mission = "mission: {landmark: goal, goal: {x: 6.8, y: 0.0}}";
+  text.replace(text.find(mission), mission.size(),
+               "mission:\n  route:\n    - {landmark: goal, goal: {x: 3.0, y: 1.5, heading_deg: -10}}\n"
+               "    - {landmark: goal, goal: {x: 6.8, y: 0.0}}");
+  return text;
+}
+
+TEST_F(WorldCommand, DrawsARoutesKeyViews) {
+  ASSERT_EQ(run_vsnav("world " + write("route.yaml", route_scenario()) + " --out '" + path("route.png") + "'").exit_code,
+            0);
+  ASSERT_EQ(run_vsnav("world " + write("s.yaml", kScenario) + " --out '" + path("map.png") + "'").exit_code, 0);
+  const cv::Mat route = cv::imread(path("route.png"));
+  const cv::Mat single = cv::imread(path("map.png"));
+  ASSERT_EQ(route.size(), single.size());
+  cv::Mat difference;
+  cv::absdiff(route, single, difference);
+  EXPECT_GT(cv::countNonZero(difference.reshape(1)), 500);  // the key view's disc, arrow, number and legend entry
+}
+
+TEST_F(WorldCommand, ARouteIsNotRunAsAMissionToOneGoal) {
+  const auto outcome = run_vsnav("run " + write("route.yaml", route_scenario()) + " --quiet --out '" + path("out") + "'");
+  EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
+  EXPECT_THAT(outcome.output, HasSubstr("mission.route: this vsnav cannot drive a route yet"));
+  EXPECT_FALSE(std::filesystem::exists(path("out")));
 }
 
 TEST_F(WorldCommand, RendersTheCameraViewAtARobotPose) {

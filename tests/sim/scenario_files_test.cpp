@@ -1,4 +1,5 @@
-// Every scenario shipped in scenarios/ loads, and is a fair trial of avoidance with target loss.
+// Every scenario shipped in scenarios/ loads, and is a fair trial of avoidance with target loss; a route's key views
+// each see their poster.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "vsnav/sim/ground_truth.hpp"
 #include "vsnav/sim/scenario.hpp"
 #include "vsnav/sim/scenario_generator.hpp"
 #include "vsnav/sim/simulation.hpp"
@@ -45,6 +47,21 @@ TEST(ScenarioFiles, EveryFileLoadsAndIsAFairTrial) {
     vsnav::sim::Scenario scenario = vsnav::sim::load_scenario(file);
     scenario.faults = {};  // the world is the trial; the fault files' faults are the fault suite's business
     EXPECT_EQ(scenario.name, file.stem().string());
+    if (!scenario.mission.route.empty()) {
+      // Each key view's poster wholly in view and unoccluded from its pose, the first one also from the start.
+      const vsnav::sim::World& world = scenario.world;
+      const vsnav::geometry::PinholeCamera camera = scenario.sensors.camera.pinhole();
+      const auto sees = [&](const std::string& landmark, const vsnav::geometry::Pose2& pose) {
+        return vsnav::sim::poster_fully_visible(
+            world, *world.find_poster(landmark), vsnav::sim::camera_pose_on_robot(pose, scenario.sensors.camera.mount),
+            camera);
+      };
+      for (const vsnav::sim::RouteKeyView& key : scenario.mission.route) {
+        EXPECT_TRUE(sees(key.landmark, key.goal)) << key.landmark;
+      }
+      EXPECT_TRUE(sees(scenario.mission.route.front().landmark, scenario.robot.start));
+      continue;
+    }
     // Start and goal free, the poster fully in view from both, an obstacle across the way whose detour
     // loses the poster on either side, a free path for the robot.
     EXPECT_THAT(vsnav::sim::scenario_checks(scenario), ::testing::IsEmpty());

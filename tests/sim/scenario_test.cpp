@@ -178,6 +178,38 @@ TEST(Scenario, TheLandmarkMustNameAPoster) {
   expect_config_error(replaced(kExample, "landmark: goal", "landmark: door"), "mission.landmark", "'door'");
 }
 
+// kExample as a route: past the box on its left, then to the goal.
+std::string route_example() {
+  return replaced(kExample, "  landmark: goal\n  goal: {x: 7.8, y: 0.0, heading_deg: 0}\n",
+                  "  route:\n    - {landmark: goal, goal: {x: 3.0, y: 1.5, heading_deg: -10}}\n"
+                  "    - {landmark: goal, goal: {x: 7.8, y: 0.0, heading_deg: 0}}\n");
+}
+
+TEST(Scenario, ARouteListsItsKeyViewsInOrderTheLastOneTheGoal) {
+  const auto scenario = parse_scenario(route_example(), ".");
+  ASSERT_EQ(scenario.mission.route.size(), 2u);
+  EXPECT_EQ(scenario.mission.route[0].landmark, "goal");
+  EXPECT_NEAR(scenario.mission.route[0].goal.x, 3.0, 1e-12);
+  EXPECT_NEAR(scenario.mission.route[0].goal.theta, deg_to_rad(-10.0), 1e-12);
+  EXPECT_EQ(scenario.mission.landmark, "goal");
+  EXPECT_NEAR(scenario.mission.goal.x, 7.8, 1e-12);
+  EXPECT_TRUE(parse_scenario(kExample, ".").mission.route.empty());
+}
+
+TEST(Scenario, RouteErrorsNameTheKeyView) {
+  const std::string route = route_example();
+  expect_config_error(replaced(route, "    - {landmark: goal, goal: {x: 3.0, y: 1.5, heading_deg: -10}}\n", ""),
+                      "mission.route", "two key views or more");
+  expect_config_error(replaced(route, "  route:\n", "  landmark: goal\n  route:\n"), "mission.landmark",
+                      "not both");
+  expect_config_error(replaced(route, "{landmark: goal, goal: {x: 3.0", "{landmark: door, goal: {x: 3.0"),
+                      "mission.route[0].landmark", "'door'");
+  expect_config_error(replaced(route, "goal: {x: 3.0, y: 1.5", "goal: {x: 4.5, y: 0.3"), "mission.route[0].goal",
+                      "world.obstacles[0]");
+  expect_config_error(replaced(route, "{landmark: goal, goal: {x: 7.8", "{landmark: goal, pose: {x: 7.8"),
+                      "mission.route[1].pose", "unknown key");
+}
+
 TEST(Scenario, PosterImagesComeFromFilesBesideTheScenario) {
   const auto directory = std::filesystem::temp_directory_path() / "vsnav_scenario_test";
   std::filesystem::create_directories(directory);
@@ -240,6 +272,19 @@ TEST(ScenarioToYaml, ReadsBackIntoTheSameScenario) {
   EXPECT_NEAR(copy.mission.goal.x, original.mission.goal.x, 1e-12);
   EXPECT_EQ(copy.mission.timeout_s, original.mission.timeout_s);
   EXPECT_EQ(copy.navigator_yaml, "");
+}
+
+TEST(ScenarioToYaml, KeepsARoute) {
+  const auto original = parse_scenario(route_example(), ".");
+  const auto copy = parse_scenario(vsnav::sim::scenario_to_yaml(original), ".");
+  ASSERT_EQ(copy.mission.route.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(copy.mission.route[i].landmark, original.mission.route[i].landmark);
+    EXPECT_EQ(copy.mission.route[i].goal.x, original.mission.route[i].goal.x);
+    EXPECT_EQ(copy.mission.route[i].goal.y, original.mission.route[i].goal.y);
+    EXPECT_EQ(copy.mission.route[i].goal.theta, original.mission.route[i].goal.theta);
+  }
+  EXPECT_EQ(copy.mission.goal.x, original.mission.goal.x);
 }
 
 TEST(ScenarioToYaml, KeepsTheNavigatorSection) {

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "vsnav/navigation/mission_target.hpp"
+#include "vsnav/navigation/route.hpp"
 #include "vsnav/navigation/navigator_config.hpp"
 #include "vsnav/navigation/sensor_frame.hpp"
 #include "vsnav/navigation/tick_report.hpp"
@@ -55,6 +56,15 @@ using MissionObserver =
 /// the landmark's true corners in it, the camera and laser mounts, the poster's size and the stereo baseline.
 navigation::MissionTarget mission_target(const sim::Simulation& simulation);
 
+/// The route of a scenario's `mission.route` for a simulation: at each key view the noise-free view from its pose
+/// and its poster's true corners and size; the first key view's pose from the robot's start, each next one's from
+/// the key view before (exact: what a perfect odometry would have taught). Empty for a mission to one goal. Throws
+/// ConfigError naming `mission.route[i].goal` when its poster is not wholly in view from there.
+navigation::Route mission_route(const sim::Simulation& simulation);
+
+/// Throws ConfigError naming `mission.route` for a scenario with a route: the navigator drives to one goal.
+void check_single_goal(const sim::Scenario& scenario);
+
 /// The navigator's configuration for a scenario: `base` with the scenario's `navigator:` section applied,
 /// and the robot's body (radius, speed and turn-rate limits) taken from the scenario. Throws ConfigError.
 navigation::NavigatorConfig navigator_config_for(const sim::Scenario& scenario,
@@ -69,7 +79,7 @@ using StopRequest = std::function<bool()>;
 /// Ends when the navigator finishes, the robot collides, the scenario's timeout passes or `stop_requested`
 /// says so. The navigator's stop at the goal is a success only within mission.goal_tolerance_m of the true
 /// goal; farther it is a failure (a false success). Throws ConfigError/InputError for a bad configuration or
-/// scenario.
+/// scenario, and as check_single_goal.
 MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, const navigation::NavigatorConfig& config,
                            const MissionObserver& observer = {}, const StopRequest& stop_requested = {});
 

@@ -36,9 +36,18 @@ struct SensorsConfig {
   std::optional<StereoConfig> stereo;  //!< present: render a stereo pair
 };
 
+/// A key view of a route: where its reference image is taken, and of which poster.
+struct RouteKeyView {
+  std::string landmark;  //!< id of the poster seen from there
+  geometry::Pose2 goal;  //!< [m, m, rad] robot pose where the reference image is taken
+};
+
 struct MissionConfig {
   std::string landmark = "goal";  //!< id of the poster whose reference image defines the goal
   geometry::Pose2 goal;           //!< [m, m, rad] robot pose where the reference image is taken
+  /// The key views of a route in the order they are driven, two or more, the last one `landmark` at `goal`;
+  /// empty for a mission to one goal.
+  std::vector<RouteKeyView> route;
   double timeout_s = 180.0;       //!< [s] the mission fails when it takes longer, > 0
   /// [m] a stop the navigator calls the goal but farther than this from the true goal is a failure (a false
   /// success, e.g. after an odometry slip), > 0
@@ -70,7 +79,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
 
 /// The checks that need the whole scenario, with ConfigError naming the offending key path: every poster
 /// hangs flat on a wall (centre on it, facing perpendicular to it, inside its length and height); the robot at
-/// its start and at the goal overlaps no obstacle and no wall; the mission's landmark exists; poster ids are
+/// its start, at the goal and at every key view of a route overlaps no obstacle and no wall; the mission's
+/// landmarks exist; poster ids are
 /// unique; the sensors sit below the ceiling; a person of the faults appears clear of the robot.
 void validate_scenario(const Scenario& scenario);
 
