@@ -99,6 +99,7 @@ vsnav_add_module(navigation
     navigation/mission_target.cpp
     navigation/route.cpp
     navigation/route_folder.cpp
+    navigation/route_progress.cpp
     navigation/motion_estimate.cpp
     navigation/plane_distance_estimator.cpp
     navigation/target_memory.cpp

@@ -76,6 +76,18 @@ const ParameterTable<BehaviorParams>& behavior_parameters() {
   return table;
 }
 
+const ParameterTable<RouteParams>& route_parameters() {
+  static const auto table =
+      ParameterTable<RouteParams>()
+          .number(
+              "pass_tolerance", [](auto& p) -> auto& { return p.pass_tolerance; }, Range::positive(), "m",
+              "an intermediate key view is passed when the robot's estimated distance to its pose falls below this")
+          .number(
+              "blend_time", [](auto& p) -> auto& { return p.blend_time; }, Range::positive(), "s",
+              "after a switch the command sent before it fades linearly into the new leg's over this");
+  return table;
+}
+
 const ParameterTable<StereoMotionParams>& stereo_motion_parameters() {
   static const auto table =
       ParameterTable<StereoMotionParams>()

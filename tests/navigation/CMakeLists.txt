@@ -18,4 +18,5 @@ vsnav_add_test_executable(vsnav_navigation_tests
     narrow_passage_test.cpp
     contact_prediction_test.cpp
     route_test.cpp
+    route_progress_test.cpp
   LIBS vsnav::navigation vsnav::sim)

@@ -13,6 +13,7 @@
 
 #include "vsnav/error.hpp"
 #include "vsnav/navigation/route_folder.hpp"
+#include "test_routes.hpp"
 
 namespace {
 
@@ -24,19 +25,7 @@ using vsnav::navigation::KeyView;
 using vsnav::navigation::load_route;
 using vsnav::navigation::Route;
 using vsnav::navigation::save_route;
-
-// A 640 × 480 view of textured noise (a different texture per seed) with a landmark quadrilateral in it.
-KeyView key_view(unsigned seed, const Pose2& previous_T_key) {
-  KeyView key;
-  key.landmark = "poster_" + std::to_string(seed);
-  key.reference_image = cv::Mat(480, 640, CV_8UC1);
-  cv::RNG random(seed);
-  random.fill(key.reference_image, cv::RNG::UNIFORM, 0, 256);
-  key.reference_corners = {Eigen::Vector2d(200.25, 100.5), Eigen::Vector2d(440.0, 96.75),
-                           Eigen::Vector2d(436.5, 380.0), Eigen::Vector2d(204.0, 384.125)};
-  key.previous_T_key = previous_T_key;
-  return key;
-}
+using vsnav::navigation::testroutes::key_view;
 
 Route three_key_views() {
   Route route;

@@ -8,6 +8,7 @@
 #include "vsnav/navigation/behavior_machine.hpp"
 #include "vsnav/navigation/motion_estimate.hpp"
 #include "vsnav/navigation/navigator_config.hpp"
+#include "vsnav/navigation/route_progress.hpp"
 #include "vsnav/navigation/target_memory.hpp"
 #include "vsnav/parameter_table.hpp"
 
@@ -15,6 +16,8 @@ namespace vsnav::navigation {
 
 const ParameterTable<TargetMemoryParams>& target_memory_parameters();
 const ParameterTable<BehaviorParams>& behavior_parameters();
+/// A route's repeat: the pass tolerance at intermediate key views and the command's blend across a switch.
+const ParameterTable<RouteParams>& route_parameters();
 /// The stereo visual odometry's (vision) and the plausibility checks of its steps.
 const ParameterTable<StereoMotionParams>& stereo_motion_parameters();
 /// Every key of the `navigator:` section; its rules are the checks across sections (the footprint inside ξ₀, a
