@@ -248,6 +248,26 @@ Eigen::Isometry3d TargetMemory::filter_goal(const Eigen::Isometry3d& current_T_d
   return (geometry::to_isometry3(*odom_T_goal_) * robot_T_cam).inverse() * odom_T_cam;
 }
 
+void TargetMemory::expect_at(const Eigen::Isometry3d& odom_T_goal_cam) {
+  if (has_seen_) {
+    return;
+  }
+  if (!normal_known_ && target_.poster_size) {
+    if (const std::optional<Eigen::Isometry3d> desired_T_poster = pnp(target_.reference_corners)) {
+      normal_ = desired_T_poster->linear().col(2);
+      plane_distance_ = normal_.dot(desired_T_poster->translation());
+    }
+  }
+  // The reference view as the last tracked one: the goal camera itself, H = I, the reference's corners and plane.
+  loss_odom_T_cam_ = odom_T_goal_cam;
+  loss_desired_T_cam_ = Eigen::Isometry3d::Identity();
+  loss_H_ref_ = Eigen::Matrix3d::Identity();
+  loss_corners_ = target_.reference_corners;
+  loss_normal_ = normal_;
+  loss_distance_ = plane_distance_;
+  visible_ = false;
+}
+
 TargetEstimate TargetMemory::update(const std::optional<vision::LandmarkObservation>& observation,
                                     const Eigen::Isometry3d& odom_T_cam) {
   const bool tracked = observation && observation->status != vision::LandmarkStatus::lost;

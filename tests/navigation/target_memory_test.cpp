@@ -165,6 +165,50 @@ TEST(TargetMemory, VirtualCornersFollowTheTruthExactlyWithExactOdometry) {
   }
 }
 
+TEST(TargetMemory, ATargetExpectedWhereARouteTaughtItIsEstimatedExactlyBeforeItIsSeen) {
+  vsnav::testutil::Rng rng(5);
+  for (const bool known_size : {true, false}) {
+    for (int trial = 0; trial < vsnav::testutil::property_cases(20); ++trial) {
+      SCOPED_TRACE(trial);
+      TargetMemory memory(scene::target(known_size));
+      // The robot 1–2.5 m before the goal, off to a side and turned; its odometry frame its own.
+      const Pose2 robot{scene::kGoal.x - vsnav::testutil::uniform(rng, 1.0, 2.5),
+                        scene::kGoal.y + vsnav::testutil::uniform(rng, -0.8, 0.8), vsnav::testutil::uniform(rng, -1.0, 1.0)};
+      const Pose2 odom_T_world{vsnav::testutil::uniform(rng, -3.0, 3.0), vsnav::testutil::uniform(rng, -3.0, 3.0),
+                               vsnav::testutil::uniform(rng, -3.0, 3.0)};
+      memory.expect_at(odom_T_cam(odom_T_world * scene::kGoal));
+      EXPECT_FALSE(memory.has_seen());
+      const TargetEstimate estimate = memory.update(scene::lost_observation(), odom_T_cam(odom_T_world * robot));
+      ASSERT_EQ(estimate.state, TargetState::estimated);
+      // The goal, from odometry alone, exactly.
+      const Eigen::Isometry3d goal_T_robot_cam = scene::world_T_cam(scene::kGoal).inverse() * scene::world_T_cam(robot);
+      EXPECT_LT((estimate.desired_T_current.matrix() - goal_T_robot_cam.matrix()).norm(), 1e-9);
+      const auto truth = scene::pixels(robot);
+      ASSERT_TRUE(truth.has_value());
+      ASSERT_TRUE(estimate.corners.has_value());
+      // The virtual target: exact with the poster's size (PnP's plane); with the initial guess of d* it is off.
+      if (known_size) {
+        EXPECT_LT(max_corner_error(*estimate.corners, *truth), 1e-6);
+      }
+    }
+  }
+}
+
+TEST(TargetMemory, AnExpectationComesTooLateOnceTheTargetIsSeen) {
+  const Pose2 robot{scene::kGoal.x - 1.5, scene::kGoal.y + 0.2, 0.1};
+  const Pose2 later{robot.x + 0.3, robot.y, 0.3};
+  TargetMemory memory(scene::target(true));
+  TargetMemory expecting(scene::target(true));
+  for (TargetMemory* m : {&memory, &expecting}) {
+    m->update(scene::exact_observation(robot), odom_T_cam(robot));
+  }
+  expecting.expect_at(odom_T_cam(Pose2{0.0, 0.0, 0.0}));  // far from where the view put the goal
+  const TargetEstimate seen = memory.update(scene::lost_observation(), odom_T_cam(later));
+  const TargetEstimate expected = expecting.update(scene::lost_observation(), odom_T_cam(later));
+  ASSERT_EQ(expected.state, TargetState::estimated);
+  EXPECT_EQ((expected.desired_T_current.matrix() - seen.desired_T_current.matrix()).norm(), 0.0);
+}
+
 // The check: virtual corners within a few pixels after 2 m of odometry at the simulator's default noise.
 void expect_virtual_target_after_two_metres(TargetModel model, double tolerance_px) {
   TargetMemoryParams params;

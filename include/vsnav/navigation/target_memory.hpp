@@ -91,6 +91,13 @@ class TargetMemory {
   TargetEstimate update(const std::optional<vision::LandmarkObservation>& observation,
                         const Eigen::Isometry3d& odom_T_cam);
 
+  /// Where the goal camera is expected in the odometry frame before the target has been seen (a route's next key
+  /// view, by the pose taught from the one passed). Until the tracker finds the target, it is estimated as if it
+  /// had been tracked from there, in the reference view itself, and lost at once: the virtual target and the goal
+  /// come from odometry. With the poster's size known, the reference's plane (n*, d*) is PnP's on its corners;
+  /// else the initial guess. Nothing once the target has been seen.
+  void expect_at(const Eigen::Isometry3d& odom_T_goal_cam);
+
   /// The estimate of the last update.
   const TargetEstimate& estimate() const { return estimate_; }
   bool has_seen() const { return has_seen_; }
