@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "vsnav/error.hpp"
@@ -126,14 +127,6 @@ navigation::Route mission_route(const sim::Simulation& simulation) {
   return route;
 }
 
-void check_single_goal(const sim::Scenario& scenario) {
-  if (!scenario.mission.route.empty()) {
-    throw ConfigError("mission.route", "this vsnav cannot drive a route yet: it reads and checks mission.route and "
-                                       "draws its key views (vsnav world); give mission.landmark and mission.goal to "
-                                       "drive to one goal");
-  }
-}
-
 navigation::NavigatorConfig navigator_config_for(const sim::Scenario& scenario, const navigation::NavigatorConfig& base) {
   navigation::NavigatorConfig config = navigation::parse_navigator_config(scenario.navigator_yaml, base);
   config.robot.radius = scenario.robot.radius;
@@ -146,9 +139,11 @@ navigation::NavigatorConfig navigator_config_for(const sim::Scenario& scenario, 
 MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, const navigation::NavigatorConfig& config,
                            const MissionObserver& observer, const StopRequest& stop_requested) {
   const auto start = std::chrono::steady_clock::now();
-  check_single_goal(scenario);
   sim::Simulation simulation(scenario, seed);
-  navigation::Navigator navigator(config, mission_target(simulation));
+  const std::unique_ptr<navigation::Navigator> navigator =
+      scenario.mission.route.empty()
+          ? std::make_unique<navigation::Navigator>(config, mission_target(simulation))
+          : std::make_unique<navigation::Navigator>(config, mission_target(simulation), mission_route(simulation));
   const double period = 1.0 / scenario.sensors.camera.rate_hz;  // one tick per camera frame
 
   MissionOutcome outcome;
@@ -158,7 +153,7 @@ MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, co
     const sim::SimulatedReadings readings = simulation.step(command, dt);
     dt = period;
     const navigation::SensorFrame frame = to_frame(readings, simulation.time());
-    const navigation::TickReport report = navigator.step(frame);
+    const navigation::TickReport report = navigator->step(frame);
     ++outcome.ticks;
     outcome.stereo_fallbacks += report.stereo_fallback ? 1 : 0;
     const sim::GroundTruth truth = simulation.ground_truth();
@@ -171,10 +166,10 @@ MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, co
       outcome.reason = "the robot touched a wall or an obstacle at t = " + std::to_string(truth.stamp) + " s";
       break;
     }
-    if (navigator.finished()) {
-      const bool reached = navigator.state() == navigation::MissionState::reached;
+    if (navigator->finished()) {
+      const bool reached = navigator->state() == navigation::MissionState::reached;
       outcome.result = reached ? MissionResult::success : MissionResult::failed;
-      outcome.reason = reached ? "the navigator stopped at the goal" : navigator.failure_reason();
+      outcome.reason = reached ? "the navigator stopped at the goal" : navigator->failure_reason();
       break;
     }
     if (simulation.time() >= scenario.mission.timeout_s) {
@@ -208,8 +203,8 @@ MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, co
                      std::to_string(scenario.mission.goal_tolerance_m) + " m)";
   }
   outcome.duration_s = simulation.time();
-  outcome.stops_for_recognition = navigator.behavior_machine().stops_for_recognition();
-  outcome.reacquisitions = navigator.behavior_machine().reacquisitions();
+  outcome.stops_for_recognition = navigator->behavior_machine().stops_for_recognition();
+  outcome.reacquisitions = navigator->behavior_machine().reacquisitions();
   outcome.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return outcome;
 }

@@ -108,10 +108,8 @@ MissionSetup load_mission_setup(const std::filesystem::path& scenario_file, std:
   text << in.rdbuf();
   const std::filesystem::path directory =
       scenario_file.has_parent_path() ? scenario_file.parent_path() : std::filesystem::path(".");
-  MissionSetup setup = setup_from_text(text.str(), directory, scenario_file.stem().string(), scenario_file.string(),
-                                       settings, config_file, method);
-  check_single_goal(setup.scenario);
-  return setup;
+  return setup_from_text(text.str(), directory, scenario_file.stem().string(), scenario_file.string(), settings,
+                         config_file, method);
 }
 
 MissionSetup batch_run_setup(const BatchRun& run, std::span<const std::string> settings) {

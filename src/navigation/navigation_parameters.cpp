@@ -219,6 +219,8 @@ const ParameterTable<NavigatorConfig>& navigator_parameters() {
               "the search's turn in place")
           .include(
               "stereo", [](auto& c) -> auto& { return c.stereo; }, stereo_motion_parameters())
+          .include(
+              "route", [](auto& c) -> auto& { return c.route; }, route_parameters())
           .rule([](const NavigatorConfig& c, std::string_view root) {
             if (c.safety.seen_space.max_age > c.safety.memory.max_age) {
               throw ConfigError(join_key(root, "safety.seen_space.max_age"),

@@ -10,6 +10,7 @@
 #include "vsnav/navigation/contact_prediction.hpp"
 #include "vsnav/navigation/goal_task.hpp"
 #include "vsnav/navigation/obstacle_sensing.hpp"
+#include "vsnav/navigation/route_progress.hpp"
 #include "vsnav/navigation/seen_motion.hpp"
 #include "vsnav/navigation/safety_guard.hpp"
 #include "vsnav/navigation/target_sensing.hpp"
@@ -122,12 +123,53 @@ struct Navigator::Impl {
   BehaviorMachine behavior;
   SafetyGuard guard;
   std::optional<double> last_stamp;
+  // A route's repeat: its progress, each leg's target, and the trackers of the legs not driven now (the one driven
+  // is in target_sensing).
+  std::optional<RouteProgress> route;
+  std::vector<MissionTarget> leg_targets;
+  std::vector<std::optional<vision::LandmarkTracker>> idle_trackers;
+
+  // Sets up a route: its progress, the legs' targets and their trackers (built here, or taken from `trackers` where
+  // a previous mission left them), the first one driven.
+  void start_route(const NavigatorConfig& config, const MissionTarget& robot, const Route& key_views,
+                   std::vector<std::optional<vision::LandmarkTracker>> trackers) {
+    route.emplace(key_views, config.route);
+    idle_trackers = std::move(trackers);
+    idle_trackers.resize(key_views.key_views.size());
+    for (std::size_t leg = 0; leg < key_views.key_views.size(); ++leg) {
+      leg_targets.push_back(leg_target(robot, key_views.key_views[leg]));
+      if (leg > 0 && !idle_trackers[leg]) {
+        idle_trackers[leg].emplace(make_tracker(config, leg_targets[leg]));
+      }
+    }
+  }
+
+  // The route's next leg begins: its target sensed (expected where the taught pose puts its key view, until the
+  // tracker finds it) and its goal task.
+  void begin_leg(const NavigatorConfig& config) {
+    const std::size_t leg = route->leg();
+    const MissionTarget& target = leg_targets[leg];
+    idle_trackers[leg - 1].emplace(std::move(target_sensing).take_tracker());
+    target_sensing = TargetSensing(target, config.memory, std::move(*idle_trackers[leg]));
+    idle_trackers[leg].reset();
+    target_sensing.expect_at(geometry::to_isometry3(*route->odom_T_key()) * target.robot_T_cam);
+    goal = GoalTask(config.servo, target);
+  }
 };
+
 
 Navigator::Navigator(const NavigatorConfig& config, const MissionTarget& target)
     : config_((validate(config), config)),
       target_((validate(target), target)),
       impl_(std::make_unique<Impl>(config_, target_, make_tracker(config_, target_))) {}
+
+Navigator::Navigator(const NavigatorConfig& config, const MissionTarget& robot, const Route& route)
+    : config_((validate(config), config)),
+      target_((validate(route), leg_target(robot, route.key_views.front()))),
+      route_(route),
+      impl_(std::make_unique<Impl>(config_, (validate(target_), target_), make_tracker(config_, target_))) {
+  impl_->start_route(config_, robot, route_, {});
+}
 
 Navigator::~Navigator() = default;
 
@@ -135,7 +177,16 @@ void Navigator::restart() {
   // The tracker is the one part whose construction costs (the detector's multi-scale reference features, the
   // ESM templates); every other part is rebuilt as the constructor builds it, so that nothing of the last
   // mission (stamps, obstacles, the target's memory, the behaviour, an avoidance) survives.
-  impl_ = std::make_unique<Impl>(config_, target_, std::move(impl_->target_sensing).take_tracker());
+  if (route_.key_views.empty()) {
+    impl_ = std::make_unique<Impl>(config_, target_, std::move(impl_->target_sensing).take_tracker());
+    return;
+  }
+  std::vector<std::optional<vision::LandmarkTracker>> trackers = std::move(impl_->idle_trackers);
+  trackers[impl_->route->leg()].emplace(std::move(impl_->target_sensing).take_tracker());
+  vision::LandmarkTracker first = std::move(*trackers.front());
+  trackers.front().reset();
+  impl_ = std::make_unique<Impl>(config_, target_, std::move(first));
+  impl_->start_route(config_, target_, route_, std::move(trackers));
 }
 
 const BehaviorMachine& Navigator::behavior_machine() const { return impl_->behavior; }
@@ -206,7 +257,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
   inputs.target = estimate.state;
   inputs.avoiding = avoidance.avoiding;
   inputs.heading_aligned = has_target && heading.finished;
-  inputs.at_goal = goal.at_goal;
+  inputs.at_goal = goal.at_goal && (!s.route || s.route->on_last_leg());  // a route's other key views are passed
   inputs.loss_handling = config_.memory.loss_handling;
   inputs.moving = s.guard.last_command().linear != 0.0 || s.guard.last_command().angular != 0.0;
   inputs.no_way_through = avoidance.no_way_through;
@@ -227,11 +278,21 @@ TickReport Navigator::step(const SensorFrame& frame) {
                            .lambda = avoidance.lambda,
                            .reacquire = heading.angular,
                            .goal_in_blend = estimate.state == TargetState::visible || config_.memory.loss_handling};
-  report.command = s.guard.command_to_send(behavior_command(behavior, tasks, config_.search), dt, obstacles);
+  Command wanted = behavior_command(behavior, tasks, config_.search);
+  if (s.route) {
+    wanted = s.route->blend(frame.stamp, wanted);  // continuous across a switch of legs
+  }
+  report.command = s.guard.command_to_send(wanted, dt, obstacles);
 
   report_sensing(report, motion, obstacles, sighting);
   report_tasks(report, goal, contact, obstacles, avoidance);
   report.behavior = behavior;
+  if (s.route) {
+    report.leg = s.route->leg();
+    if (s.route->update(frame.stamp, goal.goal_T_robot, motion.odom_T_robot, report.command)) {
+      s.begin_leg(config_);  // from the next tick on
+    }
+  }
   report.stopped_for_recognition = s.behavior.stopped_for_recognition_now();
   report.reacquired = s.behavior.reacquired_now();
   return report;

@@ -57,6 +57,14 @@ void validate(const Route& route) {
   }
 }
 
+MissionTarget leg_target(const MissionTarget& robot, const KeyView& key) {
+  MissionTarget target = robot;
+  target.reference_image = key.reference_image;
+  target.reference_corners = key.reference_corners;
+  target.poster_size = key.landmark_size;
+  return target;
+}
+
 std::vector<geometry::Pose2> key_view_poses(const Route& route) {
   std::vector<geometry::Pose2> poses;
   poses.reserve(route.key_views.size());

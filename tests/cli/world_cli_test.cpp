@@ -75,13 +75,6 @@ TEST_F(WorldCommand, DrawsARoutesKeyViews) {
   EXPECT_GT(cv::countNonZero(difference.reshape(1)), 500);  // the key view's disc, arrow, number and legend entry
 }
 
-TEST_F(WorldCommand, ARouteIsNotRunAsAMissionToOneGoal) {
-  const auto outcome = run_vsnav("run " + write("route.yaml", route_scenario()) + " --quiet --out '" + path("out") + "'");
-  EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
-  EXPECT_THAT(outcome.output, HasSubstr("mission.route: this vsnav cannot drive a route yet"));
-  EXPECT_FALSE(std::filesystem::exists(path("out")));
-}
-
 TEST_F(WorldCommand, RendersTheCameraViewAtARobotPose) {
   const auto outcome =
       run_vsnav("world " + write("s.yaml", kScenario) + " --camera-at 1,0.2,10 --out '" + path("view.png") + "'");

@@ -41,6 +41,12 @@ vsnav_add_test_executable(vsnav_indoor_mission_tests
   LIBS vsnav::experiments)
 target_compile_definitions(vsnav_indoor_mission_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")
 
+# Issue #22: a short route of two key views through a door, closed loop with three noise seeds.
+vsnav_add_test_executable(vsnav_route_mission_tests
+  SOURCES route_mission_test.cpp
+  LIBS vsnav::experiments)
+target_compile_definitions(vsnav_route_mission_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")
+
 # Issue #8 item 3: the navigator on perspective and on spherical features where the virtual target passes
 # behind the camera (scenarios/target_behind_camera.yaml, two closed-loop missions).
 vsnav_add_test_executable(vsnav_spherical_navigation_tests

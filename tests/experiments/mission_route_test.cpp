@@ -65,15 +65,8 @@ TEST(MissionRoute, AKeyViewThatDoesNotSeeItsPosterNamesItsGoal) {
   }
 }
 
-TEST(MissionRoute, AMissionToOneGoalHasNoRouteAndARouteIsNotDrivenAsOne) {
+TEST(MissionRoute, AMissionToOneGoalHasNoRoute) {
   vsnav::sim::Scenario scenario = two_rooms();
-  try {
-    vsnav::experiments::run_mission(scenario, 1, vsnav::experiments::navigator_config_for(scenario));
-    FAIL() << "no error";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key_path(), "mission.route");
-    EXPECT_THAT(e.what(), testing::HasSubstr("mission.landmark and mission.goal"));
-  }
   scenario.mission.route.clear();
   EXPECT_TRUE(vsnav::experiments::mission_route(vsnav::sim::Simulation(scenario, 1)).key_views.empty());
 }

@@ -266,6 +266,54 @@ TEST(Navigator, ARestartedNavigatorReportsWhatANewOneReports) {
   }
 }
 
+// A route of two key views, both of the scene's poster: the goal, then 0.5 m back from it.
+vsnav::navigation::Route scene_route() {
+  const vsnav::navigation::MissionTarget target = scene::textured_target();
+  vsnav::navigation::KeyView key;
+  key.reference_image = target.reference_image;
+  key.reference_corners = target.reference_corners;
+  key.landmark_size = target.poster_size;
+  vsnav::navigation::Route route;
+  key.previous_T_key = scene::kGoal;
+  route.key_views.push_back(key);
+  key.previous_T_key = {-0.5, 0.0, 0.0};
+  route.key_views.push_back(key);
+  return route;
+}
+
+TEST(Navigator, ARestartedRouteNavigatorReportsWhatANewOneReports) {
+  const std::vector<SensorFrame> second = eventful_mission(0.0, 24);
+  Navigator fresh(NavigatorConfig{}, scene::textured_target(), scene_route());
+  std::vector<TickReport> expected;
+  for (const SensorFrame& frame : second) {
+    expected.push_back(fresh.step(frame));
+  }
+  EXPECT_TRUE(std::any_of(expected.begin(), expected.end(), [](const TickReport& r) {
+    return r.target == vsnav::navigation::TargetState::visible;
+  }));
+  Navigator restarted(NavigatorConfig{}, scene::textured_target(), scene_route());
+  for (const SensorFrame& frame : eventful_mission(10.0, 30)) {
+    restarted.step(frame);
+  }
+  restarted.restart();
+  for (std::size_t k = 0; k < second.size(); ++k) {
+    const TickReport report = restarted.step(second[k]);
+    expect_same_reports(expected[k], report, static_cast<int>(k));
+    EXPECT_EQ(report.leg, expected[k].leg) << k;
+  }
+}
+
+TEST(Navigator, RefusesAnInvalidRoute) {
+  vsnav::navigation::Route route = scene_route();
+  route.key_views[1].reference_corners[2].x() = 5000.0;
+  try {
+    Navigator navigator(NavigatorConfig{}, scene::textured_target(), route);
+    FAIL() << "no error";
+  } catch (const vsnav::InputError& e) {
+    EXPECT_THAT(e.what(), testing::StartsWith("key_views[1].corners: "));
+  }
+}
+
 TEST(Navigator, RunsAgainAfterRestartingAMissionThatFailed) {
   NavigatorConfig config;
   config.behavior.search_timeout = 0.5;

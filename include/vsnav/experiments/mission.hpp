@@ -62,9 +62,6 @@ navigation::MissionTarget mission_target(const sim::Simulation& simulation);
 /// ConfigError naming `mission.route[i].goal` when its poster is not wholly in view from there.
 navigation::Route mission_route(const sim::Simulation& simulation);
 
-/// Throws ConfigError naming `mission.route` for a scenario with a route: the navigator drives to one goal.
-void check_single_goal(const sim::Scenario& scenario);
-
 /// The navigator's configuration for a scenario: `base` with the scenario's `navigator:` section applied,
 /// and the robot's body (radius, speed and turn-rate limits) taken from the scenario. Throws ConfigError.
 navigation::NavigatorConfig navigator_config_for(const sim::Scenario& scenario,
@@ -79,7 +76,7 @@ using StopRequest = std::function<bool()>;
 /// Ends when the navigator finishes, the robot collides, the scenario's timeout passes or `stop_requested`
 /// says so. The navigator's stop at the goal is a success only within mission.goal_tolerance_m of the true
 /// goal; farther it is a failure (a false success). Throws ConfigError/InputError for a bad configuration or
-/// scenario, and as check_single_goal.
+/// scenario. A scenario with a `mission.route` is repeated as a route (its key views from mission_route).
 MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, const navigation::NavigatorConfig& config,
                            const MissionObserver& observer = {}, const StopRequest& stop_requested = {});
 

@@ -29,6 +29,7 @@
 #include "vsnav/navigation/mission_target.hpp"
 #include "vsnav/navigation/motion_estimate.hpp"
 #include "vsnav/navigation/navigator_config.hpp"
+#include "vsnav/navigation/route.hpp"
 #include "vsnav/navigation/target_memory.hpp"
 #include "vsnav/navigation/tick_report.hpp"
 #include "vsnav/vision/landmark_tracker.hpp"
@@ -48,6 +49,10 @@ class Navigator {
  public:
   /// Throws ConfigError for an invalid configuration, InputError for an invalid target.
   Navigator(const NavigatorConfig& config, const MissionTarget& target);
+  /// A route's repeat: the key views of `route` in turn, each intermediate one passed without stopping, the last
+  /// docked at (docs/navigation.md, "Routes"); `robot` gives the camera and the mounts (its reference is not
+  /// used). Throws as above, and InputError naming the key view for an invalid route.
+  Navigator(const NavigatorConfig& config, const MissionTarget& robot, const Route& route);
   ~Navigator();
   Navigator(const Navigator&) = delete;
   Navigator& operator=(const Navigator&) = delete;
@@ -73,7 +78,8 @@ class Navigator {
  private:
   struct Impl;
   NavigatorConfig config_;
-  MissionTarget target_;
+  MissionTarget target_;  // of the first leg of a route
+  Route route_;           // no key views for a mission to one goal
   std::unique_ptr<Impl> impl_;
 };
 

@@ -26,6 +26,7 @@
 #include "vsnav/laser/obstacle_model.hpp"
 #include "vsnav/navigation/behavior_machine.hpp"
 #include "vsnav/navigation/motion_estimate.hpp"
+#include "vsnav/navigation/route_progress.hpp"
 #include "vsnav/navigation/spherical_goal_task.hpp"
 #include "vsnav/navigation/target_memory.hpp"
 #include "vsnav/vision/landmark_tracker.hpp"
@@ -129,6 +130,7 @@ struct NavigatorConfig {
   vision::LandmarkTrackerParams tracker;               //!< `tracker.*`: detector and ESM
   TargetMemoryParams memory;                           //!< `memory.*`: visual data estimation
   BehaviorParams behavior;                             //!< `behavior.*`: timeouts
+  RouteParams route;                                   //!< `route.*`: a route's repeat
   SearchParams search;                                 //!< `search.*`
   StereoMotionParams stereo;                           //!< `stereo.*`: stereo visual odometry (motion: stereo)
 };

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "vsnav/geometry/pose2.hpp"
+#include "vsnav/navigation/mission_target.hpp"
 #include "vsnav/vision/poster_quad.hpp"
 
 namespace vsnav::navigation {
@@ -35,6 +36,10 @@ struct Route {
 /// not go round a quadrilateral of non-zero area, a landmark size that is not two positive lengths, a pose that is
 /// not finite.
 void validate(const Route& route);
+
+/// The target of the leg to `key`: the robot's camera and mounts of `robot`, the key view's image, corners and
+/// landmark size.
+MissionTarget leg_target(const MissionTarget& robot, const KeyView& key);
 
 /// The robot at each key view in the frame of where teaching began: the taught relative poses composed.
 std::vector<geometry::Pose2> key_view_poses(const Route& route);

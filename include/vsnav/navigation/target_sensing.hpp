@@ -29,6 +29,8 @@ class TargetSensing {
   TargetSighting update(const std::optional<cv::Mat>& image, const Eigen::Isometry3d& odom_T_cam);
 
   const TargetMemory& memory() const { return memory_; }
+  /// The target not seen yet is expected with the goal camera there (TargetMemory::expect_at).
+  void expect_at(const Eigen::Isometry3d& odom_T_goal_cam) { memory_.expect_at(odom_T_goal_cam); }
   /// The tracker, reset: its reference model for the next mission.
   vision::LandmarkTracker take_tracker() &&;
 

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -53,6 +54,7 @@ struct TickReport {
   double stamp = 0.0;            //!< [s] of the frame
   Command command;               //!< what the base is asked to do
   Behavior behavior = Behavior::recognize;
+  std::size_t leg = 0;           //!< the index of the route's key view driven to (0 for a mission to one goal)
   double lambda = 0.0;           //!< [1] λ of q̇ = (1 − λ) q̇_go + λ q̇_co (eq. 2.12)
   Command goal_command;          //!< q̇_go, the goal task's command (before blending)
   Command avoidance_command;     //!< q̇_co, the avoidance command (zero when not avoiding)

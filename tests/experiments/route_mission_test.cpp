@@ -1,0 +1,82 @@
+// Issue #22's short closed-loop route (scenarios/route_two_rooms.yaml, three noise seeds): a sign by a door, then
+// through the door and round a bin to the poster of the second room, not in view at the first key view. The robot
+// passes the first key view without stopping, finds the second landmark where the taught pose puts it, and docks
+// at the goal within the final accuracy of a single mission, keeping the margin.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "vsnav/experiments/mission.hpp"
+#include "vsnav/sim/scenario.hpp"
+
+namespace {
+
+using vsnav::experiments::MissionResult;
+
+struct RouteRun {
+  vsnav::experiments::MissionOutcome outcome;
+  std::optional<double> switch_time;   // [s] the first tick on the second leg
+  double nearest_first_key = 1e9;      // [m] true distance to the first key view's pose before the switch
+  double slowest_near_switch = 1e9;    // [m/s] the least |υ| commanded within 1 s of the switch
+  double least_clearance = 1e9;        // [m]
+  bool collided = false;
+  std::size_t last_leg = 0;
+};
+
+RouteRun run_route(std::uint64_t seed) {
+  const vsnav::sim::Scenario scenario =
+      vsnav::sim::load_scenario(std::filesystem::path(VSNAV_SCENARIOS_DIR) / "route_two_rooms.yaml");
+  const Eigen::Vector2d first_key = scenario.mission.route.front().goal.translation();
+  RouteRun run;
+  std::vector<std::pair<double, double>> speeds;  // (t, |υ|)
+  run.outcome = vsnav::experiments::run_mission(
+      scenario, seed, vsnav::experiments::navigator_config_for(scenario),
+      [&](const vsnav::navigation::TickReport& report, const vsnav::sim::GroundTruth& truth,
+          const vsnav::navigation::SensorFrame&) {
+        if (report.leg == 1 && !run.switch_time) {
+          run.switch_time = report.stamp;
+        }
+        if (report.leg == 0) {
+          run.nearest_first_key = std::min(run.nearest_first_key, (truth.world_T_robot.translation() - first_key).norm());
+        }
+        speeds.emplace_back(report.stamp, std::abs(report.command.linear));
+        run.least_clearance = std::min(run.least_clearance, truth.clearance);
+        run.collided = run.collided || truth.collided;
+        run.last_leg = report.leg;
+      });
+  if (run.switch_time) {
+    for (const auto& [t, speed] : speeds) {
+      if (std::abs(t - *run.switch_time) <= 1.0) {
+        run.slowest_near_switch = std::min(run.slowest_near_switch, speed);
+      }
+    }
+  }
+  return run;
+}
+
+class RouteMission : public testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(RouteMission, PassesTheFirstKeyViewWithoutStoppingAndDocksAtTheGoal) {
+  const RouteRun run = run_route(GetParam());
+  EXPECT_EQ(run.outcome.result, MissionResult::success) << run.outcome.reason;
+  EXPECT_FALSE(run.collided);
+  EXPECT_GE(run.least_clearance, 0.10);  // safety.min_clearance
+  ASSERT_TRUE(run.switch_time.has_value());
+  EXPECT_EQ(run.last_leg, 1u);
+  EXPECT_LT(run.nearest_first_key, 0.25);  // route.pass_tolerance, on the true pose
+  // [m/s] no stop at the switch (a stop is under 0.02 m/s): the goal-reaching law slows into the key view it
+  // drives to, to about 0.07 m/s where the pass comes.
+  EXPECT_GT(run.slowest_near_switch, 0.05);
+  EXPECT_LT(run.outcome.final_position_error_m, 0.03);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, RouteMission, testing::Values(1u, 2u, 3u));
+
+}  // namespace
