@@ -1,6 +1,8 @@
 # A route of two key views through two rooms joined by a door 1.0 m wide: first to a sign beside the door in the
 # first room, then through the door, round a bin just behind it, to the poster at the far end of the second room.
-# The second landmark is out of view at the first key view: the robot turns towards it on the taught pose.
+# The second landmark is out of view at the first key view: the robot turns towards it on the taught pose. The
+# landmarks' sizes are known: PnP gives the key views' poses in metres, which the pass at a key view needs (d*
+# from odometry is not measured before 0.4 m of travel on a leg).
 name: route_two_rooms
 world:
   walls:
@@ -18,3 +20,5 @@ mission:
   route:
     - {landmark: sign, goal: {x: 2.0, y: 1.0, heading_deg: 14.4}}
     - {landmark: goal, goal: {x: 6.6, y: 0.3, heading_deg: 0}}
+navigator:
+  memory: {model: known-target}

@@ -163,6 +163,7 @@ vsnav_add_module(report
     report/world_plot.cpp
     report/mission_record.cpp
     report/mission_metrics.cpp
+    report/route_metrics.cpp
     report/trajectory_csv.cpp
     report/mission_plot.cpp
     report/mission_video.cpp

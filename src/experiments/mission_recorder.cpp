@@ -98,6 +98,7 @@ report::MissionTick mission_tick(const navigation::TickReport& tick, const sim::
   }
   out.clearance = truth.clearance;
   out.leading_edge_unseen = tick.leading_edge_unseen;
+  out.leg = tick.leg;
   return out;
 }
 
@@ -212,6 +213,13 @@ void MissionRecorder::observe(const navigation::TickReport& tick, const sim::Gro
 report::MissionMetrics MissionRecorder::metrics_so_far(const report::MissionVerdict& verdict, std::uint64_t seed,
                                                        const std::string& method) const {
   report::MissionMetrics metrics = report::compute_mission_metrics(ticks_, scenario_.mission.goal, verdict);
+  if (!scenario_.mission.route.empty()) {
+    std::vector<geometry::Pose2> world_T_keys;
+    for (const sim::RouteKeyView& key : scenario_.mission.route) {
+      world_T_keys.push_back(key.goal);
+    }
+    metrics.route = report::compute_route_metrics(ticks_, world_T_keys, verdict.success);
+  }
   metrics.seed = seed;
   metrics.method = method;
   metrics.scenario = scenario_.name;

@@ -18,8 +18,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-bool out_of_sight(TargetState state) { return state == TargetState::estimated || state == TargetState::lost; }
-
 Json optional_number(const std::optional<double>& value) {
   return value && std::isfinite(*value) ? Json(*value) : Json(nullptr);
 }
@@ -103,7 +101,7 @@ std::string mission_metrics_json(const MissionMetrics& m) {
   for (const BehaviorChange& change : m.behaviors) {
     behaviors.push_back({{"t", change.t}, {"name", change.name}});
   }
-  const Json json = {
+  Json json = {
       {"success", m.success},
       {"collided", m.collided},
       {"min_clearance_m", m.min_clearance_m},
@@ -127,6 +125,19 @@ std::string mission_metrics_json(const MissionMetrics& m) {
       {"blind_motion_m", m.blind_motion_m},
       {"interrupted", m.interrupted},
   };
+  if (m.route) {
+    Json legs = Json::array();
+    for (const LegRecord& leg : m.route->leg_records) {
+      legs.push_back({{"time_s", leg.time_s},
+                      {"path_length_m", leg.path_length_m},
+                      {"lost_s", leg.lost_s},
+                      {"switch_error_m", leg.switch_error_m}});
+    }
+    json["legs"] = m.route->legs;
+    json["legs_completed"] = m.route->legs_completed;
+    json["stops_between_legs"] = m.route->stops_between_legs;
+    json["leg_records"] = legs;
+  }
   return json.dump(2) + "\n";
 }
 
@@ -165,6 +176,17 @@ MissionMetrics parse_mission_metrics(const std::string& json_text) {
   m.stereo_fallbacks = optional_key<int>(json, "stereo_fallbacks", 0);
   m.blind_motion_m = optional_key<double>(json, "blind_motion_m", 0.0);
   m.interrupted = optional_key<bool>(json, "interrupted", false);
+  if (json.contains("legs")) {
+    RouteMetrics route;
+    route.legs = required<int>(json, "legs");
+    route.legs_completed = required<int>(json, "legs_completed");
+    route.stops_between_legs = required<int>(json, "stops_between_legs");
+    for (const Json& leg : required<Json>(json, "leg_records")) {
+      route.leg_records.push_back({required<double>(leg, "time_s"), required<double>(leg, "path_length_m"),
+                                   required<double>(leg, "lost_s"), required<double>(leg, "switch_error_m")});
+    }
+    m.route = route;
+  }
   return m;
 }
 

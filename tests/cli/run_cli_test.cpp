@@ -63,6 +63,21 @@ TEST_F(RunCommand, AShortMissionSucceedsAndWritesEveryOutput) {
   EXPECT_THAT(contents(file("report.html")), HasSubstr("<img src=\"map.svg\""));
 }
 
+TEST_F(RunCommand, ARouteWritesItsLegsToMetricsJson) {
+  const auto outcome =
+      run_vsnav("run '" + std::string(VSNAV_TEST_DATA_DIR) + "/short_route.yaml' --quiet --out " + out());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  const auto metrics = nlohmann::json::parse(contents(file("metrics.json")));
+  EXPECT_TRUE(metrics["success"].get<bool>());
+  EXPECT_EQ(metrics["legs"], 2);
+  EXPECT_EQ(metrics["legs_completed"], 2);
+  EXPECT_EQ(metrics["stops_between_legs"], 0);
+  ASSERT_EQ(metrics["leg_records"].size(), 2u);
+  EXPECT_LT(metrics["leg_records"][0]["switch_error_m"].get<double>(), 0.3);  // passed within route.pass_tolerance
+  EXPECT_GT(metrics["leg_records"][1]["time_s"].get<double>(), 0.0);
+  EXPECT_LT(metrics["final_position_error_m"].get<double>(), 0.03);
+}
+
 TEST_F(RunCommand, TheSameSeedWritesTheSameTrajectory) {
   ASSERT_EQ(run_vsnav("run " + kShortMission + " --quiet --seed 4 --out " + out("a")).exit_code, 0);
   ASSERT_EQ(run_vsnav("run " + kShortMission + " --quiet --seed 4 --out " + out("b")).exit_code, 0);

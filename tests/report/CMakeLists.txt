@@ -18,6 +18,7 @@ find_package(nlohmann_json 3 REQUIRED CONFIG)
 vsnav_add_test_executable(vsnav_mission_output_tests
   SOURCES
     mission_metrics_test.cpp
+    route_metrics_test.cpp
     trajectory_csv_test.cpp
     mission_plot_test.cpp
     mission_video_test.cpp

@@ -12,6 +12,7 @@
 
 #include "vsnav/geometry/pose2.hpp"
 #include "vsnav/report/mission_record.hpp"
+#include "vsnav/report/route_metrics.hpp"
 
 namespace vsnav::report {
 
@@ -48,6 +49,7 @@ struct MissionMetrics {
   /// The run did not end by itself (a signal, an error in a later step, or it is still running): the metrics
   /// cover its ticks so far and failure_reason says what stopped it.
   bool interrupted = false;
+  std::optional<RouteMetrics> route;  //!< a route's: `legs`, `legs_completed`, `stops_between_legs`, `leg_records`
 };
 
 /// How the run ended, as the mission loop tells it (the ticks alone cannot say it).

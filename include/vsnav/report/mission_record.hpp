@@ -6,6 +6,7 @@
 // output of a run shows the same numbers.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <limits>
 #include <optional>
 #include <string>
@@ -23,6 +24,9 @@ enum class TargetState {
   estimated,  //!< out of sight; a virtual target is estimated from the remembered plane and the motion
   lost,       //!< out of sight and not estimated (e.g. the `no-loss-handling` method)
 };
+
+/// Out of sight after it was seen: estimated or lost.
+inline bool out_of_sight(TargetState state) { return state == TargetState::estimated || state == TargetState::lost; }
 
 /// The name written in files: "unseen", "tracked", "estimated", "lost".
 std::string_view target_state_name(TargetState state);
@@ -45,6 +49,7 @@ struct MissionTick {
   /// The navigator found its leading edge, in the direction it moves, where the laser had not looked
   /// (TickReport::leading_edge_unseen; not in trajectory.csv)
   bool leading_edge_unseen = false;
+  std::size_t leg = 0;  //!< the route's key view driven to (TickReport::leg; 0 for a mission to one goal)
 };
 
 /// What the map shows of the navigator's mind at a key instant (a change of behaviour), put in the world frame
