@@ -131,13 +131,13 @@ struct Navigator::Impl {
 
   // Sets up a route: its progress, the legs' targets and their trackers (built here, or taken from `trackers` where
   // a previous mission left them), the first one driven.
-  void start_route(const NavigatorConfig& config, const MissionTarget& robot, const Route& key_views,
+  void start_route(const NavigatorConfig& config, const MissionTarget& robot, const Route& taught,
                    std::vector<std::optional<vision::LandmarkTracker>> trackers) {
-    route.emplace(key_views, config.route);
+    route.emplace(taught, config.route);
     idle_trackers = std::move(trackers);
-    idle_trackers.resize(key_views.key_views.size());
-    for (std::size_t leg = 0; leg < key_views.key_views.size(); ++leg) {
-      leg_targets.push_back(leg_target(robot, key_views.key_views[leg]));
+    idle_trackers.resize(taught.key_views.size());
+    for (std::size_t leg = 0; leg < taught.key_views.size(); ++leg) {
+      leg_targets.push_back(leg_target(robot, taught.key_views[leg]));
       if (leg > 0 && !idle_trackers[leg]) {
         idle_trackers[leg].emplace(make_tracker(config, leg_targets[leg]));
       }
@@ -156,7 +156,6 @@ struct Navigator::Impl {
     goal = GoalTask(config.servo, target);
   }
 };
-
 
 Navigator::Navigator(const NavigatorConfig& config, const MissionTarget& target)
     : config_((validate(config), config)),
