@@ -1,6 +1,7 @@
 #include "vsnav/navigation/navigator.hpp"
 
 #include <optional>
+#include <string>
 #include <utility>
 
 #include "vsnav/control/heading_controller.hpp"
@@ -128,6 +129,7 @@ struct Navigator::Impl {
   std::optional<RouteProgress> route;
   std::vector<MissionTarget> leg_targets;
   std::vector<std::optional<vision::LandmarkTracker>> idle_trackers;
+  std::string route_failure_reason;  // the behaviour machine's, after the leg it failed on
 
   // Sets up a route: its progress, the legs' targets and their trackers (built here, or taken from `trackers` where
   // a previous mission left them), the first one driven.
@@ -189,6 +191,10 @@ void Navigator::restart() {
 }
 
 const BehaviorMachine& Navigator::behavior_machine() const { return impl_->behavior; }
+
+const std::string& Navigator::failure_reason() const {
+  return impl_->route ? impl_->route_failure_reason : impl_->behavior.failure_reason();
+}
 
 const TargetMemory& Navigator::target_memory() const { return impl_->target_sensing.memory(); }
 
@@ -288,6 +294,12 @@ TickReport Navigator::step(const SensorFrame& frame) {
   report.behavior = behavior;
   if (s.route) {
     report.leg = s.route->leg();
+    if (behavior == Behavior::failed && s.route_failure_reason.empty()) {
+      const std::string& landmark = route_.key_views[report.leg].landmark;
+      s.route_failure_reason = "leg " + std::to_string(report.leg + 1) + " of " + std::to_string(s.route->legs()) +
+                               (landmark.empty() ? std::string() : " (to the key view of '" + landmark + "')") +
+                               ": " + s.behavior.failure_reason();
+    }
     if (s.route->update(frame.stamp, goal.goal_T_robot, motion.odom_T_robot, report.command)) {
       s.begin_leg(config_);  // from the next tick on
     }

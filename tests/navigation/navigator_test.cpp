@@ -303,6 +303,21 @@ TEST(Navigator, ARestartedRouteNavigatorReportsWhatANewOneReports) {
   }
 }
 
+TEST(Navigator, ARouteThatFailsSaysOnWhichLeg) {
+  NavigatorConfig config;
+  config.behavior.search_timeout = 0.5;
+  vsnav::navigation::Route route = scene_route();
+  route.key_views[0].landmark = "sign";
+  Navigator navigator(config, scene::textured_target(), route);
+  for (int k = 0; k < 20 && !navigator.finished(); ++k) {
+    navigator.step(blank_frame(k / 15.0, true));
+  }
+  ASSERT_EQ(navigator.state(), vsnav::navigation::MissionState::failed);
+  EXPECT_EQ(navigator.failure_reason(), "leg 1 of 2 (to the key view of 'sign'): " +
+                                            navigator.behavior_machine().failure_reason());
+  EXPECT_THAT(navigator.failure_reason(), testing::HasSubstr("behavior.search_timeout"));
+}
+
 TEST(Navigator, RefusesAnInvalidRoute) {
   vsnav::navigation::Route route = scene_route();
   route.key_views[1].reference_corners[2].x() = 5000.0;

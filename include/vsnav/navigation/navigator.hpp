@@ -70,7 +70,8 @@ class Navigator {
 
   bool finished() const { return state() != MissionState::running; }
   MissionState state() const;
-  const std::string& failure_reason() const { return behavior_machine().failure_reason(); }
+  /// Why the mission failed (empty while it has not); on a route, with the leg it failed on first.
+  const std::string& failure_reason() const;
   const BehaviorMachine& behavior_machine() const;
   const TargetMemory& target_memory() const;
   const NavigatorConfig& config() const { return config_; }
