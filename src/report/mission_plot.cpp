@@ -88,6 +88,15 @@ void draw_mission(Axes& axes, const sim::Scenario& scenario, std::span<const Mis
     axes.line(piece, LineStyle{behavior_color(ticks, name), 2.5, Dash::solid, first ? name : ""});
     begin = end;
   }
+  // A route's switches: where the robot passed a key view and began the next leg.
+  bool first_switch = true;
+  for (std::size_t i = 1; i < ticks.size(); ++i) {
+    if (ticks[i].leg != ticks[i - 1].leg) {
+      axes.scatter(std::vector<Eigen::Vector2d>{ticks[i].world_T_robot.translation()},
+                   MarkerStyle{kRouteColor, 6.0, Marker::triangle, first_switch ? "switch to the next key view" : ""});
+      first_switch = false;
+    }
+  }
   bool first_boundary = true;
   bool first_goal = true;
   std::optional<Eigen::Vector2d> last_label;

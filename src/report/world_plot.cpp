@@ -15,7 +15,6 @@ const Color kStart = palette(0);      // blue
 const Color kGoal = palette(3);       // red
 const Color kCamera = palette(4);     // purple
 const Color kScan = palette(9);       // cyan
-const Color kKeyView = palette(5);    // brown
 
 void draw_robot(Axes& axes, const geometry::Pose2& pose, double radius, const Color& color, const std::string& label) {
   axes.circle(pose.translation(), radius, FillStyle{color.with_alpha(0.15), color, 1.0, label});
@@ -59,8 +58,8 @@ void draw_world(Axes& axes, const sim::Scenario& scenario) {
   // A route's key views before the goal, numbered in the order they are driven.
   for (std::size_t i = 0; i + 1 < scenario.mission.route.size(); ++i) {
     const geometry::Pose2& key = scenario.mission.route[i].goal;
-    draw_robot(axes, key, scenario.robot.radius, kKeyView, i == 0 ? "key views" : "");
-    axes.text(key.translation() + Eigen::Vector2d(0.0, 1.4 * scenario.robot.radius), std::to_string(i + 1), kKeyView);
+    draw_robot(axes, key, scenario.robot.radius, kRouteColor, i == 0 ? "key views" : "");
+    axes.text(key.translation() + Eigen::Vector2d(0.0, 1.4 * scenario.robot.radius), std::to_string(i + 1), kRouteColor);
   }
   draw_robot(axes, scenario.mission.goal, scenario.robot.radius, kGoal, "goal");
   axes.legend(LegendPlace::upper_left);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mission_trace.hpp"
+#include "vsnav/report/world_plot.hpp"
 
 namespace vsnav::report {
 namespace {
@@ -102,6 +103,18 @@ TEST_F(MissionPlot, APersonWhoStoodInTheWayIsACircleLabelledWithWhenTheyStoodThe
   EXPECT_EQ(count_pixels(cv::imread((directory_ / "nobody.png").string(), cv::IMREAD_COLOR), magenta), 0);
   EXPECT_EQ(person_label(people[0]), "person 20.0–26.0 s");
   EXPECT_EQ(person_label(PersonOnMap{{1.0, -0.8}, 0.25, 12.3, std::nullopt}), "person from 12.3 s");
+}
+
+TEST_F(MissionPlot, ARoutesSwitchIsMarkedWhereTheLegChanged) {
+  auto ticks = testtrace::mission_ticks();
+  save_mission_map(small_scenario(), ticks, {}, directory_ / "one_goal.png");
+  for (std::size_t i = ticks.size() / 2; i < ticks.size(); ++i) {
+    ticks[i].leg = 1;
+  }
+  save_mission_map(small_scenario(), ticks, {}, directory_ / "route.png");
+  const int with = count_pixels(cv::imread((directory_ / "route.png").string(), cv::IMREAD_COLOR), kRouteColor);
+  EXPECT_GT(with, 40);  // the triangle (and its legend entry)
+  EXPECT_EQ(count_pixels(cv::imread((directory_ / "one_goal.png").string(), cv::IMREAD_COLOR), kRouteColor), 0);
 }
 
 TEST_F(MissionPlot, TheTimeSeriesIsWritten) {

@@ -14,6 +14,9 @@
 
 namespace vsnav::report {
 
+/// Dark amber, of no behaviour: a route's key views on the map (draw_world) and its switches (the mission's map).
+inline constexpr Color kRouteColor{0.6, 0.4, 0.0};
+
 /// Draws the scenario's floor plan on `axes` (equal aspect, metres).
 void draw_world(Axes& axes, const sim::Scenario& scenario);
 
