@@ -144,6 +144,7 @@ vsnav_add_module(sim
     sim/ground_truth.cpp
     sim/scenario_generator.cpp
     sim/indoor_scenarios.cpp
+    sim/route_scenarios.cpp
     sim/shortest_path.cpp
     sim/simulation.cpp
   DEPENDS geometry

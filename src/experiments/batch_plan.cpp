@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "vsnav/error.hpp"
+#include "vsnav/navigation/navigation_method.hpp"
 #include "vsnav/sim/indoor_scenarios.hpp"
 
 namespace vsnav::experiments {
@@ -127,7 +128,8 @@ Suite load_suite(const std::filesystem::path& file) {
           item.layout = layout.as<std::string>();
           const std::vector<std::string> known = sim::random_layout_names();
           if (std::find(known.begin(), known.end(), item.layout) == known.end()) {
-            throw ConfigError(path + ".layout", "must be room, corridor, doorway or office (got '" + item.layout + "')");
+            throw ConfigError(path + ".layout",
+                              "must be room, corridor, doorway, office or route (got '" + item.layout + "')");
           }
         }
       } else {
@@ -171,7 +173,7 @@ Suite random_suite(int count, const std::string& layout) {
   }
   const std::vector<std::string> known = sim::random_layout_names();
   if (std::find(known.begin(), known.end(), layout) == known.end()) {
-    throw InputError("--layout: must be room, corridor, doorway or office (got '" + layout + "')");
+    throw InputError("--layout: must be room, corridor, doorway, office or route (got '" + layout + "')");
   }
   Suite suite;
   Suite::Entry entry;
@@ -181,6 +183,25 @@ Suite random_suite(int count, const std::string& layout) {
   }
   suite.entries.push_back(std::move(entry));
   return suite;
+}
+
+std::vector<std::string> default_methods(const Suite& suite) {
+  if (!suite.methods.empty()) {
+    return suite.methods;
+  }
+  const bool routes_only = std::all_of(suite.entries.begin(), suite.entries.end(), [](const Suite::Entry& entry) {
+    return entry.file.empty() && entry.layout == "route";
+  });
+  if (routes_only && !suite.entries.empty()) {
+    return {"full", "stop-at-each-key", "no-loss-handling"};
+  }
+  std::vector<std::string> methods;
+  for (const std::string& name : navigation::navigation_method_names()) {
+    if (name != "stop-at-each-key") {
+      methods.push_back(name);
+    }
+  }
+  return methods;
 }
 
 std::vector<BatchRun> plan_batch(const Suite& suite, std::span<const std::string> methods) {

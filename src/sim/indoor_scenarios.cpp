@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "draft_shapes.hpp"
 #include "random_draws.hpp"
 #include "scenario_draft_checks.hpp"
 #include "vsnav/error.hpp"
@@ -10,13 +11,16 @@
 #include "vsnav/sim/camera_renderer.hpp"
 #include "vsnav/sim/ground_truth.hpp"
 #include "vsnav/sim/procedural_texture.hpp"
+#include "vsnav/sim/route_scenarios.hpp"
 #include "vsnav/sim/scenario_generator.hpp"
 
 namespace vsnav::sim {
 
 namespace {
 
+using detail::rectangle;
 using detail::Rng;
+using detail::start_facing;
 using detail::uniform;
 using detail::uniform_int;
 using geometry::deg_to_rad;
@@ -74,17 +78,6 @@ void add_wall_furniture(Rng& rng, World& world, int count, double half_width, Si
     const double box_x = uniform(rng, x.lo, x.hi);
     world.obstacles.emplace_back(against_side_wall(box_x, half_width, side, box_length, box_depth, box_height));
   }
-}
-
-std::vector<Eigen::Vector2d> rectangle(double x0, double y0, double x1, double y1) {
-  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}};
-}
-
-// The start near x = `x` with the poster straight ahead (±8°).
-geometry::Pose2 start_facing(Rng& rng, const Eigen::Vector2d& position, const Poster& poster) {
-  const Eigen::Vector2d to_poster = poster.center.head<2>() - position;
-  const double heading = std::atan2(to_poster.y(), to_poster.x()) + uniform(rng, -deg_to_rad(8.0), deg_to_rad(8.0));
-  return {position.x(), position.y(), file_angle(geometry::wrap_angle(heading))};
 }
 
 Scenario corridor_draft(Rng& rng, const IndoorOptions& options, std::uint64_t seed) {
@@ -235,18 +228,22 @@ std::string_view to_string(IndoorLayout layout) {
 
 std::vector<std::string> indoor_layout_names() { return {"corridor", "doorway", "office"}; }
 
-std::vector<std::string> random_layout_names() { return {"room", "corridor", "doorway", "office"}; }
+std::vector<std::string> random_layout_names() { return {"room", "corridor", "doorway", "office", "route"}; }
 
 Scenario generate_random_scenario(std::uint64_t seed, std::string_view layout) {
   if (layout == "room") {
     return generate_scenario(seed);
+  }
+  if (layout == "route") {
+    return generate_route_scenario(seed);
   }
   for (const IndoorLayout indoor : {IndoorLayout::corridor, IndoorLayout::doorway, IndoorLayout::office}) {
     if (layout == to_string(indoor)) {
       return generate_indoor_scenario(seed, indoor);
     }
   }
-  throw InputError("unknown scenario layout '" + std::string(layout) + "' (known: room, corridor, doorway, office)");
+  throw InputError("unknown scenario layout '" + std::string(layout) +
+                   "' (known: room, corridor, doorway, office, route)");
 }
 
 IndoorLayout indoor_layout_from_name(std::string_view name) {

@@ -13,6 +13,7 @@ vsnav_add_test_executable(vsnav_sim_tests
     scenario_test.cpp
     scenario_generator_test.cpp
     indoor_scenarios_test.cpp
+    route_scenarios_test.cpp
     simulation_test.cpp
     faults_test.cpp
     scenario_files_test.cpp

@@ -10,7 +10,7 @@
 //     - file: ../scenarios/thesis_experiment.yaml   # relative to the suite file
 //       seeds: [0, 1, 2]                            # or {first: 0, count: 10}; default [0]
 //     - random: {first: 0, count: 50}               # generate_scenario(seed); the run's seed is the same
-//       layout: corridor                            # optional: room (default), corridor, doorway, office
+//       layout: corridor                            # optional: room (default), corridor, doorway, office, route
 //   methods: [full, straight-line]                  # optional; --method on the command line replaces it
 
 #include <cstddef>
@@ -57,6 +57,11 @@ Suite load_suite(const std::filesystem::path& file);
 /// `--random N [--layout L]`: generate_random_scenario with the seeds 0 … N − 1 (N ≥ 1, a known layout, else
 /// InputError).
 Suite random_suite(int count, const std::string& layout = "room");
+
+/// The methods a batch runs when the command line names none: the suite's `methods`; for random routes only, the
+/// comparison of issue #22 (full, stop-at-each-key, no-loss-handling); else every navigation method but
+/// stop-at-each-key (which is full for a mission to one goal).
+std::vector<std::string> default_methods(const Suite& suite);
 
 /// Every run of the suite with each of `methods` (not empty, no repeats, else InputError): for each entry, for
 /// each seed, for each method, numbered from 0.

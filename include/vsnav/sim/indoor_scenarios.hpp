@@ -46,9 +46,10 @@ struct IndoorOptions {
 Scenario generate_indoor_scenario(std::uint64_t seed, IndoorLayout layout, const IndoorOptions& options = {});
 
 /// The random scenario `seed` of `layout`: "room" is generate_scenario's (the thesis's kind: one room, obstacles
-/// in the way), the others generate_indoor_scenario's. Throws InputError naming the layouts for an unknown one.
+/// in the way), "route" generate_route_scenario's (route_scenarios.hpp: a route of key views across rooms), the
+/// others generate_indoor_scenario's. Throws InputError naming the layouts for an unknown one.
 Scenario generate_random_scenario(std::uint64_t seed, std::string_view layout = "room");
-/// "room" and every indoor layout's name.
+/// "room", every indoor layout's name and "route".
 std::vector<std::string> random_layout_names();
 
 /// The problems that make an indoor scenario unsuitable (empty when none): start or goal closer than

@@ -1,0 +1,82 @@
+#include "vsnav/sim/route_scenarios.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "vsnav/sim/camera_renderer.hpp"
+#include "vsnav/sim/ground_truth.hpp"
+#include "vsnav/sim/scenario.hpp"
+
+namespace {
+
+using vsnav::sim::generate_route_scenario;
+using vsnav::sim::IndoorOptions;
+using vsnav::sim::Scenario;
+
+IndoorOptions route_checks_only() {
+  IndoorOptions options;
+  options.make_textures = false;
+  return options;
+}
+
+constexpr std::uint64_t kRouteSeeds = 30;
+
+// [1] rooms of a route: the outline, then the two pieces of each wall between two rooms.
+std::size_t route_rooms(const Scenario& scenario) { return (scenario.world.walls.size() - 1) / 2 + 1; }
+
+TEST(RouteScenarios, EverySeedGivesACheckedRouteOfThreeToSixKeyViewsThroughTwoToFourRooms) {
+  for (std::uint64_t seed = 0; seed < kRouteSeeds; ++seed) {
+    SCOPED_TRACE(seed);
+    const Scenario scenario = generate_route_scenario(seed, route_checks_only());
+    EXPECT_NO_THROW(vsnav::sim::validate_scenario(scenario));
+    EXPECT_TRUE(vsnav::sim::route_scenario_checks(scenario, 0.10).empty());
+    EXPECT_EQ(scenario.name, "route_" + std::to_string(seed));
+    EXPECT_GE(route_rooms(scenario), 2u);
+    EXPECT_LE(route_rooms(scenario), 4u);
+    const auto& route = scenario.mission.route;
+    EXPECT_GE(route.size(), std::max<std::size_t>(3, route_rooms(scenario)));
+    EXPECT_LE(route.size(), std::min<std::size_t>(6, 2 * route_rooms(scenario)));
+    EXPECT_EQ(route.back().landmark, "goal");
+    EXPECT_EQ(scenario.mission.landmark, "goal");
+    EXPECT_EQ(scenario.mission.goal.translation(), route.back().goal.translation());
+    EXPECT_EQ(scenario.world.posters.size(), route.size());  // one poster per key view
+    EXPECT_GE(scenario.world.obstacles.size(), 1u);
+    EXPECT_LE(scenario.world.obstacles.size(), 3 * route_rooms(scenario));
+    EXPECT_NE(scenario.navigator_yaml.find("known-target"), std::string::npos);
+  }
+}
+
+TEST(RouteScenarios, TheSameSeedGivesTheSameRoute) {
+  for (const std::uint64_t seed : {3u, 17u}) {
+    EXPECT_EQ(vsnav::sim::scenario_to_yaml(generate_route_scenario(seed, route_checks_only())),
+              vsnav::sim::scenario_to_yaml(generate_route_scenario(seed, route_checks_only())));
+  }
+  EXPECT_NE(vsnav::sim::scenario_to_yaml(generate_route_scenario(3, route_checks_only())),
+            vsnav::sim::scenario_to_yaml(generate_route_scenario(4, route_checks_only())));
+}
+
+TEST(RouteScenarios, TheNextLandmarkIsOutOfViewAtAKeyViewBesideADoor) {
+  int door_key_views = 0;
+  int next_out_of_view = 0;
+  for (std::uint64_t seed = 0; seed < kRouteSeeds; ++seed) {
+    const Scenario scenario = generate_route_scenario(seed, route_checks_only());
+    const auto& route = scenario.mission.route;
+    for (std::size_t i = 0; i + 1 < route.size(); ++i) {
+      if (std::abs(route[i].goal.theta) > 0.5) {
+        continue;  // a key view on a side wall (the others look along +x, ±8°)
+      }
+      ++door_key_views;
+      const vsnav::sim::Poster& next = *scenario.world.find_poster(route[i + 1].landmark);
+      const auto camera = vsnav::sim::camera_pose_on_robot(route[i].goal, scenario.sensors.camera.mount);
+      if (!vsnav::sim::poster_fully_visible(scenario.world, next, camera, scenario.sensors.camera.pinhole(), 2.0)) {
+        ++next_out_of_view;
+      }
+    }
+  }
+  ASSERT_GT(door_key_views, 20);
+  EXPECT_EQ(next_out_of_view, door_key_views);
+}
+
+}  // namespace
