@@ -123,7 +123,7 @@ int run_batch_command(const BatchOptions& o) {
                                             : experiments::load_suite(o.suite);
   std::vector<std::string> methods = o.methods;
   if (methods.empty()) {
-    methods = suite.methods.empty() ? navigation::navigation_method_names() : suite.methods;
+    methods = experiments::default_methods(suite);
   }
   for (const std::string& method : methods) {
     experiments::check_method_name(method);
@@ -243,15 +243,17 @@ void add_batch_command(CLI::App& app, Dispatch& dispatch) {
   batch->add_option("--random", options->random,
                     "Instead of a suite: N random scenarios (generate_scenario with seeds 0 … N−1)");
   batch->add_option("--layout", options->layout,
-                    "With --random: room (default: obstacles in the way in one room), corridor, doorway or office "
-                    "(docs/sim.md, \"Indoor scenarios\")");
+                    "With --random: room (default: obstacles in the way in one room), corridor, doorway, office "
+                    "(docs/sim.md, \"Indoor scenarios\") or route (a route of key views across rooms, \"Random "
+                    "routes\")");
   batch->add_option("--out", options->out, "Output folder (required)");
   batch->add_option("--jobs", options->jobs, "Missions run in parallel (threads)")->capture_default_str();
   batch->add_option("--shard", options->shard,
                     "Run only shard I of N (I/N, 1 ≤ I ≤ N) of the batch, for spreading it over machines; merge the "
                     "shards' folders with --merge");
   batch->add_option("--method", options->methods,
-                    "A method to run (repeatable; default: the suite's methods, else all: " +
+                    "A method to run (repeatable; default: the suite's methods; for --layout route full, "
+                    "stop-at-each-key and no-loss-handling; else all but stop-at-each-key; known: " +
                         experiments::method_name_list() + ")")
       ->expected(1)
       ->allow_extra_args(false)

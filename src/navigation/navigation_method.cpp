@@ -5,8 +5,8 @@
 namespace vsnav::navigation {
 
 const std::vector<std::string>& navigation_method_names() {
-  static const std::vector<std::string> names{"full", "no-avoidance", "no-loss-handling", "straight-line",
-                                              "potential-field"};
+  static const std::vector<std::string> names{"full",          "no-avoidance",    "no-loss-handling",
+                                              "straight-line", "potential-field", "stop-at-each-key"};
   return names;
 }
 
@@ -23,6 +23,8 @@ NavigatorConfig with_method(const NavigatorConfig& config, std::string_view meth
     variant.avoidance.deactivation = DeactivationRule::straight_line;
   } else if (method == "potential-field") {
     variant.avoidance.method = AvoidanceMethod::potential_field;
+  } else if (method == "stop-at-each-key") {
+    variant.route.dock_at_each_key = true;
   } else {
     std::string known;
     for (const std::string& name : navigation_method_names()) {

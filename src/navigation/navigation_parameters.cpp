@@ -84,7 +84,13 @@ const ParameterTable<RouteParams>& route_parameters() {
               "an intermediate key view is passed when the robot's estimated distance to its pose falls below this")
           .number(
               "blend_time", [](auto& p) -> auto& { return p.blend_time; }, Range::positive(), "s",
-              "after a switch the command sent before it fades linearly into the new leg's over this");
+              "after a switch the command sent before it fades linearly into the new leg's over this")
+          .number(
+              "look_period", [](auto& p) -> auto& { return p.look_period; }, Range::non_negative(), "s",
+              "the next landmark, expected in view but not found yet, is looked for at most this often")
+          .flag(
+              "dock_at_each_key", [](auto& p) -> auto& { return p.dock_at_each_key; },
+              "every key view is docked at as the last one is, and the next leg begins from there (the naive chain)");
   return table;
 }
 

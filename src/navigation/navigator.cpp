@@ -154,7 +154,8 @@ struct Navigator::Impl {
     idle_trackers[leg - 1].emplace(std::move(target_sensing).take_tracker());
     target_sensing = TargetSensing(target, config.memory, std::move(*idle_trackers[leg]));
     idle_trackers[leg].reset();
-    target_sensing.expect_at(geometry::to_isometry3(*route->odom_T_key()) * target.robot_T_cam);
+    target_sensing.expect_at(geometry::to_isometry3(*route->odom_T_key()) * target.robot_T_cam,
+                             config.route.look_period);
     goal = GoalTask(config.servo, target);
   }
 };
@@ -230,7 +231,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
       obstacles.seen_space && leading_edge_unseen(s.guard.last_command().linear, config_.robot.radius,
                                                   motion.odom_T_robot, *obstacles.seen_space);
   const TargetSighting sighting =
-      s.target_sensing.update(frame.image, geometry::to_isometry3(motion.odom_T_robot) * target_.robot_T_cam);
+      s.target_sensing.update(frame.stamp, frame.image, geometry::to_isometry3(motion.odom_T_robot) * target_.robot_T_cam);
   const TargetEstimate& estimate = sighting.estimate;
   const bool has_target = estimate.state != TargetState::absent;
 
@@ -300,7 +301,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
                                (landmark.empty() ? std::string() : " (to the key view of '" + landmark + "')") +
                                ": " + s.behavior.failure_reason();
     }
-    if (s.route->update(frame.stamp, goal.goal_T_robot, motion.odom_T_robot, report.command)) {
+    if (s.route->update(frame.stamp, goal.goal_T_robot, motion.odom_T_robot, report.command, goal.at_goal)) {
       s.begin_leg(config_);  // from the next tick on
     }
   }

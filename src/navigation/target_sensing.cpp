@@ -23,19 +23,35 @@ TargetSensing::TargetSensing(const MissionTarget& target, const TargetMemoryPara
       camera_(target.camera),
       loss_handling_(memory.loss_handling) {}
 
-bool TargetSensing::worth_looking() const {
-  const TargetEstimate& previous = memory_.estimate();
-  return !memory_.has_seen() || previous.state == TargetState::visible || !loss_handling_ ||
-         camera_.is_visible(previous.cam_centre);
+void TargetSensing::expect_at(const Eigen::Isometry3d& odom_T_goal_cam, double look_period) {
+  memory_.expect_at(odom_T_goal_cam);
+  expected_look_period_ = look_period;
 }
 
-TargetSighting TargetSensing::update(const std::optional<cv::Mat>& image, const Eigen::Isometry3d& odom_T_cam) {
+bool TargetSensing::worth_looking(double stamp) const {
+  const TargetEstimate& previous = memory_.estimate();
+  const bool expected = !memory_.has_seen() && previous.state == TargetState::estimated;
+  if (!memory_.has_seen() && !expected) {
+    return true;  // never seen and expected nowhere: it may be anywhere in the image
+  }
+  constexpr double kStampRounding = 1e-6;  // [s] 3 × (1/15 s) is a period of 0.2 s, as stamps are rounded
+  if (expected && last_look_ && stamp - *last_look_ < expected_look_period_ - kStampRounding) {
+    return false;
+  }
+  return previous.state == TargetState::visible || !loss_handling_ || camera_.is_visible(previous.cam_centre);
+}
+
+TargetSighting TargetSensing::update(double stamp, const std::optional<cv::Mat>& image,
+                                     const Eigen::Isometry3d& odom_T_cam) {
   TargetSighting sighting;
   std::optional<vision::LandmarkObservation> observation;
   if (image) {
-    if (worth_looking()) {
+    if (worth_looking(stamp)) {
       observation = tracker_.update(*image);
       sighting.detector_ran = observation->detector_ran;
+      if (sighting.detector_ran) {
+        last_look_ = stamp;
+      }
     } else {
       observation = not_looked_for();
       tracker_.reset();

@@ -111,6 +111,17 @@ TEST_F(BatchPlan, ARandomEntryTakesALayoutThatNamesItsRuns) {
   EXPECT_THROW(random_suite(3, "hallway"), InputError);
 }
 
+TEST_F(BatchPlan, DefaultMethodsCompareTheRouteMethodsOnRandomRoutesAndTheBaselinesElsewhere) {
+  const std::vector<std::string> route_methods{"full", "stop-at-each-key", "no-loss-handling"};
+  EXPECT_EQ(default_methods(random_suite(3, "route")), route_methods);
+  const std::vector<std::string> baselines{"full", "no-avoidance", "no-loss-handling", "straight-line",
+                                           "potential-field"};
+  EXPECT_EQ(default_methods(random_suite(3)), baselines);
+  Suite named = random_suite(3, "route");
+  named.methods = {"straight-line"};
+  EXPECT_EQ(default_methods(named), named.methods);
+}
+
 TEST_F(BatchPlan, NeedsDistinctMethodsAndAtLeastOne) {
   const Suite suite = random_suite(2);
   EXPECT_THROW(plan_batch(suite, {}), InputError);

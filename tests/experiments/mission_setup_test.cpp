@@ -76,7 +76,7 @@ TEST(MissionSetup, AnUnknownMethodListsTheKnownOnes) {
     load_mission_setup(kShortMission, {}, std::nullopt, "teleport");
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("full, no-avoidance, no-loss-handling, straight-line, potential-field"));
+    EXPECT_THAT(e.what(), HasSubstr("full, no-avoidance, no-loss-handling, straight-line, potential-field, stop-at-each-key"));
   }
   EXPECT_THROW(load_mission_setup("no_such_file.yaml"), InputError);
 }

@@ -19,4 +19,5 @@ vsnav_add_test_executable(vsnav_navigation_tests
     contact_prediction_test.cpp
     route_test.cpp
     route_progress_test.cpp
+    target_sensing_test.cpp
   LIBS vsnav::navigation vsnav::sim)

@@ -244,13 +244,15 @@ TEST(NavigatorConfig, FilesNameThemselvesInErrors) {
 
 TEST(NavigationMethod, EachNameChangesItsOnePart) {
   const NavigatorConfig full;
-  EXPECT_EQ(vsnav::navigation::navigation_method_names().size(), 5u);
+  EXPECT_EQ(vsnav::navigation::navigation_method_names().size(), 6u);
   EXPECT_FALSE(vsnav::navigation::with_method(full, "no-avoidance").avoidance.enabled);
   EXPECT_FALSE(vsnav::navigation::with_method(full, "no-loss-handling").memory.loss_handling);
   EXPECT_EQ(vsnav::navigation::with_method(full, "straight-line").avoidance.deactivation,
             vsnav::navigation::DeactivationRule::straight_line);
   EXPECT_EQ(vsnav::navigation::with_method(full, "potential-field").avoidance.method,
             vsnav::navigation::AvoidanceMethod::potential_field);
+  EXPECT_TRUE(vsnav::navigation::with_method(full, "stop-at-each-key").route.dock_at_each_key);
+  EXPECT_FALSE(vsnav::navigation::with_method(full, "full").route.dock_at_each_key);
   EXPECT_TRUE(vsnav::navigation::with_method(full, "full").avoidance.enabled);
   for (const std::string& name : vsnav::navigation::navigation_method_names()) {
     EXPECT_NO_THROW(vsnav::navigation::validate(vsnav::navigation::with_method(full, name))) << name;

@@ -41,6 +41,18 @@ TEST(RouteProgress, PassesAnIntermediateKeyViewWithinTheToleranceAndNeverTheLast
   EXPECT_EQ(progress.leg(), 2u);
 }
 
+TEST(RouteProgress, DockingAtEachKeyViewSwitchesOnlyOnceDocked) {
+  vsnav::navigation::RouteParams params;
+  params.dock_at_each_key = true;
+  RouteProgress progress(route_of({{2.0, 0.0, 0.0}, {1.5, 0.0, 0.0}}), params);
+  const Pose2 odom;
+  EXPECT_FALSE(progress.update(0.0, Pose2{-0.1, 0.0, 0.0}, odom, {}, false));  // within the pass tolerance
+  EXPECT_FALSE(progress.update(0.1, std::nullopt, odom, {}, true));
+  EXPECT_EQ(progress.leg(), 0u);
+  EXPECT_TRUE(progress.update(0.2, Pose2{-0.01, 0.0, 0.0}, odom, {}, true));
+  EXPECT_EQ(progress.leg(), 1u);
+}
+
 TEST(RouteProgress, TheNextKeyViewIsWhereTheTaughtPoseFromTheOnePassedPutsIt) {
   std::mt19937 random(7);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);

@@ -21,6 +21,12 @@ struct RouteParams {
   double pass_tolerance = 0.25;
   /// [s] after a switch the command sent before it fades linearly into the new leg's over this, > 0
   double blend_time = 1.0;
+  /// [s] the next key view's landmark, expected in view by the taught pose but not found yet, is looked for at most
+  /// this often (the detector's cost while it is too far or behind a door frame), ≥ 0
+  double look_period = 0.2;
+  /// every key view is docked at as the last one is, and the next leg begins from there: the naive chain of
+  /// single missions (`vsnav batch --method stop-at-each-key`), not a repeat
+  bool dock_at_each_key = false;
 };
 
 /// Throws ConfigError (`<key_path>.pass_tolerance`, …) for a value that is not > 0 and finite.
@@ -37,10 +43,11 @@ class RouteProgress {
 
   /// One tick at `stamp` [s]: `key_T_robot` is the robot in the frame of the current key view as estimated (from
   /// the target, tracked or estimated while lost; nothing without an estimate), `odom_T_robot` the odometry,
-  /// `sent` the command the base was last sent. Passing an intermediate key view switches to the next leg (true);
-  /// the last leg never switches.
+  /// `sent` the command the base was last sent, `docked` whether the goal task's stop criterion holds there.
+  /// Passing an intermediate key view (docking at it, with dock_at_each_key) switches to the next leg (true); the
+  /// last leg never switches.
   bool update(double stamp, const std::optional<geometry::Pose2>& key_T_robot, const geometry::Pose2& odom_T_robot,
-              const Command& sent);
+              const Command& sent, bool docked = false);
 
   /// The current key view in the odometry frame as the route taught it from the previous one, known from the
   /// first switch on (where the robot looks for a landmark not in view yet); nothing on the first leg.
