@@ -240,6 +240,23 @@ std::optional<report::MissionMetrics> MissionRecorder::abandon(const std::string
   return metrics;
 }
 
+namespace {
+
+// The yardstick of the path length: the shortest collision-free path from the start to the goal, through every
+// key view of a route in its order.
+std::optional<sim::FreePath> shortest_mission_path(const sim::Scenario& scenario) {
+  std::vector<Eigen::Vector2d> points{scenario.robot.start.translation()};
+  for (const sim::RouteKeyView& key : scenario.mission.route) {
+    points.push_back(key.goal.translation());
+  }
+  if (scenario.mission.route.empty()) {
+    points.push_back(scenario.mission.goal.translation());
+  }
+  return sim::shortest_free_path_through(scenario.world, points, scenario.robot.radius);
+}
+
+}  // namespace
+
 report::MissionMetrics MissionRecorder::finish(const MissionOutcome& outcome, std::uint64_t seed,
                                                const std::string& method) {
   if (ticks_.empty()) {
@@ -254,8 +271,7 @@ report::MissionMetrics MissionRecorder::finish(const MissionOutcome& outcome, st
   verdict.stereo_fallbacks = outcome.stereo_fallbacks;
   report::MissionMetrics metrics = metrics_so_far(verdict, seed, method);
   metrics.real_time_factor = outcome.real_time_factor();
-  if (const auto shortest = sim::shortest_free_path(scenario_.world, scenario_.robot.start.translation(),
-                                                    scenario_.mission.goal.translation(), scenario_.robot.radius)) {
+  if (const auto shortest = shortest_mission_path(scenario_)) {
     metrics.shortest_path_m = shortest->length;
     if (shortest->length > 0.0) {
       metrics.path_length_ratio = metrics.path_length_m / shortest->length;

@@ -161,4 +161,22 @@ std::optional<FreePath> shortest_free_path(const World& world, const Eigen::Vect
   return path;
 }
 
+std::optional<FreePath> shortest_free_path_through(const World& world, std::span<const Eigen::Vector2d> points,
+                                                   double radius, const ShortestPathParams& params) {
+  if (points.size() < 2) {
+    throw InputError("shortest_free_path_through: needs two points or more, got " + std::to_string(points.size()));
+  }
+  FreePath path;
+  path.waypoints.push_back(points.front());
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const std::optional<FreePath> leg = shortest_free_path(world, points[i - 1], points[i], radius, params);
+    if (!leg) {
+      return std::nullopt;
+    }
+    path.waypoints.insert(path.waypoints.end(), leg->waypoints.begin() + 1, leg->waypoints.end());
+    path.length += leg->length;
+  }
+  return path;
+}
+
 }  // namespace vsnav::sim

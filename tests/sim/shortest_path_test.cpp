@@ -100,6 +100,25 @@ TEST(ShortestFreePath, PassesADoorWiderThanTheRobotAndNotANarrowerOne) {
   EXPECT_FALSE(shortest_free_path(room_with_door(0.24), {0.0, 0.0}, {8.0, 0.0}, kRadius).has_value());
 }
 
+TEST(ShortestFreePath, ThroughWaypointsJoinsTheShortestPathsBetweenThemInTheirOrder) {
+  World world = testworlds::room();
+  world.walls.push_back({{4.0, -3.0}, {4.0, -0.3}});
+  world.walls.push_back({{4.0, 0.3}, {4.0, 3.0}});
+  const std::vector<Eigen::Vector2d> points{{0.0, 0.0}, {2.0, 1.0}, {8.0, 0.0}};
+  const auto through = shortest_free_path_through(world, points, kRadius);
+  ASSERT_TRUE(through.has_value());
+  const auto first = shortest_free_path(world, points[0], points[1], kRadius);
+  const auto second = shortest_free_path(world, points[1], points[2], kRadius);
+  EXPECT_NEAR(through->length, first->length + second->length, 1e-12);
+  EXPECT_GT(second->length, (points[2] - points[1]).norm() + 1e-3);  // round the door's jamb
+  EXPECT_EQ(through->waypoints.size(), first->waypoints.size() + second->waypoints.size() - 1);
+  EXPECT_EQ(through->waypoints.back(), points.back());
+  const std::vector<Eigen::Vector2d> into_the_wall{{0.0, 0.0}, {4.0, 2.0}, {8.0, 0.0}};
+  EXPECT_FALSE(shortest_free_path_through(world, into_the_wall, kRadius).has_value());
+  const std::vector<Eigen::Vector2d> one{{0.0, 0.0}};
+  EXPECT_THROW(shortest_free_path_through(world, one, kRadius), InputError);
+}
+
 TEST(ShortestFreePath, IsNothingForAStartTooCloseToAWall) {
   const World world = testworlds::room();
   EXPECT_FALSE(shortest_free_path(world, {-0.8, 0.0}, {8.0, 0.0}, kRadius).has_value());

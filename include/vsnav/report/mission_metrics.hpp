@@ -41,7 +41,7 @@ struct MissionMetrics {
   std::string method;                   //!< navigation method (`full`, `no-avoidance`, ...)
   std::string scenario;                 //!< scenario name
   std::string failure_reason;           //!< empty on success; else why the mission failed
-  std::optional<double> shortest_path_m;    //!< [m] shortest collision-free path from start to goal
+  std::optional<double> shortest_path_m;    //!< [m] shortest collision-free path from start to goal (a route: through its key views)
   std::optional<double> path_length_ratio;  //!< [1] path_length_m / shortest_path_m
   int stereo_fallbacks = 0;             //!< [1] stereo pairs the visual odometry could not measure (wheels instead)
   /// [m] true distance driven while the navigator found its leading edge where the laser had not looked

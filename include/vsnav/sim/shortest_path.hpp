@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "vsnav/sim/world.hpp"
@@ -44,5 +45,11 @@ double segment_clearance(const World& world, const Eigen::Vector2d& a, const Eig
 /// finite and > 0 or a non-finite point, ConfigError for bad params.
 std::optional<FreePath> shortest_free_path(const World& world, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                                            double radius, const ShortestPathParams& params = {});
+
+/// The shortest path for a disc of `radius` [m] through `points` in their order (a route's key views): the
+/// shortest paths between consecutive points joined; nothing when one of them has none. Throws InputError for
+/// fewer than two points, and as shortest_free_path.
+std::optional<FreePath> shortest_free_path_through(const World& world, std::span<const Eigen::Vector2d> points,
+                                                   double radius, const ShortestPathParams& params = {});
 
 }  // namespace vsnav::sim
