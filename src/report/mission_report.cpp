@@ -13,6 +13,30 @@ using html_text::escape;
 using html_text::number;
 using html_text::row;
 
+namespace {
+
+// A route's numbers and a table with a row per leg begun.
+std::string route_section(const RouteMetrics& route) {
+  std::string html = "<h2>Route</h2>\n<table>\n<tr><th>key</th><td>value</td><td>meaning</td></tr>\n";
+  html += row("legs", std::to_string(route.legs), "key views of the route");
+  html += row("legs_completed", std::to_string(route.legs_completed),
+              "key views passed, and the last one when the robot stopped at it");
+  html += row("stops_between_legs", std::to_string(route.stops_between_legs),
+              "times the robot stood (|υ| < 0.02 m/s for more than 0.5 s), bar the final stop");
+  html += "</table>\n<table>\n<tr><th>leg</th><td>time [s]</td><td>path [m]</td><td>landmark out of sight [s]</td>"
+          "<td>error at the switch [m]</td></tr>\n";
+  for (std::size_t leg = 0; leg < route.leg_records.size(); ++leg) {
+    const LegRecord& record = route.leg_records[leg];
+    html += "<tr><th>" + std::to_string(leg + 1) + "</th><td>" + number(record.time_s, "%.1f") + "</td><td>" +
+            number(record.path_length_m, "%.2f") + "</td><td>" + number(record.lost_s, "%.1f") + "</td><td>" +
+            number(record.switch_error_m, "%.3f") + "</td></tr>\n";
+  }
+  return html + "</table>\n<p>Error at the switch: the true distance from the leg's key view when the next leg "
+                "began (for the last leg: at the end of the run).</p>\n";
+}
+
+}  // namespace
+
 std::string mission_report_html(const MissionMetrics& m, const MissionReportFiles& files) {
   const std::string title = "vsnav run: " + escape(m.scenario.empty() ? std::string("mission") : m.scenario);
   std::string html = html_text::page_start(title);
@@ -41,7 +65,11 @@ std::string mission_report_html(const MissionMetrics& m, const MissionReportFile
   html += row("blind_motion_m", number(m.blind_motion_m),
               "distance driven with the robot's leading edge where the laser had not looked [m]");
   html += row("real_time_factor", number(m.real_time_factor, "%.1f"), "simulated time / wall-clock time");
-  html += "</table>\n<h2>Behaviours</h2>\n<table>\n<tr><th>t [s]</th><td>behaviour</td></tr>\n";
+  html += "</table>\n";
+  if (m.route) {
+    html += route_section(*m.route);
+  }
+  html += "<h2>Behaviours</h2>\n<table>\n<tr><th>t [s]</th><td>behaviour</td></tr>\n";
   for (const BehaviorChange& change : m.behaviors) {
     html += "<tr><th>" + number(change.t, "%.2f") + "</th><td>" + escape(change.name) + "</td></tr>\n";
   }

@@ -35,6 +35,22 @@ TEST(MissionReport, ShowsTheVerdictTheMetricsAndTheBehaviours) {
   EXPECT_THAT(html, Not(HasSubstr("<video")));
 }
 
+TEST(MissionReport, ARouteHasATableWithARowPerLeg) {
+  EXPECT_THAT(mission_report_html(metrics(), {}), Not(HasSubstr("<h2>Route</h2>")));
+  MissionMetrics m = metrics();
+  m.route = RouteMetrics{.legs = 3,
+                         .legs_completed = 2,
+                         .stops_between_legs = 1,
+                         .leg_records = {{12.5, 3.21, 0.0, 0.241}, {30.3, 6.5, 11.0, 0.012}}};
+  const std::string html = mission_report_html(m, {});
+  EXPECT_THAT(html, HasSubstr("<h2>Route</h2>"));
+  EXPECT_THAT(html, HasSubstr("<th>legs_completed</th><td>2</td>"));
+  EXPECT_THAT(html, HasSubstr("<th>stops_between_legs</th><td>1</td>"));
+  EXPECT_THAT(html, HasSubstr("<tr><th>1</th><td>12.5</td><td>3.21</td><td>0.0</td><td>0.241</td></tr>"));
+  EXPECT_THAT(html, HasSubstr("<tr><th>2</th><td>30.3</td><td>6.50</td><td>11.0</td><td>0.012</td></tr>"));
+  EXPECT_THAT(html, Not(HasSubstr("<tr><th>3</th><td>")));
+}
+
 TEST(MissionReport, LinksTheVideoWhenThereIsOne) {
   MissionReportFiles files;
   files.video = "camera.mp4";
