@@ -21,6 +21,8 @@ using Json = nlohmann::ordered_json;
 // The issue's targets for `vsnav batch --random 200 --method full`.
 constexpr double kTargetSuccessRate = 0.95;
 constexpr double kTargetPathLengthRatio = 1.3;
+constexpr double kTargetRouteFinalError = 0.03;  // [m] issue #22's median final error of a route
+constexpr double kTargetRouteTimeRatio = 0.8;    // [1] issue #22: full's median time to goal over stop-at-each-key's
 
 Json optional_number(const std::optional<double>& value) { return value ? Json(*value) : Json(nullptr); }
 
@@ -120,6 +122,8 @@ std::vector<MethodSummary> summarize_batch(std::span<const BatchRecord> records)
     summary.method = method;
     std::vector<double> errors, times, ratios, lost;
     int successes = 0;
+    int legs = 0;
+    int legs_completed = 0;
     for (const BatchRecord* record : by_method[method]) {
       ++summary.runs;
       if (!record->metrics) {
@@ -133,6 +137,13 @@ std::vector<MethodSummary> summarize_batch(std::span<const BatchRecord> records)
       summary.blind_motion_m = std::max(summary.blind_motion_m, m.blind_motion_m);
       errors.push_back(m.final_position_error_m);
       lost.push_back(m.target_lost_s);
+      if (m.route) {
+        MethodSummary::Routes& routes = summary.routes ? *summary.routes : summary.routes.emplace();
+        ++routes.runs;
+        routes.stops_between_legs += m.route->stops_between_legs;
+        legs += m.route->legs;
+        legs_completed += m.route->legs_completed;
+      }
       if (m.success) {
         ++successes;
         times.push_back(m.duration_s);
@@ -146,6 +157,9 @@ std::vector<MethodSummary> summarize_batch(std::span<const BatchRecord> records)
     summary.time_to_goal_s = median(times);
     summary.path_length_ratio = median(ratios);
     summary.target_lost_s = median(lost);
+    if (summary.routes && legs > 0) {
+      summary.routes->legs_completed = static_cast<double>(legs_completed) / legs;
+    }
     summaries.push_back(summary);
   }
   return summaries;
@@ -177,7 +191,10 @@ std::string batch_summary_json(const BatchSummary& summary) {
                        {"target_lost_s", optional_number(m.target_lost_s)},
                        {"stereo_fallbacks", m.stereo_fallbacks},
                        {"least_clearance_m", optional_number(m.least_clearance_m)},
-                       {"blind_motion_m", m.blind_motion_m}});
+                       {"blind_motion_m", m.blind_motion_m},
+                       {"route_runs", m.routes ? Json(m.routes->runs) : Json(nullptr)},
+                       {"stops_between_legs", m.routes ? Json(m.routes->stops_between_legs) : Json(nullptr)},
+                       {"legs_completed", m.routes ? Json(m.routes->legs_completed) : Json(nullptr)}});
   }
   Json runs = Json::array();
   for (const BatchRecord& record : summary.records) {
@@ -194,6 +211,34 @@ std::string batch_summary_json(const BatchSummary& summary) {
                      {"runs", runs}};
   return json.dump(2) + "\n";
 }
+
+namespace {
+
+std::string pass_or_fail(bool pass) { return pass ? "PASS" : "FAIL"; }
+
+// Issue #22's targets of `full` on routes: the median final error, the stops between legs, and the median time to
+// goal against the naive chain's in the same batch.
+void add_route_target_lines(const BatchSummary& summary, const MethodSummary& full, std::vector<std::string>& lines) {
+  const bool error_ok = full.final_position_error_m && *full.final_position_error_m <= kTargetRouteFinalError;
+  lines.push_back(pass_or_fail(error_ok) + " full: median final position error " +
+                  cell(full.final_position_error_m, "%.4f") + " m on routes (target ≤ 0.03 m)");
+  lines.push_back(pass_or_fail(full.routes->stops_between_legs == 0) + " full: " +
+                  std::to_string(full.routes->stops_between_legs) + " stops between legs (target 0)");
+  const auto chain = std::find_if(summary.methods.begin(), summary.methods.end(),
+                                  [](const MethodSummary& m) { return m.method == "stop-at-each-key"; });
+  if (chain == summary.methods.end()) {
+    return;
+  }
+  std::optional<double> ratio;
+  if (full.time_to_goal_s && chain->time_to_goal_s && *chain->time_to_goal_s > 0.0) {
+    ratio = *full.time_to_goal_s / *chain->time_to_goal_s;
+  }
+  lines.push_back(pass_or_fail(ratio && *ratio <= kTargetRouteTimeRatio) + " full: median time to goal " +
+                  cell(full.time_to_goal_s, "%.1f") + " s = " + cell(ratio, "%.2f") + " × stop-at-each-key's " +
+                  cell(chain->time_to_goal_s, "%.1f") + " s (target ≤ 0.8)");
+}
+
+}  // namespace
 
 std::vector<std::string> batch_target_lines(const BatchSummary& summary) {
   std::vector<std::string> lines;
@@ -212,6 +257,9 @@ std::vector<std::string> batch_target_lines(const BatchSummary& summary) {
     const bool ratio_ok = m.path_length_ratio && *m.path_length_ratio <= kTargetPathLengthRatio;
     lines.push_back(std::string(ratio_ok ? "PASS" : "FAIL") + " full: median path length ratio " +
                     cell(m.path_length_ratio, "%.3f") + " (target ≤ 1.3)");
+    if (m.routes) {
+      add_route_target_lines(summary, m, lines);
+    }
   }
   return lines;
 }
@@ -249,6 +297,20 @@ std::string batch_summary_markdown(const BatchSummary& summary) {
         "measure the pair, all runs together (0 without `motion: stereo`). Least clearance: the smallest gap between the "
         "robot and a surface in any run; blind motion: the most any run drove with its leading edge where the laser "
         "had not looked.\n";
+  if (std::any_of(summary.methods.begin(), summary.methods.end(), [](const MethodSummary& m) { return m.routes; })) {
+    md << "\n## Routes\n\n| method | route runs | stops between legs | legs completed |\n| --- | ---: | ---: | ---: |\n";
+    for (const MethodSummary& m : summary.methods) {
+      if (m.routes) {
+        char completed[32];
+        std::snprintf(completed, sizeof(completed), "%.1f %%", 100.0 * m.routes->legs_completed);
+        md << "| " << m.method << " | " << m.routes->runs << " | " << m.routes->stops_between_legs << " | "
+           << completed << " |\n";
+      }
+    }
+    md << "\nStops between legs: the times a robot stood (|υ| < 0.02 m/s for more than 0.5 s) other than at the "
+          "final goal, all route runs together; legs completed: the key views passed, and the goal when reached, "
+          "over the key views of all route runs.\n";
+  }
   if (const auto targets = batch_target_lines(summary); !targets.empty()) {
     md << "\n## Targets\n\n";
     for (const std::string& line : targets) {

@@ -87,6 +87,46 @@ TEST(BatchSummary, CountsRatesAndMediansPerMethod) {
   EXPECT_DOUBLE_EQ(*baseline.path_length_ratio, 1.06);
 }
 
+// Two routes, each run by `full` (60 and 80 s, no stop between legs; the second leaves its last leg undone) and by
+// `stop-at-each-key` (100 and 120 s, 3 and 2 stops).
+std::vector<BatchRecord> made_up_route_records() {
+  const std::vector<std::string> methods{"full", "stop-at-each-key"};
+  std::vector<BatchRecord> records;
+  for (const BatchRun& run : plan_batch(random_suite(2, "route"), methods)) {
+    const bool full = run.method == "full";
+    report::MissionMetrics m = metrics(true, false, 0.01, (full ? 60.0 : 100.0) + 20.0 * run.mission, 1.2, 3.0);
+    m.route = report::RouteMetrics{.legs = 3,
+                                   .legs_completed = full && run.mission == 1 ? 2 : 3,
+                                   .stops_between_legs = full ? 0 : 3 - static_cast<int>(run.mission),
+                                   .leg_records = {}};
+    records.push_back({run, m, {}});
+  }
+  return records;
+}
+
+TEST(BatchSummary, CountsTheStopsBetweenLegsOfRoutesAndComparesTheirTimeWithTheNaiveChain) {
+  const auto records = made_up_route_records();
+  const BatchSummary summary = make_batch_summary("--random 2 --layout route", records.size(), records);
+  ASSERT_EQ(summary.methods.size(), 2u);
+  ASSERT_TRUE(summary.methods[0].routes.has_value());
+  EXPECT_EQ(summary.methods[0].routes->runs, 2);
+  EXPECT_EQ(summary.methods[0].routes->stops_between_legs, 0);
+  EXPECT_DOUBLE_EQ(summary.methods[0].routes->legs_completed, 5.0 / 6.0);
+  EXPECT_EQ(summary.methods[1].routes->stops_between_legs, 5);
+  const std::string md = batch_summary_markdown(summary);
+  EXPECT_THAT(md, HasSubstr("| stop-at-each-key | 2 | 5 | 100.0 % |"));
+  EXPECT_THAT(md, HasSubstr("| full | 2 | 0 | 83.3 % |"));
+  EXPECT_THAT(md, HasSubstr("PASS full: 0 stops between legs (target 0)"));
+  EXPECT_THAT(md, HasSubstr("PASS full: median final position error 0.0100 m on routes"));
+  EXPECT_THAT(md, HasSubstr("PASS full: median time to goal 70.0 s = 0.64 × stop-at-each-key's 110.0 s (target ≤ 0.8)"));
+  EXPECT_THAT(batch_summary_json(summary), HasSubstr("\"stops_between_legs\": 5"));
+  // A batch without routes says nothing of them.
+  const auto plain = made_up_records();
+  EXPECT_FALSE(summarize_batch(plain)[0].routes.has_value());
+  EXPECT_THAT(batch_summary_markdown(make_batch_summary("--random 5", plain.size(), plain)),
+              testing::Not(HasSubstr("## Routes")));
+}
+
 TEST(BatchSummary, DoesNotDependOnTheOrderInWhichRunsFinished) {
   auto records = made_up_records();
   const std::string in_order = batch_summary_json(make_batch_summary("--random 5", records.size(), records));

@@ -2,7 +2,8 @@
 
 // What `vsnav batch` reports: one record per method — `method`, `runs`, `success_rate`, `collisions`,
 // `crashes` and the medians `final_position_error_m`, `time_to_goal_s`, `path_length_ratio`,
-// `target_lost_s` — in summary.json (with every run's metrics) and summary.md; and the merge of the summaries
+// `target_lost_s`, and for routes `route_runs`, `stops_between_legs`, `legs_completed` — in summary.json (with
+// every run's metrics) and summary.md; and the merge of the summaries
 // of a batch's shards into the summary the whole batch would have written.
 
 #include <filesystem>
@@ -41,6 +42,14 @@ struct MethodSummary {
   int stereo_fallbacks = 0;
   std::optional<double> least_clearance_m;  //!< [m] the smallest min_clearance_m of the runs that did not crash
   double blind_motion_m = 0.0;              //!< [m] the largest blind_motion_m of a run
+  /// A route's runs (metrics with `legs`), nothing when the method ran none: how many, the times the robot stood
+  /// between legs in all of them, and the share of the key views they completed.
+  struct Routes {
+    int runs = 0;                  //!< [1] runs of a route that did not crash
+    int stops_between_legs = 0;    //!< [1] over those runs together
+    double legs_completed = 0.0;   //!< [1] legs completed / legs, over those runs together
+  };
+  std::optional<Routes> routes;
 };
 
 /// The median of `values` (the mean of the middle two for an even count); nothing when empty.
@@ -67,7 +76,9 @@ std::string batch_summary_json(const BatchSummary& summary);
 /// summary.md's text: the table of methods, the targets of the `full` method, the crashed runs.
 std::string batch_summary_markdown(const BatchSummary& summary);
 /// Lines saying whether the `full` method meets the targets (≥ 95 % success, no collision, median path
-/// length ratio ≤ 1.3), each starting PASS or FAIL; empty when `full` was not run.
+/// length ratio ≤ 1.3; for routes also a median final error ≤ 3 cm, no stop between legs and, when
+/// `stop-at-each-key` ran too, a median time to goal ≤ 0.8 × its), each starting PASS or FAIL; empty when `full`
+/// was not run.
 std::vector<std::string> batch_target_lines(const BatchSummary& summary);
 
 /// Writes `dir`/summary.json and `dir`/summary.md; throws InputError when they cannot be written.
