@@ -8,6 +8,7 @@
 #include "vsnav/sim/camera_renderer.hpp"
 #include "vsnav/sim/ground_truth.hpp"
 #include "vsnav/sim/scenario.hpp"
+#include "vsnav/sim/shortest_path.hpp"
 
 namespace {
 
@@ -57,26 +58,33 @@ TEST(RouteScenarios, TheSameSeedGivesTheSameRoute) {
             vsnav::sim::scenario_to_yaml(generate_route_scenario(4, route_checks_only())));
 }
 
-TEST(RouteScenarios, TheNextLandmarkIsOutOfViewAtAKeyViewBesideADoor) {
-  int door_key_views = 0;
-  int next_out_of_view = 0;
+TEST(RouteScenarios, TheStraightWaysBetweenKeyViewsGoThroughTheDoorsAndObstaclesStandOnThem) {
   for (std::uint64_t seed = 0; seed < kRouteSeeds; ++seed) {
-    const Scenario scenario = generate_route_scenario(seed, route_checks_only());
-    const auto& route = scenario.mission.route;
-    for (std::size_t i = 0; i + 1 < route.size(); ++i) {
-      if (std::abs(route[i].goal.theta) > 0.5) {
-        continue;  // a key view on a side wall (the others look along +x, ±8°)
-      }
-      ++door_key_views;
-      const vsnav::sim::Poster& next = *scenario.world.find_poster(route[i + 1].landmark);
-      const auto camera = vsnav::sim::camera_pose_on_robot(route[i].goal, scenario.sensors.camera.mount);
-      if (!vsnav::sim::poster_fully_visible(scenario.world, next, camera, scenario.sensors.camera.pinhole(), 2.0)) {
-        ++next_out_of_view;
-      }
+    SCOPED_TRACE(seed);
+    Scenario scenario = generate_route_scenario(seed, route_checks_only());
+    const double body = scenario.robot.radius + 0.10;
+    std::vector<Eigen::Vector2d> ways{scenario.robot.start.translation()};
+    for (const auto& key : scenario.mission.route) {
+      ways.push_back(key.goal.translation());
     }
+    const std::vector<vsnav::sim::Obstacle> obstacles = scenario.world.obstacles;
+    scenario.world.obstacles.clear();
+    double blocked = 0.0;  // [m] the least clearance of an obstacle from the nearest straight way
+    for (const vsnav::sim::Obstacle& obstacle : obstacles) {
+      vsnav::sim::World alone = scenario.world;
+      alone.walls.clear();
+      alone.obstacles = {obstacle};
+      double nearest = 1e9;
+      for (std::size_t i = 0; i + 1 < ways.size(); ++i) {
+        nearest = std::min(nearest, vsnav::sim::segment_clearance(alone, ways[i], ways[i + 1]));
+      }
+      blocked = std::max(blocked, nearest);
+    }
+    for (std::size_t i = 0; i + 1 < ways.size(); ++i) {
+      EXPECT_GE(vsnav::sim::segment_clearance(scenario.world, ways[i], ways[i + 1]), body) << "way " << i;
+    }
+    EXPECT_LE(blocked, 0.15 + 1e-9);  // every obstacle within 0.15 m of a straight way: it is in the way
   }
-  ASSERT_GT(door_key_views, 20);
-  EXPECT_EQ(next_out_of_view, door_key_views);
 }
 
 }  // namespace
