@@ -1,6 +1,7 @@
 #include "vsnav/navigation/target_memory.hpp"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 #include <vector>
@@ -223,7 +224,7 @@ TargetEstimate TargetMemory::estimate_at(TargetState state, const Eigen::Isometr
 }
 
 Eigen::Isometry3d TargetMemory::filter_goal(const Eigen::Isometry3d& current_T_desired,
-                                           const Eigen::Isometry3d& odom_T_cam) {
+                                           const Eigen::Isometry3d& odom_T_cam, double weight) {
   // The goal robot pose this view puts in the odometry frame, on the floor (the robot moves on it).
   const Eigen::Isometry3d& robot_T_cam = target_.robot_T_cam;
   const geometry::Pose2 measured = floor_pose(odom_T_cam * current_T_desired * robot_T_cam.inverse());
@@ -238,7 +239,7 @@ Eigen::Isometry3d TargetMemory::filter_goal(const Eigen::Isometry3d& current_T_d
   if (!odom_T_goal_) {
     odom_T_goal_ = measured;
   } else {
-    const double gain = params_.goal_filter_gain;
+    const double gain = params_.goal_filter_gain * weight;
     geometry::Pose2& goal = *odom_T_goal_;
     goal.x += gain * (measured.x - goal.x);
     goal.y += gain * (measured.y - goal.y);
@@ -258,6 +259,9 @@ void TargetMemory::expect_at(const Eigen::Isometry3d& odom_T_goal_cam) {
       plane_distance_ = normal_.dot(desired_T_poster->translation());
     }
   }
+  odom_T_goal_ = floor_pose(odom_T_goal_cam * target_.robot_T_cam.inverse());
+  filtered_plane_distance_ = plane_distance_;
+  goal_taught_ = true;
   // The reference view as the last tracked one: the goal camera itself, H = I, the reference's corners and plane.
   loss_odom_T_cam_ = odom_T_goal_cam;
   loss_desired_T_cam_ = Eigen::Isometry3d::Identity();
@@ -293,7 +297,8 @@ TargetEstimate TargetMemory::update(const std::optional<vision::LandmarkObservat
       current_T_desired = geometry::make_isometry(unit->linear(), unit->translation() * plane_distance_);
     }
     if (current_T_desired) {
-      estimate_ = estimate_at(TargetState::visible, filter_goal(*current_T_desired, odom_T_cam));
+      const double weight = goal_taught_ ? std::min(1.0, area_ratio(observation->corners)) : 1.0;
+      estimate_ = estimate_at(TargetState::visible, filter_goal(*current_T_desired, odom_T_cam, weight));
       estimate_.cur_H_ref = cur_H_ref;
       estimate_.corners = observation->corners;
       for (std::size_t i = 0; i < 4; ++i) {

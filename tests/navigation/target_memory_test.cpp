@@ -194,6 +194,33 @@ TEST(TargetMemory, ATargetExpectedWhereARouteTaughtItIsEstimatedExactlyBeforeItI
   }
 }
 
+// [m] where the estimate puts the goal camera in the odometry frame, for the camera at `odom_T_camera`.
+Eigen::Vector3d goal_camera_in_odom(const TargetEstimate& estimate, const Eigen::Isometry3d& odom_T_camera) {
+  return (odom_T_camera * estimate.desired_T_current.inverse()).translation();
+}
+
+TEST(TargetMemory, AnExpectedGoalIsMovedByAViewInProportionToItsSize) {
+  TargetMemoryParams params;
+  params.model = TargetModel::known_target;
+  const Eigen::Isometry3d expected = odom_T_cam(scene::kGoal);
+  // Views whose odometry is 0.5 m off sideways: each puts the goal 0.5 m from where the route taught it.
+  const auto off_by = [](const Pose2& robot) { return odom_T_cam(Pose2{robot.x, robot.y + 0.5, robot.theta}); };
+  const Pose2 far{scene::kGoal.x - 3.0, scene::kGoal.y, 0.0};  // 4.8 m from the poster, the goal 1.8 m
+  const double far_area = (1.8 / 4.8) * (1.8 / 4.8);
+  for (const auto& [robot, area] : {std::pair{far, far_area}, std::pair{scene::kGoal, 1.0}}) {
+    TargetMemory memory(scene::target(true), params);
+    memory.expect_at(expected);
+    const TargetEstimate estimate = memory.update(scene::exact_observation(robot), off_by(robot));
+    ASSERT_EQ(estimate.state, TargetState::visible);
+    const double moved = (goal_camera_in_odom(estimate, off_by(robot)) - expected.translation()).norm();
+    EXPECT_NEAR(moved, params.goal_filter_gain * area * 0.5, 0.002);
+  }
+  // Without a route's expectation the first view is the goal.
+  TargetMemory unexpected(scene::target(true), params);
+  const TargetEstimate first = unexpected.update(scene::exact_observation(far), off_by(far));
+  EXPECT_NEAR((goal_camera_in_odom(first, off_by(far)) - expected.translation()).norm(), 0.5, 0.002);
+}
+
 TEST(TargetMemory, AnExpectationComesTooLateOnceTheTargetIsSeen) {
   const Pose2 robot{scene::kGoal.x - 1.5, scene::kGoal.y + 0.2, 0.1};
   const Pose2 later{robot.x + 0.3, robot.y, 0.3};

@@ -95,7 +95,9 @@ class TargetMemory {
   /// view, by the pose taught from the one passed). Until the tracker finds the target, it is estimated as if it
   /// had been tracked from there, in the reference view itself, and lost at once: the virtual target and the goal
   /// come from odometry. With the poster's size known, the reference's plane (n*, d*) is PnP's on its corners;
-  /// else the initial guess. Nothing once the target has been seen.
+  /// else the initial guess. The goal's filter starts there, and each view then weighs goal_filter_gain × its
+  /// area over the reference's (at most 1): a view from twice the key view's distance, whose pose is four times
+  /// less certain, a quarter. Nothing once the target has been seen.
   void expect_at(const Eigen::Isometry3d& odom_T_goal_cam);
 
   /// The estimate of the last update.
@@ -116,7 +118,8 @@ class TargetMemory {
   double area_ratio(const vision::Quad& corners) const;
   std::optional<Eigen::Isometry3d> pnp(const vision::Quad& corners) const;
   TargetEstimate estimate_at(TargetState state, const Eigen::Isometry3d& desired_T_current) const;
-  Eigen::Isometry3d filter_goal(const Eigen::Isometry3d& current_T_desired, const Eigen::Isometry3d& odom_T_cam);
+  Eigen::Isometry3d filter_goal(const Eigen::Isometry3d& current_T_desired, const Eigen::Isometry3d& odom_T_cam,
+                                double weight);
 
   MissionTarget target_;
   TargetMemoryParams params_;
@@ -141,6 +144,7 @@ class TargetMemory {
   std::optional<geometry::Pose2> odom_T_goal_;
   double filtered_plane_distance_ = 0.0;  // [m] the d* odom_T_goal_ was computed with
   bool has_seen_ = false;
+  bool goal_taught_ = false;  // the goal's filter began at the pose a route taught (expect_at)
   bool visible_ = false;
   // Known target: the poster frame (centre, x right, y down, z into the wall) in the goal camera frame.
   Eigen::Isometry3d desired_T_poster_ = Eigen::Isometry3d::Identity();
