@@ -1,7 +1,8 @@
-// Determinism (issue #10 item 4): the same mission with the same seed writes the same trajectory.csv, byte
-// for byte, whether it runs alone or beside another mission on `vsnav batch --jobs 2`'s worker threads (the
-// batch runner, cv::setNumThreads(1) as the batch command sets it). A difference means hidden shared state
-// (a global random generator, a static cache) or an uninitialised value: the sanitizer build runs this too.
+// Determinism (issue #10 item 4, #22 for routes): the same mission with the same seed writes the same
+// trajectory.csv, byte for byte, and the same route metrics, whether it runs alone or beside another mission on
+// `vsnav batch --jobs 2`'s worker threads (the batch runner, cv::setNumThreads(1) as the batch command sets it). A
+// difference means hidden shared state (a global random generator, a static cache) or an uninitialised value: the
+// sanitizer build runs this too.
 
 #include <gtest/gtest.h>
 
@@ -30,14 +31,20 @@ std::string contents(const std::filesystem::path& path) {
   return text.str();
 }
 
-class Determinism : public ::testing::Test {
+// A scenario of tests/data and how long to run it.
+struct DeterminismCase {
+  const char* file;
+  double timeout_s;
+};
+
+class Determinism : public ::testing::TestWithParam<DeterminismCase> {
  protected:
   void SetUp() override {
     directory_ = std::filesystem::temp_directory_path() / "vsnav_determinism_test";
     std::filesystem::remove_all(directory_);
     std::filesystem::create_directories(directory_);
-    setup_ = vsnav::experiments::load_mission_setup(std::string(VSNAV_TEST_DATA_DIR) + "/short_mission.yaml");
-    setup_.scenario.mission.timeout_s = 8.0;  // 120 ticks: long enough to detect, servo and avoid nothing
+    setup_ = vsnav::experiments::load_mission_setup(std::string(VSNAV_TEST_DATA_DIR) + "/" + GetParam().file);
+    setup_.scenario.mission.timeout_s = GetParam().timeout_s;
   }
   void TearDown() override { std::filesystem::remove_all(directory_); }
 
@@ -71,7 +78,7 @@ class Determinism : public ::testing::Test {
   vsnav::experiments::MissionSetup setup_;
 };
 
-TEST_F(Determinism, AMissionWritesTheSameTrajectoryAloneAndBesideAnotherOnTwoThreads) {
+TEST_P(Determinism, AMissionWritesTheSameTrajectoryAloneAndBesideAnotherOnTwoThreads) {
   cv::setNumThreads(1);
   const auto runner = [this](const BatchRun& run) { return run_one(run); };
   const auto alone = vsnav::experiments::run_batch(runs(1, 0), 1, runner);
@@ -83,7 +90,29 @@ TEST_F(Determinism, AMissionWritesTheSameTrajectoryAloneAndBesideAnotherOnTwoThr
     ASSERT_TRUE(record.metrics.has_value()) << record.crash;
     EXPECT_EQ(contents(directory_ / std::to_string(record.run.index) / "trajectory.csv"), reference)
         << "run " << record.run.index << " on two threads differs from the same mission alone";
+    EXPECT_EQ(record.metrics->final_position_error_m, alone[0].metrics->final_position_error_m);
+    EXPECT_EQ(record.metrics->route.has_value(), alone[0].metrics->route.has_value());
+    if (record.metrics->route && alone[0].metrics->route) {
+      EXPECT_EQ(record.metrics->route->stops_between_legs, alone[0].metrics->route->stops_between_legs);
+      ASSERT_EQ(record.metrics->route->leg_records.size(), alone[0].metrics->route->leg_records.size());
+      for (std::size_t leg = 0; leg < record.metrics->route->leg_records.size(); ++leg) {
+        EXPECT_EQ(record.metrics->route->leg_records[leg].switch_error_m,
+                  alone[0].metrics->route->leg_records[leg].switch_error_m);
+      }
+    }
+  }
+  if (!setup_.scenario.mission.route.empty()) {
+    ASSERT_TRUE(alone[0].metrics->route.has_value());
+    EXPECT_EQ(alone[0].metrics->route->legs_completed, 2);  // the switch and the goal: a whole route
   }
 }
+
+// 120 ticks of a single mission: long enough to detect, servo and avoid nothing; a whole route of two legs (19.5 s).
+INSTANTIATE_TEST_SUITE_P(SingleMissionAndRoute, Determinism,
+                         ::testing::Values(DeterminismCase{"short_mission.yaml", 8.0},
+                                           DeterminismCase{"short_route.yaml", 30.0}),
+                         [](const ::testing::TestParamInfo<DeterminismCase>& tested) {
+                           return tested.index == 0 ? "short_mission" : "short_route";
+                         });
 
 }  // namespace

@@ -303,6 +303,38 @@ TEST(Navigator, ARestartedRouteNavigatorReportsWhatANewOneReports) {
   }
 }
 
+// Frames from the first key view of scene_route: its reference image itself, the robot at rest.
+std::vector<SensorFrame> at_the_first_key_view(double start, int ticks) {
+  std::vector<SensorFrame> frames;
+  for (int k = 0; k < ticks; ++k) {
+    SensorFrame frame = blank_frame(start + k / 15.0, true);
+    frame.image = scene::textured_target().reference_image.clone();
+    frames.push_back(frame);
+  }
+  return frames;
+}
+
+TEST(Navigator, ARouteNavigatorRestartedAfterASwitchReportsWhatANewOneReports) {
+  const std::vector<SensorFrame> frames = at_the_first_key_view(0.0, 12);
+  Navigator fresh(NavigatorConfig{}, scene::textured_target(), scene_route());
+  std::vector<TickReport> expected;
+  for (const SensorFrame& frame : frames) {
+    expected.push_back(fresh.step(frame));
+  }
+  ASSERT_TRUE(std::any_of(expected.begin(), expected.end(), [](const TickReport& r) { return r.leg == 1; }));
+  Navigator restarted(NavigatorConfig{}, scene::textured_target(), scene_route());
+  for (const SensorFrame& frame : at_the_first_key_view(10.0, 12)) {
+    restarted.step(frame);
+  }
+  ASSERT_EQ(restarted.step(at_the_first_key_view(20.0, 1).front()).leg, 1u);  // restarted on the second leg
+  restarted.restart();
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const TickReport report = restarted.step(frames[k]);
+    expect_same_reports(expected[k], report, static_cast<int>(k));
+    EXPECT_EQ(report.leg, expected[k].leg) << k;
+  }
+}
+
 TEST(Navigator, ARouteThatFailsSaysOnWhichLeg) {
   NavigatorConfig config;
   config.behavior.search_timeout = 0.5;
