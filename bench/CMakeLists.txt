@@ -52,3 +52,9 @@ add_executable(vsnav_detection_range_bench detection_range_bench.cpp)
 target_include_directories(vsnav_detection_range_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 target_link_libraries(vsnav_detection_range_bench PRIVATE vsnav::vision vsnav::sim)
 vsnav_warnings(vsnav_detection_range_bench)
+
+# The per-tick cost of a route against a single mission in the same world: whole simulated missions.
+add_executable(vsnav_route_cost_bench route_cost_bench.cpp)
+target_link_libraries(vsnav_route_cost_bench PRIVATE vsnav::experiments vsnav::sim)
+target_compile_definitions(vsnav_route_cost_bench PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")
+vsnav_warnings(vsnav_route_cost_bench)

@@ -1,0 +1,78 @@
+// The per-tick cost of repeating a route against a single mission in the same world (issue #22): each scenario is
+// run as its route and as one mission to the route's last key view, alternately, on the same noise seeds. The
+// cost is wall time per tick, rendering included (the real-time factor's denominator): the same world renders at
+// the same cost, so the ratio is the navigator's.
+//
+//   vsnav_route_cost_bench [SCENARIO.yaml ...]   (default: scenarios/route_two_rooms.yaml and random routes 0–4)
+
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "vsnav/experiments/mission.hpp"
+#include "vsnav/sim/route_scenarios.hpp"
+#include "vsnav/sim/scenario.hpp"
+
+namespace {
+
+struct Cost {
+  double wall_s = 0.0;
+  int ticks = 0;
+  int successes = 0;
+  int runs = 0;
+  double per_tick_ms() const { return ticks > 0 ? 1e3 * wall_s / ticks : 0.0; }
+};
+
+void add_run(const vsnav::sim::Scenario& scenario, std::uint64_t seed, Cost& cost) {
+  const vsnav::experiments::MissionOutcome outcome =
+      vsnav::experiments::run_mission(scenario, seed, vsnav::experiments::navigator_config_for(scenario));
+  cost.wall_s += outcome.wall_time_s;
+  cost.ticks += outcome.ticks;
+  cost.runs += 1;
+  cost.successes += outcome.result == vsnav::experiments::MissionResult::success ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    std::vector<vsnav::sim::Scenario> scenarios;
+    if (argc > 1) {
+      for (int i = 1; i < argc; ++i) {
+        scenarios.push_back(vsnav::sim::load_scenario(argv[i]));
+      }
+    } else {
+      scenarios.push_back(vsnav::sim::load_scenario(VSNAV_SCENARIOS_DIR "/route_two_rooms.yaml"));
+      for (std::uint64_t seed = 0; seed < 5; ++seed) {
+        scenarios.push_back(vsnav::sim::generate_route_scenario(seed));
+      }
+    }
+    Cost route;
+    Cost single;
+    for (const vsnav::sim::Scenario& scenario : scenarios) {
+      if (scenario.mission.route.empty()) {
+        std::fprintf(stderr, "%s: not a route (no mission.route)\n", scenario.name.c_str());
+        return 2;
+      }
+      vsnav::sim::Scenario to_the_goal = scenario;  // the same world, one mission to the last key view
+      to_the_goal.mission.route.clear();
+      for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+        add_run(scenario, seed, route);
+        add_run(to_the_goal, seed, single);
+        std::printf("%s seed %llu: route %.2f ms/tick, single mission %.2f ms/tick so far\n", scenario.name.c_str(),
+                    static_cast<unsigned long long>(seed), route.per_tick_ms(), single.per_tick_ms());
+      }
+    }
+    std::printf("route: %d of %d succeeded, %d ticks, %.2f ms per tick\n", route.successes, route.runs, route.ticks,
+                route.per_tick_ms());
+    std::printf("single mission to the last key view: %d of %d succeeded, %d ticks, %.2f ms per tick\n",
+                single.successes, single.runs, single.ticks, single.per_tick_ms());
+    const double ratio = single.per_tick_ms() > 0.0 ? route.per_tick_ms() / single.per_tick_ms() : 0.0;
+    std::printf("ratio route/single per-tick cost: %.2f (%s, target <= 1)\n", ratio, ratio <= 1.0 ? "PASS" : "FAIL");
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vsnav_route_cost_bench: %s\n", e.what());
+    return 2;
+  }
+}
