@@ -1,7 +1,8 @@
-// The per-tick cost of repeating a route against a single mission in the same world (issue #22): each scenario is
-// run as its route and as one mission to the route's last key view, alternately, on the same noise seeds. The
-// cost is wall time per tick, rendering included (the real-time factor's denominator): the same world renders at
-// the same cost, so the ratio is the navigator's.
+// The per-tick cost of repeating a route against single missions (issue #22), wall time per tick, rendering
+// included (the real-time factor's denominator), in the same run. Two baselines: each route's world with one
+// mission to its last key view (the same world renders at the same cost, but that landmark is often out of view
+// from the start, and a target never seen is looked for in every image); and single missions of the doorway
+// layout (two rooms and a door, the target in view from the start), as many runs as the routes have.
 //
 //   vsnav_route_cost_bench [SCENARIO.yaml ...]   (default: scenarios/route_two_rooms.yaml and random routes 0–4)
 
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "vsnav/experiments/mission.hpp"
+#include "vsnav/sim/indoor_scenarios.hpp"
 #include "vsnav/sim/route_scenarios.hpp"
 #include "vsnav/sim/scenario.hpp"
 
@@ -50,6 +52,8 @@ int main(int argc, char** argv) {
     }
     Cost route;
     Cost single;
+    Cost doorway;
+    std::uint64_t doorway_seed = 0;
     for (const vsnav::sim::Scenario& scenario : scenarios) {
       if (scenario.mission.route.empty()) {
         std::fprintf(stderr, "%s: not a route (no mission.route)\n", scenario.name.c_str());
@@ -60,16 +64,24 @@ int main(int argc, char** argv) {
       for (std::uint64_t seed = 1; seed <= 2; ++seed) {
         add_run(scenario, seed, route);
         add_run(to_the_goal, seed, single);
-        std::printf("%s seed %llu: route %.2f ms/tick, single mission %.2f ms/tick so far\n", scenario.name.c_str(),
-                    static_cast<unsigned long long>(seed), route.per_tick_ms(), single.per_tick_ms());
+        add_run(vsnav::sim::generate_indoor_scenario(doorway_seed++, vsnav::sim::IndoorLayout::doorway), seed, doorway);
+        std::printf("%s seed %llu: route %.2f ms/tick, to its last key view %.2f, doorway %.2f (so far)\n",
+                    scenario.name.c_str(), static_cast<unsigned long long>(seed), route.per_tick_ms(),
+                    single.per_tick_ms(), doorway.per_tick_ms());
       }
     }
     std::printf("route: %d of %d succeeded, %d ticks, %.2f ms per tick\n", route.successes, route.runs, route.ticks,
                 route.per_tick_ms());
     std::printf("single mission to the last key view: %d of %d succeeded, %d ticks, %.2f ms per tick\n",
                 single.successes, single.runs, single.ticks, single.per_tick_ms());
-    const double ratio = single.per_tick_ms() > 0.0 ? route.per_tick_ms() / single.per_tick_ms() : 0.0;
-    std::printf("ratio route/single per-tick cost: %.2f (%s, target <= 1)\n", ratio, ratio <= 1.0 ? "PASS" : "FAIL");
+    std::printf("doorway single missions: %d of %d succeeded, %d ticks, %.2f ms per tick\n", doorway.successes,
+                doorway.runs, doorway.ticks, doorway.per_tick_ms());
+    for (const auto& [name, baseline] :
+         {std::pair{"single to the last key view", single}, std::pair{"doorway", doorway}}) {
+      const double ratio = baseline.per_tick_ms() > 0.0 ? route.per_tick_ms() / baseline.per_tick_ms() : 0.0;
+      std::printf("ratio route/%s per-tick cost: %.2f (%s, target <= 1)\n", name, ratio,
+                  ratio <= 1.0 ? "PASS" : "FAIL");
+    }
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vsnav_route_cost_bench: %s\n", e.what());
