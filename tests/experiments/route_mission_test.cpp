@@ -1,7 +1,8 @@
-// Issue #22's short closed-loop route (scenarios/route_two_rooms.yaml, three noise seeds): a sign by a door, then
-// through the door and round a bin to the poster of the second room, not in view at the first key view. The robot
-// passes the first key view without stopping, finds the second landmark where the taught pose puts it, and docks
-// at the goal within the final accuracy of a single mission, keeping the margin.
+// Issue #22's short closed-loop routes, three noise seeds each. scenarios/route_two_rooms.yaml: a sign by a door,
+// then through the door and round a bin to the poster of the second room, not in view at the first key view.
+// scenarios/route_turn_back.yaml: the second landmark 180° behind the robot at the first key view, a bin on the way
+// back. The robot passes the first key view without standing, finds the second landmark where the taught pose puts
+// it, and docks at the goal within the final accuracy of a single mission, keeping the margin.
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -25,14 +27,14 @@ struct RouteRun {
   std::optional<double> switch_time;   // [s] the first tick on the second leg
   double nearest_first_key = 1e9;      // [m] true distance to the first key view's pose before the switch
   double slowest_near_switch = 1e9;    // [m/s] the least |υ| commanded within 1 s of the switch
+  double longest_stand_near_switch = 0.0;  // [s] the longest |υ| < 0.02 m/s within 3 s of the switch
   double least_clearance = 1e9;        // [m]
   bool collided = false;
   std::size_t last_leg = 0;
 };
 
-RouteRun run_route(std::uint64_t seed) {
-  const vsnav::sim::Scenario scenario =
-      vsnav::sim::load_scenario(std::filesystem::path(VSNAV_SCENARIOS_DIR) / "route_two_rooms.yaml");
+RouteRun run_route(const char* file, std::uint64_t seed) {
+  const vsnav::sim::Scenario scenario = vsnav::sim::load_scenario(std::filesystem::path(VSNAV_SCENARIOS_DIR) / file);
   const Eigen::Vector2d first_key = scenario.mission.route.front().goal.translation();
   RouteRun run;
   std::vector<std::pair<double, double>> speeds;  // (t, |υ|)
@@ -52,19 +54,32 @@ RouteRun run_route(std::uint64_t seed) {
         run.last_leg = report.leg;
       });
   if (run.switch_time) {
+    std::optional<double> stand_since;
     for (const auto& [t, speed] : speeds) {
       if (std::abs(t - *run.switch_time) <= 1.0) {
         run.slowest_near_switch = std::min(run.slowest_near_switch, speed);
+      }
+      if (std::abs(t - *run.switch_time) <= 3.0 && speed < 0.02) {
+        stand_since = stand_since.value_or(t);
+        run.longest_stand_near_switch = std::max(run.longest_stand_near_switch, t - *stand_since);
+      } else {
+        stand_since.reset();
       }
     }
   }
   return run;
 }
 
-class RouteMission : public testing::TestWithParam<std::uint64_t> {};
+struct RouteCase {
+  const char* file;
+  std::uint64_t seed;
+  bool reverses_at_switch;  // the next landmark behind: the robot backs out of the key view, through υ = 0
+};
+
+class RouteMission : public testing::TestWithParam<RouteCase> {};
 
 TEST_P(RouteMission, PassesTheFirstKeyViewWithoutStoppingAndDocksAtTheGoal) {
-  const RouteRun run = run_route(GetParam());
+  const RouteRun run = run_route(GetParam().file, GetParam().seed);
   EXPECT_EQ(run.outcome.result, MissionResult::success) << run.outcome.reason;
   EXPECT_FALSE(run.collided);
   EXPECT_GE(run.least_clearance, 0.10);  // safety.min_clearance
@@ -74,10 +89,23 @@ TEST_P(RouteMission, PassesTheFirstKeyViewWithoutStoppingAndDocksAtTheGoal) {
   EXPECT_LT(run.nearest_first_key, 0.28);
   // [m/s] no stop at the switch (a stop is under 0.02 m/s): the goal-reaching law slows into the key view it
   // drives to, to about 0.07 m/s where the pass comes.
-  EXPECT_GT(run.slowest_near_switch, 0.05);
+  if (!GetParam().reverses_at_switch) {
+    EXPECT_GT(run.slowest_near_switch, 0.05);
+  }
+  EXPECT_LT(run.longest_stand_near_switch, 0.5);  // a stop between legs is a stand of more than 0.5 s
   EXPECT_LT(run.outcome.final_position_error_m, 0.03);
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, RouteMission, testing::Values(1u, 2u, 3u));
+INSTANTIATE_TEST_SUITE_P(TwoRoomsAndTurnBack, RouteMission,
+                         testing::Values(RouteCase{"route_two_rooms.yaml", 1, false},
+                                         RouteCase{"route_two_rooms.yaml", 2, false},
+                                         RouteCase{"route_two_rooms.yaml", 3, false},
+                                         RouteCase{"route_turn_back.yaml", 1, true},
+                                         RouteCase{"route_turn_back.yaml", 2, true},
+                                         RouteCase{"route_turn_back.yaml", 3, true}),
+                         [](const testing::TestParamInfo<RouteCase>& tested) {
+                           const std::string file = tested.param.file;
+                           return file.substr(0, file.find('.')) + "_seed" + std::to_string(tested.param.seed);
+                         });
 
 }  // namespace
