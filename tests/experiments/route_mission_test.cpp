@@ -1,8 +1,9 @@
 // Issue #22's short closed-loop routes, three noise seeds each. scenarios/route_two_rooms.yaml: a sign by a door,
 // then through the door and round a bin to the poster of the second room, not in view at the first key view.
 // scenarios/route_turn_back.yaml: the second landmark 180° behind the robot at the first key view, a bin on the way
-// back. The robot passes the first key view without standing, finds the second landmark where the taught pose puts
-// it, and docks at the goal within the final accuracy of a single mission, keeping the margin.
+// back. scenarios/route_corridor.yaml: four key views along a corridor, round a cabinet and into its third room.
+// The robot passes the first key view without standing, finds the second landmark where the taught pose puts it,
+// and docks at the goal within the final accuracy of a single mission, keeping the margin.
 
 #include <gtest/gtest.h>
 
@@ -31,12 +32,14 @@ struct RouteRun {
   double least_clearance = 1e9;        // [m]
   bool collided = false;
   std::size_t last_leg = 0;
+  std::size_t legs = 0;  // key views of the route
 };
 
 RouteRun run_route(const char* file, std::uint64_t seed) {
   const vsnav::sim::Scenario scenario = vsnav::sim::load_scenario(std::filesystem::path(VSNAV_SCENARIOS_DIR) / file);
   const Eigen::Vector2d first_key = scenario.mission.route.front().goal.translation();
   RouteRun run;
+  run.legs = scenario.mission.route.size();
   std::vector<std::pair<double, double>> speeds;  // (t, |υ|)
   run.outcome = vsnav::experiments::run_mission(
       scenario, seed, vsnav::experiments::navigator_config_for(scenario),
@@ -84,7 +87,7 @@ TEST_P(RouteMission, PassesTheFirstKeyViewWithoutStoppingAndDocksAtTheGoal) {
   EXPECT_FALSE(run.collided);
   EXPECT_GE(run.least_clearance, 0.10);  // safety.min_clearance
   ASSERT_TRUE(run.switch_time.has_value());
-  EXPECT_EQ(run.last_leg, 1u);
+  EXPECT_EQ(run.last_leg + 1, run.legs);
   // route.pass_tolerance (0.25 m) holds on the estimated pose, within a few centimetres of the true one.
   EXPECT_LT(run.nearest_first_key, 0.28);
   // [m/s] no stop at the switch (a stop is under 0.02 m/s): the goal-reaching law slows into the key view it
@@ -96,13 +99,16 @@ TEST_P(RouteMission, PassesTheFirstKeyViewWithoutStoppingAndDocksAtTheGoal) {
   EXPECT_LT(run.outcome.final_position_error_m, 0.03);
 }
 
-INSTANTIATE_TEST_SUITE_P(TwoRoomsAndTurnBack, RouteMission,
+INSTANTIATE_TEST_SUITE_P(RouteScenarios, RouteMission,
                          testing::Values(RouteCase{"route_two_rooms.yaml", 1, false},
                                          RouteCase{"route_two_rooms.yaml", 2, false},
                                          RouteCase{"route_two_rooms.yaml", 3, false},
                                          RouteCase{"route_turn_back.yaml", 1, true},
                                          RouteCase{"route_turn_back.yaml", 2, true},
-                                         RouteCase{"route_turn_back.yaml", 3, true}),
+                                         RouteCase{"route_turn_back.yaml", 3, true},
+                                         RouteCase{"route_corridor.yaml", 1, false},
+                                         RouteCase{"route_corridor.yaml", 2, false},
+                                         RouteCase{"route_corridor.yaml", 3, false}),
                          [](const testing::TestParamInfo<RouteCase>& tested) {
                            const std::string file = tested.param.file;
                            return file.substr(0, file.find('.')) + "_seed" + std::to_string(tested.param.seed);
