@@ -20,9 +20,12 @@ RouteProgress::RouteProgress(const Route& route, const RouteParams& params) : pa
 
 bool RouteProgress::update(double stamp, const std::optional<geometry::Pose2>& key_T_robot,
                            const geometry::Pose2& odom_T_robot, const Command& sent, bool docked) {
-  const bool passed = params_.dock_at_each_key ? docked
-                                               : key_T_robot && key_T_robot->translation().norm() < params_.pass_tolerance;
-  if (on_last_leg() || !key_T_robot || !passed) {
+  if (on_last_leg() || !key_T_robot) {
+    return false;
+  }
+  const bool passed =
+      params_.dock_at_each_key ? docked : key_T_robot->translation().norm() < params_.pass_tolerance;
+  if (!passed) {
     return false;
   }
   // The next key view from the robot: back to the key view passed, then the taught step to the next one.
