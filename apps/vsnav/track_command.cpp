@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <opencv2/videoio.hpp>
@@ -56,6 +57,10 @@ class FrameSource {
  public:
   explicit FrameSource(const TrackOptions& o) {
     if (!o.video.empty()) {
+      // Checked first: OpenCV would probe its camera backends for a name that is no file (and libusb leaks there).
+      if (!std::filesystem::is_regular_file(o.video)) {
+        throw InputError("--video '" + o.video + "' cannot be opened (no such file)");
+      }
       if (!capture_.open(o.video) || !capture_.isOpened()) {
         throw InputError("--video '" + o.video + "' cannot be opened (missing, or a format OpenCV cannot decode)");
       }

@@ -138,7 +138,7 @@ std::vector<MethodSummary> summarize_batch(std::span<const BatchRecord> records)
       errors.push_back(m.final_position_error_m);
       lost.push_back(m.target_lost_s);
       if (m.route) {
-        MethodSummary::Routes& routes = summary.routes ? *summary.routes : summary.routes.emplace();
+        RouteRunsSummary& routes = summary.routes ? *summary.routes : summary.routes.emplace();
         ++routes.runs;
         routes.stops_between_legs += m.route->stops_between_legs;
         legs += m.route->legs;

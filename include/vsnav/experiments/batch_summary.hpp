@@ -24,6 +24,15 @@ struct BatchRecord {
   std::string crash;                              //!< what went wrong, when it crashed
 };
 
+/// A method's runs of routes: how many, the times the robot stood between legs in all of them, and the share of
+/// the key views they completed. At namespace scope: a nested struct with default member initializers is not
+/// default-constructible inside its enclosing class for clang (`std::optional::emplace`).
+struct RouteRunsSummary {
+  int runs = 0;                 //!< [1] runs of a route that did not crash
+  int stops_between_legs = 0;   //!< [1] over those runs together
+  double legs_completed = 0.0;  //!< [1] legs completed / legs, over those runs together
+};
+
 /// One method over its runs. The medians are over the runs that have the quantity: final position error and
 /// time without the target over every run that did not crash, time to goal and path length ratio over the
 /// successful ones; nothing when no run has it.
@@ -42,14 +51,8 @@ struct MethodSummary {
   int stereo_fallbacks = 0;
   std::optional<double> least_clearance_m;  //!< [m] the smallest min_clearance_m of the runs that did not crash
   double blind_motion_m = 0.0;              //!< [m] the largest blind_motion_m of a run
-  /// A route's runs (metrics with `legs`), nothing when the method ran none: how many, the times the robot stood
-  /// between legs in all of them, and the share of the key views they completed.
-  struct Routes {
-    int runs = 0;                  //!< [1] runs of a route that did not crash
-    int stops_between_legs = 0;    //!< [1] over those runs together
-    double legs_completed = 0.0;   //!< [1] legs completed / legs, over those runs together
-  };
-  std::optional<Routes> routes;
+  /// The method's route runs (metrics with `legs`), nothing when it ran none.
+  std::optional<RouteRunsSummary> routes;
 };
 
 /// The median of `values` (the mean of the middle two for an even count); nothing when empty.
