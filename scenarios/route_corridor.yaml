@@ -28,6 +28,8 @@ mission:
     - {landmark: second, goal: {x: 8.0, y: 1.6, heading_deg: -80}}
     - {landmark: door, goal: {x: 10.0, y: 0.9, heading_deg: 60}}
     - {landmark: goal, goal: {x: 10.0, y: 3.8, heading_deg: 90}}
+  # `vsnav teach`: the drive that teaches this route, stopping to look at each landmark (no cabinet then)
+  teach_path: [[4.0, 1.6, -80], [8.0, 1.6, -80], [10.0, 0.9, 60], [10.0, 3.8, 90]]
   timeout_s: 180
 navigator:
   memory: {model: known-target}

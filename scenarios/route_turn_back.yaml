@@ -16,5 +16,7 @@ mission:
   route:
     - {landmark: east, goal: {x: 6.0, y: 0.3, heading_deg: 0}}
     - {landmark: west, goal: {x: 2.0, y: -0.6, heading_deg: 180}}
+  # `vsnav teach`: the drive that teaches this route (the cylinder is not there then)
+  teach_path: [[6.0, 0.3, 0], [2.0, -0.6, 180]]
 navigator:
   memory: {model: known-target}

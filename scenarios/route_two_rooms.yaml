@@ -20,5 +20,7 @@ mission:
   route:
     - {landmark: sign, goal: {x: 2.0, y: 1.0, heading_deg: 14.4}}
     - {landmark: goal, goal: {x: 6.6, y: 0.3, heading_deg: 0}}
+  # `vsnav teach`: the drive that teaches this route from its images (the bin is not there then)
+  teach_path: [[2.0, 1.0], [3.0, 0.1], [4.8, 0.1], [6.6, 0.3, 0]]
 navigator:
   memory: {model: known-target}

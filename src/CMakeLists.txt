@@ -73,6 +73,7 @@ vsnav_add_module(control
     control/unicycle.cpp
     control/robot_camera_jacobian.cpp
     control/path_following.cpp
+    control/waypoint_following.cpp
     control/obstacle_envelope.cpp
     control/avoidance_blending.cpp
     control/motion_prediction.cpp
@@ -100,6 +101,7 @@ vsnav_add_module(navigation
     navigation/route.cpp
     navigation/route_folder.cpp
     navigation/route_progress.cpp
+    navigation/route_teacher.cpp
     navigation/motion_estimate.cpp
     navigation/plane_distance_estimator.cpp
     navigation/target_memory.cpp
@@ -184,6 +186,7 @@ vsnav_add_module(experiments
     experiments/servo_simulation.cpp
     experiments/servo_experiment.cpp
     experiments/mission.cpp
+    experiments/route_teaching.cpp
     experiments/batch_plan.cpp
     experiments/batch_summary.cpp
     experiments/setting_overrides.cpp

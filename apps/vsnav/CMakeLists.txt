@@ -18,6 +18,7 @@ add_library(vsnav_cli_commands STATIC
   features_eval_command.cpp
   experiment_command.cpp
   world_command.cpp
+  teach_command.cpp
   run_command.cpp
   replay_command.cpp
   batch_command.cpp)

@@ -18,6 +18,7 @@ void configure_app(CLI::App& app, Dispatch& dispatch) {
   add_features_eval_command(app, dispatch);
   add_experiment_command(app, dispatch);
   add_world_command(app, dispatch);
+  add_teach_command(app, dispatch);
   add_config_command(app, dispatch);
 }
 

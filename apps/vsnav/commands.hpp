@@ -37,6 +37,8 @@ void add_features_eval_command(CLI::App& app, Dispatch& dispatch);
 void add_experiment_command(CLI::App& app, Dispatch& dispatch);
 /// `vsnav world SCENARIO`: a scenario's map, camera view or laser scan (world_command.cpp).
 void add_world_command(CLI::App& app, Dispatch& dispatch);
+/// `vsnav teach SCENARIO [--out DIR]`: a route of key views taught in the simulator (teach_command.cpp).
+void add_teach_command(CLI::App& app, Dispatch& dispatch);
 /// `vsnav config [SECTION] [--config FILE] [--set KEY=VALUE]... [--keys | --markdown]`: the navigator's
 /// parameters (config_command.cpp).
 void add_config_command(CLI::App& app, Dispatch& dispatch);

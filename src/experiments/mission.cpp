@@ -9,6 +9,7 @@
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/se3.hpp"
 #include "vsnav/navigation/navigator.hpp"
+#include "vsnav/navigation/route_folder.hpp"
 #include "vsnav/sim/ground_truth.hpp"
 
 namespace vsnav::experiments {
@@ -127,6 +128,25 @@ navigation::Route mission_route(const sim::Simulation& simulation) {
   return route;
 }
 
+navigation::Route scenario_route(const sim::Simulation& simulation) {
+  const sim::MissionConfig& mission = simulation.scenario().mission;
+  if (mission.route_file.empty()) {
+    return mission_route(simulation);
+  }
+  navigation::Route route = navigation::load_route(mission.route_folder);
+  if (!mission.route.empty() && mission.route.size() != route.key_views.size()) {
+    throw ConfigError("mission.route", "gives " + std::to_string(mission.route.size()) +
+                                           " true key views, but the taught route in '" +
+                                           mission.route_folder.string() + "' has " +
+                                           std::to_string(route.key_views.size()));
+  }
+  return route;
+}
+
+bool is_route(const sim::Scenario& scenario) {
+  return !scenario.mission.route.empty() || !scenario.mission.route_file.empty();
+}
+
 navigation::NavigatorConfig navigator_config_for(const sim::Scenario& scenario, const navigation::NavigatorConfig& base) {
   navigation::NavigatorConfig config = navigation::parse_navigator_config(scenario.navigator_yaml, base);
   config.robot.radius = scenario.robot.radius;
@@ -141,9 +161,9 @@ MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, co
   const auto start = std::chrono::steady_clock::now();
   sim::Simulation simulation(scenario, seed);
   const std::unique_ptr<navigation::Navigator> navigator =
-      scenario.mission.route.empty()
-          ? std::make_unique<navigation::Navigator>(config, mission_target(simulation))
-          : std::make_unique<navigation::Navigator>(config, mission_target(simulation), mission_route(simulation));
+      is_route(scenario)
+          ? std::make_unique<navigation::Navigator>(config, mission_target(simulation), scenario_route(simulation))
+          : std::make_unique<navigation::Navigator>(config, mission_target(simulation));
   const double period = 1.0 / scenario.sensors.camera.rate_hz;  // one tick per camera frame
 
   MissionOutcome outcome;

@@ -94,6 +94,33 @@ const ParameterTable<RouteParams>& route_parameters() {
   return table;
 }
 
+const ParameterTable<TeachParams>& teach_parameters() {
+  static const auto table =
+      ParameterTable<TeachParams>()
+          .number(
+              "area_growth", [](auto& p) -> auto& { return p.area_growth; }, Range::left_open(1.0, 1000.0), "1",
+              "a landmark's image grown to this many times its area at its previous key view gives a new key view")
+          .number(
+              "border_margin_px", [](auto& p) -> auto& { return p.border_margin_px; }, Range::non_negative(), "px",
+              "a landmark with a corner closer to the image's border is about to leave the view")
+          .number(
+              "min_area_px", [](auto& p) -> auto& { return p.min_area_px; }, Range::positive(), "px²",
+              "a landmark's image smaller than this is not used for a key view")
+          .number(
+              "switch_ratio", [](auto& p) -> auto& { return p.switch_ratio; }, Range::at_least(1.0), "1",
+              "another landmark becomes the current one when it is this many times larger")
+          .whole(
+              "look_every", [](auto& p) -> auto& { return p.look_every; }, Range::at_least(1.0),
+              "images between two looks for the landmarks (the last image is always looked at)")
+          .number(
+              "min_spacing_m", [](auto& p) -> auto& { return p.min_spacing_m; }, Range::non_negative(), "m",
+              "a key view taught closer than this to the previous one replaces it; one this close to the start is left out")
+          .whole(
+              "landmark_image_size_px", [](auto& p) -> auto& { return p.landmark_image_size_px; },
+              Range::at_least(32.0), "a landmark's picture is scaled down to at most this on its longer side");
+  return table;
+}
+
 const ParameterTable<StereoMotionParams>& stereo_motion_parameters() {
   static const auto table =
       ParameterTable<StereoMotionParams>()
@@ -227,6 +254,8 @@ const ParameterTable<NavigatorConfig>& navigator_parameters() {
               "stereo", [](auto& c) -> auto& { return c.stereo; }, stereo_motion_parameters())
           .include(
               "route", [](auto& c) -> auto& { return c.route; }, route_parameters())
+          .include(
+              "teach", [](auto& c) -> auto& { return c.teach; }, teach_parameters())
           .rule([](const NavigatorConfig& c, std::string_view root) {
             if (c.safety.seen_space.max_age > c.safety.memory.max_age) {
               throw ConfigError(join_key(root, "safety.seen_space.max_age"),

@@ -283,9 +283,39 @@ std::vector<RouteKeyView> read_route(const Field& field) {
   return route;
 }
 
-MissionConfig read_mission(const Field& field) {
-  field.expect_map({"landmark", "goal", "route", "timeout_s", "goal_tolerance_m"});
+// mission.teach_path: one waypoint or more (the drive starts at robot.start), each [x, y] or [x, y, heading_deg].
+std::vector<TeachWaypoint> read_teach_path(const Field& field) {
+  std::vector<TeachWaypoint> path;
+  for (const Field& point : field.items(1)) {
+    const std::vector<Field> values = point.items();
+    if (values.size() != 2 && values.size() != 3) {
+      throw ConfigError(point.path(), "a waypoint is [x, y] (driven through) or [x, y, heading_deg] (stopped at "
+                                      "and turned to the heading)");
+    }
+    TeachWaypoint waypoint;
+    waypoint.position = {values[0].number(kCoordinate), values[1].number(kCoordinate)};
+    if (values.size() == 3) {
+      waypoint.heading = geometry::wrap_angle(geometry::deg_to_rad(values[2].number(kAnyAngle)));
+    }
+    path.push_back(waypoint);
+  }
+  return path;
+}
+
+MissionConfig read_mission(const Field& field, const std::filesystem::path& base_directory) {
+  field.expect_map({"landmark", "goal", "route", "route_file", "teach_path", "timeout_s", "goal_tolerance_m"});
   MissionConfig mission;
+  if (const auto route_file = field.find("route_file")) {
+    mission.route_file = route_file->text();
+    if (mission.route_file.empty()) {
+      throw ConfigError(route_file->path(), "must name a route folder (with route.yaml)");
+    }
+    mission.route_folder = base_directory / mission.route_file;
+  }
+  if (const auto teach_path = field.find("teach_path")) {
+    mission.teach_path = read_teach_path(*teach_path);
+  }
+
   if (const auto route = field.find("route")) {
     for (const std::string_view key : {"landmark", "goal"}) {
       if (field.find(key)) {
@@ -412,7 +442,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
   scenario.world = read_world(top.get("world"), base_directory);
   scenario.robot = read_robot(top.find("robot"));
   scenario.sensors = read_sensors(top.find("sensors"));
-  scenario.mission = read_mission(top.get("mission"));
+  scenario.mission = read_mission(top.get("mission"), base_directory);
   if (const std::optional<Field> faults = top.find("faults")) {
     scenario.faults = detail::read_faults(*faults);
   }

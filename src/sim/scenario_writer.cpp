@@ -210,6 +210,21 @@ std::string scenario_to_yaml(const Scenario& scenario) {
     }
     out << YAML::EndSeq;
   }
+  if (!scenario.mission.route_file.empty()) {
+    out << YAML::Key << "route_file" << YAML::Value << scenario.mission.route_file;
+  }
+  if (!scenario.mission.teach_path.empty()) {
+    out << YAML::Key << "teach_path" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const TeachWaypoint& waypoint : scenario.mission.teach_path) {
+      if (waypoint.heading) {
+        out << YAML::Flow << YAML::BeginSeq << Decimal{waypoint.position.x()} << Decimal{waypoint.position.y()}
+            << Degrees{*waypoint.heading} << YAML::EndSeq;
+      } else {
+        point(out, {waypoint.position.x(), waypoint.position.y()});
+      }
+    }
+    out << YAML::EndSeq;
+  }
   out << YAML::Key << "timeout_s" << YAML::Value << Decimal{scenario.mission.timeout_s};
   out << YAML::Key << "goal_tolerance_m" << YAML::Value << Decimal{scenario.mission.goal_tolerance_m};
   out << YAML::EndMap;

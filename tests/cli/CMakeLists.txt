@@ -80,3 +80,8 @@ vsnav_add_cli_test_executable(vsnav_batch_reproducibility_cli_tests
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(vsnav_batch_reproducibility_cli_tests
   PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")
+# vsnav teach: a route taught in the simulator, written as a folder, repeated by vsnav run.
+vsnav_add_cli_test_executable(vsnav_teach_cli_tests
+  SOURCES teach_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(vsnav_teach_cli_tests PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")

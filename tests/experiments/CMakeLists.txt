@@ -64,3 +64,9 @@ target_compile_definitions(vsnav_determinism_tests PRIVATE "VSNAV_TEST_DATA_DIR=
 vsnav_add_test_executable(vsnav_fault_mission_tests
   SOURCES faults_mission_test.cpp
   LIBS vsnav::experiments)
+
+# Issue #22 item 3: teaching the route scenarios in the simulator, then repeating what was taught.
+vsnav_add_test_executable(vsnav_route_teaching_tests
+  SOURCES route_teaching_test.cpp
+  LIBS vsnav::experiments)
+target_compile_definitions(vsnav_route_teaching_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")

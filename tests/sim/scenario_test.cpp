@@ -210,6 +210,36 @@ TEST(Scenario, RouteErrorsNameTheKeyView) {
                       "mission.route[1].pose", "unknown key");
 }
 
+TEST(Scenario, ATeachPathListsWaypointsSomeWithAHeadingToStopAndLookAt) {
+  const auto scenario = parse_scenario(
+      replaced(kExample, "  landmark: goal\n", "  landmark: goal\n  teach_path: [[3.0, 1.5], [7.8, 0.0, -90]]\n"), ".");
+  ASSERT_EQ(scenario.mission.teach_path.size(), 2u);
+  EXPECT_NEAR((scenario.mission.teach_path[0].position - Eigen::Vector2d(3.0, 1.5)).norm(), 0.0, 1e-12);
+  EXPECT_FALSE(scenario.mission.teach_path[0].heading.has_value());
+  ASSERT_TRUE(scenario.mission.teach_path[1].heading.has_value());
+  EXPECT_NEAR(*scenario.mission.teach_path[1].heading, deg_to_rad(-90.0), 1e-12);
+  EXPECT_TRUE(parse_scenario(kExample, ".").mission.teach_path.empty());
+  expect_config_error(replaced(kExample, "  landmark: goal\n", "  landmark: goal\n  teach_path: [[3.0]]\n"),
+                      "mission.teach_path[0]", "[x, y, heading_deg]");
+  expect_config_error(replaced(kExample, "  landmark: goal\n", "  landmark: goal\n  teach_path: []\n"),
+                      "mission.teach_path", "");
+  expect_config_error(replaced(kExample, "  landmark: goal\n", "  landmark: goal\n  teach_path: [[1, x]]\n"),
+                      "mission.teach_path[0][1]", "");
+}
+
+TEST(Scenario, ARouteFileIsAFolderBesideTheScenario) {
+  const auto scenario =
+      parse_scenario(replaced(kExample, "  landmark: goal\n", "  landmark: goal\n  route_file: taught\n"), "/data/x");
+  EXPECT_EQ(scenario.mission.route_file, "taught");
+  EXPECT_EQ(scenario.mission.route_folder, std::filesystem::path("/data/x/taught"));
+  EXPECT_TRUE(scenario.mission.route.empty());
+  const auto with_truth =
+      parse_scenario(replaced(route_example(), "  route:\n", "  route_file: taught\n  route:\n"), ".");
+  EXPECT_EQ(with_truth.mission.route.size(), 2u);
+  expect_config_error(replaced(kExample, "  landmark: goal\n", "  landmark: goal\n  route_file: ''\n"),
+                      "mission.route_file", "route folder");
+}
+
 TEST(Scenario, PosterImagesComeFromFilesBesideTheScenario) {
   const auto directory = std::filesystem::temp_directory_path() / "vsnav_scenario_test";
   std::filesystem::create_directories(directory);
@@ -285,6 +315,21 @@ TEST(ScenarioToYaml, KeepsARoute) {
     EXPECT_EQ(copy.mission.route[i].goal.theta, original.mission.route[i].goal.theta);
   }
   EXPECT_EQ(copy.mission.goal.x, original.mission.goal.x);
+}
+
+TEST(ScenarioToYaml, KeepsATeachPathAndARouteFile) {
+  const auto original = parse_scenario(
+      replaced(route_example(), "  route:\n",
+               "  route_file: ../taught\n  teach_path: [[3.0, 1.5], [7.8, 0.0, 12.5]]\n  route:\n"),
+      ".");
+  const auto copy = parse_scenario(vsnav::sim::scenario_to_yaml(original), ".");
+  EXPECT_EQ(copy.mission.route_file, "../taught");
+  ASSERT_EQ(copy.mission.teach_path.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(copy.mission.teach_path[i].position, original.mission.teach_path[i].position);
+    EXPECT_EQ(copy.mission.teach_path[i].heading, original.mission.teach_path[i].heading);
+  }
+  EXPECT_EQ(copy.mission.route.size(), 2u);
 }
 
 TEST(ScenarioToYaml, KeepsTheNavigatorSection) {

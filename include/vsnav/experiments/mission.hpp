@@ -62,6 +62,13 @@ navigation::MissionTarget mission_target(const sim::Simulation& simulation);
 /// ConfigError naming `mission.route[i].goal` when its poster is not wholly in view from there.
 navigation::Route mission_route(const sim::Simulation& simulation);
 
+/// The route a scenario repeats: the taught one in its `mission.route_file` (load_route's errors; ConfigError at
+/// `mission.route` when the true key views given with it are not one per taught key view), else mission_route.
+navigation::Route scenario_route(const sim::Simulation& simulation);
+
+/// Whether the scenario's mission is a route (`mission.route` or `mission.route_file`).
+bool is_route(const sim::Scenario& scenario);
+
 /// The navigator's configuration for a scenario: `base` with the scenario's `navigator:` section applied,
 /// and the robot's body (radius, speed and turn-rate limits) taken from the scenario. Throws ConfigError.
 navigation::NavigatorConfig navigator_config_for(const sim::Scenario& scenario,
@@ -76,7 +83,7 @@ using StopRequest = std::function<bool()>;
 /// Ends when the navigator finishes, the robot collides, the scenario's timeout passes or `stop_requested`
 /// says so. The navigator's stop at the goal is a success only within mission.goal_tolerance_m of the true
 /// goal; farther it is a failure (a false success). Throws ConfigError/InputError for a bad configuration or
-/// scenario. A scenario with a `mission.route` is repeated as a route (its key views from mission_route).
+/// scenario. A scenario with a route is repeated as one (its key views from scenario_route).
 MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, const navigation::NavigatorConfig& config,
                            const MissionObserver& observer = {}, const StopRequest& stop_requested = {});
 

@@ -9,6 +9,7 @@
 #include "vsnav/navigation/motion_estimate.hpp"
 #include "vsnav/navigation/navigator_config.hpp"
 #include "vsnav/navigation/route_progress.hpp"
+#include "vsnav/navigation/route_teacher.hpp"
 #include "vsnav/navigation/target_memory.hpp"
 #include "vsnav/parameter_table.hpp"
 
@@ -18,6 +19,8 @@ const ParameterTable<TargetMemoryParams>& target_memory_parameters();
 const ParameterTable<BehaviorParams>& behavior_parameters();
 /// A route's repeat: the pass tolerance at intermediate key views and the command's blend across a switch.
 const ParameterTable<RouteParams>& route_parameters();
+/// Teaching a route: when the drive's images give key views.
+const ParameterTable<TeachParams>& teach_parameters();
 /// The stereo visual odometry's (vision) and the plausibility checks of its steps.
 const ParameterTable<StereoMotionParams>& stereo_motion_parameters();
 /// Every key of the `navigator:` section; its rules are the checks across sections (the footprint inside ξ₀, a

@@ -27,6 +27,7 @@
 #include "vsnav/navigation/behavior_machine.hpp"
 #include "vsnav/navigation/motion_estimate.hpp"
 #include "vsnav/navigation/route_progress.hpp"
+#include "vsnav/navigation/route_teacher.hpp"
 #include "vsnav/navigation/spherical_goal_task.hpp"
 #include "vsnav/navigation/target_memory.hpp"
 #include "vsnav/vision/landmark_tracker.hpp"
@@ -131,6 +132,7 @@ struct NavigatorConfig {
   TargetMemoryParams memory;                           //!< `memory.*`: visual data estimation
   BehaviorParams behavior;                             //!< `behavior.*`: timeouts
   RouteParams route;                                   //!< `route.*`: a route's repeat
+  TeachParams teach;                                   //!< `teach.*`: a route's teaching (`vsnav teach`)
   SearchParams search;                                 //!< `search.*`
   StereoMotionParams stereo;                           //!< `stereo.*`: stereo visual odometry (motion: stereo)
 };

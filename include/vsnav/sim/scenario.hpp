@@ -42,12 +42,28 @@ struct RouteKeyView {
   geometry::Pose2 goal;  //!< [m, m, rad] robot pose where the reference image is taken
 };
 
+/// A waypoint of a teach drive: driven through, or, with a heading, stopped at and turned to it (the last is
+/// always stopped at).
+struct TeachWaypoint {
+  Eigen::Vector2d position;       //!< [m]
+  std::optional<double> heading;  //!< [rad]
+};
+
 struct MissionConfig {
   std::string landmark = "goal";  //!< id of the poster whose reference image defines the goal
   geometry::Pose2 goal;           //!< [m, m, rad] robot pose where the reference image is taken
   /// The key views of a route in the order they are driven, two or more, the last one `landmark` at `goal`;
   /// empty for a mission to one goal.
   std::vector<RouteKeyView> route;
+  /// A route taught before (`vsnav teach`), repeated with its own references instead of rendering them: the
+  /// folder as the file gives it (relative to the file's folder), empty for none. `route`, when given with it, is
+  /// where its key views truly were (for the metrics and the map; `vsnav teach` writes it), one per key view;
+  /// without it `landmark` and `goal` are the true last key view.
+  std::string route_file;
+  std::filesystem::path route_folder;  //!< route_file resolved against the scenario file's folder
+  /// The teach drive of `vsnav teach`: waypoints from the robot's start, in the world without its obstacles;
+  /// empty for none.
+  std::vector<TeachWaypoint> teach_path;
   double timeout_s = 180.0;       //!< [s] the mission fails when it takes longer, > 0
   /// [m] a stop the navigator calls the goal but farther than this from the true goal is a failure (a false
   /// success, e.g. after an odometry slip), > 0
