@@ -277,6 +277,21 @@ visualization_msgs::MarkerArray tick_markers(const navigation::TickReport& tick,
     goal.scale.z = 0.05;
     array.markers.push_back(goal);
   }
+  // A route's taught key views: the one driven to brighter.
+  for (std::size_t i = 0; i < drawing.key_views.size(); ++i) {
+    const bool current = i == drawing.leg;
+    visualization_msgs::Marker key = marker(settings, "key_views", static_cast<int>(i),
+                                            visualization_msgs::Marker::ARROW, current ? 1.0 : 0.6,
+                                            current ? 0.7 : 0.4, 0.0);
+    const geometry::Pose2& robot_T_key = drawing.key_views[i];
+    key.pose.position = point_message(robot_T_key.translation());
+    key.pose.orientation.z = std::sin(robot_T_key.theta / 2.0);
+    key.pose.orientation.w = std::cos(robot_T_key.theta / 2.0);
+    key.scale.x = 0.3;   // [m] arrow length
+    key.scale.y = 0.04;  // [m] shaft diameter
+    key.scale.z = 0.04;
+    array.markers.push_back(key);
+  }
   return array;
 }
 

@@ -72,6 +72,7 @@ NodeParameters read_node_parameters(const ros::NodeHandle& private_node) {
   private_node.getParam("set", p.assignments);
   private_node.getParam("reference_image", p.reference_image);
   p.reference_corners = number_list(private_node, "reference_corners");
+  private_node.getParam("route", p.route);
   p.poster_size = number_list(private_node, "poster_size");
   for (const auto& [name, value] : {std::pair<const char*, double*>{"camera_x", &p.camera_x},
                                     {"camera_y", &p.camera_y},

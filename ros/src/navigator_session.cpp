@@ -4,6 +4,7 @@
 #include "vsnav/geometry/se3.hpp"
 #include "vsnav/navigation/navigator.hpp"
 #include "vsnav/navigation/navigator_config.hpp"
+#include "vsnav/navigation/route_folder.hpp"
 #include "vsnav/vision/image_io.hpp"
 #include "vsnav_ros/sensor_cache.hpp"
 #include "vsnav_ros/status_json.hpp"
@@ -28,10 +29,36 @@ const char* name(MissionStatus status) {
   return "unknown";
 }
 
-navigation::MissionTarget target_of(const NodeParameters& p) {
+// The target's mounts, and the first key view's reference: a route's navigator takes each leg's from the route.
+navigation::MissionTarget route_target_of(const NodeParameters& p, const navigation::Route& route) {
+  if (!p.reference_image.empty() || !p.reference_corners.empty()) {
+    throw ConfigError("~route", "give ~route (a taught route) or ~reference_image with ~reference_corners, not both");
+  }
+  navigation::MissionTarget target;
+  const navigation::KeyView& first = route.key_views.front();
+  target.reference_image = first.reference_image;
+  target.reference_corners = first.reference_corners;
+  target.poster_size = first.landmark_size;
+  target.robot_T_cam = geometry::robot_T_cam(p.camera_x, p.camera_y, p.camera_z, p.camera_tilt);
+  target.robot_T_laser = {p.laser_x, p.laser_y, p.laser_yaw};
+  return target;
+}
+
+std::optional<navigation::Route> route_of(const NodeParameters& p) {
+  if (p.route.empty()) {
+    return std::nullopt;
+  }
+  return navigation::load_route(p.route);
+}
+
+navigation::MissionTarget target_of(const NodeParameters& p, const std::optional<navigation::Route>& route) {
+  if (route) {
+    return route_target_of(p, *route);
+  }
   navigation::MissionTarget target;
   if (p.reference_image.empty()) {
-    throw ConfigError("~reference_image", "is required: the camera's view from the goal pose (an image file)");
+    throw ConfigError("~reference_image",
+                      "is required: the camera's view from the goal pose (an image file), or give ~route");
   }
   target.reference_image = vision::load_grey_image(p.reference_image);
   if (p.reference_corners.size() != 8) {
@@ -63,6 +90,7 @@ navigation::NavigatorConfig config_of(const NodeParameters& p) {
 
 struct NavigatorSession::Impl {
   navigation::NavigatorConfig config;
+  std::optional<navigation::Route> route;
   navigation::MissionTarget target;
   SensorCache cache;
   DrawingSettings drawing;
@@ -70,10 +98,12 @@ struct NavigatorSession::Impl {
   std::optional<geometry::PinholeCamera> camera;
   std::unique_ptr<navigation::Navigator> navigator;
   MissionStatus status;
+  std::vector<geometry::Pose2> odom_T_keys;  // the route's key views, from the mission's first tick on
 
   Impl(const NodeParameters& p, navigation::NavigatorConfig c)
       : config(std::move(c)),
-        target(target_of(p)),
+        route(route_of(p)),
+        target(target_of(p, route)),
         cache(FreshnessLimits{config.safety.laser_timeout, p.odom_timeout, p.image_timeout}),
         drawing(drawing_settings(config)),
         autostart(p.autostart),
@@ -107,7 +137,9 @@ std::optional<SessionOutput> NavigatorSession::on_image(const cv::Mat& grey, dou
     }
     s.target.camera = *s.camera;
     try {
-      s.navigator = std::make_unique<navigation::Navigator>(s.config, s.target);
+      s.navigator = s.route ? std::make_unique<navigation::Navigator>(s.config, s.target, *s.route)
+                            : std::make_unique<navigation::Navigator>(s.config, s.target);
+      s.odom_T_keys.clear();
     } catch (const Error& e) {
       // The reference does not fit this camera (another size, corners outside it): nothing can run.
       s.status = MissionStatus::failed;
@@ -140,6 +172,15 @@ std::optional<SessionOutput> NavigatorSession::on_image(const cv::Mat& grey, dou
   }
   output.status = tick_status_json(tick, name(s.status), note);
   output.drawing = tick_drawing(tick, s.drawing);
+  if (s.route) {
+    if (s.odom_T_keys.empty()) {
+      // The route was taught from where its first relative pose begins: where this mission began.
+      for (const geometry::Pose2& start_T_key : navigation::key_view_poses(*s.route)) {
+        s.odom_T_keys.push_back(tick.odom_T_robot * start_T_key);
+      }
+    }
+    draw_key_views(output.drawing, s.odom_T_keys, tick);
+  }
   return output;
 }
 

@@ -12,6 +12,7 @@ std::string tick_status_json(const navigation::TickReport& tick, const std::stri
       {"behavior", navigation::to_string(tick.behavior)},
       {"lambda", tick.lambda},
       {"target", navigation::to_string(tick.target)},
+      {"leg", tick.leg},
       {"visual_error", tick.visual_error},
       {"laser_stale", tick.laser_stale},
       {"laser_frozen", tick.laser_frozen},

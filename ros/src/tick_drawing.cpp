@@ -66,4 +66,14 @@ TickDrawing tick_drawing(const navigation::TickReport& tick, const DrawingSettin
   return drawing;
 }
 
+void draw_key_views(TickDrawing& drawing, const std::vector<geometry::Pose2>& odom_T_keys,
+                    const navigation::TickReport& tick) {
+  const geometry::Pose2 robot_T_odom = tick.odom_T_robot.inverse();
+  drawing.key_views.clear();
+  for (const geometry::Pose2& odom_T_key : odom_T_keys) {
+    drawing.key_views.push_back(robot_T_odom * odom_T_key);
+  }
+  drawing.leg = tick.leg;
+}
+
 }  // namespace vsnav::ros_adapter

@@ -209,6 +209,32 @@ TEST(TickStatus, IsJsonWithTheBehaviourLambdaAndTarget) {
   EXPECT_EQ(status.at("lambda"), 0.4);
   EXPECT_EQ(status.at("target"), "estimated");
   EXPECT_EQ(status.at("state"), "running");
+  EXPECT_EQ(status.at("leg"), 0);
+  tick.leg = 2;
+  EXPECT_EQ(nlohmann::json::parse(tick_status_json(tick, "running", "")).at("leg"), 2);
+}
+
+TEST(TickMarkers, ARoutesKeyViewsAreArrowsWhereTheRobotSeesThemTheCurrentOneBrighter) {
+  navigation::TickReport tick;
+  tick.odom_T_robot = {1.0, 0.0, M_PI / 2.0};
+  tick.leg = 1;
+  TickDrawing drawing = tick_drawing(tick, DrawingSettings{});
+  draw_key_views(drawing, {{1.0, 2.0, M_PI / 2.0}, {3.0, 0.0, 0.0}}, tick);
+  ASSERT_EQ(drawing.key_views.size(), 2u);
+  EXPECT_NEAR(drawing.key_views[0].x, 2.0, 1e-12);  // 2 m ahead of a robot facing +y
+  EXPECT_NEAR(drawing.key_views[0].y, 0.0, 1e-12);
+  EXPECT_NEAR(drawing.key_views[1].y, -2.0, 1e-12);  // to its right
+  const visualization_msgs::MarkerArray markers = tick_markers(tick, drawing, {"base_link", 5.0});
+  std::vector<const visualization_msgs::Marker*> keys;
+  for (const visualization_msgs::Marker& m : markers.markers) {
+    if (m.ns == "key_views") {
+      keys.push_back(&m);
+    }
+  }
+  ASSERT_EQ(keys.size(), 2u);
+  EXPECT_EQ(keys[0]->type, visualization_msgs::Marker::ARROW);
+  EXPECT_NEAR(keys[0]->pose.position.x, 2.0, 1e-12);
+  EXPECT_GT(keys[1]->color.r, keys[0]->color.r);  // the leg's key view
 }
 
 TEST(TickMarkers, ClearOldMarkersAndDrawBoundaryEnvelopesPathAndTarget) {

@@ -3,7 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <opencv2/imgcodecs.hpp>
@@ -170,6 +172,53 @@ TEST(NavigatorSession, NamesTheMissingReferenceParameters) {
   p.odom_timeout = 0.0;
   EXPECT_THAT([&] { NavigatorSession session(p); },
               ::testing::ThrowsMessage<ConfigError>(::testing::HasSubstr("~odom_timeout")));
+}
+
+// A route folder of two key views, both of the test reference, the second 2 m ahead of the first, written by hand
+// in the format of docs/navigation.md.
+std::string route_folder() {
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "vsnav_session_test_route";
+  std::filesystem::create_directories(folder);
+  std::filesystem::copy_file(reference_file(), folder / "key_00.png", std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(reference_file(), folder / "key_01.png", std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(folder / "route.yaml")
+      << "version: 1\nkey_views:\n"
+         "  - {landmark: a, image: key_00.png, corners: [[160, 120], [480, 120], [480, 360], [160, 360]],\n"
+         "     landmark_size: [0.6, 0.45], from_previous: {x: 1.0, y: 0.0, heading_deg: 0}}\n"
+         "  - {landmark: b, image: key_01.png, corners: [[160, 120], [480, 120], [480, 360], [160, 360]],\n"
+         "     landmark_size: [0.6, 0.45], from_previous: {x: 2.0, y: 0.0, heading_deg: 90}}\n";
+  return folder.string();
+}
+
+TEST(NavigatorSession, ARouteFolderIsRepeatedWithItsLegInTheStatusAndItsKeyViewsToDraw) {
+  NodeParameters p = parameters();
+  p.reference_image.clear();
+  p.reference_corners.clear();
+  p.route = route_folder();
+  NavigatorSession session(p);
+  session.on_camera(kCamera);
+  const auto output = drive(session, 10.0, 5);
+  ASSERT_TRUE(output && output->tick);
+  EXPECT_EQ(nlohmann::json::parse(output->status).at("leg"), 0);
+  // At rest where the mission began: the key views where the route taught them from there.
+  ASSERT_EQ(output->drawing.key_views.size(), 2u);
+  EXPECT_NEAR(output->drawing.key_views[0].x, 1.0, 1e-9);
+  EXPECT_NEAR(output->drawing.key_views[1].x, 3.0, 1e-9);
+  EXPECT_NEAR(output->drawing.key_views[1].theta, M_PI / 2.0, 1e-9);
+  EXPECT_EQ(output->drawing.leg, 0u);
+}
+
+TEST(NavigatorSession, ARouteAndAReferenceTogetherOrABadRouteFolderAreRefusedByName) {
+  NodeParameters p = parameters();
+  p.route = route_folder();
+  EXPECT_THAT([&] { NavigatorSession session(p); },
+              ::testing::ThrowsMessage<ConfigError>(::testing::HasSubstr("~route")));
+  p = parameters();
+  p.reference_image.clear();
+  p.reference_corners.clear();
+  p.route = (std::filesystem::temp_directory_path() / "vsnav_session_test_no_route").string();
+  EXPECT_THAT([&] { NavigatorSession session(p); },
+              ::testing::ThrowsMessage<ConfigError>(::testing::HasSubstr("route.yaml")));
 }
 
 }  // namespace

@@ -25,8 +25,9 @@ namespace vsnav::ros_adapter {
 struct NodeParameters {
   std::string config_file;               //!< `~config`: navigator parameters, a YAML map (may be empty)
   std::vector<std::string> assignments;  //!< `~set`: ["key=value", ...] over the file
-  std::string reference_image;           //!< `~reference_image`: the camera's view at the goal (required)
+  std::string reference_image;           //!< `~reference_image`: the camera's view at the goal (or ~route)
   std::vector<double> reference_corners;  //!< `~reference_corners` [px]: x1,y1,...,x4,y4 of the poster in it
+  std::string route;                     //!< `~route`: a route folder (vsnav teach) instead of one reference
   std::vector<double> poster_size;       //!< `~poster_size` [m]: width, height (optional: known-target estimation)
   double camera_x = 0.1;                 //!< `~camera_x` [m] optical centre ahead of base_link (thesis robot)
   double camera_y = 0.0;                 //!< `~camera_y` [m] to its left
@@ -57,8 +58,9 @@ struct ServiceOutcome {
 
 class NavigatorSession {
  public:
-  /// Reads the configuration, the reference image and the mounts. Throws ConfigError naming the parameter
-  /// (`~reference_corners: ...`, `navigator.avoidance.d0: ...`), InputError for an image that cannot be read.
+  /// Reads the configuration, the reference image (or the route) and the mounts. Throws ConfigError naming the
+  /// parameter (`~reference_corners: ...`, `~route: ...`, `navigator.avoidance.d0: ...`; a route folder's own
+  /// errors name its key and file), InputError for an image that cannot be read.
   explicit NavigatorSession(const NodeParameters& parameters);
   ~NavigatorSession();
   NavigatorSession(const NavigatorSession&) = delete;

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "vsnav/geometry/pose2.hpp"
 #include "vsnav/navigation/tick_report.hpp"
 
 namespace vsnav::navigation {
@@ -33,8 +34,16 @@ struct TickDrawing {
   std::vector<Polyline> inner_envelopes;  //!< [m] ξ₀ of each, same index
   std::vector<Polyline> outer_envelopes;  //!< [m] ξ₊ of each, same index
   Polyline predicted_path;                //!< [m] from the robot, the command held over the horizon
+  /// A route's taught key views in the tick's robot frame (the route's relative poses from where the mission
+  /// began, by odometry), in order; empty for a mission to one goal
+  std::vector<geometry::Pose2> key_views;
+  std::size_t leg = 0;  //!< the key view driven to
 };
 
 TickDrawing tick_drawing(const navigation::TickReport& tick, const DrawingSettings& settings);
+
+/// `drawing` with a route's key views: `odom_T_keys` (odometry frame) seen from the tick's robot.
+void draw_key_views(TickDrawing& drawing, const std::vector<geometry::Pose2>& odom_T_keys,
+                    const navigation::TickReport& tick);
 
 }  // namespace vsnav::ros_adapter
