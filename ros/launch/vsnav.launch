@@ -1,17 +1,22 @@
 <!-- vsnav on a robot (docs/ros.md): the navigator drives base_link to the pose from which reference_image was taken.
 
        roslaunch vsnav vsnav.launch reference_image:=/path/goal.png reference_corners:=160,120,480,120,480,360,160,360
+       roslaunch vsnav vsnav.launch route:=/path/taught_route
 
      roslaunch finds this package through ROS_PACKAGE_PATH (PREFIX/share) and the node in PREFIX/lib/vsnav/, a
      catkin-style install location (CMAKE_PREFIX_PATH=PREFIX; nothing to set for the prefix /usr). Every argument
      below is a parameter of the node, ~name, with the node's own default. Remap the topics to the robot's drivers:
      the camera's image must be rectified (image_proc's image_rect). -->
 <launch>
-  <!-- The goal. -->
-  <!-- Image file: the camera's view at the goal pose (required). -->
-  <arg name="reference_image"/>
-  <!-- [px] The poster's corners in it, x1,y1,...,x4,y4: top-left, top-right, bottom-right, bottom-left (required). -->
-  <arg name="reference_corners"/>
+  <!-- The goal: one reference image and its corners, or a route. -->
+  <!-- Image file: the camera's view at the goal pose (required without route). -->
+  <arg name="reference_image" default=""/>
+  <!-- [px] The poster's corners in it, x1,y1,...,x4,y4: top-left, top-right, bottom-right, bottom-left (required
+       without route). -->
+  <arg name="reference_corners" default=""/>
+  <!-- A route folder (route.yaml and its key images; vsnav teach writes one), repeated from where the robot stands;
+       empty: the one reference above. -->
+  <arg name="route" default=""/>
   <!-- [m] "width,height" of the poster: enables memory.model known-target; empty: unknown size. -->
   <arg name="poster_size" default=""/>
 
@@ -52,6 +57,7 @@
         launch-prefix="$(arg launch_prefix)">
     <param name="reference_image" value="$(arg reference_image)"/>
     <param name="reference_corners" type="str" value="$(arg reference_corners)"/>
+    <param name="route" value="$(arg route)"/>
     <param name="poster_size" type="str" value="$(arg poster_size)"/>
     <param name="config" value="$(arg config)"/>
     <rosparam param="set" subst_value="true">$(arg set)</rosparam>
