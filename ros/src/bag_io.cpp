@@ -14,6 +14,8 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <algorithm>
+#include <map>
+#include <nlohmann/json.hpp>
 
 #include "vsnav/error.hpp"
 #include "vsnav/geometry/se3.hpp"
@@ -110,8 +112,65 @@ BagTickWriter::~BagTickWriter() {
   }
 }
 
+namespace {
+
+// A route's key views without their images, as /vsnav/route carries them (BagTopics::route).
+std::string route_json(const navigation::Route& route) {
+  nlohmann::json key_views = nlohmann::json::array();
+  for (const navigation::KeyView& key : route.key_views) {
+    nlohmann::json corners = nlohmann::json::array();
+    for (const Eigen::Vector2d& corner : key.reference_corners) {
+      corners.push_back({corner.x(), corner.y()});
+    }
+    key_views.push_back(
+        {{"landmark", key.landmark},
+         {"corners", corners},
+         {"landmark_size", key.landmark_size ? nlohmann::json{key.landmark_size->x(), key.landmark_size->y()}
+                                             : nlohmann::json(nullptr)},
+         {"from_previous", {{"x", key.previous_T_key.x}, {"y", key.previous_T_key.y}, {"heading", key.previous_T_key.theta}}}});
+  }
+  return nlohmann::json{{"key_views", key_views}}.dump();
+}
+
+// The route of /vsnav/route's JSON and the key images by index; InputError naming what is missing or wrong.
+navigation::Route route_of(const std::string& json_text, const std::map<std::uint32_t, cv::Mat>& images,
+                           const BagTopics& topics) {
+  navigation::Route route;
+  try {
+    const nlohmann::json json = nlohmann::json::parse(json_text);
+    for (const nlohmann::json& entry : json.at("key_views")) {
+      navigation::KeyView key;
+      key.landmark = entry.at("landmark").get<std::string>();
+      for (std::size_t i = 0; i < 4; ++i) {
+        key.reference_corners[i] = {entry.at("corners").at(i).at(0).get<double>(),
+                                    entry.at("corners").at(i).at(1).get<double>()};
+      }
+      if (!entry.at("landmark_size").is_null()) {
+        key.landmark_size = Eigen::Vector2d(entry.at("landmark_size").at(0).get<double>(),
+                                            entry.at("landmark_size").at(1).get<double>());
+      }
+      const nlohmann::json& pose = entry.at("from_previous");
+      key.previous_T_key = {pose.at("x").get<double>(), pose.at("y").get<double>(), pose.at("heading").get<double>()};
+      const auto image = images.find(static_cast<std::uint32_t>(route.key_views.size()));
+      if (image == images.end()) {
+        throw InputError("no image of key view " + std::to_string(route.key_views.size()) + " on " +
+                         topics.route_images);
+      }
+      key.reference_image = image->second;
+      route.key_views.push_back(std::move(key));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(topics.route + " is not a route: " + e.what());
+  }
+  navigation::validate(route);
+  return route;
+}
+
+}  // namespace
+
 void BagTickWriter::write_mission_start(const navigation::MissionTarget& target, double laser_height,
-                                       const geometry::Pose2& map_T_goal, double stamp) {
+                                       const geometry::Pose2& map_T_goal, double stamp,
+                                       const std::optional<navigation::Route>& route) {
   Impl& s = *impl_;
   const BagTopics& topics = s.topics;
   try {
@@ -138,6 +197,16 @@ void BagTickWriter::write_mission_start(const navigation::MissionTarget& target,
       corners.polygon.points.push_back(point);
     }
     s.write(topics.reference_corners, stamp, corners);
+    if (route) {
+      std_msgs::String text;
+      text.data = route_json(*route);
+      s.write(topics.route, stamp, text);
+      for (std::size_t i = 0; i < route->key_views.size(); ++i) {
+        sensor_msgs::Image image = to_image_message(route->key_views[i].reference_image, topics.camera_frame, stamp);
+        image.header.seq = static_cast<std::uint32_t>(i);
+        s.write(topics.route_images, stamp, image);
+      }
+    }
 
     geometry_msgs::PoseStamped goal;
     goal.header.frame_id = topics.map_frame;
@@ -214,7 +283,9 @@ BagContents read_bag_contents(const std::filesystem::path& path, const BagTopics
   try {
     rosbag::View view(bag, rosbag::TopicQuery({topics.camera_info, topics.image, topics.scan, "/tf_static",
                                                topics.reference_image, topics.reference_corners, topics.cmd_vel,
-                                               topics.ground_truth_goal}));
+                                               topics.ground_truth_goal, topics.route, topics.route_images}));
+    std::optional<std::string> route_text;
+    std::map<std::uint32_t, cv::Mat> route_images;
     for (const rosbag::MessageInstance& m : view) {
       const std::string& topic = m.getTopic();
       if (topic == topics.camera_info && !contents.camera) {
@@ -241,12 +312,20 @@ BagContents read_bag_contents(const std::filesystem::path& path, const BagTopics
           }
           contents.reference_corners = corners;
         }
+      } else if (topic == topics.route && !route_text) {
+        route_text = message_as<std_msgs::String>(m)->data;
+      } else if (topic == topics.route_images) {
+        const auto image = message_as<sensor_msgs::Image>(m);
+        route_images.emplace(image->header.seq, grey_image(*image));
       } else if (topic == topics.ground_truth_goal && !contents.map_T_goal) {
         contents.map_T_goal = planar_pose(message_as<geometry_msgs::PoseStamped>(m)->pose);
       } else if (topic == topics.cmd_vel) {
         const auto twist = message_as<geometry_msgs::Twist>(m);
         contents.commands[m.getTime().toSec()] = {twist->linear.x, twist->angular.z};
       }
+    }
+    if (route_text) {
+      contents.route = route_of(*route_text, route_images, topics);
     }
   } catch (const InputError& e) {
     throw InputError("bag '" + path.string() + "': " + e.what());

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <memory>
 
 #include "vsnav/error.hpp"
 #include "vsnav/experiments/mission_recorder.hpp"
@@ -70,7 +71,11 @@ ReplaySummary replay_bag(const ReplayOptions& options) {
   const BagTopics& topics = options.topics;
   const BagContents contents = read_bag_contents(options.bag, topics);
   const navigation::MissionTarget target = replay_target(options, contents);
-  navigation::Navigator navigator(options.config, target);
+  // A route recorded in the bag is repeated as recorded, unless --reference gives one goal instead.
+  const bool repeat_route = contents.route && !options.reference_image;
+  const std::unique_ptr<navigation::Navigator> navigator =
+      repeat_route ? std::make_unique<navigation::Navigator>(options.config, target, *contents.route)
+                   : std::make_unique<navigation::Navigator>(options.config, target);
   const sim::Scenario* scenario = options.scenario ? &*options.scenario : nullptr;
 
   std::error_code error;
@@ -109,7 +114,7 @@ ReplaySummary replay_bag(const ReplayOptions& options) {
     if (frame->odom) {
       frame->odom->stamp -= *first_stamp;
     }
-    const navigation::TickReport tick = navigator.step(*frame);
+    const navigation::TickReport tick = navigator->step(*frame);
     if (!world_T_odom) {
       world_T_odom = true_pose ? true_pose->odom_T_robot * tick.odom_T_robot.inverse()
                                : scenario ? scenario->robot.start : geometry::Pose2{};
@@ -144,7 +149,7 @@ ReplaySummary replay_bag(const ReplayOptions& options) {
       commands << ",,";
     }
     commands << "\n";
-    return !navigator.finished();
+    return !navigator->finished();
   };
   std::optional<BagSensorMessage> pending_image;
   bool running = true;
@@ -186,9 +191,9 @@ ReplaySummary replay_bag(const ReplayOptions& options) {
     throw InputError("--out: cannot write '" + (options.out_dir / "commands.csv").string() + "'");
   }
 
-  facts.final_state = std::string(navigation::to_string(navigator.state()));
-  facts.failure_reason = navigator.failure_reason();
-  facts.stops_for_recognition = navigator.behavior_machine().stops_for_recognition();
+  facts.final_state = std::string(navigation::to_string(navigator->state()));
+  facts.failure_reason = navigator->failure_reason();
+  facts.stops_for_recognition = navigator->behavior_machine().stops_for_recognition();
   facts.ground_truth = true_pose.has_value();
   facts.world_T_goal = scenario ? std::optional<geometry::Pose2>(scenario->mission.goal) : contents.map_T_goal;
   if (scenario) {

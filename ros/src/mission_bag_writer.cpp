@@ -14,6 +14,7 @@ struct MissionBagWriter::Impl {
   DrawingSettings drawing;
   double laser_height = 0.0;
   geometry::Pose2 world_T_goal;
+  std::optional<navigation::Route> route;  // the route run_mission repeats, if any
   bool started = false;
 
   Impl(const std::filesystem::path& bag, const sim::Scenario& scenario, std::uint64_t seed,
@@ -23,7 +24,11 @@ struct MissionBagWriter::Impl {
         target(experiments::mission_target(sim::Simulation(scenario, seed))),
         drawing(drawing_settings(config)),
         laser_height(scenario.sensors.laser.mount.z),
-        world_T_goal(scenario.mission.goal) {}
+        world_T_goal(scenario.mission.goal) {
+    if (experiments::is_route(scenario)) {
+      route = experiments::scenario_route(sim::Simulation(scenario, seed));
+    }
+  }
 };
 
 MissionBagWriter::MissionBagWriter(const std::filesystem::path& bag, const sim::Scenario& scenario,
@@ -43,7 +48,8 @@ void MissionBagWriter::observe(const navigation::TickReport& tick, const sim::Gr
                                const navigation::SensorFrame& frame) {
   Impl& s = *impl_;
   if (!s.started) {
-    s.writer.write_mission_start(s.target, s.laser_height, s.world_T_goal, frame.stamp + kSimulationBagEpoch);
+    s.writer.write_mission_start(s.target, s.laser_height, s.world_T_goal, frame.stamp + kSimulationBagEpoch,
+                                 s.route);
     s.started = true;
   }
   s.writer.write_tick(tick, tick_drawing(tick, s.drawing), tick_status_json(tick, "running", ""), truth, frame,

@@ -168,6 +168,36 @@ TEST(RunBagCli, ReplaysTheNarrowCorridorPastThePostToTheSameCommands) {
   }
 }
 
+// Issue #22: a route's bag carries its key views (/vsnav/route and one image each), and the replay repeats the route
+// leg by leg to the commands the run sent.
+TEST(RunBagCli, ARouteIsRecordedWithItsKeyViewsAndReplayedLegByLegToTheSameCommands) {
+  if (!VSNAV_ROS_BUILT) {
+    GTEST_SKIP() << "vsnav was built without ROS";
+  }
+  const fs::path dir = fresh_dir("route");
+  const fs::path bag = dir / "route.bag";
+  const std::string scenario = std::string("'") + VSNAV_TEST_DATA_DIR + "/short_route.yaml'";
+  const auto run = vsnav::testutil::run_vsnav("run " + scenario + " --quiet --out '" + (dir / "run").string() +
+                                              "' --bag '" + bag.string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string info = rosbag_info(bag, dir);
+  EXPECT_EQ(message_count(info, "/vsnav/route"), 1) << info;
+  EXPECT_EQ(message_count(info, "/vsnav/route/key_images"), 2) << info;
+
+  const fs::path replay_dir = dir / "replay";
+  const auto replay = vsnav::testutil::run_vsnav("replay '" + bag.string() + "' --scenario " + scenario + " --out '" +
+                                                 replay_dir.string() + "'");
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  const nlohmann::json replayed = read_json(replay_dir / "metrics.json");
+  EXPECT_EQ(replayed.at("recorded_commands"), replayed.at("ticks"));
+  EXPECT_LT(replayed.at("max_linear_difference_mps").get<double>(), 1e-3) << replay.output;
+  EXPECT_LT(replayed.at("max_angular_difference_radps").get<double>(), 1e-3) << replay.output;
+  EXPECT_EQ(replayed.at("final_state"), "reached");
+  if (!HasFailure()) {
+    fs::remove_all(dir);
+  }
+}
+
 TEST(ReplayCli, WithoutGroundTruthJudgesOnlyWhatTheNavigatorDid) {
   if (!VSNAV_ROS_BUILT) {
     GTEST_SKIP() << "vsnav was built without ROS";

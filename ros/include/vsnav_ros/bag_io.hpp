@@ -17,6 +17,7 @@
 #include "vsnav/geometry/pinhole_camera.hpp"
 #include "vsnav/laser/laser_scan.hpp"
 #include "vsnav/navigation/mission_target.hpp"
+#include "vsnav/navigation/route.hpp"
 #include "vsnav/navigation/sensor_frame.hpp"
 #include "vsnav/navigation/tick_report.hpp"
 #include "vsnav/sim/simulation.hpp"
@@ -37,6 +38,10 @@ struct BagTopics {
   std::string markers = "/vsnav/markers";             //!< visualization_msgs/MarkerArray
   std::string reference_image = "/vsnav/reference_image";      //!< sensor_msgs/Image: the view at the goal
   std::string reference_corners = "/vsnav/reference_corners";  //!< geometry_msgs/PolygonStamped [px], its poster
+  /// std_msgs/String, once for a route: JSON `{"key_views": [{"landmark", "corners" [px], "landmark_size" [m] or
+  /// null, "from_previous": {"x", "y" [m], "heading" [rad]}}, ...]}` (the route.yaml of docs/navigation.md)
+  std::string route = "/vsnav/route";
+  std::string route_images = "/vsnav/route/key_images";  //!< sensor_msgs/Image per key view, header.seq its index
   std::string ground_truth = "/ground_truth/odom";    //!< nav_msgs/Odometry, map → base_link (simulation, mocap)
   std::string ground_truth_goal = "/ground_truth/goal";  //!< geometry_msgs/PoseStamped in map: the true goal
   std::string base_frame = "base_link";
@@ -80,9 +85,10 @@ class BagTickWriter {
 
   /// At `stamp` [bag time]: tf_static (base_link → camera_link → camera optical frame, as a robot's URDF has them,
   /// and base_link → laser at `laser_height` [m]),
-  /// the reference image and its corners, and the true goal `map_T_goal`.
+  /// the reference image and its corners, the true goal `map_T_goal`, and the `route` repeated, if any.
   void write_mission_start(const navigation::MissionTarget& target, double laser_height,
-                           const geometry::Pose2& map_T_goal, double stamp);
+                           const geometry::Pose2& map_T_goal, double stamp,
+                           const std::optional<navigation::Route>& route = std::nullopt);
 
   /// One tick at simulated time frame.stamp (bag time + `epoch`): image and camera_info, scan, odom, tf (odom →
   /// base_link; map → odom from the ground truth), the ground truth, cmd_vel, `status` and the markers.
@@ -108,9 +114,10 @@ struct BagContents {
   std::optional<vision::Quad> reference_corners;          //!< [px]
   std::map<double, navigation::Command> commands;         //!< recorded cmd_vel by bag time [s]
   std::optional<geometry::Pose2> map_T_goal;              //!< the true goal, when the bag has one
+  std::optional<navigation::Route> route;                 //!< the route repeated, when the bag has one
 };
 
-/// Throws InputError when the bag cannot be read.
+/// Throws InputError when the bag cannot be read, or its route is not whole (an image missing, a bad key view).
 BagContents read_bag_contents(const std::filesystem::path& bag, const BagTopics& topics);
 
 /// One sensor message of a bag, in bag-time order.
