@@ -36,7 +36,8 @@ add_library(vsnav_ros_adapter STATIC
   src/sensor_cache.cpp
   src/navigator_session.cpp
   src/mission_bag_writer.cpp
-  src/bag_replay.cpp)
+  src/bag_replay.cpp
+  src/bag_teach.cpp)
 add_library(vsnav::ros ALIAS vsnav_ros_adapter)
 target_compile_features(vsnav_ros_adapter PRIVATE cxx_std_20)
 target_link_libraries(vsnav_ros_adapter

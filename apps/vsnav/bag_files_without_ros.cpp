@@ -36,4 +36,6 @@ void MissionBagWriter::close() {}
 
 ReplaySummary replay_bag(const ReplayOptions& /*options*/) { no_ros("vsnav replay"); }
 
+BagTeachResult teach_from_bag(const BagTeachOptions& /*options*/) { no_ros("vsnav teach --bag"); }
+
 }  // namespace vsnav::ros_adapter

@@ -1,12 +1,15 @@
 // vsnav teach SCENARIO [--out DIR] [--seed N] [--set KEY=VALUE]... [--config FILE] [--quiet]
-// Teaches a route in the simulator (docs/navigation.md, "Teaching a route"): drives the scenario's teach path in its
+// vsnav teach --bag FILE --landmarks DIR [--landmark-size W,H] [--out DIR] [--set KEY=VALUE]... [--config FILE]
+// Teaches a route (docs/navigation.md, "Teaching a route"). In the simulator: drives the scenario's teach path in its
 // world without obstacles and records key views from the camera's images; writes the route folder, a map of the key
-// views and a scenario that repeats the route with the obstacles (`vsnav run DIR/repeat.yaml`).
+// views and a scenario that repeats the route with the obstacles (`vsnav run DIR/repeat.yaml`). From a bag recorded
+// while a person drove the robot (needs ROS): the landmarks are the image files of DIR; writes the route folder.
 
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,6 +21,7 @@
 #include "vsnav/experiments/route_teaching.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/navigation/route_folder.hpp"
+#include "vsnav_ros/bag_files.hpp"
 
 namespace vsnav::cli {
 
@@ -32,7 +36,62 @@ struct TeachOptions {
   std::vector<std::string> settings;
   std::string config;
   bool quiet = false;
+  std::string bag;
+  std::string landmarks;
+  std::string landmark_size;
 };
+
+// "W,H" [m], both > 0.
+Eigen::Vector2d parse_landmark_size(const std::string& text) {
+  std::istringstream in(text);
+  double width = 0.0, height = 0.0;
+  char comma = 0;
+  if (!(in >> width >> comma >> height) || comma != ',' || !in.eof() || !(width > 0.0) || !(height > 0.0) ||
+      !std::isfinite(width) || !std::isfinite(height)) {
+    throw InputError("--landmark-size: expected W,H, two lengths > 0 in metres (e.g. 0.6,0.8), got '" + text + "'");
+  }
+  return {width, height};
+}
+
+int run_teach_bag(const TeachOptions& o) {
+  if (!o.scenario.empty()) {
+    throw InputError("--bag: give a bag or a SCENARIO, not both (a bag is taught from what it recorded)");
+  }
+  if (o.landmarks.empty()) {
+    throw InputError("--bag needs --landmarks DIR: a folder with one image file per landmark (the printed posters)");
+  }
+  ros_adapter::BagTeachOptions options;
+  options.bag = o.bag;
+  options.landmarks = o.landmarks;
+  if (!o.landmark_size.empty()) {
+    options.landmark_size = parse_landmark_size(o.landmark_size);
+  }
+  const navigation::NavigatorConfig base =
+      o.config.empty() ? navigation::NavigatorConfig{} : navigation::load_navigator_config(o.config);
+  options.config = navigation::apply_overrides(base, o.settings);
+  const std::filesystem::path bag(o.bag);
+  const std::filesystem::path out =
+      o.out.empty() ? std::filesystem::path("out") / (bag.stem().string() + "_route") : std::filesystem::path(o.out);
+  const ros_adapter::BagTeachResult result = ros_adapter::teach_from_bag(options);
+  navigation::save_route(result.route, out);
+  std::cout << "vsnav teach: " << o.bag << ": " << result.route.key_views.size() << " key views from " << result.images
+            << " images, landmarks";
+  for (const std::string& name : result.landmarks) {
+    std::cout << " " << name;
+  }
+  std::cout << "\n";
+  const std::vector<geometry::Pose2> poses = navigation::key_view_poses(result.route);
+  for (std::size_t i = 0; i < result.taught.size(); ++i) {
+    std::cout << "  key view " << i + 1 << ": " << result.route.key_views[i].landmark << " ("
+              << navigation::to_string(result.taught[i].cause) << ") at " << format("%.2f", poses[i].x) << ", "
+              << format("%.2f", poses[i].y) << " m, " << format("%.1f", geometry::rad_to_deg(poses[i].theta))
+              << " deg by odometry from the start; landmark " << format("%.0f", result.taught[i].area_px) << " px²\n";
+  }
+  std::cout << "  wrote " << out.string() << "/: " << navigation::kRouteFileName << ", "
+            << result.route.key_views.size()
+            << " key images (on a robot: roslaunch vsnav vsnav.launch route:=" << out.string() << ")\n";
+  return kExitSuccess;
+}
 
 void print_key_views(const experiments::TeachRun& run, const geometry::Pose2& world_T_start) {
   const std::vector<geometry::Pose2> by_odometry = navigation::key_view_poses(run.route);
@@ -48,6 +107,17 @@ void print_key_views(const experiments::TeachRun& run, const geometry::Pose2& wo
 }
 
 int run_teach(const TeachOptions& o) {
+  if (!o.bag.empty()) {
+    return run_teach_bag(o);
+  }
+  if (!o.landmarks.empty() || !o.landmark_size.empty()) {
+    throw InputError("--landmarks and --landmark-size: only with --bag (in the simulator every poster is a landmark)");
+  }
+  if (o.scenario.empty()) {
+    throw InputError(
+        "give a SCENARIO with a mission.teach_path, or --bag FILE --landmarks DIR (run 'vsnav teach "
+        "--help')");
+  }
   const std::filesystem::path file = find_scenario_file(o.scenario);
   const std::optional<std::filesystem::path> config =
       o.config.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.config);
@@ -94,10 +164,8 @@ void add_teach_command(CLI::App& app, Dispatch& dispatch) {
       "Teach a route of key views: drive the scenario's mission.teach_path in its world without obstacles, record "
       "key views from the camera's images, and write the route folder, map.png/.svg and repeat.yaml (the route "
       "repeated in the world with its obstacles: vsnav run DIR/repeat.yaml)");
-  teach
-      ->add_option("scenario", options->scenario,
-                   "Scenario file with a mission.teach_path (YAML, docs/sim.md), or the name of an installed one")
-      ->required();
+  teach->add_option("scenario", options->scenario,
+                    "Scenario file with a mission.teach_path (YAML, docs/sim.md), or the name of an installed one");
   teach->add_option("--out", options->out, "Route folder to write (default out/<scenario name>_route)");
   teach->add_option("--seed", options->seed, "Seed of the sensor noise while teaching")->capture_default_str();
   teach
@@ -110,6 +178,14 @@ void add_teach_command(CLI::App& app, Dispatch& dispatch) {
   teach->add_option("--config", options->config,
                     "Navigator parameters (teach.*, tracker.*; a YAML map like the scenario's navigator: section)");
   teach->add_flag("--quiet", options->quiet, "No progress on the console, only the summary");
+  teach->add_option("--bag", options->bag,
+                    "Instead of a scenario: a ROS bag recorded while a person drove the robot along the route (camera "
+                    "images, camera_info, odometry; docs/ros.md); needs vsnav built with ROS");
+  teach->add_option("--landmarks", options->landmarks,
+                    "With --bag: a folder of image files, each one landmark's picture (the printed poster), named by "
+                    "its file name");
+  teach->add_option("--landmark-size", options->landmark_size,
+                    "With --bag: W,H [m] of the landmarks (PnP then gives the key views' poses in metres)");
   teach->footer(
       "A key view is recorded when the current landmark (the largest wholly in view) has grown to "
       "teach.area_growth times its area at its previous key view, is about to leave the view, or another "

@@ -70,7 +70,7 @@ target_compile_definitions(vsnav_spherical_run_cli_tests PRIVATE "VSNAV_SCENARIO
 # vsnav run --bag and vsnav replay (ROS bags, docs/ros.md); without ROS they must fail with exit 2.
 vsnav_add_cli_test_executable(vsnav_bag_cli_tests
   SOURCES bag_cli_test.cpp
-  LIBS nlohmann_json::nlohmann_json)
+  LIBS nlohmann_json::nlohmann_json vsnav::sim opencv_imgcodecs)
 target_compile_definitions(vsnav_bag_cli_tests PRIVATE "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\""
                                                        "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\""
                                                        "VSNAV_ROS_BUILT=$<BOOL:${VSNAV_ROS_FOUND}>")

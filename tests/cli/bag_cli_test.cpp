@@ -9,9 +9,11 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <regex>
 
 #include "support/run_vsnav.hpp"
+#include "vsnav/sim/scenario.hpp"
 
 namespace {
 
@@ -196,6 +198,62 @@ TEST(RunBagCli, ARouteIsRecordedWithItsKeyViewsAndReplayedLegByLegToTheSameComma
   if (!HasFailure()) {
     fs::remove_all(dir);
   }
+}
+
+// Issue #22 item 3: a route taught from a bag of a drive (here the simulator's, of scenarios/route_turn_back.yaml: to
+// the east wall's poster, then back to the west wall's), the landmarks given as their pictures; the taught folder is
+// repeated by vsnav run in the same room.
+TEST(TeachBagCli, TeachesARouteFromADrivesBagAndThePostersPicturesAndVsnavRunRepeatsIt) {
+  if (!VSNAV_ROS_BUILT) {
+    GTEST_SKIP() << "vsnav was built without ROS";
+  }
+  const fs::path dir = fresh_dir("teach_bag");
+  const fs::path bag = dir / "drive.bag";
+  const std::string scenario_file = std::string(VSNAV_SCENARIOS_DIR) + "/route_turn_back.yaml";
+  ASSERT_EQ(vsnav::testutil::run_vsnav("run '" + scenario_file + "' --quiet --out '" + (dir / "run").string() +
+                                       "' --bag '" + bag.string() + "'")
+                .exit_code,
+            0);
+  fs::create_directories(dir / "landmarks");
+  for (const auto& [name, image] : {std::pair<const char*, const char*>{"east", "procedural:21"}, {"west", "procedural:22"}}) {
+    cv::imwrite((dir / "landmarks" / (std::string(name) + ".png")).string(),
+                vsnav::sim::load_poster_texture(image, 0.558, 0.735, ".", name));
+  }
+  const fs::path route = dir / "route";
+  const auto taught = vsnav::testutil::run_vsnav("teach --bag '" + bag.string() + "' --landmarks '" +
+                                                 (dir / "landmarks").string() + "' --landmark-size 0.558,0.735 --out '" +
+                                                 route.string() + "'");
+  ASSERT_EQ(taught.exit_code, 0) << taught.output;
+  EXPECT_THAT(taught.output, ::testing::HasSubstr("landmarks east west"));
+  EXPECT_THAT(taught.output, ::testing::HasSubstr("key view 1: east"));
+  EXPECT_THAT(taught.output, ::testing::HasSubstr("west (end)"));
+  ASSERT_TRUE(fs::is_regular_file(route / "route.yaml"));
+
+  // The drive ended docked at the west poster's key view: the repeat's true goal.
+  std::string scenario = read_text(scenario_file);
+  const std::size_t begin = scenario.find("  route:\n");
+  const std::size_t end = scenario.find("navigator:");
+  ASSERT_NE(begin, std::string::npos);
+  scenario.replace(begin, end - begin,
+                   "  landmark: west\n  goal: {x: 2.0, y: -0.6, heading_deg: 180}\n  route_file: route\n");
+  std::ofstream(dir / "repeat.yaml") << scenario;
+  const auto repeated = vsnav::testutil::run_vsnav("run '" + (dir / "repeat.yaml").string() + "' --quiet --out '" +
+                                                   (dir / "repeat").string() + "'");
+  EXPECT_EQ(repeated.exit_code, 0) << repeated.output;
+  if (!HasFailure()) {
+    fs::remove_all(dir);  // the bag is ~220 MB
+  }
+}
+
+TEST(TeachBagCli, NeedsTheLandmarksFolderAndRefusesABagWithAScenario) {
+  const auto no_landmarks = vsnav::testutil::run_vsnav("teach --bag drive.bag");
+  EXPECT_EQ(no_landmarks.exit_code, 2);
+  EXPECT_THAT(no_landmarks.output, ::testing::HasSubstr("--landmarks"));
+  const auto both = vsnav::testutil::run_vsnav("teach x.yaml --bag drive.bag --landmarks .");
+  EXPECT_EQ(both.exit_code, 2);
+  const auto neither = vsnav::testutil::run_vsnav("teach");
+  EXPECT_EQ(neither.exit_code, 2);
+  EXPECT_THAT(neither.output, ::testing::HasSubstr("--bag FILE --landmarks DIR"));
 }
 
 TEST(ReplayCli, WithoutGroundTruthJudgesOnlyWhatTheNavigatorDid) {

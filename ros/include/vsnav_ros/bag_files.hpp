@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "vsnav/navigation/navigator_config.hpp"
+#include "vsnav/navigation/route_teacher.hpp"
 #include "vsnav/navigation/sensor_frame.hpp"
 #include "vsnav/navigation/tick_report.hpp"
 #include "vsnav/report/replay_metrics.hpp"
@@ -80,5 +81,26 @@ struct ReplaySummary {
 /// camera_info, the mounts from tf_static (base_link → the image's and the scan's frames). Throws InputError for a
 /// bag that cannot be read, lacks a topic it needs or a reference, and when this build has no ROS support.
 ReplaySummary replay_bag(const ReplayOptions& options);
+
+struct BagTeachOptions {
+  std::filesystem::path bag;             //!< recorded while a person drove the route
+  std::filesystem::path landmarks;       //!< a folder of image files (.png, .jpg, ...): each one landmark, its picture
+  std::optional<Eigen::Vector2d> landmark_size;  //!< [m] width, height of every landmark (the printed posters)
+  navigation::NavigatorConfig config;    //!< its teach.* and tracker.* teach
+  BagTopics topics;                      //!< where to read
+};
+
+struct BagTeachResult {
+  navigation::Route route;
+  std::vector<navigation::TaughtKeyView> taught;  //!< why and from which image, one per key view
+  int images = 0;                                  //!< [1] images of the bag given to the teacher
+  std::vector<std::string> landmarks;              //!< the landmarks' names (the files' stems), in order
+};
+
+/// Teaches a route from a bag (navigation::RouteTeacher): its images, each with the latest odometry recorded
+/// before it, and the camera of its camera_info. Throws InputError for a bag that cannot be read or has no
+/// camera_info or image, a landmark folder without a readable image, what RouteTeacher refuses, and when this build
+/// has no ROS support.
+BagTeachResult teach_from_bag(const BagTeachOptions& options);
 
 }  // namespace vsnav::ros_adapter
