@@ -264,33 +264,27 @@ visualization_msgs::MarkerArray tick_markers(const navigation::TickReport& tick,
     array.markers.push_back(contact);
   }
 
+  // An arrow at a pose of the robot's frame, `length` long and `width` thick [m].
+  const auto add_arrow = [&](const std::string& ns, std::size_t id, const geometry::Pose2& pose, double length,
+                             double width, double r, double g, double b) {
+    visualization_msgs::Marker arrow =
+        marker(settings, ns, static_cast<int>(id), visualization_msgs::Marker::ARROW, r, g, b);
+    arrow.pose.position = point_message(pose.translation());
+    arrow.pose.orientation.z = std::sin(pose.theta / 2.0);
+    arrow.pose.orientation.w = std::cos(pose.theta / 2.0);
+    arrow.scale.x = length;
+    arrow.scale.y = width;
+    arrow.scale.z = width;
+    array.markers.push_back(arrow);
+  };
   if (tick.target != navigation::TargetState::absent && tick.goal_T_robot) {
     const bool visible = tick.target == navigation::TargetState::visible;
-    visualization_msgs::Marker goal = marker(settings, "target", 0, visualization_msgs::Marker::ARROW,
-                                             visible ? 0.0 : 1.0, visible ? 0.8 : 0.5, 0.0);
-    const geometry::Pose2 robot_T_goal = tick.goal_T_robot->inverse();
-    goal.pose.position = point_message(robot_T_goal.translation());
-    goal.pose.orientation.z = std::sin(robot_T_goal.theta / 2.0);
-    goal.pose.orientation.w = std::cos(robot_T_goal.theta / 2.0);
-    goal.scale.x = 0.4;   // [m] arrow length
-    goal.scale.y = 0.05;  // [m] shaft diameter
-    goal.scale.z = 0.05;
-    array.markers.push_back(goal);
+    add_arrow("target", 0, tick.goal_T_robot->inverse(), 0.4, 0.05, visible ? 0.0 : 1.0, visible ? 0.8 : 0.5, 0.0);
   }
   // A route's taught key views: the one driven to brighter.
   for (std::size_t i = 0; i < drawing.key_views.size(); ++i) {
     const bool current = i == drawing.leg;
-    visualization_msgs::Marker key = marker(settings, "key_views", static_cast<int>(i),
-                                            visualization_msgs::Marker::ARROW, current ? 1.0 : 0.6,
-                                            current ? 0.7 : 0.4, 0.0);
-    const geometry::Pose2& robot_T_key = drawing.key_views[i];
-    key.pose.position = point_message(robot_T_key.translation());
-    key.pose.orientation.z = std::sin(robot_T_key.theta / 2.0);
-    key.pose.orientation.w = std::cos(robot_T_key.theta / 2.0);
-    key.scale.x = 0.3;   // [m] arrow length
-    key.scale.y = 0.04;  // [m] shaft diameter
-    key.scale.z = 0.04;
-    array.markers.push_back(key);
+    add_arrow("key_views", i, drawing.key_views[i], 0.3, 0.04, current ? 1.0 : 0.6, current ? 0.7 : 0.4, 0.0);
   }
   return array;
 }

@@ -59,6 +59,21 @@ std::string read_text(const fs::path& path) {
   return std::string((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
 }
 
+// `vsnav replay BAG --scenario SCENARIO` into `dir`/replay: it must command what the run commanded (to float
+// rounding and what that changes in the laser pipeline) and reach the goal. Its metrics.json.
+nlohmann::json replay_to_the_same_commands(const fs::path& bag, const std::string& scenario, const fs::path& dir) {
+  const fs::path replay_dir = dir / "replay";
+  const auto replay = vsnav::testutil::run_vsnav("replay '" + bag.string() + "' --scenario " + scenario + " --out '" +
+                                                 replay_dir.string() + "'");
+  EXPECT_EQ(replay.exit_code, 0) << replay.output;
+  const nlohmann::json replayed = read_json(replay_dir / "metrics.json");
+  EXPECT_EQ(replayed.at("recorded_commands"), replayed.at("ticks"));
+  EXPECT_LT(replayed.at("max_linear_difference_mps").get<double>(), 1e-3) << replay.output;
+  EXPECT_LT(replayed.at("max_angular_difference_radps").get<double>(), 1e-3) << replay.output;
+  EXPECT_EQ(replayed.at("final_state"), "reached");
+  return replayed;
+}
+
 TEST(RunBagCli, RecordsTheMissionForRosbagAndReplaysItToTheSameCommandsAndMetrics) {
   if (!VSNAV_ROS_BUILT) {
     GTEST_SKIP() << "vsnav was built without ROS (VSNAV_ROS=OFF or ROS not installed)";
@@ -152,15 +167,7 @@ TEST(RunBagCli, ReplaysTheNarrowCorridorPastThePostToTheSameCommands) {
   const auto& behaviors = recorded.at("behaviors");
   ASSERT_TRUE(std::any_of(behaviors.begin(), behaviors.end(), [](const auto& b) { return b.at("name") == "avoid"; }));
 
-  const fs::path replay_dir = dir / "replay";
-  const auto replay = vsnav::testutil::run_vsnav("replay '" + bag.string() + "' --scenario " + scenario + " --out '" +
-                                                 replay_dir.string() + "'");
-  ASSERT_EQ(replay.exit_code, 0) << replay.output;
-  const nlohmann::json replayed = read_json(replay_dir / "metrics.json");
-  EXPECT_EQ(replayed.at("recorded_commands"), replayed.at("ticks"));
-  EXPECT_LT(replayed.at("max_linear_difference_mps").get<double>(), 1e-3) << replay.output;
-  EXPECT_LT(replayed.at("max_angular_difference_radps").get<double>(), 1e-3) << replay.output;
-  EXPECT_EQ(replayed.at("final_state"), "reached");
+  const nlohmann::json replayed = replay_to_the_same_commands(bag, scenario, dir);
   ASSERT_EQ(replayed.at("behaviors").size(), behaviors.size());
   for (std::size_t i = 0; i < behaviors.size(); ++i) {
     EXPECT_EQ(replayed.at("behaviors")[i].at("name"), behaviors[i].at("name")) << i;
@@ -186,15 +193,7 @@ TEST(RunBagCli, ARouteIsRecordedWithItsKeyViewsAndReplayedLegByLegToTheSameComma
   EXPECT_EQ(message_count(info, "/vsnav/route"), 1) << info;
   EXPECT_EQ(message_count(info, "/vsnav/route/key_images"), 2) << info;
 
-  const fs::path replay_dir = dir / "replay";
-  const auto replay = vsnav::testutil::run_vsnav("replay '" + bag.string() + "' --scenario " + scenario + " --out '" +
-                                                 replay_dir.string() + "'");
-  ASSERT_EQ(replay.exit_code, 0) << replay.output;
-  const nlohmann::json replayed = read_json(replay_dir / "metrics.json");
-  EXPECT_EQ(replayed.at("recorded_commands"), replayed.at("ticks"));
-  EXPECT_LT(replayed.at("max_linear_difference_mps").get<double>(), 1e-3) << replay.output;
-  EXPECT_LT(replayed.at("max_angular_difference_radps").get<double>(), 1e-3) << replay.output;
-  EXPECT_EQ(replayed.at("final_state"), "reached");
+  replay_to_the_same_commands(bag, scenario, dir);
   if (!HasFailure()) {
     fs::remove_all(dir);
   }
