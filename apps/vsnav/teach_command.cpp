@@ -185,7 +185,8 @@ void add_teach_command(CLI::App& app, Dispatch& dispatch) {
                     "With --bag: a folder of image files, each one landmark's picture (the printed poster), named by "
                     "its file name");
   teach->add_option("--landmark-size", options->landmark_size,
-                    "With --bag: W,H [m] of the landmarks (PnP then gives the key views' poses in metres)");
+                    "With --bag: W,H [m] of the landmarks that DIR/sizes.yaml (name: [W, H]) leaves out; known sizes let PnP "
+                    "give the key views' poses in metres");
   teach->footer(
       "A key view is recorded when the current landmark (the largest wholly in view) has grown to "
       "teach.area_growth times its area at its previous key view, is about to leave the view, or another "

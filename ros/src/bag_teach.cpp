@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
 #include <set>
 
 #include "vsnav/error.hpp"
+#include "vsnav/navigation/route_folder.hpp"
 #include "vsnav/vision/image_io.hpp"
 #include "vsnav_ros/bag_files.hpp"
 
@@ -12,7 +14,8 @@ namespace vsnav::ros_adapter {
 
 namespace {
 
-// The landmarks of a folder: every image file in it, in name order, named by its stem.
+// The landmarks of a folder: every image file in it, in name order, named by its stem, each of its size in the
+// folder's sizes.yaml, else of `size`.
 std::vector<navigation::TeachLandmark> folder_landmarks(const std::filesystem::path& folder,
                                                         const std::optional<Eigen::Vector2d>& size) {
   const std::set<std::string> extensions{".png", ".jpg", ".jpeg", ".pgm", ".bmp", ".tif", ".tiff"};
@@ -33,9 +36,23 @@ std::vector<navigation::TeachLandmark> folder_landmarks(const std::filesystem::p
   if (files.empty()) {
     throw InputError("--landmarks: '" + folder.string() + "' holds no image file (.png, .jpg, ...): one per landmark");
   }
+  std::map<std::string, Eigen::Vector2d> sizes;
+  if (const std::filesystem::path file = folder / navigation::kLandmarkSizesFileName; std::filesystem::exists(file)) {
+    sizes = navigation::load_landmark_sizes(file);
+  }
   std::vector<navigation::TeachLandmark> landmarks;
   for (const std::filesystem::path& file : files) {
-    landmarks.push_back({file.stem().string(), vision::load_grey_image(file.string()), size});
+    const std::string name = file.stem().string();
+    const auto known = sizes.find(name);
+    landmarks.push_back({name, vision::load_grey_image(file.string()),
+                         known != sizes.end() ? std::optional<Eigen::Vector2d>(known->second) : size});
+    if (known != sizes.end()) {
+      sizes.erase(known);
+    }
+  }
+  if (!sizes.empty()) {
+    throw ConfigError(sizes.begin()->first, "no image file of this landmark in '" + folder.string() + "' (in " +
+                                                (folder / navigation::kLandmarkSizesFileName).string() + ")");
   }
   return landmarks;
 }

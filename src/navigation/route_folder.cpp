@@ -232,4 +232,33 @@ void save_route(const Route& route, const std::filesystem::path& folder) {
   }
 }
 
+std::map<std::string, Eigen::Vector2d> load_landmark_sizes(const std::filesystem::path& file) {
+  const std::string file_name = file.string();
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error)) {
+    throw InputError("cannot read the landmark sizes '" + file_name + "'");
+  }
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file_name);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file_name, "not valid YAML: " + e.msg + " at line " + std::to_string(e.mark.line + 1));
+  }
+  const RouteField top(root, "", file_name);
+  if (!root.IsMap()) {
+    top.fail("expected a map of landmark names to [width, height] in metres");
+  }
+  std::map<std::string, Eigen::Vector2d> sizes;
+  for (const auto& entry : root) {
+    const std::string name = entry.first.as<std::string>();
+    const RouteField size = top.get(name);
+    const Eigen::Vector2d value = size.pair();
+    if (!(value.x() > 0.0 && value.y() > 0.0)) {
+      size.fail("a size is two lengths > 0 [m]: width, height");
+    }
+    sizes.emplace(name, value);
+  }
+  return sizes;
+}
+
 }  // namespace vsnav::navigation

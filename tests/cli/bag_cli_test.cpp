@@ -218,6 +218,7 @@ TEST(TeachBagCli, TeachesARouteFromADrivesBagAndThePostersPicturesAndVsnavRunRep
     cv::imwrite((dir / "landmarks" / (std::string(name) + ".png")).string(),
                 vsnav::sim::load_poster_texture(image, 0.558, 0.735, ".", name));
   }
+  std::ofstream(dir / "landmarks" / "sizes.yaml") << "east: [0.558, 0.735]\n";  // west's from --landmark-size
   const fs::path route = dir / "route";
   const auto taught = vsnav::testutil::run_vsnav("teach --bag '" + bag.string() + "' --landmarks '" +
                                                  (dir / "landmarks").string() + "' --landmark-size 0.558,0.735 --out '" +
@@ -227,6 +228,16 @@ TEST(TeachBagCli, TeachesARouteFromADrivesBagAndThePostersPicturesAndVsnavRunRep
   EXPECT_THAT(taught.output, ::testing::HasSubstr("key view 1: east"));
   EXPECT_THAT(taught.output, ::testing::HasSubstr("west (end)"));
   ASSERT_TRUE(fs::is_regular_file(route / "route.yaml"));
+  // Every key view with its size: east's from sizes.yaml, west's from --landmark-size.
+  const std::string route_text = read_text(route / "route.yaml");
+  const auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = route_text.find(what); at != std::string::npos; at = route_text.find(what, at + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  EXPECT_EQ(count("landmark_size: [0.558, 0.735]"), count("image: key_")) << route_text;
 
   // The drive ended docked at the west poster's key view: the repeat's true goal.
   std::string scenario = read_text(scenario_file);
@@ -242,6 +253,24 @@ TEST(TeachBagCli, TeachesARouteFromADrivesBagAndThePostersPicturesAndVsnavRunRep
   if (!HasFailure()) {
     fs::remove_all(dir);  // the bag is ~220 MB
   }
+}
+
+TEST(TeachBagCli, ASizeForALandmarkWithoutAPictureExits2NamingIt) {
+  if (!VSNAV_ROS_BUILT) {
+    GTEST_SKIP() << "vsnav was built without ROS";
+  }
+  const fs::path dir = fresh_dir("teach_bag_sizes");
+  fs::create_directories(dir / "landmarks");
+  cv::imwrite((dir / "landmarks" / "east.png").string(),
+              vsnav::sim::load_poster_texture("procedural:21", 0.558, 0.735, ".", "east"));
+  std::ofstream(dir / "landmarks" / "sizes.yaml") << "east: [0.558, 0.735]\nnorth: [0.5, 0.7]\n";
+  std::ofstream(dir / "drive.bag") << "not a bag";
+  const auto outcome = vsnav::testutil::run_vsnav("teach --bag '" + (dir / "drive.bag").string() + "' --landmarks '" +
+                                                  (dir / "landmarks").string() + "'");
+  EXPECT_EQ(outcome.exit_code, 2);
+  EXPECT_THAT(outcome.output, ::testing::HasSubstr("north"));
+  EXPECT_THAT(outcome.output, ::testing::HasSubstr("sizes.yaml"));
+  fs::remove_all(dir);
 }
 
 TEST(TeachBagCli, NeedsTheLandmarksFolderAndRefusesABagWithAScenario) {

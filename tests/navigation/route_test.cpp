@@ -165,4 +165,28 @@ TEST(Route, CornersMustGoRoundClockwiseOnTheImage) {
   EXPECT_THROW(vsnav::navigation::validate(Route{}), InputError);
 }
 
+TEST_F(RouteFolder, LandmarkSizesAreReadByNameAndABadOneIsNamedWithItsFile) {
+  std::filesystem::create_directories(folder_);
+  const std::filesystem::path file = folder_ / vsnav::navigation::kLandmarkSizesFileName;
+  std::ofstream(file) << "poster_a: [0.6, 0.8]\nsign: [0.3, 0.2]\n";
+  const auto sizes = vsnav::navigation::load_landmark_sizes(file);
+  ASSERT_EQ(sizes.size(), 2u);
+  EXPECT_EQ(sizes.at("poster_a"), Eigen::Vector2d(0.6, 0.8));
+  EXPECT_EQ(sizes.at("sign"), Eigen::Vector2d(0.3, 0.2));
+  for (const auto& [text, key] : {std::pair<const char*, const char*>{"sign: [0.3, -0.2]\n", "sign"},
+                                  {"sign: [0.3]\n", "sign"},
+                                  {"sign: big\n", "sign"},
+                                  {"[0.3, 0.2]\n", ""}}) {
+    std::ofstream(file) << text;
+    try {
+      vsnav::navigation::load_landmark_sizes(file);
+      ADD_FAILURE() << "no ConfigError for " << text;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key_path(), key) << text;
+      EXPECT_THAT(e.what(), testing::HasSubstr("sizes.yaml"));
+    }
+  }
+  EXPECT_THROW(vsnav::navigation::load_landmark_sizes(folder_ / "none.yaml"), vsnav::InputError);
+}
+
 }  // namespace

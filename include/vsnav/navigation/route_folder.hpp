@@ -10,7 +10,10 @@
 //       landmark_size: [0.6, 0.8]   # optional: [m] width, height
 //       from_previous: {x: 2.4, y: -0.3, heading_deg: 12.5}  # the robot here in the previous key view's frame
 
+#include <Eigen/Core>
 #include <filesystem>
+#include <map>
+#include <string>
 
 #include "vsnav/navigation/route.hpp"
 
@@ -28,5 +31,14 @@ Route load_route(const std::filesystem::path& folder);
 /// (`key_00.png`, …); a route.yaml and key images already there are replaced. Throws InputError when the folder or
 /// a file cannot be written.
 void save_route(const Route& route, const std::filesystem::path& folder);
+
+/// The file of a folder of landmark pictures (`vsnav teach --bag FILE --landmarks DIR`) that gives their sizes:
+///
+///   poster_a: [0.6, 0.8]   # [m] width, height of the landmark whose picture is poster_a.png (or .jpg, ...)
+inline constexpr const char* kLandmarkSizesFileName = "sizes.yaml";
+
+/// [m] The landmarks' sizes in `file`, by name. Throws ConfigError naming the key and the file: not valid YAML, not a
+/// map, a size that is not two positive lengths; InputError when the file cannot be read.
+std::map<std::string, Eigen::Vector2d> load_landmark_sizes(const std::filesystem::path& file);
 
 }  // namespace vsnav::navigation

@@ -84,8 +84,10 @@ ReplaySummary replay_bag(const ReplayOptions& options);
 
 struct BagTeachOptions {
   std::filesystem::path bag;             //!< recorded while a person drove the route
-  std::filesystem::path landmarks;       //!< a folder of image files (.png, .jpg, ...): each one landmark, its picture
-  std::optional<Eigen::Vector2d> landmark_size;  //!< [m] width, height of every landmark (the printed posters)
+  /// a folder of image files (.png, .jpg, ...): each one landmark, its picture; its sizes.yaml, if any, gives their
+  /// sizes by name (navigation::load_landmark_sizes)
+  std::filesystem::path landmarks;
+  std::optional<Eigen::Vector2d> landmark_size;  //!< [m] width, height of every landmark sizes.yaml leaves out
   navigation::NavigatorConfig config;    //!< its teach.* and tracker.* teach
   BagTopics topics;                      //!< where to read
 };
@@ -100,7 +102,7 @@ struct BagTeachResult {
 /// Teaches a route from a bag (navigation::RouteTeacher): its images, each with the latest odometry recorded
 /// before it, and the camera of its camera_info. Throws InputError for a bag that cannot be read or has no
 /// camera_info or image, a landmark folder without a readable image, what RouteTeacher refuses, and when this build
-/// has no ROS support.
+/// has no ROS support; ConfigError for a bad sizes.yaml, or one naming a landmark without an image.
 BagTeachResult teach_from_bag(const BagTeachOptions& options);
 
 }  // namespace vsnav::ros_adapter
