@@ -145,7 +145,22 @@ void RouteTeacher::take_current(const std::vector<Sighting>& sightings, const cv
     return;
   }
   current_ = GoodImage{image.clone(), *largest, images_ - 1, odom_T_robot};
+  here_ = {*current_};
   area_at_key_ = largest->area_px;
+}
+
+const RouteTeacher::GoodImage& RouteTeacher::most_inside() const {
+  // [px] how far the landmark's nearest corner is from the image's border
+  const auto inside = [&](const GoodImage& good) {
+    double least = INFINITY;
+    for (const Eigen::Vector2d& corner : good.sighting.corners) {
+      least = std::min({least, corner.x() + 0.5, camera_.width() - 0.5 - corner.x(), corner.y() + 0.5,
+                        camera_.height() - 0.5 - corner.y()});
+    }
+    return least;
+  };
+  return *std::max_element(here_.begin(), here_.end(),
+                           [&](const GoodImage& a, const GoodImage& b) { return inside(a) < inside(b); });
 }
 
 void RouteTeacher::step(const std::vector<Sighting>& sightings, const cv::Mat& image,
@@ -157,7 +172,7 @@ void RouteTeacher::step(const std::vector<Sighting>& sightings, const cv::Mat& i
   const auto current = std::find_if(sightings.begin(), sightings.end(),
                                     [&](const Sighting& s) { return s.landmark == current_->sighting.landmark; });
   if (current == sightings.end()) {
-    record(*current_, KeyViewCause::leaving);
+    record(most_inside(), KeyViewCause::leaving);
     take_current(sightings, image, odom_T_robot);
     return;
   }
@@ -171,6 +186,10 @@ void RouteTeacher::step(const std::vector<Sighting>& sightings, const cv::Mat& i
     return;
   }
   current_ = now;
+  here_.push_back(now);
+  std::erase_if(here_, [&](const GoodImage& good) {
+    return (good.odom_T_robot.translation() - now.odom_T_robot.translation()).norm() > params_.min_spacing_m;
+  });
   if (current->area_px >= params_.area_growth * area_at_key_) {
     record(now, KeyViewCause::grown);
     area_at_key_ = current->area_px;

@@ -35,13 +35,13 @@ class TeachCommand : public ::testing::Test {
 TEST_F(TeachCommand, WritesTheRouteFolderItsMapAndARepeatScenarioThatVsnavRunRepeats) {
   const auto taught = run_vsnav("teach '" + kShortRoute + "' --quiet --out '" + path("route") + "'");
   ASSERT_EQ(taught.exit_code, 0) << taught.output;
-  // The side poster leaves the view as the drive turns from it to the goal; the goal poster nears the image's edge
-  // on the arc to the goal (a key view there too), and the drive's end is the goal's key view.
-  EXPECT_THAT(taught.output, HasSubstr("3 key views"));
-  EXPECT_THAT(taught.output, HasSubstr("key view 1: side (leaving)"));
-  EXPECT_THAT(taught.output, HasSubstr("key view 2: goal (leaving)"));
-  EXPECT_THAT(taught.output, HasSubstr("key view 3: goal (end)"));
-  for (const char* file : {"route.yaml", "key_00.png", "key_02.png", "map.png", "map.svg", "repeat.yaml"}) {
+  // The drive stops to look at the side poster, then arcs to the goal: the goal poster nears the image's edge on the
+  // arc (a key view where it showed best, which replaces the side poster's 0.2 m before it), and the drive's end is
+  // the goal's key view.
+  EXPECT_THAT(taught.output, HasSubstr("2 key views"));
+  EXPECT_THAT(taught.output, HasSubstr("key view 1: goal (leaving)"));
+  EXPECT_THAT(taught.output, HasSubstr("key view 2: goal (end)"));
+  for (const char* file : {"route.yaml", "key_00.png", "key_01.png", "map.png", "map.svg", "repeat.yaml"}) {
     EXPECT_TRUE(std::filesystem::exists(directory_ / "route" / file)) << file;
   }
   const auto repeated = run_vsnav("run '" + path("route/repeat.yaml") + "' --quiet --out '" + path("repeat") + "'");
@@ -49,8 +49,8 @@ TEST_F(TeachCommand, WritesTheRouteFolderItsMapAndARepeatScenarioThatVsnavRunRep
   std::ifstream in(directory_ / "repeat" / "metrics.json");
   const nlohmann::json metrics = nlohmann::json::parse(in);
   EXPECT_EQ(metrics["success"], true);
-  EXPECT_EQ(metrics["legs"], 3);
-  EXPECT_EQ(metrics["legs_completed"], 3);
+  EXPECT_EQ(metrics["legs"], 2);
+  EXPECT_EQ(metrics["legs_completed"], 2);
 }
 
 TEST_F(TeachCommand, AScenarioWithoutATeachPathExits2NamingTheKey) {

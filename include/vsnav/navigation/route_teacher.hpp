@@ -4,8 +4,9 @@
 // the route, and the landmarks that hang along it (each a picture of itself: the printed poster's image), become
 // the route's key views. Every landmark is looked for in the images with the robot's own tracker; the current
 // landmark is the largest one wholly in view. A key view is recorded when the current landmark's image has grown
-// to area_growth times its area at its previous key view, when it is about to leave the view (its last good image
-// is taken), or when another landmark becomes larger than it; the drive's end is the last key view, the goal.
+// to area_growth times its area at its previous key view, when it is about to leave the view (of its good images
+// at the last one's place, the one that shows it farthest inside the image), or when another landmark becomes larger
+// than it; the drive's end is the last key view, the goal.
 
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
@@ -52,7 +53,7 @@ struct TeachLandmark {
 /// Why a key view was recorded (for the teach's summary and map).
 enum class KeyViewCause {
   grown,     //!< the landmark's image grew to area_growth times its area at the previous key view
-  leaving,   //!< the landmark was about to leave the view (its last good image)
+  leaving,   //!< the landmark was about to leave the view (its best good image at the last one's place)
   replaced,  //!< another landmark became the largest in view
   end,       //!< the end of the drive: the goal
 };
@@ -115,7 +116,13 @@ class RouteTeacher {
   TeachParams params_;
   int images_ = 0;
   std::optional<geometry::Pose2> odom_T_start_;
+  // The image of `here_` with the landmark farthest inside the image.
+  const GoodImage& most_inside() const;
+
   std::optional<GoodImage> current_;  // the current landmark's last good image
+  // Its good images taken within min_spacing_m of the last one: a turn in place away from the landmark keeps the
+  // one that shows it best, not the last, at the image's border.
+  std::vector<GoodImage> here_;
   double area_at_key_ = 0.0;          // [px²] the current landmark's image at its previous key view (or when taken)
   cv::Mat last_image_;
   geometry::Pose2 last_odom_T_robot_;
