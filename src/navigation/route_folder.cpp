@@ -144,6 +144,15 @@ KeyView read_key_view(const RouteField& entry, const std::filesystem::path& fold
   return key;
 }
 
+// The YAML document of `file_name`; ConfigError naming the file and the line when it is not valid YAML.
+YAML::Node load_yaml(const std::string& file_name) {
+  try {
+    return YAML::LoadFile(file_name);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file_name, "not valid YAML: " + e.msg + " at line " + std::to_string(e.mark.line + 1));
+  }
+}
+
 std::string key_image_name(std::size_t index) {
   char name[32];
   std::snprintf(name, sizeof name, "key_%02zu.png", index);
@@ -159,12 +168,7 @@ Route load_route(const std::filesystem::path& folder) {
   if (!std::filesystem::is_regular_file(file, error)) {
     throw ConfigError(file_name, "no route here: a route folder holds route.yaml and its key views' images");
   }
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file_name);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(file_name, "not valid YAML: " + e.msg + " at line " + std::to_string(e.mark.line + 1));
-  }
+  const YAML::Node root = load_yaml(file_name);
   const RouteField top(root, "", file_name);
   top.expect_map({"version", "key_views"});
   const RouteField version = top.get("version");
@@ -238,12 +242,7 @@ std::map<std::string, Eigen::Vector2d> load_landmark_sizes(const std::filesystem
   if (!std::filesystem::is_regular_file(file, error)) {
     throw InputError("cannot read the landmark sizes '" + file_name + "'");
   }
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file_name);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(file_name, "not valid YAML: " + e.msg + " at line " + std::to_string(e.mark.line + 1));
-  }
+  const YAML::Node root = load_yaml(file_name);
   const RouteField top(root, "", file_name);
   if (!root.IsMap()) {
     top.fail("expected a map of landmark names to [width, height] in metres");
