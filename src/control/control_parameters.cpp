@@ -137,7 +137,10 @@ const ParameterTable<HeadingControllerParams>& heading_controller_parameters() {
               "λ_h of the re-acquisition turn ω_h = −λ_h Δθ (eqs. 3.27–3.29)")
           .number(
               "termination_threshold", [](auto& p) -> auto& { return p.termination_threshold; }, Range::positive(), "1",
-              "thr_HC: the turn ends with |x_mc| (normalized image) below this (≈ 1.1°)");
+              "thr_HC: the turn ends with |x_mc| (normalized image) below this (≈ 1.1°)")
+          .number(
+              "forward_speed", [](auto& p) -> auto& { return p.forward_speed; }, Range::non_negative(), "m/s",
+              "υ_h = forward_speed · max(0, cos Δθ), at most λ_h r / 2: the turn drives an arc towards a target ahead where the arc is free (0: on the spot, as the thesis)");
   return table;
 }
 

@@ -1,5 +1,6 @@
 #include "vsnav/control/heading_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "vsnav/control/control_parameters.hpp"
@@ -19,7 +20,14 @@ HeadingCommand heading_command(const Eigen::Vector3d& cam_target_centre, const H
   const double bearing = std::atan2(cam_target_centre.x(), cam_target_centre.z());  // eq. 3.28
   const bool in_front = cam_target_centre.z() > 0.0;
   const bool finished = in_front && std::abs(cam_target_centre.x() / cam_target_centre.z()) < params.termination_threshold;
-  return {finished ? 0.0 : -params.gain * bearing, bearing, finished};  // eqs. 3.27, 3.29
+  if (finished) {
+    return {0.0, 0.0, bearing, true};
+  }
+  // Driving at υ towards a target r away turns its bearing by up to υ/r · Δθ per second: υ ≤ λ_h r / 2 leaves the
+  // turn at least half of its rate of convergence.
+  const double range = std::hypot(cam_target_centre.x(), cam_target_centre.z());
+  const double linear = std::min(params.forward_speed * std::max(0.0, std::cos(bearing)), 0.5 * params.gain * range);
+  return {linear, -params.gain * bearing, bearing, false};  // eqs. 3.27, 3.29
 }
 
 }  // namespace vsnav::control

@@ -285,9 +285,28 @@ void AvoidanceTask::turn_round(control::Circumnavigation direction, const Avoida
   progress_stamp_ = inputs.stamp;
 }
 
+// After the escape from the obstacle under way the goal task drives again; when its path now touches another
+// obstacle first, that one is the dangerous obstacle (THESIS §4 step 4) and the next avoidance is of it, not of the
+// one left behind, which keeps the avoidance until the robot is out of its ξ₊.
+bool AvoidanceTask::hands_over(const ObstacleView& view, const std::optional<std::size_t>& avoided,
+                               const std::optional<std::size_t>& dangerous_obstacle) const {
+  if (!(blender_ && blender_->escape_distance() && blender_->lambda() == 0.0 && dangerous_obstacle &&
+        avoided_point_odom_) ||
+      avoided == dangerous_obstacle) {
+    return false;
+  }
+  const Eigen::Vector2d scan_point = view.odom_T_scan.inverse() * *avoided_point_odom_;
+  const geometry::CubicBSpline& dangerous = view.obstacles->boundary(*dangerous_obstacle);
+  return (dangerous.project(scan_point).point - scan_point).norm() >= kReassociationRadius;
+}
+
 AvoidanceOutput AvoidanceTask::update(const ObstacleView& view, const AvoidanceInputs& inputs) {
   AvoidanceOutput output;
-  const std::optional<std::size_t> obstacle = obstacle_to_avoid(view, inputs.dangerous_obstacle);
+  std::optional<std::size_t> obstacle = obstacle_to_avoid(view, inputs.dangerous_obstacle);
+  if (hands_over(view, obstacle, inputs.dangerous_obstacle)) {
+    end();
+    obstacle = inputs.dangerous_obstacle;
+  }
   if (obstacle) {
     const geometry::CubicBSpline& boundary = view.obstacles->boundary(*obstacle);
     control::Circumnavigation direction = way_round(boundary, view.scan_T_robot, inputs.goal_T_robot);

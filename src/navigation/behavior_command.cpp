@@ -14,7 +14,7 @@ Command behavior_command(Behavior behavior, const TaskCommands& tasks, const Sea
     case Behavior::estimate:
       return control::blend(tasks.goal_in_blend ? tasks.goal : Command{}, tasks.avoidance, tasks.lambda);
     case Behavior::reacquire:
-      return {0.0, tasks.reacquire};
+      return tasks.reacquire;
     case Behavior::recognize:
     case Behavior::stop:
     case Behavior::failed:

@@ -126,6 +126,38 @@ TEST(AvoidanceTask, GoesRoundTheObstacleOnTheGoalsSideAlongItsEnvelopeAndHandsBa
   EXPECT_EQ(last.lambda, 0.0);
 }
 
+// A long low box along the robot's way, x from 1 to 5 and y from −0.4 to 0, and a cylinder of 0.3 m radius at
+// `cylinder`, within the box's envelope ξ₊.
+vsnav::sim::World box_then_cylinder(const Eigen::Vector2d& cylinder) {
+  vsnav::sim::World world;
+  world.obstacles.push_back(vsnav::sim::BoxObstacle{Eigen::Vector2d(3.0, -0.2), Eigen::Vector2d(4.0, 0.4), 0.0, 1.0});
+  world.obstacles.push_back(vsnav::sim::CylinderObstacle{cylinder, 0.3, 1.0});
+  return world;
+}
+
+TEST(AvoidanceTask, AnotherObstacleOnTheGoalsPathAfterTheEscapeIsAvoidedThoughTheFirstOneIsStillNear) {
+  const NavigatorConfig config;
+  const Pose2 goal{7.0, 1.2, 0.0};
+  // Over the box, the goal task heads for the cylinder with the box still within d₊: without the avoidance of the
+  // cylinder the robot passes 0.21 m from its surface, its 0.25 m body touching it.
+  AvoidanceLoop loop(config, box_then_cylinder({3.5, 1.3}));
+  Pose2 pose{0.0, 0.2, 0.0};
+  double min_clearance_cylinder = std::numeric_limits<double>::infinity();
+  bool escaped_box = false;
+  for (int k = 0; k < 600 && (pose.translation() - goal.translation()).norm() > 0.1; ++k) {
+    const Command goal_command = towards(goal, pose);
+    const AvoidanceOutput output = loop.tick(0.1 * k, pose, goal, goal_command);
+    escaped_box = escaped_box || (pose.x > 1.0 && output.lambda == 0.0);
+    const Command command = vsnav::control::blend(goal_command, output.command, output.lambda);
+    pose = vsnav::geometry::unicycle_motion(pose, command.linear, command.angular, 0.1);
+    min_clearance_cylinder = std::min(
+        min_clearance_cylinder, vsnav::sim::signed_distance_to_obstacle(pose.translation(), loop.world.obstacles[1]));
+  }
+  EXPECT_TRUE(escaped_box);
+  EXPECT_GT(min_clearance_cylinder, config.avoidance.envelopes.d0 - 0.2);  // measured 0.42 m
+  EXPECT_LT((pose.translation() - goal.translation()).norm(), 0.1);
+}
+
 TEST(AvoidanceTask, AnAvoidanceThatMakesNoProgressGoesRoundTheOtherWayAfterTheBlockedTimeout) {
   const NavigatorConfig config;
   AvoidanceLoop loop(config);

@@ -10,7 +10,7 @@ using vsnav::navigation::Command;
 using vsnav::navigation::SearchParams;
 using vsnav::navigation::TaskCommands;
 
-const TaskCommands kTasks{.goal = {0.3, 0.2}, .avoidance = {0.2, -0.6}, .lambda = 0.25, .reacquire = 0.4};
+const TaskCommands kTasks{.goal = {0.3, 0.2}, .avoidance = {0.2, -0.6}, .lambda = 0.25, .reacquire = {0.05, 0.4}};
 
 TEST(BehaviorCommand, EachBehaviourCommandsItsTask) {
   const SearchParams search;
@@ -21,7 +21,7 @@ TEST(BehaviorCommand, EachBehaviourCommandsItsTask) {
   EXPECT_EQ(turn.linear, 0.0);
   EXPECT_EQ(turn.angular, search.turn_rate);
   const Command reacquire = behavior_command(Behavior::reacquire, kTasks, search);
-  EXPECT_EQ(reacquire.linear, 0.0);
+  EXPECT_EQ(reacquire.linear, 0.05);
   EXPECT_EQ(reacquire.angular, 0.4);
   for (const Behavior still : {Behavior::recognize, Behavior::stop, Behavior::failed, Behavior::safe_stop}) {
     const Command command = behavior_command(still, kTasks, search);

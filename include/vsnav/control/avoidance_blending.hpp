@@ -82,6 +82,8 @@ class AvoidanceBlender {
   std::optional<Circumnavigation> direction() const { return direction_; }
   /// The distance captured at escape [m], if escape happened.
   std::optional<double> escape_distance() const { return escape_distance_; }
+  /// [1] λ of the last update.
+  double lambda() const { return last_lambda_; }
 
  private:
   double lambda_before_escape(double distance) const;

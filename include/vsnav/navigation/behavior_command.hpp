@@ -1,7 +1,7 @@
 #pragma once
 
 // What the robot is asked to do in each behaviour (THESIS §7): the goal task alone, the goal and avoidance tasks
-// blended by λ (eq. 2.12), the re-acquisition turn, the search turn, or nothing.
+// blended by λ (eq. 2.12), the re-acquisition turn (or arc), the search turn, or nothing.
 
 #include "vsnav/navigation/navigator_config.hpp"
 #include "vsnav/navigation/sensor_frame.hpp"
@@ -14,7 +14,7 @@ struct TaskCommands {
   Command goal;            //!< q̇_go
   Command avoidance;       //!< q̇_co
   double lambda = 0.0;     //!< [1] λ
-  double reacquire = 0.0;  //!< ω_h [rad/s] of the turn towards the estimated target (eqs. 3.27–3.29)
+  Command reacquire;       //!< (υ_h, ω_h) of the turn towards the estimated target (eqs. 3.27–3.29)
   /// The goal task takes part in the blend: the target is visible, or the virtual one may be servoed on (the
   /// no-loss-handling method goes round on the avoidance alone).
   bool goal_in_blend = true;
