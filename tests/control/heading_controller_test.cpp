@@ -49,7 +49,7 @@ TEST(HeadingController, DrivesAnArcTowardsATargetAheadAndTurnsOnTheSpotForOneAbe
   EXPECT_EQ(heading_command({std::tan(0.5), 0.0, 1.0}, {}).linear, 0.0);  // the thesis's turn on the spot
 }
 
-// The robot at `pose` turned by `command` until the target is in front; whether it got there in 40 s.
+// The robot at `pose` driven by heading_command with `params`: whether the target is in front within 40 s.
 bool brings_in_front(geometry::Pose2 pose, const Eigen::Vector3d& world_target, const HeadingControllerParams& params,
                      const Eigen::Isometry3d& robot_T_cam) {
   for (int step = 0; step < 400; ++step) {

@@ -15,7 +15,7 @@ struct HeadingControllerParams {
   double forward_speed = 0.0;  //!< [m/s] υ_h ≤ this · max(0, cos Δθ): the turn as an arc towards a target ahead, ≥ 0
 };
 
-/// Throws ConfigError naming the first field that is not > 0; `key_path` prefixes the names.
+/// Throws ConfigError naming the first field out of its range; `key_path` prefixes the names.
 void validate(const HeadingControllerParams& params, const std::string& key_path = "heading_controller");
 
 struct HeadingCommand {

@@ -24,7 +24,7 @@ enum class Behavior {
   goal_driven,  //!< visual servoing towards the goal (on the tracked target, or on the virtual one)
   avoid,        //!< going round the dangerous obstacle, the target in view
   estimate,     //!< going round the dangerous obstacle, the target lost: visual data estimation
-  reacquire,    //!< turning on the spot towards the estimated target after an avoidance
+  reacquire,    //!< turning on the spot (or on a free arc) towards the estimated target after an avoidance
   stop,         //!< the goal is reached (final)
   failed,       //!< the mission cannot go on (final): see Navigator::failure_reason()
   safe_stop,    //!< laser data stale or missing: zero velocity until it comes back
