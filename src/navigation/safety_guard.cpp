@@ -1,5 +1,6 @@
 #include "vsnav/navigation/safety_guard.hpp"
 
+#include <cmath>
 #include <optional>
 
 #include "vsnav/control/unicycle.hpp"
@@ -19,6 +20,14 @@ laser::CollisionPredictionParams emergency_prediction(const SafetyParams& safety
   return emergency;
 }
 
+// The memory keeps one point per cell: the surface it stands for may be up to half the cell's diagonal nearer (a
+// box's corner between two kept points), so the margin to remembered points is that much wider.
+ClearanceMarginParams remembered_points_margin(const SafetyParams& safety) {
+  ClearanceMarginParams margin = safety.margin;
+  margin.min_clearance += 0.5 * std::sqrt(2.0) * safety.memory.cell_size;
+  return margin;
+}
+
 }  // namespace
 
 SafetyGuard::SafetyGuard(const NavigatorConfig& config)
@@ -27,7 +36,8 @@ SafetyGuard::SafetyGuard(const NavigatorConfig& config)
       radius_(config.robot.radius),
       footprint_(laser::Footprint::disk(config.robot.radius)),
       emergency_(emergency_prediction(config.safety)),
-      margin_(config.safety.margin) {}
+      margin_(config.safety.margin),
+      remembered_margin_(remembered_points_margin(config.safety)) {}
 
 // Held inside the margin, the behaviour's own turn may keep the robot facing into it (its law regulates on the
 // path, not on the margin): turn in place towards the direction along the nearest point, seen now or remembered, at
@@ -67,7 +77,8 @@ Command SafetyGuard::command_to_send(const Command& wanted, double dt, const Obs
     command = keep_clearance_margin(command, view.scan_T_robot, radius_, view.obstacles->clusters(), margin_,
                                     emergency_);
     if (view.remembered) {
-      command = keep_clearance_margin(command, view.scan_T_robot, radius_, *view.remembered, margin_, emergency_);
+      command = keep_clearance_margin(command, view.scan_T_robot, radius_, *view.remembered, remembered_margin_,
+                                      emergency_);
     }
     if (command.linear == 0.0) {
       command.angular = turn_out_of_margin(limited, dt, view).value_or(command.angular);

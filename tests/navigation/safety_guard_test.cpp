@@ -124,6 +124,32 @@ TEST(SafetyGuard, RefusesBackingUpTowardsAWallSeenOnlyInAnEarlierScan) {
   EXPECT_LT(free_behind.command_to_send({-0.2, 0.3}, 0.1, turned_in_the_open).linear, 0.0);
 }
 
+// The sense stage's view after a scan of a wall `distance` [m] ahead of the laser, the robot then turned round on
+// the spot: the wall behind it, in the memory only.
+ObstacleView remembered_wall_behind(ObstacleSensing& sensing, double distance) {
+  sensing.update(wall_scan(0.0, distance), 0.0, at_rest_at(Pose2{}, 0.0));
+  return sensing.update(vsnav::navigation::testscans::urg_scan(1.0), 1.0,
+                        at_rest_at(Pose2{0.0, 0.0, std::numbers::pi}, 1.0));
+}
+
+TEST(SafetyGuard, KeepsTheMarginToARememberedWallWiderByHalfTheMemoryCellsDiagonal) {
+  const NavigatorConfig config;
+  // The robot's body 0.15 + 0.22 − 0.25 = 0.12 m from the wall: outside the 0.10 m margin, inside the 0.135 m one
+  // of remembered points (0.10 + 0.05 · √2 / 2).
+  const SensedScan seen(config, wall_scan(0.0, 0.22));
+  SafetyGuard towards_seen(config);
+  EXPECT_GT(towards_seen.command_to_send({0.2, 0.0}, 0.1, seen.view).linear, 0.0);
+  ObstacleSensing sensing(config.laser, Pose2{0.15, 0.0, 0.0}, config.safety);
+  const ObstacleView behind = remembered_wall_behind(sensing, 0.22);
+  SafetyGuard towards_remembered(config);
+  EXPECT_EQ(towards_remembered.command_to_send({-0.2, 0.0}, 0.1, behind).linear, 0.0);
+  // 0.16 m from it, the robot may back towards the remembered wall.
+  ObstacleSensing farther_sensing(config.laser, Pose2{0.15, 0.0, 0.0}, config.safety);
+  const ObstacleView farther = remembered_wall_behind(farther_sensing, 0.26);
+  SafetyGuard towards_farther(config);
+  EXPECT_LT(towards_farther.command_to_send({-0.2, 0.0}, 0.1, farther).linear, 0.0);
+}
+
 TEST(SafetyGuard, LetsTheRobotDriveTowardsAWallFurtherThanTheEmergencyTime) {
   const NavigatorConfig config;
   SafetyGuard guard(config);

@@ -38,6 +38,7 @@ class SafetyGuard {
   laser::Footprint footprint_;  // the robot's body, without the prediction margin
   laser::CollisionPredictionParams emergency_;
   ClearanceMarginParams margin_;
+  ClearanceMarginParams remembered_margin_;  // wider by half the memory's cell diagonal: a kept point stands for its cell
   Command last_command_;
 };
 
