@@ -51,4 +51,15 @@ std::optional<laser::PredictedContact> predict_contact(const ObstacleView& view,
   return laser::predict_collision(view.scan_T_robot, control, footprint, clusters, params);
 }
 
+Command reacquisition_command(const control::HeadingCommand& heading, const ObstacleView& view,
+                              const laser::Footprint& footprint, const laser::CollisionPredictionParams& params,
+                              laser::PointGroups& buffer) {
+  const Command arc{heading.linear, heading.angular};
+  if (arc.linear == 0.0) {
+    return arc;
+  }
+  const laser::ControlFunction hold = [arc](const geometry::Pose2&, double) { return arc; };
+  return predict_contact(view, hold, footprint, params, buffer) ? Command{0.0, arc.angular} : arc;
+}
+
 }  // namespace vsnav::navigation

@@ -45,19 +45,6 @@ std::optional<laser::PredictedContact> predict_goal_collision(const GoalTask& go
                          params, buffer);
 }
 
-// The re-acquisition turn (THESIS §7) as its arc where the arc, held, touches nothing within the prediction
-// horizon (footprint grown by the prediction margin), else on the spot as in the thesis.
-Command reacquisition_command(const control::HeadingCommand& heading, const ObstacleView& view, bool guarded,
-                              const laser::Footprint& footprint, const laser::CollisionPredictionParams& params,
-                              laser::PointGroups& buffer) {
-  const Command arc{heading.linear, heading.angular};
-  if (arc.linear == 0.0 || !guarded) {
-    return arc;
-  }
-  const laser::ControlFunction hold = [arc](const geometry::Pose2&, double) { return arc; };
-  return predict_contact(view, hold, footprint, params, buffer) ? Command{0.0, arc.angular} : arc;
-}
-
 std::optional<std::size_t> dangerous_obstacle(const std::optional<laser::PredictedContact>& contact) {
   return contact ? std::optional<std::size_t>(contact->obstacle) : std::nullopt;
 }
@@ -295,8 +282,9 @@ TickReport Navigator::step(const SensorFrame& frame) {
   const TaskCommands tasks{.goal = goal.command,
                            .avoidance = avoidance.command,
                            .lambda = avoidance.lambda,
-                           .reacquire = reacquisition_command(heading, obstacles, guarded, s.predicted_footprint,
-                                                              config_.safety.prediction, s.predicted_obstacles),
+                           .reacquire = guarded ? reacquisition_command(heading, obstacles, s.predicted_footprint,
+                                                                        config_.safety.prediction, s.predicted_obstacles)
+                                                : Command{heading.linear, heading.angular},
                            .goal_in_blend = estimate.state == TargetState::visible || config_.memory.loss_handling};
   Command wanted = behavior_command(behavior, tasks, config_.search);
   if (s.route) {

@@ -86,6 +86,23 @@ TEST(ContactPrediction, BackingTowardsAWallPassedAndOutOfViewNowTouchesItsRememb
   EXPECT_LT(with_memory->time, scan_alone->time - 0.2);
 }
 
+TEST(ContactPrediction, TheReacquisitionDrivesItsArcOnlyWhereTheArcIsFree) {
+  Sensing sensing(wall_on_the_left());
+  const ObstacleView view = sensing.sense({{0.0, 0.0, 0.0}});
+  PointGroups buffer;
+  const auto reacquire = [&](double linear, double angular) {
+    return vsnav::navigation::reacquisition_command({.linear = linear, .angular = angular}, view, kFootprint,
+                                                    sensing.config.safety.prediction, buffer);
+  };
+  const vsnav::navigation::Command into_the_wall = reacquire(0.2, 0.5);  // curving left onto the wall 0.5 m away
+  EXPECT_EQ(into_the_wall.linear, 0.0);
+  EXPECT_EQ(into_the_wall.angular, 0.5);
+  const vsnav::navigation::Command away = reacquire(0.2, -0.5);
+  EXPECT_EQ(away.linear, 0.2);
+  EXPECT_EQ(away.angular, -0.5);
+  EXPECT_EQ(reacquire(0.0, 0.5).angular, 0.5);  // on the spot already
+}
+
 TEST(ContactPrediction, AnObstacleOutOfViewEntirelyIsLeftToTheGuard) {
   vsnav::sim::World world;  // a bin 0.6 m wide, faced, then behind the robot
   world.obstacles.push_back(vsnav::sim::BoxObstacle{Eigen::Vector2d(0.0, 0.8), Eigen::Vector2d(0.6, 0.6), 0.0, 1.0});

@@ -6,6 +6,7 @@
 
 #include <optional>
 
+#include "vsnav/control/heading_controller.hpp"
 #include "vsnav/laser/collision_prediction.hpp"
 #include "vsnav/laser/point_groups.hpp"
 #include "vsnav/navigation/obstacle_sensing.hpp"
@@ -22,5 +23,11 @@ std::optional<laser::PredictedContact> predict_contact(const ObstacleView& view,
                                                        const laser::Footprint& footprint,
                                                        const laser::CollisionPredictionParams& params,
                                                        laser::PointGroups& buffer);
+
+/// The re-acquisition turn (THESIS §7) `heading` as its arc where the arc, held, touches nothing that
+/// predict_contact knows of within `params.horizon`, else on the spot as in the thesis (the same turn rate).
+Command reacquisition_command(const control::HeadingCommand& heading, const ObstacleView& view,
+                              const laser::Footprint& footprint, const laser::CollisionPredictionParams& params,
+                              laser::PointGroups& buffer);
 
 }  // namespace vsnav::navigation
