@@ -2,7 +2,8 @@
 
 // Motion prediction (THESIS §4 step 4) against what the robot knows of its surroundings: the obstacles of the latest
 // scan and the points of earlier ones it does not see now (LocalObstacleMemory), so that a motion into the blind
-// sector, towards what the robot passed, is predicted to touch it too.
+// sector, towards what the robot passed, is predicted to touch it too. The re-acquisition drives its arc only
+// where this prediction finds the arc free.
 
 #include <optional>
 
