@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -20,6 +21,10 @@ namespace {
 // the segmentation's changes of a boundary), and two obstacles' boundaries are further apart than this within
 // the envelopes: the avoided obstacle is the one whose boundary passes this close to its last closest point.
 constexpr double kReassociationRadius = 0.5;
+
+// [m] another obstacle inside ξ₀ takes the avoidance over when its boundary is this much nearer than the avoided
+// one's: less would hand the avoidance back and forth between two obstacles either side of the robot.
+constexpr double kNearerByToHandOver = 0.2;
 
 // [m] an avoidance that has not moved the robot this far within avoidance.blocked_timeout is blocked.
 constexpr double kProgressDistance = 0.15;
@@ -146,9 +151,8 @@ laser::ObstacleBoundaryErrors AvoidanceTask::boundary_errors(const ObstacleView&
   const geometry::CubicBSpline& boundary = view.obstacles->boundary(obstacle);
   laser::ObstacleBoundaryErrors errors =
       laser::obstacle_boundary_errors(boundary, view.scan_T_robot, direction, envelopes_);
-  const std::optional<NarrowPassage> passage =
-      find_narrow_passage(view.scan_T_robot.translation(), view.obstacles->clusters(), obstacle, view.remembered,
-                          envelopes_.inner);
+  const std::optional<NarrowPassage> passage = find_narrow_passage(
+      view.scan_T_robot.translation(), view.obstacles->clusters(), obstacle, view.remembered, envelopes_.inner);
   if (!passage) {
     return errors;
   }
@@ -172,8 +176,8 @@ laser::ObstacleBoundaryErrors AvoidanceTask::boundary_errors(const ObstacleView&
 // The two sides of `passage`, each with the way round it that leaves the passage, in the order to try them: on the
 // first refusal the one heading more towards the goal, on the second the one farther from the side gone round first.
 std::vector<AvoidanceTask::PassageSide> AvoidanceTask::passage_sides(const ObstacleView& view,
-                                                                    const NarrowPassage& passage,
-                                                                    const AvoidanceInputs& inputs) const {
+                                                                     const NarrowPassage& passage,
+                                                                     const AvoidanceInputs& inputs) const {
   const Eigen::Vector2d robot = view.scan_T_robot.translation();
   const Eigen::Vector2d from_avoided = passage.across_point - passage.avoided_point;
   const auto [avoided_way, avoided_heading] = leaving_along(-from_avoided, passage.avoided_point, robot);
@@ -300,12 +304,48 @@ bool AvoidanceTask::hands_over(const ObstacleView& view, const std::optional<std
   return (dangerous.project(scan_point).point - scan_point).norm() >= kReassociationRadius;
 }
 
+// The obstacle whose ξ₀ the robot is in while it is outside the avoided one's, nearer by kNearerByToHandOver: closer
+// than 2 d₊ to the avoided one (against the thesis's assumption), it is the one the robot would touch, and the law
+// on the avoided one's envelope does not keep the robot from it. Distances are to the returns: the B-spline through
+// a wall's convex chain cuts across the room. In a passage narrower than 2 d₀ the avoidance follows its middle or
+// refuses it (boundary_errors): there it is not handed over.
+std::optional<std::size_t> AvoidanceTask::enveloping_obstacle(const ObstacleView& view, std::size_t avoided) const {
+  const Eigen::Vector2d robot = view.scan_T_robot.translation();
+  const auto distance_to = [&](std::size_t i) {
+    double least = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector2d& point : view.obstacles->points(i)) {
+      least = std::min(least, (point - robot).norm());
+    }
+    return least;
+  };
+  const double avoided_distance = distance_to(avoided);
+  if (!blender_ || avoided_distance <= envelopes_.inner) {
+    return std::nullopt;
+  }
+  std::optional<std::size_t> nearest;
+  double best = std::min(envelopes_.inner, avoided_distance - kNearerByToHandOver);
+  for (std::size_t i = 0; i < view.obstacles->size(); ++i) {
+    if (const double d = distance_to(i); i != avoided && d < best) {
+      best = d;
+      nearest = i;
+    }
+  }
+  if (nearest && find_narrow_passage(robot, view.obstacles->clusters(), avoided, view.remembered, envelopes_.inner)) {
+    return std::nullopt;  // in a passage narrower than 2 d₀: its middle is followed, or it is refused
+  }
+  return nearest;
+}
+
 AvoidanceOutput AvoidanceTask::update(const ObstacleView& view, const AvoidanceInputs& inputs) {
   AvoidanceOutput output;
   std::optional<std::size_t> obstacle = obstacle_to_avoid(view, inputs.dangerous_obstacle);
   if (hands_over(view, obstacle, inputs.dangerous_obstacle)) {
     end();
     obstacle = inputs.dangerous_obstacle;
+  } else if (const std::optional<std::size_t> enveloping =
+                 obstacle ? enveloping_obstacle(view, *obstacle) : std::nullopt) {
+    end();
+    obstacle = enveloping;
   }
   if (obstacle) {
     const geometry::CubicBSpline& boundary = view.obstacles->boundary(*obstacle);

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "test_scans.hpp"
 #include "vsnav/control/avoidance_blending.hpp"
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/laser/collision_prediction.hpp"
@@ -17,7 +18,6 @@
 #include "vsnav/navigation/obstacle_sensing.hpp"
 #include "vsnav/sim/laser_simulator.hpp"
 #include "vsnav/sim/world.hpp"
-#include "test_scans.hpp"
 
 namespace {
 
@@ -62,7 +62,8 @@ struct AvoidanceLoop {
     motion.stamp = stamp;
     motion.odom_T_robot = world_T_robot;
     motion.valid = true;
-    const ObstacleView view = sensing.update(vsnav::navigation::testscans::simulated_scan(laser, world_T_robot * kRobotTLaser, stamp), stamp, motion);
+    const ObstacleView view = sensing.update(
+        vsnav::navigation::testscans::simulated_scan(laser, world_T_robot * kRobotTLaser, stamp), stamp, motion);
     const vsnav::laser::ControlFunction hold = [goal_command](const Pose2&, double) { return goal_command; };
     const std::optional<vsnav::laser::PredictedContact> contact = vsnav::navigation::predict_contact(
         view, hold, vsnav::laser::Footprint::disk(config.robot.radius + config.safety.prediction_margin),
@@ -158,6 +159,48 @@ TEST(AvoidanceTask, AnotherObstacleOnTheGoalsPathAfterTheEscapeIsAvoidedThoughTh
   EXPECT_LT((pose.translation() - goal.translation()).norm(), 0.1);
 }
 
+// The avoidance of the box from box_then_cylinder under way (the robot heading into it from (0, 0.2)), then the
+// robot moved up to `over_the_box` [m] above the box's top face, along it, and to `at`: the obstacle distance of the
+// last tick's avoidance.
+double avoided_distance_walking_to(const Eigen::Vector2d& at, double over_the_box, const Eigen::Vector2d& cylinder) {
+  const NavigatorConfig config;
+  AvoidanceLoop loop(config, box_then_cylinder(cylinder));
+  const Pose2 goal{7.0, 0.2, 0.0};
+  std::vector<Pose2> walk{{0.0, 0.2, 0.0}};
+  for (int k = 1; k <= 10; ++k) {
+    walk.emplace_back(0.1 * k, 0.2 + 0.1 * k * (over_the_box - 0.2), 0.0);
+  }
+  for (double x = 1.1; x < at.x(); x += 0.1) {
+    walk.emplace_back(x, over_the_box, 0.0);
+  }
+  walk.emplace_back(at.x(), at.y(), 0.0);
+  AvoidanceOutput output;
+  for (std::size_t k = 0; k < walk.size(); ++k) {
+    output = loop.tick(0.1 * static_cast<double>(k), walk[k], goal, towards(goal, walk[k]));
+    EXPECT_TRUE(output.avoiding) << k;
+  }
+  return output.obstacle_distance.value_or(0.0);
+}
+
+TEST(AvoidanceTask, AnotherObstacleWhoseEnvelopeTheRobotIsInWhileOutsideTheAvoidedOnesTakesTheAvoidanceOver) {
+  // The cylinder at (2.9, 1.6), 1.3 m above the box: no passage narrower than 2 d₀ between them. At (2.5, 0.85) the
+  // box is 0.85 m away, beyond its ξ₀ (d₀ = 0.6 m); the cylinder's surface 0.55 m, inside its ξ₀ and 0.3 m nearer
+  // (more than the 0.2 m of the hand-over).
+  EXPECT_NEAR(avoided_distance_walking_to({2.5, 0.85}, 0.85, {2.9, 1.6}), 0.55, 0.03);
+}
+
+TEST(AvoidanceTask, AnotherObstacleAcrossAPassageNarrowerThanTwoEnvelopesDoesNotTakeTheAvoidanceOver) {
+  // The cylinder at (3.6, 0.95): 0.65 m above the box, a passage the avoidance refuses. At (2.8, 0.75) the box is
+  // 0.75 m away, the cylinder's surface 0.52 m: the robot is in its ξ₀, but the two are one passage.
+  EXPECT_NEAR(avoided_distance_walking_to({2.8, 0.75}, 0.75, {3.6, 0.95}), 0.75, 0.03);
+}
+
+TEST(AvoidanceTask, AnotherObstacleLessThanTheHandOverGapNearerDoesNotTakeTheAvoidanceOver) {
+  // At (2.9, 0.72) under the cylinder at (2.9, 1.6): the box 0.72 m away, the cylinder's surface 0.58 m, only 0.14 m
+  // nearer. Between two obstacles at about the same distance the avoidance keeps the one it has.
+  EXPECT_NEAR(avoided_distance_walking_to({2.9, 0.72}, 0.72, {2.9, 1.6}), 0.72, 0.03);
+}
+
 TEST(AvoidanceTask, AnAvoidanceThatMakesNoProgressGoesRoundTheOtherWayAfterTheBlockedTimeout) {
   const NavigatorConfig config;
   AvoidanceLoop loop(config);
@@ -217,7 +260,7 @@ TEST(AvoidanceTask, APassageTooNarrowIsNotEnteredTheAvoidanceGoesRoundTheObstacl
   EXPECT_TRUE(far_side.avoiding);
   EXPECT_FALSE(far_side.no_way_through.has_value());
   EXPECT_EQ(far_side.obstacle, std::optional<std::size_t>(1));  // the upper cylinder, the later in beam order
-  EXPECT_TRUE(far_side.clockwise);  // up its left side, away from the gap
+  EXPECT_TRUE(far_side.clockwise);                              // up its left side, away from the gap
   EXPECT_GT(far_side.command.linear, 0.0);
 }
 

@@ -68,6 +68,7 @@ class AvoidanceTask {
                                                const std::optional<std::size_t>& dangerous_obstacle) const;
   bool hands_over(const ObstacleView& view, const std::optional<std::size_t>& avoided,
                   const std::optional<std::size_t>& dangerous_obstacle) const;
+  std::optional<std::size_t> enveloping_obstacle(const ObstacleView& view, std::size_t avoided) const;
   control::Circumnavigation way_round(const geometry::CubicBSpline& boundary, const geometry::Pose2& scan_T_robot,
                                       const std::optional<geometry::Pose2>& goal_T_robot) const;
   Command avoidance_command(const ObstacleView& view, std::size_t obstacle, const laser::ObstacleBoundaryErrors& errors,
