@@ -3,7 +3,8 @@
 // Teaches a route (docs/navigation.md, "Teaching a route"). In the simulator: drives the scenario's teach path in its
 // world without obstacles and records key views from the camera's images; writes the route folder, a map of the key
 // views and a scenario that repeats the route with the obstacles (`vsnav run DIR/repeat.yaml`). From a bag recorded
-// while a person drove the robot (needs ROS): the landmarks are the image files of DIR; writes the route folder.
+// while a person drove the robot (needs ROS): the landmarks are the image files of DIR; writes the route folder and a
+// map of the drive and the key views in the odometry frame.
 
 #include <cmath>
 #include <iostream>
@@ -74,6 +75,10 @@ int run_teach_bag(const TeachOptions& o) {
       o.out.empty() ? std::filesystem::path("out") / (bag.stem().string() + "_route") : std::filesystem::path(o.out);
   const ros_adapter::BagTeachResult result = ros_adapter::teach_from_bag(options);
   navigation::save_route(result.route, out);
+  const std::string title = bag.filename().string() + ": " + std::to_string(result.route.key_views.size()) +
+                            " key views taught from " + std::to_string(result.images) + " images";
+  experiments::save_odometry_teach_map(result.route, result.taught, result.drive, title, out / "map.png");
+  experiments::save_odometry_teach_map(result.route, result.taught, result.drive, title, out / "map.svg");
   std::cout << "vsnav teach: " << o.bag << ": " << result.route.key_views.size() << " key views from " << result.images
             << " images, landmarks";
   for (const std::string& name : result.landmarks) {
@@ -89,7 +94,8 @@ int run_teach_bag(const TeachOptions& o) {
   }
   std::cout << "  wrote " << out.string() << "/: " << navigation::kRouteFileName << ", "
             << result.route.key_views.size()
-            << " key images (on a robot: roslaunch vsnav vsnav.launch route:=" << out.string() << ")\n";
+            << " key images, map.png, map.svg (on a robot: roslaunch vsnav vsnav.launch route:=" << out.string()
+            << ")\n";
   return kExitSuccess;
 }
 

@@ -80,6 +80,7 @@ BagTeachResult teach_from_bag(const BagTeachOptions& options) {
       odom_T_robot = message.odometry.odom_T_robot;
     } else if (message.kind == BagSensorMessage::Kind::image && odom_T_robot) {
       teacher.add_image(message.image, *odom_T_robot);
+      result.drive.push_back(*odom_T_robot);
       ++result.images;
     }
     return true;

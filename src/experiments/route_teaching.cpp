@@ -164,4 +164,41 @@ void save_teach_map(const sim::Scenario& scenario, const TeachRun& run, const st
   figure.save(path);
 }
 
+void save_odometry_teach_map(const navigation::Route& route, const std::vector<navigation::TaughtKeyView>& taught,
+                             const std::vector<geometry::Pose2>& drive, const std::string& title,
+                             const std::filesystem::path& path) {
+  if (taught.size() != route.key_views.size()) {
+    throw InputError("a teach map needs one taught record per key view (got " + std::to_string(taught.size()) +
+                     " for " + std::to_string(route.key_views.size()) + ")");
+  }
+  constexpr double kArrowLength = 0.4;  // [m] a key view's heading
+  report::Figure figure(1, 1, 900, 800);
+  report::Axes& axes = figure.axes();
+  std::vector<Eigen::Vector2d> driven;
+  for (const geometry::Pose2& pose : drive) {
+    driven.push_back(pose.translation());
+  }
+  axes.line(driven, {report::colors::grey, 1.5, report::Dash::solid, "drive (odometry)"});
+  if (!driven.empty()) {
+    axes.scatter(std::vector<Eigen::Vector2d>{driven.front()},
+                 {report::colors::grey, 5.0, report::Marker::square, "start"});
+  }
+  std::vector<Eigen::Vector2d> keys;
+  for (std::size_t i = 0; i < taught.size(); ++i) {
+    const geometry::Pose2& key = taught[i].odom_T_robot;
+    keys.push_back(key.translation());
+    const Eigen::Vector2d heading(std::cos(key.theta), std::sin(key.theta));
+    axes.arrow(key.translation(), key.translation() + kArrowLength * heading,
+               {report::kRouteColor, 2.0, report::Dash::solid, ""});
+    axes.text(
+        key.translation() - 0.5 * kArrowLength * heading + Eigen::Vector2d(0.0, -0.25),
+        std::to_string(i + 1) + " " + route.key_views[i].landmark + " (" + navigation::to_string(taught[i].cause) + ")",
+        report::kRouteColor, 9.0);
+  }
+  axes.scatter(keys, {report::kRouteColor, 4.0, report::Marker::circle, "key views"});
+  axes.equal_aspect().grid().legend().xlabel("x [m], odometry frame").ylabel("y [m]");
+  axes.title(title);
+  figure.save(path);
+}
+
 }  // namespace vsnav::experiments

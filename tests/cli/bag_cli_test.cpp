@@ -228,6 +228,8 @@ TEST(TeachBagCli, TeachesARouteFromADrivesBagAndThePostersPicturesAndVsnavRunRep
   EXPECT_THAT(taught.output, ::testing::HasSubstr("key view 1: east"));
   EXPECT_THAT(taught.output, ::testing::HasSubstr("west (end)"));
   ASSERT_TRUE(fs::is_regular_file(route / "route.yaml"));
+  EXPECT_GT(fs::file_size(route / "map.png"), 10000u);  // the drive and the key views by odometry
+  EXPECT_GT(fs::file_size(route / "map.svg"), 10000u);
   // Every key view with its size: east's from sizes.yaml, west's from --landmark-size.
   const std::string route_text = read_text(route / "route.yaml");
   const auto count = [&](const std::string& what) {

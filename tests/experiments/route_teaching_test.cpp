@@ -106,6 +106,23 @@ TEST_F(TwoRoomTeach, TheRepeatScenarioRepeatsTheTaughtRouteRoundTheBinTheTeachDr
   EXPECT_LT(outcome.final_position_error_m, 0.03);
 }
 
+TEST_F(TwoRoomTeach, TheOdometryMapOfABagsTeachIsWrittenAndNeedsOneRecordPerKeyView) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "vsnav_odometry_teach_map";
+  std::filesystem::create_directories(dir);
+  std::vector<geometry::Pose2> drive;
+  for (const navigation::TaughtKeyView& key : run_->taught) {
+    drive.push_back(key.odom_T_robot);
+  }
+  save_odometry_teach_map(run_->route, run_->taught, drive, "two rooms", dir / "map.png");
+  EXPECT_GT(std::filesystem::file_size(dir / "map.png"), 10000u);
+  std::vector<navigation::TaughtKeyView> one_short = run_->taught;
+  one_short.pop_back();
+  EXPECT_THAT([&] { save_odometry_teach_map(run_->route, one_short, drive, "two rooms", dir / "short.png"); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("one taught record per key view")));
+  EXPECT_FALSE(std::filesystem::exists(dir / "short.png"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RouteTeaching, AScenarioWithoutATeachPathIsAConfigErrorAtItsKey) {
   sim::Scenario scenario = scenario_file("route_two_rooms.yaml");
   scenario.mission.teach_path.clear();

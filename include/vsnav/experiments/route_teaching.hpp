@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "vsnav/geometry/pose2.hpp"
@@ -49,5 +50,12 @@ sim::Scenario repeat_scenario(const sim::Scenario& scenario, const TeachRun& run
 /// A top view (.png, .svg or .pdf by extension): the world as taught (no obstacles), the drive, each key view at its
 /// true pose numbered with its landmark and why it was taken, and where the odometry put it.
 void save_teach_map(const sim::Scenario& scenario, const TeachRun& run, const std::filesystem::path& path);
+
+/// A top view of a teach without a world (`vsnav teach --bag`), in the odometry frame: the drive (`drive`, the
+/// odometry at each image), and each key view of `taught` with its heading, numbered with its landmark and why it
+/// was taken. Throws InputError unless `taught` has one entry per key view of `route`.
+void save_odometry_teach_map(const navigation::Route& route, const std::vector<navigation::TaughtKeyView>& taught,
+                             const std::vector<geometry::Pose2>& drive, const std::string& title,
+                             const std::filesystem::path& path);
 
 }  // namespace vsnav::experiments

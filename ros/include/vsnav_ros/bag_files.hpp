@@ -96,6 +96,7 @@ struct BagTeachResult {
   navigation::Route route;
   std::vector<navigation::TaughtKeyView> taught;  //!< why and from which image, one per key view
   int images = 0;                                  //!< [1] images of the bag given to the teacher
+  std::vector<geometry::Pose2> drive;              //!< the odometry given with each of those images
   std::vector<std::string> landmarks;              //!< the landmarks' names (the files' stems), in order
 };
 
