@@ -22,7 +22,7 @@ namespace {
 // the envelopes: the avoided obstacle is the one whose boundary passes this close to its last closest point.
 constexpr double kReassociationRadius = 0.5;
 
-// [m] another obstacle inside ξ₀ takes the avoidance over when its boundary is this much nearer than the avoided
+// [m] another obstacle inside ξ₀ takes the avoidance over when its returns are this much nearer than the avoided
 // one's: less would hand the avoidance back and forth between two obstacles either side of the robot.
 constexpr double kNearerByToHandOver = 0.2;
 
