@@ -310,6 +310,9 @@ bool AvoidanceTask::hands_over(const ObstacleView& view, const std::optional<std
 // a wall's convex chain cuts across the room. In a passage narrower than 2 d₀ the avoidance follows its middle or
 // refuses it (boundary_errors): there it is not handed over.
 std::optional<std::size_t> AvoidanceTask::enveloping_obstacle(const ObstacleView& view, std::size_t avoided) const {
+  if (!blender_) {
+    return std::nullopt;
+  }
   const Eigen::Vector2d robot = view.scan_T_robot.translation();
   const auto distance_to = [&](std::size_t i) {
     double least = std::numeric_limits<double>::infinity();
@@ -319,7 +322,7 @@ std::optional<std::size_t> AvoidanceTask::enveloping_obstacle(const ObstacleView
     return least;
   };
   const double avoided_distance = distance_to(avoided);
-  if (!blender_ || avoided_distance <= envelopes_.inner) {
+  if (avoided_distance <= envelopes_.inner) {
     return std::nullopt;
   }
   std::optional<std::size_t> nearest;
