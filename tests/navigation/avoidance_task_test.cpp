@@ -168,12 +168,12 @@ double avoided_distance_walking_to(const Eigen::Vector2d& at, double over_the_bo
   const Pose2 goal{7.0, 0.2, 0.0};
   std::vector<Pose2> walk{{0.0, 0.2, 0.0}};
   for (int k = 1; k <= 10; ++k) {
-    walk.emplace_back(0.1 * k, 0.2 + 0.1 * k * (over_the_box - 0.2), 0.0);
+    walk.push_back(Pose2{0.1 * k, 0.2 + 0.1 * k * (over_the_box - 0.2), 0.0});
   }
   for (double x = 1.1; x < at.x(); x += 0.1) {
-    walk.emplace_back(x, over_the_box, 0.0);
+    walk.push_back(Pose2{x, over_the_box, 0.0});
   }
-  walk.emplace_back(at.x(), at.y(), 0.0);
+  walk.push_back(Pose2{at.x(), at.y(), 0.0});
   AvoidanceOutput output;
   for (std::size_t k = 0; k < walk.size(); ++k) {
     output = loop.tick(0.1 * static_cast<double>(k), walk[k], goal, towards(goal, walk[k]));
