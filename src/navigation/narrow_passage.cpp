@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <span>
 #include <utility>
 #include <vector>
@@ -91,6 +92,28 @@ bool free_between(const Eigen::Vector2d& a, const Eigen::Vector2d& b, std::span<
   return true;
 }
 
+// Whether returns of `groups` lie within kFreeWidth of the segment from `robot` to the middle of a–b: a surface
+// between the robot and that middle. Across a round obstacle seen as two groups (a few returns now, its side
+// remembered from before it left the laser's view) the chord's middle is inside it, behind its near surface; between
+// two obstacles the middle is free space in front of the robot.
+bool middle_hidden(const Eigen::Vector2d& robot, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                   std::initializer_list<std::span<const Eigen::Vector2d>> groups) {
+  const Eigen::Vector2d along = 0.5 * (a + b) - robot;
+  const double length_squared = along.squaredNorm();
+  if (!(length_squared > 0.0)) {
+    return false;
+  }
+  for (const std::span<const Eigen::Vector2d> points : groups) {
+    for (const Eigen::Vector2d& point : points) {
+      const double t = (point - robot).dot(along) / length_squared;
+      if (t > 0.0 && t < 1.0 && (robot + t * along - point).squaredNorm() < kFreeWidth * kFreeWidth) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 // Whether `point` has kSupport other returns of `points` within kSupportRadius.
 bool supported(const Eigen::Vector2d& point, std::span<const Eigen::Vector2d> points) {
   const auto near = std::count_if(points.begin(), points.end(), [&](const Eigen::Vector2d& other) {
@@ -161,6 +184,8 @@ std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, c
   if (remembered) {
     add_candidates(closest_point, normal, 2.0 * d0, remembered->all_points(), true, candidates);
   }
+  const std::span<const Eigen::Vector2d> remembered_points =
+      remembered ? remembered->all_points() : std::span<const Eigen::Vector2d>();
   const std::size_t tried = std::min(candidates.size(), kCandidatesTried);
   std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(tried), candidates.end(),
                     [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
@@ -173,7 +198,8 @@ std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, c
         between(robot, closest_point, across) &&
         apart_from(across, candidates[i].remembered ? clusters.all_points() : avoided_points) &&
         free_between(closest_point, across, clusters.all_points()) &&
-        (!remembered || free_between(closest_point, across, remembered->all_points()));
+        free_between(closest_point, across, remembered_points) &&
+        !middle_hidden(robot, closest_point, across, {clusters.all_points(), remembered_points});
     if (other_side) {
       const Eigen::Vector2d into_passage = (across - closest_point) / candidates[i].distance;
       const double avoided_depth = surface_depth(closest_point, into_passage, avoided_points);

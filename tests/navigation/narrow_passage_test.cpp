@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include "vsnav/geometry/angle.hpp"
+
 namespace {
 
 using vsnav::geometry::PathError;
@@ -148,6 +150,34 @@ TEST(NarrowPassage, TheAvoidedObstaclesOwnPointsRememberedOffByDriftAreNotTheOth
   const auto passage = find_narrow_passage(robot, wall, 0, &remembered, kD0);
   ASSERT_TRUE(passage.has_value());
   EXPECT_NEAR(passage->width, std::hypot(0.1, 0.8), 0.005);  // from the wall's point nearest the robot
+}
+
+TEST(NarrowPassage, ACylinderSeenAsAFewReturnsNowAndTheRestRememberedIsNotAPassageAcrossItself) {
+  // A cylinder of 0.25 m radius at the origin, the robot beside it turned away: the scan shows its top, 60°…92°;
+  // the memory its side, 100°…254°, one point per 0.05 m cell. From the top to the side at 188° is a chord 0.36 m
+  // long with the robot beside it, inside the cylinder.
+  const auto on_cylinder = [](double degrees) {
+    const double angle = degrees * vsnav::geometry::pi / 180.0;
+    return Eigen::Vector2d(0.25 * std::cos(angle), 0.25 * std::sin(angle));
+  };
+  PointGroups seen;
+  for (double degrees = 60.0; degrees <= 92.0; degrees += 0.5) {
+    seen.add_point(on_cylinder(degrees));
+  }
+  seen.close_group();
+  PointGroups remembered;
+  for (double degrees = 100.0; degrees <= 254.0; degrees += 11.0) {  // 0.048 m apart
+    remembered.add_point(on_cylinder(degrees));
+  }
+  remembered.close_group();
+  const Eigen::Vector2d robot(-0.56, 0.335);
+  EXPECT_FALSE(find_narrow_passage(robot, seen, 0, &remembered, kD0).has_value());
+  // With a post across, 0.6 m from the cylinder's top, there is a passage.
+  remembered.add_point({-0.45, 0.75});
+  remembered.close_group();
+  const auto passage = find_narrow_passage(robot, seen, 0, &remembered, kD0);
+  ASSERT_TRUE(passage.has_value());
+  EXPECT_NEAR(passage->across_point.x(), -0.45, 1e-9);
 }
 
 // Two faces 0.74 m apart, each return σ = 1 cm off its face (a laser's range noise, along the normal here).
