@@ -62,7 +62,7 @@ double AvoidanceBlender::lambda_after_escape(double distance) const {
 
 AvoidanceBlender::Decision AvoidanceBlender::update(double obstacle_distance, Circumnavigation direction_if_starting,
                                                     double goal_omega, double avoidance_omega,
-                                                    bool entry_predicted) {
+                                                    bool entry_predicted, bool heading_along) {
   require_finite_argument(obstacle_distance, "obstacle distance");
   require_finite_argument(goal_omega, "goal angular velocity");
   require_finite_argument(avoidance_omega, "avoidance angular velocity");
@@ -90,13 +90,14 @@ AvoidanceBlender::Decision AvoidanceBlender::update(double obstacle_distance, Ci
   if (!escape_distance_ && lambda_before_escape(obstacle_distance) >= arming_lambda) {
     had_full_control_ = true;
   }
-  if (!escape_distance_ && had_full_control_ && escape_condition(*direction_, goal_omega, avoidance_omega)) {
+  if (!escape_distance_ && had_full_control_ && heading_along &&
+      escape_condition(*direction_, goal_omega, avoidance_omega)) {
     const double lambda_now = lambda_before_escape(obstacle_distance);
     // d_e keeps λ continuous at the escape instant (the thesis's |δ_obs| when λ = 1).
     escape_distance_ = lambda_now > 0.0 ? envelopes_.d_plus - (envelopes_.d_plus - obstacle_distance) / lambda_now
                                         : obstacle_distance;
   }
-  if (escape_distance_ && obstacle_distance < *escape_distance_ &&
+  if (escape_distance_ && heading_along && obstacle_distance < *escape_distance_ &&
       !escape_condition(*direction_, goal_omega, avoidance_omega)) {
     // Closer than at escape and the goal task pushes in again: the escape was premature, avoid again.
     escape_distance_.reset();

@@ -11,6 +11,7 @@
 #include "vsnav/control/obstacle_envelope.hpp"
 #include "vsnav/control/path_following.hpp"
 #include "vsnav/control/potential_field.hpp"
+#include "vsnav/geometry/angle.hpp"
 #include "vsnav/navigation/narrow_passage.hpp"
 
 namespace vsnav::navigation {
@@ -47,6 +48,11 @@ Eigen::Vector2d way_round_heading(const geometry::CubicBSpline& boundary, const 
       laser::obstacle_boundary_errors(boundary, scan_T_robot, direction, envelopes);
   const double angle = scan_T_robot.theta - errors.inner_envelope.heading_error;
   return {std::cos(angle), std::sin(angle)};
+}
+
+// Whether the robot faces against the way round on ξ₀ (|α| > π/2): an avoidance that has just turned round.
+bool facing_against_way_round(const laser::ObstacleBoundaryErrors& errors) {
+  return std::abs(errors.inner_envelope.heading_error) > 0.5 * geometry::pi;
 }
 
 control::Circumnavigation opposite(control::Circumnavigation direction) {
@@ -121,7 +127,12 @@ Command AvoidanceTask::avoidance_command(const ObstacleView& view, std::size_t o
                                          control::Circumnavigation direction) const {
   const double v = params_.linear_velocity;
   if (params_.method == AvoidanceMethod::path_following) {
-    return {v, control::path_following_omega(v, errors.inner_envelope, params_.envelope_gains)};
+    double omega = control::path_following_omega(v, errors.inner_envelope, params_.envelope_gains);
+    if (facing_against_way_round(errors)) {
+      // Facing against the way round (just turned round): turn towards the obstacle, which stays in the laser's view.
+      omega = direction == control::Circumnavigation::clockwise ? std::abs(omega) : -std::abs(omega);
+    }
+    return {v, omega};
   }
   if (errors.distance <= 0.0) {
     return {};
@@ -254,10 +265,12 @@ void AvoidanceTask::end() {
   blender_.reset();
   avoided_point_odom_.reset();
   next_direction_.reset();
+  turned_round_ = false;
 }
 
 // No progress round the obstacle: something (a wall, another obstacle closer than 2 d₊, against the thesis's
-// assumption) blocks this way round. The next tick starts an avoidance of the same obstacle the other way.
+// assumption) blocks this way round. The next tick starts an avoidance of the same obstacle the other way, which has
+// twice the timeout: its start turns the robot round (less, and two blocked ways alternate without either moving).
 // The second way round a refused passage is the last: it is not turned round (that leads back into the passage),
 // and blocked for twice the timeout (time to turn the robot round at its start) it is no way through.
 std::optional<std::string> AvoidanceTask::watch_progress(const AvoidanceInputs& inputs) {
@@ -270,7 +283,8 @@ std::optional<std::string> AvoidanceTask::watch_progress(const AvoidanceInputs& 
   if (refused_passage_ && refused_passage_->refusals == 2) {
     return blocked_for > 2.0 * params_.blocked_timeout ? std::optional(no_way_through()) : std::nullopt;
   }
-  if (blocked_for > params_.blocked_timeout && blender_->direction()) {
+  const double allowed = turned_round_ ? 2.0 * params_.blocked_timeout : params_.blocked_timeout;
+  if (blocked_for > allowed && blender_->direction()) {
     turn_round(*blender_->direction(), inputs);
   }
   return std::nullopt;
@@ -284,6 +298,10 @@ std::string AvoidanceTask::no_way_through() const {
 // The next tick starts an avoidance of the same obstacle the other way round from `direction`.
 void AvoidanceTask::turn_round(control::Circumnavigation direction, const AvoidanceInputs& inputs) {
   next_direction_ = opposite(direction);
+  turned_round_ = true;
+  if (avoided_point_odom_) {
+    blocked_way_ = BlockedWay{*avoided_point_odom_, direction};
+  }
   blender_.reset();
   progress_point_ = inputs.odom_T_robot.translation();
   progress_stamp_ = inputs.stamp;
@@ -339,6 +357,18 @@ std::optional<std::size_t> AvoidanceTask::enveloping_obstacle(const ObstacleView
   return nearest;
 }
 
+// Whether going round `boundary` in `direction` is the way that was blocked round the same obstacle (its boundary
+// within kReassociationRadius of the point avoided then), while the robot is still within d₊ of that point.
+bool AvoidanceTask::blocked_before(const ObstacleView& view, const geometry::CubicBSpline& boundary,
+                                   control::Circumnavigation direction) const {
+  if (!blocked_way_ || blocked_way_->direction != direction) {
+    return false;
+  }
+  const Eigen::Vector2d scan_point = view.odom_T_scan.inverse() * blocked_way_->point_odom;
+  return (scan_point - view.scan_T_robot.translation()).norm() < envelopes_.outer &&
+         (boundary.project(scan_point).point - scan_point).norm() < kReassociationRadius;
+}
+
 AvoidanceOutput AvoidanceTask::update(const ObstacleView& view, const AvoidanceInputs& inputs) {
   AvoidanceOutput output;
   std::optional<std::size_t> obstacle = obstacle_to_avoid(view, inputs.dangerous_obstacle);
@@ -353,8 +383,9 @@ AvoidanceOutput AvoidanceTask::update(const ObstacleView& view, const AvoidanceI
   if (obstacle) {
     const geometry::CubicBSpline& boundary = view.obstacles->boundary(*obstacle);
     control::Circumnavigation direction = way_round(boundary, view.scan_T_robot, inputs.goal_T_robot);
-    if (!blender_ && !next_direction_ && leads_into_refused(view, boundary, direction)) {
-      direction = opposite(direction);  // a new avoidance, by a passage refused before: not that way again
+    if (!blender_ && !next_direction_ &&
+        (leads_into_refused(view, boundary, direction) || blocked_before(view, boundary, direction))) {
+      direction = opposite(direction);  // a new avoidance, by a passage refused or a way blocked: not that way again
     }
     std::optional<NarrowPassage> too_narrow;
     const laser::ObstacleBoundaryErrors errors = boundary_errors(view, *obstacle, direction, too_narrow);
@@ -369,7 +400,8 @@ AvoidanceOutput AvoidanceTask::update(const ObstacleView& view, const AvoidanceI
       start(inputs);
     }
     const control::AvoidanceBlender::Decision decision =
-        blender_->update(errors.distance, direction, inputs.goal_angular, output.command.angular);
+        blender_->update(errors.distance, direction, inputs.goal_angular, output.command.angular, false,
+                         !facing_against_way_round(errors));
     output.lambda = decision.lambda;
     output.avoiding = decision.avoiding;
     if (params_.deactivation == DeactivationRule::straight_line && decision.avoiding) {

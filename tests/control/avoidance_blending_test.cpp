@@ -76,6 +76,19 @@ TEST(AvoidanceBlender, EscapeIsCancelledWhenTheGoalTaskPushesInCloserThanAtEscap
   }
 }
 
+TEST(AvoidanceBlender, EscapeIsNeitherJudgedNorCancelledWhileTheRobotFacesAgainstTheWayRound) {
+  AvoidanceBlender blender(kEnvelopes, SwitchingMode::smooth);
+  // Just turned round to go counter-clockwise, the obstacle still on its right: the goal task's turn right of the
+  // avoidance's is eq. 2.15's escape the wrong way round.
+  EXPECT_EQ(blender.update(0.4, kCcw, -1.0, 0.9, false, false).lambda, 1.0);
+  EXPECT_FALSE(blender.escape_distance().has_value());
+  const auto turned = blender.update(0.4, kCcw, -1.0, 0.9, false, true);  // along the way round: it is one
+  EXPECT_TRUE(turned.escaped);
+  // Escaped, then facing against the way round closer than at escape with the goal pushing in: kept.
+  EXPECT_TRUE(blender.update(0.35, kCcw, 1.0, 0.5, false, false).escaped);
+  EXPECT_FALSE(blender.update(0.35, kCcw, 1.0, 0.5, false, true).escaped);
+}
+
 TEST(AvoidanceBlender, SmoothSwitchingRampsBetweenDPlusAndD0) {
   AvoidanceBlender blender(kEnvelopes, SwitchingMode::smooth);
   EXPECT_EQ(blender.update(1.2, kCcw, 0.0, -0.5).lambda, 0.0);

@@ -226,6 +226,96 @@ TEST(AvoidanceTask, AnAvoidanceThatMakesNoProgressGoesRoundTheOtherWayAfterTheBl
   EXPECT_EQ(output.obstacle, std::optional<std::size_t>(0));
 }
 
+TEST(AvoidanceTask, TheReversedAvoidanceHasTwiceTheBlockedTimeoutItsStartTurnsTheRobotRound) {
+  const NavigatorConfig config;
+  AvoidanceLoop loop(config);
+  const Pose2 goal{4.5, 1.0, 0.0};
+  const Pose2 held{1.2, 0.0, 0.2};
+  const Command goal_command = towards(goal, held);
+  AvoidanceOutput output = loop.tick(0.0, held, goal, goal_command);
+  const bool first_way = output.clockwise;
+  std::vector<double> reversals;
+  for (double stamp = 0.1; stamp < 3.5 * config.avoidance.blocked_timeout; stamp += 0.1) {
+    output = loop.tick(stamp, held, goal, goal_command);
+    if (output.clockwise != first_way && reversals.size() % 2 == 0) {
+      reversals.push_back(stamp);
+    } else if (output.clockwise == first_way && reversals.size() % 2 == 1) {
+      reversals.push_back(stamp);
+    }
+  }
+  ASSERT_EQ(reversals.size(), 2u);  // turned round once, then back once
+  EXPECT_NEAR(reversals[1] - reversals[0], 2.0 * config.avoidance.blocked_timeout, 0.25);
+}
+
+TEST(AvoidanceTask, ANewAvoidanceOfTheSameObstacleDoesNotGoTheWayRoundThatWasBlocked) {
+  const NavigatorConfig config;
+  AvoidanceLoop loop(config);
+  const Pose2 goal{4.5, 1.0, 0.0};
+  const Pose2 held{1.2, 0.0, 0.2};
+  const Command goal_command = towards(goal, held);
+  AvoidanceOutput output = loop.tick(0.0, held, goal, goal_command);
+  ASSERT_TRUE(output.clockwise);  // the goal's side
+  double stamp = 0.0;
+  while (output.clockwise && stamp < 10.0) {  // blocked clockwise: turned round
+    stamp += 0.1;
+    output = loop.tick(stamp, held, goal, goal_command);
+  }
+  ASSERT_FALSE(output.clockwise);
+  const Pose2 out_of_reach{0.55, 0.0, 0.2};  // 1.15 m from the cylinder, beyond d₊: the avoidance ends
+  stamp += 0.1;
+  EXPECT_FALSE(loop.tick(stamp, out_of_reach, goal, towards(goal, out_of_reach)).avoiding);
+  stamp += 0.1;
+  output = loop.tick(stamp, held, goal, goal_command);  // back, the goal task heading for the cylinder again
+  EXPECT_TRUE(output.avoiding);
+  EXPECT_FALSE(output.clockwise);
+}
+
+TEST(AvoidanceTask, TurnedRoundTheRobotTurnsToTheNewWayAtLambdaOneWithoutEscaping) {
+  const NavigatorConfig config;
+  AvoidanceLoop loop(config);
+  const Pose2 goal{4.5, 1.0, 0.0};
+  Pose2 pose{1.2, 0.0, 0.2};  // held past the cylinder's left, the cylinder on its right
+  AvoidanceOutput output = loop.tick(0.0, pose, goal, towards(goal, pose));
+  ASSERT_TRUE(output.clockwise);
+  double stamp = 0.0;
+  while (output.clockwise && stamp < 10.0) {
+    stamp += 0.1;
+    output = loop.tick(stamp, pose, goal, towards(goal, pose));
+  }
+  ASSERT_FALSE(output.clockwise);
+  // Counter-clockwise now, facing against that way: it turns right, the cylinder sweeping across the laser's front,
+  // at λ = 1 (the goal task turning right of the avoidance is no escape while the robot faces the other way).
+  for (int k = 0; k < 10 && std::abs(vsnav::geometry::wrap_angle(pose.theta)) < 2.0; ++k) {
+    EXPECT_LT(output.command.angular, 0.0) << k;
+    EXPECT_EQ(output.lambda, 1.0) << k;
+    pose = vsnav::geometry::unicycle_motion(pose, 0.0, output.command.angular, 0.1);
+    stamp += 0.1;
+    output = loop.tick(stamp, pose, goal, towards(goal, pose));
+  }
+}
+
+TEST(AvoidanceTask, TurnedRoundAndFacingAwayFromTheObstacleTheRobotTurnsBackThroughItsSideNotTheShorterWay) {
+  const NavigatorConfig config;
+  AvoidanceLoop loop(config);
+  const Pose2 goal{4.5, 1.0, 0.0};
+  const Pose2 held{1.2, 0.0, 0.2};
+  AvoidanceOutput output = loop.tick(0.0, held, goal, towards(goal, held));
+  double stamp = 0.0;
+  while (output.clockwise && stamp < 10.0) {
+    stamp += 0.1;
+    output = loop.tick(stamp, held, goal, towards(goal, held));
+  }
+  ASSERT_FALSE(output.clockwise);
+  // Facing north-west (2.2 rad), the counter-clockwise way round south (−π/2): the shorter turn, left through west,
+  // would take the cylinder out of the laser's view. It turns right, through east, where the cylinder is.
+  const Pose2 facing_away{1.2, 0.0, 2.2};
+  stamp += 0.1;
+  output = loop.tick(stamp, facing_away, goal, towards(goal, facing_away));
+  ASSERT_TRUE(output.avoiding);
+  EXPECT_FALSE(output.clockwise);
+  EXPECT_LT(output.command.angular, 0.0);
+}
+
 TEST(AvoidanceTask, NothingDangerousIsNoAvoidance) {
   const NavigatorConfig config;
   AvoidanceLoop loop(config);

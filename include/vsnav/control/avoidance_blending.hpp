@@ -75,8 +75,12 @@ class AvoidanceBlender {
   /// switching it starts the avoidance already within ξ₊ (|δ_obs| < d₊), and λ is then 1 from the switch
   /// until escape, wherever the robot is — still a direct switch, λ ∈ {0, 1}, only timed so that the turn
   /// the limits allow ends on ξ₀ instead of inside it. Smooth switching ignores it.
+  ///
+  /// `heading_along`: the robot heads along the way round (|α| < π/2 on ξ₀). Facing the other way (an avoidance
+  /// just turned round, the obstacle still on the side it was) eq. 2.15's two sides are swapped: escape is neither
+  /// looked for nor cancelled until the robot has turned.
   Decision update(double obstacle_distance, Circumnavigation direction_if_starting, double goal_omega,
-                  double avoidance_omega, bool entry_predicted = false);
+                  double avoidance_omega, bool entry_predicted = false, bool heading_along = true);
 
   /// The way round of the avoidance under way, if any.
   std::optional<Circumnavigation> direction() const { return direction_; }

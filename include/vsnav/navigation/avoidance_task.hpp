@@ -92,6 +92,8 @@ class AvoidanceTask {
   std::optional<std::string> refuse(const ObstacleView& view, const NarrowPassage& passage,
                                     const AvoidanceInputs& inputs);
   void turn_round(control::Circumnavigation direction, const AvoidanceInputs& inputs);
+  bool blocked_before(const ObstacleView& view, const geometry::CubicBSpline& boundary,
+                      control::Circumnavigation direction) const;
   bool leads_into_refused(const ObstacleView& view, const geometry::CubicBSpline& boundary,
                           control::Circumnavigation direction) const;
 
@@ -105,6 +107,14 @@ class AvoidanceTask {
   std::optional<control::Circumnavigation> next_direction_;
   Eigen::Vector2d progress_point_ = Eigen::Vector2d::Zero();
   double progress_stamp_ = 0.0;
+  bool turned_round_ = false;  // the avoidance under way goes the other way round after one was blocked
+  // The way round last blocked and the obstacle's point then (odometry frame): a new avoidance of that obstacle
+  // nearby does not go that way again.
+  struct BlockedWay {
+    Eigen::Vector2d point_odom;
+    control::Circumnavigation direction;
+  };
+  std::optional<BlockedWay> blocked_way_;
   double min_passage_width_;
   // The last passage refused: its middle and the side gone round first (odometry frame), how many times the robot
   // came to it, and its width [m] as last measured.
