@@ -63,7 +63,12 @@ std::optional<double> turn_along_margin(const Command& command, const geometry::
   if (along.dot(heading) < 0.0) {
     along = -along;
   }
-  return geometry::angle_difference(std::atan2(along.y(), along.x()), travel);
+  const double turn = geometry::angle_difference(std::atan2(along.y(), along.x()), travel);
+  // The command turning the other way (a robot turning round): the other direction along the point, its way.
+  if (command.angular * turn < 0.0) {
+    return turn > 0.0 ? turn - geometry::pi : turn + geometry::pi;
+  }
+  return turn;
 }
 
 }  // namespace vsnav::navigation
