@@ -33,3 +33,4 @@ mission:
   timeout_s: 180
 navigator:
   memory: {model: known-target}
+  heading: {forward_speed: 0.2}  # the re-acquisition turn on a free arc: a route passes its key views without standing

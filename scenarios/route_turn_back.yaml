@@ -20,3 +20,4 @@ mission:
   teach_path: [[6.0, 0.3, 0], [2.0, -0.6, 180]]
 navigator:
   memory: {model: known-target}
+  heading: {forward_speed: 0.2}  # the re-acquisition turn on a free arc: a route passes its key views without standing

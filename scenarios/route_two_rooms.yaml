@@ -24,3 +24,4 @@ mission:
   teach_path: [[2.0, 1.0], [3.0, 0.1], [4.8, 0.1], [6.6, 0.3, 0]]
 navigator:
   memory: {model: known-target}
+  heading: {forward_speed: 0.2}  # the re-acquisition turn on a free arc: a route passes its key views without standing

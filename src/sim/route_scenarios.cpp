@@ -334,7 +334,7 @@ Scenario generate_route_scenario(std::uint64_t seed, const IndoorOptions& option
     scenario.robot.start = start;
     scenario.sensors = options.sensors;
     scenario.world.texture_seed = seed;
-    scenario.navigator_yaml = "memory: {model: known-target}\n";
+    scenario.navigator_yaml = "memory: {model: known-target}\nheading: {forward_speed: 0.2}\n";
     if (detail::passes(scenario, [&] { return route_scenario_checks(scenario, options.min_clearance); })) {
       if (options.make_textures) {
         detail::make_poster_textures(scenario);

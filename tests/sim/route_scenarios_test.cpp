@@ -46,6 +46,7 @@ TEST(RouteScenarios, EverySeedGivesACheckedRouteOfThreeToSixKeyViewsThroughTwoTo
     EXPECT_GE(scenario.world.obstacles.size(), 1u);
     EXPECT_LE(scenario.world.obstacles.size(), 3 * route_rooms(scenario));
     EXPECT_NE(scenario.navigator_yaml.find("known-target"), std::string::npos);
+    EXPECT_NE(scenario.navigator_yaml.find("forward_speed: 0.2"), std::string::npos);  // re-acquisition on an arc
   }
 }
 
