@@ -415,6 +415,7 @@ AvoidanceOutput AvoidanceTask::update(const ObstacleView& view, const AvoidanceI
     output.obstacle_distance = errors.distance;
     output.obstacle = *obstacle;
     output.clockwise = direction == control::Circumnavigation::clockwise;
+    output.turning_round = facing_against_way_round(errors);
     avoided_point_odom_ = view.odom_T_scan * errors.closest_point;
   }
   if (output.avoiding) {
@@ -425,6 +426,7 @@ AvoidanceOutput AvoidanceTask::update(const ObstacleView& view, const AvoidanceI
     end();
     output.lambda = 0.0;
     output.command = {};
+    output.turning_round = false;
   }
   return output;
 }

@@ -41,7 +41,8 @@ Command keep_clearance_margin(const Command& command, const geometry::Pose2& fra
 }
 
 std::optional<double> turn_along_margin(const Command& command, const geometry::Pose2& frame_T_robot, double radius,
-                                        const laser::PointGroups& obstacles, const ClearanceMarginParams& params) {
+                                        const laser::PointGroups& obstacles, const ClearanceMarginParams& params,
+                                        bool turning_round) {
   const std::span<const Eigen::Vector2d> points = obstacles.all_points();
   if (command.linear == 0.0 || points.empty()) {
     return std::nullopt;
@@ -64,8 +65,9 @@ std::optional<double> turn_along_margin(const Command& command, const geometry::
     along = -along;
   }
   const double turn = geometry::angle_difference(std::atan2(along.y(), along.x()), travel);
-  // The command turning the other way (a robot turning round): the other direction along the point, its way.
-  if (command.angular * turn < 0.0) {
+  // Turning round, the command turning the other way: the other direction along the point, its way. Otherwise a
+  // command's turn away from the nearer direction is its law regulating on a path, not a turn round.
+  if (turning_round && command.angular * turn < 0.0) {
     return turn > 0.0 ? turn - geometry::pi : turn + geometry::pi;
   }
   return turn;

@@ -42,14 +42,14 @@ SafetyGuard::SafetyGuard(const NavigatorConfig& config)
 // Held inside the margin, the behaviour's own turn may keep the robot facing into it (its law regulates on the
 // path, not on the margin): turn in place towards the direction along the nearest point, seen now or remembered, at
 // kMarginTurnGain per radian, within the base's limits.
-std::optional<double> SafetyGuard::turn_out_of_margin(const Command& wanted, double dt,
-                                                      const ObstacleView& view) const {
+std::optional<double> SafetyGuard::turn_out_of_margin(const Command& wanted, double dt, const ObstacleView& view,
+                                                      bool turning_round) const {
   const laser::PointGroups* nearest = &view.obstacles->clusters();
   if (view.remembered && laser::least_clearance(view.scan_T_robot, footprint_, *view.remembered) <
                              laser::least_clearance(view.scan_T_robot, footprint_, *nearest)) {
     nearest = view.remembered;
   }
-  const std::optional<double> turn = turn_along_margin(wanted, view.scan_T_robot, radius_, *nearest, margin_);
+  const std::optional<double> turn = turn_along_margin(wanted, view.scan_T_robot, radius_, *nearest, margin_, turning_round);
   if (!turn) {
     return std::nullopt;
   }
@@ -57,7 +57,8 @@ std::optional<double> SafetyGuard::turn_out_of_margin(const Command& wanted, dou
   return control::limit_command(turning, last_command_, limits_, dt).angular;
 }
 
-Command SafetyGuard::command_to_send(const Command& wanted, double dt, const ObstacleView& view) {
+Command SafetyGuard::command_to_send(const Command& wanted, double dt, const ObstacleView& view,
+                                     bool turning_round) {
   const bool halt = wanted.linear == 0.0 && wanted.angular == 0.0;
   Command command = halt ? wanted : control::limit_command(wanted, last_command_, limits_, dt);
   if (enabled_ && view.obstacles && view.laser.ok && command.linear != 0.0) {
@@ -81,7 +82,7 @@ Command SafetyGuard::command_to_send(const Command& wanted, double dt, const Obs
                                       emergency_);
     }
     if (command.linear == 0.0) {
-      command.angular = turn_out_of_margin(limited, dt, view).value_or(command.angular);
+      command.angular = turn_out_of_margin(limited, dt, view, turning_round).value_or(command.angular);
     }
   }
   last_command_ = command;

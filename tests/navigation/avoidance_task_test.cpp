@@ -108,6 +108,7 @@ TEST(AvoidanceTask, GoesRoundTheObstacleOnTheGoalsSideAlongItsEnvelopeAndHandsBa
     max_lambda = std::max(max_lambda, last.lambda);
     if (last.avoiding) {
       EXPECT_TRUE(last.clockwise) << k;
+      EXPECT_FALSE(last.turning_round) << k;
       EXPECT_EQ(last.obstacle, std::optional<std::size_t>(0)) << k;
     }
     const Command command = vsnav::control::blend(goal_command, last.command, last.lambda);
@@ -313,6 +314,7 @@ TEST(AvoidanceTask, TurnedRoundAndFacingAwayFromTheObstacleTheRobotTurnsBackThro
   output = loop.tick(stamp, facing_away, goal, towards(goal, facing_away));
   ASSERT_TRUE(output.avoiding);
   EXPECT_FALSE(output.clockwise);
+  EXPECT_TRUE(output.turning_round);
   EXPECT_LT(output.command.angular, 0.0);
 }
 

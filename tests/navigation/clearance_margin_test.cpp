@@ -74,17 +74,26 @@ TEST(ClearanceMargin, InsideTheMarginTheTurnIsToTheNearerWayAlongTheNearestPoint
   EXPECT_NEAR(*back, 0.3 - M_PI / 2.0, 1e-2);
 }
 
-TEST(ClearanceMargin, ACommandTurningTheOtherWayIsTurnedToTheOtherWayAlongTheNearestPoint) {
+TEST(ClearanceMargin, TurningRoundACommandTurningTheOtherWayIsTurnedToTheOtherWayAlongTheNearestPoint) {
   const PointGroups wall = wall_at(0.33);
   const ClearanceMarginParams params;
-  // Heading 0.3 rad into the wall: the nearer way along it is +π/2. A command turning right (an avoidance turned
-  // round, through the obstacle's side) is turned to −π/2, as it turns: the guard does not turn it back.
-  const auto nearer = turn_along_margin({0.2, 0.5}, Pose2{0.0, 0.0, 0.3}, kMarginTestRadius, wall, params);
+  // Heading 0.3 rad into the wall: the nearer way along it is +π/2. Turning round (through the obstacle's side),
+  // a command turning right is turned to −π/2, as it turns: the guard does not turn it back.
+  const auto nearer = turn_along_margin({0.2, 0.5}, Pose2{0.0, 0.0, 0.3}, kMarginTestRadius, wall, params, true);
   ASSERT_TRUE(nearer.has_value());
   EXPECT_NEAR(0.3 + *nearer, M_PI / 2.0, 1e-2);
-  const auto turning_right = turn_along_margin({0.2, -0.8}, Pose2{0.0, 0.0, 0.3}, kMarginTestRadius, wall, params);
+  const auto turning_right =
+      turn_along_margin({0.2, -0.8}, Pose2{0.0, 0.0, 0.3}, kMarginTestRadius, wall, params, true);
   ASSERT_TRUE(turning_right.has_value());
   EXPECT_NEAR(0.3 + *turning_right, -M_PI / 2.0, 1e-2);
+}
+
+TEST(ClearanceMargin, NotTurningRoundACommandTurningTheOtherWayIsStillTurnedTheNearerWay) {
+  // A law regulating on its path may turn right for a moment; turned round for it the robot would face back.
+  const auto turn = turn_along_margin({0.2, -0.8}, Pose2{0.0, 0.0, 0.3}, kMarginTestRadius, wall_at(0.33),
+                                      ClearanceMarginParams{});
+  ASSERT_TRUE(turn.has_value());
+  EXPECT_NEAR(0.3 + *turn, M_PI / 2.0, 1e-2);
 }
 
 TEST(ClearanceMargin, NoTurnOutsideTheMarginMovingAwayOrAtRest) {

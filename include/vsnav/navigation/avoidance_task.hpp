@@ -47,6 +47,8 @@ struct AvoidanceOutput {
   std::optional<double> obstacle_distance;
   std::optional<std::size_t> obstacle;
   bool clockwise = false;
+  /// The robot faces against the way round (|α| > π/2 on ξ₀): the avoidance turned round and turns it.
+  bool turning_round = false;
   /// Why there is no way through, when both ways round lead to a passage too narrow for the robot.
   std::optional<std::string> no_way_through;
 };

@@ -30,10 +30,11 @@ Command keep_clearance_margin(const Command& command, const geometry::Pose2& fra
 
 /// [rad] For a robot inside the margin whose `command` would bring it closer to the nearest point of `obstacles`
 /// (frame of `frame_T_robot`): the turn from its direction of travel to the nearer of the two directions along that
-/// point (at right angles to it), which it can drive without closing in; to the other one when the command turns
-/// the other way (a robot turning round is not turned back). Nothing when the robot is outside the margin, the
-/// command has no linear speed, or nothing is near.
+/// point (at right angles to it), which it can drive without closing in. `turning_round` (an avoidance turning the
+/// robot round): to the other one when the command turns the other way, so that the robot is not turned back.
+/// Nothing when the robot is outside the margin, the command has no linear speed, or nothing is near.
 std::optional<double> turn_along_margin(const Command& command, const geometry::Pose2& frame_T_robot, double radius,
-                                        const laser::PointGroups& obstacles, const ClearanceMarginParams& params);
+                                        const laser::PointGroups& obstacles, const ClearanceMarginParams& params,
+                                        bool turning_round = false);
 
 }  // namespace vsnav::navigation

@@ -23,14 +23,16 @@ class SafetyGuard {
   /// The robot's footprint and limits, the safety parameters, and whether avoidance (and so the guard) is on.
   explicit SafetyGuard(const NavigatorConfig& config);
 
-  /// The command to send `dt` [s] after the previous one.
-  Command command_to_send(const Command& wanted, double dt, const ObstacleView& view);
+  /// The command to send `dt` [s] after the previous one. `turning_round`: an avoidance is turning the robot round
+  /// (AvoidanceOutput::turning_round), which the turn out of the margin follows.
+  Command command_to_send(const Command& wanted, double dt, const ObstacleView& view, bool turning_round = false);
 
   /// The command sent on the previous tick (zero before the first).
   const Command& last_command() const { return last_command_; }
 
  private:
-  std::optional<double> turn_out_of_margin(const Command& wanted, double dt, const ObstacleView& view) const;
+  std::optional<double> turn_out_of_margin(const Command& wanted, double dt, const ObstacleView& view,
+                                           bool turning_round) const;
 
   bool enabled_;
   control::VelocityLimits limits_;
