@@ -40,8 +40,9 @@ SafetyGuard::SafetyGuard(const NavigatorConfig& config)
       remembered_margin_(remembered_points_margin(config.safety)) {}
 
 // Held inside the margin, the behaviour's own turn may keep the robot facing into it (its law regulates on the
-// path, not on the margin): turn in place towards the direction along the nearest point, seen now or remembered, at
-// kMarginTurnGain per radian, within the base's limits.
+// path, not on the margin): turn in place towards the direction along the nearest point, seen now or remembered (the
+// one the command turns to while an avoidance turns the robot round), at kMarginTurnGain per radian, within the
+// base's limits.
 std::optional<double> SafetyGuard::turn_out_of_margin(const Command& wanted, double dt, const ObstacleView& view,
                                                       bool turning_round) const {
   const laser::PointGroups* nearest = &view.obstacles->clusters();
@@ -49,7 +50,8 @@ std::optional<double> SafetyGuard::turn_out_of_margin(const Command& wanted, dou
                              laser::least_clearance(view.scan_T_robot, footprint_, *nearest)) {
     nearest = view.remembered;
   }
-  const std::optional<double> turn = turn_along_margin(wanted, view.scan_T_robot, radius_, *nearest, margin_, turning_round);
+  const std::optional<double> turn =
+      turn_along_margin(wanted, view.scan_T_robot, radius_, *nearest, margin_, turning_round);
   if (!turn) {
     return std::nullopt;
   }
