@@ -248,25 +248,35 @@ TEST(AvoidanceTask, TheReversedAvoidanceHasTwiceTheBlockedTimeoutItsStartTurnsTh
   EXPECT_NEAR(reversals[1] - reversals[0], 2.0 * config.avoidance.blocked_timeout, 0.25);
 }
 
+// The robot held at `held`, past the cylinder's left with the goal beyond it, until the clockwise avoidance is
+// blocked and turns round: the stamp [s] and output of the first tick counter-clockwise.
+struct TurnedRound {
+  double stamp = 0.0;
+  AvoidanceOutput output;
+};
+
+TurnedRound hold_until_turned_round(AvoidanceLoop& loop, const Pose2& goal, const Pose2& held) {
+  TurnedRound turned{0.0, loop.tick(0.0, held, goal, towards(goal, held))};
+  EXPECT_TRUE(turned.output.clockwise);  // the goal's side
+  while (turned.output.clockwise && turned.stamp < 10.0) {
+    turned.stamp += 0.1;
+    turned.output = loop.tick(turned.stamp, held, goal, towards(goal, held));
+  }
+  EXPECT_FALSE(turned.output.clockwise);
+  return turned;
+}
+
 TEST(AvoidanceTask, ANewAvoidanceOfTheSameObstacleDoesNotGoTheWayRoundThatWasBlocked) {
   const NavigatorConfig config;
   AvoidanceLoop loop(config);
   const Pose2 goal{4.5, 1.0, 0.0};
   const Pose2 held{1.2, 0.0, 0.2};
-  const Command goal_command = towards(goal, held);
-  AvoidanceOutput output = loop.tick(0.0, held, goal, goal_command);
-  ASSERT_TRUE(output.clockwise);  // the goal's side
-  double stamp = 0.0;
-  while (output.clockwise && stamp < 10.0) {  // blocked clockwise: turned round
-    stamp += 0.1;
-    output = loop.tick(stamp, held, goal, goal_command);
-  }
-  ASSERT_FALSE(output.clockwise);
+  double stamp = hold_until_turned_round(loop, goal, held).stamp;
   const Pose2 out_of_reach{0.55, 0.0, 0.2};  // 1.15 m from the cylinder, beyond d₊: the avoidance ends
   stamp += 0.1;
   EXPECT_FALSE(loop.tick(stamp, out_of_reach, goal, towards(goal, out_of_reach)).avoiding);
   stamp += 0.1;
-  output = loop.tick(stamp, held, goal, goal_command);  // back, the goal task heading for the cylinder again
+  const AvoidanceOutput output = loop.tick(stamp, held, goal, towards(goal, held));  // back, heading for it again
   EXPECT_TRUE(output.avoiding);
   EXPECT_FALSE(output.clockwise);
 }
@@ -276,14 +286,7 @@ TEST(AvoidanceTask, TurnedRoundTheRobotTurnsToTheNewWayAtLambdaOneWithoutEscapin
   AvoidanceLoop loop(config);
   const Pose2 goal{4.5, 1.0, 0.0};
   Pose2 pose{1.2, 0.0, 0.2};  // held past the cylinder's left, the cylinder on its right
-  AvoidanceOutput output = loop.tick(0.0, pose, goal, towards(goal, pose));
-  ASSERT_TRUE(output.clockwise);
-  double stamp = 0.0;
-  while (output.clockwise && stamp < 10.0) {
-    stamp += 0.1;
-    output = loop.tick(stamp, pose, goal, towards(goal, pose));
-  }
-  ASSERT_FALSE(output.clockwise);
+  auto [stamp, output] = hold_until_turned_round(loop, goal, pose);
   // Counter-clockwise now, facing against that way: it turns right, the cylinder sweeping across the laser's front,
   // at λ = 1 (the goal task turning right of the avoidance is no escape while the robot faces the other way).
   for (int k = 0; k < 10 && std::abs(vsnav::geometry::wrap_angle(pose.theta)) < 2.0; ++k) {
@@ -299,19 +302,12 @@ TEST(AvoidanceTask, TurnedRoundAndFacingAwayFromTheObstacleTheRobotTurnsBackThro
   const NavigatorConfig config;
   AvoidanceLoop loop(config);
   const Pose2 goal{4.5, 1.0, 0.0};
-  const Pose2 held{1.2, 0.0, 0.2};
-  AvoidanceOutput output = loop.tick(0.0, held, goal, towards(goal, held));
-  double stamp = 0.0;
-  while (output.clockwise && stamp < 10.0) {
-    stamp += 0.1;
-    output = loop.tick(stamp, held, goal, towards(goal, held));
-  }
-  ASSERT_FALSE(output.clockwise);
+  double stamp = hold_until_turned_round(loop, goal, Pose2{1.2, 0.0, 0.2}).stamp;
   // Facing north-west (2.2 rad), the counter-clockwise way round south (−π/2): the shorter turn, left through west,
   // would take the cylinder out of the laser's view. It turns right, through east, where the cylinder is.
   const Pose2 facing_away{1.2, 0.0, 2.2};
   stamp += 0.1;
-  output = loop.tick(stamp, facing_away, goal, towards(goal, facing_away));
+  const AvoidanceOutput output = loop.tick(stamp, facing_away, goal, towards(goal, facing_away));
   ASSERT_TRUE(output.avoiding);
   EXPECT_FALSE(output.clockwise);
   EXPECT_TRUE(output.turning_round);
