@@ -26,7 +26,7 @@ HeadingCommand heading_command(const Eigen::Vector3d& cam_target_centre, const H
   // Driving at υ towards a target r away turns its bearing by up to υ/r · Δθ per second: υ ≤ λ_h r / 2 leaves the
   // turn at least half of its rate of convergence.
   const double range = std::hypot(cam_target_centre.x(), cam_target_centre.z());
-  const double linear = std::min(params.forward_speed * std::max(0.0, std::cos(bearing)), 0.5 * params.gain * range);
+  const double linear = std::min(params.forward_speed * 0.5 * (1.0 + std::cos(bearing)), 0.5 * params.gain * range);
   return {linear, -params.gain * bearing, bearing, false};  // eqs. 3.27, 3.29
 }
 

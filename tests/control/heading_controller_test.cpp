@@ -37,16 +37,19 @@ TEST(HeadingController, AVirtualTargetBehindTheCameraIsNeverFinished) {
   EXPECT_NEAR(std::abs(c.bearing), geometry::pi, 0.01);
 }
 
-TEST(HeadingController, DrivesAnArcTowardsATargetAheadAndTurnsOnTheSpotForOneAbeamOrBehind) {
+TEST(HeadingController, DrivesAnArcSlowerTheFartherTheTargetIsBehindAndTurnsOnTheSpotForOneRightBehind) {
   HeadingControllerParams params;
   params.forward_speed = 0.2;
   const HeadingCommand ahead = heading_command({std::tan(0.5), 0.0, 1.0}, params);
-  EXPECT_NEAR(ahead.linear, params.forward_speed * std::cos(0.5), 1e-12);
+  EXPECT_NEAR(ahead.linear, params.forward_speed * 0.5 * (1.0 + std::cos(0.5)), 1e-12);
   EXPECT_NEAR(ahead.angular, -params.gain * 0.5, 1e-12);
-  EXPECT_NEAR(heading_command({1.0, 0.0, 0.0}, params).linear, 0.0, 1e-12);  // abeam
-  EXPECT_EQ(heading_command({0.3, 0.0, -1.0}, params).linear, 0.0);   // behind
-  EXPECT_EQ(heading_command({0.01, 0.0, 1.0}, params).linear, 0.0);   // in front: the turn is over
-  EXPECT_EQ(heading_command({std::tan(0.5), 0.0, 1.0}, {}).linear, 0.0);  // the thesis's turn on the spot
+  EXPECT_NEAR(heading_command({1.0, 0.0, 0.0}, params).linear, 0.5 * params.forward_speed, 1e-12);  // abeam
+  const HeadingCommand behind = heading_command({-1.0, 0.0, -1.0}, params);  // 135° to the left
+  EXPECT_NEAR(behind.linear, params.forward_speed * 0.5 * (1.0 - std::sqrt(0.5)), 1e-12);
+  EXPECT_GT(behind.angular, 0.0);
+  EXPECT_NEAR(heading_command({0.0, 0.0, -1.0}, params).linear, 0.0, 1e-12);  // right behind
+  EXPECT_EQ(heading_command({0.01, 0.0, 1.0}, params).linear, 0.0);           // in front: the turn is over
+  EXPECT_EQ(heading_command({std::tan(0.5), 0.0, 1.0}, {}).linear, 0.0);      // the thesis's turn on the spot
 }
 
 // The robot at `pose` driven by heading_command with `params`: whether the target is in front within 40 s.
