@@ -140,7 +140,7 @@ const ParameterTable<HeadingControllerParams>& heading_controller_parameters() {
               "thr_HC: the turn ends with |x_mc| (normalized image) below this (≈ 1.1°)")
           .number(
               "forward_speed", [](auto& p) -> auto& { return p.forward_speed; }, Range::non_negative(), "m/s",
-              "υ_h = forward_speed · (1 + cos Δθ) / 2, at most λ_h r / 2: the turn drives an arc, tighter the farther the target is behind, where the arc is free (0: on the spot, as the thesis)");
+              "υ_h = forward_speed · (1 + cos Δθ) / 2, at most λ_h r / 2: the turn drives an arc, tighter the farther the target is behind, slower the sooner it meets an obstacle (0: on the spot, as the thesis)");
   return table;
 }
 

@@ -59,7 +59,12 @@ Command reacquisition_command(const control::HeadingCommand& heading, const Obst
     return arc;
   }
   const laser::ControlFunction hold = [arc](const geometry::Pose2&, double) { return arc; };
-  return predict_contact(view, hold, footprint, params, buffer) ? Command{0.0, arc.angular} : arc;
+  const std::optional<laser::PredictedContact> contact = predict_contact(view, hold, footprint, params, buffer);
+  if (!contact) {
+    return arc;
+  }
+  // Slower the sooner the arc, held, touches: the same turn rate on a tighter arc, on the spot at contact.
+  return {arc.linear * contact->time / params.horizon, arc.angular};
 }
 
 }  // namespace vsnav::navigation

@@ -86,7 +86,7 @@ TEST(ContactPrediction, BackingTowardsAWallPassedAndOutOfViewNowTouchesItsRememb
   EXPECT_LT(with_memory->time, scan_alone->time - 0.2);
 }
 
-TEST(ContactPrediction, TheReacquisitionDrivesItsArcOnlyWhereTheArcIsFree) {
+TEST(ContactPrediction, TheReacquisitionArcSlowsDownInProportionToItsTimeToContact) {
   Sensing sensing(wall_on_the_left());
   const ObstacleView view = sensing.sense({{0.0, 0.0, 0.0}});
   PointGroups buffer;
@@ -94,9 +94,22 @@ TEST(ContactPrediction, TheReacquisitionDrivesItsArcOnlyWhereTheArcIsFree) {
     return vsnav::navigation::reacquisition_command({.linear = linear, .angular = angular}, view, kFootprint,
                                                     sensing.config.safety.prediction, buffer);
   };
-  const vsnav::navigation::Command into_the_wall = reacquire(0.2, 0.5);  // curving left onto the wall 0.5 m away
-  EXPECT_EQ(into_the_wall.linear, 0.0);
+  // Curving left onto the wall 0.5 m away: the disk of 0.3 m touches it after about 0.4 m of the arc.
+  const ControlFunction arc = [](const Pose2&, double) { return vsnav::geometry::UnicycleVelocity{0.2, 0.5}; };
+  const std::optional<PredictedContact> contact =
+      predict_contact(view, arc, kFootprint, sensing.config.safety.prediction, buffer);
+  ASSERT_TRUE(contact.has_value());
+  ASSERT_GT(contact->time, 0.5);
+  ASSERT_LT(contact->time, 3.0);
+  const vsnav::navigation::Command into_the_wall = reacquire(0.2, 0.5);
+  EXPECT_NEAR(into_the_wall.linear, 0.2 * contact->time / sensing.config.safety.prediction.horizon, 1e-12);
   EXPECT_EQ(into_the_wall.angular, 0.5);
+  // Touching now (the wall 0.3 m away on the left): on the spot, as in the thesis.
+  Sensing beside(wall_on_the_left());
+  const ObstacleView against = beside.sense({{0.0, 0.2, 0.0}});
+  const vsnav::navigation::Command on_the_spot = vsnav::navigation::reacquisition_command(
+      {.linear = 0.2, .angular = 0.5}, against, kFootprint, sensing.config.safety.prediction, buffer);
+  EXPECT_NEAR(on_the_spot.linear, 0.0, 0.02);
   const vsnav::navigation::Command away = reacquire(0.2, -0.5);
   EXPECT_EQ(away.linear, 0.2);
   EXPECT_EQ(away.angular, -0.5);

@@ -26,7 +26,8 @@ std::optional<laser::PredictedContact> predict_contact(const ObstacleView& view,
                                                        laser::PointGroups& buffer);
 
 /// The re-acquisition turn (THESIS §7) `heading` as its arc where the arc, held, touches nothing that
-/// predict_contact knows of within `params.horizon`, else on the spot as in the thesis (the same turn rate).
+/// predict_contact knows of within `params.horizon`; else the same turn rate with the linear speed scaled by the
+/// time to that contact over the horizon, on the spot (as in the thesis) where the contact is now.
 Command reacquisition_command(const control::HeadingCommand& heading, const ObstacleView& view,
                               const laser::Footprint& footprint, const laser::CollisionPredictionParams& params,
                               laser::PointGroups& buffer);
