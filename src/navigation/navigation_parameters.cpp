@@ -86,6 +86,9 @@ const ParameterTable<RouteParams>& route_parameters() {
               "blend_time", [](auto& p) -> auto& { return p.blend_time; }, Range::positive(), "s",
               "after a switch the command sent before it fades linearly into the new leg's over this")
           .number(
+              "pass_speed", [](auto& p) -> auto& { return p.pass_speed; }, Range::non_negative(), "m/s",
+              "towards an intermediate key view the robot moves at least this · (1 + cos β) / 2, β its bearing")
+          .number(
               "look_period", [](auto& p) -> auto& { return p.look_period; }, Range::non_negative(), "s",
               "the next landmark, expected in view but not found yet, is looked for at most this often")
           .flag(

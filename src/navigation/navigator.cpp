@@ -237,6 +237,9 @@ TickReport Navigator::step(const SensorFrame& frame) {
 
   // The goal task, and its motion predicted against the obstacles every tick whatever the behaviour.
   GoalOutput goal = s.goal.compute(estimate, s.target_sensing.memory());
+  if (s.route && goal.goal_T_robot) {
+    goal.command = s.route->passing_command(goal.command, *goal.goal_T_robot);  // intermediate key views: passed
+  }
   const bool guarded = config_.avoidance.enabled && obstacles.obstacles;
   const std::optional<laser::PredictedContact> contact =
       guarded ? predict_goal_collision(s.goal, sighting, s.target_sensing.memory(), obstacles, s.predicted_footprint,

@@ -36,6 +36,15 @@ bool RouteProgress::update(double stamp, const std::optional<geometry::Pose2>& k
   return true;
 }
 
+Command RouteProgress::passing_command(const Command& command, const geometry::Pose2& key_T_robot) const {
+  if (on_last_leg() || params_.dock_at_each_key) {
+    return command;
+  }
+  const Eigen::Vector2d key = key_T_robot.inverse().translation();  // the key view from the robot
+  const double cos_bearing = key.norm() > 0.0 ? key.x() / key.norm() : 1.0;
+  return {std::max(command.linear, params_.pass_speed * 0.5 * (1.0 + cos_bearing)), command.angular};
+}
+
 Command RouteProgress::blend(double stamp, const Command& command) const {
   if (!switch_stamp_) {
     return command;

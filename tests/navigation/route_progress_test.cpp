@@ -97,6 +97,30 @@ TEST(RouteProgress, TheSwitchFadesTheCommandSentBeforeIntoTheNewLegsWithoutAJump
   }
 }
 
+TEST(RouteProgress, TowardsAnIntermediateKeyViewAbeamOrBehindTheRobotTurnsOnAnArcNotOnTheSpot) {
+  RouteParams params;
+  params.pass_speed = 0.1;
+  RouteProgress progress(route_of({{2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}}), params);
+  const Command turning{0.0, 1.0};  // the goal law turning on the spot
+  // key_T_robot: the key view 1 m ahead, abeam on the left, 120° to the left, straight behind.
+  EXPECT_NEAR(progress.passing_command(turning, Pose2{-1.0, 0.0, 0.0}).linear, 0.1, 1e-12);
+  EXPECT_NEAR(progress.passing_command(turning, Pose2{0.0, -1.0, 0.0}).linear, 0.05, 1e-12);
+  EXPECT_NEAR(progress.passing_command(turning, Pose2{0.0, -1.0, -std::acos(-1.0) / 6.0}).linear, 0.025, 1e-12);
+  EXPECT_NEAR(progress.passing_command(turning, Pose2{1.0, 0.0, 0.0}).linear, 0.0, 1e-12);
+  EXPECT_EQ(progress.passing_command(turning, Pose2{0.0, -1.0, 0.0}).angular, 1.0);  // the law's turn rate
+  EXPECT_EQ(progress.passing_command({0.3, 0.2}, Pose2{-1.0, 0.0, 0.0}).linear, 0.3);  // faster already
+  // The last key view is docked at: the goal law's own command.
+  ASSERT_TRUE(progress.update(1.0, Pose2{-0.1, 0.0, 0.0}, Pose2{}, {}));
+  EXPECT_EQ(progress.passing_command(turning, Pose2{0.0, -1.0, 0.0}).linear, 0.0);
+}
+
+TEST(RouteProgress, DockingAtEachKeyViewHasNoPassingSpeed) {
+  RouteParams params;
+  params.dock_at_each_key = true;
+  const RouteProgress progress(route_of({{2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}}), params);
+  EXPECT_EQ(progress.passing_command({0.0, 1.0}, Pose2{0.0, -1.0, 0.0}).linear, 0.0);
+}
+
 TEST(RouteProgress, ParametersOutOfRangeNameTheirKey) {
   try {
     RouteProgress progress(route_of({{1.0, 0.0, 0.0}, {1.0, 0.0, 0.0}}), RouteParams{0.0, 1.0});
@@ -104,6 +128,9 @@ TEST(RouteProgress, ParametersOutOfRangeNameTheirKey) {
   } catch (const vsnav::ConfigError& e) {
     EXPECT_EQ(e.key_path(), "route.pass_tolerance");
   }
+  RouteParams negative_speed;
+  negative_speed.pass_speed = -0.1;
+  EXPECT_THROW(RouteProgress(route_of({{1.0, 0.0, 0.0}, {1.0, 0.0, 0.0}}), negative_speed), vsnav::ConfigError);
   EXPECT_THROW(RouteProgress(Route{}), vsnav::InputError);
 }
 

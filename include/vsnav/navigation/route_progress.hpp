@@ -21,6 +21,9 @@ struct RouteParams {
   double pass_tolerance = 0.25;
   /// [s] after a switch the command sent before it fades linearly into the new leg's over this, > 0
   double blend_time = 1.0;
+  /// [m/s] towards an intermediate key view the robot moves forward at least pass_speed · (1 + cos β) / 2, β the
+  /// key view's bearing: a key view abeam or behind is turned to on an arc, not on the spot, ≥ 0
+  double pass_speed = 0.1;
   /// [s] the next key view's landmark, expected in view by the taught pose but not found yet, is looked for at most
   /// this often (the detector's cost while it is too far or behind a door frame), ≥ 0
   double look_period = 0.2;
@@ -52,6 +55,11 @@ class RouteProgress {
   /// The current key view in the odometry frame as the route taught it from the previous one, known from the
   /// first switch on (where the robot looks for a landmark not in view yet); nothing on the first leg.
   const std::optional<geometry::Pose2>& odom_T_key() const { return odom_T_key_; }
+
+  /// The goal task's `command` towards the key view at `key_T_robot` (the robot in its frame): on an intermediate
+  /// leg its linear speed raised to the passing floor (RouteParams::pass_speed), not stopping to turn; on the
+  /// last leg (docked at) and with dock_at_each_key, `command` itself.
+  Command passing_command(const Command& command, const geometry::Pose2& key_T_robot) const;
 
   /// What to send at `stamp` [s] for the leg's own `command`: within blend_time of a switch, the command sent
   /// before it faded linearly into this one; else `command` itself.
