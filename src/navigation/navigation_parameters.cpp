@@ -238,6 +238,10 @@ const ParameterTable<NavigatorConfig>& navigator_parameters() {
               "safety.slowdown_time", [](auto& c) -> auto& { return c.safety.margin.slowdown_time; },
               Range::positive(), "s",
               "the linear speed falls in proportion from this long before the margin is reached to 0 at it")
+          .number(
+              "safety.steer_rate", [](auto& c) -> auto& { return c.safety.margin.steer_rate; },
+              Range::non_negative(), "rad/s",
+              "a command the margin slows to under half its speed is turned by up to this to keep the most speed")
           .include(
               "safety.memory", [](auto& c) -> auto& { return c.safety.memory; },
               laser::local_obstacle_memory_parameters())

@@ -14,6 +14,11 @@ namespace {
 // [1/s] the turn rate out of the margin per radian of heading to turn.
 constexpr double kMarginTurnGain = 2.0;
 
+// The turn rates tried on each side of the command's when the margin slows it (safety.steer_rate apart at most),
+// and the fraction of the command's speed a wider one must add to be taken over a narrower one.
+constexpr int kSteerSteps = 4;
+constexpr double kSteerGain = 0.1;
+
 laser::CollisionPredictionParams emergency_prediction(const SafetyParams& safety) {
   laser::CollisionPredictionParams emergency = safety.prediction;
   emergency.horizon = safety.emergency_time;
@@ -59,32 +64,69 @@ std::optional<double> SafetyGuard::turn_out_of_margin(const Command& wanted, dou
   return control::limit_command(turning, last_command_, limits_, dt).angular;
 }
 
+// `command` without its linear speed where within emergency_time it would touch what the scan sees or the memory
+// keeps, or sweep unseen space.
+Command SafetyGuard::emergency_checked(const Command& command, const ObstacleView& view) const {
+  const laser::ControlFunction hold = [command](const geometry::Pose2&, double) { return command; };
+  const auto contact_with = [&](const laser::PointGroups& points) {
+    return laser::predict_collision(view.scan_T_robot, hold, footprint_, points, emergency_).has_value();
+  };
+  const auto into_unseen = [&] {
+    return view.seen_space && sweeps_unseen_space(command, radius_, view.odom_T_scan * view.scan_T_robot,
+                                                  *view.seen_space, emergency_.horizon);
+  };
+  Command safe = command;
+  if (contact_with(view.obstacles->clusters()) || (view.remembered && contact_with(*view.remembered)) ||
+      into_unseen()) {
+    safe.linear = 0.0;
+  }
+  return safe;
+}
+
+// `command` slowed by the margins to what the scan sees and to what the memory keeps.
+Command SafetyGuard::within_margins(const Command& command, const ObstacleView& view) const {
+  Command safe =
+      keep_clearance_margin(command, view.scan_T_robot, radius_, view.obstacles->clusters(), margin_, emergency_);
+  if (view.remembered) {
+    safe = keep_clearance_margin(safe, view.scan_T_robot, radius_, *view.remembered, remembered_margin_, emergency_);
+  }
+  return safe;
+}
+
+// A command the margin slows to under half of the `limited` one's speed: among the turn rates within
+// safety.steer_rate of its own that the base reaches this tick, the one whose guarded speed is highest (a wider turn
+// only for kSteerGain more), so that a path grazing the margin bends along it; every one is guarded as the command
+// itself.
+Command SafetyGuard::steered_along_margin(const Command& limited, const Command& guarded_command, double dt,
+                                         const ObstacleView& view) const {
+  if (margin_.steer_rate <= 0.0 || std::abs(guarded_command.linear) >= 0.5 * std::abs(limited.linear)) {
+    return guarded_command;
+  }
+  Command best = guarded_command;
+  for (int step = 1; step <= kSteerSteps; ++step) {
+    for (const double side : {1.0, -1.0}) {
+      const double turn = side * margin_.steer_rate * step / kSteerSteps;
+      const Command reachable =
+          control::limit_command({limited.linear, limited.angular + turn}, last_command_, limits_, dt);
+      const Command candidate = within_margins(emergency_checked(reachable, view), view);
+      if (std::abs(candidate.linear) > std::abs(best.linear) + kSteerGain * std::abs(limited.linear)) {
+        best = candidate;
+      }
+    }
+  }
+  return best;
+}
+
 Command SafetyGuard::command_to_send(const Command& wanted, double dt, const ObstacleView& view,
                                      bool turning_round) {
   const bool halt = wanted.linear == 0.0 && wanted.angular == 0.0;
   Command command = halt ? wanted : control::limit_command(wanted, last_command_, limits_, dt);
   if (enabled_ && view.obstacles && view.laser.ok && command.linear != 0.0) {
-    const laser::ControlFunction hold = [command](const geometry::Pose2&, double) { return command; };
-    const auto contact_with = [&](const laser::PointGroups& points) {
-      return laser::predict_collision(view.scan_T_robot, hold, footprint_, points, emergency_).has_value();
-    };
-    const auto into_unseen = [&] {
-      return view.seen_space && sweeps_unseen_space(command, radius_, view.odom_T_scan * view.scan_T_robot,
-                                                    *view.seen_space, emergency_.horizon);
-    };
-    if (contact_with(view.obstacles->clusters()) || (view.remembered && contact_with(*view.remembered)) ||
-        into_unseen()) {
-      command.linear = 0.0;
-    }
     const Command limited = command;
-    command = keep_clearance_margin(command, view.scan_T_robot, radius_, view.obstacles->clusters(), margin_,
-                                    emergency_);
-    if (view.remembered) {
-      command = keep_clearance_margin(command, view.scan_T_robot, radius_, *view.remembered, remembered_margin_,
-                                      emergency_);
-    }
+    const Command checked = emergency_checked(limited, view);
+    command = steered_along_margin(limited, within_margins(checked, view), dt, view);
     if (command.linear == 0.0) {
-      command.angular = turn_out_of_margin(limited, dt, view, turning_round).value_or(command.angular);
+      command.angular = turn_out_of_margin(checked, dt, view, turning_round).value_or(command.angular);
     }
   }
   last_command_ = command;

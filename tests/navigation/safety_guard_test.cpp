@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <cmath>
 #include <numbers>
 
@@ -159,6 +160,48 @@ TEST(SafetyGuard, LetsTheRobotDriveTowardsAWallFurtherThanTheEmergencyTime) {
     command = guard.command_to_send({0.4, 0.0}, 0.1, wall.view);
   }
   EXPECT_NEAR(command.linear, 0.4, 1e-12);
+}
+
+// A 240° scan, noise-free, of a wall on the robot's left whose nearest point is `distance` [m] from the robot's
+// axis, running ahead at `angle` [rad] to the robot's heading (< 0: closing in on the robot's path).
+vsnav::laser::LaserScan left_wall_scan(double distance, double angle) {
+  vsnav::laser::LaserScan scan = vsnav::navigation::testscans::urg_scan(0.0);
+  const Eigen::Vector2d normal(-std::sin(angle), std::cos(angle));  // from the robot's axis towards the wall
+  const double offset = distance - normal.dot(Eigen::Vector2d(0.15, 0.0));  // from the laser, 0.15 m ahead
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double along = normal.dot(Eigen::Vector2d(std::cos(scan.beam_angle(i)), std::sin(scan.beam_angle(i))));
+    if (along > 1e-3 && offset / along < scan.range_max) {
+      scan.ranges[i] = offset / along;
+    }
+  }
+  return scan;
+}
+
+TEST(SafetyGuard, SteersAPathGrazingTheMarginAlongItInsteadOfCreepingAlongIt) {
+  // The robot 2 cm outside the margin to a wall on its left, heading 8° into it.
+  NavigatorConfig creeping;
+  creeping.safety.margin.steer_rate = 0.0;
+  const SensedScan wall(creeping, left_wall_scan(0.25 + 0.10 + 0.02, -8.0 * std::numbers::pi / 180.0));
+  const Command wanted{0.3, 0.0};
+  SafetyGuard without(creeping);
+  const Command crept = without.command_to_send(wanted, 1.0, wall.view);
+  EXPECT_LT(crept.linear, 0.5 * wanted.linear);  // the margin's slowdown: its path meets the margin within 0.5 s
+  EXPECT_EQ(crept.angular, 0.0);
+  const NavigatorConfig steering;
+  SafetyGuard with(steering);
+  const Command steered = with.command_to_send(wanted, 1.0, wall.view);
+  EXPECT_GT(steered.linear, 0.8 * wanted.linear);
+  EXPECT_LT(steered.angular, 0.0);  // away from the wall, on the right
+  EXPECT_GE(steered.angular, -steering.safety.margin.steer_rate - 1e-12);
+}
+
+TEST(SafetyGuard, DoesNotSteerAPathHeadingStraightIntoAWall) {
+  const NavigatorConfig config;
+  SafetyGuard guard(config);
+  const SensedScan wall(config, wall_scan(0.0, 0.4));  // the front 0.3 m from the wall, 0.2 m outside the margin
+  const Command command = guard.command_to_send({0.3, 0.0}, 1.0, wall.view);
+  EXPECT_LT(command.linear, 0.15);
+  EXPECT_EQ(command.angular, 0.0);  // no turn within steer_rate gets much farther
 }
 
 TEST(SafetyGuard, DoesNotJudgeAStaleLaser) {

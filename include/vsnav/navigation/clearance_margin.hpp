@@ -19,6 +19,9 @@ namespace vsnav::navigation {
 struct ClearanceMarginParams {
   double min_clearance = 0.10;  //!< [m] the gap kept between the robot's body and any obstacle point, ≥ 0
   double slowdown_time = 1.5;   //!< [s] the linear speed is scaled down from this long before the margin, > 0
+  /// [rad/s] a command the margin slows to under half its speed may be turned by up to this much, to the turn rate
+  /// that keeps the most speed: a path grazing the margin is steered along it rather than crept along, ≥ 0
+  double steer_rate = 0.3;
 };
 
 /// `command` with its linear speed scaled for the margin to the points of `obstacles` (frame of `frame_T_robot`),

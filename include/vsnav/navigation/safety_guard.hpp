@@ -4,10 +4,12 @@
 // defence. The command about to be sent loses its linear speed when, within safety.emergency_time, it would touch
 // what the latest scan sees or what earlier scans saw where it cannot (behind the robot), or move the robot's leading
 // edge where the laser has not looked (SeenSpace); and its linear speed falls as its path closes on an obstacle, to
-// 0 at safety.min_clearance from it (keep_clearance_margin). Turning in place cannot touch anything with a disk
-// footprint; a robot held inside the margin is turned in place towards the direction along the nearest obstacle
-// point (turn_along_margin), which the behaviour's law, regulating on its path, would not do. The laser's health
-// is the behaviour machine's (safe-stop); the guard checks only while the laser is fine.
+// 0 at safety.min_clearance from it (keep_clearance_margin); a command slowed to under half its speed is turned by
+// up to safety.steer_rate where that keeps more of it (a path grazing the margin bends along it). Turning in
+// place cannot touch anything with a disk footprint; a robot held inside the margin is turned in place towards the
+// direction along the nearest obstacle point (turn_along_margin), which the behaviour's law, regulating on its
+// path, would not do. The laser's health is the behaviour machine's (safe-stop); the guard checks only while the
+// laser is fine.
 
 #include <optional>
 
@@ -31,6 +33,10 @@ class SafetyGuard {
   const Command& last_command() const { return last_command_; }
 
  private:
+  Command emergency_checked(const Command& command, const ObstacleView& view) const;
+  Command within_margins(const Command& command, const ObstacleView& view) const;
+  Command steered_along_margin(const Command& limited, const Command& guarded_command, double dt,
+                               const ObstacleView& view) const;
   std::optional<double> turn_out_of_margin(const Command& wanted, double dt, const ObstacleView& view,
                                            bool turning_round) const;
 
