@@ -149,6 +149,7 @@ vsnav_add_module(sim
     sim/route_scenarios.cpp
     sim/shortest_path.cpp
     sim/simulation.cpp
+    sim/walker.cpp
   DEPENDS geometry
   PUBLIC_LIBS opencv_core
   PRIVATE_LIBS opencv_imgproc opencv_imgcodecs yaml-cpp)

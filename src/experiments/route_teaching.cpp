@@ -15,10 +15,12 @@ namespace vsnav::experiments {
 
 namespace {
 
-// The world as it is taught: no obstacles, no faults (a person drives the robot through empty rooms).
+// The world as it is taught: no obstacles, nobody walking about, no faults (a person drives the robot through
+// empty rooms).
 sim::Scenario teach_world(const sim::Scenario& scenario) {
   sim::Scenario taught = scenario;
   taught.world.obstacles.clear();
+  taught.world.people.clear();
   taught.faults = {};
   return taught;
 }

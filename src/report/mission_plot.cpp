@@ -15,8 +15,6 @@ namespace vsnav::report {
 namespace {
 
 const Color kEstimate = palette(1);  // orange: what the navigator estimates (as in camera.mp4)
-// Magenta, in no palette slot of the map (the behaviours, the estimates and the goal's red use all ten): a person.
-constexpr Color kPerson{0.85, 0.1, 0.6};
 // tab10 without orange (estimates) and red (the goal's colour on the map).
 constexpr std::array<std::size_t, 8> kBehaviorPalette{0, 2, 4, 5, 6, 8, 9, 7};
 
@@ -61,7 +59,7 @@ void draw_mission(Axes& axes, const sim::Scenario& scenario, std::span<const Mis
   draw_world(axes, scenario);
   // In red, over the world they are no part of; the legend says when they stood there.
   for (const PersonOnMap& person : people) {
-    axes.circle(person.center, person.radius, FillStyle{kPerson.with_alpha(0.3), kPerson, 2.0, person_label(person)});
+    axes.circle(person.center, person.radius, FillStyle{kPersonColor.with_alpha(0.3), kPersonColor, 2.0, person_label(person)});
   }
   std::vector<Eigen::Vector2d> estimate;
   for (const MissionTick& tick : ticks) {

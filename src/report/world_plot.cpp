@@ -54,6 +54,17 @@ void draw_world(Axes& axes, const sim::Scenario& scenario) {
     axes.text(middle + 0.7 * poster.normal(), poster.id, kPoster);
     first = false;
   }
+  first = true;
+  for (const sim::Walker& walker : world.people) {
+    // Where the person stands at the start, and the way it walks.
+    axes.circle(walker.path.front(), walker.radius,
+                FillStyle{kPersonColor.with_alpha(0.3), kPersonColor, 1.0, first ? "people (start, path)" : ""});
+    if (walker.path.size() > 1) {
+      axes.line(walker.path, LineStyle{kPersonColor, 1.5, Dash::dashed, ""});
+      axes.arrow(walker.path[walker.path.size() - 2], walker.path.back(), LineStyle{kPersonColor, 1.5, Dash::solid, ""});
+    }
+    first = false;
+  }
   draw_robot(axes, scenario.robot.start, scenario.robot.radius, kStart, "start");
   // A route's key views before the goal, numbered in the order they are driven.
   for (std::size_t i = 0; i + 1 < scenario.mission.route.size(); ++i) {

@@ -75,6 +75,9 @@ LaserRayCaster::LaserRayCaster(const World& world, const LaserConfig& config) : 
       circles_.push_back({cylinder.center, cylinder.radius});
     }
   }
+  static_circles_ = circles_.size();
+  people_ = world.people.size();
+  place_people(world.people_at(0.0));
   const double angle_min = -0.5 * config_.fov;
   const double increment = config_.angle_increment();
   beam_cos_.resize(config_.beams);
@@ -82,6 +85,19 @@ LaserRayCaster::LaserRayCaster(const World& world, const LaserConfig& config) : 
   for (int i = 0; i < config_.beams; ++i) {
     beam_cos_[i] = std::cos(angle_min + i * increment);
     beam_sin_[i] = std::sin(angle_min + i * increment);
+  }
+}
+
+void LaserRayCaster::place_people(const std::vector<CylinderObstacle>& people) {
+  if (people.size() != people_) {
+    throw InputError("laser ray caster: " + std::to_string(people.size()) + " people placed in a world of " +
+                     std::to_string(people_));
+  }
+  circles_.resize(static_circles_);
+  for (const CylinderObstacle& person : people) {
+    if (person.height > config_.mount.z) {
+      circles_.push_back({person.center, person.radius});
+    }
   }
 }
 

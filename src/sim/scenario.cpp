@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -14,6 +15,7 @@
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/geometry/polyline.hpp"
 #include "vsnav/sim/procedural_texture.hpp"
+#include "vsnav/sim/ray_intersection.hpp"
 #include "fault_fields.hpp"
 #include "yaml_fields.hpp"
 
@@ -143,8 +145,34 @@ Obstacle read_obstacle(const Field& field) {
   return cylinder;
 }
 
+Walker read_walker(const Field& field) {
+  field.expect_map({"radius", "height", "speed", "start_s", "path", "pause_s", "repeat"});
+  Walker walker;
+  walker.radius = number_or(field, "radius", walker.radius, {0.0, 0.5, true, false, "m"});
+  walker.height = number_or(field, "height", walker.height, {0.0, 10.0, true, false, "m"});
+  walker.speed = number_or(field, "speed", walker.speed, {0.0, 3.0, true, false, "m/s"});
+  walker.start_s = number_or(field, "start_s", walker.start_s, {0.0, 1e6, false, false, "s"});
+  for (const Field& point : field.get("path").items(1)) {
+    walker.path.push_back(point.vector2());
+  }
+  if (const auto pauses = field.find("pause_s")) {
+    const std::vector<Field> items = pauses->items();
+    if (items.size() != walker.path.size()) {
+      throw ConfigError(pauses->path(), "expected one pause per waypoint (" + std::to_string(walker.path.size()) +
+                                            "), got " + std::to_string(items.size()));
+    }
+    for (const Field& pause : items) {
+      walker.pause_s.push_back(pause.number({0.0, 1e6, false, false, "s"}));
+    }
+  }
+  if (const auto repeat = field.find("repeat")) {
+    walker.repeat = repeat->boolean();
+  }
+  return walker;
+}
+
 World read_world(const Field& field, const std::filesystem::path& base_directory) {
-  field.expect_map({"wall_height", "walls", "posters", "obstacles", "texture_seed"});
+  field.expect_map({"wall_height", "walls", "posters", "obstacles", "people", "texture_seed"});
   World world;
   world.wall_height = number_or(field, "wall_height", world.wall_height, {0.0, 20.0, true, false, "m"});
   world.texture_seed = static_cast<std::uint64_t>(
@@ -164,6 +192,11 @@ World read_world(const Field& field, const std::filesystem::path& base_directory
   if (const auto obstacles = field.find("obstacles")) {
     for (const Field& obstacle : obstacles->items()) {
       world.obstacles.emplace_back(read_obstacle(obstacle));
+    }
+  }
+  if (const auto people = field.find("people")) {
+    for (const Field& person : people->items()) {
+      world.people.push_back(read_walker(person));
     }
   }
   return world;
@@ -335,6 +368,57 @@ MissionConfig read_mission(const Field& field, const std::filesystem::path& base
   mission.goal_tolerance_m =
       number_or(field, "goal_tolerance_m", mission.goal_tolerance_m, {0.0, 100.0, true, false, "m"});
   return mission;
+}
+
+// [m] between the floor segments [a, b] and [c, d] (0 when they cross).
+double segment_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                        const Eigen::Vector2d& d) {
+  if (const auto hit = intersect_ray_segment(a, b - a, c, d); hit && hit->t <= 1.0) {
+    return 0.0;
+  }
+  return std::min({geometry::point_segment_distance(a, c, d), geometry::point_segment_distance(b, c, d),
+                   geometry::point_segment_distance(c, a, b), geometry::point_segment_distance(d, a, b)});
+}
+
+// Where a body of `radius` walking from `a` to `b` touches the world: an empty text when the way is free.
+std::string walk_overlap(const World& world, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double radius) {
+  for (std::size_t i = 0; i < world.obstacles.size(); ++i) {
+    const double distance = segment_obstacle_distance(a, b, world.obstacles[i]);
+    if (distance < radius) {
+      return "passes " + format(distance) + " m from world.obstacles[" + std::to_string(i) + "] (< radius " +
+             format(radius) + " m)";
+    }
+  }
+  for (const WallSegment& wall : world.wall_segments()) {
+    const double distance = segment_distance(a, b, wall.a, wall.b);
+    if (distance < radius) {
+      return "passes " + format(distance) + " m from the wall from " + point_text(wall.a) + " to " +
+             point_text(wall.b) + " (< radius " + format(radius) + " m)";
+    }
+  }
+  return {};
+}
+
+// Each person walks clear of the walls and obstacles and does not stand on the robot at the start.
+void check_people(const Scenario& scenario) {
+  const World& world = scenario.world;
+  for (std::size_t i = 0; i < world.people.size(); ++i) {
+    const Walker& walker = world.people[i];
+    const std::string key = "world.people[" + std::to_string(i) + "].path";
+    for (std::size_t k = 0; k < walker.path.size(); ++k) {
+      const Eigen::Vector2d& from = walker.path[k];
+      const Eigen::Vector2d& to = walker.path[std::min(k + 1, walker.path.size() - 1)];
+      if (const std::string problem = walk_overlap(world, from, to, walker.radius); !problem.empty()) {
+        throw ConfigError(key + "[" + std::to_string(k) + "]", "the way from " + point_text(from) + " to " +
+                                                                   point_text(to) + " " + problem);
+      }
+    }
+    const double apart = (walker.path.front() - scenario.robot.start.translation()).norm();
+    if (apart <= walker.radius + scenario.robot.radius) {
+      throw ConfigError(key + "[0]", "the person starts on the robot (" + format(apart) + " m from robot.start, <= " +
+                                         format(walker.radius + scenario.robot.radius) + " m)");
+    }
+  }
 }
 
 // Where a footprint disc of `radius` at `position` touches the world: an empty text when it is free.
@@ -520,6 +604,7 @@ void validate_scenario(const Scenario& scenario) {
                             " m): the person would appear on the robot");
     }
   }
+  check_people(scenario);
   if (scenario.sensors.camera.mount.z >= world.wall_height) {
     throw ConfigError("sensors.camera.mount.z", "the camera must be below the wall height (" +
                                                     format(world.wall_height) + " m)");

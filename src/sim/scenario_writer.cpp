@@ -153,6 +153,28 @@ std::string scenario_to_yaml(const Scenario& scenario) {
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
+  if (!world.people.empty()) {
+    out << YAML::Key << "people" << YAML::Value << YAML::BeginSeq;
+    for (const Walker& walker : world.people) {
+      out << YAML::BeginMap << YAML::Key << "radius" << YAML::Value << Decimal{walker.radius} << YAML::Key
+          << "height" << YAML::Value << Decimal{walker.height} << YAML::Key << "speed" << YAML::Value
+          << Decimal{walker.speed} << YAML::Key << "start_s" << YAML::Value << Decimal{walker.start_s};
+      out << YAML::Key << "path" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (const Eigen::Vector2d& p : walker.path) {
+        point(out, {p.x(), p.y()});
+      }
+      out << YAML::EndSeq;
+      if (!walker.pause_s.empty()) {
+        out << YAML::Key << "pause_s" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+        for (const double pause : walker.pause_s) {
+          out << Decimal{pause};
+        }
+        out << YAML::EndSeq;
+      }
+      out << YAML::Key << "repeat" << YAML::Value << walker.repeat << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
   out << YAML::EndMap;
 
   const RobotConfig& robot = scenario.robot;

@@ -72,18 +72,6 @@ SceneShading::SceneShading(const World& world, const SceneAppearance& appearance
     walls_.push_back({segment.a, segment.b, offset / texel_, length, side_shade({-along.y(), along.x()}, 0.7)});
     offset += length;
   }
-  double obstacle_offset = 0.0;
-  std::mt19937_64 albedo_rng(world.texture_seed ^ 0x0b5fac1e5ULL);
-  for (const Obstacle& obstacle : world.obstacles) {
-    const float albedo = static_cast<float>(std::uniform_real_distribution<double>(0.55, 0.85)(albedo_rng));
-    obstacles_.push_back({obstacle, obstacle_height(obstacle), albedo, obstacle_offset / texel_});
-    if (const auto* box = std::get_if<BoxObstacle>(&obstacle)) {
-      obstacle_offset += 2.0 * (box->size.x() + box->size.y());
-    } else {
-      obstacle_offset += 2.0 * geometry::pi * std::get<CylinderObstacle>(obstacle).radius;
-    }
-  }
-
   const double contrast = appearance.texture_contrast;
   const int height_texels = std::max(2, static_cast<int>(std::ceil(world.wall_height / texel_)) + 2);
   // Finest features 4 cm: finer ones would alias on distant walls, which have no mip-map.
@@ -93,7 +81,31 @@ SceneShading::SceneShading(const World& world, const SceneAppearance& appearance
                             finest_cell, kWallMean, kWallAmplitude * contrast);
   };
   wall_strip_ = strip(offset, world.texture_seed);
-  obstacle_strip_ = strip(obstacle_offset, world.texture_seed + 2);
+
+  // The obstacles' sides, then the people's on a stretch of their own below them: the obstacles look the same
+  // with people or without (a reference image is rendered without them).
+  std::mt19937_64 albedo_rng(world.texture_seed ^ 0x0b5fac1e5ULL);
+  const auto add_surfaces = [&](const std::vector<Obstacle>& shapes, double first_row) {
+    double length = 0.0;
+    for (const Obstacle& obstacle : shapes) {
+      const float albedo = static_cast<float>(std::uniform_real_distribution<double>(0.55, 0.85)(albedo_rng));
+      obstacles_.push_back({obstacle, obstacle_height(obstacle), albedo, first_row + length / texel_});
+      if (const auto* box = std::get_if<BoxObstacle>(&obstacle)) {
+        length += 2.0 * (box->size.x() + box->size.y());
+      } else {
+        length += 2.0 * geometry::pi * std::get<CylinderObstacle>(obstacle).radius;
+      }
+    }
+    return length;
+  };
+  obstacle_strip_ = strip(add_surfaces(world.obstacles, 0.0), world.texture_seed + 2);
+  first_person_ = obstacles_.size();
+  if (!world.people.empty()) {
+    const std::vector<CylinderObstacle> people = world.people_at(0.0);
+    const double people_length =
+        add_surfaces(std::vector<Obstacle>(people.begin(), people.end()), obstacle_strip_.rows);
+    cv::vconcat(obstacle_strip_, strip(people_length, world.texture_seed + 3), obstacle_strip_);
+  }
   floor_tile_ = make_value_noise(world.texture_seed + 1, kFloorTile, kFloorTile, 4, kFloorMean,
                                  kFloorAmplitude * contrast);
 
@@ -212,6 +224,16 @@ double SceneShading::poster_grey(const PosterSurface& poster, double s, double t
   const double weight = level - level0;
   const double g0 = sample_level(poster.mip[level0], s, t);
   return weight == 0.0 ? g0 : g0 + weight * (sample_level(poster.mip[level1], s, t) - g0);
+}
+
+void SceneShading::place_people(const std::vector<CylinderObstacle>& people) {
+  if (people.size() != obstacles_.size() - first_person_) {
+    throw InputError("camera renderer: " + std::to_string(people.size()) + " people placed in a world of " +
+                     std::to_string(obstacles_.size() - first_person_));
+  }
+  for (std::size_t i = 0; i < people.size(); ++i) {
+    obstacles_[first_person_ + i].shape = people[i];
+  }
 }
 
 }  // namespace vsnav::sim

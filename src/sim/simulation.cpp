@@ -48,7 +48,8 @@ Simulation::Simulation(Scenario scenario, std::uint64_t seed)
       person_present_(scenario_.faults.person.size(), false),
       faults_(scenario_.faults, scenario_.sensors.laser, stream_seed(seed, 3)) {
   scenario_.robot.limits.validate();
-  collided_ = robot_clearance(scenario_.world, world_T_robot_.translation(), scenario_.robot.radius) <= 0.0;
+  place_walkers();
+  collided_ = clearance_at(world_T_robot_.translation()) <= 0.0;
 }
 
 SimulatedReadings Simulation::step(const geometry::UnicycleVelocity& command, double dt) {
@@ -65,12 +66,13 @@ SimulatedReadings Simulation::step(const geometry::UnicycleVelocity& command, do
     const double until = std::min(next_event, end);
     if (until > time_) {
       const geometry::Pose2 moved = geometry::integrate_unicycle(world_T_robot_, velocity_, until - time_);
-      if (robot_clearance(scenario_.world, moved.translation(), scenario_.robot.radius) > 0.0) {
+      time_ = until;
+      place_walkers();
+      if (clearance_at(moved.translation()) > 0.0) {
         world_T_robot_ = moved;
       } else {
         collided_ = true;
       }
-      time_ = until;
     }
     if (next_event > end + kTimeEpsilon) {
       break;
@@ -133,6 +135,29 @@ void Simulation::update_people() {
   // The renderer and the ray caster prepare their world once: build them again for the new one.
   renderer_ = CameraRenderer(scenario_.world, camera_);
   laser_ = LaserRayCaster(scenario_.world, scenario_.sensors.laser);
+  place_walkers();
+}
+
+// The world's people where they are now, for the sensors and the clearance; one walking into the robot collides.
+void Simulation::place_walkers() {
+  if (scenario_.world.people.empty()) {
+    return;
+  }
+  walkers_now_ = scenario_.world.people_at(time_);
+  renderer_.place_people(walkers_now_);
+  laser_.place_people(walkers_now_);
+  if (clearance_at(world_T_robot_.translation()) <= 0.0) {
+    collided_ = true;
+  }
+}
+
+// [m] from the robot's footprint at `position` to the nearest wall, obstacle or walking person.
+double Simulation::clearance_at(const Eigen::Vector2d& position) const {
+  double clearance = robot_clearance(scenario_.world, position, scenario_.robot.radius);
+  for (const CylinderObstacle& walker : walkers_now_) {
+    clearance = std::min(clearance, (position - walker.center).norm() - walker.radius - scenario_.robot.radius);
+  }
+  return clearance;
 }
 
 GroundTruth Simulation::ground_truth() const {
@@ -140,21 +165,35 @@ GroundTruth Simulation::ground_truth() const {
   truth.stamp = time_;
   truth.world_T_robot = world_T_robot_;
   truth.velocity = velocity_;
-  truth.clearance = robot_clearance(scenario_.world, world_T_robot_.translation(), scenario_.robot.radius);
+  truth.clearance = clearance_at(world_T_robot_.translation());
   truth.collided = collided_;
   for (std::size_t i = 0; i < person_present_.size(); ++i) {
     truth.people.push_back(person_present_[i] ? person_positions_[i] : std::nullopt);
   }
+  for (const Walker& walker : scenario_.world.people) {
+    truth.walkers.push_back(walker_state(walker, time_));
+  }
   if (const Poster* landmark = scenario_.world.find_poster(scenario_.mission.landmark)) {
     const LevelCameraPose pose = camera_pose_on_robot(world_T_robot_, scenario_.sensors.camera.mount);
     truth.landmark_corners = poster_corners_in_image(*landmark, pose, camera_);
-    truth.landmark_fully_visible = poster_fully_visible(scenario_.world, *landmark, pose, camera_);
+    std::optional<World> with_people;
+    if (!scenario_.world.people.empty()) {
+      with_people = scenario_.world.frozen_at(time_);  // the people occlude the landmark too
+    }
+    truth.landmark_fully_visible = poster_fully_visible(with_people ? *with_people : scenario_.world, *landmark, pose,
+                                                        camera_);
   }
   return truth;
 }
 
 cv::Mat Simulation::render_view(const geometry::Pose2& world_T_robot) const {
-  return renderer_.render(camera_pose_on_robot(world_T_robot, scenario_.sensors.camera.mount));
+  const LevelCameraPose pose = camera_pose_on_robot(world_T_robot, scenario_.sensors.camera.mount);
+  if (scenario_.world.people.empty()) {
+    return renderer_.render(pose);
+  }
+  World nobody_walking = scenario_.world;
+  nobody_walking.people.clear();
+  return CameraRenderer(nobody_walking, camera_).render(pose);
 }
 
 }  // namespace vsnav::sim

@@ -89,6 +89,23 @@ const Poster* World::find_poster(const std::string& id) const {
   return found == posters.end() ? nullptr : &*found;
 }
 
+std::vector<CylinderObstacle> World::people_at(double t) const {
+  std::vector<CylinderObstacle> cylinders;
+  for (const Walker& walker : people) {
+    cylinders.push_back({walker_state(walker, t).position, walker.radius, walker.height});
+  }
+  return cylinders;
+}
+
+World World::frozen_at(double t) const {
+  World frozen = *this;
+  for (const CylinderObstacle& person : people_at(t)) {
+    frozen.obstacles.emplace_back(person);
+  }
+  frozen.people.clear();
+  return frozen;
+}
+
 double distance_to_nearest_surface(const World& world, const Eigen::Vector2d& point) {
   double nearest = std::numeric_limits<double>::infinity();
   for (const WallSegment& wall : world.wall_segments()) {

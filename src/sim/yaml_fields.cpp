@@ -149,6 +149,14 @@ std::string Field::text() const {
   return node_.Scalar();
 }
 
+bool Field::boolean() const {
+  bool value = false;
+  if (!node_.IsScalar() || !YAML::convert<bool>::decode(node_, value)) {
+    throw ConfigError(path_, "expected true or false, got " + kind_of(node_));
+  }
+  return value;
+}
+
 Eigen::Vector2d Field::vector2() const {
   if (!node_.IsSequence() || node_.size() != 2) {
     throw ConfigError(path_, "expected a list of 2 numbers [x, y], got " + kind_of(node_));

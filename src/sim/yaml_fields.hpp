@@ -47,6 +47,7 @@ class Field {
   double number(const Range& range) const;
   int integer(int lo, int hi) const;
   std::string text() const;
+  bool boolean() const;
   /// [x, y] or [x, y, z].
   Eigen::Vector2d vector2() const;
   Eigen::Vector3d vector3() const;

@@ -210,6 +210,51 @@ TEST(Scenario, RouteErrorsNameTheKeyView) {
                       "mission.route[1].pose", "unknown key");
 }
 
+// kExample with the walker (#23) crossing the room at x = 5.6 and a person standing by the poster.
+std::string people_example() {
+  return replaced(kExample, "robot:\n",
+                  "  people:\n"
+                  "    - {radius: 0.25, speed: 1.1, start_s: 8.0, path: [[5.6, -2.6], [5.6, 2.6]], pause_s: [0, 4.0]}\n"
+                  "    - {path: [[8.0, 2.0]], repeat: true}\n"
+                  "robot:\n");
+}
+
+TEST(Scenario, PeopleWalkTheirPathsAtTheirSpeedsWithDefaultsForWhatIsLeftOut) {
+  const auto scenario = parse_scenario(people_example(), ".");
+  ASSERT_EQ(scenario.world.people.size(), 2u);
+  const vsnav::sim::Walker& walker = scenario.world.people[0];
+  EXPECT_EQ(walker.speed, 1.1);
+  EXPECT_EQ(walker.start_s, 8.0);
+  ASSERT_EQ(walker.path.size(), 2u);
+  EXPECT_EQ(walker.path[1], Eigen::Vector2d(5.6, 2.6));
+  EXPECT_EQ(walker.pause_s, (std::vector<double>{0.0, 4.0}));
+  EXPECT_FALSE(walker.repeat);
+  const vsnav::sim::Walker& standing = scenario.world.people[1];
+  EXPECT_EQ(standing.radius, 0.25);
+  EXPECT_EQ(standing.height, 1.75);
+  EXPECT_TRUE(standing.repeat);
+  EXPECT_TRUE(parse_scenario(kExample, ".").world.people.empty());
+}
+
+TEST(Scenario, PeopleErrorsNameThePersonAndTheKey) {
+  const std::string people = people_example();
+  expect_config_error(replaced(people, "pause_s: [0, 4.0]", "pause_s: [4.0]"), "world.people[0].pause_s",
+                      "one pause per waypoint");
+  expect_config_error(replaced(people, "speed: 1.1", "speed: 0"), "world.people[0].speed", "(0, 3]");
+  expect_config_error(replaced(people, "radius: 0.25, speed", "radius: 0.7, speed"), "world.people[0].radius",
+                      "(0, 0.5]");
+  expect_config_error(replaced(people, "repeat: true", "repeat: often"), "world.people[1].repeat", "true or false");
+  expect_config_error(replaced(people, "{path: [[8.0, 2.0]]", "{path: [[8.0, 2.0]], name: bob"),
+                      "world.people[1].name", "unknown key");
+  // Through the box at (4.5, 0.1) and into the wall at y = 3.
+  expect_config_error(replaced(people, "[[5.6, -2.6], [5.6, 2.6]]", "[[4.5, -2.6], [4.5, 2.6]]"),
+                      "world.people[0].path[0]", "world.obstacles[0]");
+  expect_config_error(replaced(people, "[[5.6, -2.6], [5.6, 2.6]]", "[[5.6, -2.6], [5.6, 2.9]]"),
+                      "world.people[0].path[0]", "the wall");
+  expect_config_error(replaced(people, "[[8.0, 2.0]]", "[[0.3, 0.2]]"), "world.people[1].path[0]",
+                      "starts on the robot");
+}
+
 TEST(Scenario, ATeachPathListsWaypointsSomeWithAHeadingToStopAndLookAt) {
   const auto scenario = parse_scenario(
       replaced(kExample, "  landmark: goal\n", "  landmark: goal\n  teach_path: [[3.0, 1.5], [7.8, 0.0, -90]]\n"), ".");
@@ -315,6 +360,23 @@ TEST(ScenarioToYaml, KeepsARoute) {
     EXPECT_EQ(copy.mission.route[i].goal.theta, original.mission.route[i].goal.theta);
   }
   EXPECT_EQ(copy.mission.goal.x, original.mission.goal.x);
+}
+
+TEST(ScenarioToYaml, KeepsThePeople) {
+  const auto original = parse_scenario(people_example(), ".");
+  const auto copy = parse_scenario(vsnav::sim::scenario_to_yaml(original), ".");
+  ASSERT_EQ(copy.world.people.size(), original.world.people.size());
+  for (std::size_t i = 0; i < copy.world.people.size(); ++i) {
+    const vsnav::sim::Walker& a = copy.world.people[i];
+    const vsnav::sim::Walker& b = original.world.people[i];
+    EXPECT_EQ(a.radius, b.radius);
+    EXPECT_EQ(a.height, b.height);
+    EXPECT_EQ(a.speed, b.speed);
+    EXPECT_EQ(a.start_s, b.start_s);
+    EXPECT_EQ(a.path, b.path);
+    EXPECT_EQ(a.pause_s, b.pause_s);
+    EXPECT_EQ(a.repeat, b.repeat);
+  }
 }
 
 TEST(ScenarioToYaml, KeepsATeachPathAndARouteFile) {

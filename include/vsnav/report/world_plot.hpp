@@ -16,6 +16,9 @@ namespace vsnav::report {
 
 /// Dark amber, of no behaviour: a route's key views on the map (draw_world) and its switches (the mission's map).
 inline constexpr Color kRouteColor{0.6, 0.4, 0.0};
+/// Magenta, in no palette slot of the map (the behaviours, the estimates and the goal's red use all ten): people,
+/// walking (draw_world) or stepping in front of the robot (the mission's map).
+inline constexpr Color kPersonColor{0.85, 0.1, 0.6};
 
 /// Draws the scenario's floor plan on `axes` (equal aspect, metres).
 void draw_world(Axes& axes, const sim::Scenario& scenario);

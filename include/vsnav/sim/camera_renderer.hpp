@@ -71,6 +71,9 @@ class CameraRenderer {
   /// The same into `image`, reusing its memory when it already has the right size and type.
   void render(const LevelCameraPose& pose, cv::Mat& image) const;
 
+  /// Moves the world's people to where they are now (World::people_at): the next frames show them there.
+  void place_people(const std::vector<CylinderObstacle>& people) { shading_.place_people(people); }
+
   const geometry::PinholeCamera& camera() const { return camera_; }
 
  private:

@@ -59,6 +59,10 @@ class LaserRayCaster {
   void cast(const geometry::Pose2& world_T_laser, std::vector<double>& ranges) const;
   std::vector<double> cast(const geometry::Pose2& world_T_laser) const;
 
+  /// Moves the world's people to where they are now (World::people_at): the next scans see them there. Throws
+  /// InputError for another number of people than the world's.
+  void place_people(const std::vector<CylinderObstacle>& people);
+
   const LaserConfig& config() const { return config_; }
 
  private:
@@ -68,7 +72,9 @@ class LaserRayCaster {
   };
   LaserConfig config_;
   std::vector<WallSegment> segments_;  // walls and the sides of boxes tall enough to be seen
-  std::vector<Circle> circles_;        // cylinders tall enough to be seen
+  std::vector<Circle> circles_;        // cylinders tall enough to be seen, then the people
+  std::size_t static_circles_ = 0;     // circles_[static_circles_ ...] are the people
+  std::size_t people_ = 0;             // the world's people
   std::vector<double> beam_cos_;       // per beam, in the laser frame
   std::vector<double> beam_sin_;
 };

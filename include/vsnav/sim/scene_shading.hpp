@@ -70,7 +70,10 @@ class SceneShading {
   const cv::Mat& floor_tile() const { return floor_tile_; }
   const std::vector<WallSurface>& walls() const { return walls_; }
   const std::vector<PosterSurface>& posters() const { return posters_; }
+  /// The world's obstacles, then its people (where place_people last put them; at t = 0 at first).
   const std::vector<ObstacleSurface>& obstacles() const { return obstacles_; }
+  /// Moves the people (World::people_at, one per person of the world). Throws InputError for another count.
+  void place_people(const std::vector<CylinderObstacle>& people);
 
   /// [grey] a wall at position s ∈ [0, 1] along it (0 at `a`) and height z [m]: bilinear in the strip.
   double wall_grey(const WallSurface& wall, double s, double z) const;
@@ -105,6 +108,7 @@ class SceneShading {
   std::vector<WallSurface> walls_;
   std::vector<PosterSurface> posters_;
   std::vector<ObstacleSurface> obstacles_;
+  std::size_t first_person_ = 0;  // obstacles_[first_person_ ...] are the people
   cv::Mat wall_strip_;
   cv::Mat obstacle_strip_;
   cv::Mat floor_tile_;

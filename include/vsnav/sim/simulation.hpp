@@ -39,6 +39,7 @@ struct GroundTruth {
   /// [m] where each person of the scenario's faults stands now (world frame, in the faults' order); nothing for
   /// one not there (not yet come, or gone)
   std::vector<std::optional<Eigen::Vector2d>> people;
+  std::vector<WalkerState> walkers;  //!< each person of the world (World::people) now, in order
 };
 
 class Simulation {
@@ -48,9 +49,10 @@ class Simulation {
 
   /// Executes `command` (clamped to the robot's limits) for `dt` [s] ≥ 0 and returns what the sensors
   /// produced in [now, now + dt] (a sensor due exactly now fires first), changed by the scenario's sensor
-  /// faults. A motion that would overlap a wall or obstacle is refused: the robot stays where it touched and
-  /// `collided` becomes true. A person of the scenario's faults appears (and leaves) at the start of the step
-  /// that begins at or after its time.
+  /// faults. A motion that would overlap a wall, an obstacle or a walking person is refused: the robot stays where
+  /// it touched and `collided` becomes true, as it does when a person walks into it. The world's people walk
+  /// (walker_state) and the sensors see them where they are at each reading's time. A person of the scenario's
+  /// faults appears (and leaves) at the start of the step that begins at or after its time.
   SimulatedReadings step(const geometry::UnicycleVelocity& command, double dt);
 
   double time() const { return time_; }
@@ -60,8 +62,8 @@ class Simulation {
   /// Where each person of the scenario's faults stood or stands (in order; nothing for one not yet come).
   const std::vector<std::optional<Eigen::Vector2d>>& person_positions() const { return person_positions_; }
 
-  /// The noise-free image the camera would take with the robot at `world_T_robot`, e.g. the reference image
-  /// at the mission's goal.
+  /// The noise-free image the camera would take with the robot at `world_T_robot` and nobody walking about, e.g.
+  /// the reference image at the mission's goal.
   cv::Mat render_view(const geometry::Pose2& world_T_robot) const;
 
  private:
@@ -81,10 +83,13 @@ class Simulation {
   double next_odometry_ = 0.0;
   double last_odometry_ = 0.0;
   void update_people();
+  void place_walkers();
+  double clearance_at(const Eigen::Vector2d& position) const;
 
   std::vector<Obstacle> static_obstacles_;  // the scenario's own obstacles, without the people
   std::vector<std::optional<Eigen::Vector2d>> person_positions_;
   std::vector<bool> person_present_;
+  std::vector<CylinderObstacle> walkers_now_;  // the world's people where they are at time_
   SensorFaults faults_;
   cv::Mat image_buffer_;        // the last (left) image, its memory reused once callers let it go
   cv::Mat right_image_buffer_;  // the same for the right camera

@@ -12,6 +12,8 @@
 #include <variant>
 #include <vector>
 
+#include "vsnav/sim/walker.hpp"
+
 namespace vsnav::sim {
 
 /// One straight piece of wall on the floor plan, from `a` to `b` [m].
@@ -80,6 +82,7 @@ struct World {
   std::vector<std::vector<Eigen::Vector2d>> walls;    //!< polylines on the floor plan [m]
   std::vector<Poster> posters;                        //!< hung on the walls
   std::vector<Obstacle> obstacles;                    //!< standing on the floor
+  std::vector<Walker> people;                         //!< walking about (seen as cylinders where they are)
   std::uint64_t texture_seed = 1;                     //!< seed of the wall and floor textures
 
   /// Every polyline piece as one segment (zero-length pieces left out).
@@ -87,6 +90,11 @@ struct World {
 
   /// The poster called `id`, or nullptr.
   const Poster* find_poster(const std::string& id) const;
+  /// The people as cylinders where they are at `t` [s], in their order.
+  std::vector<CylinderObstacle> people_at(double t) const;
+  /// This world at `t` [s] with its people standing still as cylinder obstacles where they are then, after the
+  /// others (what the functions below, which see only `obstacles`, then take into account).
+  World frozen_at(double t) const;
 };
 
 /// Distance [m] from a floor point to the nearest wall or obstacle footprint (negative inside an
