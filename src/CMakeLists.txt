@@ -150,6 +150,7 @@ vsnav_add_module(sim
     sim/shortest_path.cpp
     sim/simulation.cpp
     sim/walker.cpp
+    sim/people_scenarios.cpp
   DEPENDS geometry
   PUBLIC_LIBS opencv_core
   PRIVATE_LIBS opencv_imgproc opencv_imgcodecs yaml-cpp)

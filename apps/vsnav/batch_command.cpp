@@ -244,8 +244,8 @@ void add_batch_command(CLI::App& app, Dispatch& dispatch) {
                     "Instead of a suite: N random scenarios (generate_scenario with seeds 0 … N−1)");
   batch->add_option("--layout", options->layout,
                     "With --random: room (default: obstacles in the way in one room), corridor, doorway, office "
-                    "(docs/sim.md, \"Indoor scenarios\") or route (a route of key views across rooms, \"Random "
-                    "routes\")");
+                    "(docs/sim.md, \"Indoor scenarios\"), route (a route of key views across rooms, \"Random "
+                    "routes\") or people (the room of that seed with people walking, \"People walking\")");
   batch->add_option("--out", options->out, "Output folder (required)");
   batch->add_option("--jobs", options->jobs, "Missions run in parallel (threads)")->capture_default_str();
   batch->add_option("--shard", options->shard,

@@ -117,8 +117,8 @@ void add_world_command(CLI::App& app, Dispatch& dispatch) {
                     "Instead of a file: the random scenario of this seed (generate_scenario, docs/sim.md)");
   world->add_option("--layout", options->layout,
                     "With --random: room (default: obstacles in the way in one room), corridor, doorway, office "
-                    "(docs/sim.md, \"Indoor scenarios\") or route (a route of key views across rooms, \"Random "
-                    "routes\")");
+                    "(docs/sim.md, \"Indoor scenarios\"), route (a route of key views across rooms, \"Random "
+                    "routes\") or people (the room of that seed with people walking, \"People walking\")");
   world->add_option("--save-scenario", options->save_scenario,
                     "Also write the scenario as a YAML file (e.g. to keep a --random one)");
   world->add_option("--out", options->out,

@@ -129,7 +129,7 @@ Suite load_suite(const std::filesystem::path& file) {
           const std::vector<std::string> known = sim::random_layout_names();
           if (std::find(known.begin(), known.end(), item.layout) == known.end()) {
             throw ConfigError(path + ".layout",
-                              "must be room, corridor, doorway, office or route (got '" + item.layout + "')");
+                              "must be " + sim::random_layout_list() + " (got '" + item.layout + "')");
           }
         }
       } else {
@@ -173,7 +173,7 @@ Suite random_suite(int count, const std::string& layout) {
   }
   const std::vector<std::string> known = sim::random_layout_names();
   if (std::find(known.begin(), known.end(), layout) == known.end()) {
-    throw InputError("--layout: must be room, corridor, doorway, office or route (got '" + layout + "')");
+    throw InputError("--layout: must be " + sim::random_layout_list() + " (got '" + layout + "')");
   }
   Suite suite;
   Suite::Entry entry;

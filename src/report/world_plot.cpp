@@ -1,5 +1,6 @@
 #include "vsnav/report/world_plot.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -61,7 +62,9 @@ void draw_world(Axes& axes, const sim::Scenario& scenario) {
                 FillStyle{kPersonColor.with_alpha(0.3), kPersonColor, 1.0, first ? "people (start, path)" : ""});
     if (walker.path.size() > 1) {
       axes.line(walker.path, LineStyle{kPersonColor, 1.5, Dash::dashed, ""});
-      axes.arrow(walker.path[walker.path.size() - 2], walker.path.back(), LineStyle{kPersonColor, 1.5, Dash::solid, ""});
+      const Eigen::Vector2d last_leg = walker.path.back() - walker.path[walker.path.size() - 2];
+      const Eigen::Vector2d head_from = walker.path.back() - std::min(0.4, last_leg.norm()) * last_leg.normalized();
+      axes.arrow(head_from, walker.path.back(), LineStyle{kPersonColor, 1.5, Dash::solid, ""});
     }
     first = false;
   }

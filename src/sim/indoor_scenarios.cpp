@@ -11,6 +11,7 @@
 #include "vsnav/sim/camera_renderer.hpp"
 #include "vsnav/sim/ground_truth.hpp"
 #include "vsnav/sim/procedural_texture.hpp"
+#include "vsnav/sim/people_scenarios.hpp"
 #include "vsnav/sim/route_scenarios.hpp"
 #include "vsnav/sim/scenario_generator.hpp"
 
@@ -228,7 +229,18 @@ std::string_view to_string(IndoorLayout layout) {
 
 std::vector<std::string> indoor_layout_names() { return {"corridor", "doorway", "office"}; }
 
-std::vector<std::string> random_layout_names() { return {"room", "corridor", "doorway", "office", "route"}; }
+std::vector<std::string> random_layout_names() {
+  return {"room", "corridor", "doorway", "office", "route", "people"};
+}
+
+std::string random_layout_list() {
+  const std::vector<std::string> names = random_layout_names();
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  }
+  return list;
+}
 
 Scenario generate_random_scenario(std::uint64_t seed, std::string_view layout) {
   if (layout == "room") {
@@ -237,13 +249,15 @@ Scenario generate_random_scenario(std::uint64_t seed, std::string_view layout) {
   if (layout == "route") {
     return generate_route_scenario(seed);
   }
+  if (layout == "people") {
+    return generate_people_scenario(seed);
+  }
   for (const IndoorLayout indoor : {IndoorLayout::corridor, IndoorLayout::doorway, IndoorLayout::office}) {
     if (layout == to_string(indoor)) {
       return generate_indoor_scenario(seed, indoor);
     }
   }
-  throw InputError("unknown scenario layout '" + std::string(layout) +
-                   "' (known: room, corridor, doorway, office, route)");
+  throw InputError("unknown scenario layout '" + std::string(layout) + "' (known: " + random_layout_list() + ")");
 }
 
 IndoorLayout indoor_layout_from_name(std::string_view name) {

@@ -10,7 +10,7 @@
 //     - file: ../scenarios/thesis_experiment.yaml   # relative to the suite file
 //       seeds: [0, 1, 2]                            # or {first: 0, count: 10}; default [0]
 //     - random: {first: 0, count: 50}               # generate_scenario(seed); the run's seed is the same
-//       layout: corridor                            # optional: room (default), corridor, doorway, office, route
+//       layout: corridor                            # optional: room (default), corridor, doorway, office, route, people
 //   methods: [full, straight-line]                  # optional; --method on the command line replaces it
 
 #include <cstddef>

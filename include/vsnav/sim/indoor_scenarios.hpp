@@ -46,11 +46,14 @@ struct IndoorOptions {
 Scenario generate_indoor_scenario(std::uint64_t seed, IndoorLayout layout, const IndoorOptions& options = {});
 
 /// The random scenario `seed` of `layout`: "room" is generate_scenario's (the thesis's kind: one room, obstacles
-/// in the way), "route" generate_route_scenario's (route_scenarios.hpp: a route of key views across rooms), the
+/// in the way), "route" generate_route_scenario's (route_scenarios.hpp: a route of key views across rooms),
+/// "people" generate_people_scenario's (people_scenarios.hpp: the room of that seed with people walking), the
 /// others generate_indoor_scenario's. Throws InputError naming the layouts for an unknown one.
 Scenario generate_random_scenario(std::uint64_t seed, std::string_view layout = "room");
-/// "room", every indoor layout's name and "route".
+/// "room", every indoor layout's name, "route" and "people".
 std::vector<std::string> random_layout_names();
+/// The names of random_layout_names for a message: "room, corridor, … or people".
+std::string random_layout_list();
 
 /// The problems that make an indoor scenario unsuitable (empty when none): start or goal closer than
 /// radius + min_clearance to anything; the landmark not fully visible from the goal or from the start; no way from
