@@ -65,6 +65,8 @@ vsnav_add_module(laser
     laser/local_obstacle_memory.cpp
     laser/seen_space.cpp
     laser/scan_file.cpp
+    laser/constant_velocity_filter.cpp
+    laser/obstacle_tracker.cpp
   DEPENDS geometry
   PRIVATE_LIBS yaml-cpp)
 

@@ -6,6 +6,7 @@ vsnav_add_test_executable(vsnav_experiments_tests
     mission_test.cpp
     mission_route_test.cpp
     spherical_experiment_test.cpp
+    walker_tracking_test.cpp
   LIBS vsnav::experiments nlohmann_json::nlohmann_json)
 
 # The thesis experiment with stereo visual odometry (a full mission rendering two cameras: its own executable).

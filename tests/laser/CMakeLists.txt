@@ -15,5 +15,7 @@ vsnav_add_test_executable(vsnav_laser_tests
     seen_space_test.cpp
     scan_file_test.cpp
     laser_parameters_test.cpp
+    constant_velocity_filter_test.cpp
+    obstacle_tracker_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp
   LIBS vsnav::laser)
