@@ -2,7 +2,8 @@
 // state it: ≤ 20 µs per 682-beam URG-04LX scan and ≤ 30 µs per 1081-beam UTM-30LX scan on one core, no heap
 // allocation per scan after warm-up (the `allocs/scan` counter), and the split-and-merge step against
 // cv::approxPolyDP (OpenCV's Douglas–Peucker) on the same clusters; and the sense stage with the local obstacle
-// memory against the obstacle model alone (target: at most twice its time, a ratio ≥ 0.5).
+// memory against the obstacle model alone (target: at most twice its time, a ratio ≥ 0.5); and the obstacle tracker
+// among people walking against the model alone (issue #23: ≤ 50 µs a scan, a ratio ≥ 0.5).
 // Run: build/<preset>/bench/vsnav_laser_bench; the ratios follow the table.
 
 #include <benchmark/benchmark.h>
@@ -17,6 +18,7 @@
 #include "vsnav/geometry/angle.hpp"
 #include "vsnav/laser/local_obstacle_memory.hpp"
 #include "vsnav/laser/obstacle_model.hpp"
+#include "vsnav/laser/obstacle_tracker.hpp"
 #include "vsnav/laser/polygonal_chain.hpp"
 
 namespace {
@@ -127,6 +129,48 @@ void BM_SenseScanWithMemory_Urg04lx682Beams(benchmark::State& state) { run_drive
 BENCHMARK(BM_SenseScanWithMemory_Urg04lx682Beams)->Unit(benchmark::kMicrosecond);
 void BM_SenseScanWithMemory_Urg04lx682Beams_Baseline_ModelOnly(benchmark::State& state) { run_drive(state, false); }
 BENCHMARK(BM_SenseScanWithMemory_Urg04lx682Beams_Baseline_ModelOnly)->Unit(benchmark::kMicrosecond);
+
+// The drive through the room with two people walking across it, 0.1 m a scan (1 m/s at 10 Hz).
+Drive drive_among_people() {
+  Drive drive;
+  for (int k = 0; k < 40; ++k) {
+    testutil::Scene room = room_with_three_obstacles();
+    room.circle({3.6, -2.0 + 0.1 * k}, 0.25).circle({1.0 + 0.05 * k, 2.4 - 0.05 * k}, 0.22);
+    const geometry::Pose2 pose{0.02 * k, 0.01 * k, 0.1 * k};
+    drive.scans.push_back(testutil::cast_scan(testutil::seen_from(room, pose)));
+    drive.scans.back().stamp = 0.1 * k;
+    drive.odom_T_laser.push_back(pose);
+  }
+  return drive;
+}
+
+// Issue #23's cost: the obstacle model, and with `track` the tracker fed with its clusters (target: ≤ 50 µs per
+// 682-beam scan, at most twice the model alone, a ratio ≥ 0.5).
+void run_tracking(benchmark::State& state, bool track) {
+  const Drive drive = drive_among_people();
+  laser::ObstacleModel model;
+  laser::ObstacleTracker tracker;
+  std::size_t k = 0;
+  double stamp_offset = 0.0;
+  for (auto _ : state) {
+    const laser::LaserScan& scan = drive.scans[k];
+    model.update(scan);
+    if (track) {
+      tracker.update(scan.stamp + stamp_offset, model.clusters(), model.viewpoint(), drive.odom_T_laser[k]);
+    }
+    benchmark::DoNotOptimize(tracker.tracks().data());
+    if (++k == drive.scans.size()) {
+      k = 0;
+      stamp_offset += 4.0 + 1.0;  // past the last scan and every track's retirement
+    }
+  }
+  state.counters["tracks"] = static_cast<double>(tracker.tracks().size());
+}
+
+void BM_TrackScan_Urg04lx682Beams(benchmark::State& state) { run_tracking(state, true); }
+BENCHMARK(BM_TrackScan_Urg04lx682Beams)->Unit(benchmark::kMicrosecond);
+void BM_TrackScan_Urg04lx682Beams_Baseline_ModelOnly(benchmark::State& state) { run_tracking(state, false); }
+BENCHMARK(BM_TrackScan_Urg04lx682Beams_Baseline_ModelOnly)->Unit(benchmark::kMicrosecond);
 
 // The clusters of the 682-beam room, as Eigen points for split_and_merge and as cv::Point2f for OpenCV.
 struct Clusters {

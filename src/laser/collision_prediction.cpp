@@ -35,16 +35,20 @@ struct Nearest {
   std::size_t obstacle = 0;
 };
 
-Nearest nearest_point(const geometry::Pose2& frame_T_robot, const Footprint& footprint, const PointGroups& obstacles) {
+// The obstacle point nearest the footprint at `frame_T_robot`, each group moved by its velocity times `time` [s]
+// (no velocities: all still).
+Nearest nearest_point(const geometry::Pose2& frame_T_robot, const Footprint& footprint, const PointGroups& obstacles,
+                      std::span<const Eigen::Vector2d> velocities = {}, double time = 0.0) {
   const geometry::Pose2 robot_T_frame = frame_T_robot.inverse();
   const Eigen::Matrix2d rotation = robot_T_frame.rotation();
   const Eigen::Vector2d translation = robot_T_frame.translation();
   Nearest nearest;
   for (std::size_t g = 0; g < obstacles.size(); ++g) {
+    const Eigen::Vector2d moved = velocities.empty() ? Eigen::Vector2d::Zero() : Eigen::Vector2d(time * velocities[g]);
     for (const Eigen::Vector2d& point : obstacles[g]) {
-      const double clearance = footprint.clearance(rotation * point + translation);
+      const double clearance = footprint.clearance(rotation * (point + moved) + translation);
       if (clearance < nearest.clearance) {
-        nearest = {clearance, point, g};
+        nearest = {clearance, point + moved, g};
       }
     }
   }
@@ -112,8 +116,26 @@ void validate(const CollisionPredictionParams& params, std::string_view key_path
 std::optional<PredictedContact> predict_collision(const geometry::Pose2& frame_T_robot, const ControlFunction& control,
                                                   const Footprint& footprint, const PointGroups& obstacles,
                                                   const CollisionPredictionParams& params) {
+  return predict_collision(frame_T_robot, control, footprint, obstacles, {}, params);
+}
+
+std::optional<PredictedContact> predict_collision(const geometry::Pose2& frame_T_robot, const ControlFunction& control,
+                                                  const Footprint& footprint, const PointGroups& obstacles,
+                                                  std::span<const Eigen::Vector2d> velocities,
+                                                  const CollisionPredictionParams& params) {
   validate(params);
   require_finite_pose(frame_T_robot, "the start pose");
+  if (!velocities.empty() && velocities.size() != obstacles.size()) {
+    throw InputError("collision prediction: " + std::to_string(velocities.size()) + " velocities for " +
+                     std::to_string(obstacles.size()) + " obstacles");
+  }
+  double obstacle_speed = 0.0;  // [m/s] the fastest obstacle's
+  for (const Eigen::Vector2d& velocity : velocities) {
+    if (!velocity.allFinite()) {
+      throw InputError("collision prediction: an obstacle's velocity is not finite");
+    }
+    obstacle_speed = std::max(obstacle_speed, velocity.norm());
+  }
   if (obstacles.all_points().empty()) {
     return std::nullopt;
   }
@@ -126,18 +148,19 @@ std::optional<PredictedContact> predict_collision(const geometry::Pose2& frame_T
                        std::to_string(time) + " s");
     }
     // A disk turns in place without moving; a polygon's farthest point moves at up to |ω| · reach.
-    const double speed_bound =
-        std::abs(input.linear) + (footprint.is_disk() ? 0.0 : std::abs(input.angular) * footprint.reach());
+    const double speed_bound = std::abs(input.linear) + obstacle_speed +
+                               (footprint.is_disk() ? 0.0 : std::abs(input.angular) * footprint.reach());
     const double tick_end = std::min(time + params.control_period, params.horizon);
     while (true) {
-      const Nearest nearest = nearest_point(pose, footprint, obstacles);
+      const Nearest nearest = nearest_point(pose, footprint, obstacles, velocities, time);
       if (nearest.clearance <= params.contact_tolerance) {
         return PredictedContact{time, nearest.point, nearest.obstacle, pose};
       }
       if (time >= tick_end) {
         break;
       }
-      // Conservative advancement: within clearance / speed_bound no footprint point can reach an obstacle.
+      // Conservative advancement: within clearance / speed_bound no footprint point can reach an obstacle point,
+      // nor one of them the footprint.
       const double step = speed_bound > 0.0 ? std::min(nearest.clearance / speed_bound, tick_end - time)
                                             : tick_end - time;
       pose = geometry::unicycle_motion(pose, input.linear, input.angular, step);

@@ -46,6 +46,50 @@ TEST(CollisionPrediction, DiskDrivingAtAWallTouchesItAfterTheClearanceOverTheSpe
   EXPECT_NEAR(contact->frame_T_robot.x, 0.75, 1e-3);
 }
 
+// A person (a disk of points, radius 0.25 m) at `centre`.
+std::vector<Eigen::Vector2d> person_at(const Eigen::Vector2d& centre) {
+  std::vector<Eigen::Vector2d> points;
+  for (int k = 0; k < 36; ++k) {
+    points.push_back(centre + 0.25 * Eigen::Vector2d(std::cos(k * pi / 18), std::sin(k * pi / 18)));
+  }
+  return points;
+}
+
+TEST(CollisionPrediction, APersonCrossingAheadIsMetWhereItsVelocityTakesItAndNotWhereItWas) {
+  // The robot drives along x at 0.3 m/s; the person, 1 m ahead and 1.5 m to the right, walks left at 0.75 m/s
+  // and is on the robot's way at t = 2 s, when the robot is 0.4 m short of it.
+  const Footprint footprint = Footprint::disk(0.25);
+  const PointGroups people = groups({person_at({1.0, -1.5})});
+  EXPECT_FALSE(predict_collision({}, constant(0.3, 0.0), footprint, people).has_value());
+  const std::vector<Eigen::Vector2d> walking{{0.0, 0.75}};
+  const auto contact = predict_collision({}, constant(0.3, 0.0), footprint, people, walking);
+  ASSERT_TRUE(contact.has_value());
+  // The centres 0.5 m apart: (1 − 0.3 t)² + (1.5 − 0.75 t)² = 0.5².
+  const double a = 0.3 * 0.3 + 0.75 * 0.75;
+  const double b = -2.0 * (1.0 * 0.3 + 1.5 * 0.75);
+  const double c = 1.0 * 1.0 + 1.5 * 1.5 - 0.25;
+  const double expected = (-b - std::sqrt(b * b - 4.0 * a * c)) / (2.0 * a);
+  EXPECT_NEAR(contact->time, expected, 0.03);  // the person's points are 10° apart on its circle
+  EXPECT_NEAR((contact->point - (Eigen::Vector2d(1.0, -1.5) + expected * walking[0])).norm(), 0.25, 0.01);
+  // Walking the other way, it is gone before the robot gets there.
+  const std::vector<Eigen::Vector2d> away{{0.0, -0.75}};
+  EXPECT_FALSE(predict_collision({}, constant(0.3, 0.0), footprint, people, away).has_value());
+}
+
+TEST(CollisionPrediction, APersonComingHeadOnIsMetAfterTheGapOverTheClosingSpeed) {
+  const std::vector<Eigen::Vector2d> towards{{-1.0, 0.0}};
+  const auto contact =
+      predict_collision({}, constant(0.3, 0.0), Footprint::disk(0.25), groups({person_at({3.0, 0.0})}), towards);
+  ASSERT_TRUE(contact.has_value());
+  EXPECT_NEAR(contact->time, (3.0 - 0.5) / 1.3, 1e-3);
+}
+
+TEST(CollisionPrediction, VelocitiesOtherThanOnePerObstacleAreAnInputError) {
+  const std::vector<Eigen::Vector2d> two{{0.0, 0.0}, {1.0, 0.0}};
+  EXPECT_THROW(predict_collision({}, constant(0.3, 0.0), Footprint::disk(0.25), groups({wall_at(1.0)}), two),
+               InputError);
+}
+
 TEST(CollisionPrediction, NoContactBeyondTheHorizon) {
   CollisionPredictionParams params;
   params.horizon = 3.0;  // 0.6 m at 0.2 m/s, the wall is 0.75 m away

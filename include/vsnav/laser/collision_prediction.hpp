@@ -78,4 +78,13 @@ std::optional<PredictedContact> predict_collision(const geometry::Pose2& frame_T
                                                   const Footprint& footprint, const PointGroups& obstacles,
                                                   const CollisionPredictionParams& params = {});
 
+/// The same with the obstacles moving (issue #23: people predicted along their tracked velocity): group g of
+/// `obstacles` at `velocities[g]` [m/s] in the same frame, each of its points at p + v t at time t of the
+/// prediction; the contact's point is where it has moved to. `velocities` has one per group, or none (all still).
+/// Throws InputError for another count or a non-finite velocity.
+std::optional<PredictedContact> predict_collision(const geometry::Pose2& frame_T_robot, const ControlFunction& control,
+                                                  const Footprint& footprint, const PointGroups& obstacles,
+                                                  std::span<const Eigen::Vector2d> velocities,
+                                                  const CollisionPredictionParams& params = {});
+
 }  // namespace vsnav::laser
