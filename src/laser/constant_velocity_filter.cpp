@@ -5,18 +5,12 @@
 #include <string>
 
 #include "vsnav/error.hpp"
+#include "vsnav/laser/laser_parameters.hpp"
 
 namespace vsnav::laser {
 
 void validate(const ConstantVelocityNoise& noise) {
-  const auto require = [](double value, const char* name) {
-    if (!(value > 0.0 && std::isfinite(value))) {
-      throw ConfigError(std::string("laser.tracking.") + name, "must be finite and > 0, got " + std::to_string(value));
-    }
-  };
-  require(noise.acceleration_sigma, "acceleration_sigma");
-  require(noise.measurement_sigma, "measurement_sigma");
-  require(noise.initial_speed_sigma, "initial_speed_sigma");
+  constant_velocity_noise_parameters().validate(noise, "laser.tracking.noise");
 }
 
 ConstantVelocityFilter::ConstantVelocityFilter(const Eigen::Vector2d& position, const ConstantVelocityNoise& noise)

@@ -156,4 +156,48 @@ const ParameterTable<SeenSpaceParams>& seen_space_parameters() {
   return table;
 }
 
+const ParameterTable<ConstantVelocityNoise>& constant_velocity_noise_parameters() {
+  static const auto table =
+      ParameterTable<ConstantVelocityNoise>()
+          .number(
+              "acceleration_sigma", [](auto& p) -> auto& { return p.acceleration_sigma; }, Range::positive(), "m/s²",
+              "white acceleration of a tracked obstacle (people start, stop and turn)")
+          .number(
+              "measurement_sigma", [](auto& p) -> auto& { return p.measurement_sigma; }, Range::positive(), "m",
+              "of each coordinate of a cluster's centre as measured")
+          .number(
+              "initial_speed_sigma", [](auto& p) -> auto& { return p.initial_speed_sigma; }, Range::positive(),
+              "m/s", "of each velocity coordinate of a new track");
+  return table;
+}
+
+const ParameterTable<TrackingParams>& tracking_parameters() {
+  static const auto table =
+      ParameterTable<TrackingParams>()
+          .number(
+              "max_extent", [](auto& p) -> auto& { return p.max_extent; }, Range::positive(), "m",
+              "a cluster reaching farther from its end points is structure (a wall), not tracked")
+          .number(
+              "gate", [](auto& p) -> auto& { return p.gate; }, Range::positive(), "1",
+              "a cluster within this Mahalanobis distance of a track's prediction may be its")
+          .number(
+              "max_jump", [](auto& p) -> auto& { return p.max_jump; }, Range::positive(), "m",
+              "… and within this distance")
+          .whole(
+              "confirm_hits", [](auto& p) -> auto& { return p.confirm_hits; }, Range::closed(1, 1000),
+              "associations that confirm a track")
+          .number(
+              "retire_after", [](auto& p) -> auto& { return p.retire_after; }, Range::positive(), "s",
+              "a track without an association for this long is retired")
+          .number(
+              "moving_speed", [](auto& p) -> auto& { return p.moving_speed; }, Range::positive(), "m/s",
+              "a confirmed track faster than this is moving (static again under half of it)")
+          .number(
+              "moving_distance", [](auto& p) -> auto& { return p.moving_distance; }, Range::positive(), "m",
+              "… once this far from where it was born or last stopped")
+          .include(
+              "noise", [](auto& p) -> auto& { return p.noise; }, constant_velocity_noise_parameters());
+  return table;
+}
+
 }  // namespace vsnav::laser

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "vsnav/error.hpp"
+#include "vsnav/laser/laser_parameters.hpp"
 
 namespace vsnav::laser {
 
@@ -30,22 +31,7 @@ double extent(std::span<const Eigen::Vector2d> points) {
 
 }  // namespace
 
-void validate(const TrackingParams& params) {
-  const auto require = [](bool ok, const char* name, const std::string& rule) {
-    if (!ok) {
-      throw ConfigError(std::string("laser.tracking.") + name, rule);
-    }
-  };
-  const auto positive = [](double value) { return value > 0.0 && std::isfinite(value); };
-  require(positive(params.max_extent), "max_extent", "must be finite and > 0 m");
-  require(positive(params.gate), "gate", "must be finite and > 0");
-  require(positive(params.max_jump), "max_jump", "must be finite and > 0 m");
-  require(params.confirm_hits >= 1, "confirm_hits", "must be ≥ 1");
-  require(positive(params.retire_after), "retire_after", "must be finite and > 0 s");
-  require(positive(params.moving_speed), "moving_speed", "must be finite and > 0 m/s");
-  require(positive(params.moving_distance), "moving_distance", "must be finite and > 0 m");
-  validate(params.noise);
-}
+void validate(const TrackingParams& params) { tracking_parameters().validate(params, "laser.tracking"); }
 
 Eigen::Vector2d cluster_centre(std::span<const Eigen::Vector2d> points, const Eigen::Vector2d& viewpoint) {
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();

@@ -1,6 +1,7 @@
 #include "vsnav/navigation/contact_prediction.hpp"
 
 #include <cstddef>
+#include <vector>
 
 namespace vsnav::navigation {
 
@@ -38,8 +39,12 @@ std::optional<laser::PredictedContact> predict_contact(const ObstacleView& view,
       buffer.add_group(clusters[i]);
     }
     buffer.add_group(view.remembered->all_points());
+    std::vector<Eigen::Vector2d> velocities(view.velocities.begin(), view.velocities.end());
+    if (!velocities.empty()) {
+      velocities.emplace_back(Eigen::Vector2d::Zero());  // what the memory keeps stands still
+    }
     std::optional<laser::PredictedContact> contact =
-        laser::predict_collision(view.scan_T_robot, control, footprint, buffer, params);
+        laser::predict_collision(view.scan_T_robot, control, footprint, buffer, velocities, params);
     if (!contact || contact->obstacle < clusters.size()) {
       return contact;
     }
@@ -48,7 +53,7 @@ std::optional<laser::PredictedContact> predict_contact(const ObstacleView& view,
       return contact;
     }
   }
-  return laser::predict_collision(view.scan_T_robot, control, footprint, clusters, params);
+  return laser::predict_collision(view.scan_T_robot, control, footprint, clusters, view.velocities, params);
 }
 
 Command reacquisition_command(const control::HeadingCommand& heading, const ObstacleView& view,

@@ -248,6 +248,11 @@ const ParameterTable<NavigatorConfig>& navigator_parameters() {
           .include(
               "safety.seen_space", [](auto& c) -> auto& { return c.safety.seen_space; },
               laser::seen_space_parameters())
+          .flag(
+              "tracking.enabled", [](auto& c) -> auto& { return c.tracking.enabled; },
+              "track small obstacles over scans and predict the moving ones along their velocities")
+          .include(
+              "tracking", [](auto& c) -> auto& { return c.tracking.tracker; }, laser::tracking_parameters())
           .include(
               "tracker", [](auto& c) -> auto& { return c.tracker; }, vision::landmark_tracker_parameters())
           .include(

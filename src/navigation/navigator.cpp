@@ -56,6 +56,7 @@ void report_sensing(TickReport& report, const MotionEstimate& motion, const Obst
   report.laser_frozen = obstacles.laser.frozen;
   report.laser_stale = !obstacles.laser.ok;
   report.obstacle_boundaries = obstacles.boundaries_in_robot_frame();
+  report.tracks = obstacles.tracks_in_robot_frame(motion.odom_T_robot);
   const TargetEstimate& estimate = sighting.estimate;
   report.detector_ran = sighting.detector_ran;
   report.target = estimate.state;
@@ -106,7 +107,8 @@ std::string_view to_string(MissionState state) {
 struct Navigator::Impl {
   Impl(const NavigatorConfig& config, const MissionTarget& target, vision::LandmarkTracker&& tracker)
       : motion(make_motion_estimator(config.motion, config.stereo, target)),
-        obstacles(config.laser, target.robot_T_laser, config.safety),
+        obstacles(config.laser, target.robot_T_laser, config.safety,
+                  config.tracking.enabled ? std::optional(config.tracking.tracker) : std::nullopt),
         target_sensing(target, config.memory, std::move(tracker)),
         goal(config.servo, target),
         predicted_footprint(laser::Footprint::disk(config.robot.radius + config.safety.prediction_margin)),

@@ -64,20 +64,20 @@ std::optional<double> SafetyGuard::turn_out_of_margin(const Command& wanted, dou
   return control::limit_command(turning, last_command_, limits_, dt).angular;
 }
 
-// `command` without its linear speed where within emergency_time it would touch what the scan sees or the memory
-// keeps, or sweep unseen space.
+// `command` without its linear speed where within emergency_time it would touch what the scan sees (the moving
+// obstacles where their velocities take them) or the memory keeps, or sweep unseen space.
 Command SafetyGuard::emergency_checked(const Command& command, const ObstacleView& view) const {
   const laser::ControlFunction hold = [command](const geometry::Pose2&, double) { return command; };
-  const auto contact_with = [&](const laser::PointGroups& points) {
-    return laser::predict_collision(view.scan_T_robot, hold, footprint_, points, emergency_).has_value();
+  const auto contact_with = [&](const laser::PointGroups& points, std::span<const Eigen::Vector2d> velocities) {
+    return laser::predict_collision(view.scan_T_robot, hold, footprint_, points, velocities, emergency_).has_value();
   };
   const auto into_unseen = [&] {
     return view.seen_space && sweeps_unseen_space(command, radius_, view.odom_T_scan * view.scan_T_robot,
                                                   *view.seen_space, emergency_.horizon);
   };
   Command safe = command;
-  if (contact_with(view.obstacles->clusters()) || (view.remembered && contact_with(*view.remembered)) ||
-      into_unseen()) {
+  if (contact_with(view.obstacles->clusters(), view.velocities) ||
+      (view.remembered && contact_with(*view.remembered, {})) || into_unseen()) {
     safe.linear = 0.0;
   }
   return safe;

@@ -74,7 +74,7 @@ TEST(ConstantVelocityFilter, BadNoiseIsAConfigErrorAndATimeBackwardsAnInputError
     vsnav::laser::validate(noise);
     ADD_FAILURE() << "no ConfigError";
   } catch (const vsnav::ConfigError& error) {
-    EXPECT_EQ(error.key_path(), "laser.tracking.measurement_sigma");
+    EXPECT_EQ(error.key_path(), "laser.tracking.noise.measurement_sigma");
   }
   ConstantVelocityFilter filter({0.0, 0.0}, {});
   EXPECT_THROW(filter.predict(-0.1), vsnav::InputError);

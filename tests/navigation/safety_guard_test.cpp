@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "test_scans.hpp"
 #include "vsnav/navigation/obstacle_sensing.hpp"
@@ -202,6 +203,47 @@ TEST(SafetyGuard, DoesNotSteerAPathHeadingStraightIntoAWall) {
   const Command command = guard.command_to_send({0.3, 0.0}, 1.0, wall.view);
   EXPECT_LT(command.linear, 0.15);
   EXPECT_EQ(command.angular, 0.0);  // no turn within steer_rate gets much farther
+}
+
+// A 240° scan, noise-free, of a person (a circle of radius 0.25 m) centred `distance` [m] straight ahead of the laser.
+vsnav::laser::LaserScan person_scan(double stamp, double distance) {
+  vsnav::laser::LaserScan scan = vsnav::navigation::testscans::urg_scan(stamp);
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const Eigen::Vector2d u(std::cos(scan.beam_angle(i)), std::sin(scan.beam_angle(i)));
+    const double along = distance * u.x();
+    const double miss2 = distance * distance - along * along;
+    if (along > 0.0 && miss2 < 0.25 * 0.25) {
+      scan.ranges[i] = along - std::sqrt(0.25 * 0.25 - miss2);
+    }
+  }
+  return scan;
+}
+
+TEST(SafetyGuard, WithTrackingStopsForAPersonWalkingAtItThatAStaticViewWouldDriveTowards) {
+  for (const bool tracking : {false, true}) {
+    SCOPED_TRACE(tracking);
+    NavigatorConfig config;
+    config.tracking.enabled = tracking;
+    ObstacleSensing sensing(config.laser, Pose2{0.15, 0.0, 0.0}, config.safety,
+                            tracking ? std::optional(config.tracking.tracker) : std::nullopt);
+    // Coming at 1.2 m/s: at 0.5 s its front is 0.95 m from the robot's, 0.73 s away at the closing speed (1.2 m/s
+    // and the 0.1 m/s the robot's acceleration allows from rest), within the 0.8 s of the emergency time.
+    ObstacleView view;
+    for (int k = 0; k <= 5; ++k) {
+      const double t = 0.1 * k;
+      view = sensing.update(person_scan(t, 1.9 - 1.2 * t), t, SensedScan::at_rest(t));
+    }
+    SafetyGuard guard(config);
+    EXPECT_EQ(guard.command_to_send({0.3, 0.0}, 0.1, view).linear, tracking ? 0.0 : 0.1);
+    // What the tick reports of it: one moving track, where it is and coming at its speed.
+    const auto tracks = view.tracks_in_robot_frame(Pose2{});
+    ASSERT_EQ(tracks.size(), tracking ? 1u : 0u);
+    if (tracking) {
+      EXPECT_TRUE(tracks[0].moving);
+      EXPECT_LT((tracks[0].position - Eigen::Vector2d(0.15 + 1.3, 0.0)).norm(), 0.1);
+      EXPECT_LT((tracks[0].velocity - Eigen::Vector2d(-1.2, 0.0)).norm(), 0.3);
+    }
+  }
 }
 
 TEST(SafetyGuard, DoesNotJudgeAStaleLaser) {

@@ -14,7 +14,7 @@ struct ConstantVelocityNoise {
   double initial_speed_sigma = 1.0;  //!< [m/s] of each velocity coordinate before the second measurement, > 0
 };
 
-/// Throws ConfigError (`laser.tracking.<name>`) for a value that is not finite and > 0.
+/// Throws ConfigError (`laser.tracking.noise.<name>`) for a value that is not finite and > 0.
 void validate(const ConstantVelocityNoise& noise);
 
 class ConstantVelocityFilter {

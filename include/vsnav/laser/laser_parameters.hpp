@@ -7,6 +7,7 @@
 #include "vsnav/laser/collision_prediction.hpp"
 #include "vsnav/laser/local_obstacle_memory.hpp"
 #include "vsnav/laser/obstacle_model.hpp"
+#include "vsnav/laser/obstacle_tracker.hpp"
 #include "vsnav/laser/seen_space.hpp"
 #include "vsnav/parameter_table.hpp"
 
@@ -22,5 +23,8 @@ const ParameterTable<ObstacleModelParams>& obstacle_model_parameters();
 const ParameterTable<CollisionPredictionParams>& collision_prediction_parameters();
 const ParameterTable<LocalObstacleMemoryParams>& local_obstacle_memory_parameters();
 const ParameterTable<SeenSpaceParams>& seen_space_parameters();
+const ParameterTable<ConstantVelocityNoise>& constant_velocity_noise_parameters();
+/// The obstacle tracker's (the navigator's `tracking.*`), its filters' noise under `noise`.
+const ParameterTable<TrackingParams>& tracking_parameters();
 
 }  // namespace vsnav::laser

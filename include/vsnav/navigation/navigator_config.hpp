@@ -24,6 +24,7 @@
 #include "vsnav/laser/seen_space.hpp"
 #include "vsnav/navigation/clearance_margin.hpp"
 #include "vsnav/laser/obstacle_model.hpp"
+#include "vsnav/laser/obstacle_tracker.hpp"
 #include "vsnav/navigation/behavior_machine.hpp"
 #include "vsnav/navigation/motion_estimate.hpp"
 #include "vsnav/navigation/route_progress.hpp"
@@ -115,6 +116,13 @@ struct SafetyParams {
   ClearanceMarginParams margin;
 };
 
+/// Moving obstacles (issue #23): the laser's obstacle tracker, whose moving tracks the collision prediction and the
+/// emergency check move along their velocities.
+struct TrackingConfig {
+  bool enabled = false;            //!< false: every scan is taken as static (the static-obstacles method)
+  laser::TrackingParams tracker;   //!< the tracker's own parameters
+};
+
 /// How the robot searches when it has never seen its target.
 struct SearchParams {
   double turn_rate = 0.3;  //!< [rad/s] in place, counter-clockwise, > 0
@@ -128,6 +136,7 @@ struct NavigatorConfig {
   AvoidanceParams avoidance;                           //!< `avoidance.*`
   laser::ObstacleModelParams laser;                    //!< `laser.*`: laser::set_parameter's keys
   SafetyParams safety;                                 //!< `safety.*`
+  TrackingConfig tracking;                             //!< `tracking.*`: moving obstacles
   vision::LandmarkTrackerParams tracker;               //!< `tracker.*`: detector and ESM
   TargetMemoryParams memory;                           //!< `memory.*`: visual data estimation
   BehaviorParams behavior;                             //!< `behavior.*`: timeouts

@@ -50,6 +50,14 @@ struct PredictedCollision {
   std::size_t obstacle = 0;                         //!< index into TickReport::obstacle_boundaries
 };
 
+/// A tracked obstacle as the tick reports it (laser::ObstacleTracker).
+struct TrackedObstacle {
+  int id = 0;                                          //!< the track's id, unique for the mission
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  //!< [m] its centre, robot frame at the tick
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  //!< [m/s] in the robot frame's axes
+  bool moving = false;                                 //!< classified moving
+};
+
 struct TickReport {
   double stamp = 0.0;            //!< [s] of the frame
   Command command;               //!< what the base is asked to do
@@ -80,6 +88,8 @@ struct TickReport {
   std::optional<PredictedCollision> predicted_collision;  //!< under the goal task's controller
   /// De Boor control points of every obstacle's boundary B-spline (THESIS §4 step 7) [m], robot frame at the tick.
   std::vector<std::vector<Eigen::Vector2d>> obstacle_boundaries;
+  /// The tracked obstacles (tracking.enabled), confirmed ones only: robot frame at the tick.
+  std::vector<TrackedObstacle> tracks;
   bool laser_stale = false;      //!< no scan newer than the laser timeout, or the laser is frozen
   /// The last safety.frozen_scans scans had the same ranges bit for bit while the robot moved: a hung driver
   /// republishing its last scan with new stamps (laser_stale too).
