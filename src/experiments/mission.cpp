@@ -16,6 +16,9 @@ namespace vsnav::experiments {
 
 namespace {
 
+// [m/s] a robot moving towards what it touched faster than this collided while moving (issue #23).
+constexpr double kMovingTowards = 0.05;
+
 navigation::SensorFrame to_frame(const sim::SimulatedReadings& readings, double stamp) {
   navigation::SensorFrame frame;
   frame.stamp = stamp;
@@ -38,6 +41,20 @@ navigation::SensorFrame to_frame(const sim::SimulatedReadings& readings, double 
                                              odometry.velocity.angular};
   }
   return frame;
+}
+
+// What the robot touched, when, and for a person whether the robot drove into it or it walked into the robot.
+std::string contact_reason(const sim::GroundTruth& truth) {
+  const double stamp = truth.contact ? truth.contact->stamp : truth.stamp;
+  if (!truth.contact || !truth.contact->person) {
+    return "the robot touched a wall or an obstacle at t = " + std::to_string(stamp) + " s";
+  }
+  const std::string person = "a person (world.people[" + std::to_string(*truth.contact->person) + "])";
+  if (truth.contact->approach_speed > kMovingTowards) {
+    return "the robot touched " + person + " at t = " + std::to_string(stamp) + " s, driving towards it at " +
+           std::to_string(truth.contact->approach_speed) + " m/s";
+  }
+  return person + " walked into the robot at t = " + std::to_string(stamp) + " s, the robot standing or moving away";
 }
 
 }  // namespace
@@ -183,7 +200,7 @@ MissionOutcome run_mission(const sim::Scenario& scenario, std::uint64_t seed, co
     command = report.command;
     if (truth.collided) {
       outcome.result = MissionResult::collided;
-      outcome.reason = "the robot touched a wall or an obstacle at t = " + std::to_string(truth.stamp) + " s";
+      outcome.reason = contact_reason(truth);
       break;
     }
     if (navigator->finished()) {

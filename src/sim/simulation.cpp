@@ -49,7 +49,9 @@ Simulation::Simulation(Scenario scenario, std::uint64_t seed)
       faults_(scenario_.faults, scenario_.sensors.laser, stream_seed(seed, 3)) {
   scenario_.robot.limits.validate();
   place_walkers();
-  collided_ = clearance_at(world_T_robot_.translation()) <= 0.0;
+  if (clearance_at(world_T_robot_.translation()) <= 0.0) {
+    touch(world_T_robot_.translation());
+  }
 }
 
 SimulatedReadings Simulation::step(const geometry::UnicycleVelocity& command, double dt) {
@@ -71,7 +73,7 @@ SimulatedReadings Simulation::step(const geometry::UnicycleVelocity& command, do
       if (clearance_at(moved.translation()) > 0.0) {
         world_T_robot_ = moved;
       } else {
-        collided_ = true;
+        touch(moved.translation());
       }
     }
     if (next_event > end + kTimeEpsilon) {
@@ -147,8 +149,36 @@ void Simulation::place_walkers() {
   renderer_.place_people(walkers_now_);
   laser_.place_people(walkers_now_);
   if (clearance_at(world_T_robot_.translation()) <= 0.0) {
-    collided_ = true;
+    touch(world_T_robot_.translation());
   }
+}
+
+// A contact of the robot's footprint at `position`: the first one is kept, with what was touched and how fast the
+// robot was moving towards it.
+void Simulation::touch(const Eigen::Vector2d& position) {
+  collided_ = true;
+  if (contact_) {
+    return;
+  }
+  Contact contact{time_, std::nullopt, 0.0};
+  Eigen::Vector2d towards = Eigen::Vector2d::Zero();
+  double nearest = robot_clearance(scenario_.world, position, scenario_.robot.radius);
+  for (std::size_t i = 0; i < walkers_now_.size(); ++i) {
+    const Eigen::Vector2d to_person = walkers_now_[i].center - position;
+    const double gap = to_person.norm() - walkers_now_[i].radius - scenario_.robot.radius;
+    if (gap <= nearest) {
+      nearest = gap;
+      contact.person = i;
+      towards = to_person.normalized();
+    }
+  }
+  if (contact.person) {
+    const Eigen::Vector2d heading(std::cos(world_T_robot_.theta), std::sin(world_T_robot_.theta));
+    contact.approach_speed = velocity_.linear * heading.dot(towards);
+  } else {
+    contact.approach_speed = std::abs(velocity_.linear);  // a wall or an obstacle stands: the robot went into it
+  }
+  contact_ = contact;
 }
 
 // [m] from the robot's footprint at `position` to the nearest wall, obstacle or walking person.
@@ -167,6 +197,7 @@ GroundTruth Simulation::ground_truth() const {
   truth.velocity = velocity_;
   truth.clearance = clearance_at(world_T_robot_.translation());
   truth.collided = collided_;
+  truth.contact = contact_;
   for (std::size_t i = 0; i < person_present_.size(); ++i) {
     truth.people.push_back(person_present_[i] ? person_positions_[i] : std::nullopt);
   }

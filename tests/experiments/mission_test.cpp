@@ -165,6 +165,15 @@ TEST(Mission, FailsWithAReasonWhenTheSearchTimesOut) {
   EXPECT_LT(r.outcome.duration_s, 2.5);
 }
 
+TEST(Mission, APersonWalkingIntoTheRobotFromBehindEndsTheMissionSayingWhoDidWhat) {
+  std::string yaml = room("", "{x: 1.8, y: -0.1, heading_deg: 0}");
+  // Behind the robot, in the laser's blind sector, and three times as fast as it drives.
+  yaml.replace(yaml.find("robot: {"), 0, "  people: [{speed: 1.4, path: [[-0.6, -0.1], [4.0, -0.1]]}]\n");
+  const MissionRun r = run(yaml);
+  EXPECT_EQ(r.outcome.result, MissionResult::collided);
+  EXPECT_THAT(r.outcome.reason, ::testing::HasSubstr("a person (world.people[0]) walked into the robot"));
+}
+
 TEST(Mission, TimesOutAtTheScenarioTimeout) {
   std::string yaml = room("", "{x: 2.5, y: -0.4, heading_deg: 10}");
   yaml.replace(yaml.find("timeout_s: 90"), 13, "timeout_s: 2");

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <opencv2/core.hpp>
 
 #include "vsnav/error.hpp"
@@ -120,6 +121,10 @@ TEST(WalkingPeople, APersonWalkingIntoTheStandingRobotIsACollision) {
   const double contact = 1.5 - (0.25 + simulation.scenario().robot.radius);
   EXPECT_NEAR(touched_at, contact, 1.0 / 30.0 + 1e-9);
   EXPECT_NEAR(simulation.ground_truth().world_T_robot.x, 0.0, 1e-12);
+  const auto& first = simulation.ground_truth().contact;
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(first->person, std::optional<std::size_t>(0));
+  EXPECT_EQ(first->approach_speed, 0.0);  // it stood
 }
 
 TEST(WalkingPeople, TheRobotCannotDriveThroughAStandingPerson) {
@@ -131,6 +136,9 @@ TEST(WalkingPeople, TheRobotCannotDriveThroughAStandingPerson) {
   EXPECT_TRUE(truth.collided);
   EXPECT_GT(truth.clearance, -1e-9);
   EXPECT_LT(truth.world_T_robot.x, 1.5 - 0.25 - simulation.scenario().robot.radius);
+  ASSERT_TRUE(truth.contact.has_value());
+  EXPECT_EQ(truth.contact->person, std::optional<std::size_t>(0));
+  EXPECT_NEAR(truth.contact->approach_speed, 0.4, 1e-9);  // the robot's top speed, straight at it
 }
 
 TEST(WalkingPeople, TheTruthGivesEachPersonsPositionAndVelocity) {

@@ -27,6 +27,15 @@ struct SimulatedReadings {
   std::optional<OdometryReading> odometry;
 };
 
+/// The robot's first contact with something.
+struct Contact {
+  double stamp = 0.0;                 //!< [s]
+  std::optional<std::size_t> person;  //!< the World::people index of the person touched; none: a wall or obstacle
+  /// [m/s] how fast the robot was moving towards what it touched (its velocity along the direction to it; ≤ 0: it
+  /// stood, or moved away, and a person walked into it)
+  double approach_speed = 0.0;
+};
+
 /// What is true, for tests and metrics only.
 struct GroundTruth {
   double stamp = 0.0;                 //!< [s]
@@ -40,6 +49,7 @@ struct GroundTruth {
   /// one not there (not yet come, or gone)
   std::vector<std::optional<Eigen::Vector2d>> people;
   std::vector<WalkerState> walkers;  //!< each person of the world (World::people) now, in order
+  std::optional<Contact> contact;    //!< the first contact, once `collided`
 };
 
 class Simulation {
@@ -78,6 +88,7 @@ class Simulation {
   geometry::Pose2 world_T_robot_;
   geometry::UnicycleVelocity velocity_;
   bool collided_ = false;
+  std::optional<Contact> contact_;
   double next_image_ = 0.0;
   double next_scan_ = 0.0;
   double next_odometry_ = 0.0;
@@ -85,6 +96,7 @@ class Simulation {
   void update_people();
   void place_walkers();
   double clearance_at(const Eigen::Vector2d& position) const;
+  void touch(const Eigen::Vector2d& position);
 
   std::vector<Obstacle> static_obstacles_;  // the scenario's own obstacles, without the people
   std::vector<std::optional<Eigen::Vector2d>> person_positions_;
