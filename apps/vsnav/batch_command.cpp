@@ -253,7 +253,8 @@ void add_batch_command(CLI::App& app, Dispatch& dispatch) {
                     "shards' folders with --merge");
   batch->add_option("--method", options->methods,
                     "A method to run (repeatable; default: the suite's methods; for --layout route full, "
-                    "stop-at-each-key and no-loss-handling; else all but stop-at-each-key; known: " +
+                    "stop-at-each-key and no-loss-handling; for --layout people full and static-obstacles; else "
+                    "all but those two; known: " +
                         experiments::method_name_list() + ")")
       ->expected(1)
       ->allow_extra_args(false)

@@ -195,9 +195,15 @@ std::vector<std::string> default_methods(const Suite& suite) {
   if (routes_only && !suite.entries.empty()) {
     return {"full", "stop-at-each-key", "no-loss-handling"};
   }
+  const bool people_only = std::all_of(suite.entries.begin(), suite.entries.end(), [](const Suite::Entry& entry) {
+    return entry.file.empty() && entry.layout == "people";
+  });
+  if (people_only && !suite.entries.empty()) {
+    return {"full", "static-obstacles"};
+  }
   std::vector<std::string> methods;
   for (const std::string& name : navigation::navigation_method_names()) {
-    if (name != "stop-at-each-key") {
+    if (name != "stop-at-each-key" && name != "static-obstacles") {
       methods.push_back(name);
     }
   }

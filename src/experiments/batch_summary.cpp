@@ -120,7 +120,7 @@ std::vector<MethodSummary> summarize_batch(std::span<const BatchRecord> records)
   for (const std::string& method : order) {
     MethodSummary summary;
     summary.method = method;
-    std::vector<double> errors, times, ratios, lost;
+    std::vector<double> errors, times, ratios, lost, yielding;
     int successes = 0;
     int legs = 0;
     int legs_completed = 0;
@@ -144,6 +144,16 @@ std::vector<MethodSummary> summarize_batch(std::span<const BatchRecord> records)
         legs += m.route->legs;
         legs_completed += m.route->legs_completed;
       }
+      if (m.people) {
+        PeopleRunsSummary& people = summary.people ? *summary.people : summary.people.emplace();
+        ++people.runs;
+        people.collisions_robot_moving += m.people->collisions_robot_moving;
+        people.collisions_while_stopped += m.people->collisions_while_stopped;
+        people.least_clearance_people_m =
+            std::min(people.least_clearance_people_m.value_or(m.people->min_clearance_people_m),
+                     m.people->min_clearance_people_m);
+        yielding.push_back(m.people->time_yielding_s);
+      }
       if (m.success) {
         ++successes;
         times.push_back(m.duration_s);
@@ -157,6 +167,9 @@ std::vector<MethodSummary> summarize_batch(std::span<const BatchRecord> records)
     summary.time_to_goal_s = median(times);
     summary.path_length_ratio = median(ratios);
     summary.target_lost_s = median(lost);
+    if (summary.people) {
+      summary.people->time_yielding_s = median(yielding);
+    }
     if (summary.routes && legs > 0) {
       summary.routes->legs_completed = static_cast<double>(legs_completed) / legs;
     }
@@ -194,7 +207,14 @@ std::string batch_summary_json(const BatchSummary& summary) {
                        {"blind_motion_m", m.blind_motion_m},
                        {"route_runs", m.routes ? Json(m.routes->runs) : Json(nullptr)},
                        {"stops_between_legs", m.routes ? Json(m.routes->stops_between_legs) : Json(nullptr)},
-                       {"legs_completed", m.routes ? Json(m.routes->legs_completed) : Json(nullptr)}});
+                       {"legs_completed", m.routes ? Json(m.routes->legs_completed) : Json(nullptr)},
+                       {"people_runs", m.people ? Json(m.people->runs) : Json(nullptr)},
+                       {"collisions_robot_moving", m.people ? Json(m.people->collisions_robot_moving) : Json(nullptr)},
+                       {"collisions_while_stopped",
+                        m.people ? Json(m.people->collisions_while_stopped) : Json(nullptr)},
+                       {"least_clearance_people_m",
+                        m.people ? optional_number(m.people->least_clearance_people_m) : Json(nullptr)},
+                       {"time_yielding_s", m.people ? optional_number(m.people->time_yielding_s) : Json(nullptr)}});
   }
   Json runs = Json::array();
   for (const BatchRecord& record : summary.records) {
@@ -240,6 +260,25 @@ void add_route_target_lines(const BatchSummary& summary, const MethodSummary& fu
 
 }  // namespace
 
+// Issue #23's targets of `full` among people: no collision while moving, and better than static-obstacles in the
+// same batch on collisions or on the median time to goal.
+void add_people_target_lines(const BatchSummary& summary, const MethodSummary& full, std::vector<std::string>& lines) {
+  lines.push_back(pass_or_fail(full.people->collisions_robot_moving == 0) + " full: " +
+                  std::to_string(full.people->collisions_robot_moving) + " collisions while moving (target 0)");
+  const auto baseline = std::find_if(summary.methods.begin(), summary.methods.end(),
+                                     [](const MethodSummary& m) { return m.method == "static-obstacles"; });
+  if (baseline == summary.methods.end()) {
+    return;
+  }
+  const bool fewer_collisions = full.collisions < baseline->collisions;
+  const bool faster =
+      full.time_to_goal_s && baseline->time_to_goal_s && *full.time_to_goal_s < *baseline->time_to_goal_s;
+  lines.push_back(pass_or_fail(fewer_collisions || faster) + " full: " + std::to_string(full.collisions) +
+                  " collisions and " + cell(full.time_to_goal_s, "%.1f") + " s to the goal against static-obstacles' " +
+                  std::to_string(baseline->collisions) + " and " + cell(baseline->time_to_goal_s, "%.1f") +
+                  " s (target: fewer collisions or faster)");
+}
+
 std::vector<std::string> batch_target_lines(const BatchSummary& summary) {
   std::vector<std::string> lines;
   for (const MethodSummary& m : summary.methods) {
@@ -259,6 +298,9 @@ std::vector<std::string> batch_target_lines(const BatchSummary& summary) {
                     cell(m.path_length_ratio, "%.3f") + " (target ≤ 1.3)");
     if (m.routes) {
       add_route_target_lines(summary, m, lines);
+    }
+    if (m.people) {
+      add_people_target_lines(summary, m, lines);
     }
   }
   return lines;
@@ -310,6 +352,20 @@ std::string batch_summary_markdown(const BatchSummary& summary) {
     md << "\nStops between legs: the times a robot stood (|υ| < 0.02 m/s for more than 0.5 s) other than at the "
           "final goal, all route runs together; legs completed: the key views passed, and the goal when reached, "
           "over the key views of all route runs.\n";
+  }
+  if (std::any_of(summary.methods.begin(), summary.methods.end(), [](const MethodSummary& m) { return m.people; })) {
+    md << "\n## People\n\n| method | runs with people | collisions while moving | collisions while stopped | "
+          "least clearance to a person [m] | time yielding [s] |\n| --- | ---: | ---: | ---: | ---: | ---: |\n";
+    for (const MethodSummary& m : summary.methods) {
+      if (m.people) {
+        md << "| " << m.method << " | " << m.people->runs << " | " << m.people->collisions_robot_moving << " | "
+           << m.people->collisions_while_stopped << " | " << cell(m.people->least_clearance_people_m, "%.3f")
+           << " | " << cell(m.people->time_yielding_s, "%.1f") << " |\n";
+      }
+    }
+    md << "\nCollisions while moving: the robot went towards what it touched faster than 0.05 m/s (a wall, an "
+          "obstacle or a person); while stopped: a person walked into it. Least clearance: to a person, in any run; "
+          "time yielding: the median time a run slowed or stood for a moving obstacle.\n";
   }
   if (const auto targets = batch_target_lines(summary); !targets.empty()) {
     md << "\n## Targets\n\n";

@@ -99,7 +99,20 @@ report::MissionTick mission_tick(const navigation::TickReport& tick, const sim::
   out.clearance = truth.clearance;
   out.leading_edge_unseen = tick.leading_edge_unseen;
   out.leg = tick.leg;
+  out.yielding = tick.yielding;
   return out;
+}
+
+std::optional<double> people_clearance(const sim::Scenario& scenario, const sim::GroundTruth& truth) {
+  if (truth.walkers.empty()) {
+    return std::nullopt;
+  }
+  double clearance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < truth.walkers.size(); ++i) {
+    clearance = std::min(clearance, (truth.walkers[i].position - truth.world_T_robot.translation()).norm() -
+                                        scenario.world.people[i].radius - scenario.robot.radius);
+  }
+  return clearance;
 }
 
 report::MissionSnapshot mission_snapshot(const navigation::TickReport& tick, const sim::GroundTruth& truth) {
@@ -159,6 +172,10 @@ void MissionRecorder::name_run(std::uint64_t seed, const std::string& method) {
 void MissionRecorder::observe(const navigation::TickReport& tick, const sim::GroundTruth& truth,
                               const navigation::SensorFrame& frame) {
   ticks_.push_back(mission_tick(tick, truth, scenario_.robot.start, reference_px_, seen_));
+  ticks_.back().people_clearance = people_clearance(scenario_, truth);
+  if (truth.contact) {
+    contact_approach_speed_ = truth.contact->approach_speed;
+  }
   const report::MissionTick& recorded = ticks_.back();
   seen_ = seen_ || recorded.target == report::TargetState::tracked;
   if (ticks_.size() == 1 || recorded.behavior != ticks_[ticks_.size() - 2].behavior) {
@@ -269,6 +286,7 @@ report::MissionMetrics MissionRecorder::finish(const MissionOutcome& outcome, st
   verdict.failure_reason = verdict.success ? "" : std::string(to_string(outcome.result)) + ": " + outcome.reason;
   verdict.stops_for_recognition = outcome.stops_for_recognition;
   verdict.stereo_fallbacks = outcome.stereo_fallbacks;
+  verdict.contact_approach_speed = contact_approach_speed_;
   report::MissionMetrics metrics = metrics_so_far(verdict, seed, method);
   metrics.real_time_factor = outcome.real_time_factor();
   if (const auto shortest = shortest_mission_path(scenario_)) {

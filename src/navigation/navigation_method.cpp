@@ -6,7 +6,8 @@ namespace vsnav::navigation {
 
 const std::vector<std::string>& navigation_method_names() {
   static const std::vector<std::string> names{"full",          "no-avoidance",    "no-loss-handling",
-                                              "straight-line", "potential-field", "stop-at-each-key"};
+                                              "straight-line", "potential-field", "stop-at-each-key",
+                                              "static-obstacles"};
   return names;
 }
 
@@ -25,6 +26,8 @@ NavigatorConfig with_method(const NavigatorConfig& config, std::string_view meth
     variant.avoidance.method = AvoidanceMethod::potential_field;
   } else if (method == "stop-at-each-key") {
     variant.route.dock_at_each_key = true;
+  } else if (method == "static-obstacles") {
+    variant.tracking.enabled = false;
   } else {
     std::string known;
     for (const std::string& name : navigation_method_names()) {

@@ -253,6 +253,9 @@ const ParameterTable<NavigatorConfig>& navigator_parameters() {
               "track small obstacles over scans and predict the moving ones along their velocities")
           .include(
               "tracking", [](auto& c) -> auto& { return c.tracking.tracker; }, laser::tracking_parameters())
+          .number(
+              "tracking.yield_time", [](auto& c) -> auto& { return c.tracking.yield_time; }, Range::positive(), "s",
+              "a moving obstacle met sooner than this under the command slows the robot in proportion: it yields")
           .include(
               "tracker", [](auto& c) -> auto& { return c.tracker; }, vision::landmark_tracker_parameters())
           .include(

@@ -296,6 +296,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
     wanted = s.route->blend(frame.stamp, wanted);  // continuous across a switch of legs
   }
   report.command = s.guard.command_to_send(wanted, dt, obstacles, avoidance.turning_round);
+  report.yielding = s.guard.yielded();
 
   report_sensing(report, motion, obstacles, sighting);
   report_tasks(report, goal, contact, obstacles, avoidance);

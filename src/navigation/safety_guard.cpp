@@ -1,7 +1,9 @@
 #include "vsnav/navigation/safety_guard.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "vsnav/control/unicycle.hpp"
 #include "vsnav/navigation/clearance_margin.hpp"
@@ -25,6 +27,12 @@ laser::CollisionPredictionParams emergency_prediction(const SafetyParams& safety
   return emergency;
 }
 
+laser::CollisionPredictionParams yield_prediction(const NavigatorConfig& config) {
+  laser::CollisionPredictionParams yield = config.safety.prediction;
+  yield.horizon = config.tracking.yield_time;
+  return yield;
+}
+
 // The memory keeps one point per cell: the surface it stands for may be up to half the cell's diagonal nearer (a
 // box's corner between two kept points), so the margin to remembered points is that much wider.
 ClearanceMarginParams remembered_points_margin(const SafetyParams& safety) {
@@ -42,6 +50,7 @@ SafetyGuard::SafetyGuard(const NavigatorConfig& config)
       footprint_(laser::Footprint::disk(config.robot.radius)),
       emergency_(emergency_prediction(config.safety)),
       margin_(config.safety.margin),
+      yield_(yield_prediction(config)),
       remembered_margin_(remembered_points_margin(config.safety)) {}
 
 // Held inside the margin, the behaviour's own turn may keep the robot facing into it (its law regulates on the
@@ -93,10 +102,42 @@ Command SafetyGuard::within_margins(const Command& command, const ObstacleView& 
   return safe;
 }
 
+// `command` slower the sooner, held, it would bring the body within the margin of a moving obstacle where its
+// velocity takes it: υ · (t − emergency_time) / (yield_time − emergency_time), none within the emergency time. The
+// robot yields to a person crossing its way, who passes; it passes behind.
+Command SafetyGuard::yielding(const Command& command, const ObstacleView& view) const {
+  if (view.velocities.empty() || command.linear == 0.0 || !(yield_.horizon > emergency_.horizon)) {
+    return command;
+  }
+  laser::PointGroups moving;
+  std::vector<Eigen::Vector2d> velocities;
+  const laser::PointGroups& clusters = view.obstacles->clusters();
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    if (!view.velocities[c].isZero()) {
+      moving.add_group(clusters[c]);
+      velocities.push_back(view.velocities[c]);
+    }
+  }
+  if (moving.empty()) {
+    return command;
+  }
+  const laser::ControlFunction hold = [command](const geometry::Pose2&, double) { return command; };
+  const std::optional<laser::PredictedContact> contact =
+      laser::predict_collision(view.scan_T_robot, hold, laser::Footprint::disk(radius_ + margin_.min_clearance),
+                               moving, velocities, yield_);
+  if (!contact) {
+    return command;
+  }
+  Command slowed = command;
+  slowed.linear *=
+      std::clamp((contact->time - emergency_.horizon) / (yield_.horizon - emergency_.horizon), 0.0, 1.0);
+  return slowed;
+}
+
 // A command the margin slows to under half of the `limited` one's speed: among the turn rates within
 // safety.steer_rate of its own that the base reaches this tick, the one whose guarded speed is highest (a wider turn
-// only for kSteerGain more), so that a path grazing the margin bends along it; every one is guarded as the command
-// itself.
+// only for kSteerGain more), so that a path grazing the margin bends along it (or behind a person it yields to);
+// every one is guarded as the command itself.
 Command SafetyGuard::steered_along_margin(const Command& limited, const Command& guarded_command, double dt,
                                          const ObstacleView& view) const {
   if (margin_.steer_rate <= 0.0 || std::abs(guarded_command.linear) >= 0.5 * std::abs(limited.linear)) {
@@ -108,7 +149,7 @@ Command SafetyGuard::steered_along_margin(const Command& limited, const Command&
       const double turn = side * margin_.steer_rate * step / kSteerSteps;
       const Command reachable =
           control::limit_command({limited.linear, limited.angular + turn}, last_command_, limits_, dt);
-      const Command candidate = within_margins(emergency_checked(reachable, view), view);
+      const Command candidate = yielding(within_margins(emergency_checked(reachable, view), view), view);
       if (std::abs(candidate.linear) > std::abs(best.linear) + kSteerGain * std::abs(limited.linear)) {
         best = candidate;
       }
@@ -121,10 +162,14 @@ Command SafetyGuard::command_to_send(const Command& wanted, double dt, const Obs
                                      bool turning_round) {
   const bool halt = wanted.linear == 0.0 && wanted.angular == 0.0;
   Command command = halt ? wanted : control::limit_command(wanted, last_command_, limits_, dt);
+  yielded_ = false;
   if (enabled_ && view.obstacles && view.laser.ok && command.linear != 0.0) {
     const Command limited = command;
     const Command checked = emergency_checked(limited, view);
-    command = steered_along_margin(limited, within_margins(checked, view), dt, view);
+    const Command within = within_margins(checked, view);
+    const Command yielded = yielding(within, view);
+    yielded_ = std::abs(yielded.linear) < std::abs(within.linear);
+    command = steered_along_margin(limited, yielded, dt, view);
     if (command.linear == 0.0) {
       command.angular = turn_out_of_margin(checked, dt, view, turning_round).value_or(command.angular);
     }

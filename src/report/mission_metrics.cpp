@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <system_error>
@@ -48,6 +49,24 @@ std::optional<double> optional_double(const Json& object, const char* key) {
   return required<double>(object, key);
 }
 
+// The people keys of a mission whose ticks carry the people's clearance.
+PeopleMetrics people_metrics(std::span<const MissionTick> ticks, const MissionVerdict& verdict) {
+  PeopleMetrics people;
+  people.min_clearance_people_m = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    people.min_clearance_people_m = std::min(people.min_clearance_people_m, ticks[i].people_clearance.value_or(
+                                                                                 people.min_clearance_people_m));
+    if (i > 0 && ticks[i - 1].yielding) {
+      people.time_yielding_s += ticks[i].t - ticks[i - 1].t;  // a state holds until the next tick
+    }
+  }
+  if (verdict.collided) {
+    (verdict.contact_approach_speed > kMovingTowardsSpeed ? people.collisions_robot_moving
+                                                          : people.collisions_while_stopped) = 1;
+  }
+  return people;
+}
+
 }  // namespace
 
 MissionMetrics compute_mission_metrics(std::span<const MissionTick> ticks, const geometry::Pose2& world_T_goal,
@@ -89,6 +108,9 @@ MissionMetrics compute_mission_metrics(std::span<const MissionTick> ticks, const
     }
     seen = seen || tick.target == TargetState::tracked;
   }
+  if (ticks.front().people_clearance) {
+    metrics.people = people_metrics(ticks, verdict);
+  }
   const geometry::Pose2& final_pose = ticks.back().world_T_robot;
   metrics.final_position_error_m = (final_pose.translation() - world_T_goal.translation()).norm();
   metrics.final_heading_error_deg =
@@ -125,6 +147,12 @@ std::string mission_metrics_json(const MissionMetrics& m) {
       {"blind_motion_m", m.blind_motion_m},
       {"interrupted", m.interrupted},
   };
+  if (m.people) {
+    json["collisions_robot_moving"] = m.people->collisions_robot_moving;
+    json["collisions_while_stopped"] = m.people->collisions_while_stopped;
+    json["min_clearance_people_m"] = optional_number(m.people->min_clearance_people_m);
+    json["time_yielding_s"] = m.people->time_yielding_s;
+  }
   if (m.route) {
     Json legs = Json::array();
     for (const LegRecord& leg : m.route->leg_records) {
@@ -176,6 +204,15 @@ MissionMetrics parse_mission_metrics(const std::string& json_text) {
   m.stereo_fallbacks = optional_key<int>(json, "stereo_fallbacks", 0);
   m.blind_motion_m = optional_key<double>(json, "blind_motion_m", 0.0);
   m.interrupted = optional_key<bool>(json, "interrupted", false);
+  if (json.contains("collisions_robot_moving")) {
+    PeopleMetrics people;
+    people.collisions_robot_moving = required<int>(json, "collisions_robot_moving");
+    people.collisions_while_stopped = required<int>(json, "collisions_while_stopped");
+    people.min_clearance_people_m =
+        optional_double(json, "min_clearance_people_m").value_or(std::numeric_limits<double>::infinity());
+    people.time_yielding_s = required<double>(json, "time_yielding_s");
+    m.people = people;
+  }
   if (json.contains("legs")) {
     RouteMetrics route;
     route.legs = required<int>(json, "legs");

@@ -150,6 +150,7 @@ Scenario generate_people_scenario(std::uint64_t seed, const PeopleOptions& optio
   options.validate();
   Scenario scenario = generate_scenario(seed);
   scenario.name = "people_" + std::to_string(seed);
+  scenario.navigator_yaml += "tracking: {enabled: true}\n";  // the people are tracked and yielded to
   Rng rng(seed ^ 0x9e0b1e5ULL);  // a stream of its own: the room is generate_scenario's for the same seed
   const Eigen::Vector2d start = scenario.robot.start.translation();
   const Eigen::Vector2d to_goal = scenario.mission.goal.translation() - start;

@@ -111,9 +111,11 @@ TEST_F(BatchPlan, ARandomEntryTakesALayoutThatNamesItsRuns) {
   EXPECT_THROW(random_suite(3, "hallway"), InputError);
 }
 
-TEST_F(BatchPlan, DefaultMethodsCompareTheRouteMethodsOnRandomRoutesAndTheBaselinesElsewhere) {
+TEST_F(BatchPlan, DefaultMethodsCompareTheRouteMethodsOnRandomRoutesThePeopleOnesAmongPeopleAndTheBaselinesElsewhere) {
   const std::vector<std::string> route_methods{"full", "stop-at-each-key", "no-loss-handling"};
   EXPECT_EQ(default_methods(random_suite(3, "route")), route_methods);
+  const std::vector<std::string> people_methods{"full", "static-obstacles"};
+  EXPECT_EQ(default_methods(random_suite(3, "people")), people_methods);
   const std::vector<std::string> baselines{"full", "no-avoidance", "no-loss-handling", "straight-line",
                                            "potential-field"};
   EXPECT_EQ(default_methods(random_suite(3)), baselines);

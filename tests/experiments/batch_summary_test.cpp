@@ -127,6 +127,28 @@ TEST(BatchSummary, CountsTheStopsBetweenLegsOfRoutesAndComparesTheirTimeWithTheN
               testing::Not(HasSubstr("## Routes")));
 }
 
+TEST(BatchSummary, AddsUpThePeoplesCollisionsWhileMovingAndWhileStoppedPerMethod) {
+  std::vector<BatchRecord> records;
+  const std::vector<std::string> methods{"full"};
+  const auto runs = plan_batch(random_suite(3, "people"), methods);
+  const std::vector<report::PeopleMetrics> people{{0, 1, -0.01, 2.0}, {1, 0, -0.02, 4.0}, {0, 0, 0.3, 9.0}};
+  for (const BatchRun& run : runs) {
+    report::MissionMetrics m = metrics(run.mission == 2, run.mission != 2, 0.01, 40.0, 1.1, 0.0);
+    m.people = people[run.mission];
+    records.push_back({run, m, {}});
+  }
+  const BatchSummary summary = make_batch_summary("--random 3 --layout people", records.size(), records);
+  ASSERT_TRUE(summary.methods[0].people.has_value());
+  EXPECT_EQ(summary.methods[0].people->runs, 3);
+  EXPECT_EQ(summary.methods[0].people->collisions_robot_moving, 1);
+  EXPECT_EQ(summary.methods[0].people->collisions_while_stopped, 1);
+  EXPECT_DOUBLE_EQ(*summary.methods[0].people->least_clearance_people_m, -0.02);
+  EXPECT_DOUBLE_EQ(*summary.methods[0].people->time_yielding_s, 4.0);
+  EXPECT_THAT(batch_summary_markdown(summary), HasSubstr("| full | 3 | 1 | 1 | -0.020 | 4.0 |"));
+  EXPECT_THAT(batch_summary_markdown(summary), HasSubstr("FAIL full: 1 collisions while moving (target 0)"));
+  EXPECT_THAT(batch_summary_json(summary), HasSubstr("\"collisions_while_stopped\": 1"));
+}
+
 TEST(BatchSummary, DoesNotDependOnTheOrderInWhichRunsFinished) {
   auto records = made_up_records();
   const std::string in_order = batch_summary_json(make_batch_summary("--random 5", records.size(), records));

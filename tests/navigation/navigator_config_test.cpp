@@ -244,7 +244,7 @@ TEST(NavigatorConfig, FilesNameThemselvesInErrors) {
 
 TEST(NavigationMethod, EachNameChangesItsOnePart) {
   const NavigatorConfig full;
-  EXPECT_EQ(vsnav::navigation::navigation_method_names().size(), 6u);
+  EXPECT_EQ(vsnav::navigation::navigation_method_names().size(), 7u);
   EXPECT_FALSE(vsnav::navigation::with_method(full, "no-avoidance").avoidance.enabled);
   EXPECT_FALSE(vsnav::navigation::with_method(full, "no-loss-handling").memory.loss_handling);
   EXPECT_EQ(vsnav::navigation::with_method(full, "straight-line").avoidance.deactivation,
@@ -252,6 +252,10 @@ TEST(NavigationMethod, EachNameChangesItsOnePart) {
   EXPECT_EQ(vsnav::navigation::with_method(full, "potential-field").avoidance.method,
             vsnav::navigation::AvoidanceMethod::potential_field);
   EXPECT_TRUE(vsnav::navigation::with_method(full, "stop-at-each-key").route.dock_at_each_key);
+  NavigatorConfig tracking = full;
+  tracking.tracking.enabled = true;
+  EXPECT_FALSE(vsnav::navigation::with_method(tracking, "static-obstacles").tracking.enabled);
+  EXPECT_TRUE(vsnav::navigation::with_method(tracking, "full").tracking.enabled);
   EXPECT_FALSE(vsnav::navigation::with_method(full, "full").route.dock_at_each_key);
   EXPECT_TRUE(vsnav::navigation::with_method(full, "full").avoidance.enabled);
   for (const std::string& name : vsnav::navigation::navigation_method_names()) {

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <optional>
 
@@ -205,13 +206,13 @@ TEST(SafetyGuard, DoesNotSteerAPathHeadingStraightIntoAWall) {
   EXPECT_EQ(command.angular, 0.0);  // no turn within steer_rate gets much farther
 }
 
-// A 240° scan, noise-free, of a person (a circle of radius 0.25 m) centred `distance` [m] straight ahead of the laser.
-vsnav::laser::LaserScan person_scan(double stamp, double distance) {
+// A 240° scan, noise-free, of a person (a circle of radius 0.25 m) centred at `centre` [m] in the laser's frame.
+vsnav::laser::LaserScan person_scan(double stamp, const Eigen::Vector2d& centre) {
   vsnav::laser::LaserScan scan = vsnav::navigation::testscans::urg_scan(stamp);
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     const Eigen::Vector2d u(std::cos(scan.beam_angle(i)), std::sin(scan.beam_angle(i)));
-    const double along = distance * u.x();
-    const double miss2 = distance * distance - along * along;
+    const double along = centre.dot(u);
+    const double miss2 = centre.squaredNorm() - along * along;
     if (along > 0.0 && miss2 < 0.25 * 0.25) {
       scan.ranges[i] = along - std::sqrt(0.25 * 0.25 - miss2);
     }
@@ -219,20 +220,31 @@ vsnav::laser::LaserScan person_scan(double stamp, double distance) {
   return scan;
 }
 
+// The sense stage's view of the robot at rest at the origin after six scans 0.1 s apart of a person at
+// `person(t)` (laser frame), with tracking or without.
+ObstacleView view_of_person(ObstacleSensing& sensing, const std::function<Eigen::Vector2d(double)>& person) {
+  ObstacleView view;
+  for (int k = 0; k <= 5; ++k) {
+    const double t = 0.1 * k;
+    view = sensing.update(person_scan(t, person(t)), t, SensedScan::at_rest(t));
+  }
+  return view;
+}
+
+ObstacleSensing sensing_for(const NavigatorConfig& config) {
+  return ObstacleSensing(config.laser, Pose2{0.15, 0.0, 0.0}, config.safety,
+                         config.tracking.enabled ? std::optional(config.tracking.tracker) : std::nullopt);
+}
+
 TEST(SafetyGuard, WithTrackingStopsForAPersonWalkingAtItThatAStaticViewWouldDriveTowards) {
   for (const bool tracking : {false, true}) {
     SCOPED_TRACE(tracking);
     NavigatorConfig config;
     config.tracking.enabled = tracking;
-    ObstacleSensing sensing(config.laser, Pose2{0.15, 0.0, 0.0}, config.safety,
-                            tracking ? std::optional(config.tracking.tracker) : std::nullopt);
+    ObstacleSensing sensing = sensing_for(config);
     // Coming at 1.2 m/s: at 0.5 s its front is 0.95 m from the robot's, 0.73 s away at the closing speed (1.2 m/s
     // and the 0.1 m/s the robot's acceleration allows from rest), within the 0.8 s of the emergency time.
-    ObstacleView view;
-    for (int k = 0; k <= 5; ++k) {
-      const double t = 0.1 * k;
-      view = sensing.update(person_scan(t, 1.9 - 1.2 * t), t, SensedScan::at_rest(t));
-    }
+    const ObstacleView view = view_of_person(sensing, [](double t) { return Eigen::Vector2d(1.9 - 1.2 * t, 0.0); });
     SafetyGuard guard(config);
     EXPECT_EQ(guard.command_to_send({0.3, 0.0}, 0.1, view).linear, tracking ? 0.0 : 0.1);
     // What the tick reports of it: one moving track, where it is and coming at its speed.
@@ -242,6 +254,32 @@ TEST(SafetyGuard, WithTrackingStopsForAPersonWalkingAtItThatAStaticViewWouldDriv
       EXPECT_TRUE(tracks[0].moving);
       EXPECT_LT((tracks[0].position - Eigen::Vector2d(0.15 + 1.3, 0.0)).norm(), 0.1);
       EXPECT_LT((tracks[0].velocity - Eigen::Vector2d(-1.2, 0.0)).norm(), 0.3);
+    }
+  }
+}
+
+TEST(SafetyGuard, WithTrackingYieldsToAPersonAboutToCrossItsWayAndNotToOneWalkingAway) {
+  NavigatorConfig config;
+  config.tracking.enabled = true;
+  // The robot at 0.3 m/s; a person crossing 0.9 m ahead of it at 0.9 m/s, 1.2 m to its right now: they would
+  // meet within the margin in about 1.1 s, between the emergency time (0.8 s) and the yield time (2.5 s).
+  const auto crossing = [](double t) { return Eigen::Vector2d(0.75, -1.65 + 0.9 * t); };
+  const auto leaving = [](double t) { return Eigen::Vector2d(0.75, 1.6 + 0.9 * t); };
+  for (const bool coming : {true, false}) {
+    SCOPED_TRACE(coming);
+    ObstacleSensing sensing = sensing_for(config);
+    const ObstacleView view = view_of_person(sensing, coming ? std::function(crossing) : std::function(leaving));
+    SafetyGuard guard(config);
+    const SensedScan nothing_near(config, wall_scan(0.0, 4.9));
+    for (int tick = 0; tick < 3; ++tick) {
+      guard.command_to_send({0.3, 0.0}, 0.1, nothing_near.view);  // up to speed
+    }
+    const double linear = guard.command_to_send({0.3, 0.0}, 0.1, view).linear;
+    if (coming) {
+      EXPECT_GT(linear, 0.0);
+      EXPECT_LT(linear, 0.25);
+    } else {
+      EXPECT_DOUBLE_EQ(linear, 0.3);
     }
   }
 }

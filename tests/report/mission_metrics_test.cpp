@@ -133,6 +133,39 @@ TEST(MissionMetrics, AddUpTheDistanceDrivenWithTheLeadingEdgeUnseen) {
   EXPECT_EQ(parse_mission_metrics(json.dump()).blind_motion_m, 0.0);
 }
 
+TEST(MissionMetrics, AmongPeopleTellACollisionWhileMovingFromOneWhileStoppedAndAddUpTheTimeYielding) {
+  std::vector<MissionTick> ticks(5);
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    ticks[i].t = 0.1 * static_cast<double>(i);
+    ticks[i].people_clearance = 1.0 - 0.2 * static_cast<double>(i);
+  }
+  ticks[1].yielding = true;
+  ticks[2].yielding = true;
+  MissionVerdict verdict;
+  verdict.collided = true;
+  verdict.contact_approach_speed = 0.2;
+  const MissionMetrics moving = compute_mission_metrics(ticks, {}, verdict);
+  ASSERT_TRUE(moving.people.has_value());
+  EXPECT_EQ(moving.people->collisions_robot_moving, 1);
+  EXPECT_EQ(moving.people->collisions_while_stopped, 0);
+  EXPECT_NEAR(moving.people->min_clearance_people_m, 0.2, 1e-12);
+  EXPECT_NEAR(moving.people->time_yielding_s, 0.2, 1e-12);  // ticks 1 and 2 hold until the next ones
+  verdict.contact_approach_speed = 0.03;  // under 0.05 m/s: the person walked into it
+  const MissionMetrics stopped = compute_mission_metrics(ticks, {}, verdict);
+  EXPECT_EQ(stopped.people->collisions_robot_moving, 0);
+  EXPECT_EQ(stopped.people->collisions_while_stopped, 1);
+  const MissionMetrics read = parse_mission_metrics(mission_metrics_json(stopped));
+  ASSERT_TRUE(read.people.has_value());
+  EXPECT_EQ(read.people->collisions_while_stopped, 1);
+  EXPECT_NEAR(read.people->min_clearance_people_m, 0.2, 1e-12);
+  EXPECT_NEAR(read.people->time_yielding_s, 0.2, 1e-12);
+  // Without people, none of their keys.
+  ticks.assign(2, MissionTick{});
+  EXPECT_FALSE(compute_mission_metrics(ticks, {}, verdict).people.has_value());
+  EXPECT_THAT(mission_metrics_json(compute_mission_metrics(ticks, {}, verdict)),
+              testing::Not(HasSubstr("collisions_robot_moving")));
+}
+
 TEST(MissionMetrics, ReadingNamesAMissingKey) {
   auto json = nlohmann::json::parse(mission_metrics_json(trace_metrics()));
   json.erase("target_lost_s");

@@ -28,6 +28,7 @@ TEST(PeopleScenarios, EverySeedIsTheRoomOfThatSeedWithUpToThreePeopleWalkingClea
     EXPECT_EQ(scenario.robot.start.translation(), room.robot.start.translation());
     EXPECT_EQ(scenario.mission.goal.translation(), room.mission.goal.translation());
     EXPECT_NO_THROW(vsnav::sim::validate_scenario(scenario));
+    EXPECT_NE(scenario.navigator_yaml.find("tracking: {enabled: true}"), std::string::npos);
     EXPECT_LE(scenario.world.people.size(), 3u);
     counts.insert(scenario.world.people.size());
     for (const vsnav::sim::Walker& walker : scenario.world.people) {

@@ -10,7 +10,8 @@
 //     - file: ../scenarios/thesis_experiment.yaml   # relative to the suite file
 //       seeds: [0, 1, 2]                            # or {first: 0, count: 10}; default [0]
 //     - random: {first: 0, count: 50}               # generate_scenario(seed); the run's seed is the same
-//       layout: corridor                            # optional: room (default), corridor, doorway, office, route, people
+//       layout: corridor                            # optional: room (default), corridor, doorway, office, route,
+//                                                   # people
 //   methods: [full, straight-line]                  # optional; --method on the command line replaces it
 
 #include <cstddef>
@@ -59,8 +60,9 @@ Suite load_suite(const std::filesystem::path& file);
 Suite random_suite(int count, const std::string& layout = "room");
 
 /// The methods a batch runs when the command line names none: the suite's `methods`; for random routes only, the
-/// comparison of issue #22 (full, stop-at-each-key, no-loss-handling); else every navigation method but
-/// stop-at-each-key (which is full for a mission to one goal).
+/// comparison of issue #22 (full, stop-at-each-key, no-loss-handling); for random rooms with people only, issue
+/// #23's (full, static-obstacles); else every navigation method but those two (stop-at-each-key is full for a
+/// mission to one goal, static-obstacles for a scenario that does not track).
 std::vector<std::string> default_methods(const Suite& suite);
 
 /// Every run of the suite with each of `methods` (not empty, no repeats, else InputError): for each entry, for

@@ -33,6 +33,16 @@ struct RouteRunsSummary {
   double legs_completed = 0.0;  //!< [1] legs completed / legs, over those runs together
 };
 
+/// A method's runs among people walking (metrics with the people keys): how many, their collisions while the
+/// robot moved and while it stood, the least gap to a person and the median time yielding.
+struct PeopleRunsSummary {
+  int runs = 0;                       //!< [1] runs with people that did not crash
+  int collisions_robot_moving = 0;    //!< [1] over those runs together
+  int collisions_while_stopped = 0;   //!< [1]
+  std::optional<double> least_clearance_people_m;  //!< [m] the smallest of the runs'
+  std::optional<double> time_yielding_s;           //!< [s] median over the runs
+};
+
 /// One method over its runs. The medians are over the runs that have the quantity: final position error and
 /// time without the target over every run that did not crash, time to goal and path length ratio over the
 /// successful ones; nothing when no run has it.
@@ -53,6 +63,8 @@ struct MethodSummary {
   double blind_motion_m = 0.0;              //!< [m] the largest blind_motion_m of a run
   /// The method's route runs (metrics with `legs`), nothing when it ran none.
   std::optional<RouteRunsSummary> routes;
+  /// The method's runs among people walking (metrics with `collisions_robot_moving`), nothing when it ran none.
+  std::optional<PeopleRunsSummary> people;
 };
 
 /// The median of `values` (the mean of the middle two for an even count); nothing when empty.

@@ -39,6 +39,9 @@ report::MissionTick mission_tick(const navigation::TickReport& tick, const sim::
                                  const geometry::Pose2& world_T_start, const vision::Quad& reference_px,
                                  bool seen_before);
 
+/// [m] the true gap from the robot's footprint to the nearest person walking; none without people.
+std::optional<double> people_clearance(const sim::Scenario& scenario, const sim::GroundTruth& truth);
+
 /// The snapshot of a tick for the map, in the world with the true pose: the B-spline (from the report's de Boor
 /// points) of the obstacle being avoided, else of the one a collision is predicted with; and, while the target
 /// is estimated, the goal where the virtual target puts it.
@@ -83,6 +86,7 @@ class MissionRecorder {
   std::vector<report::MissionTick> ticks_;
   std::vector<report::MissionSnapshot> snapshots_;
   std::vector<report::PersonOnMap> people_;
+  double contact_approach_speed_ = 0.0;  // [m/s] of the first contact (sim::Contact), once there is one
   std::vector<std::optional<std::size_t>> person_stay_;  // per person of the faults: their entry in people_ while there
   bool seen_ = false;
   std::optional<report::TrajectoryCsvWriter> csv_;

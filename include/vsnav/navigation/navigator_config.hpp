@@ -121,6 +121,9 @@ struct SafetyParams {
 struct TrackingConfig {
   bool enabled = false;            //!< false: every scan is taken as static (the static-obstacles method)
   laser::TrackingParams tracker;   //!< the tracker's own parameters
+  /// [s] a moving obstacle the command, held, would meet (with the margin) sooner than this slows the robot in
+  /// proportion, to a stop at the emergency time: it yields, > 0
+  double yield_time = 2.5;
 };
 
 /// How the robot searches when it has never seen its target.

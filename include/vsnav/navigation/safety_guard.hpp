@@ -31,10 +31,13 @@ class SafetyGuard {
 
   /// The command sent on the previous tick (zero before the first).
   const Command& last_command() const { return last_command_; }
+  /// The previous command was slowed for a moving obstacle (the robot yields).
+  bool yielded() const { return yielded_; }
 
  private:
   Command emergency_checked(const Command& command, const ObstacleView& view) const;
   Command within_margins(const Command& command, const ObstacleView& view) const;
+  Command yielding(const Command& command, const ObstacleView& view) const;
   Command steered_along_margin(const Command& limited, const Command& guarded_command, double dt,
                                const ObstacleView& view) const;
   std::optional<double> turn_out_of_margin(const Command& wanted, double dt, const ObstacleView& view,
@@ -46,8 +49,10 @@ class SafetyGuard {
   laser::Footprint footprint_;  // the robot's body, without the prediction margin
   laser::CollisionPredictionParams emergency_;
   ClearanceMarginParams margin_;
+  laser::CollisionPredictionParams yield_;   // the prediction over tracking.yield_time
   ClearanceMarginParams remembered_margin_;  // wider by half the memory's cell diagonal: a kept point stands for its cell
   Command last_command_;
+  bool yielded_ = false;
 };
 
 }  // namespace vsnav::navigation

@@ -22,6 +22,17 @@ struct BehaviorChange {
   std::string name;  //!< the behaviour that starts
 };
 
+/// A mission among people walking (issue #23; DESIGN.md's people keys). A mission ends at its first contact: each
+/// count is 0 or 1.
+struct PeopleMetrics {
+  /// [1] the contact came while the robot moved towards what it touched faster than 0.05 m/s (a wall, an obstacle or
+  /// a person)
+  int collisions_robot_moving = 0;
+  int collisions_while_stopped = 0;  //!< [1] a person walked into the robot standing (or moving away)
+  double min_clearance_people_m = 0.0;  //!< [m] least gap between the robot's footprint and a person
+  double time_yielding_s = 0.0;         //!< [s] time the robot slowed or stood for a moving obstacle
+};
+
 struct MissionMetrics {
   bool success = false;                 //!< the robot stopped at the goal within the tolerances, without collision
   bool collided = false;                //!< it touched a wall or an obstacle
@@ -50,6 +61,7 @@ struct MissionMetrics {
   /// cover its ticks so far and failure_reason says what stopped it.
   bool interrupted = false;
   std::optional<RouteMetrics> route;  //!< a route's: `legs`, `legs_completed`, `stops_between_legs`, `leg_records`
+  std::optional<PeopleMetrics> people;  //!< a scenario with people walking: their keys
 };
 
 /// How the run ended, as the mission loop tells it (the ticks alone cannot say it).
@@ -60,7 +72,12 @@ struct MissionVerdict {
   int stops_for_recognition = 0;   //!< [1]
   int stereo_fallbacks = 0;        //!< [1] ticks on wheel odometry because stereo VO failed (0 without stereo)
   bool interrupted = false;        //!< the run did not end by itself (failure_reason says what stopped it)
+  /// [m/s] how fast the robot moved towards what it touched, for a collision (sim::Contact::approach_speed)
+  double contact_approach_speed = 0.0;
 };
+
+/// [m/s] a robot moving towards what it touched faster than this collided while moving (issue #23).
+inline constexpr double kMovingTowardsSpeed = 0.05;
 
 /// The metrics of a run from its ticks (in time order, at least one), the goal, and how it ended. The
 /// shortest path, seed, method, scenario and real-time factor are the caller's to fill in (`version` is this

@@ -50,6 +50,9 @@ struct MissionTick {
   /// (TickReport::leading_edge_unseen; not in trajectory.csv)
   bool leading_edge_unseen = false;
   std::size_t leg = 0;  //!< the route's key view driven to (TickReport::leg; 0 for a mission to one goal)
+  /// [m] true gap from the robot's footprint to the nearest person walking (World::people); none without people
+  std::optional<double> people_clearance;
+  bool yielding = false;  //!< the navigator slowed or stood for a moving obstacle (TickReport::yielding)
 };
 
 /// What the map shows of the navigator's mind at a key instant (a change of behaviour), put in the world frame

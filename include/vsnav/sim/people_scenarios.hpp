@@ -33,7 +33,8 @@ struct PeopleOptions {
   void validate() const;
 };
 
-/// generate_scenario(seed) with people walking (World::people). Throws InputError for bad options.
+/// generate_scenario(seed) with people walking (World::people), its navigator section setting
+/// `tracking: {enabled: true}`. Throws InputError for bad options.
 Scenario generate_people_scenario(std::uint64_t seed, const PeopleOptions& options = {});
 
 /// How `walker` meets the robot's straight way from `scenario.robot.start` to `scenario.mission.goal`, by the
