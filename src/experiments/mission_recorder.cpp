@@ -1,5 +1,6 @@
 #include "vsnav/experiments/mission_recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <system_error>
@@ -169,10 +170,27 @@ void MissionRecorder::name_run(std::uint64_t seed, const std::string& method) {
   method_ = method;
 }
 
+// The tick's moving tracks, put in the world frame with the true pose, each appended to its path.
+void MissionRecorder::record_moving_tracks(const navigation::TickReport& tick, const sim::GroundTruth& truth) {
+  for (const navigation::TrackedObstacle& track : tick.tracks) {
+    if (!track.moving) {
+      continue;
+    }
+    auto path = std::find_if(track_paths_.begin(), track_paths_.end(),
+                             [&](const report::TrackPath& p) { return p.id == track.id; });
+    if (path == track_paths_.end()) {
+      path = track_paths_.insert(track_paths_.end(), report::TrackPath{track.id, {}, Eigen::Vector2d::Zero()});
+    }
+    path->points.push_back(truth.world_T_robot * track.position);
+    path->last_velocity = truth.world_T_robot.rotation() * track.velocity;
+  }
+}
+
 void MissionRecorder::observe(const navigation::TickReport& tick, const sim::GroundTruth& truth,
                               const navigation::SensorFrame& frame) {
   ticks_.push_back(mission_tick(tick, truth, scenario_.robot.start, reference_px_, seen_));
   ticks_.back().people_clearance = people_clearance(scenario_, truth);
+  record_moving_tracks(tick, truth);
   if (truth.contact) {
     contact_approach_speed_ = truth.contact->approach_speed;
   }
@@ -307,8 +325,8 @@ report::MissionMetrics MissionRecorder::finish(const MissionOutcome& outcome, st
   video_.reset();  // finishes camera.mp4
   const std::filesystem::path& dir = options_.out_dir;
   report::write_mission_metrics(metrics, dir / "metrics.json");
-  report::save_mission_map(scenario_, ticks_, snapshots_, dir / "map.png", people_);
-  report::save_mission_map(scenario_, ticks_, snapshots_, dir / "map.svg", people_);
+  report::save_mission_map(scenario_, ticks_, snapshots_, dir / "map.png", people_, track_paths_);
+  report::save_mission_map(scenario_, ticks_, snapshots_, dir / "map.svg", people_, track_paths_);
   report::save_mission_timeseries(ticks_, dir / "timeseries.png");
   report::MissionReportFiles links;
   if (options_.video) {

@@ -55,11 +55,27 @@ std::string person_label(const PersonOnMap& person) {
 }
 
 void draw_mission(Axes& axes, const sim::Scenario& scenario, std::span<const MissionTick> ticks,
-                  std::span<const MissionSnapshot> snapshots, std::span<const PersonOnMap> people) {
+                  std::span<const MissionSnapshot> snapshots, std::span<const PersonOnMap> people,
+                  std::span<const TrackPath> tracks) {
   draw_world(axes, scenario);
   // In red, over the world they are no part of; the legend says when they stood there.
   for (const PersonOnMap& person : people) {
     axes.circle(person.center, person.radius, FillStyle{kPersonColor.with_alpha(0.3), kPersonColor, 2.0, person_label(person)});
+  }
+  // Where the navigator saw something move, and its velocity at the end (the distance it covers in 1 s).
+  bool first_track = true;
+  for (const TrackPath& track : tracks) {
+    if (track.points.empty()) {
+      continue;
+    }
+    axes.line(track.points,
+              LineStyle{kPersonColor, 1.5, Dash::dotted, first_track ? "tracked, moving (velocity × 1 s)" : ""});
+    axes.arrow(track.points.back(), track.points.back() + track.last_velocity,
+               LineStyle{kPersonColor, 1.5, Dash::solid, ""});
+    std::string label("#");  // appended: g++ 12 warns falsely (-Wrestrict) on "literal" + std::string
+    label += std::to_string(track.id);
+    axes.text(track.points.back() + Eigen::Vector2d(0.05, 0.1), label, kPersonColor, 9.0);
+    first_track = false;
   }
   std::vector<Eigen::Vector2d> estimate;
   for (const MissionTick& tick : ticks) {
@@ -123,9 +139,9 @@ void draw_mission(Axes& axes, const sim::Scenario& scenario, std::span<const Mis
 
 void save_mission_map(const sim::Scenario& scenario, std::span<const MissionTick> ticks,
                       std::span<const MissionSnapshot> snapshots, const std::filesystem::path& path,
-                      std::span<const PersonOnMap> people) {
+                      std::span<const PersonOnMap> people, std::span<const TrackPath> tracks) {
   Figure figure(1, 1, 1100, 800);
-  draw_mission(figure.axes(), scenario, ticks, snapshots, people);
+  draw_mission(figure.axes(), scenario, ticks, snapshots, people, tracks);
   figure.save(path);
 }
 

@@ -105,6 +105,16 @@ TEST_F(MissionPlot, APersonWhoStoodInTheWayIsACircleLabelledWithWhenTheyStoodThe
   EXPECT_EQ(person_label(PersonOnMap{{1.0, -0.8}, 0.25, 12.3, std::nullopt}), "person from 12.3 s");
 }
 
+TEST_F(MissionPlot, AMovingTrackIsDrawnAsItsPathWithItsVelocity) {
+  const auto ticks = testtrace::mission_ticks();
+  const std::vector<TrackPath> tracks{{3, {{0.5, -1.0}, {0.6, -0.5}, {0.7, 0.0}}, {0.2, 1.0}}};
+  save_mission_map(small_scenario(), ticks, {}, directory_ / "track.png", {}, tracks);
+  save_mission_map(small_scenario(), ticks, {}, directory_ / "none.png");
+  const int with = count_pixels(cv::imread((directory_ / "track.png").string(), cv::IMREAD_COLOR), kPersonColor);
+  EXPECT_GT(with, 100);  // its dotted path, its arrow, its label and its legend entry
+  EXPECT_EQ(count_pixels(cv::imread((directory_ / "none.png").string(), cv::IMREAD_COLOR), kPersonColor), 0);
+}
+
 TEST_F(MissionPlot, ARoutesSwitchIsMarkedWhereTheLegChanged) {
   auto ticks = testtrace::mission_ticks();
   save_mission_map(small_scenario(), ticks, {}, directory_ / "one_goal.png");

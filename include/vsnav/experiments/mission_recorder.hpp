@@ -80,12 +80,15 @@ class MissionRecorder {
   const std::vector<std::filesystem::path>& files() const { return files_; }
 
  private:
+  void record_moving_tracks(const navigation::TickReport& tick, const sim::GroundTruth& truth);
+
   const sim::Scenario& scenario_;
   MissionOutputOptions options_;
   vision::Quad reference_px_{};
   std::vector<report::MissionTick> ticks_;
   std::vector<report::MissionSnapshot> snapshots_;
   std::vector<report::PersonOnMap> people_;
+  std::vector<report::TrackPath> track_paths_;  // the moving tracks' paths, for the map
   double contact_approach_speed_ = 0.0;  // [m/s] of the first contact (sim::Contact), once there is one
   std::vector<std::optional<std::size_t>> person_stay_;  // per person of the faults: their entry in people_ while there
   bool seen_ = false;

@@ -20,14 +20,16 @@ namespace vsnav::report {
 /// `ticks` (orange is kept for the estimates: B-splines and the estimated goal).
 Color behavior_color(std::span<const MissionTick> ticks, const std::string& name);
 
-/// Draws the world, the paths, the snapshots and the people who stood in the way on `axes`.
+/// Draws the world, the paths, the snapshots, the people who stood in the way and the tracked moving obstacles on
+/// `axes`.
 void draw_mission(Axes& axes, const sim::Scenario& scenario, std::span<const MissionTick> ticks,
-                  std::span<const MissionSnapshot> snapshots, std::span<const PersonOnMap> people = {});
+                  std::span<const MissionSnapshot> snapshots, std::span<const PersonOnMap> people = {},
+                  std::span<const TrackPath> tracks = {});
 
 /// The map (format by extension: .png, .svg, .pdf); throws InputError when it cannot be written.
 void save_mission_map(const sim::Scenario& scenario, std::span<const MissionTick> ticks,
                       std::span<const MissionSnapshot> snapshots, const std::filesystem::path& path,
-                      std::span<const PersonOnMap> people = {});
+                      std::span<const PersonOnMap> people = {}, std::span<const TrackPath> tracks = {});
 
 /// "person 20.0–26.0 s", or "person from 20.0 s" for one still there at the end: their legend entry.
 std::string person_label(const PersonOnMap& person);

@@ -66,6 +66,14 @@ struct MissionSnapshot {
   std::optional<geometry::Pose2> world_T_goal_estimated;  //!< [m, m, rad] the goal as the navigator estimated it
 };
 
+/// A moving obstacle as the navigator tracked it (TickReport::tracks), for the map: put in the world frame with the
+/// true pose, tick by tick while it was classified moving.
+struct TrackPath {
+  int id = 0;                                               //!< the track's id
+  std::vector<Eigen::Vector2d> points;                      //!< [m] world frame
+  Eigen::Vector2d last_velocity = Eigen::Vector2d::Zero();  //!< [m/s] world frame, at its last point
+};
+
 /// A person who stood in the robot's way (a `person` fault): where, how big and when, for the map.
 struct PersonOnMap {
   Eigen::Vector2d center = Eigen::Vector2d::Zero();  //!< [m] world frame
