@@ -102,29 +102,30 @@ Command SafetyGuard::within_margins(const Command& command, const ObstacleView& 
   return safe;
 }
 
+// The clusters of moving tracks and their velocities, once a tick for every command yielding() weighs.
+void SafetyGuard::gather_moving(const ObstacleView& view) {
+  moving_.clear();
+  moving_velocities_.clear();
+  const laser::PointGroups& clusters = view.obstacles->clusters();
+  for (std::size_t c = 0; c < view.velocities.size(); ++c) {
+    if (!view.velocities[c].isZero()) {
+      moving_.add_group(clusters[c]);
+      moving_velocities_.push_back(view.velocities[c]);
+    }
+  }
+}
+
 // `command` slower the sooner, held, it would bring the body within the margin of a moving obstacle where its
 // velocity takes it: υ · (t − emergency_time) / (yield_time − emergency_time), none within the emergency time. The
 // robot yields to a person crossing its way, who passes; it passes behind.
 Command SafetyGuard::yielding(const Command& command, const ObstacleView& view) const {
-  if (view.velocities.empty() || command.linear == 0.0 || !(yield_.horizon > emergency_.horizon)) {
-    return command;
-  }
-  laser::PointGroups moving;
-  std::vector<Eigen::Vector2d> velocities;
-  const laser::PointGroups& clusters = view.obstacles->clusters();
-  for (std::size_t c = 0; c < clusters.size(); ++c) {
-    if (!view.velocities[c].isZero()) {
-      moving.add_group(clusters[c]);
-      velocities.push_back(view.velocities[c]);
-    }
-  }
-  if (moving.empty()) {
+  if (moving_.empty() || command.linear == 0.0 || !(yield_.horizon > emergency_.horizon)) {
     return command;
   }
   const laser::ControlFunction hold = [command](const geometry::Pose2&, double) { return command; };
-  const std::optional<laser::PredictedContact> contact =
-      laser::predict_collision(view.scan_T_robot, hold, laser::Footprint::disk(radius_ + margin_.min_clearance),
-                               moving, velocities, yield_);
+  const std::optional<laser::PredictedContact> contact = laser::predict_collision(
+      view.scan_T_robot, hold, laser::Footprint::disk(radius_ + margin_.min_clearance), moving_, moving_velocities_,
+      yield_);
   if (!contact) {
     return command;
   }
@@ -164,6 +165,7 @@ Command SafetyGuard::command_to_send(const Command& wanted, double dt, const Obs
   Command command = halt ? wanted : control::limit_command(wanted, last_command_, limits_, dt);
   yielded_ = false;
   if (enabled_ && view.obstacles && view.laser.ok && command.linear != 0.0) {
+    gather_moving(view);
     const Command limited = command;
     const Command checked = emergency_checked(limited, view);
     const Command within = within_margins(checked, view);

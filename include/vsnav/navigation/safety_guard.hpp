@@ -12,6 +12,7 @@
 // laser is fine.
 
 #include <optional>
+#include <vector>
 
 #include "vsnav/laser/collision_prediction.hpp"
 #include "vsnav/navigation/navigator_config.hpp"
@@ -37,6 +38,7 @@ class SafetyGuard {
  private:
   Command emergency_checked(const Command& command, const ObstacleView& view) const;
   Command within_margins(const Command& command, const ObstacleView& view) const;
+  void gather_moving(const ObstacleView& view);
   Command yielding(const Command& command, const ObstacleView& view) const;
   Command steered_along_margin(const Command& limited, const Command& guarded_command, double dt,
                                const ObstacleView& view) const;
@@ -53,6 +55,8 @@ class SafetyGuard {
   ClearanceMarginParams remembered_margin_;  // wider by half the memory's cell diagonal: a kept point stands for its cell
   Command last_command_;
   bool yielded_ = false;
+  laser::PointGroups moving_;                     // this tick's clusters of moving tracks (capacity reused)
+  std::vector<Eigen::Vector2d> moving_velocities_;  // [m/s] theirs, in the scan's frame
 };
 
 }  // namespace vsnav::navigation
