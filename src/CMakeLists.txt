@@ -153,6 +153,7 @@ vsnav_add_module(sim
     sim/simulation.cpp
     sim/walker.cpp
     sim/people_scenarios.cpp
+    sim/pedestrians.cpp
   DEPENDS geometry
   PUBLIC_LIBS opencv_core
   PRIVATE_LIBS opencv_imgproc opencv_imgcodecs yaml-cpp)

@@ -103,6 +103,29 @@ bool keeps_the_file_rules(const Scenario& scenario) {
   return true;
 }
 
+// [m] a person standing where its walk ends leaves at least this much room to every wall, obstacle and other
+// person: a passage wider than the navigator's narrowest, 2·(robot.radius + safety.min_clearance), with room to
+// spare.
+constexpr double kRoomLeft = 0.8;
+
+// Whether every person of `scenario`, standing where its walk ends (where they stay: the paths do not repeat),
+// leaves kRoomLeft to everything else.
+bool leaves_room_where_they_stop(const Scenario& scenario) {
+  const std::vector<Walker>& people = scenario.world.people;
+  for (std::size_t i = 0; i < people.size(); ++i) {
+    const Eigen::Vector2d& resting = people[i].path.back();
+    if (distance_to_nearest_surface(scenario.world, resting) - people[i].radius < kRoomLeft) {
+      return false;
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if ((people[j].path.back() - resting).norm() - people[j].radius - people[i].radius < kRoomLeft) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string_view to_string(WalkerCourse course) {
@@ -130,6 +153,7 @@ void PeopleOptions::validate() const {
   require(robot_speed > 0.0, "robot_speed must be > 0 m/s");
   require(keep_off >= 0.0, "keep_off must be ≥ 0 m");
   require(attempts_per_person >= 1, "attempts_per_person must be ≥ 1");
+  require(distracted_share >= 0.0 && distracted_share <= 1.0, "distracted_share must be in [0, 1]");
 }
 
 WalkerCourse course_of(const Walker& walker, const Scenario& scenario) {
@@ -152,6 +176,7 @@ Scenario generate_people_scenario(std::uint64_t seed, const PeopleOptions& optio
   scenario.name = "people_" + std::to_string(seed);
   scenario.navigator_yaml += "tracking: {enabled: true}\n";  // the people are tracked and yielded to
   Rng rng(seed ^ 0x9e0b1e5ULL);  // a stream of its own: the room is generate_scenario's for the same seed
+  Rng attention(seed ^ 0xa77e47ULL);  // and one for who looks where they walk: the paths do not depend on it
   const Eigen::Vector2d start = scenario.robot.start.translation();
   const Eigen::Vector2d to_goal = scenario.mission.goal.translation() - start;
   const StraightWay way{start, to_goal.normalized(), to_goal.norm()};
@@ -169,9 +194,11 @@ Scenario generate_people_scenario(std::uint64_t seed, const PeopleOptions& optio
         continue;
       }
       walker->radius = radius;
+      walker->attentive = uniform(attention, 0.0, 1.0) >= options.distracted_share;
       Scenario draft = scenario;
       draft.world.people.push_back(*walker);
-      if (keeps_off(*walker, scenario, options.keep_off) && keeps_the_file_rules(draft)) {
+      if (keeps_off(*walker, scenario, options.keep_off) && keeps_the_file_rules(draft) &&
+          leaves_room_where_they_stop(draft)) {
         scenario = std::move(draft);
         break;
       }

@@ -146,7 +146,7 @@ Obstacle read_obstacle(const Field& field) {
 }
 
 Walker read_walker(const Field& field) {
-  field.expect_map({"radius", "height", "speed", "start_s", "path", "pause_s", "repeat"});
+  field.expect_map({"radius", "height", "speed", "start_s", "path", "pause_s", "repeat", "attentive"});
   Walker walker;
   walker.radius = number_or(field, "radius", walker.radius, {0.0, 0.5, true, false, "m"});
   walker.height = number_or(field, "height", walker.height, {0.0, 10.0, true, false, "m"});
@@ -167,6 +167,9 @@ Walker read_walker(const Field& field) {
   }
   if (const auto repeat = field.find("repeat")) {
     walker.repeat = repeat->boolean();
+  }
+  if (const auto attentive = field.find("attentive")) {
+    walker.attentive = attentive->boolean();
   }
   return walker;
 }

@@ -171,7 +171,8 @@ std::string scenario_to_yaml(const Scenario& scenario) {
         }
         out << YAML::EndSeq;
       }
-      out << YAML::Key << "repeat" << YAML::Value << walker.repeat << YAML::EndMap;
+      out << YAML::Key << "repeat" << YAML::Value << walker.repeat;
+      out << YAML::Key << "attentive" << YAML::Value << walker.attentive << YAML::EndMap;
     }
     out << YAML::EndSeq;
   }

@@ -46,6 +46,7 @@ Simulation::Simulation(Scenario scenario, std::uint64_t seed)
       static_obstacles_(scenario_.world.obstacles),
       person_positions_(scenario_.faults.person.size()),
       person_present_(scenario_.faults.person.size(), false),
+      pedestrians_(scenario_.world.people),
       faults_(scenario_.faults, scenario_.sensors.laser, stream_seed(seed, 3)) {
   scenario_.robot.limits.validate();
   place_walkers();
@@ -145,7 +146,8 @@ void Simulation::place_walkers() {
   if (scenario_.world.people.empty()) {
     return;
   }
-  walkers_now_ = scenario_.world.people_at(time_);
+  pedestrians_.advance(time_, world_T_robot_.translation(), scenario_.robot.radius);
+  walkers_now_ = pedestrians_.cylinders();
   renderer_.place_people(walkers_now_);
   laser_.place_people(walkers_now_);
   if (clearance_at(world_T_robot_.translation()) <= 0.0) {
@@ -201,15 +203,13 @@ GroundTruth Simulation::ground_truth() const {
   for (std::size_t i = 0; i < person_present_.size(); ++i) {
     truth.people.push_back(person_present_[i] ? person_positions_[i] : std::nullopt);
   }
-  for (const Walker& walker : scenario_.world.people) {
-    truth.walkers.push_back(walker_state(walker, time_));
-  }
+  truth.walkers = pedestrians_.states();
   if (const Poster* landmark = scenario_.world.find_poster(scenario_.mission.landmark)) {
     const LevelCameraPose pose = camera_pose_on_robot(world_T_robot_, scenario_.sensors.camera.mount);
     truth.landmark_corners = poster_corners_in_image(*landmark, pose, camera_);
     std::optional<World> with_people;
     if (!scenario_.world.people.empty()) {
-      with_people = scenario_.world.frozen_at(time_);  // the people occlude the landmark too
+      with_people = scenario_.world.with_people_standing(walkers_now_);  // the people occlude the landmark too
     }
     truth.landmark_fully_visible = poster_fully_visible(with_people ? *with_people : scenario_.world, *landmark, pose,
                                                         camera_);

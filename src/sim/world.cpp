@@ -97,9 +97,9 @@ std::vector<CylinderObstacle> World::people_at(double t) const {
   return cylinders;
 }
 
-World World::frozen_at(double t) const {
+World World::with_people_standing(const std::vector<CylinderObstacle>& standing) const {
   World frozen = *this;
-  for (const CylinderObstacle& person : people_at(t)) {
+  for (const CylinderObstacle& person : standing) {
     frozen.obstacles.emplace_back(person);
   }
   frozen.people.clear();

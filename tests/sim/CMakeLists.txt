@@ -22,5 +22,6 @@ vsnav_add_test_executable(vsnav_sim_tests
     walker_test.cpp
     walking_people_test.cpp
     people_scenarios_test.cpp
+    pedestrians_test.cpp
   LIBS vsnav::sim opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d)
 target_compile_definitions(vsnav_sim_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")

@@ -19,6 +19,8 @@ constexpr int kSeeds = 40;
 TEST(PeopleScenarios, EverySeedIsTheRoomOfThatSeedWithUpToThreePeopleWalkingClearOfEverything) {
   std::set<std::size_t> counts;
   std::set<WalkerCourse> courses;
+  int people = 0;
+  int distracted = 0;
   for (int seed = 0; seed < kSeeds; ++seed) {
     SCOPED_TRACE(seed);
     const auto scenario = generate_people_scenario(seed);
@@ -31,7 +33,16 @@ TEST(PeopleScenarios, EverySeedIsTheRoomOfThatSeedWithUpToThreePeopleWalkingClea
     EXPECT_NE(scenario.navigator_yaml.find("tracking: {enabled: true}"), std::string::npos);
     EXPECT_LE(scenario.world.people.size(), 3u);
     counts.insert(scenario.world.people.size());
-    for (const vsnav::sim::Walker& walker : scenario.world.people) {
+    for (std::size_t i = 0; i < scenario.world.people.size(); ++i) {
+      const vsnav::sim::Walker& walker = scenario.world.people[i];
+      ++people;
+      distracted += walker.attentive ? 0 : 1;
+      // Where it stops for good it leaves the robot 0.8 m to everything else.
+      EXPECT_GE(vsnav::sim::distance_to_nearest_surface(scenario.world, walker.path.back()) - walker.radius, 0.8);
+      for (std::size_t j = 0; j < i; ++j) {
+        const vsnav::sim::Walker& other = scenario.world.people[j];
+        EXPECT_GE((other.path.back() - walker.path.back()).norm() - other.radius - walker.radius, 0.8);
+      }
       EXPECT_GE(walker.speed, 0.5);
       EXPECT_LE(walker.speed, 1.4);
       for (const Eigen::Vector2d& waypoint : walker.path) {
@@ -51,6 +62,9 @@ TEST(PeopleScenarios, EverySeedIsTheRoomOfThatSeedWithUpToThreePeopleWalkingClea
     }
   }
   EXPECT_EQ(counts, (std::set<std::size_t>{0, 1, 2, 3}));
+  // One in five does not look where it walks.
+  EXPECT_GT(distracted, 0);
+  EXPECT_LT(static_cast<double>(distracted) / people, 0.4);
   EXPECT_EQ(courses, (std::set<WalkerCourse>{WalkerCourse::across, WalkerCourse::towards, WalkerCourse::alongside}));
 }
 
@@ -62,6 +76,7 @@ TEST(PeopleScenarios, TheSameSeedGivesTheSamePeopleAndIsTheRandomLayoutPeople) {
     EXPECT_EQ(first.world.people[i].path, again.world.people[i].path);
     EXPECT_EQ(first.world.people[i].start_s, again.world.people[i].start_s);
     EXPECT_EQ(first.world.people[i].speed, again.world.people[i].speed);
+    EXPECT_EQ(first.world.people[i].attentive, again.world.people[i].attentive);
   }
 }
 

@@ -215,7 +215,7 @@ std::string people_example() {
   return replaced(kExample, "robot:\n",
                   "  people:\n"
                   "    - {radius: 0.25, speed: 1.1, start_s: 8.0, path: [[5.6, -2.6], [5.6, 2.6]], pause_s: [0, 4.0]}\n"
-                  "    - {path: [[8.0, 2.0]], repeat: true}\n"
+                  "    - {path: [[8.0, 2.0]], repeat: true, attentive: true}\n"
                   "robot:\n");
 }
 
@@ -229,10 +229,12 @@ TEST(Scenario, PeopleWalkTheirPathsAtTheirSpeedsWithDefaultsForWhatIsLeftOut) {
   EXPECT_EQ(walker.path[1], Eigen::Vector2d(5.6, 2.6));
   EXPECT_EQ(walker.pause_s, (std::vector<double>{0.0, 4.0}));
   EXPECT_FALSE(walker.repeat);
+  EXPECT_FALSE(walker.attentive);  // walks into what stands in its way
   const vsnav::sim::Walker& standing = scenario.world.people[1];
   EXPECT_EQ(standing.radius, 0.25);
   EXPECT_EQ(standing.height, 1.75);
   EXPECT_TRUE(standing.repeat);
+  EXPECT_TRUE(standing.attentive);
   EXPECT_TRUE(parse_scenario(kExample, ".").world.people.empty());
 }
 
@@ -244,6 +246,8 @@ TEST(Scenario, PeopleErrorsNameThePersonAndTheKey) {
   expect_config_error(replaced(people, "radius: 0.25, speed", "radius: 0.7, speed"), "world.people[0].radius",
                       "(0, 0.5]");
   expect_config_error(replaced(people, "repeat: true", "repeat: often"), "world.people[1].repeat", "true or false");
+  expect_config_error(replaced(people, "attentive: true", "attentive: 2"), "world.people[1].attentive",
+                      "true or false");
   expect_config_error(replaced(people, "{path: [[8.0, 2.0]]", "{path: [[8.0, 2.0]], name: bob"),
                       "world.people[1].name", "unknown key");
   // Through the box at (4.5, 0.1) and into the wall at y = 3.
@@ -376,6 +380,7 @@ TEST(ScenarioToYaml, KeepsThePeople) {
     EXPECT_EQ(a.path, b.path);
     EXPECT_EQ(a.pause_s, b.pause_s);
     EXPECT_EQ(a.repeat, b.repeat);
+    EXPECT_EQ(a.attentive, b.attentive);
   }
 }
 

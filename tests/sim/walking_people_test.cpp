@@ -127,6 +127,16 @@ TEST(WalkingPeople, APersonWalkingIntoTheStandingRobotIsACollision) {
   EXPECT_EQ(first->approach_speed, 0.0);  // it stood
 }
 
+TEST(WalkingPeople, AnAttentivePersonStopsShortOfTheStandingRobotAndTheTruthShowsItStanding) {
+  Simulation simulation(crossing("[{radius: 0.25, speed: 1.0, attentive: true, path: [[1.5, 0.0], [0.0, 0.0]]}]"), 1);
+  for (int k = 0; k < 90; ++k) {
+    simulation.step({0.0, 0.0}, 1.0 / 30.0);
+  }
+  EXPECT_FALSE(simulation.ground_truth().collided);
+  EXPECT_GT(simulation.ground_truth().clearance, 0.25);
+  EXPECT_EQ(simulation.ground_truth().walkers[0].velocity.norm(), 0.0);
+}
+
 TEST(WalkingPeople, TheRobotCannotDriveThroughAStandingPerson) {
   Simulation simulation(crossing("[{radius: 0.25, speed: 1.0, path: [[1.5, 0.0]]}]"), 1);
   for (int k = 0; k < 150; ++k) {

@@ -3,7 +3,9 @@
 // Random rooms with people walking (docs/sim.md, "People walking"; issue #23): the room of generate_scenario for the
 // same seed, and 0–3 people at 0.5–1.4 m/s on the robot's straight way to the goal — crossing it when the robot
 // gets there (some stopping on it for a while), coming towards the robot along it then turning off, or walking
-// alongside it — each clear of the walls and obstacles (validate_scenario) and of the start and the goal. The same
+// alongside it — each clear of the walls and obstacles (validate_scenario) and of the start and the goal, and
+// standing where its walk ends (where it stays) 0.8 m or more from every wall, obstacle and other person. Most look
+// where they walk (Walker::attentive); some do not, and walk into the robot if it stands in their way. The same
 // seed always gives the same scenario.
 
 #include <cstdint>
@@ -28,6 +30,7 @@ struct PeopleOptions {
   double robot_speed = 0.3;
   double keep_off = 0.8;       //!< [m] from the start and the goal to each person's waypoints, ≥ 0
   int attempts_per_person = 50;  //!< [1] drawn paths before a person is left out, ≥ 1
+  double distracted_share = 0.2;  //!< [1] of the people, who do not look where they walk, in [0, 1]
 
   /// Throws InputError naming the field when a value is out of its range.
   void validate() const;

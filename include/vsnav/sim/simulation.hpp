@@ -13,6 +13,7 @@
 #include "vsnav/sim/faults.hpp"
 #include "vsnav/sim/laser_simulator.hpp"
 #include "vsnav/sim/odometry_model.hpp"
+#include "vsnav/sim/pedestrians.hpp"
 #include "vsnav/sim/scenario.hpp"
 
 namespace vsnav::sim {
@@ -61,7 +62,8 @@ class Simulation {
   /// produced in [now, now + dt] (a sensor due exactly now fires first), changed by the scenario's sensor
   /// faults. A motion that would overlap a wall, an obstacle or a walking person is refused: the robot stays where
   /// it touched and `collided` becomes true, as it does when a person walks into it. The world's people walk
-  /// (walker_state) and the sensors see them where they are at each reading's time. A person of the scenario's
+  /// (sim::Pedestrians: the attentive ones wait while the robot is in their way) and the sensors see them where they
+  /// are at each reading's time. A person of the scenario's
   /// faults appears (and leaves) at the start of the step that begins at or after its time.
   SimulatedReadings step(const geometry::UnicycleVelocity& command, double dt);
 
@@ -101,7 +103,8 @@ class Simulation {
   std::vector<Obstacle> static_obstacles_;  // the scenario's own obstacles, without the people
   std::vector<std::optional<Eigen::Vector2d>> person_positions_;
   std::vector<bool> person_present_;
-  std::vector<CylinderObstacle> walkers_now_;  // the world's people where they are at time_
+  Pedestrians pedestrians_;                    // the world's people walking
+  std::vector<CylinderObstacle> walkers_now_;  // where they are at time_
   SensorFaults faults_;
   cv::Mat image_buffer_;        // the last (left) image, its memory reused once callers let it go
   cv::Mat right_image_buffer_;  // the same for the right camera

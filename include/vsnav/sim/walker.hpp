@@ -19,6 +19,9 @@ struct Walker {
   std::vector<Eigen::Vector2d> path;  //!< [m] waypoints on the floor, one or more (one: a person standing)
   std::vector<double> pause_s;        //!< [s] the stand at each waypoint (empty: none), ≥ 0 each
   bool repeat = false;                //!< back and forth along the path instead of standing at its end
+  /// Looks where it walks: it waits while the robot stands in its way (sim::Pedestrians); false: it walks its path
+  /// whatever is in it, into the robot too (someone looking at a phone)
+  bool attentive = false;
 };
 
 /// Where a walker is and how it moves at one time.

@@ -92,9 +92,9 @@ struct World {
   const Poster* find_poster(const std::string& id) const;
   /// The people as cylinders where they are at `t` [s], in their order.
   std::vector<CylinderObstacle> people_at(double t) const;
-  /// This world at `t` [s] with its people standing still as cylinder obstacles where they are then, after the
-  /// others (what the functions below, which see only `obstacles`, then take into account).
-  World frozen_at(double t) const;
+  /// This world with its people standing still as the cylinder obstacles `standing` (one per person, where they are
+  /// at some time), after the others (what the functions below, which see only `obstacles`, then take into account).
+  World with_people_standing(const std::vector<CylinderObstacle>& standing) const;
 };
 
 /// Distance [m] from a floor point to the nearest wall or obstacle footprint (negative inside an
