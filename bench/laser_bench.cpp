@@ -144,8 +144,9 @@ Drive drive_among_people() {
   return drive;
 }
 
-// Issue #23's cost: the obstacle model, and with `track` the tracker fed with its clusters (target: ≤ 50 µs per
-// 682-beam scan, at most twice the model alone, a ratio ≥ 0.5).
+// Issue #23's cost: the obstacle model, and with `track` the tracker fed with its clusters and the scan, as the
+// navigator runs it (free-space test, coasting; target: ≤ 50 µs per 682-beam scan, at most twice the model alone, a
+// ratio ≥ 0.5).
 void run_tracking(benchmark::State& state, bool track) {
   const Drive drive = drive_among_people();
   laser::ObstacleModel model;
@@ -156,7 +157,8 @@ void run_tracking(benchmark::State& state, bool track) {
     const laser::LaserScan& scan = drive.scans[k];
     model.update(scan);
     if (track) {
-      tracker.update(scan.stamp + stamp_offset, model.clusters(), model.viewpoint(), drive.odom_T_laser[k]);
+      tracker.update(scan.stamp + stamp_offset, model.clusters(), model.viewpoint(), drive.odom_T_laser[k], scan,
+                     geometry::Pose2{});
     }
     benchmark::DoNotOptimize(tracker.tracks().data());
     if (++k == drive.scans.size()) {

@@ -195,6 +195,15 @@ const ParameterTable<TrackingParams>& tracking_parameters() {
           .number(
               "moving_distance", [](auto& p) -> auto& { return p.moving_distance; }, Range::positive(), "m",
               "… once this far from where it was born or last stopped")
+          .number(
+              "coast_unseen", [](auto& p) -> auto& { return p.coast_unseen; }, Range::positive(), "s",
+              "a moving track the laser cannot see (its blind sector, behind an obstacle) is predicted this long")
+          .number(
+              "free_space_lag", [](auto& p) -> auto& { return p.free_space_lag; }, Range::positive(), "s",
+              "a track moves only where its returns lie in free space a scan this long before saw, or left it")
+          .number(
+              "free_space_margin", [](auto& p) -> auto& { return p.free_space_margin; }, Range::positive(), "m",
+              "… by more than this")
           .include(
               "noise", [](auto& p) -> auto& { return p.noise; }, constant_velocity_noise_parameters());
   return table;

@@ -1,6 +1,8 @@
 #include "vsnav/laser/laser_scan.hpp"
 
 #include <cmath>
+#include <numbers>
+#include <optional>
 #include <string>
 
 #include "vsnav/error.hpp"
@@ -14,6 +16,24 @@ void require_finite(double value, const char* field) {
   if (!std::isfinite(value)) {
     throw InputError(std::string("laser scan: ") + field + " must be finite (got " + std::to_string(value) + ")");
   }
+}
+
+// The beam of `scan` pointing towards `laser_point`, or nothing in the blind sector of a sweep short of a turn.
+std::optional<std::size_t> beam_towards(const LaserScan& scan, const Eigen::Vector2d& laser_point) {
+  if (scan.ranges.empty() || !(scan.angle_increment > 0.0)) {
+    return std::nullopt;
+  }
+  const double turn = 2.0 * std::numbers::pi;
+  const double past_first = std::fmod(std::atan2(laser_point.y(), laser_point.x()) - scan.angle_min, turn);
+  const double beam = std::round((past_first < 0.0 ? past_first + turn : past_first) / scan.angle_increment);
+  const double beams = static_cast<double>(scan.ranges.size());
+  if (beam < beams) {
+    return static_cast<std::size_t>(beam);
+  }
+  if (beams * scan.angle_increment < turn - scan.angle_increment) {
+    return std::nullopt;
+  }
+  return 0;  // a full turn: round to its first beam
 }
 
 }  // namespace
@@ -53,6 +73,26 @@ void validate(const LaserScan& scan) {
 
 bool is_valid_return(const LaserScan& scan, double range) {
   return std::isfinite(range) && range > 0.0 && range >= scan.range_min && range < scan.range_max;
+}
+
+bool sees(const LaserScan& scan, const Eigen::Vector2d& laser_point, double slack) {
+  const std::optional<std::size_t> beam = beam_towards(scan, laser_point);
+  if (!beam) {
+    return false;
+  }
+  const double range = scan.ranges[*beam];
+  return !(is_valid_return(scan, range) && range < laser_point.norm() - slack);
+}
+
+bool saw_through(const LaserScan& scan, const Eigen::Vector2d& laser_point, double margin) {
+  const std::optional<std::size_t> beam = beam_towards(scan, laser_point);
+  const double distance = laser_point.norm();
+  if (!beam || !(distance < scan.range_max)) {
+    return false;
+  }
+  const double range = scan.ranges[*beam];
+  const bool no_echo = range >= scan.range_max && !std::isnan(range);  // +inf or beyond: nothing there
+  return no_echo || (is_valid_return(scan, range) && range > distance + margin);
 }
 
 void valid_points(const LaserScan& scan, const geometry::Pose2& frame_T_laser, std::vector<ScanPoint>& points) {

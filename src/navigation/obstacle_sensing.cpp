@@ -51,7 +51,8 @@ ObstacleSensing::ObstacleSensing(const laser::ObstacleModelParams& laser, const 
 
 // The tracker on the model's clusters; each cluster's velocity in the scan's frame, a moving track's or zero.
 void ObstacleSensing::track(const laser::LaserScan& scan) {
-  tracker_->update(scan.stamp, obstacles_.clusters(), obstacles_.viewpoint(), odom_T_scan_);
+  tracker_->update(scan.stamp, obstacles_.clusters(), obstacles_.viewpoint(), odom_T_scan_, scan,
+                   obstacles_.robot_T_laser());
   const Eigen::Matrix2d scan_R_odom = odom_T_scan_.rotation().transpose();
   velocities_.assign(obstacles_.clusters().size(), Eigen::Vector2d::Zero());
   for (std::size_t c = 0; c < velocities_.size(); ++c) {
@@ -62,12 +63,19 @@ void ObstacleSensing::track(const laser::LaserScan& scan) {
   }
 }
 
+// The scan's obstacle points into the memory, but a moving track's: where a person was is no obstacle.
 void ObstacleSensing::remember(const laser::LaserScan& scan) {
   // Rotations computed once: Pose2's product with a point takes a sincos.
   const Eigen::Matrix2d odom_R_scan = odom_T_scan_.rotation();
   odom_points_.clear();
-  for (const Eigen::Vector2d& point : obstacles_.clusters().all_points()) {
-    odom_points_.push_back(odom_R_scan * point + odom_T_scan_.translation());
+  const laser::PointGroups& clusters = obstacles_.clusters();
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    if (c < velocities_.size() && !velocities_[c].isZero()) {
+      continue;
+    }
+    for (const Eigen::Vector2d& point : clusters[c]) {
+      odom_points_.push_back(odom_R_scan * point + odom_T_scan_.translation());
+    }
   }
   const geometry::Pose2 odom_T_laser = odom_T_scan_ * obstacles_.robot_T_laser();
   memory_.update(scan, odom_T_laser, odom_points_);
@@ -89,10 +97,10 @@ ObstacleView ObstacleSensing::update(const std::optional<laser::LaserScan>& scan
     // The scan may be older than the tick: the robot where it was then.
     odom_T_scan_ = geometry::unicycle_motion(motion.odom_T_robot, motion.linear, motion.angular,
                                              std::min(0.0, scan->stamp - stamp));
-    remember(*scan);
     if (tracker_) {
       track(*scan);
     }
+    remember(*scan);
   }
   ObstacleView view;
   view.obstacles = watchdog_.has_scan() ? &obstacles_ : nullptr;

@@ -108,3 +108,40 @@ TEST(ValidateScan, RejectsASweepOfMoreThanOneTurn) {
 
 }  // namespace
 }  // namespace vsnav::laser
+
+namespace {
+
+// 240° in 0.5° beams, every one returning `range` [m] but beam `blocked`, which returns 1 m.
+vsnav::laser::LaserScan wide_scan(double range, std::size_t blocked) {
+  vsnav::laser::LaserScan scan;
+  scan.angle_min = -2.0 * vsnav::geometry::pi / 3.0;
+  scan.angle_increment = vsnav::geometry::pi / 360.0;
+  scan.range_min = 0.02;
+  scan.range_max = 5.6;
+  scan.ranges.assign(481, range);
+  scan.ranges[blocked] = 1.0;
+  return scan;
+}
+
+}  // namespace
+
+TEST(LaserScanSees, APointInTheSweepUnlessTheBeamStopsNearerOrItIsBehind) {
+  const vsnav::laser::LaserScan scan = wide_scan(4.0, 240);  // beam 240 looks straight ahead
+  EXPECT_TRUE(vsnav::laser::sees(scan, {0.0, 2.0}, 0.5));    // 90° left, the beam returns from 4 m
+  EXPECT_TRUE(vsnav::laser::sees(scan, {1.2, 0.0}, 0.5));    // ahead, 0.2 m beyond the return: within the slack
+  EXPECT_FALSE(vsnav::laser::sees(scan, {2.0, 0.0}, 0.5));   // ahead, behind what the beam hit at 1 m
+  EXPECT_FALSE(vsnav::laser::sees(scan, {-2.0, 0.0}, 0.5));  // in the blind sector behind
+}
+
+TEST(LaserScanSawThrough, APointNearerThanTheReturnByTheMarginOrWhereNothingEchoed) {
+  vsnav::laser::LaserScan scan = wide_scan(4.0, 240);
+  EXPECT_TRUE(vsnav::laser::saw_through(scan, {0.0, 3.0}, 0.15));
+  EXPECT_FALSE(vsnav::laser::saw_through(scan, {0.0, 3.9}, 0.15));  // on the surface the beam hit
+  EXPECT_FALSE(vsnav::laser::saw_through(scan, {1.5, 0.0}, 0.15));  // behind the return at 1 m
+  EXPECT_FALSE(vsnav::laser::saw_through(scan, {-2.0, 0.0}, 0.15));  // never looked at
+  scan.ranges.assign(scan.ranges.size(), std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(vsnav::laser::saw_through(scan, {0.0, 3.0}, 0.15));   // no echo: free out to range_max
+  EXPECT_FALSE(vsnav::laser::saw_through(scan, {0.0, 6.0}, 0.15));  // beyond it nothing is known
+  scan.ranges.assign(scan.ranges.size(), std::numeric_limits<double>::quiet_NaN());
+  EXPECT_FALSE(vsnav::laser::saw_through(scan, {0.0, 3.0}, 0.15));  // a lost return says nothing
+}

@@ -35,6 +35,14 @@ void validate(const LaserScan& scan);
 /// Whether a return is a measurement: finite, > 0, ≥ range_min and < range_max (THESIS §4 step 1).
 bool is_valid_return(const LaserScan& scan, double range);
 
+/// Whether the scan sees what is at `laser_point` [m] (laser frame): the point lies within the sweep and the beam
+/// towards it does not return from more than `slack` [m] nearer (an occluder).
+bool sees(const LaserScan& scan, const Eigen::Vector2d& laser_point, double slack);
+
+/// Whether the scan saw through `laser_point` [m] (laser frame): the beam towards it, within the sweep, returned from
+/// more than `margin` [m] beyond it, or from nowhere within range_max (the space it is in was free).
+bool saw_through(const LaserScan& scan, const Eigen::Vector2d& laser_point, double margin);
+
 /// A valid return of a scan.
 struct ScanPoint {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  //!< [m] in the frame the points were asked in

@@ -9,12 +9,14 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <deque>
 #include <optional>
 #include <span>
 #include <vector>
 
 #include "vsnav/geometry/pose2.hpp"
 #include "vsnav/laser/constant_velocity_filter.hpp"
+#include "vsnav/laser/laser_scan.hpp"
 #include "vsnav/laser/point_groups.hpp"
 
 namespace vsnav::laser {
@@ -29,6 +31,14 @@ struct TrackingParams {
   /// [m] and only once this far from where it was born or last stopped (a box's centre estimate jitters as the
   /// robot's view of its faces changes), > 0
   double moving_distance = 0.4;
+  /// [s] a moving track the laser cannot see (out of its field of view, or behind a nearer obstacle) is predicted
+  /// this long before it is retired: a person walking round the robot's back, > 0
+  double coast_unseen = 1.5;
+  /// [s] with scans, a track is moving only where its returns now lie where a scan this long before saw free
+  /// space, or where they lay then is seen through now (a box's centre estimate slides as the robot's view of its
+  /// faces changes; its returns stay on its faces), > 0
+  double free_space_lag = 0.3;
+  double free_space_margin = 0.15;  //!< [m] … by more than this, > 0
   ConstantVelocityNoise noise;   //!< the filters' noise
 };
 
@@ -45,6 +55,11 @@ struct Track {
   bool moving = false;                             //!< classified moving (confirmed, fast and far enough)
   Eigen::Vector2d static_at = Eigen::Vector2d::Zero();  //!< [m] where it was born or last stopped
   std::optional<std::size_t> cluster;              //!< the cluster of the last scan associated with it
+  double radius = 0.0;                             //!< [m] the body's, as its clusters show it
+  /// [s] when its returns last showed it going through free space (scans given); nothing before
+  std::optional<double> crossed_free_space{};
+  std::vector<Eigen::Vector2d> earlier_points{};  //!< [m] its returns free_space_lag or more ago, odometry frame
+  double earlier_stamp = 0.0;                   //!< [s] theirs
 };
 
 /// [m] where the centre of the obstacle a small cluster sees is, taking it for a round body seen from `viewpoint`:
@@ -66,6 +81,12 @@ class ObstacleTracker {
   void update(double stamp, const PointGroups& clusters, const Eigen::Vector2d& viewpoint,
               const geometry::Pose2& odom_T_robot);
 
+  /// The same with the scan the clusters come from, the laser at `robot_T_laser`: a track is moving only once its
+  /// returns go through free space (free_space_lag), and a moving track the scan cannot see is retired only after
+  /// coast_unseen.
+  void update(double stamp, const PointGroups& clusters, const Eigen::Vector2d& viewpoint,
+              const geometry::Pose2& odom_T_robot, const LaserScan& scan, const geometry::Pose2& robot_T_laser);
+
   /// The live tracks, oldest first.
   const std::vector<Track>& tracks() const { return tracks_; }
   /// The index in tracks() of the track cluster `cluster` of the last update was associated with or gave birth to;
@@ -73,11 +94,27 @@ class ObstacleTracker {
   std::optional<std::size_t> track_of_cluster(std::size_t cluster) const;
 
  private:
+  // A scan kept for the free-space test, with the laser's pose when it was taken.
+  struct KeptScan {
+    double stamp;  // [s] the update's
+    LaserScan scan;
+    geometry::Pose2 laser_T_odom;
+  };
+
+  void check_stamp(double stamp) const;
+  void track(double stamp, const PointGroups& clusters, const Eigen::Vector2d& viewpoint,
+             const geometry::Pose2& odom_T_robot, const KeptScan* scan);
   void associate(const std::vector<Eigen::Vector2d>& centres, const std::vector<bool>& trackable);
+  void associate_within_structure(const PointGroups& clusters, const std::vector<bool>& trackable,
+                                  const Eigen::Vector2d& viewpoint, const geometry::Pose2& odom_T_robot,
+                                  const KeptScan* scan);
+  void test_free_space(Track& track, std::span<const Eigen::Vector2d> robot_points, const geometry::Pose2& odom_T_robot,
+                       const KeptScan& now) const;
   void classify(Track& track) const;
 
   TrackingParams params_;
   std::vector<Track> tracks_;
+  std::deque<KeptScan> scans_;  // the scans given, newest first, as long as a test may need them
   std::optional<double> stamp_;
   int next_id_ = 1;
 };
