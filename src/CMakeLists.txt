@@ -126,6 +126,7 @@ vsnav_add_module(navigation
     navigation/clearance_margin.cpp
     navigation/safety_guard.cpp
     navigation/navigator.cpp
+    navigation/walker_evasion.cpp
   DEPENDS geometry vision laser control
   PRIVATE_LIBS yaml-cpp)
 

@@ -256,6 +256,9 @@ const ParameterTable<NavigatorConfig>& navigator_parameters() {
           .number(
               "tracking.yield_time", [](auto& c) -> auto& { return c.tracking.yield_time; }, Range::positive(), "s",
               "a moving obstacle met sooner than this under the command slows the robot in proportion: it yields")
+          .number(
+              "tracking.evade_time", [](auto& c) -> auto& { return c.tracking.evade_time; }, Range::non_negative(),
+              "s", "a moving obstacle that would come within the margin of the robot stopped sooner steps it aside")
           .include(
               "tracker", [](auto& c) -> auto& { return c.tracker; }, vision::landmark_tracker_parameters())
           .include(

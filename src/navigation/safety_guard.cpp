@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -20,6 +21,10 @@ constexpr double kMarginTurnGain = 2.0;
 // and the fraction of the command's speed a wider one must add to be taken over a narrower one.
 constexpr int kSteerSteps = 4;
 constexpr double kSteerGain = 0.1;
+
+// A moving track the laser has lost stands for a circle of this many points, of its radius but at least this [m].
+constexpr int kCoastingCirclePoints = 16;
+constexpr double kLeastCoastingRadius = 0.15;
 
 laser::CollisionPredictionParams emergency_prediction(const SafetyParams& safety) {
   laser::CollisionPredictionParams emergency = safety.prediction;
@@ -51,7 +56,8 @@ SafetyGuard::SafetyGuard(const NavigatorConfig& config)
       emergency_(emergency_prediction(config.safety)),
       margin_(config.safety.margin),
       yield_(yield_prediction(config)),
-      remembered_margin_(remembered_points_margin(config.safety)) {}
+      remembered_margin_(remembered_points_margin(config.safety)),
+      evasion_(config) {}
 
 // Held inside the margin, the behaviour's own turn may keep the robot facing into it (its law regulates on the
 // path, not on the margin): turn in place towards the direction along the nearest point, seen now or remembered (the
@@ -102,16 +108,38 @@ Command SafetyGuard::within_margins(const Command& command, const ObstacleView& 
   return safe;
 }
 
-// The clusters of moving tracks and their velocities, once a tick for every command yielding() weighs.
+// The clusters of moving tracks and their velocities, and a circle of its radius for each moving track the laser
+// has lost (coasting: laser::TrackingParams::coast_unseen); the other clusters, still. Once a tick, for every
+// command weighed.
 void SafetyGuard::gather_moving(const ObstacleView& view) {
   moving_.clear();
   moving_velocities_.clear();
+  still_.clear();
   const laser::PointGroups& clusters = view.obstacles->clusters();
   for (std::size_t c = 0; c < view.velocities.size(); ++c) {
     if (!view.velocities[c].isZero()) {
       moving_.add_group(clusters[c]);
       moving_velocities_.push_back(view.velocities[c]);
+    } else {
+      still_.add_group(clusters[c]);
     }
+  }
+  if (!view.tracks) {
+    return;
+  }
+  const geometry::Pose2 scan_T_odom = view.odom_T_scan.inverse();
+  for (const laser::Track& track : *view.tracks) {
+    if (!track.moving || track.cluster) {
+      continue;
+    }
+    const Eigen::Vector2d centre = scan_T_odom * track.filter.position();
+    const double radius = std::max(track.radius, kLeastCoastingRadius);
+    for (int k = 0; k < kCoastingCirclePoints; ++k) {
+      const double angle = 2.0 * std::numbers::pi * k / kCoastingCirclePoints;
+      moving_.add_point(centre + radius * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+    }
+    moving_.close_group();
+    moving_velocities_.push_back(scan_T_odom.rotation() * track.filter.velocity());
   }
 }
 
@@ -164,16 +192,22 @@ Command SafetyGuard::command_to_send(const Command& wanted, double dt, const Obs
   const bool halt = wanted.linear == 0.0 && wanted.angular == 0.0;
   Command command = halt ? wanted : control::limit_command(wanted, last_command_, limits_, dt);
   yielded_ = false;
-  if (enabled_ && view.obstacles && view.laser.ok && command.linear != 0.0) {
+  if (enabled_ && view.obstacles && view.laser.ok) {
     gather_moving(view);
-    const Command limited = command;
-    const Command checked = emergency_checked(limited, view);
-    const Command within = within_margins(checked, view);
-    const Command yielded = yielding(within, view);
-    yielded_ = std::abs(yielded.linear) < std::abs(within.linear);
-    command = steered_along_margin(limited, yielded, dt, view);
-    if (command.linear == 0.0) {
-      command.angular = turn_out_of_margin(checked, dt, view, turning_round).value_or(command.angular);
+    if (const std::optional<Command> evasive =
+            evasion_.step_aside(wanted, last_command_, view, {still_, moving_, moving_velocities_})) {
+      command = control::limit_command(*evasive, last_command_, limits_, dt);
+      yielded_ = true;
+    } else if (command.linear != 0.0) {
+      const Command limited = command;
+      const Command checked = emergency_checked(limited, view);
+      const Command within = within_margins(checked, view);
+      const Command yielded = yielding(within, view);
+      yielded_ = std::abs(yielded.linear) < std::abs(within.linear);
+      command = steered_along_margin(limited, yielded, dt, view);
+      if (command.linear == 0.0) {
+        command.angular = turn_out_of_margin(checked, dt, view, turning_round).value_or(command.angular);
+      }
     }
   }
   last_command_ = command;

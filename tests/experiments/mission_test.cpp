@@ -174,6 +174,47 @@ TEST(Mission, APersonWalkingIntoTheRobotFromBehindEndsTheMissionSayingWhoDidWhat
   EXPECT_THAT(r.outcome.reason, ::testing::HasSubstr("a person (world.people[0]) walked into the robot"));
 }
 
+// The box-free room with tracking on and `people` walking in it (a YAML list).
+std::string room_with_people(const std::string& people) {
+  std::string yaml = room("", "{x: 1.8, y: -0.1, heading_deg: 0}", "navigator: {tracking: {enabled: true}}\n");
+  yaml.replace(yaml.find("robot: {"), 0, "  people: " + people + "\n");
+  return yaml;
+}
+
+// Someone looking at a phone, coming head-on along the robot's way at 1 m/s.
+const std::string kHeadOn = "[{speed: 1.0, start_s: 1.0, path: [[5.6, 0.0], [-0.5, 0.0]]}]";
+
+TEST(Mission, APersonWalkingHeadOnAtTheRobotIsSteppedAsideFromNeverTouched) {
+  const MissionRun r = run(room_with_people(kHeadOn));
+  expect_reached(r);
+  EXPECT_GT(r.min_clearance, 0.0);
+  EXPECT_TRUE(std::any_of(r.ticks.begin(), r.ticks.end(), [](const TickReport& t) { return t.yielding; }));
+}
+
+TEST(Mission, WithoutTrackingThePersonWalkingHeadOnWalksIntoTheRobot) {
+  const MissionRun r = run_method(room_with_people(kHeadOn), "static-obstacles");
+  EXPECT_EQ(r.outcome.result, MissionResult::collided);
+  EXPECT_THAT(r.outcome.reason, ::testing::HasSubstr("walked into the robot"));
+}
+
+TEST(Mission, APersonCrossingAheadIsPassedBehindOrWaitedForNeverTouched) {
+  // Across the way 1.5 m ahead of the start at 0.9 m/s, there when the robot gets there.
+  const MissionRun r = run(room_with_people("[{speed: 0.9, start_s: 2.0, path: [[3.4, -2.5], [3.4, 2.5]]}]"));
+  expect_reached(r);
+  EXPECT_GT(r.min_clearance, 0.0);
+}
+
+TEST(Mission, ARunAmongPeopleIsTheSameForTheSameSeed) {
+  const std::string yaml = room_with_people(kHeadOn);
+  const MissionRun a = run(yaml, 4);
+  const MissionRun b = run(yaml, 4);
+  ASSERT_EQ(a.ticks.size(), b.ticks.size());
+  for (std::size_t i = 0; i < a.ticks.size(); ++i) {
+    EXPECT_EQ(a.ticks[i].command.linear, b.ticks[i].command.linear) << i;
+    EXPECT_EQ(a.ticks[i].command.angular, b.ticks[i].command.angular) << i;
+  }
+}
+
 TEST(Mission, TimesOutAtTheScenarioTimeout) {
   std::string yaml = room("", "{x: 2.5, y: -0.4, heading_deg: 10}");
   yaml.replace(yaml.find("timeout_s: 90"), 13, "timeout_s: 2");

@@ -10,6 +10,7 @@
 
 #include "test_scans.hpp"
 #include "vsnav/navigation/obstacle_sensing.hpp"
+#include "vsnav/navigation/walker_evasion.hpp"
 
 namespace {
 
@@ -20,6 +21,8 @@ using vsnav::navigation::NavigatorConfig;
 using vsnav::navigation::ObstacleSensing;
 using vsnav::navigation::ObstacleView;
 using vsnav::navigation::SafetyGuard;
+using vsnav::navigation::SeparatedObstacles;
+using vsnav::navigation::WalkerEvasion;
 
 // A 240° scan, noise-free, of a wall across the laser's x axis `distance` [m] ahead (nothing beyond range).
 vsnav::laser::LaserScan wall_scan(double stamp, double distance) {
@@ -282,6 +285,45 @@ TEST(SafetyGuard, WithTrackingYieldsToAPersonAboutToCrossItsWayAndNotToOneWalkin
       EXPECT_DOUBLE_EQ(linear, 0.3);
     }
   }
+}
+
+TEST(SafetyGuard, WithTrackingStepsTheStandingRobotOutOfTheWayOfAPersonWalkingAtIt) {
+  NavigatorConfig config;
+  config.tracking.enabled = true;
+  // Coming at 1 m/s, 0.15 m to the left of the robot's centre line: it would walk into the robot standing.
+  const auto coming = [](double t) { return Eigen::Vector2d(2.9 - 1.0 * t, 0.15); };
+  ObstacleSensing sensing = sensing_for(config);
+  const ObstacleView view = view_of_person(sensing, coming);
+  SafetyGuard guard(config);
+  Command sent;
+  for (int tick = 0; tick < 5; ++tick) {
+    sent = guard.command_to_send({0.0, 0.0}, 0.1, view);  // the behaviour wants it to stand
+  }
+  EXPECT_TRUE(guard.yielded());
+  EXPECT_NE(sent.linear, 0.0);
+  // The way it goes keeps it farther from the person than standing would.
+  const WalkerEvasion evasion(config);
+  vsnav::laser::PointGroups person;
+  person.add_group(view.obstacles->clusters()[0]);
+  vsnav::laser::PointGroups still;
+  const std::vector<Eigen::Vector2d> velocity{view.velocities[0]};
+  ASSERT_FALSE(velocity[0].isZero());
+  const SeparatedObstacles obstacles{still, person, velocity};
+  EXPECT_GT(evasion.least_clearance_to_moving(sent, sent, view.scan_T_robot, obstacles),
+            evasion.least_clearance_to_moving({0.0, 0.0}, {0.0, 0.0}, view.scan_T_robot, obstacles) + 0.05);
+}
+
+TEST(SafetyGuard, WithTrackingLetsAStandingRobotStandWhenThePersonPassesClear) {
+  NavigatorConfig config;
+  config.tracking.enabled = true;
+  const auto passing = [](double t) { return Eigen::Vector2d(2.9 - 1.0 * t, 1.2); };  // 1.2 m to its left
+  ObstacleSensing sensing = sensing_for(config);
+  const ObstacleView view = view_of_person(sensing, passing);
+  SafetyGuard guard(config);
+  const Command sent = guard.command_to_send({0.0, 0.0}, 0.1, view);
+  EXPECT_EQ(sent.linear, 0.0);
+  EXPECT_EQ(sent.angular, 0.0);
+  EXPECT_FALSE(guard.yielded());
 }
 
 TEST(SafetyGuard, DoesNotJudgeAStaleLaser) {

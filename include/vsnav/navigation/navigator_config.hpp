@@ -124,6 +124,9 @@ struct TrackingConfig {
   /// [s] a moving obstacle the command, held, would meet (with the margin) sooner than this slows the robot in
   /// proportion, to a stop at the emergency time: it yields, > 0
   double yield_time = 2.5;
+  /// [s] a moving obstacle that would come within the margin of the robot stopped sooner than this makes it step
+  /// out of the way (WalkerEvasion), ≥ 0 (0: it only stops)
+  double evade_time = 2.5;
 };
 
 /// How the robot searches when it has never seen its target.

@@ -8,8 +8,9 @@
 // up to safety.steer_rate where that keeps more of it (a path grazing the margin bends along it). Turning in
 // place cannot touch anything with a disk footprint; a robot held inside the margin is turned in place towards the
 // direction along the nearest obstacle point (turn_along_margin), which the behaviour's law, regulating on its
-// path, would not do. The laser's health is the behaviour machine's (safe-stop); the guard checks only while the
-// laser is fine.
+// path, would not do. With tracking, a robot that stopping would leave in a walking person's way steps out of it
+// (WalkerEvasion) whatever the behaviour wants. The laser's health is the behaviour machine's (safe-stop); the guard
+// checks only while the laser is fine.
 
 #include <optional>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "vsnav/navigation/navigator_config.hpp"
 #include "vsnav/navigation/obstacle_sensing.hpp"
 #include "vsnav/navigation/sensor_frame.hpp"
+#include "vsnav/navigation/walker_evasion.hpp"
 
 namespace vsnav::navigation {
 
@@ -32,7 +34,7 @@ class SafetyGuard {
 
   /// The command sent on the previous tick (zero before the first).
   const Command& last_command() const { return last_command_; }
-  /// The previous command was slowed for a moving obstacle (the robot yields).
+  /// The previous command was slowed, or turned into a step aside, for a moving obstacle (the robot yields).
   bool yielded() const { return yielded_; }
 
  private:
@@ -53,10 +55,12 @@ class SafetyGuard {
   ClearanceMarginParams margin_;
   laser::CollisionPredictionParams yield_;   // the prediction over tracking.yield_time
   ClearanceMarginParams remembered_margin_;  // wider by half the memory's cell diagonal: a kept point stands for its cell
+  WalkerEvasion evasion_;
   Command last_command_;
   bool yielded_ = false;
-  laser::PointGroups moving_;                     // this tick's clusters of moving tracks (capacity reused)
+  laser::PointGroups moving_;                     // this tick's moving obstacles (capacity reused)
   std::vector<Eigen::Vector2d> moving_velocities_;  // [m/s] theirs, in the scan's frame
+  laser::PointGroups still_;                      // this tick's other clusters
 };
 
 }  // namespace vsnav::navigation

@@ -90,7 +90,8 @@ struct TickReport {
   std::vector<std::vector<Eigen::Vector2d>> obstacle_boundaries;
   /// The tracked obstacles (tracking.enabled), confirmed ones only: robot frame at the tick.
   std::vector<TrackedObstacle> tracks;
-  /// The guard slowed the command (or stopped it) for a moving obstacle about to cross its way (tracking.yield_time).
+  /// The guard slowed the command (or stopped it) for a moving obstacle about to cross its way (tracking.yield_time),
+  /// or stepped the robot out of the way of one that would walk into it (tracking.evade_time).
   bool yielding = false;
   bool laser_stale = false;      //!< no scan newer than the laser timeout, or the laser is frozen
   /// The last safety.frozen_scans scans had the same ranges bit for bit while the robot moved: a hung driver
