@@ -127,6 +127,7 @@ vsnav_add_module(navigation
     navigation/safety_guard.cpp
     navigation/navigator.cpp
     navigation/walker_evasion.cpp
+    navigation/goal_occupancy.cpp
   DEPENDS geometry vision laser control
   PRIVATE_LIBS yaml-cpp)
 

@@ -44,6 +44,9 @@ Behavior BehaviorMachine::update(const BehaviorInputs& inputs) {
   if (inputs.no_way_through) {
     return fail(*inputs.no_way_through);
   }
+  if (inputs.goal_occupied) {
+    return fail(*inputs.goal_occupied);
+  }
   if (lost_ && inputs.stamp - lost_since_ > params_.lost_timeout) {
     return fail("the target was lost for more than " + format_number(params_.lost_timeout) +
                 " s (behavior.lost_timeout)");

@@ -259,6 +259,9 @@ const ParameterTable<NavigatorConfig>& navigator_parameters() {
           .number(
               "tracking.evade_time", [](auto& c) -> auto& { return c.tracking.evade_time; }, Range::non_negative(),
               "s", "a moving obstacle that would come within the margin of the robot stopped sooner steps it aside")
+          .number(
+              "tracking.goal_wait", [](auto& c) -> auto& { return c.tracking.goal_wait; }, Range::positive(), "s",
+              "the robot near its goal waits this long for someone standing on it, then the mission fails")
           .include(
               "tracker", [](auto& c) -> auto& { return c.tracker; }, vision::landmark_tracker_parameters())
           .include(

@@ -9,6 +9,7 @@
 #include "vsnav/navigation/avoidance_task.hpp"
 #include "vsnav/navigation/behavior_command.hpp"
 #include "vsnav/navigation/contact_prediction.hpp"
+#include "vsnav/navigation/goal_occupancy.hpp"
 #include "vsnav/navigation/goal_task.hpp"
 #include "vsnav/navigation/obstacle_sensing.hpp"
 #include "vsnav/navigation/route_progress.hpp"
@@ -114,7 +115,8 @@ struct Navigator::Impl {
         predicted_footprint(laser::Footprint::disk(config.robot.radius + config.safety.prediction_margin)),
         avoidance(config.avoidance, 2.0 * (config.robot.radius + config.safety.margin.min_clearance)),
         behavior(config.behavior),
-        guard(config) {}
+        guard(config),
+        goal_occupancy(config) {}
 
   std::unique_ptr<MotionEstimator> motion;
   ObstacleSensing obstacles;
@@ -125,6 +127,7 @@ struct Navigator::Impl {
   AvoidanceTask avoidance;
   BehaviorMachine behavior;
   SafetyGuard guard;
+  GoalOccupancy goal_occupancy;
   std::optional<double> last_stamp;
   // A route's repeat: its progress, each leg's target, and the trackers of the legs not driven now (the one driven
   // is in target_sensing).
@@ -272,6 +275,9 @@ TickReport Navigator::step(const SensorFrame& frame) {
   inputs.loss_handling = config_.memory.loss_handling;
   inputs.moving = s.guard.last_command().linear != 0.0 || s.guard.last_command().angular != 0.0;
   inputs.no_way_through = avoidance.no_way_through;
+  s.goal_occupancy.update(frame.stamp, obstacles, motion.odom_T_robot, goal.goal_T_robot,
+                          !s.route || s.route->on_last_leg());
+  inputs.goal_occupied = s.goal_occupancy.failure(frame.stamp);
   const Behavior previous_behavior = s.behavior.behavior();
   const Behavior behavior = s.behavior.update(inputs);
   if (behavior == Behavior::safe_stop) {
@@ -295,8 +301,11 @@ TickReport Navigator::step(const SensorFrame& frame) {
   if (s.route) {
     wanted = s.route->blend(frame.stamp, wanted);  // continuous across a switch of legs
   }
+  if (s.goal_occupancy.waiting()) {
+    wanted = {};  // for the person on the goal to leave
+  }
   report.command = s.guard.command_to_send(wanted, dt, obstacles, avoidance.turning_round);
-  report.yielding = s.guard.yielded();
+  report.yielding = s.guard.yielded() || s.goal_occupancy.waiting();
 
   report_sensing(report, motion, obstacles, sighting);
   report_tasks(report, goal, contact, obstacles, avoidance);

@@ -174,9 +174,10 @@ TEST(Mission, APersonWalkingIntoTheRobotFromBehindEndsTheMissionSayingWhoDidWhat
   EXPECT_THAT(r.outcome.reason, ::testing::HasSubstr("a person (world.people[0]) walked into the robot"));
 }
 
-// The box-free room with tracking on and `people` walking in it (a YAML list).
-std::string room_with_people(const std::string& people) {
-  std::string yaml = room("", "{x: 1.8, y: -0.1, heading_deg: 0}", "navigator: {tracking: {enabled: true}}\n");
+// The box-free room with tracking on and `people` walking in it (a YAML list), the robot starting at `start`.
+std::string room_with_people(const std::string& people,
+                             const std::string& start = "{x: 1.8, y: -0.1, heading_deg: 0}") {
+  std::string yaml = room("", start, "navigator: {tracking: {enabled: true}}\n");
   yaml.replace(yaml.find("robot: {"), 0, "  people: " + people + "\n");
   return yaml;
 }
@@ -202,6 +203,35 @@ TEST(Mission, APersonCrossingAheadIsPassedBehindOrWaitedForNeverTouched) {
   const MissionRun r = run(room_with_people("[{speed: 0.9, start_s: 2.0, path: [[3.4, -2.5], [3.4, 2.5]]}]"));
   expect_reached(r);
   EXPECT_GT(r.min_clearance, 0.0);
+}
+
+// A start from which the line of sight to the poster passes 0.6 m from the goal.
+const std::string kOffTheGoalsLine = "{x: 1.8, y: -1.5, heading_deg: 20}";
+
+TEST(Mission, SomeoneStandingOnTheGoalIsWaitedForThenTheMissionFailsSayingSo) {
+  // On the goal for good; the robot starts where they do not hide the poster from it.
+  std::string yaml = room_with_people("[{path: [[5.2, 0.3]]}]", kOffTheGoalsLine);
+  yaml.replace(yaml.find("tracking: {enabled: true}"), 25, "tracking: {enabled: true, goal_wait: 5}");
+  const MissionRun r = run(yaml);
+  EXPECT_EQ(r.outcome.result, MissionResult::failed);
+  EXPECT_THAT(r.outcome.reason, ::testing::HasSubstr("the goal is occupied")) << r.outcome.reason << " at " << r.outcome.duration_s;
+  EXPECT_THAT(r.outcome.reason, ::testing::HasSubstr("tracking.goal_wait"));
+  EXPECT_GT(r.min_clearance, 0.0);
+  // It waited, standing, near the goal for the 5 s, and failed then.
+  const auto waited = std::count_if(r.ticks.begin(), r.ticks.end(), [](const TickReport& t) {
+    return t.yielding && t.command.linear == 0.0;
+  });
+  EXPECT_GT(static_cast<double>(waited) / 15.0, 4.5);  // ticks at 15 Hz
+  EXPECT_LT(r.outcome.duration_s, 40.0);
+}
+
+TEST(Mission, SomeoneLeavingTheGoalIsWaitedForAndTheMissionGoesOn) {
+  // On the goal until t = 16 s, then walking off it to the side at 1 m/s.
+  const MissionRun r =
+      run(room_with_people("[{speed: 1.0, start_s: 16.0, path: [[5.2, 0.3], [5.2, 2.5]]}]", kOffTheGoalsLine));
+  expect_reached(r);
+  EXPECT_GT(r.min_clearance, 0.0);
+  EXPECT_TRUE(std::any_of(r.ticks.begin(), r.ticks.end(), [](const TickReport& t) { return t.yielding; }));
 }
 
 TEST(Mission, ARunAmongPeopleIsTheSameForTheSameSeed) {

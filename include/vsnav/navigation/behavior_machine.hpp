@@ -33,6 +33,7 @@ struct BehaviorInputs {
   bool loss_handling = true;     //!< the target may be estimated while lost (off: the no-loss-handling method)
   bool moving = false;           //!< the robot was commanded to move in the previous tick
   std::optional<std::string> no_way_through;  //!< the avoidance found no way the robot fits through: why
+  std::optional<std::string> goal_occupied;   //!< someone stood on the goal longer than the robot waits: why
 };
 
 /// State is real here: the behaviour under way, the one to resume after a safe stop, when the target was

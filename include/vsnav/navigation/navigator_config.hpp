@@ -127,6 +127,8 @@ struct TrackingConfig {
   /// [s] a moving obstacle that would come within the margin of the robot stopped sooner than this makes it step
   /// out of the way (WalkerEvasion), ≥ 0 (0: it only stops)
   double evade_time = 2.5;
+  /// [s] the robot near its goal waits this long for someone standing on it before the mission fails, > 0
+  double goal_wait = 20.0;
 };
 
 /// How the robot searches when it has never seen its target.
