@@ -281,6 +281,31 @@ visualization_msgs::MarkerArray tick_markers(const navigation::TickReport& tick,
     const bool visible = tick.target == navigation::TargetState::visible;
     add_arrow("target", 0, tick.goal_T_robot->inverse(), 0.4, 0.05, visible ? 0.0 : 1.0, visible ? 0.8 : 0.5, 0.0);
   }
+  // The tracked obstacles: each a disc of its radius (magenta moving, grey static) with its id above it, and the
+  // moving ones' velocity over 1 s.
+  for (const navigation::TrackedObstacle& track : tick.tracks) {
+    const double r = track.moving ? 0.9 : 0.5;
+    const double b = track.moving ? 0.9 : 0.5;
+    visualization_msgs::Marker body =
+        marker(settings, "tracks", track.id, visualization_msgs::Marker::CYLINDER, r, 0.3, b);
+    body.pose.position = point_message(track.position);
+    body.scale.x = body.scale.y = 2.0 * std::max(track.radius, 0.05);
+    body.scale.z = 0.05;  // [m] a disc on the floor
+    array.markers.push_back(body);
+    visualization_msgs::Marker label =
+        marker(settings, "track_ids", track.id, visualization_msgs::Marker::TEXT_VIEW_FACING, r, 0.3, b);
+    label.pose.position = point_message(track.position);
+    label.pose.position.z = 0.4;
+    label.scale.z = 0.15;  // [m] text height
+    label.text = "#" + std::to_string(track.id);
+    array.markers.push_back(label);
+    if (track.moving) {
+      const double speed = track.velocity.norm();
+      add_arrow("track_velocities", static_cast<std::size_t>(track.id),
+                {track.position.x(), track.position.y(), std::atan2(track.velocity.y(), track.velocity.x())}, speed,
+                0.04, r, 0.3, b);
+    }
+  }
   // A route's taught key views: the one driven to brighter.
   for (std::size_t i = 0; i < drawing.key_views.size(); ++i) {
     const bool current = i == drawing.leg;

@@ -62,6 +62,35 @@ double rms_distance(const vision::Quad& a, const vision::Quad& b) {
   return std::sqrt(sum / static_cast<double>(a.size()));
 }
 
+// [m] the height of the standing body a tracked obstacle is boxed as in the camera video.
+constexpr double kTrackBoxHeight = 1.7;
+
+// The tick's tracked obstacles as the camera sees them: each the box of a standing body of its radius, in front of
+// the camera (the drawing clips what falls outside the image).
+std::vector<report::TrackBox> tracks_in_view(const navigation::TickReport& tick, const sim::CameraConfig& camera) {
+  std::vector<report::TrackBox> boxes;
+  const sim::LevelCameraPose pose = sim::camera_pose_on_robot(geometry::Pose2{}, camera.mount);  // robot frame
+  const Eigen::Isometry3d optical_T_robot = pose.world_T_optical().inverse();
+  const geometry::PinholeCamera pinhole = camera.pinhole();
+  for (const navigation::TrackedObstacle& track : tick.tracks) {
+    const Eigen::Vector2d away = track.position - pose.world_T_camera.translation();
+    if (away.norm() <= track.radius) {
+      continue;
+    }
+    const Eigen::Vector2d side = track.radius * Eigen::Vector2d(-away.y(), away.x()).normalized();
+    const Eigen::Vector2d near = track.position - track.radius * away.normalized();
+    const auto pixel = [&](const Eigen::Vector2d& floor, double height) {
+      return pinhole.project(optical_T_robot * Eigen::Vector3d(floor.x(), floor.y(), height));
+    };
+    const auto top_left = pixel(near + side, kTrackBoxHeight);
+    const auto bottom_right = pixel(near - side, 0.0);
+    if (top_left && bottom_right) {
+      boxes.push_back({track.id, track.moving, *top_left, *bottom_right});
+    }
+  }
+  return boxes;
+}
+
 // The landmark's corners in the reference image (the view at the goal), as the navigator's target has them.
 vision::Quad reference_corners(const sim::Scenario& scenario) {
   const sim::Poster* poster = scenario.world.find_poster(scenario.mission.landmark);
@@ -240,6 +269,7 @@ void MissionRecorder::observe(const navigation::TickReport& tick, const sim::Gro
       camera_frame.virtual_corners = tick.virtual_corners;
       camera_frame.behavior = recorded.behavior;
       camera_frame.target = recorded.target;
+      camera_frame.tracks = tracks_in_view(tick, scenario_.sensors.camera);
       video_->write(camera_frame);
     }
   }

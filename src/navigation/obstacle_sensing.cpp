@@ -32,7 +32,7 @@ std::vector<TrackedObstacle> ObstacleView::tracks_in_robot_frame(const geometry:
   for (const laser::Track& track : *tracks) {
     if (track.confirmed) {
       robot_tracks.push_back({track.id, robot_T_odom * track.filter.position(),
-                              robot_T_odom.rotation() * track.filter.velocity(), track.moving});
+                              robot_T_odom.rotation() * track.filter.velocity(), track.moving, track.radius});
     }
   }
   return robot_tracks;

@@ -17,6 +17,8 @@ namespace {
 const cv::Scalar kTrackedColor(44, 160, 44);
 const cv::Scalar kVirtualColor(14, 127, 255);
 const cv::Scalar kCaptionColor(255, 255, 255);
+const cv::Scalar kMovingTrackColor(194, 119, 227);  // the tab10 pink of the map's tracks
+const cv::Scalar kStaticTrackColor(160, 160, 160);
 
 // A corner far outside the image (a virtual target beside the camera) is clamped before the conversion to
 // int; cv::line clips what remains to the image.
@@ -75,6 +77,18 @@ cv::Mat annotate_camera_frame(const CameraFrame& frame) {
   }
   if (frame.tracked_corners) {
     draw_quad(out, *frame.tracked_corners, kTrackedColor, 2);
+  }
+  for (const TrackBox& track : frame.tracks) {
+    const cv::Scalar colour = track.moving ? kMovingTrackColor : kStaticTrackColor;
+    const cv::Point top_left(static_cast<int>(std::lround(track.top_left.x())),
+                             static_cast<int>(std::lround(track.top_left.y())));
+    cv::rectangle(out, top_left,
+                  cv::Point(static_cast<int>(std::lround(track.bottom_right.x())),
+                            static_cast<int>(std::lround(track.bottom_right.y()))),
+                  colour, 1, cv::LINE_8);
+    std::string label("#");  // appended: g++ 12 warns falsely (-Wrestrict) on "literal" + std::string
+    label += std::to_string(track.id);
+    cv::putText(out, label, top_left + cv::Point(2, 14), cv::FONT_HERSHEY_SIMPLEX, 0.45, colour, 1, cv::LINE_AA);
   }
   char caption[160];
   std::snprintf(caption, sizeof(caption), "t = %6.2f s   %s   target: %s", frame.t, frame.behavior.c_str(),

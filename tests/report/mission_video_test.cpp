@@ -40,6 +40,15 @@ TEST(MissionVideo, DrawsTheTrackedTargetInGreenAndTheVirtualOneInOrange) {
   EXPECT_EQ(out.at<cv::Vec3b>(100, 160), cv::Vec3b(128, 128, 128));  // between them: the image
 }
 
+TEST(MissionVideo, BoxesTheTrackedObstaclesMovingInPinkStaticInGrey) {
+  CameraFrame frame = grey_frame();
+  frame.tracks = {{3, true, {40.0, 30.0}, {90.0, 200.0}}, {4, false, {200.0, 30.0}, {250.0, 200.0}}};
+  const cv::Mat out = annotate_camera_frame(frame);
+  EXPECT_EQ(out.at<cv::Vec3b>(120, 40), cv::Vec3b(194, 119, 227));   // the moving one's left side
+  EXPECT_EQ(out.at<cv::Vec3b>(120, 250), cv::Vec3b(160, 160, 160));  // the static one's right side
+  EXPECT_EQ(out.at<cv::Vec3b>(120, 150), cv::Vec3b(128, 128, 128));  // between them: the image
+}
+
 TEST(MissionVideo, DrawsAVirtualTargetThatIsMostlyOutsideTheImage) {
   CameraFrame frame = grey_frame();
   frame.virtual_corners = std::array<Eigen::Vector2d, 4>{Eigen::Vector2d(-5000, 60), Eigen::Vector2d(100, 60),

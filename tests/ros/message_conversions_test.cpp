@@ -237,6 +237,28 @@ TEST(TickMarkers, ARoutesKeyViewsAreArrowsWhereTheRobotSeesThemTheCurrentOneBrig
   EXPECT_GT(keys[1]->color.r, keys[0]->color.r);  // the leg's key view
 }
 
+TEST(TickMarkers, TrackedObstaclesAreDiscsWithTheirIdsAndTheMovingOnesVelocity) {
+  navigation::TickReport tick;
+  tick.tracks = {{7, {2.0, 1.0}, {0.0, -1.2}, true, 0.25}, {9, {1.0, -1.0}, {0.0, 0.0}, false, 0.3}};
+  const visualization_msgs::MarkerArray markers = tick_markers(tick, tick_drawing(tick, DrawingSettings{}), {});
+  std::map<std::string, std::vector<const visualization_msgs::Marker*>> by_ns;
+  for (const visualization_msgs::Marker& m : markers.markers) {
+    by_ns[m.ns].push_back(&m);
+  }
+  ASSERT_EQ(by_ns["tracks"].size(), 2u);
+  EXPECT_EQ(by_ns["tracks"][0]->id, 7);
+  EXPECT_EQ(by_ns["tracks"][0]->type, visualization_msgs::Marker::CYLINDER);
+  EXPECT_NEAR(by_ns["tracks"][0]->pose.position.x, 2.0, 1e-12);
+  EXPECT_NEAR(by_ns["tracks"][0]->scale.x, 0.5, 1e-12);  // its diameter
+  EXPECT_GT(by_ns["tracks"][0]->color.r, by_ns["tracks"][1]->color.r);  // moving: magenta, static: grey
+  ASSERT_EQ(by_ns["track_ids"].size(), 2u);
+  EXPECT_EQ(by_ns["track_ids"][1]->text, "#9");
+  ASSERT_EQ(by_ns["track_velocities"].size(), 1u);  // the moving one only
+  const visualization_msgs::Marker& velocity = *by_ns["track_velocities"][0];
+  EXPECT_NEAR(velocity.scale.x, 1.2, 1e-12);  // 1 s of it
+  EXPECT_NEAR(2.0 * std::atan2(velocity.pose.orientation.z, velocity.pose.orientation.w), -M_PI / 2.0, 1e-9);
+}
+
 TEST(TickMarkers, ClearOldMarkersAndDrawBoundaryEnvelopesPathAndTarget) {
   navigation::TickReport tick;
   tick.command = {0.2, 0.0};

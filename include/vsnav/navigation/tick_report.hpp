@@ -56,6 +56,7 @@ struct TrackedObstacle {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  //!< [m] its centre, robot frame at the tick
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  //!< [m/s] in the robot frame's axes
   bool moving = false;                                 //!< classified moving
+  double radius = 0.0;                                 //!< [m] its body's, as its returns show it
 };
 
 struct TickReport {

@@ -3,7 +3,8 @@
 // camera.mp4 (`vsnav run --video`): what the robot's camera saw, with the target it tracked drawn in green,
 // the virtual target it estimated while the target was out of sight in orange (clipped where it leaves the
 // image; an orange arrow points towards it when it is wholly outside), and the time, behaviour and target
-// state written in a band at the bottom of every frame. Frames are written as the run goes.
+// state written in a band at the bottom of every frame; the obstacles the laser tracks (issue #23) boxed where the
+// camera sees them, magenta moving and grey static, with their ids. Frames are written as the run goes.
 
 #include <Eigen/Core>
 #include <array>
@@ -12,10 +13,19 @@
 #include <opencv2/videoio.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "vsnav/report/mission_record.hpp"
 
 namespace vsnav::report {
+
+/// A tracked obstacle where the image shows it: the box of a standing body of its radius.
+struct TrackBox {
+  int id = 0;                                        //!< the track's
+  bool moving = false;                               //!< classified moving
+  Eigen::Vector2d top_left = Eigen::Vector2d::Zero();  //!< [px]
+  Eigen::Vector2d bottom_right = Eigen::Vector2d::Zero();  //!< [px]
+};
 
 /// One camera image of a mission and what the navigator made of it.
 struct CameraFrame {
@@ -25,6 +35,7 @@ struct CameraFrame {
   std::optional<std::array<Eigen::Vector2d, 4>> virtual_corners;  //!< [px] the estimated target's corners
   std::string behavior;                                        //!< the active behaviour
   TargetState target = TargetState::unseen;
+  std::vector<TrackBox> tracks;                                //!< the tracked obstacles in view
 };
 
 /// The frame as the video shows it: a colour copy of the image with the corners and the caption drawn.

@@ -77,8 +77,9 @@ struct MarkerSettings {
 /// rviz markers of a tick, in the robot frame: every obstacle boundary (B-spline, namespace "boundaries"; red: the
 /// one avoided), its envelopes ξ₀ and ξ₊ ("envelope_d0", "envelope_d_plus"), the path under the command over the
 /// prediction horizon ("predicted_path"), the predicted contact point ("predicted_collision") and the goal where
-/// the tracked or virtual target puts it ("target": green tracked, orange virtual). Starts with a DELETEALL, so
-/// that obstacles that left the scan leave rviz.
+/// the tracked or virtual target puts it ("target": green tracked, orange virtual), the tracked obstacles (issue #23:
+/// "tracks", a disc of each one's radius, magenta moving and grey static; "track_ids", its id; "track_velocities",
+/// a moving one's velocity over 1 s). Starts with a DELETEALL, so that obstacles that left the scan leave rviz.
 visualization_msgs::MarkerArray tick_markers(const navigation::TickReport& tick, const TickDrawing& drawing,
                                              const MarkerSettings& settings);
 
