@@ -214,7 +214,7 @@ TEST(Mission, SomeoneStandingOnTheGoalIsWaitedForThenTheMissionFailsSayingSo) {
   yaml.replace(yaml.find("tracking: {enabled: true}"), 25, "tracking: {enabled: true, goal_wait: 5}");
   const MissionRun r = run(yaml);
   EXPECT_EQ(r.outcome.result, MissionResult::failed);
-  EXPECT_THAT(r.outcome.reason, ::testing::HasSubstr("the goal is occupied")) << r.outcome.reason << " at " << r.outcome.duration_s;
+  EXPECT_THAT(r.outcome.reason, ::testing::HasSubstr("the goal is occupied")) << "at " << r.outcome.duration_s;
   EXPECT_THAT(r.outcome.reason, ::testing::HasSubstr("tracking.goal_wait"));
   EXPECT_GT(r.min_clearance, 0.0);
   // It waited, standing, near the goal for the 5 s, and failed then.
