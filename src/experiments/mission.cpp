@@ -25,15 +25,7 @@ navigation::SensorFrame to_frame(const sim::SimulatedReadings& readings, double 
   frame.image = readings.image;
   frame.stereo = readings.right_image;
   if (readings.scan) {
-    const sim::SimulatedScan& simulated = *readings.scan;
-    laser::LaserScan scan;
-    scan.stamp = simulated.stamp;
-    scan.angle_min = simulated.angle_min;
-    scan.angle_increment = simulated.angle_increment;
-    scan.range_min = simulated.range_min;
-    scan.range_max = simulated.range_max;
-    scan.ranges.assign(simulated.ranges.begin(), simulated.ranges.end());
-    frame.scan = std::move(scan);
+    frame.scan = to_laser_scan(*readings.scan);
   }
   if (readings.odometry) {
     const sim::OdometryReading& odometry = *readings.odometry;
@@ -58,6 +50,17 @@ std::string contact_reason(const sim::GroundTruth& truth) {
 }
 
 }  // namespace
+
+laser::LaserScan to_laser_scan(const sim::SimulatedScan& simulated) {
+  laser::LaserScan scan;
+  scan.stamp = simulated.stamp;
+  scan.angle_min = simulated.angle_min;
+  scan.angle_increment = simulated.angle_increment;
+  scan.range_min = simulated.range_min;
+  scan.range_max = simulated.range_max;
+  scan.ranges.assign(simulated.ranges.begin(), simulated.ranges.end());
+  return scan;
+}
 
 std::string_view to_string(MissionResult result) {
   switch (result) {

@@ -66,6 +66,15 @@ MissionRun run_method(const std::string& yaml, const std::string& method) {
   return run_with(scenario, 1, vsnav::navigation::with_method(vsnav::experiments::navigator_config_for(scenario), method));
 }
 
+// Two runs sent the same commands, tick for tick, bit for bit.
+void expect_same_commands(const MissionRun& a, const MissionRun& b) {
+  ASSERT_EQ(a.ticks.size(), b.ticks.size());
+  for (std::size_t i = 0; i < a.ticks.size(); ++i) {
+    EXPECT_EQ(a.ticks[i].command.linear, b.ticks[i].command.linear) << i;
+    EXPECT_EQ(a.ticks[i].command.angular, b.ticks[i].command.angular) << i;
+  }
+}
+
 // A box low enough for the camera to see over, on the straight way: going round it loses the poster.
 std::string box_on_the_way() {
   return room("{box: {center: [3.4, 0.1], size: [0.5, 0.8], yaw_deg: 0, height: 0.5}}", "{x: 1.8, y: -0.1, heading_deg: 4}");
@@ -236,13 +245,7 @@ TEST(Mission, SomeoneLeavingTheGoalIsWaitedForAndTheMissionGoesOn) {
 
 TEST(Mission, ARunAmongPeopleIsTheSameForTheSameSeed) {
   const std::string yaml = room_with_people(kHeadOn);
-  const MissionRun a = run(yaml, 4);
-  const MissionRun b = run(yaml, 4);
-  ASSERT_EQ(a.ticks.size(), b.ticks.size());
-  for (std::size_t i = 0; i < a.ticks.size(); ++i) {
-    EXPECT_EQ(a.ticks[i].command.linear, b.ticks[i].command.linear) << i;
-    EXPECT_EQ(a.ticks[i].command.angular, b.ticks[i].command.angular) << i;
-  }
+  expect_same_commands(run(yaml, 4), run(yaml, 4));
 }
 
 TEST(Mission, TimesOutAtTheScenarioTimeout) {
@@ -256,13 +259,7 @@ TEST(Mission, TimesOutAtTheScenarioTimeout) {
 TEST(Mission, TheSameSeedGivesTheSameRun) {
   std::string yaml = room("", "{x: 2.5, y: -0.4, heading_deg: 10}");
   yaml.replace(yaml.find("timeout_s: 90"), 13, "timeout_s: 3");
-  const MissionRun a = run(yaml, 5);
-  const MissionRun b = run(yaml, 5);
-  ASSERT_EQ(a.ticks.size(), b.ticks.size());
-  for (std::size_t i = 0; i < a.ticks.size(); ++i) {
-    EXPECT_EQ(a.ticks[i].command.linear, b.ticks[i].command.linear) << i;
-    EXPECT_EQ(a.ticks[i].command.angular, b.ticks[i].command.angular) << i;
-  }
+  expect_same_commands(run(yaml, 5), run(yaml, 5));
 }
 
 // Failure classes of `vsnav batch --random 200` on the navigator before these fixes, each on the batch's own

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "vsnav/experiments/mission.hpp"
 #include "vsnav/laser/obstacle_model.hpp"
 #include "vsnav/laser/obstacle_tracker.hpp"
 #include "vsnav/sim/scenario.hpp"
@@ -34,18 +35,6 @@ mission: {landmark: goal, goal: {x: 7.8, y: 0.0, heading_deg: 0}}
                                     ".");
 }
 
-// A simulated laser scan as the navigator's sensing takes it.
-vsnav::laser::LaserScan as_laser_scan(const vsnav::sim::SimulatedScan& simulated) {
-  vsnav::laser::LaserScan scan;
-  scan.stamp = simulated.stamp;
-  scan.angle_min = simulated.angle_min;
-  scan.angle_increment = simulated.angle_increment;
-  scan.range_min = simulated.range_min;
-  scan.range_max = simulated.range_max;
-  scan.ranges.assign(simulated.ranges.begin(), simulated.ranges.end());
-  return scan;
-}
-
 // What the tracker made of the walkers' room: the velocity errors of the tracks nearest each person within 4 m
 // (within 0.3 m of it, confirmed), of how many samples, how many of those tracks were moving while their person
 // walked, and how many times a track on the box was moving.
@@ -68,7 +57,7 @@ TrackingRun track_the_walkers_room(bool with_scans) {
   for (int k = 0; k < 100; ++k) {
     const auto truth = simulation.ground_truth();  // the pose at the scan, which fires first in the step
     const auto readings = simulation.step({0.15, 0.05 * std::sin(0.3 * k)}, 0.1);
-    const vsnav::laser::LaserScan scan = as_laser_scan(*readings.scan);
+    const vsnav::laser::LaserScan scan = vsnav::experiments::to_laser_scan(*readings.scan);
     model.update(scan);
     if (with_scans) {
       tracker.update(scan.stamp, model.clusters(), model.viewpoint(), truth.world_T_robot, scan, robot_T_laser);
@@ -149,7 +138,7 @@ mission: {landmark: goal, goal: {x: 4.0, y: 0.0, heading_deg: 0}}
   bool coasted_near_the_person = false;
   for (int k = 0; k < 60; ++k) {
     const auto readings = simulation.step({0.0, 0.0}, 0.1);
-    const vsnav::laser::LaserScan scan = as_laser_scan(*readings.scan);
+    const vsnav::laser::LaserScan scan = vsnav::experiments::to_laser_scan(*readings.scan);
     model.update(scan);
     tracker.update(scan.stamp, model.clusters(), model.viewpoint(), vsnav::geometry::Pose2{}, scan, robot_T_laser);
     const auto moving = std::find_if(tracker.tracks().begin(), tracker.tracks().end(),

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "vsnav/laser/laser_scan.hpp"
 #include "vsnav/navigation/mission_target.hpp"
 #include "vsnav/navigation/route.hpp"
 #include "vsnav/navigation/navigator_config.hpp"
@@ -18,6 +19,9 @@
 #include "vsnav/sim/simulation.hpp"
 
 namespace vsnav::experiments {
+
+/// A simulated scan as the navigator takes it (laser::LaserScan): the same stamp, sweep, limits and ranges.
+laser::LaserScan to_laser_scan(const sim::SimulatedScan& simulated);
 
 enum class MissionResult {
   success,    //!< the navigator stopped at the goal
