@@ -92,6 +92,7 @@ vsnav_add_module(control
     control/spherical_switching.cpp
     control/goal_reaching.cpp
     control/control_parameters.cpp
+    control/final_approach.cpp
   DEPENDS geometry)
 
 # The robot's brain: perception, estimation, behaviours and motion joined (THESIS §7). yaml-cpp reads the
@@ -128,6 +129,7 @@ vsnav_add_module(navigation
     navigation/navigator.cpp
     navigation/walker_evasion.cpp
     navigation/goal_occupancy.cpp
+    navigation/plane_normal_vote.cpp
   DEPENDS geometry vision laser control
   PRIVATE_LIBS yaml-cpp)
 

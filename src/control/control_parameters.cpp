@@ -79,11 +79,11 @@ const ParameterTable<ServoLawParams>& servo_law_parameters() {
               "goal.heading_weight", [](auto& p) -> auto& { return p.goal.heading_weight; }, Range::positive(), "1",
               "h, the weight of the final-heading term θ in ω")
           .number(
-              "goal.stop_distance", [](auto& p) -> auto& { return p.goal.stop_distance; }, Range::positive(), "m",
-              "the goal is reached with the position error below this …")
+              "goal.position_tolerance", [](auto& p) -> auto& { return p.goal.position_tolerance; }, Range::positive(),
+              "m", "the goal is reached with the position error below this …")
           .number(
-              "goal.stop_heading", [](auto& p) -> auto& { return p.goal.stop_heading; }, Range::positive(), "rad",
-              "… and the heading error below this (≈ 0.3°)")
+              "goal.heading_tolerance", [](auto& p) -> auto& { return p.goal.heading_tolerance; }, Range::positive(),
+              "rad", "… and the heading error below this (≈ 0.3°)")
           .number(
               "spherical.lambda_theta", [](auto& p) -> auto& { return p.spherical.lambda_theta; }, Range::positive(),
               "1/s", "λ_θ of the scaled-error spherical law (§8, law b)")
@@ -126,6 +126,45 @@ const ParameterTable<SphericalSwitchingParams>& spherical_switching_parameters()
           .number(
               "max_angular_velocity", [](auto& p) -> auto& { return p.max_angular_velocity; }, Range::positive(),
               "rad/s", "bound on |ω|");
+  return table;
+}
+
+const ParameterTable<FinalApproachParams>& final_approach_parameters() {
+  static const auto table =
+      ParameterTable<FinalApproachParams>()
+          .number(
+              "staging_distance", [](auto& p) -> auto& { return p.staging_distance; }, Range::positive(), "m",
+              "the goal-reaching law drives to a staging pose this far behind the goal on its axis …")
+          .number(
+              "staging_radius", [](auto& p) -> auto& { return p.staging_radius; }, Range::positive(), "m",
+              "… and the final approach takes over this close to it, or to the axis between it and the goal")
+          .number(
+              "lateral_length", [](auto& p) -> auto& { return p.lateral_length; }, Range::positive(), "m",
+              "L: the offset from the goal's axis decays as e^(−d/L) over the distance d driven along it")
+          .number(
+              "max_approach_angle", [](auto& p) -> auto& { return p.max_approach_angle; },
+              Range::open(0.0, 1.5707963267948966), "rad", "bound on the heading off the goal's axis (≈ 20°)")
+          .number(
+              "heading_gain", [](auto& p) -> auto& { return p.heading_gain; }, Range::positive(), "1/s",
+              "k of ω = −k (θ − θ_ref)")
+          .number(
+              "speed_gain", [](auto& p) -> auto& { return p.speed_gain; }, Range::positive(), "1/s",
+              "γ of υ = γ·x towards the goal, x the distance to it along the axis …")
+          .number(
+              "min_speed", [](auto& p) -> auto& { return p.min_speed; }, Range::positive(), "m/s",
+              "… at least this until the last centimetre")
+          .number(
+              "back_off_speed", [](auto& p) -> auto& { return p.back_off_speed; }, Range::positive(), "m/s",
+              "the speed backing away from the goal to have room to remove an offset to the side")
+          .whole(
+              "max_back_offs", [](auto& p) -> auto& { return p.max_back_offs; }, Range::at_least(1),
+              "back-offs before the approach gives up (one under 3/4 of the last one's offset to the side is not counted)")
+          .number(
+              "timeout", [](auto& p) -> auto& { return p.timeout; }, Range::positive(), "s",
+              "the approach gives up (the mission fails saying so) when it has driven this long without arriving")
+          .number(
+              "prediction_margin", [](auto& p) -> auto& { return p.prediction_margin; }, Range::non_negative(), "m",
+              "motion prediction grows the body by this (at most safety.prediction_margin) while the approach drives: the guard's margin keeps it clear of a wall beside the goal");
   return table;
 }
 

@@ -21,11 +21,11 @@ ServoOutput goal_reaching_command(const geometry::Pose2& goal_T_robot, const Ser
   const double e = std::hypot(goal_T_robot.x, goal_T_robot.y);
   const double heading = geometry::wrap_angle(goal_T_robot.theta);
   const double error_norm = std::hypot(e, heading);
-  if (e < g.stop_distance && std::abs(heading) < g.stop_heading) {
+  if (e < g.position_tolerance && std::abs(heading) < g.heading_tolerance) {
     return {{0.0, 0.0}, error_norm, true};
   }
   geometry::UnicycleVelocity command;
-  if (e < g.stop_distance) {
+  if (e < g.position_tolerance) {
     // At the goal position the direction to it is undefined (and, from a noisy pose, random): turn on the
     // spot to the goal heading, the last step of the thesis's switching scheme (§8).
     command = {0.0, -g.bearing_gain * heading};

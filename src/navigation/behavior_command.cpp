@@ -24,4 +24,10 @@ Command behavior_command(Behavior behavior, const TaskCommands& tasks, const Sea
   return {};
 }
 
+bool goal_task_drives(Behavior behavior, const TaskCommands& tasks) {
+  constexpr double kNegligibleLambda = 0.05;  // [1] the avoidance's share of a blend that leaves the goal task driving
+  const bool blended = behavior == Behavior::avoid || behavior == Behavior::estimate;
+  return behavior == Behavior::goal_driven || (blended && tasks.goal_in_blend && tasks.lambda < kNegligibleLambda);
+}
+
 }  // namespace vsnav::navigation

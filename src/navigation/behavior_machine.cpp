@@ -47,6 +47,9 @@ Behavior BehaviorMachine::update(const BehaviorInputs& inputs) {
   if (inputs.goal_occupied) {
     return fail(*inputs.goal_occupied);
   }
+  if (inputs.goal_unreachable) {
+    return fail(*inputs.goal_unreachable);
+  }
   if (lost_ && inputs.stamp - lost_since_ > params_.lost_timeout) {
     return fail("the target was lost for more than " + format_number(params_.lost_timeout) +
                 " s (behavior.lost_timeout)");
@@ -88,7 +91,7 @@ Behavior BehaviorMachine::decide(const BehaviorInputs& inputs) {
     // Never seen: turn in place while the detector looks (an avoidance still protects the turn-free search).
     return Behavior::search;
   }
-  if (visible && inputs.at_goal && !inputs.avoiding) {
+  if (visible && inputs.at_goal && (!inputs.avoiding || inputs.docked)) {
     return Behavior::stop;
   }
   if (inputs.avoiding && (visible || inputs.loss_handling)) {

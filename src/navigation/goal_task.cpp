@@ -11,9 +11,6 @@ namespace vsnav::navigation {
 
 namespace {
 
-// [1] the final approach starts this many stop distances from the goal.
-constexpr double kDockingRadius = 3.0;
-
 // The laws that run as a SphericalGoalTask: every law on spherical features, and the switching scheme (on
 // perspective points lifted to the sphere, for the perspective model).
 bool runs_on_sphere(const ServoParams& servo) {
@@ -24,32 +21,16 @@ bool all_in_front(const std::array<Eigen::Vector3d, 4>& corners) {
   return std::all_of(corners.begin(), corners.end(), [](const Eigen::Vector3d& p) { return p.z() > 1e-3; });
 }
 
-// The final approach to the goal: υ = γ x_g, ω = −k θ, with x_g the goal's offset along the robot's heading,
-// θ the heading error; the goal is reached when both are within the law's stop tolerances.
-control::ServoOutput docking_command(const geometry::Pose2& goal_T_robot, const control::ServoLawParams& params) {
-  const control::GoalReachingGains& gains = params.goal;
-  const double heading = geometry::wrap_angle(goal_T_robot.theta);
-  const double ahead = goal_T_robot.inverse().x;  // > 0: the goal is in front of the robot
-  control::ServoOutput output;
-  output.error_norm = std::hypot(goal_T_robot.x, goal_T_robot.y);
-  output.at_goal = std::abs(ahead) < gains.stop_distance && std::abs(heading) < gains.stop_heading;
-  if (!output.at_goal) {
-    output.command.linear =
-        std::clamp(gains.distance_gain * ahead, -params.max_linear_velocity, params.max_linear_velocity);
-    output.command.angular =
-        std::clamp(-gains.bearing_gain * heading, -params.max_angular_velocity, params.max_angular_velocity);
-  }
-  return output;
-}
-
 }  // namespace
 
-GoalTask::GoalTask(const ServoParams& params, const MissionTarget& target)
+GoalTask::GoalTask(const ServoParams& params, const MissionTarget& target, GoalEnd end)
     : params_(params),
       robot_T_cam_(target.robot_T_cam),
       camera_(target.camera),
       law_(runs_on_sphere(params) ? nullptr
-                                  : control::make_servo_law(params.law, params.law_params, target.robot_T_cam)) {
+                                  : control::make_servo_law(params.law, params.law_params, target.robot_T_cam)),
+      docks_(end == GoalEnd::dock && law_ && law_->has_own_stop()),
+      final_approach_(params.final_approach, params.law_params) {
   for (const Eigen::Vector2d& corner : target.reference_corners) {
     desired_points_.push_back((camera_.K_inverse() * corner.homogeneous()).head<2>());
   }
@@ -102,7 +83,28 @@ control::ServoOutput GoalTask::spherical_output(
                                             measured_bearings));
 }
 
-GoalOutput GoalTask::compute(const TargetEstimate& estimate, const TargetMemory& memory) {
+bool GoalTask::has_own_stop() const { return law_ ? law_->has_own_stop() : spherical_->has_own_stop(); }
+
+control::ServoOutput GoalTask::docking_output(const geometry::Pose2& goal_T_robot, control::FinalApproach& approach,
+                                              bool& approaching, double stamp, bool drove) const {
+  const bool was_approaching = approaching;
+  approaching = control::final_approach_drives(goal_T_robot, approaching, params_.final_approach);
+  if (approaching) {
+    const geometry::UnicycleVelocity command =
+        drove ? approach.update(goal_T_robot, stamp) : approach.hold(goal_T_robot, stamp);
+    return {command, goal_T_robot.translation().norm(), approach.phase() == control::FinalApproachPhase::reached};
+  }
+  if (was_approaching) {
+    approach.interrupt();
+  }
+  control::ServoOutput output = control::goal_reaching_command(
+      control::staging_T_robot(goal_T_robot, params_.final_approach), params_.law_params);
+  output.at_goal = false;  // at the staging pose, not the goal
+  return output;
+}
+
+GoalOutput GoalTask::compute(double stamp, const TargetEstimate& estimate, const TargetMemory& memory, bool drove) {
+  last_stamp_ = stamp;
   GoalOutput output;
   if (estimate.state == TargetState::absent) {
     return output;
@@ -112,18 +114,16 @@ GoalOutput GoalTask::compute(const TargetEstimate& estimate, const TargetMemory&
   control::ServoOutput servo =
       spherical_ ? spherical_output(*spherical_, estimate.desired_T_current, memory, estimate.bearings)
                  : point_law_output(estimate.desired_T_current, memory);
-  if (law_ && law_->has_own_stop()) {
-    // Final approach (docking): within a few centimetres the direction to the goal is the position estimate's
-    // noise, and the law, which steers along it, swings the robot round. Inside kDockingRadius·stop_distance
-    // (latched until twice that) the robot drives along its heading to cancel the goal's offset along it while
-    // turning to the goal heading; the lateral offset the law leaves there is a few millimetres.
-    const double e = goal_T_robot.translation().norm();
-    const double radius = kDockingRadius * params_.law_params.goal.stop_distance;
-    docking_ = e < radius || (docking_ && e < 2.0 * radius);
-    if (docking_) {
-      servo = docking_command(goal_T_robot, params_.law_params);
+  if (docks_) {
+    // Near the goal the law, which steers along the direction to the goal, swings the robot round a lateral
+    // offset it cannot drive sideways: it drives to the staging pose on the goal's axis instead, and the final
+    // approach removes what offset is left along the axis (final_approach.hpp).
+    servo = docking_output(goal_T_robot, final_approach_, approaching_, stamp, drove);
+    if (approaching_ && final_approach_.phase() == control::FinalApproachPhase::given_up) {
+      output.unreachable = final_approach_.failure();
     }
-  } else if (!(spherical_ && spherical_->has_own_stop()) && estimate.state == TargetState::visible) {
+    output.docked = approaching_ && final_approach_.phase() == control::FinalApproachPhase::reached;
+  } else if (!has_own_stop() && estimate.state == TargetState::visible) {
     // The laws without a stop of their own stop when the visual error has grown after decreasing (THESIS §6); on
     // spherical features the error is the law's own ‖e‖ of (θ, φ).
     servo.at_goal = growth_stop_.update(
@@ -155,13 +155,19 @@ laser::ControlFunction GoalTask::predicted_controller(const TargetEstimate& esti
                                                       const geometry::Pose2& scan_T_robot) const {
   const geometry::Pose2 robot_T_scan = scan_T_robot.inverse();
   const Eigen::Isometry3d cam_T_robot = robot_T_cam_.inverse();
-  return [this, &estimate, &memory, robot_T_scan, cam_T_robot, task = spherical_](
-             const geometry::Pose2& scan_T_predicted, double) mutable {
+  return [this, &estimate, &memory, robot_T_scan, cam_T_robot, task = spherical_, approach = final_approach_,
+          approaching = approaching_](const geometry::Pose2& scan_T_predicted, double time) mutable {
     const Eigen::Isometry3d now_T_predicted =
         cam_T_robot * geometry::to_isometry3(robot_T_scan * scan_T_predicted) * robot_T_cam_;
     const Eigen::Isometry3d desired_T_predicted = estimate.desired_T_current * now_T_predicted;
-    return task ? spherical_output(*task, desired_T_predicted, memory, std::nullopt).command
-                : point_law_output(desired_T_predicted, memory).command;
+    if (task) {
+      return spherical_output(*task, desired_T_predicted, memory, std::nullopt).command;
+    }
+    if (docks_) {
+      const geometry::Pose2 goal_T_predicted = control::goal_T_robot_from_camera(desired_T_predicted, robot_T_cam_);
+      return docking_output(goal_T_predicted, approach, approaching, last_stamp_ + time, true).command;
+    }
+    return point_law_output(desired_T_predicted, memory).command;
   };
 }
 

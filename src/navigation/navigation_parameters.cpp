@@ -54,6 +54,9 @@ const ParameterTable<TargetMemoryParams>& target_memory_parameters() {
           .number(
               "goal_filter_gain", [](auto& p) -> auto& { return p.goal_filter_gain; }, Range::left_open(0.0, 1.0), "1",
               "weight of each tracked view in the goal's pose in the odometry frame (1: no averaging)")
+          .number(
+              "trusted_view_shift", [](auto& p) -> auto& { return p.trusted_view_shift; }, Range::positive(), "px",
+              "mean corner shift from the reference at which a view alone weighs one half in the goal's average")
           .rule([](const TargetMemoryParams& p, std::string_view root) {
             if (!(p.max_baseline > p.min_baseline)) {
               throw ConfigError(join_key(root, "max_baseline"),
@@ -160,6 +163,9 @@ const ParameterTable<NavigatorConfig>& navigator_parameters() {
               "servo.law", [](auto& c) -> auto& { return c.servo.law; }, known_laws(), "the goal task's servo law")
           .include(
               "servo", [](auto& c) -> auto& { return c.servo.law_params; }, control::servo_law_parameters())
+          .include(
+              "servo.final_approach", [](auto& c) -> auto& { return c.servo.final_approach; },
+              control::final_approach_parameters())
           .choice(
               "servo.features", [](auto& c) -> auto& { return c.servo.features; }, feature_model_from_name,
               [](FeatureModel model) { return to_string(model); }, "perspective or spherical",

@@ -1,5 +1,6 @@
 #include "vsnav/navigation/navigator.hpp"
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <utility>
@@ -113,6 +114,8 @@ struct Navigator::Impl {
         target_sensing(target, config.memory, std::move(tracker)),
         goal(config.servo, target),
         predicted_footprint(laser::Footprint::disk(config.robot.radius + config.safety.prediction_margin)),
+        approach_footprint(laser::Footprint::disk(
+            config.robot.radius + std::min(config.safety.prediction_margin, config.servo.final_approach.prediction_margin))),
         avoidance(config.avoidance, 2.0 * (config.robot.radius + config.safety.margin.min_clearance)),
         behavior(config.behavior),
         guard(config),
@@ -123,12 +126,14 @@ struct Navigator::Impl {
   TargetSensing target_sensing;
   GoalTask goal;
   laser::Footprint predicted_footprint;  // the robot's body grown by the prediction margin
+  laser::Footprint approach_footprint;   // the same during the final approach (servo.final_approach.prediction_margin)
   laser::PointGroups predicted_obstacles;  // the clusters and the memory's points, what motion prediction meets
   AvoidanceTask avoidance;
   BehaviorMachine behavior;
   SafetyGuard guard;
   GoalOccupancy goal_occupancy;
   std::optional<double> last_stamp;
+  bool goal_task_drove = true;  // the last tick's command was the goal task's (goal_task_drives)
   // A route's repeat: its progress, each leg's target, and the trackers of the legs not driven now (the one driven
   // is in target_sensing).
   std::optional<RouteProgress> route;
@@ -149,6 +154,12 @@ struct Navigator::Impl {
         idle_trackers[leg].emplace(make_tracker(config, leg_targets[leg]));
       }
     }
+    goal = GoalTask(config.servo, leg_targets.front(), leg_end(config));
+  }
+
+  // A leg's key view is docked at when it is the last, or every one is (route.dock_at_each_key); else passed.
+  GoalEnd leg_end(const NavigatorConfig& config) const {
+    return route->on_last_leg() || config.route.dock_at_each_key ? GoalEnd::dock : GoalEnd::pass;
   }
 
   // The route's next leg begins: its target sensed (expected where the taught pose puts its key view, until the
@@ -161,7 +172,7 @@ struct Navigator::Impl {
     idle_trackers[leg].reset();
     target_sensing.expect_at(geometry::to_isometry3(*route->odom_T_key()) * target.robot_T_cam,
                              config.route.look_period);
-    goal = GoalTask(config.servo, target);
+    goal = GoalTask(config.servo, target, leg_end(config));
   }
 };
 
@@ -241,13 +252,14 @@ TickReport Navigator::step(const SensorFrame& frame) {
   const bool has_target = estimate.state != TargetState::absent;
 
   // The goal task, and its motion predicted against the obstacles every tick whatever the behaviour.
-  GoalOutput goal = s.goal.compute(estimate, s.target_sensing.memory());
+  GoalOutput goal = s.goal.compute(frame.stamp, estimate, s.target_sensing.memory(), s.goal_task_drove);
   if (s.route && goal.goal_T_robot) {
     goal.command = s.route->passing_command(goal.command, *goal.goal_T_robot);  // intermediate key views: passed
   }
   const bool guarded = config_.avoidance.enabled && obstacles.obstacles;
   const std::optional<laser::PredictedContact> contact =
-      guarded ? predict_goal_collision(s.goal, sighting, s.target_sensing.memory(), obstacles, s.predicted_footprint,
+      guarded ? predict_goal_collision(s.goal, sighting, s.target_sensing.memory(), obstacles,
+                                       s.goal.approaching() ? s.approach_footprint : s.predicted_footprint,
                                        config_.safety.prediction, s.predicted_obstacles)
               : std::nullopt;
 
@@ -272,9 +284,11 @@ TickReport Navigator::step(const SensorFrame& frame) {
   inputs.avoiding = avoidance.avoiding;
   inputs.heading_aligned = has_target && heading.finished;
   inputs.at_goal = goal.at_goal && (!s.route || s.route->on_last_leg());  // a route's other key views are passed
+  inputs.docked = inputs.at_goal && goal.docked;
   inputs.loss_handling = config_.memory.loss_handling;
   inputs.moving = s.guard.last_command().linear != 0.0 || s.guard.last_command().angular != 0.0;
   inputs.no_way_through = avoidance.no_way_through;
+  inputs.goal_unreachable = goal.unreachable;
   s.goal_occupancy.update(frame.stamp, obstacles, motion.odom_T_robot, goal.goal_T_robot,
                           !s.route || s.route->on_last_leg());
   inputs.goal_occupied = s.goal_occupancy.failure(frame.stamp);
@@ -298,6 +312,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
                                                 : Command{heading.linear, heading.angular},
                            .goal_in_blend = estimate.state == TargetState::visible || config_.memory.loss_handling};
   Command wanted = behavior_command(behavior, tasks, config_.search);
+  s.goal_task_drove = goal_task_drives(behavior, tasks);
   if (s.route) {
     wanted = s.route->blend(frame.stamp, wanted);  // continuous across a switch of legs
   }

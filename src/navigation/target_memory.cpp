@@ -63,7 +63,8 @@ void validate(const TargetMemoryParams& params, const std::string& key_path) {
 TargetMemory::TargetMemory(const MissionTarget& target, const TargetMemoryParams& params)
     : target_(target),
       params_(params),
-      plane_distance_estimator_(params.min_baseline, params.max_baseline, params.plane_distance_pairs) {
+      plane_distance_estimator_(params.min_baseline, params.max_baseline, params.plane_distance_pairs),
+      normal_vote_(target.robot_T_cam.linear().transpose() * Eigen::Vector3d::UnitZ()) {
   validate(target_);
   validate(params_);
   K_ = target_.camera.K();
@@ -97,6 +98,14 @@ TargetMemory::TargetMemory(const MissionTarget& target, const TargetMemoryParams
   }
   estimate_.plane_distance = plane_distance_;
   estimate_.plane_distance_measured = plane_distance_measured_;
+}
+
+double TargetMemory::corner_shift(const vision::Quad& corners) const {
+  double shift = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    shift += 0.25 * (corners[i] - target_.reference_corners[i]).norm();
+  }
+  return shift;
 }
 
 double TargetMemory::area_ratio(const vision::Quad& corners) const {
@@ -151,15 +160,17 @@ std::optional<Eigen::Isometry3d> TargetMemory::decompose(const Eigen::Matrix3d& 
   priors.expected_normal = normal_known_ ? normal_ : Eigen::Vector3d::UnitZ();
   const geometry::HomographyDecomposition best = geometry::select_decomposition(solutions, priors);
   // The normal is observable only with enough translation (t/d → 0 makes every n fit) and a poster big
-  // enough in the image to be measured well: it is averaged over the views where ‖t/d‖ is large, weighted by
-  // the poster's precision (its area relative to the reference's) and by (‖t/d‖ / (1 + ‖t/d‖))², the
-  // parallax relative to the current distance, and then held.
+  // enough in the image to be measured well: the views where ‖t/d‖ is large vote for it (plane_normal_vote.hpp),
+  // weighted by the poster's precision (its area relative to the reference's) and by (‖t/d‖ / (1 + ‖t/d‖))², the
+  // parallax relative to the current distance.
   const double ratio = best.t_over_d.norm();
   if (ratio > kMinNormalRatio && precision >= kMinAreaRatio) {
     const double parallax = ratio / (1.0 + ratio);
-    normal_sum_ += precision * parallax * parallax * best.n.normalized();
-    normal_ = normal_sum_.normalized();
-    normal_known_ = true;
+    normal_vote_.add(solutions, precision * parallax * parallax);
+    if (const std::optional<Eigen::Vector3d> voted = normal_vote_.normal()) {
+      normal_ = *voted;
+      normal_known_ = true;
+    }
   }
   if (!normal_known_) {
     return geometry::make_isometry(best.R, best.t_over_d);
@@ -224,7 +235,7 @@ TargetEstimate TargetMemory::estimate_at(TargetState state, const Eigen::Isometr
 }
 
 Eigen::Isometry3d TargetMemory::filter_goal(const Eigen::Isometry3d& current_T_desired,
-                                           const Eigen::Isometry3d& odom_T_cam, double weight) {
+                                           const Eigen::Isometry3d& odom_T_cam, double gain) {
   // The goal robot pose this view puts in the odometry frame, on the floor (the robot moves on it).
   const Eigen::Isometry3d& robot_T_cam = target_.robot_T_cam;
   const geometry::Pose2 measured = floor_pose(odom_T_cam * current_T_desired * robot_T_cam.inverse());
@@ -239,7 +250,6 @@ Eigen::Isometry3d TargetMemory::filter_goal(const Eigen::Isometry3d& current_T_d
   if (!odom_T_goal_) {
     odom_T_goal_ = measured;
   } else {
-    const double gain = params_.goal_filter_gain * weight;
     geometry::Pose2& goal = *odom_T_goal_;
     goal.x += gain * (measured.x - goal.x);
     goal.y += gain * (measured.y - goal.y);
@@ -297,8 +307,10 @@ TargetEstimate TargetMemory::update(const std::optional<vision::LandmarkObservat
       current_T_desired = geometry::make_isometry(unit->linear(), unit->translation() * plane_distance_);
     }
     if (current_T_desired) {
-      const double weight = goal_taught_ ? std::min(1.0, area_ratio(observation->corners)) : 1.0;
-      estimate_ = estimate_at(TargetState::visible, filter_goal(*current_T_desired, odom_T_cam, weight));
+      const double size_weight = goal_taught_ ? std::min(1.0, area_ratio(observation->corners)) : 1.0;
+      const double shift = corner_shift(observation->corners) / params_.trusted_view_shift;
+      const double gain = std::max(params_.goal_filter_gain * size_weight, 1.0 / (1.0 + shift * shift));
+      estimate_ = estimate_at(TargetState::visible, filter_goal(*current_T_desired, odom_T_cam, gain));
       estimate_.cur_H_ref = cur_H_ref;
       estimate_.corners = observation->corners;
       for (std::size_t i = 0; i < 4; ++i) {

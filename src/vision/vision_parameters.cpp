@@ -209,7 +209,13 @@ const ParameterTable<LandmarkTrackerParams>& landmark_tracker_parameters() {
               "esm", [](auto& p) -> auto& { return p.esm; }, esm_parameters())
           .flag(
               "predict_motion", [](auto& p) -> auto& { return p.predict_motion; },
-              "ESM starts from the last inter-frame motion continued (false: from the previous homography)");
+              "ESM starts from the last inter-frame motion continued (false: from the previous homography)")
+          .flag(
+              "fine_refinement", [](auto& p) -> auto& { return p.fine_refinement; },
+              "near the reference's size, refine once more on every template pixel (the sparse grid's bias)")
+          .number(
+              "fine_area_ratio", [](auto& p) -> auto& { return p.fine_area_ratio; }, Range::positive(), "1",
+              "the fine refinement runs when the poster covers at least this share of its reference area");
   return table;
 }
 

@@ -4,6 +4,7 @@ vsnav_add_test_executable(vsnav_control_tests
     robot_camera_jacobian_test.cpp
     path_following_test.cpp
     waypoint_following_test.cpp
+    final_approach_test.cpp
     obstacle_envelope_test.cpp
     avoidance_blending_test.cpp
     motion_prediction_test.cpp

@@ -114,9 +114,9 @@ TEST(ServoLaw, BadParametersNameTheField) {
   EXPECT_THAT([&] { make_servo_law("sibvs-scaled-error", params, Eigen::Isometry3d::Identity()); },
               ThrowsMessage<ConfigError>(HasSubstr("servo.spherical.lambda_phi: must be > 0")));
   params = {};
-  params.goal.stop_distance = -0.01;
+  params.goal.position_tolerance = -0.01;
   EXPECT_THAT([&] { make_servo_law("goal-reaching", params, Eigen::Isometry3d::Identity()); },
-              ThrowsMessage<ConfigError>(HasSubstr("servo.goal.stop_distance: must be > 0")));
+              ThrowsMessage<ConfigError>(HasSubstr("servo.goal.position_tolerance: must be > 0")));
 }
 
 TEST(ServoLaw, APointWithoutTheDepthALawNeedsIsRejected) {
@@ -237,7 +237,7 @@ TEST(GoalReaching, DrivesTowardsAGoalAheadAndStopsThere) {
   const ServoOutput ahead = goal_reaching_command({-2.0, 0.0, 0.0}, {});
   EXPECT_NEAR(ahead.command.linear, 0.3, 1e-12);  // γ e = 0.6 m/s, bounded to 0.3
   EXPECT_NEAR(ahead.command.angular, 0.0, 1e-12);
-  const ServoOutput there = goal_reaching_command({0.005, 0.002, 0.001}, {});
+  const ServoOutput there = goal_reaching_command({0.003, 0.002, 0.001}, {});
   EXPECT_TRUE(there.at_goal);
   EXPECT_EQ(there.command.linear, 0.0);
 }

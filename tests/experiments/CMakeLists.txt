@@ -4,6 +4,7 @@ vsnav_add_test_executable(vsnav_experiments_tests
     avoidance_experiment_test.cpp
     servo_experiment_test.cpp
     mission_test.cpp
+    docking_mission_test.cpp
     mission_route_test.cpp
     spherical_experiment_test.cpp
     walker_tracking_test.cpp

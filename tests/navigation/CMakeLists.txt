@@ -5,6 +5,7 @@ vsnav_add_test_executable(vsnav_navigation_tests
     motion_estimate_test.cpp
     target_memory_test.cpp
     plane_distance_estimator_test.cpp
+    plane_normal_vote_test.cpp
     navigator_test.cpp
     spherical_goal_task_test.cpp
     laser_watchdog_test.cpp

@@ -7,6 +7,7 @@ namespace {
 using vsnav::navigation::Behavior;
 using vsnav::navigation::behavior_command;
 using vsnav::navigation::Command;
+using vsnav::navigation::goal_task_drives;
 using vsnav::navigation::SearchParams;
 using vsnav::navigation::TaskCommands;
 
@@ -41,6 +42,23 @@ TEST(BehaviorCommand, AvoidanceBlendsTheTwoTasksByLambda) {
   const Command command = behavior_command(Behavior::estimate, without_goal, {});
   EXPECT_NEAR(command.linear, 0.25 * 0.2, 1e-12);
   EXPECT_NEAR(command.angular, 0.25 * -0.6, 1e-12);
+}
+
+TEST(GoalTaskDrives, WhenGoalDrivenOrInABlendWithAlmostNoAvoidance) {
+  EXPECT_TRUE(goal_task_drives(Behavior::goal_driven, kTasks));
+  TaskCommands slight = kTasks;
+  slight.lambda = 0.01;
+  for (const Behavior behavior : {Behavior::avoid, Behavior::estimate}) {
+    EXPECT_FALSE(goal_task_drives(behavior, kTasks)) << vsnav::navigation::to_string(behavior);  // λ = 0.25
+    EXPECT_TRUE(goal_task_drives(behavior, slight)) << vsnav::navigation::to_string(behavior);
+  }
+  TaskCommands without_goal = slight;
+  without_goal.goal_in_blend = false;
+  EXPECT_FALSE(goal_task_drives(Behavior::estimate, without_goal));
+  for (const Behavior other : {Behavior::reacquire, Behavior::search, Behavior::recognize, Behavior::stop,
+                               Behavior::failed, Behavior::safe_stop}) {
+    EXPECT_FALSE(goal_task_drives(other, kTasks)) << vsnav::navigation::to_string(other);
+  }
 }
 
 }  // namespace

@@ -76,6 +76,19 @@ TEST(BehaviorMachine, ReachingTheGoalNeedsTheRealTarget) {
   EXPECT_FALSE(machine.finished());
 }
 
+TEST(BehaviorMachine, ADockedArrivalStopsAnAvoidanceUnderWayAndAnotherStopDoesNot) {
+  BehaviorMachine machine;
+  machine.update(at(0.0, TargetState::visible));
+  BehaviorInputs arrival = at(0.1, TargetState::visible);
+  arrival.avoiding = true;
+  arrival.at_goal = true;
+  EXPECT_EQ(machine.update(arrival), Behavior::avoid);  // e.g. the error-growth stop: the avoidance goes on
+  arrival.stamp = 0.2;
+  arrival.docked = true;  // the final approach within its tolerances
+  EXPECT_EQ(machine.update(arrival), Behavior::stop);
+  EXPECT_TRUE(machine.finished());
+}
+
 TEST(BehaviorMachine, SearchesWhenNeverSeenAndFailsAfterTheTimeout) {
   BehaviorMachine machine({.search_timeout = 5.0, .lost_timeout = 60.0});
   EXPECT_EQ(machine.update(at(0.0, TargetState::absent)), Behavior::recognize);

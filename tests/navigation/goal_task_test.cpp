@@ -43,7 +43,7 @@ TEST(GoalTask, EstimatesTheRobotsPoseRelativeToTheGoalFromTheCorners) {
   ExactTarget target;
   GoalTask task(ServoParams{}, scene::target(true));
   const Pose2 pose{3.4, -0.2, 0.15};
-  const GoalOutput output = task.compute(target.seen_from(pose), target.memory);
+  const GoalOutput output = task.compute(0.0, target.seen_from(pose), target.memory);
   ASSERT_TRUE(output.goal_T_robot.has_value());
   const Pose2 truth = scene::kGoal.inverse() * pose;
   EXPECT_NEAR(output.goal_T_robot->x, truth.x, 1e-6);
@@ -57,7 +57,7 @@ TEST(GoalTask, EstimatesTheRobotsPoseRelativeToTheGoalFromTheCorners) {
 TEST(GoalTask, WithoutATargetCommandsNothing) {
   TargetMemory memory(scene::target(), {});
   GoalTask task(ServoParams{}, scene::target());
-  const GoalOutput output = task.compute(memory.estimate(), memory);
+  const GoalOutput output = task.compute(0.0, memory.estimate(), memory);
   EXPECT_FALSE(output.goal_T_robot.has_value());
   EXPECT_EQ(output.command.linear, 0.0);
   EXPECT_EQ(output.command.angular, 0.0);
@@ -73,7 +73,7 @@ struct GoalTaskDrive {
 GoalTaskDrive drive(GoalTask& task, ExactTarget& target, Pose2 pose, int ticks) {
   GoalTaskDrive result;
   for (int k = 0; k < ticks; ++k) {
-    const GoalOutput output = task.compute(target.seen_from(pose), target.memory);
+    const GoalOutput output = task.compute(0.1 * k, target.seen_from(pose), target.memory);
     if (output.at_goal) {
       result.stopped_at = k;
       break;
@@ -122,8 +122,8 @@ TEST(GoalTask, MotionPredictionDoesNotAdvanceTheSwitchingScheme) {
       const vsnav::navigation::Command command = controller(ahead, 0.1 * step);
       ahead = vsnav::geometry::unicycle_motion(ahead, command.linear, command.angular, 0.1);
     }
-    const GoalOutput with_prediction = predicted.compute(estimate, target.memory);
-    const GoalOutput without = alone.compute(estimate, target.memory);
+    const GoalOutput with_prediction = predicted.compute(0.0, estimate, target.memory);
+    const GoalOutput without = alone.compute(0.0, estimate, target.memory);
     ASSERT_EQ(with_prediction.command.linear, without.command.linear) << k;
     ASSERT_EQ(with_prediction.command.angular, without.command.angular) << k;
     pose = vsnav::geometry::unicycle_motion(pose, without.command.linear, without.command.angular, 0.1);
@@ -138,7 +138,7 @@ TEST(GoalTask, OnlyTheSphericalTaskPlansAgainAfterADetour) {
   ServoParams params;
   params.law = std::string(vsnav::navigation::kSwitchingLawName);
   GoalTask switching(params, scene::target(true));
-  const GoalOutput first = switching.compute(estimate, target.memory);
+  const GoalOutput first = switching.compute(0.0, estimate, target.memory);
   const std::optional<vsnav::navigation::Command> replanned = switching.replan(estimate, target.memory);
   ASSERT_TRUE(replanned.has_value());
   EXPECT_EQ(replanned->linear, first.command.linear);  // from the same view, the first step again

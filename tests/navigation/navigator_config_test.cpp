@@ -56,7 +56,7 @@ TEST(NavigatorConfig, TheLaserAndControlModulesDefaultToTheNavigatorsEnvelopes) 
 TEST(NavigatorConfig, NestedYamlMapsSetDottedKeys) {
   const NavigatorConfig config = parse_navigator_config(R"(
 avoidance: {d0: 0.7, d_plus: 1.3, switching: direct, method: potential-field}
-servo: {law: pbvs, goal: {stop_distance: 0.02}}
+servo: {law: pbvs, goal: {position_tolerance: 0.02}}
 laser: {segmentation: {break_distance: 0.25}}
 memory: {model: known-target, loss_handling: false}
 tracker: {esm: {min_zncc: 0.6}, detector: {ransac: {model: planar-refit}}}
@@ -66,7 +66,7 @@ tracker: {esm: {min_zncc: 0.6}, detector: {ransac: {model: planar-refit}}}
   EXPECT_EQ(config.avoidance.switching, vsnav::control::SwitchingMode::direct);
   EXPECT_EQ(config.avoidance.method, vsnav::navigation::AvoidanceMethod::potential_field);
   EXPECT_EQ(config.servo.law, "pbvs");
-  EXPECT_DOUBLE_EQ(config.servo.law_params.goal.stop_distance, 0.02);
+  EXPECT_DOUBLE_EQ(config.servo.law_params.goal.position_tolerance, 0.02);
   EXPECT_DOUBLE_EQ(config.laser.segmentation.break_distance, 0.25);
   EXPECT_EQ(config.memory.model, vsnav::navigation::TargetModel::known_target);
   EXPECT_FALSE(config.memory.loss_handling);

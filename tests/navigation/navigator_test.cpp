@@ -191,7 +191,7 @@ TEST(Navigator, RefusesStampsThatDoNotAdvanceAndImagesThatAreNotGrey) {
 
 // A mission of `ticks` frames from `start` [s]: the reference view shrunk to 0.6 (the goal farther ahead: the goal
 // task drives forward) and shifted a pixel more each tick, a blank image every fourth tick (the target lost and
-// estimated), a box 0.8 m ahead in the scans from the fifth tick (avoidance), odometry creeping forward.
+// estimated), a box 0.6 m ahead in the scans from the fifth tick (avoidance), odometry creeping forward.
 std::vector<SensorFrame> eventful_mission(double start, int ticks) {
   const cv::Mat& reference = scene::textured_target().reference_image;
   cv::Mat far_view;
@@ -214,7 +214,7 @@ std::vector<SensorFrame> eventful_mission(double start, int ticks) {
       for (std::size_t beam = 0; beam < ranges.size(); ++beam) {
         const double angle = scan.angle_min + static_cast<double>(beam) * scan.angle_increment;
         if (std::abs(angle) < 0.3) {
-          ranges[beam] = 0.8 / std::cos(angle);
+          ranges[beam] = 0.6 / std::cos(angle);
         }
       }
     }
@@ -323,10 +323,11 @@ TEST(Navigator, ARouteNavigatorRestartedAfterASwitchReportsWhatANewOneReports) {
   }
   ASSERT_TRUE(std::any_of(expected.begin(), expected.end(), [](const TickReport& r) { return r.leg == 1; }));
   Navigator restarted(NavigatorConfig{}, scene::textured_target(), scene_route());
+  bool switched = false;  // the restart comes after the switch to the second leg
   for (const SensorFrame& frame : at_the_first_key_view(10.0, 12)) {
-    restarted.step(frame);
+    switched = switched || restarted.step(frame).leg == 1;
   }
-  ASSERT_EQ(restarted.step(at_the_first_key_view(20.0, 1).front()).leg, 1u);  // restarted on the second leg
+  ASSERT_TRUE(switched);
   restarted.restart();
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const TickReport report = restarted.step(frames[k]);

@@ -199,7 +199,7 @@ Eigen::Vector3d goal_camera_in_odom(const TargetEstimate& estimate, const Eigen:
   return (odom_T_camera * estimate.desired_T_current.inverse()).translation();
 }
 
-TEST(TargetMemory, AnExpectedGoalIsMovedByAViewInProportionToItsSize) {
+TEST(TargetMemory, AnExpectedGoalIsMovedByAFarViewInProportionToItsSizeAndByAViewAtTheGoalAllTheWay) {
   TargetMemoryParams params;
   params.model = TargetModel::known_target;
   const Eigen::Isometry3d expected = odom_T_cam(scene::kGoal);
@@ -207,18 +207,66 @@ TEST(TargetMemory, AnExpectedGoalIsMovedByAViewInProportionToItsSize) {
   const auto off_by = [](const Pose2& robot) { return odom_T_cam(Pose2{robot.x, robot.y + 0.5, robot.theta}); };
   const Pose2 far{scene::kGoal.x - 3.0, scene::kGoal.y, 0.0};  // 4.8 m from the poster, the goal 1.8 m
   const double far_area = (1.8 / 4.8) * (1.8 / 4.8);
-  for (const auto& [robot, area] : {std::pair{far, far_area}, std::pair{scene::kGoal, 1.0}}) {
+  // The view at the goal is the reference itself (no corner shift): it alone says where the goal is.
+  const double far_weight = params.goal_filter_gain * far_area;
+  for (const auto& [robot, weight] : {std::pair{far, far_weight}, std::pair{scene::kGoal, 1.0}}) {
     TargetMemory memory(scene::target(true), params);
     memory.expect_at(expected);
     const TargetEstimate estimate = memory.update(scene::exact_observation(robot), off_by(robot));
     ASSERT_EQ(estimate.state, TargetState::visible);
     const double moved = (goal_camera_in_odom(estimate, off_by(robot)) - expected.translation()).norm();
-    EXPECT_NEAR(moved, params.goal_filter_gain * area * 0.5, 0.002);
+    EXPECT_NEAR(moved, weight * 0.5, 0.002);
   }
   // Without a route's expectation the first view is the goal.
   TargetMemory unexpected(scene::target(true), params);
   const TargetEstimate first = unexpected.update(scene::exact_observation(far), off_by(far));
   EXPECT_NEAR((goal_camera_in_odom(first, off_by(far)) - expected.translation()).norm(), 0.5, 0.002);
+}
+
+// The mean distance [px] of the corners of `robot`'s exact view from the reference's.
+double corner_shift_px(const Pose2& robot) {
+  const vsnav::vision::Quad seen = scene::exact_observation(robot).corners;
+  const vsnav::vision::Quad reference = scene::target().reference_corners;
+  double shift = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    shift += 0.25 * (seen[i] - reference[i]).norm();
+  }
+  return shift;
+}
+
+TEST(TargetMemory, ViewsAtTheGoalCorrectWhatTheAverageOfFarViewsPutThere) {
+  // Far views carry a bias (the tracker's error grows with the image's difference from the reference): here each
+  // sees the robot 10 cm to the side of where it is. Then the robot drives to 2 cm from the goal, where its views
+  // are exact: in a second (15 views) the average of 60 far views has given way to them.
+  TargetMemoryParams params;
+  params.initial_plane_distance = 1.7;
+  TargetMemory memory(scene::target(), params);
+  const Pose2 far{3.2, 0.3, 0.0};
+  for (int k = 0; k < 60; ++k) {
+    memory.update(scene::exact_observation(Pose2{far.x, far.y + 0.1, far.theta}), odom_T_cam(far));
+  }
+  const Pose2 near{scene::kGoal.x - 0.02, scene::kGoal.y + 0.005, 0.003};
+  TargetEstimate estimate;
+  for (int k = 0; k < 15; ++k) {
+    estimate = memory.update(scene::exact_observation(near), odom_T_cam(near));
+  }
+  const Eigen::Isometry3d truth = scene::world_T_cam(scene::kGoal).inverse() * scene::world_T_cam(near);
+  EXPECT_LT((estimate.desired_T_current.translation() - truth.translation()).norm(), 0.001);
+}
+
+TEST(TargetMemory, AViewWhoseCornersAreTheTrustedShiftFromTheReferenceWeighsOneHalf) {
+  const Pose2 near{scene::kGoal.x - 0.1, scene::kGoal.y, 0.0};
+  TargetMemoryParams params;
+  params.initial_plane_distance = 1.7;
+  params.trusted_view_shift = corner_shift_px(near);
+  ASSERT_GT(params.trusted_view_shift, 2.0);  // a real shift, not the reference itself
+  // The first view starts the average; the second, with its odometry 4 cm off, moves it by half of that.
+  TargetMemory memory(scene::target(), params);
+  memory.update(scene::exact_observation(near), odom_T_cam(near));
+  const Pose2 off{near.x, near.y + 0.04, near.theta};
+  const TargetEstimate estimate = memory.update(scene::exact_observation(near), odom_T_cam(off));
+  const Eigen::Vector3d goal = odom_T_cam(scene::kGoal).translation();
+  EXPECT_NEAR((goal_camera_in_odom(estimate, odom_T_cam(off)) - goal).norm(), 0.5 * 0.04, 1e-4);
 }
 
 TEST(TargetMemory, AnExpectationComesTooLateOnceTheTargetIsSeen) {

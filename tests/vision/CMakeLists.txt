@@ -16,10 +16,11 @@ vsnav_add_test_executable(vsnav_vision_tests
     homography_accuracy_test.cpp
   LIBS vsnav::vision)
 
-# Stereo visual odometry: its own executable, since the test on rendered images needs the simulator and the
-# allocation test the counting operator new.
+# Stereo visual odometry and the tracker on rendered views: their own executable, since the tests on rendered
+# images need the simulator and the allocation test the counting operator new.
 vsnav_add_test_executable(vsnav_stereo_tests
   SOURCES
+    landmark_tracker_rendered_test.cpp
     stereo_rig_test.cpp
     stereo_matching_test.cpp
     stereo_motion_test.cpp

@@ -5,6 +5,7 @@
 // takes them under its sections (`servo.*`, `heading.*`, `avoidance.*`, `robot.limits.*`).
 
 #include "vsnav/control/avoidance_blending.hpp"
+#include "vsnav/control/final_approach.hpp"
 #include "vsnav/control/heading_controller.hpp"
 #include "vsnav/control/obstacle_envelope.hpp"
 #include "vsnav/control/path_following.hpp"
@@ -20,6 +21,8 @@ const ParameterTable<VelocityLimits>& velocity_limits_parameters();
 /// The laws' shared parameters, the goal-reaching law's (`goal.*`) and the spherical laws' (`spherical.*`).
 const ParameterTable<ServoLawParams>& servo_law_parameters();
 const ParameterTable<SphericalSwitchingParams>& spherical_switching_parameters();
+/// The goal-reaching law's final approach (navigator: `servo.final_approach.*`).
+const ParameterTable<FinalApproachParams>& final_approach_parameters();
 const ParameterTable<HeadingControllerParams>& heading_controller_parameters();
 /// d₀ and d₊ (`d0`, `d_plus`; d₊ > d₀ is validate()'s).
 const ParameterTable<AvoidanceEnvelopes>& avoidance_envelope_parameters();

@@ -43,8 +43,8 @@ struct GoalReachingGains {
   double distance_gain = 0.3;       //!< γ [1/s] υ = γ e cos α, > 0
   double bearing_gain = 1.0;        //!< k [1/s] weight of α in ω, > 0
   double heading_weight = 2.0;      //!< h [1] weight of the final-heading term θ in ω, > 0
-  double stop_distance = 0.01;      //!< [m] the goal is reached when the position error is below this, > 0 ...
-  double stop_heading = 0.005;      //!< [rad] ... and the heading error below this (≈ 0.3°), > 0
+  double position_tolerance = 0.01;   //!< [m] the goal is reached when the position error is below this, > 0 ...
+  double heading_tolerance = 0.005;   //!< [rad] ... and the heading error below this (≈ 0.3°), > 0
 };
 
 /// Gains of the spherical laws (b) and (c) of THESIS §8 (spherical_servo.hpp), the thesis's values.

@@ -22,4 +22,8 @@ struct TaskCommands {
 
 Command behavior_command(Behavior behavior, const TaskCommands& tasks, const SearchParams& search);
 
+/// Whether the goal task's command is (nearly all of) what `behavior` asks for: goal-driven, or a blend whose λ is
+/// under 0.05 with the goal task in it.
+bool goal_task_drives(Behavior behavior, const TaskCommands& tasks);
+
 }  // namespace vsnav::navigation

@@ -30,10 +30,12 @@ struct BehaviorInputs {
   bool avoiding = false;         //!< an avoidance of a dangerous obstacle is under way (λ > 0)
   bool heading_aligned = false;  //!< the re-acquisition turn has the estimated target in front (thr_HC)
   bool at_goal = false;          //!< the goal task's stop criterion holds on the tracked target
+  bool docked = false;           //!< … and it is the final approach's arrival within tolerance (stops while avoiding)
   bool loss_handling = true;     //!< the target may be estimated while lost (off: the no-loss-handling method)
   bool moving = false;           //!< the robot was commanded to move in the previous tick
   std::optional<std::string> no_way_through;  //!< the avoidance found no way the robot fits through: why
   std::optional<std::string> goal_occupied;   //!< someone stood on the goal longer than the robot waits: why
+  std::optional<std::string> goal_unreachable;  //!< the final approach cannot bring the robot within tolerance: why
 };
 
 /// State is real here: the behaviour under way, the one to resume after a safe stop, when the target was

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "vsnav/control/avoidance_blending.hpp"
+#include "vsnav/control/final_approach.hpp"
 #include "vsnav/control/heading_controller.hpp"
 #include "vsnav/control/obstacle_envelope.hpp"
 #include "vsnav/control/path_following.hpp"
@@ -47,6 +48,8 @@ struct ServoParams {
   /// control::servo_law_names(); the goal-reaching law ends at the desired pose despite the nonholonomy.
   std::string law = "goal-reaching";
   control::ServoLawParams law_params;
+  /// `servo.final_approach.*`: how the goal-reaching law ends, lateral offset included
+  control::FinalApproachParams final_approach;
   /// `servo.features`: what the point laws see. spherical (bearings, defined behind the camera) needs a law of
   /// spherical_law_names(); perspective keeps image points and a point law has no command while a corner is
   /// behind the image plane.

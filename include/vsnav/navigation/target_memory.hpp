@@ -27,6 +27,7 @@
 #include "vsnav/geometry/pose2.hpp"
 #include "vsnav/navigation/mission_target.hpp"
 #include "vsnav/navigation/plane_distance_estimator.hpp"
+#include "vsnav/navigation/plane_normal_vote.hpp"
 #include "vsnav/navigation/tick_report.hpp"
 #include "vsnav/vision/landmark_tracker.hpp"
 
@@ -56,6 +57,13 @@ struct TargetMemoryParams {
   /// 3 m from a 0.5 m poster (a sideways shift and a turn change the image by well under a pixel): 0.1
   /// averages over about 20 views (1.3 s at 15 Hz) and leaves a quarter of the jitter.
   double goal_filter_gain = 0.1;
+  /// [px] mean shift of the poster's corners from the reference at which a view alone weighs one half in the
+  /// goal's filter, > 0: a view weighs max(goal_filter_gain, 1 / (1 + (shift / this)²)). The tracker's error is
+  /// a bias that grows with the image's difference from the reference (0.1 px at the corners 30 cm behind a
+  /// goal 2.65 m from a 0.55 m poster: 2.3 cm sideways and 0.45°) and vanishes at the goal, where its jitter is
+  /// 0.5 mm and 0.01°: the views near the goal decide where it is, and the average of the far ones does not hold
+  /// their bias there.
+  double trusted_view_shift = 3.0;
 };
 
 /// Throws ConfigError (`<key_path>.<field>`) for a value out of its range.
@@ -118,8 +126,9 @@ class TargetMemory {
   double area_ratio(const vision::Quad& corners) const;
   std::optional<Eigen::Isometry3d> pnp(const vision::Quad& corners) const;
   TargetEstimate estimate_at(TargetState state, const Eigen::Isometry3d& desired_T_current) const;
+  double corner_shift(const vision::Quad& corners) const;
   Eigen::Isometry3d filter_goal(const Eigen::Isometry3d& current_T_desired, const Eigen::Isometry3d& odom_T_cam,
-                                double weight);
+                                double gain);
 
   MissionTarget target_;
   TargetMemoryParams params_;
@@ -129,10 +138,10 @@ class TargetMemory {
   Eigen::Vector3d ref_centre_ray_ = Eigen::Vector3d::UnitZ();  // the diagonals' intersection, as a ray
   Eigen::Vector3d normal_ = Eigen::Vector3d::UnitZ();
   bool normal_known_ = false;
-  Eigen::Vector3d normal_sum_ = Eigen::Vector3d::Zero();  // Σ ‖t/d‖² n over the views that observe n
   double plane_distance_ = 2.0;
   bool plane_distance_measured_ = false;
   PlaneDistanceEstimator plane_distance_estimator_;
+  PlaneNormalVote normal_vote_;  // n* from the views that observe it
   // At the loss: the camera in the odometry frame and in the goal camera frame (metric), the plane there.
   std::optional<Eigen::Isometry3d> loss_odom_T_cam_;
   Eigen::Isometry3d loss_desired_T_cam_ = Eigen::Isometry3d::Identity();

@@ -26,6 +26,11 @@ struct LandmarkTrackerParams {
   bool predict_motion = false;  //!< start ESM from the previous homography moved on by the last inter-frame
                                 //!< motion (false: from the previous homography itself); off by default, see
                                 //!< docs/vision.md
+  /// Near the reference's size, refine each frame's homography once more on every template pixel at full
+  /// resolution: esm.sampling_step's sparser grid aliases the poster's fine texture into a bias of about 0.1 px at
+  /// the corners (2 cm sideways and 0.45° at a goal 2.65 m from a 0.55 m poster), every pixel into a third of it.
+  bool fine_refinement = true;
+  double fine_area_ratio = 0.5;  //!< [1] … when the poster covers at least this share of its reference area, > 0
 
   /// Throws ConfigError naming the field.
   void validate() const;
@@ -46,8 +51,8 @@ struct LandmarkObservation {
   Quad corners{};         //!< [px] the poster's corners in the frame, valid unless lost
   double zncc = 0.0;      //!< [1] ESM's health measure for this frame
   bool detector_ran = false;  //!< whether this frame needed the detector
-  int tracking_iterations = 0;  //!< [1] ESM iterations of the frame-to-frame tracking (0 when nothing was tracked;
-                                //!< a redetection's refinement is the detector's)
+  int tracking_iterations = 0;  //!< [1] ESM iterations of the frame-to-frame tracking and the fine refinement (0
+                                //!< when neither ran; a redetection's refinement is the detector's)
 };
 
 /// State: the detector's reference model, the ESM template, and whether the poster is being tracked.
@@ -70,10 +75,14 @@ class LandmarkTracker {
  private:
   // ESM from `guess` on the levels that keep the poster large enough.
   EsmResult track_from(const cv::Mat& frame, const Eigen::Matrix3d& guess);
+  // The fine refinement of a found poster (fine_refinement), in place.
+  void refine_finely(const cv::Mat& frame, LandmarkObservation& observation);
 
   LandmarkTrackerParams params_;
   LandmarkDetector detector_;
   EsmTracker esm_;
+  EsmTracker fine_esm_;     // every template pixel, full resolution only
+  double reference_area_;  // [px²] the poster's in the reference
   std::optional<Eigen::Matrix3d> last_cur_H_ref_;         // the poster in the previous frame
   std::optional<Eigen::Matrix3d> before_last_cur_H_ref_;  // ... and in the frame before it, when both were found
 };
