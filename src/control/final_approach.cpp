@@ -100,12 +100,20 @@ geometry::UnicycleVelocity FinalApproach::hold(const geometry::Pose2& goal_T_rob
     held_ += stamp - last_stamp_;
   }
   last_stamp_ = stamp;
-  const GoalReachingGains& tolerance = law_.goal;
-  const bool arrived = std::hypot(goal_T_robot.x, goal_T_robot.y) < tolerance.position_tolerance &&
-                       std::abs(goal_T_robot.x) < kArrivalShare * tolerance.position_tolerance &&
-                       std::abs(geometry::wrap_angle(goal_T_robot.theta)) < tolerance.heading_tolerance;
+  const bool arrived = at_position(goal_T_robot, false) && heading_within(goal_T_robot);
   phase_ = arrived ? FinalApproachPhase::reached : FinalApproachPhase::approach;
   return command(goal_T_robot);
+}
+
+bool FinalApproach::at_position(const geometry::Pose2& goal_T_robot, bool turning) const {
+  // The offset along the axis within the aim; while turning, anywhere within the tolerance.
+  const double tolerance = law_.goal.position_tolerance;
+  return std::hypot(goal_T_robot.x, goal_T_robot.y) < tolerance &&
+         (std::abs(goal_T_robot.x) < kArrivalShare * tolerance || turning);
+}
+
+bool FinalApproach::heading_within(const geometry::Pose2& goal_T_robot) const {
+  return std::abs(geometry::wrap_angle(goal_T_robot.theta)) < law_.goal.heading_tolerance;
 }
 
 geometry::UnicycleVelocity FinalApproach::command(const geometry::Pose2& goal_T_robot) const {
@@ -139,10 +147,8 @@ void FinalApproach::advance(const geometry::Pose2& goal_T_robot, double stamp) {
   const double x = goal_T_robot.x;
   const double lateral = std::abs(goal_T_robot.y);
   const double aim = kArrivalShare * tolerance.position_tolerance;
-  // Arrived once the offset along the axis is within the aim; while turning, anywhere within the tolerance.
-  const bool within = std::hypot(x, lateral) < tolerance.position_tolerance;
-  const bool at_position = within && (std::abs(x) < aim || phase_ == FinalApproachPhase::turn);
-  if (at_position && std::abs(geometry::wrap_angle(goal_T_robot.theta)) < tolerance.heading_tolerance) {
+  const bool arrived_at_position = at_position(goal_T_robot, phase_ == FinalApproachPhase::turn);
+  if (arrived_at_position && heading_within(goal_T_robot)) {
     phase_ = FinalApproachPhase::reached;
     return;
   }
@@ -151,7 +157,7 @@ void FinalApproach::advance(const geometry::Pose2& goal_T_robot, double stamp) {
                               join_key(key_path_, "final_approach.timeout") + ")");
     return;
   }
-  if (at_position) {
+  if (arrived_at_position) {
     phase_ = FinalApproachPhase::turn;
     return;
   }

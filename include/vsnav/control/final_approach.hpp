@@ -101,6 +101,10 @@ class FinalApproach {
   void advance(const geometry::Pose2& goal_T_robot, double stamp);
   // The command of the phase.
   geometry::UnicycleVelocity command(const geometry::Pose2& goal_T_robot) const;
+  // Arrived at the goal's position (`turning`: the turn on the spot, which keeps it within the tolerance) …
+  bool at_position(const geometry::Pose2& goal_T_robot, bool turning) const;
+  // … and at its heading, within the tolerances.
+  bool heading_within(const geometry::Pose2& goal_T_robot) const;
   // Follows the axis in direction `direction` (+1 forward, −1 backward) at most at `speed`.
   geometry::UnicycleVelocity along_axis(const geometry::Pose2& goal_T_robot, int direction, double speed) const;
   void give_up(const geometry::Pose2& goal_T_robot, std::string why);
