@@ -93,8 +93,8 @@ TEST(PlaneNormalVote, TwoEquallyVotedNormalsGoToTheOneNearerTheOpticalAxis) {
 }
 
 TEST(PlaneNormalVote, RefusesAVerticalThatIsZeroOrTheOpticalAxis) {
-  EXPECT_THROW(PlaneNormalVote(Eigen::Vector3d::Zero()), InputError);
-  EXPECT_THROW(PlaneNormalVote(Eigen::Vector3d::UnitZ()), InputError);
+  EXPECT_THROW(PlaneNormalVote{Eigen::Vector3d::Zero()}, InputError);
+  EXPECT_THROW(PlaneNormalVote{Eigen::Vector3d::UnitZ()}, InputError);
 }
 
 }  // namespace
