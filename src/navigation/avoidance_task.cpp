@@ -172,7 +172,7 @@ laser::ObstacleBoundaryErrors AvoidanceTask::boundary_errors(const ObstacleView&
   const double ahead = (0.5 * (passage->avoided_point + passage->across_point) - view.scan_T_robot.translation())
                            .dot(way_round);  // [m] of the passage's middle along the way round
   if (passage->width < min_passage_width_) {
-    if (ahead > 0.0) {
+    if (lies_ahead(view.scan_T_robot.translation(), way_round_angle, *passage)) {
       too_narrow = passage;
     }
     return errors;

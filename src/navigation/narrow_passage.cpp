@@ -212,6 +212,12 @@ std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, c
   return std::nullopt;
 }
 
+bool lies_ahead(const Eigen::Vector2d& robot, double way_round_angle, const NarrowPassage& passage) {
+  const Eigen::Vector2d way(std::cos(way_round_angle), std::sin(way_round_angle));
+  const Eigen::Vector2d middle = 0.5 * (passage.avoided_point + passage.across_point);
+  return (middle - robot).dot(way) > 0.0 && (passage.across_point - robot).dot(way) > 0.0;
+}
+
 geometry::PathError passage_middle_error(const geometry::Pose2& frame_T_robot, const NarrowPassage& passage,
                                          double way_round_angle) {
   const Eigen::Vector2d robot = frame_T_robot.translation();

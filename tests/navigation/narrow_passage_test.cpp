@@ -15,6 +15,7 @@ using vsnav::laser::PointGroups;
 using vsnav::navigation::find_narrow_passage;
 using vsnav::navigation::NarrowPassage;
 using vsnav::navigation::passage_middle_error;
+using vsnav::navigation::lies_ahead;
 
 constexpr double kD0 = 0.6;
 
@@ -225,6 +226,37 @@ TEST(NarrowPassage, AnOutlierReturnIsNotASide) {
   EXPECT_NEAR(passage->width, 0.74, 1e-9);
   EXPECT_NEAR(passage->avoided_point.y(), 0.0, 1e-12);
   EXPECT_NEAR(passage->across_point.y(), 0.74, 1e-12);
+}
+
+TEST(NarrowPassage, APassageLiesAheadOnlyWithItsFarSideAheadOfTheRobot) {
+  // A gap 0.5 m wide between a post and a wall, the robot 0.3 m before it: going on, it lies ahead; going back, it
+  // does not.
+  const PointGroups gap = post_and_wall(0.5);
+  const auto passage = find_narrow_passage({-0.4, 0.25}, gap, 0, nullptr, kD0);
+  ASSERT_TRUE(passage.has_value());
+  EXPECT_TRUE(lies_ahead({-0.4, 0.25}, 0.0, *passage));
+  EXPECT_TRUE(lies_ahead({-0.4, 0.25}, 0.6, *passage));
+  EXPECT_FALSE(lies_ahead({-0.4, 0.25}, M_PI, *passage));
+
+  // Along a corridor's wall (y = 0, avoided) 0.7 m from it, past the end of a box standing against it
+  // (x = −0.45, 0.38 m deep): the passage found runs diagonally from the wall below the robot back to the box's
+  // corner; its middle is ahead along a way round converging on the wall by 25°, the box behind.
+  PointGroups corridor;
+  add_face(corridor, 0.0, -0.43, 2.0, 0.01);
+  corridor.close_group();
+  for (double y = 0.02; y <= 0.38 + 1e-9; y += 0.01) {
+    corridor.add_point({-0.45, y});
+  }
+  corridor.close_group();
+  const Eigen::Vector2d robot(-0.07, 0.7);
+  const auto diagonal = find_narrow_passage(robot, corridor, 0, nullptr, 0.35);
+  ASSERT_TRUE(diagonal.has_value());
+  EXPECT_LT(diagonal->width, 0.7);
+  const double converging = -0.44;  // [rad] −25°
+  const Eigen::Vector2d way(std::cos(converging), std::sin(converging));
+  EXPECT_GT((0.5 * (diagonal->avoided_point + diagonal->across_point) - robot).dot(way), 0.0);
+  EXPECT_FALSE(lies_ahead(robot, converging, *diagonal));
+  EXPECT_TRUE(lies_ahead(robot, M_PI + 0.5, *diagonal));  // back along the corridor, down towards the box
 }
 
 }  // namespace

@@ -34,6 +34,12 @@ std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, c
                                                  std::size_t avoided, const laser::PointGroups* remembered,
                                                  double d0);
 
+/// Whether `passage` lies ahead of the robot at `robot` going round in the direction `way_round_angle` [rad]: its
+/// middle and its far side (across_point) both ahead along it. Beside a wall the passage found may be a diagonal
+/// from the wall below the robot back to the end of a box the robot has passed: its middle can be ahead of the
+/// robot while the box is behind it.
+bool lies_ahead(const Eigen::Vector2d& robot, double way_round_angle, const NarrowPassage& passage);
+
 /// (δ, α, χ = 0) of the robot at `frame_T_robot` on the middle line of `passage`, travelled in the direction
 /// closest to `way_round_angle` [rad] (the avoided boundary's tangent in the sense it is gone round).
 geometry::PathError passage_middle_error(const geometry::Pose2& frame_T_robot, const NarrowPassage& passage,
