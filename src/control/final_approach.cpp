@@ -124,7 +124,7 @@ geometry::UnicycleVelocity FinalApproach::command(const geometry::Pose2& goal_T_
       return along_axis(goal_T_robot, goal_T_robot.x < 0.0 ? 1 : -1, speed);
     }
     case FinalApproachPhase::back_off:
-      return along_axis(goal_T_robot, -1, params_.back_off_speed);
+      return along_axis(goal_T_robot, back_off_direction_, params_.back_off_speed);
     case FinalApproachPhase::turn: {
       const double heading = geometry::wrap_angle(goal_T_robot.theta);
       return {0.0, std::clamp(-params_.heading_gain * heading, -law_.max_angular_velocity, law_.max_angular_velocity)};
@@ -162,19 +162,21 @@ void FinalApproach::advance(const geometry::Pose2& goal_T_robot, double stamp) {
     return;
   }
   if (phase_ == FinalApproachPhase::back_off) {
-    // Far enough behind the goal once the offset left on arrival is small, one L kept for turning onto the axis,
-    // and at least 2 L behind it: the estimate's error changes from one view to the next by up to a centimetre
+    // Far enough from the goal once the offset left on arrival is small, one L kept for turning onto the axis,
+    // and at least 2 L from it: the estimate's error changes from one view to the next by up to a centimetre
     // sideways, and a pass from there weighs many views. Or as far as the robot can go (a guard or an obstacle
-    // behind it holds it).
-    const double run_in = -x - params_.lateral_length;
-    const bool far_enough =
-        x <= -kMinBackOff * params_.lateral_length &&
-        offset_on_arrival(lateral, run_in, params_) <= kBackedOffShare * tolerance.position_tolerance;
-    if (x < back_off_mark_x_ - kBackOffProgress) {
-      back_off_mark_x_ = x;
+    // holds it): the next back-off goes the other way, through the goal to its far side.
+    const double out = back_off_direction_ * x;  // [m] beyond the goal in the back-off's direction
+    const double run_in = out - params_.lateral_length;
+    const bool far_enough = out >= kMinBackOff * params_.lateral_length &&
+                            offset_on_arrival(lateral, run_in, params_) <= kBackedOffShare * tolerance.position_tolerance;
+    if (out > back_off_mark_out_ + kBackOffProgress) {
+      back_off_mark_out_ = out;
       back_off_mark_stamp_ = stamp;
     }
-    if (far_enough || stamp - back_off_mark_stamp_ > kBackOffStall) {
+    const bool stalled = stamp - back_off_mark_stamp_ > kBackOffStall;
+    if (far_enough || stalled) {
+      back_off_direction_ = far_enough ? back_off_direction_ : -back_off_direction_;
       phase_ = FinalApproachPhase::approach;
     }
     return;
@@ -194,7 +196,7 @@ void FinalApproach::advance(const geometry::Pose2& goal_T_robot, double stamp) {
     back_offs_ += progress ? 0 : 1;
     last_back_off_lateral_ = lateral;
     phase_ = FinalApproachPhase::back_off;
-    back_off_mark_x_ = x;
+    back_off_mark_out_ = back_off_direction_ * x;
     back_off_mark_stamp_ = stamp;
     return;
   }
@@ -203,8 +205,9 @@ void FinalApproach::advance(const geometry::Pose2& goal_T_robot, double stamp) {
 
 geometry::UnicycleVelocity FinalApproach::along_axis(const geometry::Pose2& goal_T_robot, int direction,
                                                      double speed) const {
-  // Coming in, the heading off the axis that removes the offset over the distance left; backing off, along the
-  // axis, so that the robot is ready to come in when it has backed far enough.
+  // Coming in (forward from behind the goal, backward from beyond it), the heading off the axis that removes the
+  // offset over the distance left; going away, along the axis, so that the robot is ready to come in when it has
+  // gone far enough.
   const double reference =
       direction * goal_T_robot.x < 0.0
           ? std::clamp(-direction * std::atan(goal_T_robot.y / params_.lateral_length), -params_.max_approach_angle,

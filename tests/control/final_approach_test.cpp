@@ -29,6 +29,7 @@ struct Approach {
   double duration_s = 0.0;
   double largest_heading = 0.0;  // [rad] |θ| over the drive
   double farthest_back = 0.0;    // [m] the least x
+  double farthest_ahead = 0.0;   // [m] the largest x
   std::string failure;
 };
 
@@ -55,6 +56,7 @@ Approach drive(const Pose2& start, const FinalApproachParams& params = {}, const
     result.duration_s = t + kTick;
     result.largest_heading = std::max(result.largest_heading, std::abs(geometry::wrap_angle(pose.theta)));
     result.farthest_back = std::min(result.farthest_back, pose.x);
+    result.farthest_ahead = std::max(result.farthest_ahead, pose.x);
   }
   result.end = pose;
   result.phase = approach.phase();
@@ -125,6 +127,20 @@ TEST(FinalApproach, ABackOffHeldShortOfItsDistanceComesInFromWhereItStopped) {
   EXPECT_NEAR(held.farthest_back, -0.24, 1e-9);
   EXPECT_LT(held.end.translation().norm(), ServoLawParams{}.goal.position_tolerance);
   EXPECT_LT(held.duration_s, 30.0);  // 2 s held, not the approach's timeout
+}
+
+TEST(FinalApproach, ABackOffThatCannotGoBackGoesThroughTheGoalAndComesInBackwards) {
+  // 5 cm to the side at the goal, something 3 cm behind it (or a guard that will not back into space the laser has
+  // not seen): the first back-off stalls, the next goes forwards through the goal until the offset can be removed
+  // coming back, and the robot docks backwards.
+  const FinalApproachParams params;
+  const Approach held = drive({-0.02, 0.05, 0.0}, params, {}, 0.0, 90.0, 1, -0.03);
+  ASSERT_EQ(held.phase, FinalApproachPhase::reached) << held.failure;
+  EXPECT_EQ(held.back_offs, 2);
+  EXPECT_GT(held.farthest_ahead, 2.0 * params.lateral_length);
+  EXPECT_LT(held.end.translation().norm(), ServoLawParams{}.goal.position_tolerance);
+  EXPECT_LT(std::abs(held.end.theta), ServoLawParams{}.goal.heading_tolerance);
+  EXPECT_LT(held.largest_heading, params.max_approach_angle + deg_to_rad(3.0));
 }
 
 TEST(FinalApproach, BackOffsHeldShortThatEachTakeAQuarterOffTheOffsetAreNotCountedAgainstTheLimit) {

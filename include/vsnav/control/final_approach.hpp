@@ -8,7 +8,9 @@
 // and the bound on θ_ref small because the visual estimate's sideways error grows with the robot's heading off
 // the goal's (a steeper, shorter funnel was tried: 19 % of its runs gave up on an offset the estimate could not
 // settle). When the distance left cannot remove the offset, the robot backs away along the axis until it can (at
-// least 2 L, or as far as it can go), then comes in again (a parallel-parking manoeuvre); the views near the goal
+// least 2 L, or as far as it can go), then comes in again (a parallel-parking manoeuvre); a back-off held short
+// (by a guard that will not back into space the laser has not seen, by something behind) makes the next one go
+// forwards through the goal to beyond it, from where the robot comes in backwards; the views near the goal
 // say where it is (navigation::TargetMemoryParams::trusted_view_shift), backing off carries their estimate. At the
 // goal's position it turns on the spot to the goal heading. It stops once it has arrived (the offset along the axis
 // within a quarter of the position tolerance) with the position and the heading within their tolerances.
@@ -51,7 +53,9 @@ void validate(const FinalApproachParams& params, const std::string& key_path = "
 
 enum class FinalApproachPhase {
   approach,  //!< driving along the axis to the goal
-  back_off,  //!< driving away from the goal along the axis, to have the distance that removes the offset
+  /// driving away from the goal along the axis, to have the distance that removes the offset: behind it, or, once
+  /// a back-off was held short, through it to beyond it (and back behind it once one beyond is held short)
+  back_off,
   turn,      //!< at the goal's position, turning on the spot to the goal heading
   reached,   //!< arrived within both tolerances: the command is zero
   given_up,  //!< max_back_offs used up, or the timeout passed: the command is zero
@@ -118,7 +122,8 @@ class FinalApproach {
   double last_stamp_ = 0.0;  // [s] of the last update or hold
   double held_ = 0.0;        // [s] time held since started_
   std::optional<double> last_back_off_lateral_;  // [m] the offset to the side when the last back-off began
-  double back_off_mark_x_ = 0.0;      // [m] where the back-off last made progress …
+  int back_off_direction_ = -1;       // −1: back-offs go behind the goal, +1: through it, beyond it
+  double back_off_mark_out_ = 0.0;    // [m] how far beyond the goal the back-off last made progress …
   double back_off_mark_stamp_ = 0.0;  // [s] … and when
   std::string failure_;
 };
