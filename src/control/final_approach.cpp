@@ -21,10 +21,11 @@ constexpr double kBackOffShare = 0.9;
 constexpr double kBackedOffShare = 0.2;
 // [s] in the last centimetres the speed is |x| over this, so that the robot does not step past the goal.
 constexpr double kFinalTimeConstant = 0.2;
-// [L] a back-off takes the robot at least this far behind the goal.
+// [L] a back-off takes the robot at least this far from the goal, behind it or beyond it.
 constexpr double kMinBackOff = 2.0;
-// [m] a back-off that has not gained this much distance in kBackOffStall [s] has stalled: it ends there.
-constexpr double kBackOffProgress = 0.005;
+// [1] a back-off that has not gained this share of what back_off_speed would in kBackOffStall [s] has stalled: it
+// ends there: a guard slowing the robot to a crawl near what holds it stalls it as much as a stop.
+constexpr double kBackOffProgressShare = 0.25;
 constexpr double kBackOffStall = 2.0;
 // [1] a back-off whose offset to the side is under this share of the last one's follows a pass that made progress.
 constexpr double kProgressShare = 0.75;
@@ -170,7 +171,7 @@ void FinalApproach::advance(const geometry::Pose2& goal_T_robot, double stamp) {
     const double run_in = out - params_.lateral_length;
     const bool far_enough = out >= kMinBackOff * params_.lateral_length &&
                             offset_on_arrival(lateral, run_in, params_) <= kBackedOffShare * tolerance.position_tolerance;
-    if (out > back_off_mark_out_ + kBackOffProgress) {
+    if (out > back_off_mark_out_ + kBackOffProgressShare * params_.back_off_speed * kBackOffStall) {
       back_off_mark_out_ = out;
       back_off_mark_stamp_ = stamp;
     }

@@ -35,9 +35,11 @@ struct Approach {
 
 // The approach in closed loop on a unicycle within the base's accelerations, the pose it is given off the true one
 // by Gaussian noise of `noise` [m] (and noise / 2 m of heading), for at most `max_s` seconds; the robot cannot go
-// farther back than `least_x` [m] (something behind it).
+// farther back than `least_x` [m] (something behind it), and behind `crawl_x` [m] backs at 1 cm/s at most (a guard
+// slowing it near something).
 Approach drive(const Pose2& start, const FinalApproachParams& params = {}, const ServoLawParams& law = {},
-               double noise = 0.0, double max_s = 90.0, std::uint32_t seed = 1, double least_x = -1e9) {
+               double noise = 0.0, double max_s = 90.0, std::uint32_t seed = 1, double least_x = -1e9,
+               double crawl_x = -1e9) {
   FinalApproach approach(params, law);
   std::mt19937 rng(seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
@@ -51,6 +53,9 @@ Approach drive(const Pose2& start, const FinalApproachParams& params = {}, const
       break;
     }
     sent = limit_command(wanted, sent, VelocityLimits{}, kTick);
+    if (pose.x < crawl_x) {
+      sent.linear = std::max(sent.linear, -0.01);
+    }
     pose = geometry::integrate_unicycle(pose, sent, kTick);
     pose.x = std::max(pose.x, least_x);
     result.duration_s = t + kTick;
@@ -127,6 +132,16 @@ TEST(FinalApproach, ABackOffHeldShortOfItsDistanceComesInFromWhereItStopped) {
   EXPECT_NEAR(held.farthest_back, -0.24, 1e-9);
   EXPECT_LT(held.end.translation().norm(), ServoLawParams{}.goal.position_tolerance);
   EXPECT_LT(held.duration_s, 30.0);  // 2 s held, not the approach's timeout
+}
+
+TEST(FinalApproach, ABackOffSlowedToACrawlEndsThereAsIfHeld) {
+  // 1.2 cm to the side at the goal needs a back-off to 0.28 m; 0.1 m behind the goal a guard lets the robot back at
+  // 1 cm/s only. The back-off ends within a few centimetres of there instead of crawling on for 18 s.
+  const Approach slowed = drive({-0.02, 0.012, 0.0}, {}, {}, 0.0, 90.0, 1, -1e9, -0.1);
+  ASSERT_EQ(slowed.phase, FinalApproachPhase::reached) << slowed.failure;
+  EXPECT_GT(slowed.farthest_back, -0.15);
+  EXPECT_LT(slowed.end.translation().norm(), ServoLawParams{}.goal.position_tolerance);
+  EXPECT_LT(slowed.duration_s, 20.0);
 }
 
 TEST(FinalApproach, ABackOffThatCannotGoBackGoesThroughTheGoalAndComesInBackwards) {
