@@ -169,8 +169,9 @@ void FinalApproach::advance(const geometry::Pose2& goal_T_robot, double stamp) {
     // holds it): the next back-off goes the other way, through the goal to its far side.
     const double out = back_off_direction_ * x;  // [m] beyond the goal in the back-off's direction
     const double run_in = out - params_.lateral_length;
+    const double left_on_arrival = offset_on_arrival(lateral, run_in, params_);
     const bool far_enough = out >= kMinBackOff * params_.lateral_length &&
-                            offset_on_arrival(lateral, run_in, params_) <= kBackedOffShare * tolerance.position_tolerance;
+                            left_on_arrival <= kBackedOffShare * tolerance.position_tolerance;
     if (out > back_off_mark_out_ + kBackOffProgressShare * params_.back_off_speed * kBackOffStall) {
       back_off_mark_out_ = out;
       back_off_mark_stamp_ = stamp;
