@@ -162,25 +162,24 @@ laser::ObstacleBoundaryErrors AvoidanceTask::boundary_errors(const ObstacleView&
   const geometry::CubicBSpline& boundary = view.obstacles->boundary(obstacle);
   laser::ObstacleBoundaryErrors errors =
       laser::obstacle_boundary_errors(boundary, view.scan_T_robot, direction, envelopes_);
-  const std::optional<NarrowPassage> passage = find_narrow_passage(
-      view.scan_T_robot.translation(), view.obstacles->clusters(), obstacle, view.remembered, envelopes_.inner);
+  const double way_round_angle = view.scan_T_robot.theta - errors.inner_envelope.heading_error;
+  const std::optional<NarrowPassage> passage =
+      find_narrow_passage(view.scan_T_robot.translation(), view.obstacles->clusters(), obstacle, view.remembered,
+                          envelopes_.inner, Eigen::Vector2d(std::cos(way_round_angle), std::sin(way_round_angle)));
   if (!passage) {
     return errors;
   }
-  const double way_round_angle = view.scan_T_robot.theta - errors.inner_envelope.heading_error;
-  const Eigen::Vector2d way_round(std::cos(way_round_angle), std::sin(way_round_angle));
-  const double ahead = (0.5 * (passage->avoided_point + passage->across_point) - view.scan_T_robot.translation())
-                           .dot(way_round);  // [m] of the passage's middle along the way round
   if (passage->width < min_passage_width_) {
-    if (lies_ahead(view.scan_T_robot.translation(), way_round_angle, *passage)) {
+    // Refused once the robot is about to enter it, its middle within d₀: farther off, the way round still bends
+    // away from it, and each way round in turn can point at it (from just past a door, the gap between its jamb and
+    // a box below it).
+    if (lies_ahead(view.scan_T_robot.translation(), way_round_angle, *passage) &&
+        (passage->middle() - view.scan_T_robot.translation()).norm() < envelopes_.inner) {
       too_narrow = passage;
     }
     return errors;
   }
-  // Behind by more than half its width: a passage the robot has come out of, not one it is in or going to.
-  if (ahead > -0.5 * passage->width) {
-    errors.inner_envelope = passage_middle_error(view.scan_T_robot, *passage, way_round_angle);
-  }
+  errors.inner_envelope = passage_middle_error(view.scan_T_robot, *passage, way_round_angle);
   return errors;
 }
 
@@ -217,7 +216,7 @@ std::vector<AvoidanceTask::PassageSide> AvoidanceTask::passage_sides(const Obsta
 // through (what it returns).
 std::optional<std::string> AvoidanceTask::refuse(const ObstacleView& view, const NarrowPassage& passage,
                                                  const AvoidanceInputs& inputs) {
-  const Eigen::Vector2d middle = view.odom_T_scan * (0.5 * (passage.avoided_point + passage.across_point));
+  const Eigen::Vector2d middle = view.odom_T_scan * passage.middle();
   if (refused_passage_ && (middle - refused_passage_->middle_odom).norm() < kSamePassageDistance) {
     ++refused_passage_->refusals;
   } else {

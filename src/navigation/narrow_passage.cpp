@@ -154,11 +154,16 @@ double surface_depth(const Eigen::Vector2d& point, const Eigen::Vector2d& into_p
   return *quantile;
 }
 
+// Whether the middle of `passage` is behind `robot` along `way_round` by more than half the passage's width.
+bool come_out_of(const Eigen::Vector2d& robot, const Eigen::Vector2d& way_round, const NarrowPassage& passage) {
+  return (passage.middle() - robot).dot(way_round) < -0.5 * passage.width;
+}
+
 }  // namespace
 
 std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, const laser::PointGroups& clusters,
                                                  std::size_t avoided, const laser::PointGroups* remembered,
-                                                 double d0) {
+                                                 double d0, const std::optional<Eigen::Vector2d>& way_round) {
   const std::span<const Eigen::Vector2d> avoided_points = clusters[avoided];
   if (avoided_points.empty()) {
     return std::nullopt;
@@ -205,8 +210,11 @@ std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, c
       const double avoided_depth = surface_depth(closest_point, into_passage, avoided_points);
       const double across_depth =
           candidates[i].remembered ? 0.0 : surface_depth(across, -into_passage, clusters.all_points());
-      return NarrowPassage{closest_point - avoided_depth * into_passage, across + across_depth * into_passage,
-                           candidates[i].distance + avoided_depth + across_depth};
+      const NarrowPassage passage{closest_point - avoided_depth * into_passage, across + across_depth * into_passage,
+                                  candidates[i].distance + avoided_depth + across_depth};
+      if (!way_round || !come_out_of(robot, *way_round, passage)) {
+        return passage;
+      }
     }
   }
   return std::nullopt;
@@ -214,8 +222,7 @@ std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, c
 
 bool lies_ahead(const Eigen::Vector2d& robot, double way_round_angle, const NarrowPassage& passage) {
   const Eigen::Vector2d way(std::cos(way_round_angle), std::sin(way_round_angle));
-  const Eigen::Vector2d middle = 0.5 * (passage.avoided_point + passage.across_point);
-  return (middle - robot).dot(way) > 0.0 && (passage.across_point - robot).dot(way) > 0.0;
+  return (passage.middle() - robot).dot(way) > 0.0 && (passage.across_point - robot).dot(way) > 0.0;
 }
 
 geometry::PathError passage_middle_error(const geometry::Pose2& frame_T_robot, const NarrowPassage& passage,

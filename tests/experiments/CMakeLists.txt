@@ -41,7 +41,8 @@ target_compile_definitions(vsnav_experiments_tests PRIVATE "VSNAV_SCENARIOS_DIR=
 vsnav_add_test_executable(vsnav_indoor_mission_tests
   SOURCES indoor_mission_test.cpp
   LIBS vsnav::experiments)
-target_compile_definitions(vsnav_indoor_mission_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")
+target_compile_definitions(vsnav_indoor_mission_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\""
+                           "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")
 
 # Issue #22: a short route of two key views through a door, closed loop with three noise seeds.
 vsnav_add_test_executable(vsnav_route_mission_tests

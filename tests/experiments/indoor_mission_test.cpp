@@ -2,7 +2,7 @@
 // wall) and the doorway (a door 1.0 m wide in a thick wall, a bin behind it), each with three noise seeds. The
 // robot reaches the goal, never comes nearer than the margin (safety.min_clearance, 0.10 m) to anything, and never
 // drives with its leading edge where the laser has not looked. Through a door 0.6 m wide it does not go: the mission
-// fails with that reason.
+// fails with that reason; a gap as narrow behind a door it has passed does not stop it.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -94,5 +94,16 @@ TEST_P(NarrowDoor, ADoorNarrowerThanTheRobotAndItsMarginIsRefusedWithItsReason) 
 }
 
 INSTANTIATE_TEST_SUITE_P(ThreeSeeds, NarrowDoor, testing::Values(1u, 2u, 3u));
+
+TEST(IndoorMission, AGapBetweenADoorsJambAndABoxBelowItIsNotRefusedFromPastTheDoor) {
+  // tests/data/doorway_7.yaml: a box against the wall just past the door, 0.54 m below its jamb. Going round the jamb
+  // 0.8 m from that gap, each way round in turn pointed at it; it is refused only once the robot is about to enter it.
+  const IndoorRun run =
+      run_indoor(vsnav::sim::load_scenario(std::filesystem::path(VSNAV_TEST_DATA_DIR) / "doorway_7.yaml"), 7);
+  EXPECT_EQ(run.outcome.result, MissionResult::success) << run.outcome.reason;
+  EXPECT_FALSE(run.collided);
+  EXPECT_GE(run.least_clearance, 0.10);
+  EXPECT_LT(run.outcome.final_position_error_m, 0.01);
+}
 
 }  // namespace

@@ -254,9 +254,40 @@ TEST(NarrowPassage, APassageLiesAheadOnlyWithItsFarSideAheadOfTheRobot) {
   EXPECT_LT(diagonal->width, 0.7);
   const double converging = -0.44;  // [rad] −25°
   const Eigen::Vector2d way(std::cos(converging), std::sin(converging));
-  EXPECT_GT((0.5 * (diagonal->avoided_point + diagonal->across_point) - robot).dot(way), 0.0);
+  EXPECT_GT((diagonal->middle() - robot).dot(way), 0.0);
   EXPECT_FALSE(lies_ahead(robot, converging, *diagonal));
   EXPECT_TRUE(lies_ahead(robot, M_PI + 0.5, *diagonal));  // back along the corridor, down towards the box
+}
+
+TEST(NarrowPassage, APassageTheRobotHasComeOutOfGivesWayToTheOneAhead) {
+  // A post's face (y = 0, avoided) with the robot 0.6 m above it; a jamb's face 0.95 m from the post 59° to the
+  // left, a wall's end 1 m from it 30° to the right. Going round to the right and away from the post (65° off
+  // its normal), the passage to the jamb is behind the robot by more than half its width.
+  PointGroups groups;
+  add_face(groups, 0.0, -0.1, 0.1, 0.01);
+  groups.close_group();
+  const Eigen::Vector2d jamb(-0.95 * std::sin(59.0 * M_PI / 180.0), 0.95 * std::cos(59.0 * M_PI / 180.0));
+  for (double y = jamb.y(); y <= 1.2; y += 0.01) {
+    groups.add_point({jamb.x(), y});
+  }
+  groups.close_group();
+  add_face(groups, std::cos(M_PI / 6.0), 0.5, 2.0, 0.01);
+  groups.close_group();
+  const Eigen::Vector2d robot(0.0, 0.6);
+  const Eigen::Vector2d way_round(std::sin(65.0 * M_PI / 180.0), std::cos(65.0 * M_PI / 180.0));
+
+  const auto nearest = find_narrow_passage(robot, groups, 0, nullptr, kD0);
+  ASSERT_TRUE(nearest.has_value());
+  EXPECT_NEAR(nearest->across_point.x(), jamb.x(), 0.02);
+  const auto ahead = find_narrow_passage(robot, groups, 0, nullptr, kD0, way_round);
+  ASSERT_TRUE(ahead.has_value());
+  EXPECT_NEAR(ahead->across_point.x(), 0.5, 0.02);
+  EXPECT_NEAR(ahead->across_point.y(), std::cos(M_PI / 6.0), 0.02);
+  EXPECT_NEAR(ahead->width, 1.0, 0.03);
+  // Going back towards the jamb, it is the passage the robot is in.
+  const auto back = find_narrow_passage(robot, groups, 0, nullptr, kD0, -way_round);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_NEAR(back->across_point.x(), jamb.x(), 0.02);
 }
 
 }  // namespace

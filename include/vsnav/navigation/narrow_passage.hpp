@@ -25,14 +25,21 @@ struct NarrowPassage {
   Eigen::Vector2d avoided_point = Eigen::Vector2d::Zero();  //!< [m] the avoided obstacle's surface nearest the robot
   Eigen::Vector2d across_point = Eigen::Vector2d::Zero();   //!< [m] the other side's surface across from it
   double width = 0.0;  //!< [m] from one point to the other
+
+  /// [m] halfway between the two sides.
+  Eigen::Vector2d middle() const { return 0.5 * (avoided_point + across_point); }
 };
 
 /// The passage at `robot` when it is narrower than 2·`d0`; nothing when it is wider (ξ₀ keeps d₀ to both sides) or
 /// nothing is across. `robot` in the frame of `clusters` (the scan's obstacles, `avoided` the index of the avoided
-/// one) and of `remembered` (points of earlier scans, may be null).
+/// one) and of `remembered` (points of earlier scans, may be null). Given `way_round` (the unit direction the robot
+/// goes round in), a passage whose middle is behind the robot along it by more than half its width is one the robot
+/// has come out of, and the next side across is tried: just past a door beside a box, the jamb behind and the wall
+/// ahead are nearly as far from the box, and the nearer of the two changes from one scan to the next.
 std::optional<NarrowPassage> find_narrow_passage(const Eigen::Vector2d& robot, const laser::PointGroups& clusters,
                                                  std::size_t avoided, const laser::PointGroups* remembered,
-                                                 double d0);
+                                                 double d0,
+                                                 const std::optional<Eigen::Vector2d>& way_round = std::nullopt);
 
 /// Whether `passage` lies ahead of the robot at `robot` going round in the direction `way_round_angle` [rad]: its
 /// middle and its far side (across_point) both ahead along it. Beside a wall the passage found may be a diagonal
