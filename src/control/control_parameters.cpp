@@ -164,7 +164,7 @@ const ParameterTable<FinalApproachParams>& final_approach_parameters() {
               "the approach gives up (the mission fails saying so) when it has driven this long without arriving")
           .number(
               "prediction_margin", [](auto& p) -> auto& { return p.prediction_margin; }, Range::non_negative(), "m",
-              "motion prediction grows the body by this (at most safety.prediction_margin) while the approach drives: the guard's margin keeps it clear of a wall beside the goal");
+              "motion prediction grows the body by this (at most safety.prediction_margin) while the robot docks (within staging_distance + 2 staging_radius of the goal, or the approach driving): the guard's margin keeps it clear of a wall beside the goal");
   return table;
 }
 

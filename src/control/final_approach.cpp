@@ -24,13 +24,19 @@ constexpr double kFinalTimeConstant = 0.2;
 // [L] a back-off takes the robot at least this far from the goal, behind it or beyond it.
 constexpr double kMinBackOff = 2.0;
 // [1] a back-off that has not gained this share of what back_off_speed would in kBackOffStall [s] has stalled: it
-// ends there: a guard slowing the robot to a crawl near what holds it stalls it as much as a stop.
-constexpr double kBackOffProgressShare = 0.25;
-constexpr double kBackOffStall = 2.0;
+// ends there: a guard slowing the robot to a crawl near what holds it stalls it as much as a stop, and ending while
+// it still moves at 0.4 of back_off_speed leaves the robot no time standing before it comes in.
+constexpr double kBackOffProgressShare = 0.4;
+constexpr double kBackOffStall = 0.5;
 // [1] a back-off whose offset to the side is under this share of the last one's follows a pass that made progress.
 constexpr double kProgressShare = 0.75;
 // [m] the step of offset_on_arrival's integration.
 constexpr double kArrivalStep = 0.005;
+
+// [m] how far the corridor of final_approach_drives reaches either side of the axis and beyond the goal.
+double corridor_width(bool approaching, const FinalApproachParams& params) {
+  return (approaching ? 2.0 : 1.0) * params.staging_radius;
+}
 
 std::string centimetres(double metres) { return format_number(std::round(metres * 1e4) / 1e2) + " cm"; }
 std::string degrees(double radians) { return format_number(std::round(geometry::rad_to_deg(radians) * 100) / 100) + "°"; }
@@ -64,7 +70,7 @@ geometry::Pose2 staging_T_robot(const geometry::Pose2& goal_T_robot, const Final
 bool final_approach_drives(const geometry::Pose2& goal_T_robot, bool approaching, const FinalApproachParams& params) {
   // The corridor along the axis from behind the staging pose to the goal, as wide as the staging radius either
   // side (twice that once approaching); beside it the goal-reaching law brings the robot back to the staging pose.
-  const double width = (approaching ? 2.0 : 1.0) * params.staging_radius;
+  const double width = corridor_width(approaching, params);
   const bool in_corridor = std::abs(goal_T_robot.y) < width && goal_T_robot.x < width &&
                            goal_T_robot.x > -(params.staging_distance + width);
   return in_corridor || staging_T_robot(goal_T_robot, params).translation().norm() < params.staging_radius;
@@ -166,7 +172,8 @@ void FinalApproach::advance(const geometry::Pose2& goal_T_robot, double stamp) {
     // Far enough from the goal once the offset left on arrival is small, one L kept for turning onto the axis,
     // and at least 2 L from it: the estimate's error changes from one view to the next by up to a centimetre
     // sideways, and a pass from there weighs many views. Or as far as the robot can go (a guard or an obstacle
-    // holds it): the next back-off goes the other way, through the goal to its far side.
+    // holds it; beyond the goal, one L short of the end of the corridor the approach drives in, which the
+    // goal-reaching law would turn the robot round from): the next back-off goes the other way.
     const double out = back_off_direction_ * x;  // [m] beyond the goal in the back-off's direction
     const double run_in = out - params_.lateral_length;
     const double left_on_arrival = offset_on_arrival(lateral, run_in, params_);
@@ -176,7 +183,8 @@ void FinalApproach::advance(const geometry::Pose2& goal_T_robot, double stamp) {
       back_off_mark_out_ = out;
       back_off_mark_stamp_ = stamp;
     }
-    const bool stalled = stamp - back_off_mark_stamp_ > kBackOffStall;
+    const bool stalled = stamp - back_off_mark_stamp_ > kBackOffStall ||
+                         x > corridor_width(true, params_) - params_.lateral_length;
     if (far_enough || stalled) {
       back_off_direction_ = far_enough ? back_off_direction_ : -back_off_direction_;
       phase_ = FinalApproachPhase::approach;

@@ -115,6 +115,8 @@ GoalOutput GoalTask::compute(double stamp, const TargetEstimate& estimate, const
       spherical_ ? spherical_output(*spherical_, estimate.desired_T_current, memory, estimate.bearings)
                  : point_law_output(estimate.desired_T_current, memory);
   if (docks_) {
+    const control::FinalApproachParams& docking = params_.final_approach;
+    near_goal_ = goal_T_robot.translation().norm() < docking.staging_distance + 2.0 * docking.staging_radius;
     // Near the goal the law, which steers along the direction to the goal, swings the robot round a lateral
     // offset it cannot drive sideways: it drives to the staging pose on the goal's axis instead, and the final
     // approach removes what offset is left along the axis (final_approach.hpp).

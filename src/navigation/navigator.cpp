@@ -126,7 +126,7 @@ struct Navigator::Impl {
   TargetSensing target_sensing;
   GoalTask goal;
   laser::Footprint predicted_footprint;  // the robot's body grown by the prediction margin
-  laser::Footprint approach_footprint;   // the same during the final approach (servo.final_approach.prediction_margin)
+  laser::Footprint approach_footprint;   // the same while docking (servo.final_approach.prediction_margin)
   laser::PointGroups predicted_obstacles;  // the clusters and the memory's points, what motion prediction meets
   AvoidanceTask avoidance;
   BehaviorMachine behavior;
@@ -259,7 +259,7 @@ TickReport Navigator::step(const SensorFrame& frame) {
   const bool guarded = config_.avoidance.enabled && obstacles.obstacles;
   const std::optional<laser::PredictedContact> contact =
       guarded ? predict_goal_collision(s.goal, sighting, s.target_sensing.memory(), obstacles,
-                                       s.goal.approaching() ? s.approach_footprint : s.predicted_footprint,
+                                       s.goal.docking() ? s.approach_footprint : s.predicted_footprint,
                                        config_.safety.prediction, s.predicted_obstacles)
               : std::nullopt;
 

@@ -30,22 +30,26 @@ struct Approach {
   double largest_heading = 0.0;  // [rad] |θ| over the drive
   double farthest_back = 0.0;    // [m] the least x
   double farthest_ahead = 0.0;   // [m] the largest x
+  double longest_stand = 0.0;    // [s] the longest time |υ| stayed under 2 cm/s before moving on (a route's stop)
+  bool left_corridor = false;    // the robot left the corridor the approach drives in (final_approach_drives)
   std::string failure;
 };
 
 // The approach in closed loop on a unicycle within the base's accelerations, the pose it is given off the true one
 // by Gaussian noise of `noise` [m] (and noise / 2 m of heading), for at most `max_s` seconds; the robot cannot go
-// farther back than `least_x` [m] (something behind it), and behind `crawl_x` [m] backs at 1 cm/s at most (a guard
-// slowing it near something).
+// farther back than `least_x` [m] (something behind it), behind `crawl_x` [m] backs at 1 cm/s at most (a guard
+// slowing it near something), and towards `margin_x` [m] at (x − margin_x) / 1.5 s at most (the safety guard's
+// slowdown before its margin).
 Approach drive(const Pose2& start, const FinalApproachParams& params = {}, const ServoLawParams& law = {},
                double noise = 0.0, double max_s = 90.0, std::uint32_t seed = 1, double least_x = -1e9,
-               double crawl_x = -1e9) {
+               double crawl_x = -1e9, double margin_x = -1e9) {
   FinalApproach approach(params, law);
   std::mt19937 rng(seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
   Approach result;
   Pose2 pose = start;
   geometry::UnicycleVelocity sent;
+  double standing = 0.0;
   for (double t = 0.0; t < max_s; t += kTick) {
     const Pose2 seen{pose.x + noise * gauss(rng), pose.y + noise * gauss(rng), pose.theta + 0.5 * noise * gauss(rng)};
     const geometry::UnicycleVelocity wanted = approach.update(seen, t);
@@ -56,6 +60,14 @@ Approach drive(const Pose2& start, const FinalApproachParams& params = {}, const
     if (pose.x < crawl_x) {
       sent.linear = std::max(sent.linear, -0.01);
     }
+    sent.linear = std::max(sent.linear, -std::max(0.0, pose.x - margin_x) / 1.5);
+    if (std::abs(sent.linear) < 0.02) {
+      standing += kTick;
+    } else {
+      result.longest_stand = std::max(result.longest_stand, standing);  // a stand the robot went on from
+      standing = 0.0;
+    }
+    result.left_corridor = result.left_corridor || !final_approach_drives(pose, true, params);
     pose = geometry::integrate_unicycle(pose, sent, kTick);
     pose.x = std::max(pose.x, least_x);
     result.duration_s = t + kTick;
@@ -156,6 +168,29 @@ TEST(FinalApproach, ABackOffThatCannotGoBackGoesThroughTheGoalAndComesInBackward
   EXPECT_LT(held.end.translation().norm(), ServoLawParams{}.goal.position_tolerance);
   EXPECT_LT(std::abs(held.end.theta), ServoLawParams{}.goal.heading_tolerance);
   EXPECT_LT(held.largest_heading, params.max_approach_angle + deg_to_rad(3.0));
+}
+
+TEST(FinalApproach, ABackOffTheGuardSlowsTowardsItsMarginEndsBeforeTheRobotStands) {
+  // 1.2 cm to the side at the goal needs a back-off to 0.28 m; the guard's margin 0.2 m behind the goal slows the
+  // robot from 0.15 m before it. The back-off ends while the robot still moves: it never stands for half a second
+  // (a stop between a route's legs), though it reverses twice.
+  const Approach slowed = drive({-0.02, 0.012, 0.0}, {}, {}, 0.0, 90.0, 1, -1e9, -1e9, -0.2);
+  ASSERT_EQ(slowed.phase, FinalApproachPhase::reached) << slowed.failure;
+  EXPECT_GT(slowed.farthest_back, -0.2);
+  EXPECT_LT(slowed.longest_stand, 0.5);
+  EXPECT_LT(slowed.end.translation().norm(), ServoLawParams{}.goal.position_tolerance);
+}
+
+TEST(FinalApproach, ABackOffThroughTheGoalStaysInTheCorridorTheApproachDrivesIn) {
+  // 13 cm to the side, something 3 cm behind: going through the goal, the offset would need 0.5 m beyond it to be
+  // removed; past the corridor's end the goal-reaching law would take over and turn the robot round. The back-off
+  // stops short of it and the passes that follow dock the robot.
+  const FinalApproachParams params;
+  const Approach held = drive({-0.02, 0.13, 0.0}, params, {}, 0.0, 200.0, 1, -0.03);
+  ASSERT_EQ(held.phase, FinalApproachPhase::reached) << held.failure;
+  EXPECT_FALSE(held.left_corridor);
+  EXPECT_GT(held.farthest_ahead, 2.0 * params.lateral_length);
+  EXPECT_LT(held.end.translation().norm(), ServoLawParams{}.goal.position_tolerance);
 }
 
 TEST(FinalApproach, BackOffsHeldShortThatEachTakeAQuarterOffTheOffsetAreNotCountedAgainstTheLimit) {

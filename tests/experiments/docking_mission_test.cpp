@@ -58,6 +58,31 @@ TEST(Docking, AGoalFortyCentimetresFromASideWallIsDockedAtWithinACentimetreKeepi
   EXPECT_GE(r.least_clearance, 0.1);  // safety.margin.min_clearance (#13), with the wall 0.15 m from the goal's body
 }
 
+TEST(Docking, AGoalBesideACorridorsWallIsDockedAtThoughEveryPathToItsStagingPoseGrazesTheWall) {
+  // corridor_16 of `vsnav batch --layout corridor`: the goal 0.4 m from the wall, its staging pose 0.36 m, past
+  // boxes along that wall. Predicted with safety.prediction_margin the path to the staging pose touched the wall,
+  // the avoidance took the robot away along it, and the robot came back round and round until the time-out.
+  const DockingRun r = dock(R"(
+name: corridor_16
+world:
+  walls: [[[0, -1.1635], [10.591, -1.1635], [10.591, 1.1635], [0, 1.1635], [0, -1.1635]]]
+  posters:
+    - {id: goal, image: procedural:16, size: [0.6367, 0.8386], center: [10.591, -0.5842, 1.1608], facing_deg: 180}
+  obstacles:
+    - cylinder: {center: [5.4547, 0.3716], radius: 0.1034, height: 1}
+    - box: {center: [5.1966, -0.8937], size: [0.6263, 0.4997], yaw_deg: 0, height: 1.0}
+    - box: {center: [5.1656, -0.9477], size: [1.0472, 0.3916], yaw_deg: 0, height: 0.62}
+    - box: {center: [5.9707, -0.938], size: [1.2303, 0.411], yaw_deg: 0, height: 0.73}
+robot: {start: {x: 1.008, y: -0.144, heading_deg: -1.74}}
+mission: {landmark: goal, goal: {x: 7.7192, y: -0.7588, heading_deg: 4.625}, timeout_s: 180}
+)",
+                            2);
+  ASSERT_EQ(r.outcome.result, MissionResult::success) << r.outcome.reason;
+  EXPECT_LT(r.outcome.duration_s, 90.0);  // 44 s
+  EXPECT_LT(r.outcome.final_position_error_m, 0.01);
+  EXPECT_GE(r.least_clearance, 0.1);
+}
+
 TEST(Docking, ATightToleranceTheEstimateCannotMeetFailsSayingSoInsteadOfTimingOut) {
   // 0.1 mm: under the visual estimate's noise, so every arrival is outside it and the approach backs off again.
   const DockingRun r = dock(beside_a_wall("{x: 0.5, y: 1.4, heading_deg: 0}",

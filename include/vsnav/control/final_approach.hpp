@@ -10,7 +10,8 @@
 // settle). When the distance left cannot remove the offset, the robot backs away along the axis until it can (at
 // least 2 L, or as far as it can go), then comes in again (a parallel-parking manoeuvre); a back-off held short
 // (by a guard that will not back into space the laser has not seen, by something behind) makes the next one go
-// forwards through the goal to beyond it, from where the robot comes in backwards; the views near the goal
+// forwards through the goal to beyond it (within the corridor the approach drives in), from where the robot comes
+// in backwards; a back-off slowed to a crawl ends there, while the robot still moves; the views near the goal
 // say where it is (navigation::TargetMemoryParams::trusted_view_shift), backing off carries their estimate. At the
 // goal's position it turns on the spot to the goal heading. It stops once it has arrived (the offset along the axis
 // within a quarter of the position tolerance) with the position and the heading within their tolerances.
@@ -42,7 +43,8 @@ struct FinalApproachParams {
   /// does not count (the pass before it made progress)
   int max_back_offs = 4;
   double timeout = 60.0;            //!< [s] driving the robot this long without arriving, it gives up, > 0
-  /// [m] motion prediction grows the body by this (at most safety.prediction_margin) while the approach drives:
+  /// [m] motion prediction grows the body by this (at most safety.prediction_margin) while the robot docks (within
+  /// staging_distance + 2 staging_radius of the goal, or the approach driving, navigation::GoalTask::docking):
   /// along the goal's axis at docking speeds the guard's margin keeps the robot clear, and the wider margin made a
   /// wall 0.4 m beside the goal a dangerous obstacle that the avoidance took the robot away from, over and over, ≥ 0
   double prediction_margin = 0.03;

@@ -56,8 +56,12 @@ class GoalTask {
   laser::ControlFunction predicted_controller(const TargetEstimate& estimate, const TargetMemory& memory,
                                               const geometry::Pose2& scan_T_robot) const;
 
-  /// Whether the final approach drives the robot (since the last compute).
-  bool approaching() const { return approaching_; }
+  /// Whether the robot docks (since the last compute): the final approach drives it, or the task docks and the robot
+  /// is within the reach of its corridor from the goal (staging_distance + 2 staging_radius), heading for the
+  /// staging pose. Motion prediction grows the body by the docking's margin then: a staging pose beside a wall is
+  /// within safety.prediction_margin of it, and every path there would be a predicted collision that the avoidance
+  /// takes the robot away from.
+  bool docking() const { return approaching_ || near_goal_; }
 
   /// After an avoidance moved the robot off the path the switching scheme planned: the spherical task plans
   /// again from its first step, and this is its command now; nothing for the point laws.
@@ -87,6 +91,7 @@ class GoalTask {
   bool docks_ = true;                            // GoalEnd::dock: the goal-reaching law docks (staging, final approach)
   control::FinalApproach final_approach_;        // the goal-reaching law's end (used only with that law)
   bool approaching_ = false;                     // the final approach is under way
+  bool near_goal_ = false;                       // a docking task's robot within its corridor's reach of the goal
   double last_stamp_ = 0.0;                      // [s] of the last compute
   control::ErrorGrowthStop growth_stop_;         // the stop of the laws that have none of their own
 };
