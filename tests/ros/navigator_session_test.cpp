@@ -9,15 +9,19 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <opencv2/imgcodecs.hpp>
+#include <string>
 
 #include "vsnav/error.hpp"
 
 namespace vsnav::ros_adapter {
 namespace {
 
-// A 640 × 480 reference: a poster of random blocks on a plain wall, written once for the tests.
+// A 640 × 480 reference: a poster of random blocks on a plain wall, written for each test to a file of its own
+// (ctest runs the tests as processes side by side, and one would read the file while another rewrites it).
 std::string reference_file() {
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "vsnav_session_test_reference.png";
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() /
+      ("vsnav_session_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".png");
   cv::Mat image(480, 640, CV_8UC1, cv::Scalar(128));
   cv::RNG rng(3);
   for (int y = 120; y < 360; y += 16) {
@@ -175,9 +179,11 @@ TEST(NavigatorSession, NamesTheMissingReferenceParameters) {
 }
 
 // A route folder of two key views, both of the test reference, the second 2 m ahead of the first, written by hand
-// in the format of docs/navigation.md.
+// in the format of docs/navigation.md, one per test.
 std::string route_folder() {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "vsnav_session_test_route";
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() /
+      ("vsnav_session_test_route_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   std::filesystem::create_directories(folder);
   std::filesystem::copy_file(reference_file(), folder / "key_00.png", std::filesystem::copy_options::overwrite_existing);
   std::filesystem::copy_file(reference_file(), folder / "key_01.png", std::filesystem::copy_options::overwrite_existing);
