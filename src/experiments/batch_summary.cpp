@@ -141,6 +141,7 @@ std::vector<MethodSummary> summarize_batch(std::span<const BatchRecord> records)
         RouteRunsSummary& routes = summary.routes ? *summary.routes : summary.routes.emplace();
         ++routes.runs;
         routes.stops_between_legs += m.route->stops_between_legs;
+        routes.stops_at_final_goal += m.route->stops_at_final_goal;
         legs += m.route->legs;
         legs_completed += m.route->legs_completed;
       }
@@ -207,6 +208,7 @@ std::string batch_summary_json(const BatchSummary& summary) {
                        {"blind_motion_m", m.blind_motion_m},
                        {"route_runs", m.routes ? Json(m.routes->runs) : Json(nullptr)},
                        {"stops_between_legs", m.routes ? Json(m.routes->stops_between_legs) : Json(nullptr)},
+                       {"stops_at_final_goal", m.routes ? Json(m.routes->stops_at_final_goal) : Json(nullptr)},
                        {"legs_completed", m.routes ? Json(m.routes->legs_completed) : Json(nullptr)},
                        {"people_runs", m.people ? Json(m.people->runs) : Json(nullptr)},
                        {"collisions_robot_moving", m.people ? Json(m.people->collisions_robot_moving) : Json(nullptr)},
@@ -340,17 +342,19 @@ std::string batch_summary_markdown(const BatchSummary& summary) {
         "robot and a surface in any run; blind motion: the most any run drove with its leading edge where the laser "
         "had not looked.\n";
   if (std::any_of(summary.methods.begin(), summary.methods.end(), [](const MethodSummary& m) { return m.routes; })) {
-    md << "\n## Routes\n\n| method | route runs | stops between legs | legs completed |\n| --- | ---: | ---: | ---: |\n";
+    md << "\n## Routes\n\n| method | route runs | stops between legs | stops at the final goal | legs completed |\n"
+          "| --- | ---: | ---: | ---: | ---: |\n";
     for (const MethodSummary& m : summary.methods) {
       if (m.routes) {
         char completed[32];
         std::snprintf(completed, sizeof(completed), "%.1f %%", 100.0 * m.routes->legs_completed);
         md << "| " << m.method << " | " << m.routes->runs << " | " << m.routes->stops_between_legs << " | "
-           << completed << " |\n";
+           << m.routes->stops_at_final_goal << " | " << completed << " |\n";
       }
     }
     md << "\nStops between legs: the times a robot stood (|υ| < 0.02 m/s for more than 0.5 s) other than at the "
-          "final goal, all route runs together; legs completed: the key views passed, and the goal when reached, "
+          "final goal, all route runs together; stops at the final goal: those that began on the last leg within "
+          "1 m of its key view (the docking's manoeuvre); legs completed: the key views passed, and the goal when reached, "
           "over the key views of all route runs.\n";
   }
   if (std::any_of(summary.methods.begin(), summary.methods.end(), [](const MethodSummary& m) { return m.people; })) {

@@ -164,6 +164,7 @@ std::string mission_metrics_json(const MissionMetrics& m) {
     json["legs"] = m.route->legs;
     json["legs_completed"] = m.route->legs_completed;
     json["stops_between_legs"] = m.route->stops_between_legs;
+    json["stops_at_final_goal"] = m.route->stops_at_final_goal;
     json["leg_records"] = legs;
   }
   return json.dump(2) + "\n";
@@ -218,6 +219,7 @@ MissionMetrics parse_mission_metrics(const std::string& json_text) {
     route.legs = required<int>(json, "legs");
     route.legs_completed = required<int>(json, "legs_completed");
     route.stops_between_legs = required<int>(json, "stops_between_legs");
+    route.stops_at_final_goal = optional_key<int>(json, "stops_at_final_goal", 0);  // absent before it was counted
     for (const Json& leg : required<Json>(json, "leg_records")) {
       route.leg_records.push_back({required<double>(leg, "time_s"), required<double>(leg, "path_length_m"),
                                    required<double>(leg, "lost_s"), required<double>(leg, "switch_error_m")});

@@ -22,7 +22,10 @@ std::string route_section(const RouteMetrics& route) {
   html += row("legs_completed", std::to_string(route.legs_completed),
               "key views passed, and the last one when the robot stopped at it");
   html += row("stops_between_legs", std::to_string(route.stops_between_legs),
-              "times the robot stood (|υ| < 0.02 m/s for more than 0.5 s), bar the final stop");
+              "times the robot stood (|υ| < 0.02 m/s for more than 0.5 s), bar the final stop and those at the "
+              "final goal");
+  html += row("stops_at_final_goal", std::to_string(route.stops_at_final_goal),
+              "stands that began on the last leg within 1 m of its key view: the docking's manoeuvre");
   html += "</table>\n<table>\n<tr><th>leg</th><td>time [s]</td><td>path [m]</td><td>landmark out of sight [s]</td>"
           "<td>error at the switch [m]</td></tr>\n";
   for (std::size_t leg = 0; leg < route.leg_records.size(); ++leg) {

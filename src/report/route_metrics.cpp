@@ -1,6 +1,8 @@
 #include "vsnav/report/route_metrics.hpp"
 
+#include <Eigen/Core>
 #include <cmath>
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -14,25 +16,35 @@ namespace {
 constexpr double kStopSpeed = 0.02;
 constexpr double kStopDuration = 0.5;
 
-// The times the robot stood for longer than kStopDuration; the stand at the end of the run is left out when it
-// is the final stop at the goal.
-int count_stops(std::span<const MissionTick> ticks, bool reached) {
-  int stops = 0;
-  std::optional<double> standing_since;
-  for (const MissionTick& tick : ticks) {
-    if (std::abs(tick.v) < kStopSpeed) {
-      standing_since = standing_since.value_or(tick.t);
+// [m] a stop that begins on the last leg this close to its key view is the docking at the final goal, not a stop
+// between legs: the final approach's back-and-forth manoeuvre and its turn to the goal heading stand there, within
+// its corridor (staging_distance + 2 staging_radius = 0.9 m by default, control/final_approach.hpp).
+constexpr double kFinalGoalReach = 1.0;
+
+// The times the robot stood for longer than kStopDuration, between legs and at the final goal (`final_key`, the
+// last key view's position); the stand at the end of the run is left out when it is the final stop at the goal.
+void count_stops(std::span<const MissionTick> ticks, bool reached, std::size_t last_leg,
+                 const Eigen::Vector2d& final_key, RouteMetrics& metrics) {
+  std::optional<std::size_t> standing_since;  // the first tick of the stand
+  const auto count = [&](std::size_t first) {
+    const MissionTick& tick = ticks[first];
+    const bool at_final_goal =
+        tick.leg == last_leg && (tick.world_T_robot.translation() - final_key).norm() < kFinalGoalReach;
+    ++(at_final_goal ? metrics.stops_at_final_goal : metrics.stops_between_legs);
+  };
+  for (std::size_t i = 0; i < ticks.size(); ++i) {
+    if (std::abs(ticks[i].v) < kStopSpeed) {
+      standing_since = standing_since.value_or(i);
       continue;
     }
-    if (standing_since && tick.t - *standing_since > kStopDuration) {
-      ++stops;
+    if (standing_since && ticks[i].t - ticks[*standing_since].t > kStopDuration) {
+      count(*standing_since);
     }
     standing_since.reset();
   }
-  if (standing_since && ticks.back().t - *standing_since > kStopDuration && !reached) {
-    ++stops;
+  if (standing_since && ticks.back().t - ticks[*standing_since].t > kStopDuration && !reached) {
+    count(*standing_since);
   }
-  return stops;
 }
 
 }  // namespace
@@ -74,7 +86,7 @@ RouteMetrics compute_route_metrics(std::span<const MissionTick> ticks, std::span
   metrics.leg_records[last.leg].switch_error_m =
       (last.world_T_robot.translation() - world_T_keys[last.leg].translation()).norm();
   metrics.legs_completed = static_cast<int>(last.leg) + (reached ? 1 : 0);
-  metrics.stops_between_legs = count_stops(ticks, reached);
+  count_stops(ticks, reached, world_T_keys.size() - 1, world_T_keys.back().translation(), metrics);
   return metrics;
 }
 

@@ -87,8 +87,8 @@ TEST(BatchSummary, CountsRatesAndMediansPerMethod) {
   EXPECT_DOUBLE_EQ(*baseline.path_length_ratio, 1.06);
 }
 
-// Two routes, each run by `full` (60 and 80 s, no stop between legs; the second leaves its last leg undone) and by
-// `stop-at-each-key` (100 and 120 s, 3 and 2 stops).
+// Two routes, each run by `full` (60 and 80 s, no stop between legs, 1 at the final goal each; the second leaves its
+// last leg undone) and by `stop-at-each-key` (100 and 120 s, 3 and 2 stops).
 std::vector<BatchRecord> made_up_route_records() {
   const std::vector<std::string> methods{"full", "stop-at-each-key"};
   std::vector<BatchRecord> records;
@@ -98,6 +98,7 @@ std::vector<BatchRecord> made_up_route_records() {
     m.route = report::RouteMetrics{.legs = 3,
                                    .legs_completed = full && run.mission == 1 ? 2 : 3,
                                    .stops_between_legs = full ? 0 : 3 - static_cast<int>(run.mission),
+                                   .stops_at_final_goal = full ? 1 : 0,
                                    .leg_records = {}};
     records.push_back({run, m, {}});
   }
@@ -111,15 +112,17 @@ TEST(BatchSummary, CountsTheStopsBetweenLegsOfRoutesAndComparesTheirTimeWithTheN
   ASSERT_TRUE(summary.methods[0].routes.has_value());
   EXPECT_EQ(summary.methods[0].routes->runs, 2);
   EXPECT_EQ(summary.methods[0].routes->stops_between_legs, 0);
+  EXPECT_EQ(summary.methods[0].routes->stops_at_final_goal, 2);
   EXPECT_DOUBLE_EQ(summary.methods[0].routes->legs_completed, 5.0 / 6.0);
   EXPECT_EQ(summary.methods[1].routes->stops_between_legs, 5);
   const std::string md = batch_summary_markdown(summary);
-  EXPECT_THAT(md, HasSubstr("| stop-at-each-key | 2 | 5 | 100.0 % |"));
-  EXPECT_THAT(md, HasSubstr("| full | 2 | 0 | 83.3 % |"));
+  EXPECT_THAT(md, HasSubstr("| stop-at-each-key | 2 | 5 | 0 | 100.0 % |"));
+  EXPECT_THAT(md, HasSubstr("| full | 2 | 0 | 2 | 83.3 % |"));
   EXPECT_THAT(md, HasSubstr("PASS full: 0 stops between legs (target 0)"));
   EXPECT_THAT(md, HasSubstr("PASS full: median final position error 0.0100 m on routes"));
   EXPECT_THAT(md, HasSubstr("PASS full: median time to goal 70.0 s = 0.64 × stop-at-each-key's 110.0 s (target ≤ 0.8)"));
   EXPECT_THAT(batch_summary_json(summary), HasSubstr("\"stops_between_legs\": 5"));
+  EXPECT_THAT(batch_summary_json(summary), HasSubstr("\"stops_at_final_goal\": 2"));
   // A batch without routes says nothing of them.
   const auto plain = made_up_records();
   EXPECT_FALSE(summarize_batch(plain)[0].routes.has_value());

@@ -53,6 +53,15 @@ TEST(RouteMetrics, AStopIsAStandOfMoreThanHalfASecondButNotTheFinalOne) {
   EXPECT_EQ(compute_route_metrics(drive(9.0, 11.0), kKeys, false).stops_between_legs, 1);
 }
 
+TEST(RouteMetrics, AStandOnTheLastLegWithinAMetreOfItsKeyViewIsAStopAtTheFinalGoal) {
+  const RouteMetrics near = compute_route_metrics(drive(17.0, 17.7, 20.0), kKeys, false);  // x = 3.4: 0.6 m short
+  EXPECT_EQ(near.stops_between_legs, 0);
+  EXPECT_EQ(near.stops_at_final_goal, 1);
+  const RouteMetrics far = compute_route_metrics(drive(12.0, 12.7, 20.0), kKeys, false);  // x = 2.4: 1.6 m short
+  EXPECT_EQ(far.stops_between_legs, 1);
+  EXPECT_EQ(far.stops_at_final_goal, 0);
+}
+
 TEST(RouteMetrics, LegsCompletedCountTheLastOnlyWhenReached) {
   EXPECT_EQ(compute_route_metrics(drive(100.0, 100.0), kKeys, false).legs_completed, 1);
   EXPECT_EQ(compute_route_metrics(drive(100.0, 100.0, 5.0), kKeys, false).legs_completed, 0);
@@ -65,6 +74,7 @@ TEST(RouteMetrics, AreWrittenToMetricsJsonAndReadBack) {
   ASSERT_TRUE(read.route.has_value());
   EXPECT_EQ(read.route->legs, 2);
   EXPECT_EQ(read.route->stops_between_legs, 1);
+  EXPECT_EQ(read.route->stops_at_final_goal, 0);
   ASSERT_EQ(read.route->leg_records.size(), 2u);
   EXPECT_EQ(read.route->leg_records[0].switch_error_m, metrics.route->leg_records[0].switch_error_m);
   EXPECT_FALSE(parse_mission_metrics(mission_metrics_json(MissionMetrics{})).route.has_value());

@@ -30,6 +30,7 @@ struct BatchRecord {
 struct RouteRunsSummary {
   int runs = 0;                 //!< [1] runs of a route that did not crash
   int stops_between_legs = 0;   //!< [1] over those runs together
+  int stops_at_final_goal = 0;  //!< [1] over those runs together: stands docking at the last key view
   double legs_completed = 0.0;  //!< [1] legs completed / legs, over those runs together
 };
 

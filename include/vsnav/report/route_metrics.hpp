@@ -1,7 +1,8 @@
 #pragma once
 
-// A route's numbers in metrics.json (DESIGN.md: `legs`, `legs_completed`, `stops_between_legs` and a record per
-// leg), computed from the mission's ticks (MissionTick::leg) and the key views' true poses.
+// A route's numbers in metrics.json (DESIGN.md: `legs`, `legs_completed`, `stops_between_legs`,
+// `stops_at_final_goal` and a record per leg), computed from the mission's ticks (MissionTick::leg) and the key
+// views' true poses.
 
 #include <span>
 #include <vector>
@@ -23,7 +24,10 @@ struct LegRecord {
 struct RouteMetrics {
   int legs = 0;                //!< [1] key views of the route
   int legs_completed = 0;      //!< [1] key views passed, and the last one when the robot stopped at it
-  int stops_between_legs = 0;  //!< [1] times the robot stood (|υ| < 0.02 m/s for more than 0.5 s), bar the final stop
+  /// [1] times the robot stood (|υ| < 0.02 m/s for more than 0.5 s), bar the final stop and those at the final goal
+  int stops_between_legs = 0;
+  /// [1] the stands that began on the last leg within 1 m of its key view: the docking's manoeuvre at the final goal
+  int stops_at_final_goal = 0;
   std::vector<LegRecord> leg_records;  //!< one per leg begun, in order
 };
 
