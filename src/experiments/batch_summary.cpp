@@ -354,8 +354,8 @@ std::string batch_summary_markdown(const BatchSummary& summary) {
     }
     md << "\nStops between legs: the times a robot stood (|υ| < 0.02 m/s for more than 0.5 s) other than at the "
           "final goal, all route runs together; stops at the final goal: those that began on the last leg within "
-          "1 m of its key view (the docking's manoeuvre); legs completed: the key views passed, and the goal when reached, "
-          "over the key views of all route runs.\n";
+          "1 m of its key view (the docking's manoeuvre); legs completed: the key views passed, and the goal when "
+          "reached, over the key views of all route runs.\n";
   }
   if (std::any_of(summary.methods.begin(), summary.methods.end(), [](const MethodSummary& m) { return m.people; })) {
     md << "\n## People\n\n| method | runs with people | collisions while moving | collisions while stopped | "

@@ -70,11 +70,12 @@ TEST(RouteMetrics, LegsCompletedCountTheLastOnlyWhenReached) {
 TEST(RouteMetrics, AreWrittenToMetricsJsonAndReadBack) {
   MissionMetrics metrics;
   metrics.route = compute_route_metrics(drive(3.0, 3.7, 11.0), kKeys, true);
+  metrics.route->stops_at_final_goal = 2;
   const MissionMetrics read = parse_mission_metrics(mission_metrics_json(metrics));
   ASSERT_TRUE(read.route.has_value());
   EXPECT_EQ(read.route->legs, 2);
   EXPECT_EQ(read.route->stops_between_legs, 1);
-  EXPECT_EQ(read.route->stops_at_final_goal, 0);
+  EXPECT_EQ(read.route->stops_at_final_goal, 2);
   ASSERT_EQ(read.route->leg_records.size(), 2u);
   EXPECT_EQ(read.route->leg_records[0].switch_error_m, metrics.route->leg_records[0].switch_error_m);
   EXPECT_FALSE(parse_mission_metrics(mission_metrics_json(MissionMetrics{})).route.has_value());
