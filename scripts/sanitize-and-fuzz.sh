@@ -35,8 +35,11 @@ fi
 # the determinism test, and the command-line tests of the scan files and `vsnav world` (~130 s of the Release
 # suite's ~360 s). Left out, for time (~225 s in Release, 3-5x that under ASan): the closed-loop mission suites
 # (vsnav_experiments_tests, vsnav_stereo_mission_tests, vsnav_spherical_navigation_tests), the rendered stereo
-# odometry and detection-range tests, and the run/batch/stereo/vision/experiment CLI tests. The determinism
-# test and the navigator fuzz harness still run the mission code under the sanitizers (docs/reliability.md).
+# odometry and detection-range tests, and the run/batch/stereo/vision/experiment CLI tests; and the two
+# property tests of the route generator over many seeds (asan_left_out: 8 s each in Release, 120-140 s each
+# under the sanitizers, a quarter of the asan suite; the generator's other tests stay). The determinism test and
+# the navigator fuzz harness still run the mission code under the sanitizers (docs/reliability.md).
+asan_left_out='^RouteScenarios\.(EverySeedGivesACheckedRoute|TheStraightWaysBetweenKeyViews)'
 asan_tests=(
   vsnav_geometry_tests vsnav_vision_tests vsnav_laser_tests vsnav_control_tests vsnav_navigation_tests
   vsnav_sim_tests vsnav_report_tests vsnav_laser_plot_tests vsnav_mission_output_tests
@@ -70,7 +73,7 @@ stage_done "sanitized build"
 
 echo "== asan suite"
 # Executables not in the list show up as <name>_NOT_BUILT entries (gtest_discover_tests' PRE_TEST mode).
-ctest --preset fuzz -E '_NOT_BUILT$'
+ctest --preset fuzz -E "_NOT_BUILT\$|$asan_left_out"
 stage_done "asan suite"
 
 if [ "$fuzz_seconds" -gt 0 ]; then
