@@ -5,6 +5,7 @@
 #include "output_files.hpp"
 #include "spherical_cases.hpp"
 #include "vsnav/experiments/spherical_experiment.hpp"
+#include "vsnav/geometry/angle.hpp"
 
 namespace vsnav::experiments {
 

@@ -8,6 +8,8 @@
 #include "spherical_cases.hpp"
 #include "vsnav/control/spherical_switching.hpp"
 #include "vsnav/experiments/spherical_experiment.hpp"
+#include "vsnav/geometry/angle.hpp"
+#include "vsnav/report/plot.hpp"
 
 namespace vsnav::experiments {
 

@@ -1,5 +1,6 @@
 #include "vsnav/navigation/plane_normal_vote.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
