@@ -120,6 +120,7 @@ vsnav_add_module(navigation
     navigation/target_sensing.cpp
     navigation/goal_task.cpp
     navigation/straight_line_rule.cpp
+    navigation/margin_slide.cpp
     navigation/narrow_passage.cpp
     navigation/avoidance_task.cpp
     navigation/behavior_command.cpp

@@ -12,6 +12,7 @@
 #include "vsnav/control/path_following.hpp"
 #include "vsnav/control/potential_field.hpp"
 #include "vsnav/geometry/angle.hpp"
+#include "vsnav/navigation/clearance_margin.hpp"
 #include "vsnav/navigation/narrow_passage.hpp"
 
 namespace vsnav::navigation {
@@ -29,6 +30,13 @@ constexpr double kNearerByToHandOver = 0.2;
 
 // [m] an avoidance that has not moved the robot this far within avoidance.blocked_timeout is blocked.
 constexpr double kProgressDistance = 0.15;
+
+// [rad] an avoidance turning the robot round makes progress by turning this far (within avoidance.blocked_timeout):
+// a refusal's way round starts with a turn, which the margin can slow past the timeout, and that way is not blocked.
+// Up to kMaxTurnProgress turned without kProgressDistance of travel: past that, the robot turns back and forth in
+// place (office 46 of the indoor batch, turning round between two ways for 100 s, until the mission's time-out).
+constexpr double kProgressTurn = 0.25;
+constexpr double kMaxTurnProgress = 0.5 * geometry::pi;
 
 // [m] two measurements of a passage's middle this close are the same passage (a door's middle moves by a few
 // centimetres with the robot's point of view; two doors are more than this apart).
@@ -79,7 +87,8 @@ AvoidanceTask::AvoidanceTask(const AvoidanceParams& params, double min_passage_w
     : params_(params),
       envelopes_{params.envelopes.d0, params.envelopes.d_plus},
       straight_line_(params.line_gains, params.linear_velocity, params.release_step),
-      min_passage_width_(min_passage_width) {}
+      min_passage_width_(min_passage_width),
+      margin_slide_{.margin = 0.5 * min_passage_width, .band = params.margin_slide_band} {}
 
 // The one being avoided, found again near its last closest point, else the dangerous one.
 std::optional<std::size_t> AvoidanceTask::obstacle_to_avoid(
@@ -153,21 +162,42 @@ Command AvoidanceTask::avoidance_command(const ObstacleView& view, std::size_t o
   return control::potential_field_command(near, params_.envelopes, params_.potential_field);
 }
 
+// Near the margin, the law's turn into the nearest scan point becomes a turn along it (margin_slide.hpp). Only on a
+// passage's middle line, the case it is for, and in a passage wide enough that on its middle the robot is outside
+// the band: in one narrower than 2·(margin + band) the middle is all the room there is, within the band of both
+// sides, and turning along one side turns the robot into the other.
+void AvoidanceTask::slide_along_margin(const ObstacleView& view, const AvoidedErrors& avoided,
+                                       Command& command) const {
+  if (!avoided.passage_width || *avoided.passage_width < 2.0 * (margin_slide_.margin + margin_slide_.band) ||
+      command.linear <= 0.0) {
+    return;
+  }
+  const std::optional<Eigen::Vector2d> nearest =
+      nearest_obstacle_point(view.obstacles->clusters(), view.scan_T_robot.translation());
+  if (!nearest) {
+    return;
+  }
+  const double way_round_angle = view.scan_T_robot.theta - avoided.errors.inner_envelope.heading_error;
+  if (const std::optional<double> angular =
+          margin_slide_angular(view.scan_T_robot, *nearest, way_round_angle, command.angular, margin_slide_)) {
+    command.angular = *angular;
+  }
+}
+
 // The errors on ξ₀, or on the middle of the passage when the obstacle stands closer than 2 d₀ to something else
-// and the way round goes through it. `too_narrow` is set to a passage ahead on the way round that the robot does
-// not fit through with its margin (its middle is not followed).
-laser::ObstacleBoundaryErrors AvoidanceTask::boundary_errors(const ObstacleView& view, std::size_t obstacle,
-                                                             control::Circumnavigation direction,
-                                                             std::optional<NarrowPassage>& too_narrow) const {
+// and the way round goes through it; or the passage ahead on the way round that the robot does not fit through with
+// its margin.
+AvoidanceTask::AvoidedErrors AvoidanceTask::boundary_errors(const ObstacleView& view, std::size_t obstacle,
+                                                            control::Circumnavigation direction) const {
   const geometry::CubicBSpline& boundary = view.obstacles->boundary(obstacle);
-  laser::ObstacleBoundaryErrors errors =
-      laser::obstacle_boundary_errors(boundary, view.scan_T_robot, direction, envelopes_);
-  const double way_round_angle = view.scan_T_robot.theta - errors.inner_envelope.heading_error;
+  AvoidedErrors avoided;
+  avoided.errors = laser::obstacle_boundary_errors(boundary, view.scan_T_robot, direction, envelopes_);
+  const double way_round_angle = view.scan_T_robot.theta - avoided.errors.inner_envelope.heading_error;
   const std::optional<NarrowPassage> passage =
       find_narrow_passage(view.scan_T_robot.translation(), view.obstacles->clusters(), obstacle, view.remembered,
                           envelopes_.inner, Eigen::Vector2d(std::cos(way_round_angle), std::sin(way_round_angle)));
   if (!passage) {
-    return errors;
+    return avoided;
   }
   if (passage->width < min_passage_width_) {
     // Refused once the robot is about to enter it, its middle within d₀: farther off, the way round still bends
@@ -175,12 +205,13 @@ laser::ObstacleBoundaryErrors AvoidanceTask::boundary_errors(const ObstacleView&
     // a box below it).
     if (lies_ahead(view.scan_T_robot.translation(), way_round_angle, *passage) &&
         (passage->middle() - view.scan_T_robot.translation()).norm() < envelopes_.inner) {
-      too_narrow = passage;
+      avoided.too_narrow = passage;
     }
-    return errors;
+    return avoided;
   }
-  errors.inner_envelope = passage_middle_error(view.scan_T_robot, *passage, way_round_angle);
-  return errors;
+  avoided.errors.inner_envelope = passage_middle_error(view.scan_T_robot, *passage, way_round_angle);
+  avoided.passage_width = passage->width;
+  return avoided;
 }
 
 // The two sides of `passage`, each with the way round it that leaves the passage, in the order to try them: on the
@@ -232,9 +263,9 @@ std::optional<std::string> AvoidanceTask::refuse(const ObstacleView& view, const
   }
   avoided_point_odom_ = view.odom_T_scan * side.point;
   next_direction_ = side.direction;
+  blocked_way_.reset();  // the way round starts afresh from the passage: one blocked on the way to it is not this one
   blender_.reset();
-  progress_point_ = inputs.odom_T_robot.translation();
-  progress_stamp_ = inputs.stamp;
+  mark_progress(inputs);
   return std::nullopt;
 }
 
@@ -253,8 +284,7 @@ bool AvoidanceTask::leads_into_refused(const ObstacleView& view, const geometry:
 void AvoidanceTask::start(const AvoidanceInputs& inputs) {
   blender_.emplace(params_.envelopes, params_.switching, params_.release_step);
   next_direction_.reset();
-  progress_point_ = inputs.odom_T_robot.translation();
-  progress_stamp_ = inputs.stamp;
+  mark_progress(inputs);
   straight_line_.start(inputs.odom_T_robot, inputs.goal_T_robot ? std::optional<Eigen::Vector2d>(
                                                                       inputs.goal_T_robot->inverse().translation())
                                                                 : std::nullopt);
@@ -271,11 +301,18 @@ void AvoidanceTask::end() {
 // assumption) blocks this way round. The next tick starts an avoidance of the same obstacle the other way, which has
 // twice the timeout: its start turns the robot round (less, and two blocked ways alternate without either moving).
 // The second way round a refused passage is the last: it is not turned round (that leads back into the passage),
-// and blocked for twice the timeout (time to turn the robot round at its start) it is no way through.
-std::optional<std::string> AvoidanceTask::watch_progress(const AvoidanceInputs& inputs) {
-  if ((inputs.odom_T_robot.translation() - progress_point_).norm() > kProgressDistance) {
-    progress_point_ = inputs.odom_T_robot.translation();
-    progress_stamp_ = inputs.stamp;
+// and blocked for twice the timeout (time to turn the robot round at its start) it is no way through. While the
+// avoidance turns the robot round, a turn is progress too (kProgressTurn).
+std::optional<std::string> AvoidanceTask::watch_progress(const AvoidanceInputs& inputs, bool turning_round) {
+  if ((inputs.odom_T_robot.translation() - progress_pose_.translation()).norm() > kProgressDistance) {
+    turned_without_moving_ = 0.0;
+    mark_progress(inputs);
+    return std::nullopt;
+  }
+  const double turned = std::abs(geometry::angle_difference(inputs.odom_T_robot.theta, progress_pose_.theta));
+  if (turning_round && turned > kProgressTurn && turned_without_moving_ < kMaxTurnProgress) {
+    turned_without_moving_ += turned;
+    mark_progress(inputs);
     return std::nullopt;
   }
   const double blocked_for = inputs.stamp - progress_stamp_;
@@ -289,6 +326,11 @@ std::optional<std::string> AvoidanceTask::watch_progress(const AvoidanceInputs& 
   return std::nullopt;
 }
 
+void AvoidanceTask::mark_progress(const AvoidanceInputs& inputs) {
+  progress_pose_ = inputs.odom_T_robot;
+  progress_stamp_ = inputs.stamp;
+}
+
 std::string AvoidanceTask::no_way_through() const {
   return "no way through: the only way found is a passage " + millimetres(refused_passage_->width) +
          " m wide, under 2·(robot.radius + safety.min_clearance) = " + millimetres(min_passage_width_) + " m";
@@ -299,11 +341,10 @@ void AvoidanceTask::turn_round(control::Circumnavigation direction, const Avoida
   next_direction_ = opposite(direction);
   turned_round_ = true;
   if (avoided_point_odom_) {
-    blocked_way_ = BlockedWay{*avoided_point_odom_, direction};
+    blocked_way_ = BlockedWay{*avoided_point_odom_, inputs.odom_T_robot.translation(), direction};
   }
   blender_.reset();
-  progress_point_ = inputs.odom_T_robot.translation();
-  progress_stamp_ = inputs.stamp;
+  mark_progress(inputs);
 }
 
 // After the escape from the obstacle under way the goal task drives again; when its path now touches another
@@ -356,15 +397,24 @@ std::optional<std::size_t> AvoidanceTask::enveloping_obstacle(const ObstacleView
   return nearest;
 }
 
-// Whether going round `boundary` in `direction` is the way that was blocked round the same obstacle (its boundary
-// within kReassociationRadius of the point avoided then), while the robot is still within d₊ of that point.
+// Whether going round `boundary` in `direction` goes the way that was blocked, while the robot is within d₊ of
+// where: round the same obstacle (its boundary within kReassociationRadius of the point avoided then) that way, or
+// round any obstacle back towards where the robot stood blocked. Turned round in a gap, the robot loses the obstacle
+// it went round from the laser's view, and a new avoidance of the wall beside it on the goal's side turned it back
+// into the gap (corridor 39 of the indoor batch).
 bool AvoidanceTask::blocked_before(const ObstacleView& view, const geometry::CubicBSpline& boundary,
                                    control::Circumnavigation direction) const {
-  if (!blocked_way_ || blocked_way_->direction != direction) {
+  if (!blocked_way_) {
     return false;
   }
+  const Eigen::Vector2d robot = view.scan_T_robot.translation();
+  const Eigen::Vector2d to_blocked = view.odom_T_scan.inverse() * blocked_way_->robot_odom - robot;
+  if (to_blocked.norm() > kProgressDistance && to_blocked.norm() < envelopes_.outer &&
+      to_blocked.dot(way_round_heading(boundary, view.scan_T_robot, direction, envelopes_)) > 0.0) {
+    return true;
+  }
   const Eigen::Vector2d scan_point = view.odom_T_scan.inverse() * blocked_way_->point_odom;
-  return (scan_point - view.scan_T_robot.translation()).norm() < envelopes_.outer &&
+  return blocked_way_->direction == direction && (scan_point - robot).norm() < envelopes_.outer &&
          (boundary.project(scan_point).point - scan_point).norm() < kReassociationRadius;
 }
 
@@ -386,15 +436,16 @@ AvoidanceOutput AvoidanceTask::update(const ObstacleView& view, const AvoidanceI
         (leads_into_refused(view, boundary, direction) || blocked_before(view, boundary, direction))) {
       direction = opposite(direction);  // a new avoidance, by a passage refused or a way blocked: not that way again
     }
-    std::optional<NarrowPassage> too_narrow;
-    const laser::ObstacleBoundaryErrors errors = boundary_errors(view, *obstacle, direction, too_narrow);
-    if (too_narrow) {
-      output.no_way_through = refuse(view, *too_narrow, inputs);
+    const AvoidedErrors avoided = boundary_errors(view, *obstacle, direction);
+    if (avoided.too_narrow) {
+      output.no_way_through = refuse(view, *avoided.too_narrow, inputs);
       output.lambda = 1.0;  // held for this tick: the next one goes round another way
       output.avoiding = !output.no_way_through;
       return output;
     }
+    const laser::ObstacleBoundaryErrors& errors = avoided.errors;
     output.command = avoidance_command(view, *obstacle, errors, direction);
+    slide_along_margin(view, avoided, output.command);
     if (!blender_) {
       start(inputs);
     }
@@ -418,7 +469,7 @@ AvoidanceOutput AvoidanceTask::update(const ObstacleView& view, const AvoidanceI
     avoided_point_odom_ = view.odom_T_scan * errors.closest_point;
   }
   if (output.avoiding) {
-    output.no_way_through = watch_progress(inputs);
+    output.no_way_through = watch_progress(inputs, output.turning_round);
     output.avoiding = !output.no_way_through;
   }
   if (!output.avoiding) {

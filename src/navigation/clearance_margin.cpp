@@ -40,31 +40,43 @@ Command keep_clearance_margin(const Command& command, const geometry::Pose2& fra
   return regulated;
 }
 
+std::optional<Eigen::Vector2d> nearest_obstacle_point(const laser::PointGroups& obstacles,
+                                                      const Eigen::Vector2d& robot) {
+  const std::span<const Eigen::Vector2d> points = obstacles.all_points();
+  if (points.empty()) {
+    return std::nullopt;
+  }
+  return *std::min_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
+    return (a - robot).squaredNorm() < (b - robot).squaredNorm();
+  });
+}
+
+double turn_along_point(const Eigen::Vector2d& to_point, double travel) {
+  const Eigen::Vector2d heading(std::cos(travel), std::sin(travel));
+  Eigen::Vector2d along(-to_point.y(), to_point.x());
+  if (along.dot(heading) < 0.0) {
+    along = -along;
+  }
+  return geometry::angle_difference(std::atan2(along.y(), along.x()), travel);
+}
+
 std::optional<double> turn_along_margin(const Command& command, const geometry::Pose2& frame_T_robot, double radius,
                                         const laser::PointGroups& obstacles, const ClearanceMarginParams& params,
                                         bool turning_round) {
-  const std::span<const Eigen::Vector2d> points = obstacles.all_points();
-  if (command.linear == 0.0 || points.empty()) {
+  const Eigen::Vector2d robot = frame_T_robot.translation();
+  const std::optional<Eigen::Vector2d> nearest = nearest_obstacle_point(obstacles, robot);
+  if (command.linear == 0.0 || !nearest) {
     return std::nullopt;
   }
-  const Eigen::Vector2d robot = frame_T_robot.translation();
-  const Eigen::Vector2d nearest = *std::min_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
-    return (a - robot).squaredNorm() < (b - robot).squaredNorm();
-  });
-  const Eigen::Vector2d from_nearest = robot - nearest;
+  const Eigen::Vector2d from_nearest = robot - *nearest;
   if (!(from_nearest.norm() - radius < params.min_clearance) || from_nearest.norm() < 1e-9) {
     return std::nullopt;
   }
   const double travel = command.linear > 0.0 ? frame_T_robot.theta : frame_T_robot.theta + geometry::pi;
-  const Eigen::Vector2d heading(std::cos(travel), std::sin(travel));
-  if (heading.dot(from_nearest) >= 0.0) {
+  if (Eigen::Vector2d(std::cos(travel), std::sin(travel)).dot(from_nearest) >= 0.0) {
     return std::nullopt;  // moving away already
   }
-  Eigen::Vector2d along(-from_nearest.y(), from_nearest.x());
-  if (along.dot(heading) < 0.0) {
-    along = -along;
-  }
-  const double turn = geometry::angle_difference(std::atan2(along.y(), along.x()), travel);
+  const double turn = turn_along_point(-from_nearest, travel);
   // Turning round, the command turning the other way: the other direction along the point, its way. Otherwise a
   // command's turn away from the nearer direction is its law regulating on a path, not a turn round.
   if (turning_round && command.angular * turn < 0.0) {

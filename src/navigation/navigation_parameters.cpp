@@ -217,6 +217,11 @@ const ParameterTable<NavigatorConfig>& navigator_parameters() {
               "avoidance.blocked_timeout", [](auto& c) -> auto& { return c.avoidance.blocked_timeout; },
               Range::positive(), "s",
               "an avoidance with under 0.15 m of progress in this long goes round the other way")
+          .number(
+              "avoidance.margin_slide_band", [](auto& c) -> auto& { return c.avoidance.margin_slide_band; },
+              Range::non_negative(), "m",
+              "within this of the margin, the envelope law's turn into the nearest point becomes a turn along it "
+              "(0: never)")
           .include(
               "avoidance.potential_field", [](auto& c) -> auto& { return c.avoidance.potential_field; },
               control::potential_field_parameters())

@@ -48,7 +48,8 @@ target_compile_definitions(vsnav_indoor_mission_tests PRIVATE "VSNAV_SCENARIOS_D
 vsnav_add_test_executable(vsnav_route_mission_tests
   SOURCES route_mission_test.cpp
   LIBS vsnav::experiments)
-target_compile_definitions(vsnav_route_mission_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\"")
+target_compile_definitions(vsnav_route_mission_tests PRIVATE "VSNAV_SCENARIOS_DIR=\"${PROJECT_SOURCE_DIR}/scenarios\""
+                           "VSNAV_TEST_DATA_DIR=\"${PROJECT_SOURCE_DIR}/tests/data\"")
 
 # Issue #8 item 3: the navigator on perspective and on spherical features where the virtual target passes
 # behind the camera (scenarios/target_behind_camera.yaml, two closed-loop missions).

@@ -2,7 +2,8 @@
 // wall) and the doorway (a door 1.0 m wide in a thick wall, a bin behind it), each with three noise seeds. The
 // robot reaches the goal, never comes nearer than the margin (safety.min_clearance, 0.10 m) to anything, and never
 // drives with its leading edge where the laser has not looked. Through a door 0.6 m wide it does not go: the mission
-// fails with that reason; a gap as narrow behind a door it has passed does not stop it.
+// fails with that reason; a gap as narrow behind a door it has passed does not stop it. Turned round in a gap, the
+// robot does not head back into it.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -50,15 +51,25 @@ IndoorRun run_indoor(const vsnav::sim::Scenario& scenario, std::uint64_t seed) {
   return run;
 }
 
+// The run reached the goal, never touched anything nor came within the margin, and never drove blind.
+void expect_safe_success(const IndoorRun& run) {
+  EXPECT_EQ(run.outcome.result, MissionResult::success) << run.outcome.reason;
+  EXPECT_FALSE(run.collided);
+  EXPECT_GE(run.least_clearance, 0.10);  // safety.min_clearance
+  EXPECT_EQ(run.blind_motion, 0.0);
+}
+
+// A scenario of tests/data.
+vsnav::sim::Scenario load_test_data(const std::string& file) {
+  return vsnav::sim::load_scenario(std::filesystem::path(VSNAV_TEST_DATA_DIR) / file);
+}
+
 class IndoorMission : public testing::TestWithParam<std::tuple<std::string, std::uint64_t>> {};
 
 TEST_P(IndoorMission, ReachesTheGoalKeepingTheMarginAndNeverDrivingBlind) {
   const auto& [file, seed] = GetParam();
   const IndoorRun run = run_indoor(load(file), seed);
-  EXPECT_EQ(run.outcome.result, MissionResult::success) << run.outcome.reason;
-  EXPECT_FALSE(run.collided);
-  EXPECT_GE(run.least_clearance, 0.10);  // safety.min_clearance
-  EXPECT_EQ(run.blind_motion, 0.0);
+  expect_safe_success(run);
   EXPECT_LT(run.outcome.final_position_error_m, 0.05);
 }
 
@@ -98,12 +109,19 @@ INSTANTIATE_TEST_SUITE_P(ThreeSeeds, NarrowDoor, testing::Values(1u, 2u, 3u));
 TEST(IndoorMission, AGapBetweenADoorsJambAndABoxBelowItIsNotRefusedFromPastTheDoor) {
   // tests/data/doorway_7.yaml: a box against the wall just past the door, 0.54 m below its jamb. Going round the jamb
   // 0.8 m from that gap, each way round in turn pointed at it; it is refused only once the robot is about to enter it.
-  const IndoorRun run =
-      run_indoor(vsnav::sim::load_scenario(std::filesystem::path(VSNAV_TEST_DATA_DIR) / "doorway_7.yaml"), 7);
-  EXPECT_EQ(run.outcome.result, MissionResult::success) << run.outcome.reason;
-  EXPECT_FALSE(run.collided);
-  EXPECT_GE(run.least_clearance, 0.10);
+  const IndoorRun run = run_indoor(load_test_data("doorway_7.yaml"), 7);
+  expect_safe_success(run);
   EXPECT_LT(run.outcome.final_position_error_m, 0.01);
+}
+
+TEST(IndoorMission, TurnedRoundInAGapTheRobotDoesNotHeadBackIntoIt) {
+  // tests/data/corridor_39.yaml: sliding along the margin, the robot goes into the gap of 0.73 m between the
+  // cylinder and the wall, is blocked at the box beyond and turns round. Facing back, it loses the cylinder from
+  // the laser's view; the new avoidance of the wall does not go the goal's way, back into the gap (it did, over and
+  // over, until the mission's time-out), but round the cylinder's other side.
+  const IndoorRun run = run_indoor(load_test_data("corridor_39.yaml"), 39);
+  expect_safe_success(run);
+  EXPECT_LT(run.outcome.duration_s, 90.0);
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 // scenarios/route_turn_back.yaml: the second landmark 180° behind the robot at the first key view, a bin on the way
 // back. scenarios/route_corridor.yaml: four key views along a corridor, round a cabinet and into its third room.
 // The robot passes the first key view without standing, finds the second landmark where the taught pose puts it,
-// and docks at the goal within the final accuracy of a single mission, keeping the margin.
+// and docks at the goal within the final accuracy of a single mission, keeping the margin. tests/data/route_83.yaml:
+// going round a box through a passage narrower than 2 d0, the robot slides along the margin instead of standing.
 
 #include <gtest/gtest.h>
 
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "vsnav/experiments/mission.hpp"
+#include "vsnav/experiments/mission_recorder.hpp"
 #include "vsnav/sim/scenario.hpp"
 
 namespace {
@@ -113,5 +115,35 @@ INSTANTIATE_TEST_SUITE_P(RouteScenarios, RouteMission,
                            const std::string file = tested.param.file;
                            return file.substr(0, file.find('.')) + "_seed" + std::to_string(tested.param.seed);
                          });
+
+// tests/data/route_83.yaml with seed 83 and `avoidance.margin_slide_band` set to `band` [m]: its metrics.
+vsnav::report::MissionMetrics run_route_83(double band) {
+  const vsnav::sim::Scenario scenario =
+      vsnav::sim::load_scenario(std::filesystem::path(VSNAV_TEST_DATA_DIR) / "route_83.yaml");
+  vsnav::navigation::NavigatorConfig config = vsnav::experiments::navigator_config_for(scenario);
+  config.avoidance.margin_slide_band = band;
+  vsnav::experiments::MissionRecorder recorder(scenario, {});
+  const vsnav::experiments::MissionOutcome outcome = vsnav::experiments::run_mission(
+      scenario, 83, config,
+      [&](const vsnav::navigation::TickReport& report, const vsnav::sim::GroundTruth& truth,
+          const vsnav::navigation::SensorFrame& frame) { recorder.observe(report, truth, frame); });
+  return recorder.finish(outcome, 83, "full");
+}
+
+TEST(RouteMission, InAPassageNarrowerThanTwoEnvelopesTheRobotSlidesAlongTheMarginInsteadOfStanding) {
+  // Over the box, 0.9 m below the wall, the robot follows the passage's middle and comes to the margin still
+  // turning towards the box: the guard turns it out as fast as the law turns it in. Sliding along the margin it
+  // goes on and reaches the goal in 62 s; without, it stood 6 times, turned back and went under the box (108 s).
+  const vsnav::report::MissionMetrics sliding = run_route_83(0.03);
+  EXPECT_TRUE(sliding.success) << sliding.failure_reason;
+  EXPECT_FALSE(sliding.collided);
+  EXPECT_GE(sliding.min_clearance_m, 0.10);  // safety.min_clearance
+  ASSERT_TRUE(sliding.route.has_value());
+  EXPECT_EQ(sliding.route->stops_between_legs, 0);
+  const vsnav::report::MissionMetrics standing = run_route_83(0.0);
+  ASSERT_TRUE(standing.route.has_value());
+  EXPECT_GE(standing.route->stops_between_legs, 2);
+  EXPECT_GT(standing.duration_s, sliding.duration_s + 20.0);
+}
 
 }  // namespace

@@ -16,6 +16,7 @@ vsnav_add_test_executable(vsnav_navigation_tests
     safety_guard_test.cpp
     seen_motion_test.cpp
     clearance_margin_test.cpp
+    margin_slide_test.cpp
     narrow_passage_test.cpp
     contact_prediction_test.cpp
     route_test.cpp

@@ -266,6 +266,52 @@ TurnedRound hold_until_turned_round(AvoidanceLoop& loop, const Pose2& goal, cons
   return turned;
 }
 
+TEST(AvoidanceTask, AnAvoidanceTurningTheRobotRoundMakesProgressByTurning) {
+  const NavigatorConfig config;
+  AvoidanceLoop loop(config);
+  const Pose2 goal{4.5, 1.0, 0.0};
+  Pose2 pose{1.2, 0.0, 2.2};
+  auto [stamp, output] = hold_until_turned_round(loop, goal, pose);
+  // Facing north-west, against the counter-clockwise way round (south), held where it is and its turn slowed to
+  // 0.1 rad/s (a margin holding it): three blocked timeouts long the avoidance turns the robot round, and that way
+  // is not blocked.
+  const double turned_at = stamp;
+  while (stamp < turned_at + 3.0 * config.avoidance.blocked_timeout) {
+    ASSERT_TRUE(output.turning_round) << stamp;
+    pose = vsnav::geometry::unicycle_motion(pose, 0.0, output.command.angular < 0.0 ? -0.1 : 0.1, 0.1);
+    stamp += 0.1;
+    output = loop.tick(stamp, pose, goal, towards(goal, pose));
+    ASSERT_TRUE(output.avoiding) << stamp;
+    ASSERT_FALSE(output.clockwise) << stamp;
+  }
+}
+
+TEST(AvoidanceTask, TurningBackAndForthInPlaceIsProgressForAQuarterTurnOnly) {
+  const NavigatorConfig config;
+  AvoidanceLoop loop(config);
+  const Pose2 goal{4.5, 1.0, 0.0};
+  double stamp = hold_until_turned_round(loop, goal, Pose2{1.2, 0.0, 1.0}).stamp;
+  // Held where it is, facing north-east against the new way round (south), the cylinder in the laser's view, the
+  // robot turns 0.3 rad to one side and back, over and over: past a quarter turn of such progress the way is
+  // blocked after twice the timeout, and turns round again.
+  const double turned_at = stamp;
+  std::optional<double> reversed_at;
+  while (!reversed_at && stamp < turned_at + 10.0 * config.avoidance.blocked_timeout) {
+    stamp += 0.1;
+    const Pose2 pose{1.2, 0.0, 1.0 + 0.3 * std::sin(stamp - turned_at)};
+    const AvoidanceOutput output = loop.tick(stamp, pose, goal, towards(goal, pose));
+    ASSERT_TRUE(output.avoiding) << stamp;
+    if (output.clockwise) {
+      reversed_at = stamp;
+    } else {
+      ASSERT_TRUE(output.turning_round) << stamp;
+    }
+  }
+  ASSERT_TRUE(reversed_at.has_value());
+  EXPECT_GT(*reversed_at - turned_at, 2.0 * config.avoidance.blocked_timeout);
+  EXPECT_LT(*reversed_at - turned_at, 5.0 * config.avoidance.blocked_timeout);
+}
+
 TEST(AvoidanceTask, ANewAvoidanceOfTheSameObstacleDoesNotGoTheWayRoundThatWasBlocked) {
   const NavigatorConfig config;
   AvoidanceLoop loop(config);
@@ -350,6 +396,42 @@ TEST(AvoidanceTask, APassageTooNarrowIsNotEnteredTheAvoidanceGoesRoundTheObstacl
   EXPECT_EQ(far_side.obstacle, std::optional<std::size_t>(1));  // the upper cylinder, the later in beam order
   EXPECT_TRUE(far_side.clockwise);                              // up its left side, away from the gap
   EXPECT_GT(far_side.command.linear, 0.0);
+}
+
+TEST(AvoidanceTask, ARefusedPassageForgetsTheWayRoundBlockedOnTheWayToIt) {
+  const NavigatorConfig config;
+  AvoidanceLoop loop(config, two_cylinders_0_6_m_apart());
+  // The goal below to the right: the lower cylinder is gone round below it (counter-clockwise). Held there, that
+  // way is blocked and the avoidance turns round, up towards the gap between the cylinders.
+  const Pose2 goal{4.5, -1.0, 0.0};
+  const Pose2 held{1.2, 0.0, -0.2};
+  double stamp = 0.0;
+  AvoidanceOutput output = loop.tick(stamp, held, goal, towards(goal, held));
+  ASSERT_TRUE(output.avoiding);
+  ASSERT_FALSE(output.clockwise);
+  while (!output.clockwise && stamp < 10.0) {
+    stamp += 0.1;
+    output = loop.tick(stamp, held, goal, towards(goal, held));
+  }
+  ASSERT_TRUE(output.clockwise);
+  // At the gap, 0.6 m wide, the passage is refused.
+  const Pose2 at_the_gap{1.75, 0.6, 0.0};
+  stamp += 0.1;
+  output = loop.tick(stamp, at_the_gap, goal, towards(goal, at_the_gap));
+  ASSERT_TRUE(output.avoiding);
+  ASSERT_EQ(output.command.linear, 0.0);
+  // Out of reach, the avoidance ends; back where the robot was blocked, a new avoidance of the lower cylinder goes
+  // round on the goal's side again: the way round from the refused passage starts afresh (route 35 of the route
+  // batch: the way over a box, blocked beside a door's jamb on the way to the passage below it, kept the robot
+  // from the only way through).
+  const Pose2 out_of_reach{0.3, -0.2, -0.2};
+  stamp += 0.1;
+  EXPECT_FALSE(loop.tick(stamp, out_of_reach, goal, towards(goal, out_of_reach)).avoiding);
+  stamp += 0.1;
+  output = loop.tick(stamp, held, goal, towards(goal, held));
+  EXPECT_TRUE(output.avoiding);
+  EXPECT_EQ(output.obstacle, std::optional<std::size_t>(0));
+  EXPECT_FALSE(output.clockwise);
 }
 
 TEST(AvoidanceTask, ComingBackToAPassageFromBothSidesIsNoWayThroughWithTheWidthsInTheReason) {

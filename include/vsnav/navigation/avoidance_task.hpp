@@ -19,6 +19,7 @@
 #include "vsnav/geometry/path_error.hpp"
 #include "vsnav/geometry/pose2.hpp"
 #include "vsnav/laser/obstacle_boundary.hpp"
+#include "vsnav/navigation/margin_slide.hpp"
 #include "vsnav/navigation/narrow_passage.hpp"
 #include "vsnav/navigation/navigator_config.hpp"
 #include "vsnav/navigation/obstacle_sensing.hpp"
@@ -73,15 +74,23 @@ class AvoidanceTask {
   std::optional<std::size_t> enveloping_obstacle(const ObstacleView& view, std::size_t avoided) const;
   control::Circumnavigation way_round(const geometry::CubicBSpline& boundary, const geometry::Pose2& scan_T_robot,
                                       const std::optional<geometry::Pose2>& goal_T_robot) const;
+  // The errors the avoidance regulates, on ξ₀ or on the middle line of a passage (its width [m] then), and a
+  // passage ahead too narrow to enter when there is one (its middle is not followed).
+  struct AvoidedErrors {
+    laser::ObstacleBoundaryErrors errors;
+    std::optional<double> passage_width;
+    std::optional<NarrowPassage> too_narrow;
+  };
   Command avoidance_command(const ObstacleView& view, std::size_t obstacle, const laser::ObstacleBoundaryErrors& errors,
                             control::Circumnavigation direction) const;
+  void slide_along_margin(const ObstacleView& view, const AvoidedErrors& avoided, Command& command) const;
   void start(const AvoidanceInputs& inputs);
   void end();
-  std::optional<std::string> watch_progress(const AvoidanceInputs& inputs);
+  std::optional<std::string> watch_progress(const AvoidanceInputs& inputs, bool turning_round);
+  void mark_progress(const AvoidanceInputs& inputs);
   std::string no_way_through() const;
-  laser::ObstacleBoundaryErrors boundary_errors(const ObstacleView& view, std::size_t obstacle,
-                                                control::Circumnavigation direction,
-                                                std::optional<NarrowPassage>& too_narrow) const;
+  AvoidedErrors boundary_errors(const ObstacleView& view, std::size_t obstacle,
+                                control::Circumnavigation direction) const;
   // A side of a refused passage: its point on the passage (scan frame), the way round it leaving the passage and
   // the heading that sets off in.
   struct PassageSide {
@@ -107,17 +116,20 @@ class AvoidanceTask {
   // The way round of the next blender (a blocked avoidance, or one refused a passage, goes round another way), and
   // where and when the robot last made progress.
   std::optional<control::Circumnavigation> next_direction_;
-  Eigen::Vector2d progress_point_ = Eigen::Vector2d::Zero();
+  geometry::Pose2 progress_pose_;
   double progress_stamp_ = 0.0;
   bool turned_round_ = false;  // the avoidance under way goes the other way round after one was blocked
-  // The way round last blocked and the obstacle's point then (odometry frame): a new avoidance of that obstacle
-  // nearby does not go that way again.
+  double turned_without_moving_ = 0.0;  // [rad] the turns counted as progress since the robot last moved
+  // The way round last blocked, the obstacle's point and the robot then (odometry frame): a new avoidance nearby
+  // does not go that way again (blocked_before).
   struct BlockedWay {
     Eigen::Vector2d point_odom;
+    Eigen::Vector2d robot_odom;
     control::Circumnavigation direction;
   };
   std::optional<BlockedWay> blocked_way_;
   double min_passage_width_;
+  MarginSlideParams margin_slide_;
   // The last passage refused: its middle and the side gone round first (odometry frame), how many times the robot
   // came to it, and its width [m] as last measured.
   struct RefusedPassage {

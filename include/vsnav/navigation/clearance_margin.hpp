@@ -7,6 +7,7 @@
 // already inside the margin (pushed there, or an obstacle that came to it) may only move so that its clearance does
 // not shrink: away from the obstacle or along it.
 
+#include <Eigen/Core>
 #include <optional>
 
 #include "vsnav/geometry/pose2.hpp"
@@ -30,6 +31,14 @@ struct ClearanceMarginParams {
 Command keep_clearance_margin(const Command& command, const geometry::Pose2& frame_T_robot, double radius,
                               const laser::PointGroups& obstacles, const ClearanceMarginParams& params,
                               const laser::CollisionPredictionParams& prediction);
+
+/// The point of `obstacles` nearest `robot` (their frame); nothing when there are none.
+std::optional<Eigen::Vector2d> nearest_obstacle_point(const laser::PointGroups& obstacles,
+                                                      const Eigen::Vector2d& robot);
+
+/// [rad] The turn from the direction of travel `travel` [rad] to the nearer of the two directions along a point
+/// that lies in the direction `to_point` from the robot (at right angles to it).
+double turn_along_point(const Eigen::Vector2d& to_point, double travel);
 
 /// [rad] For a robot inside the margin whose `command` would bring it closer to the nearest point of `obstacles`
 /// (frame of `frame_T_robot`): the turn from its direction of travel to the nearer of the two directions along that
