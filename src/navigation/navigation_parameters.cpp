@@ -220,8 +220,8 @@ const ParameterTable<NavigatorConfig>& navigator_parameters() {
           .number(
               "avoidance.margin_slide_band", [](auto& c) -> auto& { return c.avoidance.margin_slide_band; },
               Range::non_negative(), "m",
-              "within this of the margin, the envelope law's turn into the nearest point becomes a turn along it "
-              "(0: never)")
+              "on a narrow passage's middle line, within this of the margin, the law's turn into the nearest point "
+              "becomes a turn along it (0: never)")
           .include(
               "avoidance.potential_field", [](auto& c) -> auto& { return c.avoidance.potential_field; },
               control::potential_field_parameters())

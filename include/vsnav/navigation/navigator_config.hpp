@@ -95,8 +95,9 @@ struct AvoidanceParams {
   /// [s] an avoidance that moves the robot less than 0.15 m in this long is blocked (a wall or another
   /// obstacle across the envelope, where the emergency check holds the robot) and goes round the other way, > 0
   double blocked_timeout = 4.0;
-  /// [m] within this of the margin (robot radius + safety.min_clearance from the nearest point), the envelope law's
-  /// turn into that point becomes a turn along it (navigation::margin_slide_angular), ≥ 0; 0: never
+  /// [m] on a narrow passage's middle line, within this of the margin (robot radius + safety.min_clearance from the
+  /// nearest point), the law's turn into that point becomes a turn along it (navigation::margin_slide_angular),
+  /// ≥ 0; 0: never
   double margin_slide_band = 0.03;
 };
 
